@@ -1,0 +1,59 @@
+cmake_minimum_required(VERSION 3.25)
+project(heliograph VERSION 0.1.0 LANGUAGES C CXX)
+
+# In-situ renderer for MPI plasma simulations. The folder layout follows
+# ../shared/design/ARCHITECTURE.md: proto <- sim_side, proto <- compositor, never sideways.
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+
+option(HELIO_BUILD_TESTS "Build the GoogleTest suites" ON)
+option(HELIO_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
+
+add_compile_options(-Wall -Wextra -Wpedantic)
+if(HELIO_WARNINGS_AS_ERRORS)
+  add_compile_options(-Werror)
+endif()
+
+find_package(Threads REQUIRED)
+find_package(OpenCL 1.2 REQUIRED)
+find_package(MPI REQUIRED COMPONENTS CXX)
+find_package(cppzmq REQUIRED)
+find_package(PNG REQUIRED)
+find_package(toml11 REQUIRED)
+find_package(Freetype REQUIRED)
+if(HELIO_BUILD_TESTS)
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  enable_testing()
+endif()
+
+# DejaVu Sans is embedded so that labels never depend on fonts present at run time.
+set(HELIO_FONT_FILE "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf" CACHE FILEPATH
+    "TrueType font embedded for overlay text (fonts-dejavu-core)")
+if(NOT EXISTS "${HELIO_FONT_FILE}")
+  message(FATAL_ERROR "Font ${HELIO_FONT_FILE} not found: install fonts-dejavu-core "
+                      "or set -DHELIO_FONT_FILE=/path/to/DejaVuSans.ttf")
+endif()
+
+include(cmake/HelioEmbed.cmake)
+include(cmake/HelioTargets.cmake)
+
+add_subdirectory(proto)
+add_subdirectory(kernels)
+add_subdirectory(sim_side)
+add_subdirectory(compositor)
+add_subdirectory(cmd)
+add_subdirectory(examples)
+if(HELIO_BUILD_TESTS)
+  add_subdirectory(tests)
+endif()
+add_subdirectory(bench)

@@ -1,0 +1,8 @@
+# Benchmarks print figures; they are built but never run by ctest.
+file(GLOB HELIO_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench_*.cpp)
+foreach(src ${HELIO_BENCH_SOURCES})
+  get_filename_component(name ${src} NAME_WE)
+  string(REPLACE "_" "-" exe ${name})
+  add_executable(${exe} ${src})
+  target_link_libraries(${exe} PRIVATE heliograph helio_compositor)
+endforeach()

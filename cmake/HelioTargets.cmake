@@ -1,0 +1,28 @@
+# Each library folder keeps one concept per .hpp/.cpp pair and its tests beside it as
+# <concept>_test.cpp. These helpers pick the two sets apart so folders need no file lists
+# that drift from what is on disk.
+
+# helio_library_sources(<out_var> <dir>): the non-test .cpp files of <dir>.
+function(helio_library_sources out dir)
+  file(GLOB srcs CONFIGURE_DEPENDS ${dir}/*.cpp)
+  list(FILTER srcs EXCLUDE REGEX "_test\\.cpp$")
+  list(FILTER srcs EXCLUDE REGEX "/main\\.cpp$")
+  set(${out} ${srcs} PARENT_SCOPE)
+endfunction()
+
+# helio_unit_tests(<name> <dir> <libs...>): one GoogleTest executable from <dir>/*_test.cpp.
+function(helio_unit_tests name dir)
+  if(NOT HELIO_BUILD_TESTS)
+    return()
+  endif()
+  file(GLOB tests CONFIGURE_DEPENDS ${dir}/*_test.cpp)
+  if(NOT tests)
+    return()
+  endif()
+  add_executable(${name} ${tests})
+  target_link_libraries(${name} PRIVATE ${ARGN} GTest::gtest GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE
+    HELIO_SOURCE_DIR="${PROJECT_SOURCE_DIR}" HELIO_BINARY_DIR="${CMAKE_BINARY_DIR}")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
+    PROPERTIES ENVIRONMENT "HELIO_TEST_TMP=${CMAKE_BINARY_DIR}/test-tmp")
+endfunction()

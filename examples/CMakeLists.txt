@@ -1,0 +1,1 @@
+# helio-demo and the example configurations arrive with the main-job issue.

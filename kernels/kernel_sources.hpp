@@ -1,0 +1,7 @@
+#pragma once
+#include <string_view>
+
+namespace helio {
+// The embedded source of kernels/<name>.cl, or an empty view when there is none.
+std::string_view kernel_source(std::string_view name);
+}  // namespace helio

@@ -1,0 +1,11 @@
+# libheliograph: everything a simulation rank runs. Depends on proto and kernels, never on compositor.
+helio_library_sources(HELIO_SIM_SOURCES ${CMAKE_CURRENT_SOURCE_DIR})
+add_library(heliograph STATIC ${HELIO_SIM_SOURCES})
+add_library(heliograph::heliograph ALIAS heliograph)
+target_include_directories(heliograph PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
+target_link_libraries(heliograph
+  PUBLIC helio_proto MPI::MPI_CXX
+  PRIVATE helio_kernels OpenCL::OpenCL toml11::toml11 cppzmq Threads::Threads)
+target_compile_definitions(heliograph PRIVATE CL_HPP_TARGET_OPENCL_VERSION=120
+  CL_HPP_MINIMUM_OPENCL_VERSION=120 CL_HPP_ENABLE_EXCEPTIONS)
+helio_unit_tests(sim_side_tests ${CMAKE_CURRENT_SOURCE_DIR} heliograph toml11::toml11 OpenCL::OpenCL)
