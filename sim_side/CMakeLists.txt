@@ -6,6 +6,4 @@ target_include_directories(heliograph PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_
 target_link_libraries(heliograph
   PUBLIC helio_proto MPI::MPI_CXX
   PRIVATE helio_kernels OpenCL::OpenCL toml11::toml11 cppzmq Threads::Threads)
-target_compile_definitions(heliograph PRIVATE CL_HPP_TARGET_OPENCL_VERSION=120
-  CL_HPP_MINIMUM_OPENCL_VERSION=120 CL_HPP_ENABLE_EXCEPTIONS)
 helio_unit_tests(sim_side_tests ${CMAKE_CURRENT_SOURCE_DIR} heliograph toml11::toml11 OpenCL::OpenCL)
