@@ -1,0 +1,44 @@
+#include "sim_side/block.hpp"
+
+#include <algorithm>
+
+namespace helio {
+
+Box intersect(const Box& a, const Box& b) {
+  Box r;
+  for (int ax = 0; ax < 3; ++ax) {
+    const std::int64_t lo = std::max(a.lo[ax], b.lo[ax]);
+    const std::int64_t hi = std::min(a.lo[ax] + a.n[ax], b.lo[ax] + b.n[ax]);
+    r.lo[ax] = lo;
+    r.n[ax] = std::max<std::int64_t>(0, hi - lo);
+  }
+  return r;
+}
+
+ScalarBlock::ScalarBlock(const Box& b, int dimension) : box(b), dim(dimension) {
+  const auto e = extent();
+  data.assign(static_cast<std::size_t>(e[0] * e[1] * e[2]), 0.0f);
+}
+
+std::array<std::int64_t, 3> ScalarBlock::extent() const {
+  return {box.n[0] + 2 * ghost(0), box.n[1] + 2 * ghost(1), box.n[2] + 2 * ghost(2)};
+}
+
+std::size_t ScalarBlock::index(const std::array<std::int64_t, 3>& c) const {
+  const auto e = extent();
+  const std::int64_t i = c[0] - box.lo[0] + ghost(0);
+  const std::int64_t j = c[1] - box.lo[1] + ghost(1);
+  const std::int64_t k = c[2] - box.lo[2] + ghost(2);
+  return static_cast<std::size_t>(i + e[0] * (j + e[1] * k));
+}
+
+BlockView ScalarBlock::active() {
+  const auto e = extent();
+  BlockView v;
+  v.box = box;
+  v.stride = {1, e[0], e[0] * e[1]};
+  v.data = data.data() + index(box.lo);
+  return v;
+}
+
+}  // namespace helio

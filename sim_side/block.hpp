@@ -1,0 +1,56 @@
+#pragma once
+// A rank's local block of the global grid and the staging buffer heliograph samples from:
+// the block's active cells plus one ghost layer on every side, x1 fastest. Boxes are in
+// global cell indices, so neighbouring blocks share faces exactly.
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+namespace helio {
+
+struct Box {
+  std::array<std::int64_t, 3> lo{0, 0, 0};  // first cell per axis
+  std::array<std::int64_t, 3> n{1, 1, 1};   // cells per axis (1 on unused axes)
+  std::int64_t cells() const { return n[0] * n[1] * n[2]; }
+  bool contains(const std::array<std::int64_t, 3>& c) const {
+    for (int a = 0; a < 3; ++a)
+      if (c[a] < lo[a] || c[a] >= lo[a] + n[a]) return false;
+    return true;
+  }
+  bool operator==(const Box&) const = default;
+};
+
+// Intersection of two boxes; n is 0 on some axis when they do not overlap.
+Box intersect(const Box& a, const Box& b);
+
+// Where a FieldSource writes one scalar: the active cells of `box`, element (i, j, k) of the
+// box (0-based, local) at data[i * stride[0] + j * stride[1] + k * stride[2]].
+struct BlockView {
+  float* data = nullptr;
+  Box box;
+  std::array<std::ptrdiff_t, 3> stride{1, 0, 0};
+  float& at(std::int64_t i, std::int64_t j, std::int64_t k) const {
+    return data[i * stride[0] + j * stride[1] + k * stride[2]];
+  }
+};
+
+// One scalar on a block with its ghost layer. `dim` axes carry ghosts; the others have n = 1
+// and no ghost, so a 2D block is a plane, not a slab of three.
+struct ScalarBlock {
+  Box box;
+  int dim = 3;
+  std::vector<float> data;  // (n0 + 2g0) * (n1 + 2g1) * (n2 + 2g2), x1 fastest
+
+  ScalarBlock() = default;
+  ScalarBlock(const Box& b, int dimension);
+  std::array<std::int64_t, 3> extent() const;  // stored size per axis, ghosts included
+  int ghost(int axis) const { return axis < dim ? 1 : 0; }
+  // Storage index of global cell c (ghost cells allowed: one outside the box).
+  std::size_t index(const std::array<std::int64_t, 3>& c) const;
+  float& at(const std::array<std::int64_t, 3>& c) { return data[index(c)]; }
+  float at(const std::array<std::int64_t, 3>& c) const { return data[index(c)]; }
+  BlockView active();  // the view a FieldSource fills
+};
+
+}  // namespace helio
