@@ -4,8 +4,8 @@
 
 namespace helio {
 
-Box intersect(const Box& a, const Box& b) {
-  Box r;
+CellBox intersect(const CellBox& a, const CellBox& b) {
+  CellBox r;
   for (int ax = 0; ax < 3; ++ax) {
     const std::int64_t lo = std::max(a.lo[ax], b.lo[ax]);
     const std::int64_t hi = std::min(a.lo[ax] + a.n[ax], b.lo[ax] + b.n[ax]);
@@ -15,7 +15,7 @@ Box intersect(const Box& a, const Box& b) {
   return r;
 }
 
-ScalarBlock::ScalarBlock(const Box& b, int dimension) : box(b), dim(dimension) {
+ScalarBlock::ScalarBlock(const CellBox& b, int dimension) : box(b), dim(dimension) {
   const auto e = extent();
   data.assign(static_cast<std::size_t>(e[0] * e[1] * e[2]), 0.0f);
 }

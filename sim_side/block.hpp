@@ -9,7 +9,7 @@
 
 namespace helio {
 
-struct Box {
+struct CellBox {
   std::array<std::int64_t, 3> lo{0, 0, 0};  // first cell per axis
   std::array<std::int64_t, 3> n{1, 1, 1};   // cells per axis (1 on unused axes)
   std::int64_t cells() const { return n[0] * n[1] * n[2]; }
@@ -18,17 +18,17 @@ struct Box {
       if (c[a] < lo[a] || c[a] >= lo[a] + n[a]) return false;
     return true;
   }
-  bool operator==(const Box&) const = default;
+  bool operator==(const CellBox&) const = default;
 };
 
 // Intersection of two boxes; n is 0 on some axis when they do not overlap.
-Box intersect(const Box& a, const Box& b);
+CellBox intersect(const CellBox& a, const CellBox& b);
 
 // Where a FieldSource writes one scalar: the active cells of `box`, element (i, j, k) of the
 // box (0-based, local) at data[i * stride[0] + j * stride[1] + k * stride[2]].
 struct BlockView {
   float* data = nullptr;
-  Box box;
+  CellBox box;
   std::array<std::ptrdiff_t, 3> stride{1, 0, 0};
   float& at(std::int64_t i, std::int64_t j, std::int64_t k) const {
     return data[i * stride[0] + j * stride[1] + k * stride[2]];
@@ -38,12 +38,12 @@ struct BlockView {
 // One scalar on a block with its ghost layer. `dim` axes carry ghosts; the others have n = 1
 // and no ghost, so a 2D block is a plane, not a slab of three.
 struct ScalarBlock {
-  Box box;
+  CellBox box;
   int dim = 3;
   std::vector<float> data;  // (n0 + 2g0) * (n1 + 2g1) * (n2 + 2g2), x1 fastest
 
   ScalarBlock() = default;
-  ScalarBlock(const Box& b, int dimension);
+  ScalarBlock(const CellBox& b, int dimension);
   std::array<std::int64_t, 3> extent() const;  // stored size per axis, ghosts included
   int ghost(int axis) const { return axis < dim ? 1 : 0; }
   // Storage index of global cell c (ghost cells allowed: one outside the box).

@@ -7,13 +7,13 @@
 namespace helio {
 namespace {
 
-std::array<std::int64_t, 3> clamp_cell(std::array<std::int64_t, 3> c, const Box& g) {
+std::array<std::int64_t, 3> clamp_cell(std::array<std::int64_t, 3> c, const CellBox& g) {
   for (int a = 0; a < 3; ++a) c[a] = std::clamp(c[a], g.lo[a], g.lo[a] + g.n[a] - 1);
   return c;
 }
 
-Box grow(const Box& b, int dim) {
-  Box r = b;
+CellBox grow(const CellBox& b, int dim) {
+  CellBox r = b;
   for (int a = 0; a < dim; ++a) {
     r.lo[a] -= 1;
     r.n[a] += 2;
@@ -22,7 +22,7 @@ Box grow(const Box& b, int dim) {
 }
 
 template <class F>
-void for_each_cell(const Box& b, F&& f) {
+void for_each_cell(const CellBox& b, F&& f) {
   for (std::int64_t k = b.lo[2]; k < b.lo[2] + b.n[2]; ++k)
     for (std::int64_t j = b.lo[1]; j < b.lo[1] + b.n[1]; ++j)
       for (std::int64_t i = b.lo[0]; i < b.lo[0] + b.n[0]; ++i) f(std::array<std::int64_t, 3>{i, j, k});
@@ -31,9 +31,9 @@ void for_each_cell(const Box& b, F&& f) {
 // Ghost cells of `blk` whose clamped cell lies in `region`: the region widened to the grown
 // box wherever it touches the global boundary (clamping maps those ghosts onto it).
 template <class F>
-void for_each_ghost_reading(const ScalarBlock& blk, const Box& region, const Box& global, F&& f) {
-  const Box g = grow(blk.box, blk.dim);
-  Box pre = region;
+void for_each_ghost_reading(const ScalarBlock& blk, const CellBox& region, const CellBox& global, F&& f) {
+  const CellBox g = grow(blk.box, blk.dim);
+  CellBox pre = region;
   for (int a = 0; a < 3; ++a) {
     std::int64_t lo = region.lo[a], hi = region.lo[a] + region.n[a];
     if (lo == global.lo[a]) lo = std::min(lo, g.lo[a]);
@@ -48,7 +48,7 @@ void for_each_ghost_reading(const ScalarBlock& blk, const Box& region, const Box
 
 }  // namespace
 
-HaloExchange::HaloExchange(std::vector<Box> local, const Box& global, int dim, MPI_Comm comm)
+HaloExchange::HaloExchange(std::vector<CellBox> local, const CellBox& global, int dim, MPI_Comm comm)
     : global_(global), dim_(dim), comm_(comm) {
   int nranks = 1;
   if (comm_ != MPI_COMM_NULL) {
@@ -58,7 +58,7 @@ HaloExchange::HaloExchange(std::vector<Box> local, const Box& global, int dim, M
   // Every rank learns every box: counts first, then the boxes as 6 int64 each.
   std::vector<int> counts(nranks, static_cast<int>(local.size()));
   std::vector<std::int64_t> mine_flat;
-  for (const Box& b : local) {
+  for (const CellBox& b : local) {
     mine_flat.insert(mine_flat.end(), b.lo.begin(), b.lo.end());
     mine_flat.insert(mine_flat.end(), b.n.begin(), b.n.end());
   }
@@ -79,7 +79,7 @@ HaloExchange::HaloExchange(std::vector<Box> local, const Box& global, int dim, M
   }
   for (int r = 0, at = 0; r < nranks; ++r) {
     for (int i = 0; i < counts[r]; ++i, at += 6) {
-      Box b;
+      CellBox b;
       std::copy_n(flat.begin() + at, 3, b.lo.begin());
       std::copy_n(flat.begin() + at + 3, 3, b.n.begin());
       if (r == rank_) mine_.push_back(static_cast<int>(all_.size()));
@@ -90,15 +90,22 @@ HaloExchange::HaloExchange(std::vector<Box> local, const Box& global, int dim, M
   // Every (destination block, source block) pair whose cells some ghost reads. All ranks
   // build the same list in the same order, so messages need no extra headers.
   for (int d = 0; d < static_cast<int>(all_.size()); ++d) {
-    const Box need = intersect(grow(all_[d], dim_), global_);
+    const CellBox need = intersect(grow(all_[d], dim_), global_);
     for (int s = 0; s < static_cast<int>(all_.size()); ++s) {
-      const Box region = intersect(need, all_[s]);
+      const CellBox region = intersect(need, all_[s]);
       if (region.cells() == 0) continue;
       copies_.push_back({d, s, region});
     }
   }
   // Keep only the pairs this rank takes part in.
   std::erase_if(copies_, [&](const Copy& c) { return owner_[c.dst_block] != rank_ && owner_[c.src_block] != rank_; });
+}
+
+bool HaloExchange::all(bool mine) const {
+  if (comm_ == MPI_COMM_NULL) return mine;
+  int in = mine ? 1 : 0, out = 0;
+  MPI_Allreduce(&in, &out, 1, MPI_INT, MPI_LAND, comm_);
+  return out != 0;
 }
 
 void HaloExchange::fill(const std::vector<ScalarBlock*>& blocks) const {

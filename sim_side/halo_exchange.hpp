@@ -15,13 +15,16 @@ class HaloExchange {
   // `local`: this process's blocks (several allowed). `comm` = MPI_COMM_NULL: no MPI, the
   // local blocks are the whole decomposition. The constructor is collective over comm: it
   // gathers every rank's boxes once.
-  HaloExchange(std::vector<Box> local, const Box& global, int dim, MPI_Comm comm);
+  HaloExchange(std::vector<CellBox> local, const CellBox& global, int dim, MPI_Comm comm);
 
   // `blocks[i]` is the scalar on local[i] with its active cells filled; fills the ghosts.
   // Collective over comm.
   void fill(const std::vector<ScalarBlock*>& blocks) const;
 
-  const std::vector<Box>& boxes() const { return all_; }         // every block, rank order
+  // True when `mine` is true on every rank (collective); lets ranks agree before a fill.
+  bool all(bool mine) const;
+
+  const std::vector<CellBox>& boxes() const { return all_; }         // every block, rank order
   const std::vector<int>& owners() const { return owner_; }      // rank of each block
   const std::vector<int>& local_indices() const { return mine_; }  // indices into boxes()
 
@@ -29,12 +32,12 @@ class HaloExchange {
   struct Copy {
     int dst_block;  // index into all_
     int src_block;  // index into all_
-    Box region;     // source cells, inside all_[src_block]
+    CellBox region;     // source cells, inside all_[src_block]
   };
-  std::vector<Box> all_;
+  std::vector<CellBox> all_;
   std::vector<int> owner_;
   std::vector<int> mine_;
-  Box global_;
+  CellBox global_;
   int dim_ = 3;
   MPI_Comm comm_ = MPI_COMM_NULL;
   int rank_ = 0;

@@ -13,18 +13,18 @@ float field(const std::array<std::int64_t, 3>& c) {
 }
 
 // Splits `global` along each axis at the given cut points (uneven sizes).
-std::vector<Box> split(const Box& global, const std::array<std::vector<std::int64_t>, 3>& cuts) {
+std::vector<CellBox> split(const CellBox& global, const std::array<std::vector<std::int64_t>, 3>& cuts) {
   std::array<std::vector<std::int64_t>, 3> edges;
   for (int a = 0; a < 3; ++a) {
     edges[a].push_back(global.lo[a]);
     for (auto c : cuts[a]) edges[a].push_back(c);
     edges[a].push_back(global.lo[a] + global.n[a]);
   }
-  std::vector<Box> boxes;
+  std::vector<CellBox> boxes;
   for (std::size_t k = 0; k + 1 < edges[2].size(); ++k)
     for (std::size_t j = 0; j + 1 < edges[1].size(); ++j)
       for (std::size_t i = 0; i + 1 < edges[0].size(); ++i) {
-        Box b;
+        CellBox b;
         b.lo = {edges[0][i], edges[1][j], edges[2][k]};
         b.n = {edges[0][i + 1] - edges[0][i], edges[1][j + 1] - edges[1][j], edges[2][k + 1] - edges[2][k]};
         boxes.push_back(b);
@@ -32,11 +32,11 @@ std::vector<Box> split(const Box& global, const std::array<std::vector<std::int6
   return boxes;
 }
 
-void check_all_ghosts(const Box& global, int dim, const std::vector<Box>& boxes) {
+void check_all_ghosts(const CellBox& global, int dim, const std::vector<CellBox>& boxes) {
   HaloExchange halo(boxes, global, dim, MPI_COMM_NULL);
   std::vector<std::unique_ptr<ScalarBlock>> owned;
   std::vector<ScalarBlock*> blocks;
-  for (const Box& b : boxes) {
+  for (const CellBox& b : boxes) {
     owned.push_back(std::make_unique<ScalarBlock>(b, dim));
     std::fill(owned.back()->data.begin(), owned.back()->data.end(), -1.0f);  // poison ghosts
     BlockView v = owned.back()->active();
@@ -64,26 +64,26 @@ void check_all_ghosts(const Box& global, int dim, const std::vector<Box>& boxes)
 }
 
 TEST(HaloExchange, SingleBlockClampsAtTheGlobalBoundary) {
-  Box g;
+  CellBox g;
   g.n = {5, 4, 3};
   check_all_ghosts(g, 3, {g});
 }
 
 TEST(HaloExchange, UnevenThreeDimensionalSplit) {
-  Box g;
+  CellBox g;
   g.lo = {2, -3, 0};
   g.n = {9, 7, 6};
   check_all_ghosts(g, 3, split(g, {{{4, 5}, {1}, {3}}}));
 }
 
 TEST(HaloExchange, OneCellThickBlocks) {
-  Box g;
+  CellBox g;
   g.n = {4, 3, 3};
   check_all_ghosts(g, 3, split(g, {{{1, 2, 3}, {1, 2}, {}}}));
 }
 
 TEST(HaloExchange, TwoDimensionalBlocksHaveNoGhostAlongTheThirdAxis) {
-  Box g;
+  CellBox g;
   g.n = {8, 6, 1};
   const auto boxes = split(g, {{{3}, {2, 5}, {}}});
   check_all_ghosts(g, 2, boxes);
@@ -92,7 +92,7 @@ TEST(HaloExchange, TwoDimensionalBlocksHaveNoGhostAlongTheThirdAxis) {
 }
 
 TEST(HaloExchange, KnowsEveryBoxAndItsOwner) {
-  Box g;
+  CellBox g;
   g.n = {6, 6, 6};
   const auto boxes = split(g, {{{3}, {3}, {3}}});
   HaloExchange halo(boxes, g, 3, MPI_COMM_NULL);
