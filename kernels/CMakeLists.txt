@@ -18,7 +18,7 @@ file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/kernel_registry.cpp CONTENT [=
 @decls@
 namespace helio {
 std::string_view kernel_source(std::string_view name) {
-  static constexpr std::pair<std::string_view, std::string_view> table[] = {
+  static const std::pair<std::string_view, std::string_view> table[] = {
 @entries@    {"", {}}};
   for (const auto& [n, src] : table)
     if (!n.empty() && n == name) return src;
