@@ -1,6 +1,7 @@
 # Cross-library tests: CPU reference renderers, seamlessness across subdomains, MPI end-to-end runs.
 file(GLOB HELIO_CROSS_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
-file(GLOB HELIO_REFERENCE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/reference/*.cpp)
+file(GLOB HELIO_REFERENCE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/reference/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/render_harness.cpp)
 if(HELIO_CROSS_TESTS)
   add_executable(cross_tests ${HELIO_CROSS_TESTS} ${HELIO_REFERENCE_SOURCES})
   target_include_directories(cross_tests PRIVATE ${PROJECT_SOURCE_DIR})

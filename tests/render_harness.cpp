@@ -1,0 +1,116 @@
+#include "tests/render_harness.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+
+#include "compositor/ordered_reduce.hpp"
+#include "compositor/tile_decode.hpp"
+#include "sim_side/halo_exchange.hpp"
+
+namespace helio::test {
+
+GlobalField make_field(const CellBox& box, int dim, const std::function<double(double, double, double)>& f) {
+  GlobalField g;
+  g.box = box;
+  g.dim = dim;
+  g.values.resize(static_cast<std::size_t>(box.cells()));
+  std::size_t at = 0;
+  for (std::int64_t k = box.lo[2]; k < box.lo[2] + box.n[2]; ++k)
+    for (std::int64_t j = box.lo[1]; j < box.lo[1] + box.n[1]; ++j)
+      for (std::int64_t i = box.lo[0]; i < box.lo[0] + box.n[0]; ++i)
+        g.values[at++] = static_cast<float>(f(i + 0.5, j + 0.5, dim == 3 ? k + 0.5 : 0.0));
+  return g;
+}
+
+std::vector<CellBox> split_at(const CellBox& global, const std::array<std::vector<std::int64_t>, 3>& cuts) {
+  std::array<std::vector<std::int64_t>, 3> edges;
+  for (int a = 0; a < 3; ++a) {
+    edges[a].push_back(global.lo[a]);
+    for (auto c : cuts[a]) edges[a].push_back(c);
+    edges[a].push_back(global.lo[a] + global.n[a]);
+  }
+  std::vector<CellBox> boxes;
+  for (std::size_t k = 0; k + 1 < edges[2].size(); ++k)
+    for (std::size_t j = 0; j + 1 < edges[1].size(); ++j)
+      for (std::size_t i = 0; i + 1 < edges[0].size(); ++i) {
+        CellBox b;
+        b.lo = {edges[0][i], edges[1][j], edges[2][k]};
+        b.n = {edges[0][i + 1] - edges[0][i], edges[1][j + 1] - edges[1][j], edges[2][k + 1] - edges[2][k]};
+        boxes.push_back(b);
+      }
+  return boxes;
+}
+
+std::vector<CellBox> split_even(const CellBox& global, const std::array<int, 3>& parts) {
+  std::array<std::vector<std::int64_t>, 3> cuts;
+  for (int a = 0; a < 3; ++a)
+    for (int p = 1; p < parts[a]; ++p) cuts[a].push_back(global.lo[a] + global.n[a] * p / parts[a]);
+  return split_at(global, cuts);
+}
+
+std::vector<ScalarBlock> make_blocks(const GlobalField& field, const std::vector<CellBox>& boxes) {
+  HaloExchange halo(boxes, field.box, field.dim, MPI_COMM_NULL);
+  std::vector<ScalarBlock> blocks;
+  for (const CellBox& b : boxes) {
+    blocks.emplace_back(b, field.dim);
+    BlockView v = blocks.back().active();
+    for (std::int64_t k = 0; k < b.n[2]; ++k)
+      for (std::int64_t j = 0; j < b.n[1]; ++j)
+        for (std::int64_t i = 0; i < b.n[0]; ++i) v.at(i, j, k) = field.at(b.lo[0] + i, b.lo[1] + j, b.lo[2] + k);
+  }
+  std::vector<ScalarBlock*> ptrs;
+  for (ScalarBlock& b : blocks) ptrs.push_back(&b);
+  halo.fill(ptrs);
+  return blocks;
+}
+
+Rgb8Frame composite(const std::vector<proto::Tile>& tiles, std::uint32_t width, std::uint32_t height,
+                    const std::array<float, 3>& background) {
+  std::vector<const proto::Tile*> sorted;
+  for (const proto::Tile& t : tiles) sorted.push_back(&t);
+  std::stable_sort(sorted.begin(), sorted.end(),
+                   [](const proto::Tile* a, const proto::Tile* b) { return a->order_position < b->order_position; });
+  std::vector<FloatTile> floats;
+  for (const proto::Tile* t : sorted) {
+    DecodedTile d = to_float_tile(*t);
+    if (d.error) ADD_FAILURE() << d.error.message;
+    floats.push_back(std::move(d.tile));
+  }
+  return to_rgb8(apply_background(ordered_reduce(std::move(floats)), width, height, background));
+}
+
+std::string ImageDiff::summary() const {
+  char buf[160];
+  std::snprintf(buf, sizeof buf, "max %d LSB, %lld px differ, %lld px >= 2 LSB, rmse %.4f LSB", max_lsb,
+                static_cast<long long>(pixels_differing), static_cast<long long>(pixels_over_1), rmse_lsb);
+  return buf;
+}
+
+ImageDiff compare(const Rgb8Frame& a, const Rgb8Frame& b) {
+  ImageDiff d;
+  if (a.width != b.width || a.height != b.height || a.rgb.size() != b.rgb.size()) {
+    ADD_FAILURE() << "frames differ in size: " << a.width << "x" << a.height << " vs " << b.width << "x" << b.height;
+    d.max_lsb = 255;
+    return d;
+  }
+  double sq = 0;
+  for (std::size_t p = 0; p < a.rgb.size() / 3; ++p) {
+    int worst = 0;
+    for (int c = 0; c < 3; ++c) {
+      const int e = std::abs(int(a.rgb[3 * p + c]) - int(b.rgb[3 * p + c]));
+      worst = std::max(worst, e);
+      sq += double(e) * e;
+    }
+    d.max_lsb = std::max(d.max_lsb, worst);
+    d.pixels_differing += worst > 0;
+    d.pixels_over_1 += worst > 1;
+  }
+  d.rmse_lsb = a.rgb.empty() ? 0.0 : std::sqrt(sq / double(a.rgb.size()));
+  return d;
+}
+
+}  // namespace helio::test

@@ -1,0 +1,51 @@
+#pragma once
+// Test-side plumbing shared by the seamlessness and accuracy tests: a global field on a grid,
+// its split into blocks with halos, and the composite of the blocks' tiles done the way the
+// compositor daemon does it (decode, order, ordered over-reduction, background, 8 bits).
+#include <array>
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "compositor/finalize.hpp"
+#include "proto/tile.hpp"
+#include "sim_side/block.hpp"
+
+namespace helio::test {
+
+// One scalar over the whole grid, cell-centred, x1 fastest.
+struct GlobalField {
+  CellBox box;
+  int dim = 3;
+  std::vector<float> values;
+  float at(std::int64_t i, std::int64_t j, std::int64_t k) const {
+    return values[static_cast<std::size_t>((i - box.lo[0]) + box.n[0] * ((j - box.lo[1]) + box.n[1] * (k - box.lo[2])))];
+  }
+};
+
+// Samples f at every cell centre (i + 0.5, j + 0.5, k + 0.5) in code coordinates.
+GlobalField make_field(const CellBox& box, int dim, const std::function<double(double, double, double)>& f);
+
+// Splits along each axis at the given global cut indices (uneven splits allowed).
+std::vector<CellBox> split_at(const CellBox& global, const std::array<std::vector<std::int64_t>, 3>& cuts);
+// Splits each axis into parts[a] nearly equal pieces (sizes differ by at most one cell).
+std::vector<CellBox> split_even(const CellBox& global, const std::array<int, 3>& parts);
+
+// One ScalarBlock per box holding the field, ghosts filled by HaloExchange (no MPI).
+std::vector<ScalarBlock> make_blocks(const GlobalField& field, const std::vector<CellBox>& boxes);
+
+// Composites tiles as the daemon does; a tile that fails to decode fails the test (ADD_FAILURE).
+Rgb8Frame composite(const std::vector<proto::Tile>& tiles, std::uint32_t width, std::uint32_t height,
+                    const std::array<float, 3>& background);
+
+struct ImageDiff {
+  int max_lsb = 0;                 // largest |a - b| over all channels
+  std::int64_t pixels_differing = 0;  // pixels with any channel differing
+  std::int64_t pixels_over_1 = 0;     // pixels with some channel off by 2 or more
+  double rmse_lsb = 0;
+  std::string summary() const;
+};
+ImageDiff compare(const Rgb8Frame& a, const Rgb8Frame& b);
+
+}  // namespace helio::test
