@@ -40,10 +40,11 @@ const char* metric_name(Metric m);   // as written in [grid.metric]
 // Theta(eta) and its derivative, for h in [-1/2, 1].
 double quasi_theta(double eta, double h);
 double quasi_dtheta_deta(double eta, double h);
-// The inverse of Theta on [0, pi] (theta is clamped to [0, pi]). Accurate to a few ulp of
-// eta for every theta, the flat points at h = 1 and h = -1/2 included: the equatorial half
-// is solved on the odd cubic in d (no cancellation, exact Cardano start for h > 0), the polar
-// half on Theta itself (relative accuracy as theta -> 0), each by bracketed Newton that falls
+// The inverse of Theta on [0, pi] (theta is clamped to [0, pi]). Within ~1e-14 relative of
+// the exact eta for every theta, the flat points at h = 1 and h = -1/2 included (at most 5
+// iterations on a 200001-point sweep of [0, pi]): the equatorial band
+// |theta - pi/2| <= pi/4 is solved on the odd cubic in d (no cancellation, Cardano start for
+// h > 0), the polar caps on Theta itself (relative accuracy as theta -> 0), by Newton that falls
 // back on bisection, so it can neither diverge nor leave [0, pi].
 double quasi_eta(double theta, double h);
 

@@ -151,7 +151,7 @@ TEST(Metric, QuasiThetaPartialExtentMapsEtaUniformly) {
 long double reference_eta(long double theta, long double h) {
   const long double pi = 3.141592653589793238462643383279502884L;
   long double lo = 0, hi = pi;
-  for (int i = 0; i < 200; ++i) {
+  for (int i = 0; i < 100; ++i) {  // 2^-100 pi: below long double resolution of eta
     const long double mid = 0.5L * (lo + hi);
     const long double t = mid + 2 * h * mid * (pi - 2 * mid) * (pi - mid) / (pi * pi);
     if (t < theta) lo = mid; else hi = mid;
