@@ -1,0 +1,319 @@
+// Volume ray-march of one block: every pixel of the block's footprint casts the camera ray,
+// takes the global lattice samples t_k = k * ds that fall in the block's half-open
+// [t_enter, t_exit) of (block box ∩ region), and composites them front to back.
+// The host side is sim_side/volume_renderer.cpp; the parameter struct mirrors MarchParams
+// there field by field (only 4-byte scalars, so both sides agree on the layout).
+//
+// Two frames are used, both derived on the host in double and handed over as floats:
+//  - local world: world coordinates relative to the region centre (the camera, the spine);
+//  - code: grid cell units, cell i covering [i, i+1) (the slab tests, sampling, bricks).
+// The slab tests run on face coordinates that every block receives as identical floats, with
+// one shared function, so adjacent blocks compute bit-identical times at a shared face and
+// each lattice sample is taken by exactly one block.
+
+// Contraction would let the compiler fuse a*b+c differently at different call sites; the
+// partition argument needs every block to evaluate the same expression to the same bits.
+#pragma OPENCL FP_CONTRACT OFF
+
+#include "lut.cl"
+
+typedef struct {
+  float eye[3], right[3], up[3], fwd[3];  // camera, local world frame
+  float inv_h[3];        // 1 / cell size per axis (world -> code)
+  float centre_code[3];  // code coordinate of the local-world origin
+  float region_lo[3], region_hi[3];  // region in code coordinates, clipped to the grid
+  float march_lo[3], march_hi[3];    // block box ∩ region, code coordinates
+  float edge_lo[3], edge_hi[3];      // region in the local world frame (spine edges)
+  float ortho_height, tan_half_fov, aspect;
+  float ds;           // lattice step, world units
+  float early_term;   // stop once the block's own alpha reaches this
+  float spine_radius; // ortho: world radius; perspective: world radius per unit of t
+  float spine_rgb[3]; // opaque spine colour
+  int width, height;  // image
+  int fx0, fy0, fw, fh;  // footprint: first pixel and size
+  int block_lo[3], block_n[3];  // the block's active cells (global index, count)
+  int brick_n[3];     // bricks per axis
+  int brick_size;     // cells per brick edge
+  int perspective, spine_on, skip_empty;
+} MarchParams;
+
+// Half-open slab test along one axis, mirroring sim_side/ray_box.cpp: a zero direction gives
+// no time bound and keeps the ray when lo <= o < hi.
+inline int slab_axis(float o, float d, float lo, float hi, float* t0, float* t1) {
+  if (d == 0.0f) return o >= lo && o < hi;
+  float ta = (lo - o) / d;
+  float tb = (hi - o) / d;
+  if (ta > tb) {
+    float s = ta;
+    ta = tb;
+    tb = s;
+  }
+  if (ta > *t0) *t0 = ta;
+  if (tb < *t1) *t1 = tb;
+  return 1;
+}
+
+// [t0, t1) of the ray in the box [lo, hi], t >= 0; 0 when missed.
+inline int slab(const float o[3], const float d[3], const float lo[3], const float hi[3],
+                float* t0, float* t1) {
+  *t0 = 0.0f;
+  *t1 = INFINITY;
+  for (int a = 0; a < 3; ++a)
+    if (!slab_axis(o[a], d[a], lo[a], hi[a], t0, t1)) return 0;
+  return *t1 > *t0;
+}
+
+// First k >= 0 with k * ds >= t, decided by the product itself (as sample_range on the host).
+inline int first_sample(float t, float ds) {
+  float q = ceil(t / ds);
+  int k = q > 0.0f ? (int)q : 0;
+  while (k > 0 && (float)(k - 1) * ds >= t) --k;
+  while ((float)k * ds < t) ++k;
+  return k;
+}
+
+inline size_t cell_index(int3 i, int3 n) {
+  // Local cell i in [-1, n] per axis; storage has one ghost layer, x fastest.
+  return (size_t)(i.x + 1) + (size_t)(n.x + 2) * ((size_t)(i.y + 1) + (size_t)(n.y + 2) * (size_t)(i.z + 1));
+}
+
+inline float lerp1(float a, float b, float f) { return a * (1.0f - f) + b * f; }
+
+// Trilinear value of cell-centred data at code point x (global code coordinates). The cell
+// index and weights come from the global coordinate, so every block that holds the same cells
+// computes the same value. A non-finite corner makes the result non-finite (NaN or Inf
+// propagate, Inf * 0 is NaN), which the caller treats as a transparent sample.
+inline float trilinear(__global const float* f, int3 lo, int3 n, float3 x) {
+  float3 g = x - 0.5f;
+  float3 gl = floor(g);
+  float3 w = g - gl;
+  int3 i = convert_int3(gl) - lo;
+  // Rounding can put x a few ulp outside the block; the ghost layer covers that. The clamp
+  // only guards memory.
+  i = clamp(i, (int3)(-1), n - 1);
+  w = clamp(w, 0.0f, 1.0f);
+  size_t sy = (size_t)(n.x + 2), sz = sy * (size_t)(n.y + 2);
+  size_t b = cell_index(i, n);
+  float c000 = f[b], c100 = f[b + 1], c010 = f[b + sy], c110 = f[b + sy + 1];
+  float c001 = f[b + sz], c101 = f[b + sz + 1], c011 = f[b + sz + sy], c111 = f[b + sz + sy + 1];
+  float c00 = lerp1(c000, c100, w.x), c10 = lerp1(c010, c110, w.x);
+  float c01 = lerp1(c001, c101, w.x), c11 = lerp1(c011, c111, w.x);
+  return lerp1(lerp1(c00, c10, w.y), lerp1(c01, c11, w.y), w.z);
+}
+
+// Closest approach of the ray (t >= 0) to the segment p + s e_a, s in [0, len], e_a the unit
+// vector of axis a. Returns the squared distance; *t and *s receive the parameters.
+inline float ray_segment(const float o[3], const float d[3], const float p[3], int a, float len,
+                         float* t, float* s) {
+  float w[3] = {o[0] - p[0], o[1] - p[1], o[2] - p[2]};
+  float b = d[a];  // d . e
+  float dw = d[0] * w[0] + d[1] * w[1] + d[2] * w[2];
+  float ew = w[a];
+  float denom = 1.0f - b * b;
+  float ss;
+  if (denom > 1e-6f) {
+    ss = (ew - b * dw) / denom;
+  } else {
+    ss = b > 0.0f ? 0.0f : len;  // parallel: the end met first along the ray
+  }
+  ss = clamp(ss, 0.0f, len);
+  float tt = ss * b - dw;
+  if (tt < 0.0f) {
+    tt = 0.0f;
+    ss = clamp(ew, 0.0f, len);
+  }
+  float r[3] = {w[0] + tt * d[0], w[1] + tt * d[1], w[2] + tt * d[2]};
+  r[a] -= ss;
+  *t = tt;
+  *s = ss;
+  return r[0] * r[0] + r[1] * r[1] + r[2] * r[2];
+}
+
+// Brick classification: a brick is transparent (1) when every sample its cells can produce
+// maps to LUT entries of alpha 0. The value range covers the trilinear footprint (the brick's
+// cells plus one on each side) and ignores non-finite cells (those samples are skipped
+// anyway). One LUT entry of margin on each side absorbs float rounding in the per-sample
+// normalization, so skipping never changes a single bit of the image.
+__kernel void classify_bricks(__global const float* field, int nx, int ny, int nz, int brick,
+                              Normalization norm, __global const float4* lut,
+                              __global uchar* transparent) {
+  int bx = get_global_id(0), by = get_global_id(1), bz = get_global_id(2);
+  int nbx = (nx + brick - 1) / brick, nby = (ny + brick - 1) / brick, nbz = (nz + brick - 1) / brick;
+  if (bx >= nbx || by >= nby || bz >= nbz) return;
+  int3 n = (int3)(nx, ny, nz);
+  int3 lo = (int3)(bx, by, bz) * brick - 1;
+  int3 hi = min((int3)(bx + 1, by + 1, bz + 1) * brick, n);  // inclusive (the +1 ghost side)
+  float vmin = INFINITY, vmax = -INFINITY;
+  for (int k = lo.z; k <= hi.z; ++k)
+    for (int j = lo.y; j <= hi.y; ++j)
+      for (int i = lo.x; i <= hi.x; ++i) {
+        float v = field[cell_index((int3)(i, j, k), n)];
+        if (isfinite(v)) {
+          vmin = fmin(vmin, v);
+          vmax = fmax(vmax, v);
+        }
+      }
+  uchar empty = 1;
+  if (vmin <= vmax) {
+    float t0 = helio_normalize(norm, vmin), t1 = helio_normalize(norm, vmax);
+    if (t0 > t1) {
+      float s = t0;
+      t0 = t1;
+      t1 = s;
+    }
+    int last = norm.n_lut - 1;
+    int i0 = clamp((int)floor(t0 * (float)last), 0, last - 1) - 1;
+    int i1 = clamp((int)floor(t1 * (float)last), 0, last - 1) + 2;
+    i0 = max(i0, 0);
+    i1 = min(i1, last);
+    for (int i = i0; i <= i1; ++i)
+      if (lut[i].w > 0.0f) {
+        empty = 0;
+        break;
+      }
+  }
+  transparent[bx + nbx * (by + nby * bz)] = empty;
+}
+
+__kernel void raymarch(MarchParams p, Normalization norm, __global const float* field,
+                       __global const float4* lut, __global const uchar* bricks,
+                       __global float4* out) {
+  int gx = get_global_id(0), gy = get_global_id(1);
+  if (gx >= p.fw || gy >= p.fh) return;
+  float px = (float)(p.fx0 + gx) + 0.5f;
+  float py = (float)(p.fy0 + gy) + 0.5f;
+
+  // The camera ray (sim_side/camera.hpp), in the local world frame.
+  float o[3], d[3];
+  if (p.perspective) {
+    float x = (2.0f * px / (float)p.width - 1.0f) * p.tan_half_fov * p.aspect;
+    float y = (1.0f - 2.0f * py / (float)p.height) * p.tan_half_fov;
+    float l2 = 0.0f;
+    for (int a = 0; a < 3; ++a) {
+      d[a] = p.fwd[a] + x * p.right[a] + y * p.up[a];
+      l2 += d[a] * d[a];
+    }
+    float inv = 1.0f / sqrt(l2);
+    for (int a = 0; a < 3; ++a) {
+      d[a] *= inv;
+      o[a] = p.eye[a];
+    }
+  } else {
+    float u = (px / (float)p.width - 0.5f) * p.ortho_height * p.aspect;
+    float v = (0.5f - py / (float)p.height) * p.ortho_height;
+    for (int a = 0; a < 3; ++a) {
+      o[a] = p.eye[a] + u * p.right[a] + v * p.up[a];
+      d[a] = p.fwd[a];
+    }
+  }
+  float oc[3], dc[3];
+  for (int a = 0; a < 3; ++a) {
+    oc[a] = o[a] * p.inv_h[a] + p.centre_code[a];
+    dc[a] = d[a] * p.inv_h[a];
+  }
+
+  float r0, r1, b0, b1;
+  int hit_region = slab(oc, dc, p.region_lo, p.region_hi, &r0, &r1);
+  int hit_block = hit_region && slab(oc, dc, p.march_lo, p.march_hi, &b0, &b1);
+
+  // Spine: the nearest hit of the 12 region edges as tubes, and whether this block owns it.
+  float t_spine = INFINITY;
+  int owns_spine = 0;
+  if (p.spine_on) {
+    int best_axis = -1;
+    float best_s = 0.0f;
+    float corner[3];
+    for (int a = 0; a < 3; ++a) {
+      int b = (a + 1) % 3, c = (a + 2) % 3;
+      float len = p.edge_hi[a] - p.edge_lo[a];
+      for (int m = 0; m < 4; ++m) {
+        float q[3];
+        q[a] = p.edge_lo[a];
+        q[b] = (m & 1) ? p.edge_hi[b] : p.edge_lo[b];
+        q[c] = (m & 2) ? p.edge_hi[c] : p.edge_lo[c];
+        float t, s;
+        float dist2 = ray_segment(o, d, q, a, len, &t, &s);
+        float r = p.perspective ? p.spine_radius * t : p.spine_radius;
+        if (dist2 <= r * r && t < t_spine) {
+          t_spine = t;
+          best_axis = a;
+          best_s = s;
+          corner[a] = 0.0f;
+          corner[b] = (m & 1) ? p.region_hi[b] : p.region_lo[b];
+          corner[c] = (m & 2) ? p.region_hi[c] : p.region_lo[c];
+        }
+      }
+    }
+    if (best_axis >= 0) {
+      if (hit_region) {
+        // The block whose interval holds t_spine; the first block also takes hits in front of
+        // the region, the last one hits behind it.
+        owns_spine = hit_block && ((t_spine >= b0 && t_spine < b1) || (b0 == r0 && t_spine < r0) ||
+                                   (b1 == r1 && t_spine >= r1));
+      } else {
+        // The ray passes outside the region: the block holding the edge point nearest to the
+        // ray draws it. Upper faces close at the region's upper boundary so the edge points
+        // there have an owner too.
+        int a = best_axis;
+        float x = (p.edge_lo[a] + best_s) * p.inv_h[a] + p.centre_code[a];
+        corner[a] = clamp(x, p.region_lo[a], p.region_hi[a]);
+        owns_spine = 1;
+        for (int e = 0; e < 3; ++e) {
+          float lo = p.march_lo[e], hi = p.march_hi[e];
+          int in = corner[e] >= lo && (corner[e] < hi || (hi == p.region_hi[e] && corner[e] == hi));
+          owns_spine = owns_spine && in;
+        }
+      }
+    }
+  }
+
+  float A = 0.0f;
+  float3 C = (float3)(0.0f);
+  if (hit_block) {
+    int3 blo = (int3)(p.block_lo[0], p.block_lo[1], p.block_lo[2]);
+    int3 bn = (int3)(p.block_n[0], p.block_n[1], p.block_n[2]);
+    float t_stop = fmin(b1, t_spine);
+    float ds = p.ds;
+    int k = first_sample(b0, ds);
+    for (;;) {
+      float t = (float)k * ds;
+      if (!(t < t_stop)) break;
+      float3 x = (float3)(oc[0] + t * dc[0], oc[1] + t * dc[1], oc[2] + t * dc[2]);
+      if (p.skip_empty) {
+        // The brick under x; when it cannot give a visible sample, jump to the first lattice
+        // sample at or after its exit. Every sample skipped has alpha 0 exactly.
+        float3 lx = x - convert_float3(blo);
+        int3 bi = clamp(convert_int3(floor(lx)) / p.brick_size, (int3)(0),
+                        (int3)(p.brick_n[0] - 1, p.brick_n[1] - 1, p.brick_n[2] - 1));
+        if (bricks[bi.x + p.brick_n[0] * (bi.y + p.brick_n[1] * bi.z)]) {
+          float t_exit = INFINITY;
+          int bia[3] = {bi.x, bi.y, bi.z};
+          for (int a = 0; a < 3; ++a) {
+            if (dc[a] == 0.0f) continue;
+            int face = dc[a] > 0.0f ? min((bia[a] + 1) * p.brick_size, p.block_n[a]) : bia[a] * p.brick_size;
+            float te = ((float)(p.block_lo[a] + face) - oc[a]) / dc[a];
+            t_exit = fmin(t_exit, te);
+          }
+          if (!(t_exit < t_stop)) break;
+          k = max(first_sample(t_exit, ds), k + 1);
+          continue;
+        }
+      }
+      float v = trilinear(field, blo, bn, x);
+      if (isfinite(v)) {
+        float4 s = helio_lookup(lut, norm.n_lut, helio_normalize(norm, v));
+        float w = (1.0f - A) * s.w;
+        C += w * s.xyz;
+        A += w;
+        if (A >= p.early_term) break;
+      }
+      ++k;
+    }
+  }
+  if (owns_spine) {
+    float w = 1.0f - A;
+    C += w * (float3)(p.spine_rgb[0], p.spine_rgb[1], p.spine_rgb[2]);
+    A += w;
+  }
+  out[gx + p.fw * gy] = (float4)(C, A);
+}

@@ -1,0 +1,350 @@
+#include "sim_side/volume_renderer.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <stdexcept>
+
+#include "proto/pixel_codec.hpp"
+
+namespace helio {
+namespace {
+
+// Mirrors MarchParams in kernels/raymarch.cl field by field (4-byte scalars only).
+struct MarchParams {
+  cl_float eye[3], right[3], up[3], fwd[3];
+  cl_float inv_h[3];
+  cl_float centre_code[3];
+  cl_float region_lo[3], region_hi[3];
+  cl_float march_lo[3], march_hi[3];
+  cl_float edge_lo[3], edge_hi[3];
+  cl_float ortho_height, tan_half_fov, aspect;
+  cl_float ds;
+  cl_float early_term;
+  cl_float spine_radius;
+  cl_float spine_rgb[3];
+  cl_int width, height;
+  cl_int fx0, fy0, fw, fh;
+  cl_int block_lo[3], block_n[3];
+  cl_int brick_n[3];
+  cl_int brick_size;
+  cl_int perspective, spine_on, skip_empty;
+};
+static_assert(sizeof(MarchParams) == 64 * 4, "MarchParams must match kernels/raymarch.cl");
+
+struct ClNormalization {
+  cl_float offset, scale;
+  cl_int log_scale, n_lut;
+};
+
+constexpr int kBrick = 8;  // cells per brick edge
+// Lattice indices are carried as float in the kernel: keep them exact.
+constexpr double kMaxLatticeIndex = 16777216.0;  // 2^24
+
+// Extra footprint margin for the spine: a tube reaches spine_width / 2 px beyond the box
+// silhouette on axis, a little more off axis in perspective.
+int spine_margin(const VolumeView& v) { return v.spine ? static_cast<int>(std::ceil(v.spine_width)) + 1 : 0; }
+
+// Footprint of a world box: its projected corners' bounding rectangle with `margin` pixels,
+// clipped to the image; the whole image when a perspective corner is not in front of the eye.
+proto::PixelBox footprint(const Camera& cam, const Box& b, int margin) {
+  double x0 = std::numeric_limits<double>::infinity(), y0 = x0, x1 = -x0, y1 = -x0;
+  bool whole = false;
+  for (int c = 0; c < 8; ++c) {
+    const Vec3 p{(c & 1) ? b.hi[0] : b.lo[0], (c & 2) ? b.hi[1] : b.lo[1], (c & 4) ? b.hi[2] : b.lo[2]};
+    const Projection pr = project(cam, p);
+    if (cam.mode == CameraMode::perspective && !pr.in_front) {
+      whole = true;
+      break;
+    }
+    x0 = std::min(x0, pr.px);
+    x1 = std::max(x1, pr.px);
+    y0 = std::min(y0, pr.py);
+    y1 = std::max(y1, pr.py);
+  }
+  if (whole) return {0, 0, static_cast<std::uint32_t>(cam.width), static_cast<std::uint32_t>(cam.height)};
+  auto clip = [](double v, int hi) { return static_cast<int>(std::clamp(v, 0.0, static_cast<double>(hi))); };
+  const int ix0 = clip(std::floor(x0) - margin, cam.width), ix1 = clip(std::ceil(x1) + margin, cam.width);
+  const int iy0 = clip(std::floor(y0) - margin, cam.height), iy1 = clip(std::ceil(y1) + margin, cam.height);
+  if (ix1 <= ix0 || iy1 <= iy0) return {};
+  return {static_cast<std::uint32_t>(ix0), static_cast<std::uint32_t>(iy0), static_cast<std::uint32_t>(ix1 - ix0),
+          static_cast<std::uint32_t>(iy1 - iy0)};
+}
+
+// The bounding box of the pixels with any channel non-zero, and their pixels quantized.
+// (The slice renderer has the same step in sim_side/tile_builder; kept private here until the
+// two are unified.)
+void fill_tight_pixels(const std::vector<float>& rgba, const proto::PixelBox& fp, proto::Tile& tile) {
+  std::uint32_t x0 = fp.width, y0 = fp.height, x1 = 0, y1 = 0;
+  for (std::uint32_t y = 0; y < fp.height; ++y)
+    for (std::uint32_t x = 0; x < fp.width; ++x) {
+      const float* p = rgba.data() + 4 * (std::size_t{y} * fp.width + x);
+      if (p[0] != 0.0f || p[1] != 0.0f || p[2] != 0.0f || p[3] != 0.0f) {
+        x0 = std::min(x0, x);
+        x1 = std::max(x1, x + 1);
+        y0 = std::min(y0, y);
+        y1 = std::max(y1, y + 1);
+      }
+    }
+  if (x1 <= x0) return;  // all transparent: header-only tile
+  tile.box = {fp.x0 + x0, fp.y0 + y0, x1 - x0, y1 - y0};
+  const std::size_t bpp = proto::bytes_per_pixel(tile.encoding);
+  tile.pixels.resize(tile.box.area() * bpp);
+  std::vector<std::uint8_t> row;
+  for (std::uint32_t y = y0; y < y1; ++y) {
+    const float* src = rgba.data() + 4 * (std::size_t{y} * fp.width + x0);
+    proto::encode_pixels(src, x1 - x0, tile.encoding, row);
+    std::memcpy(tile.pixels.data() + std::size_t{y - y0} * (x1 - x0) * bpp, row.data(), row.size());
+  }
+}
+
+void put3(cl_float* dst, const Vec3& v) {
+  for (int a = 0; a < 3; ++a) dst[a] = static_cast<cl_float>(v[a]);
+}
+
+std::int64_t count_non_finite(const ScalarBlock& b) {
+  std::int64_t n = 0;
+  for (std::int64_t k = b.box.lo[2]; k < b.box.lo[2] + b.box.n[2]; ++k)
+    for (std::int64_t j = b.box.lo[1]; j < b.box.lo[1] + b.box.n[1]; ++j) {
+      const float* row = b.data.data() + b.index({b.box.lo[0], j, k});
+      for (std::int64_t i = 0; i < b.box.n[0]; ++i) n += std::isfinite(row[i]) ? 0 : 1;
+    }
+  return n;
+}
+
+std::string build_options(const cl::Device& device) {
+  // Correctly rounded division makes the slab times the IEEE quotient on every device; the
+  // partition only needs determinism, but this keeps the kernel and a host mirror in step.
+  const cl_device_fp_config fp = device.getInfo<CL_DEVICE_SINGLE_FP_CONFIG>();
+  return (fp & CL_FP_CORRECTLY_ROUNDED_DIVIDE_SQRT) ? "-cl-fp32-correctly-rounded-divide-sqrt" : "";
+}
+
+}  // namespace
+
+VolumeView make_volume_view(const RenderConfig& render, const Camera& camera, const Box& region,
+                            const Box& domain) {
+  VolumeView v;
+  v.camera = camera;
+  v.region = region;
+  v.domain = domain;
+  v.samples = render.volume.samples;
+  v.step_size = render.volume.step_size;
+  v.early_term_alpha = render.volume.early_term_alpha;
+  v.spine = render.axes;
+  v.spine_width = render.spine_width;
+  v.background = render.background;
+  return v;
+}
+
+double volume_step(const VolumeView& view) {
+  if (view.step_size > 0.0) return view.step_size;
+  if (view.samples <= 0) return 0.0;
+  return box_diagonal(view.region) / view.samples;
+}
+
+std::array<float, 3> spine_colour(const std::array<double, 3>& bg) {
+  const double luminance = 0.2126 * bg[0] + 0.7152 * bg[1] + 0.0722 * bg[2];
+  const float c = luminance < 0.5 ? 1.0f : 0.0f;
+  return {c, c, c};
+}
+
+VolumeRenderer::VolumeRenderer(OpenClRuntime& runtime) : rt_(&runtime) {
+  const cl::Program& prog = rt_->program("raymarch", build_options(rt_->device));
+  march_ = cl::Kernel(prog, "raymarch");
+  classify_ = cl::Kernel(prog, "classify_bricks");
+}
+
+cl::Buffer& VolumeRenderer::buffer(DeviceBuffer& b, std::size_t bytes, cl_mem_flags flags) {
+  bytes = std::max<std::size_t>(bytes, 16);
+  if (b.bytes < bytes) {
+    b.buffer = cl::Buffer(rt_->context, flags, bytes);
+    b.bytes = bytes;
+  }
+  return b.buffer;
+}
+
+VolumeFrame VolumeRenderer::render(const VolumeView& view, const MetricGeometry& grid,
+                                   std::span<const ScalarBlock* const> blocks,
+                                   std::span<const Rgba> reference_lut,
+                                   const ValueNormalization& normalization, WireFormat wire,
+                                   std::span<const std::uint32_t> order_positions) {
+  VolumeFrame frame;
+  const Camera& cam = view.camera;
+  if (grid.dim != 3 || grid.metric != Metric::minkowski) {
+    frame.error = std::string("grid.metric: volume rendering needs a 3D minkowski grid, got ") +
+                  std::to_string(grid.dim) + "D " + metric_name(grid.metric);
+    return frame;
+  }
+  if (cam.mode != CameraMode::orthographic && cam.mode != CameraMode::perspective) {
+    frame.error = "render.camera.mode: the ray-march takes an orthographic or perspective camera";
+    return frame;
+  }
+  if (cam.width <= 0 || cam.height <= 0 || cam.width > static_cast<int>(proto::kMaxCanvasSide) ||
+      cam.height > static_cast<int>(proto::kMaxCanvasSide)) {
+    frame.error = "render.width/height: image size out of range";
+    return frame;
+  }
+  if (blocks.size() != order_positions.size()) {
+    frame.error = "volume renderer: one order position per block is required";
+    return frame;
+  }
+  if (reference_lut.size() < 2) {
+    frame.error = "render.n_lut: the LUT needs at least 2 entries";
+    return frame;
+  }
+  for (int a = 0; a < 3; ++a)
+    if (!(view.region.hi[a] > view.region.lo[a])) {
+      frame.error = "render.extent.x" + std::to_string(a + 1) + ": the region is empty";
+      return frame;
+    }
+  const double ds = volume_step(view);
+  const char* step_key = view.step_size > 0.0 ? "render.volume.step_size" : "render.volume.samples";
+  if (!(ds > 0.0) || !std::isfinite(ds)) {
+    frame.error = std::string(step_key) + ": the ray step must be finite and > 0";
+    return frame;
+  }
+  {
+    // The farthest lattice index any ray can reach inside the region must stay exact in float.
+    double t_max = 0.0;
+    for (int c = 0; c < 8; ++c) {
+      const Vec3 p{(c & 1) ? view.region.hi[0] : view.region.lo[0], (c & 2) ? view.region.hi[1] : view.region.lo[1],
+                   (c & 4) ? view.region.hi[2] : view.region.lo[2]};
+      const Vec3 d = p - cam.eye;
+      t_max = std::max(t_max, cam.mode == CameraMode::perspective ? norm(d) : dot(d, cam.forward));
+    }
+    if (t_max / ds >= kMaxLatticeIndex) {
+      frame.error = std::string(step_key) + ": the ray step is too fine for this camera distance (" +
+                    std::to_string(t_max / ds) + " steps from the eye; at most 2^24)";
+      return frame;
+    }
+  }
+  const double ds0 = reference_step(box_diagonal(view.domain));
+  const std::vector<Rgba> lut =
+      correct_opacity(std::vector<Rgba>(reference_lut.begin(), reference_lut.end()), ds / ds0);
+
+  // Frame-wide parameters, shared by every block bit for bit.
+  MarchParams p{};
+  const Vec3 centre = box_center(view.region);
+  put3(p.eye, cam.eye - centre);
+  put3(p.right, cam.right);
+  put3(p.up, cam.up);
+  put3(p.fwd, cam.forward);
+  std::array<double, 3> region_lo_code{}, region_hi_code{};
+  for (int a = 0; a < 3; ++a) {
+    p.inv_h[a] = static_cast<cl_float>(grid.cells[a] / (grid.hi[a] - grid.lo[a]));
+    p.centre_code[a] = static_cast<cl_float>(code_from_physical(grid, a, centre[a]));
+    region_lo_code[a] = std::max(0.0, code_from_physical(grid, a, view.region.lo[a]));
+    region_hi_code[a] = std::min(grid.cells[a], code_from_physical(grid, a, view.region.hi[a]));
+    p.region_lo[a] = static_cast<cl_float>(region_lo_code[a]);
+    p.region_hi[a] = static_cast<cl_float>(region_hi_code[a]);
+    p.edge_lo[a] = static_cast<cl_float>(view.region.lo[a] - centre[a]);
+    p.edge_hi[a] = static_cast<cl_float>(view.region.hi[a] - centre[a]);
+  }
+  const double aspect = static_cast<double>(cam.width) / cam.height;
+  p.ortho_height = static_cast<cl_float>(cam.ortho_height);
+  p.tan_half_fov = static_cast<cl_float>(cam.tan_half_fov);
+  p.aspect = static_cast<cl_float>(aspect);
+  p.ds = static_cast<cl_float>(ds);
+  p.early_term = static_cast<cl_float>(view.early_term_alpha);
+  p.perspective = cam.mode == CameraMode::perspective ? 1 : 0;
+  // Tube radius spine_width / 2 pixels, a pixel being the world size of one image row at the
+  // hit depth: ortho_height / height, or t * 2 tan(fov / 2) / height in perspective.
+  p.spine_radius = static_cast<cl_float>(p.perspective ? view.spine_width * cam.tan_half_fov / cam.height
+                                                       : 0.5 * view.spine_width * cam.ortho_height / cam.height);
+  const auto spine_rgb = spine_colour(view.background);
+  for (int a = 0; a < 3; ++a) p.spine_rgb[a] = spine_rgb[a];
+  p.spine_on = view.spine ? 1 : 0;
+  p.skip_empty = view.skip_empty ? 1 : 0;
+  p.width = cam.width;
+  p.height = cam.height;
+  p.brick_size = kBrick;
+
+  const ClNormalization norm{static_cast<cl_float>(normalization.offset), static_cast<cl_float>(normalization.scale),
+                             normalization.log ? 1 : 0, static_cast<cl_int>(lut.size())};
+  cl::Buffer& lut_buf = buffer(lut_, lut.size() * sizeof(Rgba), CL_MEM_READ_ONLY);
+  rt_->queue.enqueueWriteBuffer(lut_buf, CL_TRUE, 0, lut.size() * sizeof(Rgba), lut.data());
+
+  const proto::PixelEncoding encoding =
+      wire == WireFormat::rgba16f ? proto::PixelEncoding::rgba16f : proto::PixelEncoding::rgba8;
+  std::vector<float> pixels;
+  for (std::size_t bi = 0; bi < blocks.size(); ++bi) {
+    const ScalarBlock& block = *blocks[bi];
+    proto::Tile tile;
+    tile.order_position = order_positions[bi];
+    tile.canvas_width = static_cast<std::uint32_t>(cam.width);
+    tile.canvas_height = static_cast<std::uint32_t>(cam.height);
+    tile.encoding = encoding;
+    const auto extent = block.extent();
+    if (block.dim != 3 || block.data.size() != static_cast<std::size_t>(extent[0] * extent[1] * extent[2])) {
+      frame.error = "volume renderer: block " + std::to_string(bi) + " is not a 3D block with its ghost layer";
+      frame.tiles.clear();
+      return frame;
+    }
+    frame.non_finite_cells += count_non_finite(block);
+
+    // Block box ∩ region in code coordinates, as floats every block derives the same way.
+    bool inside = true;
+    Box march_world;
+    for (int a = 0; a < 3; ++a) {
+      const float blo = static_cast<float>(block.box.lo[a]);
+      const float bhi = static_cast<float>(block.box.lo[a] + block.box.n[a]);
+      p.march_lo[a] = std::max(blo, p.region_lo[a]);
+      p.march_hi[a] = std::min(bhi, p.region_hi[a]);
+      inside = inside && p.march_lo[a] < p.march_hi[a];
+      march_world.lo[a] = physical_from_code(grid, a, std::max<double>(block.box.lo[a], region_lo_code[a]));
+      march_world.hi[a] =
+          physical_from_code(grid, a, std::min<double>(block.box.lo[a] + block.box.n[a], region_hi_code[a]));
+      p.block_lo[a] = static_cast<cl_int>(block.box.lo[a]);
+      p.block_n[a] = static_cast<cl_int>(block.box.n[a]);
+      p.brick_n[a] = static_cast<cl_int>((block.box.n[a] + kBrick - 1) / kBrick);
+    }
+    const proto::PixelBox fp = inside ? footprint(cam, march_world, 1 + spine_margin(view)) : proto::PixelBox{};
+    if (fp.empty()) {
+      frame.tiles.push_back(std::move(tile));  // outside the region or the image: header only
+      continue;
+    }
+    p.fx0 = static_cast<cl_int>(fp.x0);
+    p.fy0 = static_cast<cl_int>(fp.y0);
+    p.fw = static_cast<cl_int>(fp.width);
+    p.fh = static_cast<cl_int>(fp.height);
+
+    const std::size_t field_bytes = block.data.size() * sizeof(float);
+    cl::Buffer& field_buf = buffer(field_, field_bytes, CL_MEM_READ_ONLY);
+    rt_->queue.enqueueWriteBuffer(field_buf, CL_TRUE, 0, field_bytes, block.data.data());
+    const std::size_t n_bricks = static_cast<std::size_t>(p.brick_n[0]) * p.brick_n[1] * p.brick_n[2];
+    cl::Buffer& brick_buf = buffer(bricks_, n_bricks, CL_MEM_READ_WRITE);
+    if (view.skip_empty) {
+      classify_.setArg(0, field_buf);
+      classify_.setArg(1, static_cast<cl_int>(block.box.n[0]));
+      classify_.setArg(2, static_cast<cl_int>(block.box.n[1]));
+      classify_.setArg(3, static_cast<cl_int>(block.box.n[2]));
+      classify_.setArg(4, static_cast<cl_int>(kBrick));
+      classify_.setArg(5, sizeof(norm), &norm);
+      classify_.setArg(6, lut_buf);
+      classify_.setArg(7, brick_buf);
+      rt_->queue.enqueueNDRangeKernel(classify_, cl::NullRange,
+                                      cl::NDRange(static_cast<std::size_t>(p.brick_n[0]),
+                                                  static_cast<std::size_t>(p.brick_n[1]),
+                                                  static_cast<std::size_t>(p.brick_n[2])));
+    }
+    const std::size_t out_bytes = static_cast<std::size_t>(fp.area()) * 4 * sizeof(float);
+    cl::Buffer& out_buf = buffer(out_, out_bytes, CL_MEM_WRITE_ONLY);
+    march_.setArg(0, sizeof(p), &p);
+    march_.setArg(1, sizeof(norm), &norm);
+    march_.setArg(2, field_buf);
+    march_.setArg(3, lut_buf);
+    march_.setArg(4, brick_buf);
+    march_.setArg(5, out_buf);
+    // Work-groups of 8 x 8 pixels, the range rounded up (the kernel ignores the excess).
+    const std::size_t gw = (fp.width + 7) / 8 * 8, gh = (fp.height + 7) / 8 * 8;
+    rt_->queue.enqueueNDRangeKernel(march_, cl::NullRange, cl::NDRange(gw, gh), cl::NDRange(8, 8));
+    pixels.resize(static_cast<std::size_t>(fp.area()) * 4);
+    rt_->queue.enqueueReadBuffer(out_buf, CL_TRUE, 0, out_bytes, pixels.data());
+    fill_tight_pixels(pixels, fp, tile);
+    frame.tiles.push_back(std::move(tile));
+  }
+  return frame;
+}
+
+}  // namespace helio

@@ -1,0 +1,231 @@
+#pragma once
+// Test-side description of a volume scene and the two ways to render it: the OpenCL renderer
+// over a split into blocks, composited like the daemon (tests/render_harness), and the CPU
+// reference over the global array. Shared by the tests/volume_*_test.cpp files.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "sim_side/camera.hpp"
+#include "sim_side/colormap.hpp"
+#include "sim_side/metric.hpp"
+#include "sim_side/opencl_runtime.hpp"
+#include "sim_side/region.hpp"
+#include "sim_side/transfer_function.hpp"
+#include "sim_side/visibility_order.hpp"
+#include "sim_side/volume_renderer.hpp"
+#include "tests/reference/volume_reference.hpp"
+#include "tests/render_harness.hpp"
+
+namespace helio::test {
+
+// One process-wide device: kernels compile once per test binary.
+inline OpenClRuntime& volume_runtime() {
+  static std::unique_ptr<OpenClRuntime> rt = open_opencl("auto");
+  return *rt;
+}
+
+struct VolumeScene {
+  GlobalField field;
+  std::array<double, 3> lo{-1, -1, -1}, hi{1, 1, 1};  // world box of the grid
+  ExtentConfig extent;                               // render region (unset: whole domain)
+  CameraConfig camera;
+  int width = 128, height = 128;
+  int samples = 400;
+  double step_size = 0.0;
+  double early_term_alpha = 0.99;
+  bool spine = false;
+  double spine_width = 2.0;
+  std::array<double, 3> background{0, 0, 0};
+  std::string colormap = "viridis";
+  std::vector<AlphaPoint> ramp{{0.0, 0.0}, {0.1, 0.0}, {1.0, 0.04}};
+  double min = 0.0, max = 1.0;
+  bool log = false;
+  int n_lut = 256;
+
+  MetricGeometry grid() const {
+    GridConfig g;
+    g.resolution = {field.box.n[0], field.box.n[1], field.box.n[2]};
+    g.extent = {{lo[0], hi[0]}, {lo[1], hi[1]}, {lo[2], hi[2]}};
+    MetricBuild b = make_metric_geometry(g);
+    EXPECT_FALSE(b.error.has_value());
+    return b.geometry;
+  }
+  Box domain() const { return domain_box(grid()); }
+  Box region() const {
+    RegionResult r = resolve_region(extent, domain(), 3);
+    EXPECT_FALSE(r.error.has_value());
+    return r.box;
+  }
+  Camera resolved_camera() const {
+    CameraBuild b = make_camera(camera, region(), width, height);
+    EXPECT_FALSE(b.error.has_value()) << (b.error ? b.error->message : "");
+    return b.camera;
+  }
+  VolumeView view() const {
+    VolumeView v;
+    v.camera = resolved_camera();
+    v.region = region();
+    v.domain = domain();
+    v.samples = samples;
+    v.step_size = step_size;
+    v.early_term_alpha = early_term_alpha;
+    v.spine = spine;
+    v.spine_width = spine_width;
+    v.background = background;
+    return v;
+  }
+};
+
+// Fields in code coordinates (cell units), as make_field passes them.
+inline GlobalField gaussian_blobs(std::int64_t n) {
+  const double s = static_cast<double>(n);
+  return make_field(CellBox{{0, 0, 0}, {n, n, n}}, 3, [s](double x, double y, double z) {
+    auto blob = [&](double cx, double cy, double cz, double r, double amp) {
+      const double dx = x / s - cx, dy = y / s - cy, dz = z / s - cz;
+      return amp * std::exp(-(dx * dx + dy * dy + dz * dz) / (r * r));
+    };
+    return blob(0.35, 0.4, 0.5, 0.14, 1.0) + blob(0.65, 0.6, 0.4, 0.1, 0.8) + blob(0.5, 0.7, 0.7, 0.08, 0.6);
+  });
+}
+
+// A smooth field filling the whole box, values in [-1, 1].
+inline GlobalField fourier_field(std::int64_t n) {
+  const double s = static_cast<double>(n);
+  constexpr double k = 6.283185307179586;
+  return make_field(CellBox{{0, 0, 0}, {n, n, n}}, 3, [s](double x, double y, double z) {
+    const double u = x / s, v = y / s, w = z / s;
+    return 0.4 * std::sin(k * u + 0.3) * std::cos(k * v) + 0.3 * std::cos(2 * k * w + 1.0) * std::sin(k * u) +
+           0.3 * std::sin(k * (u + v + w));
+  });
+}
+
+struct KernelImage {
+  Rgb8Frame frame;
+  std::vector<proto::Tile> tiles;
+  std::int64_t non_finite_cells = 0;
+  std::string error;
+};
+
+inline std::vector<std::uint32_t> visibility(const VolumeScene& sc, const std::vector<CellBox>& boxes,
+                                             const Camera& cam) {
+  const MetricGeometry g = sc.grid();
+  std::vector<Box3> world;
+  for (const CellBox& b : boxes) {
+    Box3 w;
+    for (int a = 0; a < 3; ++a) {
+      w.lo[a] = physical_from_code(g, a, static_cast<double>(b.lo[a]));
+      w.hi[a] = physical_from_code(g, a, static_cast<double>(b.lo[a] + b.n[a]));
+    }
+    world.push_back(w);
+  }
+  const Eye eye = cam.mode == CameraMode::perspective ? Eye::perspective(cam.eye) : Eye::orthographic(cam.forward);
+  VisibilityOrder order = visibility_order(world, eye);
+  EXPECT_TRUE(order.error.empty()) << order.error;
+  return order.position;
+}
+
+// The OpenCL renderer over `boxes`, composited as the daemon does.
+inline KernelImage render_kernel(const VolumeScene& sc, const std::vector<CellBox>& boxes,
+                                 WireFormat wire = WireFormat::rgba8, bool skip_empty = true) {
+  VolumeView view = sc.view();
+  view.skip_empty = skip_empty;
+  const std::vector<ScalarBlock> blocks = make_blocks(sc.field, boxes);
+  std::vector<const ScalarBlock*> ptrs;
+  for (const ScalarBlock& b : blocks) ptrs.push_back(&b);
+  const Colormap* map = find_colormap(sc.colormap);
+  EXPECT_NE(map, nullptr);
+  const std::vector<Rgba> lut = build_lut(*map, sc.ramp, sc.n_lut);
+  VolumeRenderer renderer(volume_runtime());
+  VolumeFrame f = renderer.render(view, sc.grid(), ptrs, lut, make_normalization(sc.min, sc.max, sc.log), wire,
+                                  visibility(sc, boxes, view.camera));
+  KernelImage out;
+  out.error = f.error;
+  out.non_finite_cells = f.non_finite_cells;
+  out.tiles = std::move(f.tiles);
+  const std::array<float, 3> bg{static_cast<float>(sc.background[0]), static_cast<float>(sc.background[1]),
+                                static_cast<float>(sc.background[2])};
+  out.frame = composite(out.tiles, static_cast<std::uint32_t>(sc.width), static_cast<std::uint32_t>(sc.height), bg);
+  return out;
+}
+
+inline KernelImage render_kernel_whole(const VolumeScene& sc, WireFormat wire = WireFormat::rgba8,
+                                       bool skip_empty = true) {
+  return render_kernel(sc, {sc.field.box}, wire, skip_empty);
+}
+
+inline reference::VolumeRefImage render_reference(const VolumeScene& sc) {
+  const Camera cam = sc.resolved_camera();
+  reference::VolumeRefCamera rc;
+  rc.perspective = cam.mode == CameraMode::perspective;
+  rc.eye = cam.eye;
+  rc.forward = cam.forward;
+  rc.right = cam.right;
+  rc.up = cam.up;
+  rc.ortho_height = cam.ortho_height;
+  rc.fov_deg = sc.camera.fov;
+  rc.width = sc.width;
+  rc.height = sc.height;
+  reference::VolumeRefScene rs;
+  rs.values = sc.field.values;
+  rs.cells = sc.field.box.n;
+  rs.domain = sc.domain();
+  rs.region = sc.region();
+  rs.samples = sc.samples;
+  rs.step_size = sc.step_size;
+  rs.early_term_alpha = sc.early_term_alpha;
+  rs.colormap = find_colormap(sc.colormap);
+  rs.ramp = sc.ramp;
+  rs.min = sc.min;
+  rs.max = sc.max;
+  rs.log = sc.log;
+  rs.spine = sc.spine;
+  rs.spine_width = sc.spine_width;
+  rs.background = sc.background;
+  return reference::render_volume_reference(rc, rs);
+}
+
+// Kernel frame against the reference, leaving out the pixels the reference marks as ties.
+struct RefDiff {
+  int max_lsb = 0;                // over unflagged pixels
+  std::int64_t at_1 = 0, at_2 = 0, over_2 = 0;  // unflagged pixels at 1, 2, > 2 LSB
+  std::int64_t flagged = 0;       // pixels left out
+  int max_lsb_flagged = 0;
+  std::string summary() const {
+    char buf[200];
+    std::snprintf(buf, sizeof buf, "max %d LSB (%lld px at 1, %lld at 2, %lld above); %lld tie px (max %d LSB)",
+                  max_lsb, static_cast<long long>(at_1), static_cast<long long>(at_2),
+                  static_cast<long long>(over_2), static_cast<long long>(flagged), max_lsb_flagged);
+    return buf;
+  }
+};
+
+inline RefDiff compare_to_reference(const Rgb8Frame& k, const reference::VolumeRefImage& r) {
+  RefDiff d;
+  EXPECT_EQ(k.width, static_cast<std::uint32_t>(r.width));
+  EXPECT_EQ(k.height, static_cast<std::uint32_t>(r.height));
+  if (k.rgb.size() != r.rgb8.size()) {
+    d.max_lsb = 255;
+    return d;
+  }
+  for (std::size_t p = 0; p < r.ambiguous.size(); ++p) {
+    int worst = 0;
+    for (int c = 0; c < 3; ++c) worst = std::max(worst, std::abs(int(k.rgb[3 * p + c]) - int(r.rgb8[3 * p + c])));
+    if (r.ambiguous[p]) {
+      ++d.flagged;
+      d.max_lsb_flagged = std::max(d.max_lsb_flagged, worst);
+      continue;
+    }
+    d.max_lsb = std::max(d.max_lsb, worst);
+    d.at_1 += worst == 1;
+    d.at_2 += worst == 2;
+    d.over_2 += worst > 2;
+  }
+  return d;
+}
+
+}  // namespace helio::test
