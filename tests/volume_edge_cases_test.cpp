@@ -1,0 +1,243 @@
+// Volume renderer on the inputs that break naive ray-marchers: non-finite cells, log scale
+// with values <= 0, degenerate cameras, an orthographic eye inside the box, one-cell blocks,
+// extreme steps, and empty-space skipping (which must not change a single bit).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+#include "tests/volume_scene.hpp"
+
+namespace helio::test {
+namespace {
+
+VolumeScene blobs_scene() {
+  VolumeScene sc;
+  sc.field = gaussian_blobs(40);
+  sc.ramp = {{0.0, 0.0}, {0.1, 0.0}, {1.0, 0.06}};
+  sc.samples = 300;
+  return sc;
+}
+
+void expect_near_reference(const VolumeScene& sc, const KernelImage& k, const char* name) {
+  ASSERT_TRUE(k.error.empty()) << k.error;
+  const RefDiff d = compare_to_reference(k.frame, render_reference(sc));
+  std::printf("[volume edge vs reference] %-30s %s\n", name, d.summary().c_str());
+  EXPECT_LE(d.max_lsb, 1) << name << ": " << d.summary();
+  EXPECT_LE(d.flagged, sc.width * sc.height / 200) << name;
+}
+
+void set_cell(GlobalField& f, std::int64_t i, std::int64_t j, std::int64_t k, float v) {
+  f.values[static_cast<std::size_t>(i + f.box.n[0] * (j + f.box.n[1] * k))] = v;
+}
+
+TEST(VolumeEdgeCases, NonFiniteCellsAreTransparentAndCounted) {
+  VolumeScene sc = blobs_scene();
+  const float nan = std::numeric_limits<float>::quiet_NaN(), inf = std::numeric_limits<float>::infinity();
+  // Inside the big blob, and on the x = 20 face of the split below (so ghosts carry them).
+  set_cell(sc.field, 14, 16, 20, nan);
+  set_cell(sc.field, 15, 16, 20, nan);
+  set_cell(sc.field, 19, 17, 19, inf);
+  set_cell(sc.field, 20, 17, 19, -inf);
+  set_cell(sc.field, 20, 22, 22, nan);
+  set_cell(sc.field, 26, 24, 16, inf);
+  const KernelImage one = render_kernel_whole(sc, WireFormat::rgba16f);
+  EXPECT_EQ(one.non_finite_cells, 6);
+  expect_near_reference(sc, one, "NaN/Inf cells");
+  const KernelImage split = render_kernel(sc, split_at(sc.field.box, {{{20}, {17}, {}}}), WireFormat::rgba16f);
+  EXPECT_EQ(split.non_finite_cells, 6);
+  const ImageDiff d = compare(split.frame, one.frame);
+  std::printf("[volume edge] NaN/Inf split into 4 vs 1: %s\n", d.summary().c_str());
+  EXPECT_LE(d.max_lsb, 1);
+  // A field of nothing but NaN draws nothing at all: every tile is header-only.
+  VolumeScene all_nan = blobs_scene();
+  for (float& v : all_nan.field.values) v = nan;
+  const KernelImage none = render_kernel_whole(all_nan);
+  EXPECT_EQ(none.non_finite_cells, 40 * 40 * 40);
+  for (const proto::Tile& t : none.tiles) EXPECT_TRUE(t.box.empty());
+}
+
+TEST(VolumeEdgeCases, LogScaleWithNonPositiveValues) {
+  VolumeScene sc = blobs_scene();
+  for (float& v : sc.field.values) v -= 0.15f;  // the outskirts go to zero and below
+  sc.log = true;
+  sc.min = 1e-3;
+  sc.max = 1.0;
+  // Non-zero alpha at t = 0, so the values <= 0 (drawn as min) are visible.
+  sc.ramp = {{0.0, 0.004}, {1.0, 0.05}};
+  const KernelImage k = render_kernel_whole(sc);
+  expect_near_reference(sc, k, "log with v <= 0");
+}
+
+TEST(VolumeEdgeCases, UpParallelToTheViewIsAConfigError) {
+  VolumeScene sc = blobs_scene();
+  sc.camera.up = std::array<double, 3>{1.0, 1.0, 1.0};  // the default view looks down -(1, 1, 1)
+  const CameraBuild b = make_camera(sc.camera, sc.region(), sc.width, sc.height);
+  ASSERT_TRUE(b.error.has_value());
+  EXPECT_EQ(b.error->key, "render.camera.up");
+  // And a camera the ray-march cannot use is refused with the key named, not rendered.
+  VolumeView view = blobs_scene().view();
+  view.camera.mode = CameraMode::dome;
+  VolumeRenderer r(volume_runtime());
+  const std::vector<ScalarBlock> blocks = make_blocks(sc.field, {sc.field.box});
+  const ScalarBlock* ptr = &blocks[0];
+  const std::uint32_t pos = 0;
+  const std::vector<Rgba> lut = build_lut(*find_colormap("viridis"), sc.ramp, 256);
+  const VolumeFrame f = r.render(view, sc.grid(), {&ptr, 1}, lut, make_normalization(0, 1, false), WireFormat::rgba8,
+                                 {&pos, 1});
+  EXPECT_NE(f.error.find("render.camera.mode"), std::string::npos) << f.error;
+  EXPECT_TRUE(f.tiles.empty());
+}
+
+TEST(VolumeEdgeCases, OrthographicEyeInsideDrawsOnlyWhatLiesInFront) {
+  // Looking down -x from the box centre: the image plane is x = 0 and only x <= 0 is drawn.
+  VolumeScene sc = blobs_scene();
+  sc.camera.position = std::array<double, 3>{0.0, 0.0, 0.0};
+  sc.camera.look_at = std::array<double, 3>{-1.0, 0.0, 0.0};
+  sc.camera.ortho_height = 2.5;
+  sc.step_size = 0.0123;  // not a divisor of the half-width: no sample sits on the exit face
+  const KernelImage inside = render_kernel_whole(sc, WireFormat::rgba16f);
+  expect_near_reference(sc, inside, "ortho eye inside");
+  // The same as rendering only the front half x in [-1, 0] (same step, same lattice).
+  VolumeScene front = sc;
+  front.extent.axis[0] = std::array<double, 2>{-1.0, 0.0};
+  const ImageDiff d = compare(render_kernel_whole(front, WireFormat::rgba16f).frame, inside.frame);
+  std::printf("[volume edge] ortho eye inside vs front half: %s\n", d.summary().c_str());
+  EXPECT_LE(d.max_lsb, 1);
+  // A blob entirely behind the image plane does not show at all, though it does from outside.
+  VolumeScene behind = sc;
+  behind.field = make_field(CellBox{{0, 0, 0}, {40, 40, 40}}, 3, [](double x, double y, double z) {
+    const double dx = x / 40 - 0.8, dy = y / 40 - 0.5, dz = z / 40 - 0.5;
+    return std::exp(-(dx * dx + dy * dy + dz * dz) / 0.01);
+  });
+  for (const proto::Tile& t : render_kernel_whole(behind).tiles) EXPECT_TRUE(t.box.empty());
+  behind.camera.position = std::array<double, 3>{6.0, 0.0, 0.0};
+  bool drawn = false;
+  for (const proto::Tile& t : render_kernel_whole(behind).tiles) drawn = drawn || !t.box.empty();
+  EXPECT_TRUE(drawn);
+}
+
+TEST(VolumeEdgeCases, BlocksOneCellThick) {
+  VolumeScene sc = blobs_scene();
+  sc.spine = true;
+  sc.early_term_alpha = 1.0;
+  const KernelImage one = render_kernel_whole(sc, WireFormat::rgba16f);
+  // Interior slabs one cell thick, and one-cell blocks on the global boundary.
+  for (const auto& cuts : {std::array<std::vector<std::int64_t>, 3>{{{19, 20}, {25}, {}}},
+                           std::array<std::vector<std::int64_t>, 3>{{{1}, {}, {39}}}}) {
+    const KernelImage n = render_kernel(sc, split_at(sc.field.box, cuts), WireFormat::rgba16f);
+    ASSERT_TRUE(n.error.empty()) << n.error;
+    const ImageDiff d = compare(n.frame, one.frame);
+    std::printf("[volume edge] one-cell-thick blocks (%zu blocks): %s\n", split_at(sc.field.box, cuts).size(),
+                d.summary().c_str());
+    EXPECT_LE(d.max_lsb, 1);
+  }
+}
+
+TEST(VolumeEdgeCases, OneSampleAndStepsLargerThanTheBox) {
+  // A field filling the box, so the few samples there are always land on something.
+  VolumeScene sc;
+  sc.field = fourier_field(40);
+  sc.min = -1.0;
+  sc.max = 1.0;
+  sc.ramp = {{0.0, 0.01}, {1.0, 0.03}};
+  sc.samples = 1;  // ds = region diagonal: at most two samples per ray
+  auto drawn = [](const KernelImage& k) {
+    for (std::uint8_t c : k.frame.rgb)
+      if (c != 0) return true;
+    return false;
+  };
+  const KernelImage one = render_kernel_whole(sc);
+  EXPECT_TRUE(drawn(one));
+  expect_near_reference(sc, one, "samples = 1");
+  sc.step_size = 5.0;  // longer than the box diagonal (3.46): at most one sample per ray
+  const KernelImage coarse = render_kernel_whole(sc);
+  EXPECT_TRUE(drawn(coarse));
+  expect_near_reference(sc, coarse, "step_size > box");
+  // Split, each of those samples still lands in exactly one block.
+  const ImageDiff d = compare(render_kernel(sc, split_even(sc.field.box, {2, 3, 2}), WireFormat::rgba16f).frame,
+                              render_kernel_whole(sc, WireFormat::rgba16f).frame);
+  EXPECT_LE(d.max_lsb, 1) << d.summary();
+  // A step too fine to index with the kernel's float lattice is refused, naming the key.
+  sc.step_size = 1e-9;
+  const KernelImage fine = render_kernel_whole(sc);
+  EXPECT_NE(fine.error.find("render.volume.step_size"), std::string::npos) << fine.error;
+}
+
+// Bricks whose whole value range maps to alpha 0, counted independently (double precision).
+int transparent_bricks(const VolumeScene& sc) {
+  const auto& n = sc.field.box.n;
+  const ValueNormalization norm = make_normalization(sc.min, sc.max, sc.log);
+  int count = 0;
+  for (std::int64_t bz = 0; bz < n[2]; bz += 8)
+    for (std::int64_t by = 0; by < n[1]; by += 8)
+      for (std::int64_t bx = 0; bx < n[0]; bx += 8) {
+        double lo = 1e300, hi = -1e300;
+        for (std::int64_t k = std::max<std::int64_t>(bz - 1, 0); k <= std::min(bz + 8, n[2] - 1); ++k)
+          for (std::int64_t j = std::max<std::int64_t>(by - 1, 0); j <= std::min(by + 8, n[1] - 1); ++j)
+            for (std::int64_t i = std::max<std::int64_t>(bx - 1, 0); i <= std::min(bx + 8, n[0] - 1); ++i) {
+              const double v = sc.field.at(i, j, k);
+              if (std::isfinite(v)) lo = std::min(lo, v), hi = std::max(hi, v);
+            }
+        bool clear = true;
+        for (double t = normalize(norm, lo); t <= normalize(norm, hi) && clear; t += 1e-3)
+          clear = ramp_alpha(sc.ramp, t) == 0.0;
+        count += clear;
+      }
+  return count;
+}
+
+TEST(VolumeEdgeCases, EmptySpaceSkippingIsBitwiseIdentical) {
+  struct Case {
+    const char* name;
+    VolumeScene sc;
+    std::array<std::vector<std::int64_t>, 3> cuts;
+  };
+  std::vector<Case> cases;
+  {
+    Case c{"blobs ortho, 1 block", blobs_scene(), {}};
+    c.sc.spine = true;
+    cases.push_back(c);
+  }
+  {
+    Case c{"blobs persp, 8 blocks", blobs_scene(), {{{13}, {21}, {30}}}};
+    c.sc.camera.mode = CameraMode::perspective;
+    c.sc.camera.position = std::array<double, 3>{2.5, 1.5, -1.0};
+    c.sc.field.values[1234] = std::numeric_limits<float>::quiet_NaN();
+    cases.push_back(c);
+  }
+  {
+    // Alpha only in a band of the range: bricks entirely below or above it are skipped.
+    Case c{"fourier band, log, 3 blocks", {}, {{{}, {}, {9, 27}}}};
+    c.sc.field = fourier_field(40);
+    for (float& v : c.sc.field.values) v = std::exp(3.0f * v);
+    c.sc.log = true;
+    c.sc.min = std::exp(-3.0);
+    c.sc.max = std::exp(3.0);
+    c.sc.ramp = {{0.0, 0.0}, {0.55, 0.0}, {0.65, 0.05}, {0.75, 0.0}, {1.0, 0.0}};
+    c.sc.camera.position = std::array<double, 3>{-2.0, 4.0, 1.0};
+    cases.push_back(c);
+  }
+  for (const Case& c : cases) {
+    const int clear = transparent_bricks(c.sc);
+    EXPECT_GT(clear, 0) << c.name << ": the scene has nothing to skip";
+    const auto boxes = split_at(c.sc.field.box, c.cuts);
+    for (WireFormat wire : {WireFormat::rgba8, WireFormat::rgba16f}) {
+      const KernelImage on = render_kernel(c.sc, boxes, wire, true);
+      const KernelImage off = render_kernel(c.sc, boxes, wire, false);
+      ASSERT_EQ(on.tiles.size(), off.tiles.size());
+      std::size_t bytes = 0;
+      for (std::size_t i = 0; i < on.tiles.size(); ++i) {
+        EXPECT_EQ(on.tiles[i].box, off.tiles[i].box) << c.name << " tile " << i;
+        EXPECT_TRUE(on.tiles[i].pixels == off.tiles[i].pixels) << c.name << " tile " << i;
+        bytes += on.tiles[i].pixels.size();
+      }
+      EXPECT_GT(bytes, 0u) << c.name;
+    }
+    std::printf("[volume edge] skipping bitwise identical: %s (%d of the 8^3 bricks clear)\n", c.name, clear);
+  }
+}
+
+}  // namespace
+}  // namespace helio::test
