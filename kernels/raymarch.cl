@@ -72,9 +72,10 @@ inline int first_sample(float t, float ds) {
   return k;
 }
 
-inline size_t cell_index(int3 i, int3 n) {
-  // Local cell i in [-1, n] per axis; storage has one ghost layer, x fastest.
-  return (size_t)(i.x + 1) + (size_t)(n.x + 2) * ((size_t)(i.y + 1) + (size_t)(n.y + 2) * (size_t)(i.z + 1));
+inline int cell_index(int3 i, int3 n) {
+  // Local cell i in [-1, n] per axis; storage has one ghost layer, x fastest. (The host
+  // refuses blocks whose storage does not fit an int.)
+  return (i.x + 1) + (n.x + 2) * ((i.y + 1) + (n.y + 2) * (i.z + 1));
 }
 
 inline float lerp1(float a, float b, float f) { return a * (1.0f - f) + b * f; }
@@ -92,8 +93,8 @@ inline float trilinear(__global const float* f, int3 lo, int3 n, float3 x) {
   // only guards memory.
   i = clamp(i, (int3)(-1), n - 1);
   w = clamp(w, 0.0f, 1.0f);
-  size_t sy = (size_t)(n.x + 2), sz = sy * (size_t)(n.y + 2);
-  size_t b = cell_index(i, n);
+  int sy = n.x + 2, sz = sy * (n.y + 2);
+  int b = cell_index(i, n);
   float c000 = f[b], c100 = f[b + 1], c010 = f[b + sy], c110 = f[b + sy + 1];
   float c001 = f[b + sz], c101 = f[b + sz + 1], c011 = f[b + sz + sy], c111 = f[b + sz + sy + 1];
   float c00 = lerp1(c000, c100, w.x), c10 = lerp1(c010, c110, w.x);
@@ -272,42 +273,52 @@ __kernel void raymarch(MarchParams p, Normalization norm, __global const float* 
   if (hit_block) {
     int3 blo = (int3)(p.block_lo[0], p.block_lo[1], p.block_lo[2]);
     int3 bn = (int3)(p.block_n[0], p.block_n[1], p.block_n[2]);
+    int3 nbr = (int3)(p.brick_n[0], p.brick_n[1], p.brick_n[2]);
     float t_stop = fmin(b1, t_spine);
     float ds = p.ds;
     int k = first_sample(b0, ds);
-    for (;;) {
-      float t = (float)k * ds;
-      if (!(t < t_stop)) break;
-      float3 x = (float3)(oc[0] + t * dc[0], oc[1] + t * dc[1], oc[2] + t * dc[2]);
+    float t = (float)k * ds;
+    int alive = 1;
+    // Segments: with skipping, one brick at a time (its flag read once); without, the whole
+    // interval. Either way the samples composited are the lattice samples with t < t_stop
+    // outside transparent bricks, computed the same way, so skipping changes no bit.
+    while (alive && t < t_stop) {
+      float seg_end = t_stop;
       if (p.skip_empty) {
-        // The brick under x; when it cannot give a visible sample, jump to the first lattice
-        // sample at or after its exit. Every sample skipped has alpha 0 exactly.
-        float3 lx = x - convert_float3(blo);
-        int3 bi = clamp(convert_int3(floor(lx)) / p.brick_size, (int3)(0),
-                        (int3)(p.brick_n[0] - 1, p.brick_n[1] - 1, p.brick_n[2] - 1));
-        if (bricks[bi.x + p.brick_n[0] * (bi.y + p.brick_n[1] * bi.z)]) {
-          float t_exit = INFINITY;
-          int bia[3] = {bi.x, bi.y, bi.z};
-          for (int a = 0; a < 3; ++a) {
-            if (dc[a] == 0.0f) continue;
-            int face = dc[a] > 0.0f ? min((bia[a] + 1) * p.brick_size, p.block_n[a]) : bia[a] * p.brick_size;
-            float te = ((float)(p.block_lo[a] + face) - oc[a]) / dc[a];
-            t_exit = fmin(t_exit, te);
-          }
+        float3 x = (float3)(oc[0] + t * dc[0], oc[1] + t * dc[1], oc[2] + t * dc[2]);
+        int3 bi = clamp(convert_int3(floor(x - convert_float3(blo))) / p.brick_size, (int3)(0), nbr - 1);
+        int bia[3] = {bi.x, bi.y, bi.z};
+        float t_exit = INFINITY;
+        for (int a = 0; a < 3; ++a) {
+          if (dc[a] == 0.0f) continue;
+          int face = dc[a] > 0.0f ? min((bia[a] + 1) * p.brick_size, p.block_n[a]) : bia[a] * p.brick_size;
+          t_exit = fmin(t_exit, ((float)(p.block_lo[a] + face) - oc[a]) / dc[a]);
+        }
+        if (bricks[bi.x + nbr.x * (bi.y + nbr.y * bi.z)]) {
+          // Nothing visible in this brick: resume at the first lattice sample past its exit.
           if (!(t_exit < t_stop)) break;
           k = max(first_sample(t_exit, ds), k + 1);
+          t = (float)k * ds;
           continue;
         }
+        seg_end = fmin(t_exit, t_stop);
       }
-      float v = trilinear(field, blo, bn, x);
-      if (isfinite(v)) {
-        float4 s = helio_lookup(lut, norm.n_lut, helio_normalize(norm, v));
-        float w = (1.0f - A) * s.w;
-        C += w * s.xyz;
-        A += w;
-        if (A >= p.early_term) break;
-      }
-      ++k;
+      do {  // at least one sample, so a rounding-sized segment still advances
+        float3 x = (float3)(oc[0] + t * dc[0], oc[1] + t * dc[1], oc[2] + t * dc[2]);
+        float v = trilinear(field, blo, bn, x);
+        if (isfinite(v)) {
+          float4 s = helio_lookup(lut, norm.n_lut, helio_normalize(norm, v));
+          float w = (1.0f - A) * s.w;
+          C += w * s.xyz;
+          A += w;
+          if (A >= p.early_term) {
+            alive = 0;
+            break;
+          }
+        }
+        ++k;
+        t = (float)k * ds;
+      } while (t < seg_end);
     }
   }
   if (owns_spine) {

@@ -276,8 +276,9 @@ VolumeFrame VolumeRenderer::render(const VolumeView& view, const MetricGeometry&
     tile.canvas_height = static_cast<std::uint32_t>(cam.height);
     tile.encoding = encoding;
     const auto extent = block.extent();
-    if (block.dim != 3 || block.data.size() != static_cast<std::size_t>(extent[0] * extent[1] * extent[2])) {
-      frame.error = "volume renderer: block " + std::to_string(bi) + " is not a 3D block with its ghost layer";
+    if (block.dim != 3 || block.data.size() != static_cast<std::size_t>(extent[0] * extent[1] * extent[2]) ||
+        block.data.size() > static_cast<std::size_t>(std::numeric_limits<cl_int>::max())) {
+      frame.error = "volume renderer: block " + std::to_string(bi) + " is not a 3D block with its ghost layer (or holds 2^31 values or more)";
       frame.tiles.clear();
       return frame;
     }
