@@ -20,10 +20,13 @@
 //    of rgba16f rounding and the final rounding.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <ostream>
 #include <string>
 
+#include "compositor/tile_decode.hpp"
 #include "tests/volume_scene.hpp"
 
 namespace helio::test {
@@ -54,6 +57,8 @@ struct ViewCase {
   std::optional<std::array<double, 3>> position, look_at;
   double fov = 35.0;
 };
+
+void PrintTo(const ViewCase& v, std::ostream* os) { *os << v.name; }
 
 VolumeScene seamless_scene(const ViewCase& v) {
   VolumeScene sc;
@@ -114,6 +119,82 @@ INSTANTIATE_TEST_SUITE_P(
         if (c == ' ' || c == '-') c = '_';
       return n;
     });
+
+// A cropped region, one of whose faces is a block face: blocks beyond it send header-only
+// tiles, the spine edges on that face are drawn once (by the blocks below it), and the
+// composite still equals the single block.
+TEST(VolumeSeamless, CroppedRegionOnABlockFace) {
+  for (CameraMode mode : {CameraMode::orthographic, CameraMode::perspective}) {
+    VolumeScene sc = seamless_scene({"crop", mode, std::nullopt, std::nullopt});
+    sc.extent.axis[0] = std::array<double, 2>{-0.9, 0.0};  // x = 0 is the cut at cell 24
+    sc.extent.axis[1] = std::array<double, 2>{-0.5, 0.75};
+    const KernelImage one = render_kernel_whole(sc, WireFormat::rgba16f);
+    for (const auto& cuts : {std::array<std::vector<std::int64_t>, 3>{{{24}, {20}, {30}}},
+                             std::array<std::vector<std::int64_t>, 3>{{{10, 24}, {14, 36}, {7, 29}}}}) {
+      const std::vector<CellBox> boxes = split_at(sc.field.box, cuts);
+      const KernelImage n = render_kernel(sc, boxes, WireFormat::rgba16f);
+      ASSERT_TRUE(n.error.empty()) << n.error;
+      int empty = 0;
+      for (std::size_t i = 0; i < boxes.size(); ++i)
+        if (boxes[i].lo[0] >= 24) {
+          EXPECT_TRUE(n.tiles[i].box.empty()) << "block " << i << " lies outside the region";
+          ++empty;
+        }
+      EXPECT_GT(empty, 0);
+      const ImageDiff d = compare(n.frame, one.frame);
+      std::printf("[volume seamless] cropped on a block face, %s, %zu blocks: %s\n",
+                  mode == CameraMode::perspective ? "persp" : "ortho", boxes.size(), d.summary().c_str());
+      EXPECT_LE(d.max_lsb, 1);
+    }
+  }
+}
+
+// Over a fully transparent field the tiles hold nothing but spine, so ownership can be
+// counted: every spine pixel of the single-block image is drawn by exactly one block of a
+// split, and no other pixel by any. (Composites alone would hide a second, farther owner
+// behind the opaque first one.)
+TEST(VolumeSeamless, EachSpinePixelIsDrawnByExactlyOneBlock) {
+  const std::vector<ViewCase> views{
+      {"ortho default", CameraMode::orthographic, std::nullopt, std::nullopt},
+      {"ortho along -x", CameraMode::orthographic, std::array<double, 3>{6.0, 0.0, 0.0}, std::nullopt},
+      {"ortho along a face", CameraMode::orthographic, std::array<double, 3>{6.0, 6.0, 0.0}, std::nullopt},
+      {"persp eye outside", CameraMode::perspective, std::array<double, 3>{2.8, -2.1, 1.9}, std::nullopt, 45.0},
+      {"persp eye inside", CameraMode::perspective, std::array<double, 3>{0.15, -0.3, 0.1},
+       std::array<double, 3>{-1.0, 0.4, 0.2}, 75.0}};
+  auto coverage = [](const KernelImage& k, int w, int h) {
+    std::vector<int> n(static_cast<std::size_t>(w) * h, 0);
+    for (const proto::Tile& t : k.tiles) {
+      const DecodedTile d = to_float_tile(t);
+      EXPECT_FALSE(d.error) << d.error.message;
+      for (std::uint32_t y = d.tile.box.y0; y < d.tile.box.y1(); ++y)
+        for (std::uint32_t x = d.tile.box.x0; x < d.tile.box.x1(); ++x)
+          n[std::size_t{y} * w + x] += d.tile.at(x, y)[3] > 0.0f;
+    }
+    return n;
+  };
+  for (const ViewCase& v : views) {
+    for (bool crop : {false, true}) {
+      VolumeScene sc = seamless_scene(v);
+      std::fill(sc.field.values.begin(), sc.field.values.end(), -1.0f);  // alpha 0 everywhere
+      if (crop) sc.extent.axis[2] = std::array<double, 2>{-1.0, 1.0 / 6.0};  // z top = cut at cell 28
+      const std::vector<int> one = coverage(render_kernel_whole(sc), sc.width, sc.height);
+      for (const auto& cuts : {std::array<std::vector<std::int64_t>, 3>{{{25}, {14}, {28}}},
+                               std::array<std::vector<std::int64_t>, 3>{{{11, 24}, {16, 24}, {7, 28}}}}) {
+        const std::vector<int> many = coverage(render_kernel(sc, split_at(sc.field.box, cuts)), sc.width, sc.height);
+        std::int64_t spine = 0, wrong = 0;
+        for (std::size_t p = 0; p < one.size(); ++p) {
+          spine += one[p];
+          wrong += many[p] != one[p];
+        }
+        EXPECT_GT(spine, 0) << v.name;
+        EXPECT_EQ(wrong, 0) << v.name << (crop ? " cropped" : "") << ": pixels drawn by none or several blocks";
+        std::printf("[volume spine ownership] %-22s %-8s %zu blocks: %lld spine px, %lld wrongly owned\n", v.name,
+                    crop ? "cropped" : "full", split_at(sc.field.box, cuts).size(), static_cast<long long>(spine),
+                    static_cast<long long>(wrong));
+      }
+    }
+  }
+}
 
 // At the default early_term_alpha each block stops on its own alpha only, so the split image
 // may keep a little of what the single block cut off; bounded as explained above.
