@@ -16,10 +16,10 @@ struct Split {
 // Orders by lo, then hi, along one axis. Among boxes starting on a plane, those of zero
 // thickness there come first, so they can still join the side below it.
 struct ByInterval {
-  const std::vector<Box3>* boxes;
+  const std::vector<Box>* boxes;
   int axis;
   bool operator()(std::uint32_t a, std::uint32_t b) const {
-    const Box3 &p = (*boxes)[a], &q = (*boxes)[b];
+    const Box &p = (*boxes)[a], &q = (*boxes)[b];
     if (p.lo[axis] != q.lo[axis]) return p.lo[axis] < q.lo[axis];
     return p.hi[axis] < q.hi[axis];
   }
@@ -30,7 +30,7 @@ struct ByInterval {
 // each side is a prefix: a box below the plane has lo < hi <= plane <= lo of any box above
 // it. Only planes strictly above the group's lowest lo count, so a zero-depth axis (2D)
 // never splits. On success `group` is left sorted along the chosen axis.
-Split find_split(const std::vector<Box3>& boxes, std::vector<std::uint32_t>& group) {
+Split find_split(const std::vector<Box>& boxes, std::vector<std::uint32_t>& group) {
   Split best;
   std::size_t best_imbalance = group.size();
   std::vector<std::uint32_t> sorted = group;
@@ -71,7 +71,7 @@ std::string box_list(const std::vector<std::uint32_t>& group) {
 
 // Depth-first over the k-d tree, eye side first, numbering the leaves as they are reached.
 // An explicit stack keeps deep (unbalanced) trees off the call stack.
-std::string assign(const std::vector<Box3>& boxes, const Eye& eye,
+std::string assign(const std::vector<Box>& boxes, const Eye& eye,
                    std::vector<std::uint32_t>& position) {
   std::vector<std::vector<std::uint32_t>> stack;
   std::vector<std::uint32_t> all(boxes.size());
@@ -106,7 +106,7 @@ std::string assign(const std::vector<Box3>& boxes, const Eye& eye,
 
 }  // namespace
 
-VisibilityOrder visibility_order(const std::vector<Box3>& boxes, const Eye& eye) {
+VisibilityOrder visibility_order(const std::vector<Box>& boxes, const Eye& eye) {
   VisibilityOrder out;
   for (double v : eye.v)
     if (!std::isfinite(v)) {

@@ -9,11 +9,9 @@
 #include <string>
 #include <vector>
 
-namespace helio {
+#include "sim_side/box.hpp"
 
-struct Box3 {
-  std::array<double, 3> lo{}, hi{};  // lo <= hi per axis
-};
+namespace helio {
 
 struct Eye {
   enum class Kind : std::uint8_t { point, direction };
@@ -36,6 +34,6 @@ struct VisibilityOrder {
 // even or uneven, or any k-d tree); overlapping boxes or a layout without such planes
 // (e.g. a pinwheel) are reported in `error`. Where the eye lies exactly on a plane, or
 // the direction runs parallel to it, the lower side goes first.
-VisibilityOrder visibility_order(const std::vector<Box3>& boxes, const Eye& eye);
+VisibilityOrder visibility_order(const std::vector<Box>& boxes, const Eye& eye);
 
 }  // namespace helio

@@ -13,9 +13,9 @@ namespace {
 using V3 = std::array<double, 3>;
 
 // Boxes of a grid decomposition: cells between consecutive planes on each axis.
-std::vector<Box3> grid(const std::vector<double>& xs, const std::vector<double>& ys,
+std::vector<Box> grid(const std::vector<double>& xs, const std::vector<double>& ys,
                        const std::vector<double>& zs) {
-  std::vector<Box3> out;
+  std::vector<Box> out;
   for (std::size_t k = 0; k + 1 < zs.size(); ++k)
     for (std::size_t j = 0; j + 1 < ys.size(); ++j)
       for (std::size_t i = 0; i + 1 < xs.size(); ++i)
@@ -25,7 +25,7 @@ std::vector<Box3> grid(const std::vector<double>& xs, const std::vector<double>&
 
 // A k-d tree that is not a grid: x split at 0.4; the left half split in y at 0.3, the right
 // half in y at 0.7; the top-right quarter split again in z at 0.2, the bottom-left in x at 0.1.
-std::vector<Box3> kd_not_grid() {
+std::vector<Box> kd_not_grid() {
   return {{{0.0, 0.0, 0.0}, {0.1, 0.3, 1.0}}, {{0.1, 0.0, 0.0}, {0.4, 0.3, 1.0}},
           {{0.0, 0.3, 0.0}, {0.4, 1.0, 1.0}}, {{0.4, 0.0, 0.0}, {1.0, 0.7, 1.0}},
           {{0.4, 0.7, 0.0}, {1.0, 1.0, 0.2}}, {{0.4, 0.7, 0.2}, {1.0, 1.0, 1.0}}};
@@ -41,7 +41,7 @@ bool is_permutation(const std::vector<std::uint32_t>& pos) {
 
 // Parameter interval [t0, t1] where the line o + t d is inside the box (slab method); empty
 // when t0 >= t1. Axes where the box has no thickness are skipped (2D boxes, in-plane rays).
-std::pair<double, double> slab(const Box3& b, const V3& o, const V3& d) {
+std::pair<double, double> slab(const Box& b, const V3& o, const V3& d) {
   double t0 = -std::numeric_limits<double>::infinity(), t1 = -t0;
   for (int a = 0; a < 3; ++a) {
     if (b.lo[a] == b.hi[a]) continue;
@@ -60,7 +60,7 @@ std::pair<double, double> slab(const Box3& b, const V3& o, const V3& d) {
 // Walks the ray (from the eye for perspective, from minus infinity for orthographic) and
 // checks that the boxes it crosses, by entry distance, have increasing positions. Returns
 // the number of neighbouring pairs compared, so callers can make sure the check did work.
-std::size_t check_ray(const std::vector<Box3>& boxes, const std::vector<std::uint32_t>& pos,
+std::size_t check_ray(const std::vector<Box>& boxes, const std::vector<std::uint32_t>& pos,
                       const V3& o, const V3& d, bool from_origin) {
   std::vector<std::pair<double, std::uint32_t>> hits;  // (entry t, position)
   for (std::size_t i = 0; i < boxes.size(); ++i) {
@@ -88,13 +88,13 @@ V3 random_direction(std::mt19937& rng) {
 
 // Many perspective eyes (outside, inside, and on split planes) and orthographic
 // directions; for each, rays through random points of the domain [0, 1]^3.
-void check_many_views(const std::vector<Box3>& boxes, unsigned seed) {
+void check_many_views(const std::vector<Box>& boxes, unsigned seed) {
   std::mt19937 rng(seed);
   std::size_t compared = 0;
   std::vector<V3> eyes;
   for (int i = 0; i < 12; ++i) eyes.push_back(random_point(rng, -3.0, 4.0));   // mostly outside
   for (int i = 0; i < 6; ++i) eyes.push_back(random_point(rng, 0.0, 1.0));     // inside
-  for (const Box3& b : boxes) eyes.push_back({b.lo[0], 0.5 * (b.lo[1] + b.hi[1]), b.hi[2]});  // on planes
+  for (const Box& b : boxes) eyes.push_back({b.lo[0], 0.5 * (b.lo[1] + b.hi[1]), b.hi[2]});  // on planes
   for (const V3& eye : eyes) {
     const VisibilityOrder order = visibility_order(boxes, Eye::perspective(eye));
     ASSERT_TRUE(order.error.empty()) << order.error;
@@ -118,7 +118,7 @@ void check_many_views(const std::vector<Box3>& boxes, unsigned seed) {
 }
 
 TEST(VisibilityOrder, TwoBoxesPutTheEyeSideFirst) {
-  const std::vector<Box3> two = grid({0, 0.5, 1}, {0, 1}, {0, 1});
+  const std::vector<Box> two = grid({0, 0.5, 1}, {0, 1}, {0, 1});
   EXPECT_EQ(visibility_order(two, Eye::perspective({-5, 0.5, 0.5})).position,
             (std::vector<std::uint32_t>{0, 1}));
   EXPECT_EQ(visibility_order(two, Eye::perspective({5, 0.5, 0.5})).position,
@@ -147,7 +147,7 @@ TEST(VisibilityOrder, SingleBoxAndNoBoxes) {
 }
 
 TEST(VisibilityOrder, CornerEyeOn2x2x2SeesItsCornerFirstAndTheOppositeLast) {
-  const std::vector<Box3> boxes = grid({0, 0.5, 1}, {0, 0.5, 1}, {0, 0.5, 1});
+  const std::vector<Box> boxes = grid({0, 0.5, 1}, {0, 0.5, 1}, {0, 0.5, 1});
   const VisibilityOrder o = visibility_order(boxes, Eye::perspective({1.5, -0.5, 1.5}));
   ASSERT_TRUE(o.error.empty());
   // Box index = i + 2 j + 4 k; the eye is at high x, low y, high z: box (1, 0, 1) = 5.
@@ -172,12 +172,12 @@ TEST(VisibilityOrder, RandomKdTrees) {
   // Recursively split random boxes at random planes, then shuffle the list.
   std::mt19937 rng(5);
   for (int trial = 0; trial < 8; ++trial) {
-    std::vector<Box3> boxes = {{{0, 0, 0}, {1, 1, 1}}};
+    std::vector<Box> boxes = {{{0, 0, 0}, {1, 1, 1}}};
     std::uniform_real_distribution<double> frac(0.2, 0.8);
     while (boxes.size() < 24) {
       const std::size_t i = rng() % boxes.size();
       const int axis = static_cast<int>(rng() % 3);
-      Box3 a = boxes[i], b = boxes[i];
+      Box a = boxes[i], b = boxes[i];
       const double cut = a.lo[axis] + frac(rng) * (a.hi[axis] - a.lo[axis]);
       a.hi[axis] = cut;
       b.lo[axis] = cut;
@@ -191,7 +191,7 @@ TEST(VisibilityOrder, RandomKdTrees) {
 
 TEST(VisibilityOrder, SlicesWithZeroDepthWork) {
   // 2D decomposition (z has no thickness): a 3 x 2 grid of rectangles, rays in the plane.
-  const std::vector<Box3> rects = grid({0, 0.3, 0.5, 1}, {0, 0.4, 1}, {0, 0});
+  const std::vector<Box> rects = grid({0, 0.3, 0.5, 1}, {0, 0.4, 1}, {0, 0});
   std::mt19937 rng(6);
   std::uniform_real_distribution<double> u(-2.0, 3.0), in(0.0, 1.0);
   std::size_t compared = 0;
@@ -215,7 +215,7 @@ TEST(VisibilityOrder, ManyRanksStayFast) {
   // 16^3 = 4096 subdomains: the builder sorts per level, so this takes milliseconds.
   std::vector<double> p;
   for (int i = 0; i <= 16; ++i) p.push_back(i / 16.0);
-  const std::vector<Box3> boxes = grid(p, p, p);
+  const std::vector<Box> boxes = grid(p, p, p);
   const VisibilityOrder o = visibility_order(boxes, Eye::perspective({0.3, 0.6, 2.5}));
   ASSERT_TRUE(o.error.empty());
   EXPECT_TRUE(is_permutation(o.position));
@@ -233,7 +233,7 @@ TEST(VisibilityOrder, RejectsLayoutsWithoutSeparatingPlanes) {
   EXPECT_FALSE(overlap.error.empty());
   EXPECT_TRUE(overlap.position.empty());
   // A pinwheel: five rectangles tile the unit square, yet no straight cut separates them.
-  const std::vector<Box3> pinwheel = {
+  const std::vector<Box> pinwheel = {
       {{0, 0, 0}, {0.6, 0.4, 1}}, {{0.6, 0, 0}, {1, 0.6, 1}}, {{0.4, 0.6, 0}, {1, 1, 1}},
       {{0, 0.4, 0}, {0.4, 1, 1}}, {{0.4, 0.4, 0}, {0.6, 0.6, 1}}};
   const VisibilityOrder pw = visibility_order(pinwheel, Eye::perspective({2, 2, 2}));
@@ -241,7 +241,7 @@ TEST(VisibilityOrder, RejectsLayoutsWithoutSeparatingPlanes) {
 }
 
 TEST(VisibilityOrder, RejectsBadInput) {
-  const std::vector<Box3> ok = {{{0, 0, 0}, {1, 1, 1}}};
+  const std::vector<Box> ok = {{{0, 0, 0}, {1, 1, 1}}};
   EXPECT_FALSE(visibility_order(ok, Eye::orthographic({0, 0, 0})).error.empty());
   EXPECT_FALSE(visibility_order(ok, Eye::perspective({NAN, 0, 0})).error.empty());
   const VisibilityOrder inverted = visibility_order({{{0, 0, 0}, {1, -1, 1}}}, Eye::perspective({2, 2, 2}));
