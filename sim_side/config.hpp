@@ -39,21 +39,25 @@ struct SceneConfig {
   std::vector<double> colorbar_ticks;  // empty = automatic
   bool fieldlines = false;
   int line = 0;  // TOML line of the [[render.scene]] table, for later messages
+  bool operator==(const SceneConfig&) const = default;
 };
 
 struct ExtentConfig {
   std::array<std::optional<std::array<double, 2>>, 3> axis;  // x1, x2, x3; unset = full extent
+  bool operator==(const ExtentConfig&) const = default;
 };
 
 struct MovingViewConfig {
   std::vector<double> velocity;  // empty = static; else size 2 or 3
   double start_time = 0.0;
+  bool operator==(const MovingViewConfig&) const = default;
 };
 
 struct VolumeConfig {
   int samples = 400;
   double step_size = 0.0;  // 0 = derived from samples
   double early_term_alpha = 0.99;
+  bool operator==(const VolumeConfig&) const = default;
 };
 
 struct CameraConfig {
@@ -65,6 +69,7 @@ struct CameraConfig {
   std::optional<double> ortho_height;
   double dome_fov = 180.0;
   std::optional<double> dome_radius;  // unset = half the shortest box side; 0 = no clip
+  bool operator==(const CameraConfig&) const = default;
 };
 
 struct FieldLinesConfig {
@@ -82,6 +87,7 @@ struct FieldLinesConfig {
   double max_length = 3.0;
   int seed_max = 4096;
   int levels = 16;  // 2D Cartesian flux contours
+  bool operator==(const FieldLinesConfig&) const = default;
 };
 
 struct DomeConfig {
@@ -90,6 +96,7 @@ struct DomeConfig {
   std::optional<double> radius;
   std::optional<std::array<double, 2>> center;
   DomeProjection projection = DomeProjection::equidistant;
+  bool operator==(const DomeConfig&) const = default;
 };
 
 struct CompositorConfig {
@@ -98,6 +105,7 @@ struct CompositorConfig {
   bool mode_set = false;  // mode given explicitly (otherwise embedded only without endpoint)
   double frame_timeout = 30.0;  // seconds
   std::string server_key, client_key;
+  bool operator==(const CompositorConfig&) const = default;
 };
 
 struct RenderConfig {
@@ -128,6 +136,7 @@ struct RenderConfig {
   std::vector<SceneConfig> scenes;
 
   bool fieldlines_needed() const;  // enable, or any scene asks for them
+  bool operator==(const RenderConfig&) const = default;
 };
 
 struct GridConfig {
@@ -137,6 +146,7 @@ struct GridConfig {
   double qsph_r0 = 0.0, qsph_h = 0.0;  // quasi-spherical parameters
   double ks_a = 0.0;                   // Kerr spin
   int dim() const { return static_cast<int>(resolution.size()); }
+  bool operator==(const GridConfig&) const = default;
 };
 
 struct SimulationConfig {
@@ -147,6 +157,7 @@ struct SimulationConfig {
   // [output] cadence, the fall-back when [render] sets neither interval nor interval_time.
   std::uint64_t output_interval = 0;
   double output_interval_time = -1.0;
+  bool operator==(const SimulationConfig&) const = default;
 };
 
 enum class Severity { info, warning, error };
@@ -161,6 +172,7 @@ struct Diagnostic {
 struct Config {
   SimulationConfig simulation;
   RenderConfig render;
+  bool operator==(const Config&) const = default;
 };
 
 struct LoadResult {
