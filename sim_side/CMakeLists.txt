@@ -9,3 +9,7 @@ target_link_libraries(heliograph
 target_compile_definitions(heliograph PRIVATE CL_HPP_TARGET_OPENCL_VERSION=120
   CL_HPP_MINIMUM_OPENCL_VERSION=120 CL_HPP_ENABLE_EXCEPTIONS)
 helio_unit_tests(sim_side_tests ${CMAKE_CURRENT_SOURCE_DIR} heliograph toml11::toml11 OpenCL::OpenCL)
+# config_test runs the helio-config tool as a user would, so build it with the tests.
+if(TARGET sim_side_tests)
+  add_dependencies(sim_side_tests helio-config)
+endif()

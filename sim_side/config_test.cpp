@@ -1,8 +1,13 @@
 #include "sim_side/config.hpp"
 
 #include <gtest/gtest.h>
+#include <sys/wait.h>
 
 #include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <numbers>
 #include <set>
 #include <string>
@@ -1060,6 +1065,67 @@ TEST(ConfigReference, EntriesCarryTypeDefaultAndRange) {
   // Keys are unique.
   std::set<std::string> seen;
   for (const KeyInfo& k : key_reference()) EXPECT_TRUE(seen.insert(k.key).second) << k.key;
+}
+
+// ---------------------------------------------------------------------------------------------
+// The helio-config tool, run as a user would.
+
+int run(const std::string& args) {
+  const std::string cmd = "\"" HELIO_BINARY_DIR "/bin/helio-config\" " + args + " >/dev/null 2>&1";
+  const int status = std::system(cmd.c_str());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+std::string write_temp(const std::string& name, const std::string& text) {
+  const std::filesystem::path dir = HELIO_BINARY_DIR "/test-tmp";
+  std::filesystem::create_directories(dir);
+  const std::filesystem::path p = dir / name;
+  std::ofstream(p) << text;
+  return p.string();
+}
+
+TEST(HelioConfigTool, ExitCodes) {
+  ASSERT_TRUE(std::filesystem::exists(HELIO_BINARY_DIR "/bin/helio-config"))
+      << "build the helio-config target";
+  const std::string good = write_temp("config_good.toml",
+                                      "[render]\nenable = true\ninterval = 5\nwidht = 3\n"
+                                      "[[render.scene]]\nfield = \"Bmag\"\n");
+  const std::string bad = write_temp("config_bad.toml", "[render]\nwidth = -3\n");
+  const std::string broken = write_temp("config_broken.toml", "[render\n");
+  EXPECT_EQ(run("check \"" + good + "\""), 0);  // a warning does not fail
+  EXPECT_EQ(run("check \"" + bad + "\""), 1);
+  EXPECT_EQ(run("check \"" + broken + "\""), 1);
+  EXPECT_EQ(run("check /nonexistent/x.toml"), 1);
+  EXPECT_EQ(run("show \"" + good + "\""), 0);
+  EXPECT_EQ(run("show \"" + bad + "\""), 1);
+  EXPECT_EQ(run("reference"), 0);
+  EXPECT_EQ(run("reference --markdown"), 0);
+  EXPECT_EQ(run(""), 2);
+  EXPECT_EQ(run("check"), 2);
+  EXPECT_EQ(run("frobnicate x.toml"), 2);
+}
+
+TEST(HelioConfigTool, CheckPrintsCompilerStyleAndShowPrintsLoadableToml) {
+  const std::string bad = write_temp("config_bad2.toml", "[render]\n\nwidth = -3\n");
+  const std::string out = HELIO_BINARY_DIR "/test-tmp/config_bad2.out";
+  const std::string cmd =
+      "\"" HELIO_BINARY_DIR "/bin/helio-config\" check \"" + bad + "\" > \"" + out + "\"";
+  EXPECT_NE(std::system(cmd.c_str()), 0);
+  std::ifstream in(out);
+  const std::string printed((std::istreambuf_iterator<char>(in)), {});
+  EXPECT_NE(printed.find(bad + ":3: error: render.width: "), std::string::npos) << printed;
+  EXPECT_NE(printed.find("1 error"), std::string::npos) << printed;
+
+  const std::string good = write_temp("config_good2.toml",
+                                      "[render]\nenable = true\ninterval = 2\n"
+                                      "[[render.scene]]\nfield = \"Txy\"\n");
+  const std::string shown = HELIO_BINARY_DIR "/test-tmp/config_good2.shown.toml";
+  const std::string show = "\"" HELIO_BINARY_DIR "/bin/helio-config\" show \"" + good +
+                           "\" > \"" + shown + "\"";
+  ASSERT_EQ(std::system(show.c_str()), 0);
+  const LoadResult a = load_config_file(good), b = load_config_file(shown);
+  expect_clean(b);
+  EXPECT_TRUE(without_lines(a.config) == without_lines(b.config));
 }
 
 }  // namespace
