@@ -7,3 +7,7 @@ target_link_libraries(heliograph
   PUBLIC helio_proto MPI::MPI_CXX
   PRIVATE helio_kernels OpenCL::OpenCL toml11::toml11 cppzmq Threads::Threads)
 helio_unit_tests(sim_side_tests ${CMAKE_CURRENT_SOURCE_DIR} heliograph toml11::toml11 OpenCL::OpenCL)
+# config_test runs the helio-config tool as a user would, so build it with the tests.
+if(TARGET sim_side_tests)
+  add_dependencies(sim_side_tests helio-config)
+endif()
