@@ -1,0 +1,63 @@
+#pragma once
+// PNG encoding of finished frames (8-bit RGB, libpng): to a stream, to memory (live tap), and
+// atomically to a file. Every failure comes back as a message; nothing here throws or aborts.
+#include <cstdint>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "compositor/image.hpp"
+
+namespace helio {
+
+// PNG row filters. `all` lets libpng pick per row (slowest); `library_default` leaves the
+// choice to libpng, which for RGB is the same adaptive set as `all`.
+enum class PngFilter { library_default, none, sub, up, avg, paeth, all };
+
+// zlib strategies; `library_default` leaves libpng's choice (Z_FILTERED when rows are filtered).
+enum class PngStrategy { library_default, default_strategy, filtered, rle, huffman_only };
+
+// Defaults chosen with bench-png on a 1024^2 colormapped frame with a black background
+// (Xeon, 2 cores; see the image issue's report): level 1 + `up` + RLE encoded ~8x faster than
+// libpng's defaults (level 6, adaptive filters) for a file ~15% larger. Frames are written at
+// simulation cadence, so encode time matters more than a few percent of disk.
+struct PngOptions {
+  int zlib_level = 1;  // 0 (store) .. 9 (smallest); -1 = libpng's default (6)
+  PngFilter filter = PngFilter::up;
+  PngStrategy strategy = PngStrategy::rle;
+};
+
+// One text chunk. Written as tEXt when the value is plain ASCII, as iTXt (UTF-8) otherwise,
+// so labels like "θ" survive. Keys: 1 to 79 Latin-1 characters (PNG rule).
+struct PngText {
+  std::string key, value;
+};
+
+struct PngEncodeResult {
+  std::vector<std::uint8_t> bytes;
+  std::string error;  // empty on success
+  bool ok() const { return error.empty(); }
+};
+
+struct PngWriteResult {
+  std::string error;  // empty on success; names the path and the reason otherwise
+  bool ok() const { return error.empty(); }
+};
+
+const char* to_string(PngFilter f);
+const char* to_string(PngStrategy s);
+
+// Streams the PNG to `sink`; returns "" or why it failed (bad image, libpng error, short write).
+std::string encode_png(std::FILE* sink, const Rgb8Image& image, const std::vector<PngText>& text,
+                       const PngOptions& options = {});
+
+PngEncodeResult encode_png(const Rgb8Image& image, const std::vector<PngText>& text = {},
+                           const PngOptions& options = {});
+
+// Writes `path` atomically (see atomic_file.hpp): a reader sees the old file or the new one.
+PngWriteResult write_png(const std::string& path, const Rgb8Image& image,
+                         const std::vector<PngText>& text = {}, const PngOptions& options = {});
+PngWriteResult write_png(const std::string& path, const RgbImage& image,
+                         const std::vector<PngText>& text = {}, const PngOptions& options = {});
+
+}  // namespace helio
