@@ -7,7 +7,10 @@
 #include <cstdio>
 #include <cstdlib>
 
+#include <filesystem>
+
 #include "compositor/ordered_reduce.hpp"
+#include "compositor/png_writer.hpp"
 #include "compositor/tile_decode.hpp"
 #include "sim_side/halo_exchange.hpp"
 
@@ -68,7 +71,7 @@ std::vector<ScalarBlock> make_blocks(const GlobalField& field, const std::vector
   return blocks;
 }
 
-Rgb8Frame composite(const std::vector<proto::Tile>& tiles, std::uint32_t width, std::uint32_t height,
+Rgb8Image composite(const std::vector<proto::Tile>& tiles, std::uint32_t width, std::uint32_t height,
                     const std::array<float, 3>& background) {
   std::vector<const proto::Tile*> sorted;
   for (const proto::Tile& t : tiles) sorted.push_back(&t);
@@ -90,18 +93,18 @@ std::string ImageDiff::summary() const {
   return buf;
 }
 
-ImageDiff compare(const Rgb8Frame& a, const Rgb8Frame& b) {
+ImageDiff compare(const Rgb8Image& a, const Rgb8Image& b) {
   ImageDiff d;
-  if (a.width != b.width || a.height != b.height || a.rgb.size() != b.rgb.size()) {
+  if (a.width != b.width || a.height != b.height || a.pixels.size() != b.pixels.size()) {
     ADD_FAILURE() << "frames differ in size: " << a.width << "x" << a.height << " vs " << b.width << "x" << b.height;
     d.max_lsb = 255;
     return d;
   }
   double sq = 0;
-  for (std::size_t p = 0; p < a.rgb.size() / 3; ++p) {
+  for (std::size_t p = 0; p < a.pixels.size() / 3; ++p) {
     int worst = 0;
     for (int c = 0; c < 3; ++c) {
-      const int e = std::abs(int(a.rgb[3 * p + c]) - int(b.rgb[3 * p + c]));
+      const int e = std::abs(int(a.pixels[3 * p + c]) - int(b.pixels[3 * p + c]));
       worst = std::max(worst, e);
       sq += double(e) * e;
     }
@@ -109,8 +112,16 @@ ImageDiff compare(const Rgb8Frame& a, const Rgb8Frame& b) {
     d.pixels_differing += worst > 0;
     d.pixels_over_1 += worst > 1;
   }
-  d.rmse_lsb = a.rgb.empty() ? 0.0 : std::sqrt(sq / double(a.rgb.size()));
+  d.rmse_lsb = a.pixels.empty() ? 0.0 : std::sqrt(sq / double(a.pixels.size()));
   return d;
+}
+
+void save_artifact(const Rgb8Image& frame, const std::string& name) {
+  const std::filesystem::path dir = std::filesystem::path(HELIO_BINARY_DIR) / "test-artifacts";
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  const PngWriteResult r = write_png((dir / (name + ".png")).string(), frame);
+  EXPECT_TRUE(r.ok()) << r.error;
 }
 
 }  // namespace helio::test

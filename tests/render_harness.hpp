@@ -36,7 +36,7 @@ std::vector<CellBox> split_even(const CellBox& global, const std::array<int, 3>&
 std::vector<ScalarBlock> make_blocks(const GlobalField& field, const std::vector<CellBox>& boxes);
 
 // Composites tiles as the daemon does; a tile that fails to decode fails the test (ADD_FAILURE).
-Rgb8Frame composite(const std::vector<proto::Tile>& tiles, std::uint32_t width, std::uint32_t height,
+Rgb8Image composite(const std::vector<proto::Tile>& tiles, std::uint32_t width, std::uint32_t height,
                     const std::array<float, 3>& background);
 
 struct ImageDiff {
@@ -46,6 +46,9 @@ struct ImageDiff {
   double rmse_lsb = 0;
   std::string summary() const;
 };
-ImageDiff compare(const Rgb8Frame& a, const Rgb8Frame& b);
+ImageDiff compare(const Rgb8Image& a, const Rgb8Image& b);
+
+// Writes a frame as PNG to HELIO_BINARY_DIR/test-artifacts/<name>.png for a person to look at.
+void save_artifact(const Rgb8Image& frame, const std::string& name);
 
 }  // namespace helio::test

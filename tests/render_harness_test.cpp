@@ -44,14 +44,14 @@ TEST(RenderHarness, CompositeOrdersByPositionAndAppliesTheBackgroundOnce) {
     return t;
   };
   // Listed back first: the harness must sort. Front: half-transparent red; back: opaque black.
-  const Rgb8Frame f = composite({tile(1, 1.0f, 0.0f), tile(0, 0.5f, 1.0f)}, 2, 1, {0.0f, 0.0f, 1.0f});
-  EXPECT_EQ(f.rgb[0], 128);  // 0.5 red over black
-  EXPECT_EQ(f.rgb[2], 0);    // the opaque back hides the blue background
-  EXPECT_EQ(f.rgb[5], 255);  // uncovered pixel: background
+  const Rgb8Image f = composite({tile(1, 1.0f, 0.0f), tile(0, 0.5f, 1.0f)}, 2, 1, {0.0f, 0.0f, 1.0f});
+  EXPECT_EQ(f.pixels[0], 128);  // 0.5 red over black
+  EXPECT_EQ(f.pixels[2], 0);    // the opaque back hides the blue background
+  EXPECT_EQ(f.pixels[5], 255);  // uncovered pixel: background
 }
 
 TEST(RenderHarness, CompareCountsLsbDifferences) {
-  Rgb8Frame a{2, 1, {10, 10, 10, 20, 20, 20}}, b{2, 1, {11, 10, 10, 20, 23, 20}};
+  Rgb8Image a{2, 1, {10, 10, 10, 20, 20, 20}}, b{2, 1, {11, 10, 10, 20, 23, 20}};
   const ImageDiff d = compare(a, b);
   EXPECT_EQ(d.max_lsb, 3);
   EXPECT_EQ(d.pixels_differing, 2);
