@@ -8,6 +8,7 @@ if(HELIO_CROSS_TESTS)
   target_link_libraries(cross_tests PRIVATE heliograph helio_compositor GTest::gtest GTest::gtest_main)
   target_compile_definitions(cross_tests PRIVATE
     HELIO_SOURCE_DIR="${PROJECT_SOURCE_DIR}" HELIO_BINARY_DIR="${CMAKE_BINARY_DIR}")
+  add_dependencies(cross_tests helio-colormaps)
   gtest_discover_tests(cross_tests DISCOVERY_TIMEOUT 60)
 endif()
 
