@@ -1,0 +1,14 @@
+#pragma once
+// Short tick labels for a set of values that share one precision: just enough decimals to
+// tell neighbouring ticks apart (each label within 5% of the smallest tick spacing), then
+// trailing zeros dropped: {0, 0.25, 0.5, 0.75, 1} -> "0", "0.25", "0.5", "0.75", "1".
+// Magnitudes from 1e-3 to below 1e5 print as plain decimals, others in exponent form with a
+// shared mantissa precision: {0, 5e4, 1e5, 1.5e5} -> "0", "5e+04", "1e+05", "1.5e+05".
+#include <string>
+#include <vector>
+
+namespace helio {
+
+std::vector<std::string> format_ticks(const std::vector<double>& values);
+
+}  // namespace helio
