@@ -1,7 +1,9 @@
 // bench-png: PNG encode speed and size over the zlib level x row filter x zlib strategy grid,
 // on a 1024^2 frame that looks like a render (a smooth colormapped field fading into a black
 // background, with filaments and a few blobs). Best of 3 per setting, encoded to memory.
-//   bench-png [--size N] [--quick]    --quick: only levels 1, 6 and 9
+//   bench-png [--size N] [--quick] [--dither]
+//     --quick: only levels 1, 6 and 9; --dither: add +-1 LSB of noise inside the field, like
+//     the rounding noise of a frame composited from many 8-bit tiles
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -28,7 +30,8 @@ void ramp(double f, float* rgb) {
   rgb[2] = static_cast<float>(0.35 + 0.45 * std::sin(3.0 * f + 0.4) - 0.3 * f);
 }
 
-helio::RgbImage render_like(int n) {
+helio::RgbImage render_like(int n, bool dither) {
+  unsigned seed = 12345;
   helio::RgbImage img(n, n);
   for (int y = 0; y < n; ++y) {
     for (int x = 0; x < n; ++x) {
@@ -42,7 +45,13 @@ helio::RgbImage render_like(int n) {
       float c[3];
       ramp(f, c);
       float* px = img.pixel(x, y);
-      for (int k = 0; k < 3; ++k) px[k] = static_cast<float>(c[k] * alpha);
+      for (int k = 0; k < 3; ++k) {
+        px[k] = static_cast<float>(c[k] * alpha);
+        if (dither && alpha > 0) {
+          seed = seed * 1664525u + 1013904223u;
+          px[k] += static_cast<float>(static_cast<int>(seed >> 30) - 1) / 255.0f;  // -1, 0, +1, +2 LSB
+        }
+      }
     }
   }
   return img;
@@ -79,14 +88,16 @@ void row(const char* name, const helio::PngOptions& o, const Figure& f, double m
 
 int main(int argc, char** argv) {
   int n = 1024;
-  bool quick = false;
+  bool quick = false, dither = false;
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--size") && i + 1 < argc) {
       n = std::atoi(argv[++i]);
     } else if (!std::strcmp(argv[i], "--quick")) {
       quick = true;
+    } else if (!std::strcmp(argv[i], "--dither")) {
+      dither = true;
     } else {
-      std::fprintf(stderr, "usage: bench-png [--size N] [--quick]\n");
+      std::fprintf(stderr, "usage: bench-png [--size N] [--quick] [--dither]\n");
       return 2;
     }
   }
@@ -94,7 +105,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "bench-png: --size %d outside 16..8192\n", n);
     return 2;
   }
-  const helio::RgbImage frame = render_like(n);
+  const helio::RgbImage frame = render_like(n, dither);
   helio::Rgb8Image img;
   double convert_s = 1e300;
   for (int rep = 0; rep < 3; ++rep) {
@@ -103,8 +114,8 @@ int main(int argc, char** argv) {
     convert_s = std::min(convert_s, std::chrono::duration<double>(Clock::now() - t0).count());
   }
   const double mpx = n * static_cast<double>(n) / 1e6, mb = 3.0 * mpx;
-  std::printf("# %dx%d RGB8 (%.1f MB raw); float->RGB8 conversion %.2f ms; best of 3, in memory\n",
-              n, n, mb, 1000.0 * convert_s);
+  std::printf("# %dx%d RGB8 (%.1f MB raw)%s; float->RGB8 conversion %.2f ms; best of 3, in memory\n",
+              n, n, mb, dither ? ", dithered" : "", 1000.0 * convert_s);
   std::printf("%-10s %5s %-14s %-14s %9s %9s %10s %6s\n", "setting", "level", "filter", "strategy",
               "Mpx/s", "MB/s", "bytes", "ms");
 

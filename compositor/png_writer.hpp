@@ -17,10 +17,14 @@ enum class PngFilter { library_default, none, sub, up, avg, paeth, all };
 // zlib strategies; `library_default` leaves libpng's choice (Z_FILTERED when rows are filtered).
 enum class PngStrategy { library_default, default_strategy, filtered, rle, huffman_only };
 
-// Defaults chosen with bench-png on a 1024^2 colormapped frame with a black background
-// (Xeon, 2 cores; see the image issue's report): level 1 + `up` + RLE encoded ~8x faster than
-// libpng's defaults (level 6, adaptive filters) for a file ~15% larger. Frames are written at
-// simulation cadence, so encode time matters more than a few percent of disk.
+// The default is what bench-png found fastest without bloating files, on a 1024^2 frame
+// shaped like a render (colormapped field, black surround), 2 shared cores: `up` + Z_RLE
+// encoded in 12 ms (274 KB) against 87 ms (206 KB) for libpng's defaults (level 6, adaptive
+// filters) and 13 ms (314 KB) for level 1 + `up`; with +-1 LSB of compositing noise added it
+// was 15 ms (593 KB) against 237 ms (617 KB). RLE only looks one pixel back, which suits
+// smooth gradients and flat backgrounds, and it makes the zlib level irrelevant (it is kept at
+// 1 so a change of strategy stays fast). Frames come at simulation cadence, so encode time
+// matters more than the last 30% of disk.
 struct PngOptions {
   int zlib_level = 1;  // 0 (store) .. 9 (smallest); -1 = libpng's default (6)
   PngFilter filter = PngFilter::up;

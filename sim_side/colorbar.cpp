@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "sim_side/colorbar_ticks.hpp"
 #include "sim_side/text_width.hpp"
@@ -42,9 +43,10 @@ std::string append_colorbar(proto::DisplayList& out, const CanvasLayout& layout,
                                       lw, s.ink, true});
 
   const std::vector<ColorbarTick> ticks = colorbar_ticks(spec.min, spec.max, spec.log, spec.ticks);
-  if (ticks.empty()) {
-    if (warning.empty()) warning = "colorbar: no ticks for the range [" + std::to_string(spec.min) + ", " +
-                                   std::to_string(spec.max) + "]" + (spec.log ? " on a log scale" : "");
+  if (ticks.empty() && warning.empty()) {
+    char range[128];
+    std::snprintf(range, sizeof range, "[%g, %g]%s", spec.min, spec.max, spec.log ? " on a log scale" : "");
+    warning = std::string("colorbar: no ticks for the range ") + range;
   }
   // One size for all tick labels: the tick font, smaller if the longest label needs it.
   double widest = 0;

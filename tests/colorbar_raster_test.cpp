@@ -184,5 +184,20 @@ TEST(ColorbarLayout, EverythingFitsTheCanvasAtEverySize) {
   }
 }
 
+TEST(ColorbarRaster, UnusableInputWarnsAndStillDrawsTheRest) {
+  const CanvasLayout l = layout_canvas(128, 128, CanvasOptions{});
+  proto::DisplayList list;
+  const std::string w = append_colorbar(list, l, ColorbarSpec{test_lut(), 0, 10, true, {}, "N"});
+  EXPECT_NE(w.find("[0, 10] on a log scale"), std::string::npos) << w;
+  EXPECT_EQ(texts(list).size(), 1u);  // the title only
+  proto::DisplayList empty_lut;
+  EXPECT_NE(append_colorbar(empty_lut, l, ColorbarSpec{{}, 0, 1, false, {}, "N"}).find("no colours"),
+            std::string::npos);
+  EXPECT_EQ(texts(empty_lut).size(), 6u);  // ticks and title are still there
+  Font font;
+  RgbImage f(l.width, l.height);
+  EXPECT_EQ(draw_display_list(f, empty_lut, font), "");
+}
+
 }  // namespace
 }  // namespace helio
