@@ -1,5 +1,7 @@
 #include "sim_side/halo_exchange.hpp"
 
+#include "sim_side/decomposition.hpp"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -10,26 +12,6 @@ namespace {
 
 float field(const std::array<std::int64_t, 3>& c) {
   return static_cast<float>(c[0] * 1.0 + c[1] * 1000.0 + c[2] * 1.0e6);
-}
-
-// Splits `global` along each axis at the given cut points (uneven sizes).
-std::vector<CellBox> split(const CellBox& global, const std::array<std::vector<std::int64_t>, 3>& cuts) {
-  std::array<std::vector<std::int64_t>, 3> edges;
-  for (int a = 0; a < 3; ++a) {
-    edges[a].push_back(global.lo[a]);
-    for (auto c : cuts[a]) edges[a].push_back(c);
-    edges[a].push_back(global.lo[a] + global.n[a]);
-  }
-  std::vector<CellBox> boxes;
-  for (std::size_t k = 0; k + 1 < edges[2].size(); ++k)
-    for (std::size_t j = 0; j + 1 < edges[1].size(); ++j)
-      for (std::size_t i = 0; i + 1 < edges[0].size(); ++i) {
-        CellBox b;
-        b.lo = {edges[0][i], edges[1][j], edges[2][k]};
-        b.n = {edges[0][i + 1] - edges[0][i], edges[1][j + 1] - edges[1][j], edges[2][k + 1] - edges[2][k]};
-        boxes.push_back(b);
-      }
-  return boxes;
 }
 
 void check_all_ghosts(const CellBox& global, int dim, const std::vector<CellBox>& boxes) {
@@ -73,19 +55,19 @@ TEST(HaloExchange, UnevenThreeDimensionalSplit) {
   CellBox g;
   g.lo = {2, -3, 0};
   g.n = {9, 7, 6};
-  check_all_ghosts(g, 3, split(g, {{{4, 5}, {1}, {3}}}));
+  check_all_ghosts(g, 3, split_at(g, {{{4, 5}, {1}, {3}}}));
 }
 
 TEST(HaloExchange, OneCellThickBlocks) {
   CellBox g;
   g.n = {4, 3, 3};
-  check_all_ghosts(g, 3, split(g, {{{1, 2, 3}, {1, 2}, {}}}));
+  check_all_ghosts(g, 3, split_at(g, {{{1, 2, 3}, {1, 2}, {}}}));
 }
 
 TEST(HaloExchange, TwoDimensionalBlocksHaveNoGhostAlongTheThirdAxis) {
   CellBox g;
   g.n = {8, 6, 1};
-  const auto boxes = split(g, {{{3}, {2, 5}, {}}});
+  const auto boxes = split_at(g, {{{3}, {2, 5}, {}}});
   check_all_ghosts(g, 2, boxes);
   ScalarBlock b(boxes[0], 2);
   EXPECT_EQ(b.extent()[2], 1);
@@ -94,7 +76,7 @@ TEST(HaloExchange, TwoDimensionalBlocksHaveNoGhostAlongTheThirdAxis) {
 TEST(HaloExchange, KnowsEveryBoxAndItsOwner) {
   CellBox g;
   g.n = {6, 6, 6};
-  const auto boxes = split(g, {{{3}, {3}, {3}}});
+  const auto boxes = split_at(g, {{{3}, {3}, {3}}});
   HaloExchange halo(boxes, g, 3, MPI_COMM_NULL);
   EXPECT_EQ(halo.boxes(), boxes);
   EXPECT_EQ(halo.owners(), std::vector<int>(8, 0));

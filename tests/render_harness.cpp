@@ -29,42 +29,30 @@ GlobalField make_field(const CellBox& box, int dim, const std::function<double(d
   return g;
 }
 
-std::vector<CellBox> split_at(const CellBox& global, const std::array<std::vector<std::int64_t>, 3>& cuts) {
-  std::array<std::vector<std::int64_t>, 3> edges;
-  for (int a = 0; a < 3; ++a) {
-    edges[a].push_back(global.lo[a]);
-    for (auto c : cuts[a]) edges[a].push_back(c);
-    edges[a].push_back(global.lo[a] + global.n[a]);
-  }
-  std::vector<CellBox> boxes;
-  for (std::size_t k = 0; k + 1 < edges[2].size(); ++k)
-    for (std::size_t j = 0; j + 1 < edges[1].size(); ++j)
-      for (std::size_t i = 0; i + 1 < edges[0].size(); ++i) {
-        CellBox b;
-        b.lo = {edges[0][i], edges[1][j], edges[2][k]};
-        b.n = {edges[0][i + 1] - edges[0][i], edges[1][j + 1] - edges[1][j], edges[2][k + 1] - edges[2][k]};
-        boxes.push_back(b);
-      }
-  return boxes;
+ScalarBlock block_of(const GlobalField& field, const CellBox& b) {
+  ScalarBlock block(b, field.dim);
+  BlockView v = block.active();
+  for (std::int64_t k = 0; k < b.n[2]; ++k)
+    for (std::int64_t j = 0; j < b.n[1]; ++j)
+      for (std::int64_t i = 0; i < b.n[0]; ++i) v.at(i, j, k) = field.at(b.lo[0] + i, b.lo[1] + j, b.lo[2] + k);
+  return block;
 }
 
-std::vector<CellBox> split_even(const CellBox& global, const std::array<int, 3>& parts) {
-  std::array<std::vector<std::int64_t>, 3> cuts;
-  for (int a = 0; a < 3; ++a)
-    for (int p = 1; p < parts[a]; ++p) cuts[a].push_back(global.lo[a] + global.n[a] * p / parts[a]);
-  return split_at(global, cuts);
+void poison_ghosts(ScalarBlock& block, float value) {
+  const auto e = block.extent();
+  for (std::int64_t k = 0; k < e[2]; ++k)
+    for (std::int64_t j = 0; j < e[1]; ++j)
+      for (std::int64_t i = 0; i < e[0]; ++i) {
+        const std::array<std::int64_t, 3> c{block.box.lo[0] + i - block.ghost(0), block.box.lo[1] + j - block.ghost(1),
+                                            block.box.lo[2] + k - block.ghost(2)};
+        if (!block.box.contains(c)) block.at(c) = value;
+      }
 }
 
 std::vector<ScalarBlock> make_blocks(const GlobalField& field, const std::vector<CellBox>& boxes) {
   HaloExchange halo(boxes, field.box, field.dim, MPI_COMM_NULL);
   std::vector<ScalarBlock> blocks;
-  for (const CellBox& b : boxes) {
-    blocks.emplace_back(b, field.dim);
-    BlockView v = blocks.back().active();
-    for (std::int64_t k = 0; k < b.n[2]; ++k)
-      for (std::int64_t j = 0; j < b.n[1]; ++j)
-        for (std::int64_t i = 0; i < b.n[0]; ++i) v.at(i, j, k) = field.at(b.lo[0] + i, b.lo[1] + j, b.lo[2] + k);
-  }
+  for (const CellBox& b : boxes) blocks.push_back(block_of(field, b));
   std::vector<ScalarBlock*> ptrs;
   for (ScalarBlock& b : blocks) ptrs.push_back(&b);
   halo.fill(ptrs);

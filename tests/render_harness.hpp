@@ -11,6 +11,7 @@
 #include "compositor/finalize.hpp"
 #include "proto/tile.hpp"
 #include "sim_side/block.hpp"
+#include "sim_side/decomposition.hpp"
 
 namespace helio::test {
 
@@ -27,10 +28,15 @@ struct GlobalField {
 // Samples f at every cell centre (i + 0.5, j + 0.5, k + 0.5) in code coordinates.
 GlobalField make_field(const CellBox& box, int dim, const std::function<double(double, double, double)>& f);
 
-// Splits along each axis at the given global cut indices (uneven splits allowed).
-std::vector<CellBox> split_at(const CellBox& global, const std::array<std::vector<std::int64_t>, 3>& cuts);
-// Splits each axis into parts[a] nearly equal pieces (sizes differ by at most one cell).
-std::vector<CellBox> split_even(const CellBox& global, const std::array<int, 3>& parts);
+// Splits come from sim_side/decomposition.hpp (split_at, split_even).
+using helio::split_at;
+using helio::split_even;
+
+// One ScalarBlock on `box` holding the field's active cells; ghosts left at zero.
+ScalarBlock block_of(const GlobalField& field, const CellBox& box);
+
+// Sets every ghost cell of `block` to `value`, so a test sees which ones a fill reached.
+void poison_ghosts(ScalarBlock& block, float value);
 
 // One ScalarBlock per box holding the field, ghosts filled by HaloExchange (no MPI).
 std::vector<ScalarBlock> make_blocks(const GlobalField& field, const std::vector<CellBox>& boxes);

@@ -29,12 +29,8 @@ void run(const CellBox& global, int dim, const std::vector<CellBox>& all, int pe
   HaloExchange halo(mine, global, dim, MPI_COMM_WORLD);
   std::vector<ScalarBlock> blocks;
   for (const CellBox& b : mine) {
-    blocks.emplace_back(b, dim);
-    std::fill(blocks.back().data.begin(), blocks.back().data.end(), -1.0f);
-    BlockView v = blocks.back().active();
-    for (std::int64_t k = 0; k < b.n[2]; ++k)
-      for (std::int64_t j = 0; j < b.n[1]; ++j)
-        for (std::int64_t i = 0; i < b.n[0]; ++i) v.at(i, j, k) = field.at(b.lo[0] + i, b.lo[1] + j, b.lo[2] + k);
+    blocks.push_back(test::block_of(field, b));
+    test::poison_ghosts(blocks.back(), -1.0f);  // an unfilled ghost must not pass as a zero
   }
   std::vector<ScalarBlock*> ptrs;
   for (auto& b : blocks) ptrs.push_back(&b);
