@@ -17,8 +17,8 @@ typedef struct {
   float u_lo0, u_lo1;    // code = (u - u_lo) * u_scale, u = X, chi = ln(r - r0) or eta
   float u_scale0, u_scale1;
   float r0, h;
-  // flat: code = org + (pixel centre) * step (y: org1 - ...); meridional: world X, Z the same
-  float org0, org1, step0, step1;
+  // flat: code = mid + (centre offset) * step (y: mid1 - ...); meridional: world X, Z the same
+  float mid0, mid1, step0, step1;
   // domes: flat: code = centre + disk offset * scale; meridional: world = disk offset * scale
   float dome_c0, dome_c1, dome_scale0, dome_scale1;
   float dome_half_fov;  // radians
@@ -59,23 +59,26 @@ __kernel void slice2d(SliceParams p, SliceBlock b, int box_x0, int box_y0, int b
   int lx = get_global_id(0), ly = get_global_id(1);
   if (lx >= box_w || ly >= box_h) return;
   int px = box_x0 + lx, py = box_y0 + ly;
-  float cx = (float)px + 0.5f, cy = (float)py + 0.5f;
+  // Pixel centre relative to the frame centre: exact in float, and exactly antisymmetric, so
+  // a mirrored frame samples X and -X alike and an odd frame's middle column sits on X = 0.
+  float cx = ((float)px + 0.5f) - 0.5f * (float)p.canvas_w;
+  float cy = ((float)py + 0.5f) - 0.5f * (float)p.canvas_h;
   float4 result = (float4)(0.0f);
   float c0 = NAN, c1 = NAN;
 
   if (p.kind == 0) {
-    c0 = p.org0 + cx * p.step0;
-    c1 = p.org1 - cy * p.step1;
+    c0 = p.mid0 + cx * p.step0;
+    c1 = p.mid1 - cy * p.step1;
   } else {
     float X = 0.0f, Z = 0.0f;
     int inside = 1;
     if (p.kind == 1) {
-      X = p.org0 + cx * p.step0;
-      Z = p.org1 - cy * p.step1;
+      X = p.mid0 + cx * p.step0;
+      Z = p.mid1 - cy * p.step1;
     } else {
       // Disk coordinates: (0, 0) at the frame centre, 1 at the inscribed circle, y up.
-      float u = cx * (2.0f / (float)p.canvas_w) - 1.0f;
-      float v = 1.0f - cy * (2.0f / (float)p.canvas_h);
+      float u = cx * (2.0f / (float)p.canvas_w);
+      float v = -cy * (2.0f / (float)p.canvas_h);
       float q = sqrt(u * u + v * v);
       inside = q <= 1.0f;
       if (p.kind == 2) {

@@ -18,7 +18,7 @@ constexpr double kPi = 3.14159265358979323846;
 struct SliceParams {
   cl_int kind, mirror, projection, map0, map1, pole_lo, pole_hi, canvas_w, canvas_h;
   cl_float cells0, cells1, u_lo0, u_lo1, u_scale0, u_scale1, r0, h;
-  cl_float org0, org1, step0, step1;
+  cl_float mid0, mid1, step0, step1;
   cl_float dome_c0, dome_c1, dome_scale0, dome_scale1, dome_half_fov, dome_inv_p_rim;
 };
 struct SliceBlockArg {
@@ -82,18 +82,18 @@ SliceParams make_params(const SliceView& view, const MetricGeometry& g) {
   switch (view.kind) {
     case SliceKind::flat: {
       // Code coordinates are affine in the pixel centre; folding the window and the axis map
-      // into one offset and step (in double) keeps float precision relative to the grid.
+      // into one centre and step (in double) keeps float precision relative to the grid.
       const double s0 = g.cells[0] / (g.hi[0] - g.lo[0]), s1 = g.cells[1] / (g.hi[1] - g.lo[1]);
-      p.org0 = static_cast<float>((w.lo[0] - g.lo[0]) * s0);
+      p.mid0 = static_cast<float>((0.5 * (w.lo[0] + w.hi[0]) - g.lo[0]) * s0);
       p.step0 = static_cast<float>((w.hi[0] - w.lo[0]) / view.width * s0);
-      p.org1 = static_cast<float>((w.hi[1] - g.lo[1]) * s1);
+      p.mid1 = static_cast<float>((0.5 * (w.lo[1] + w.hi[1]) - g.lo[1]) * s1);
       p.step1 = static_cast<float>((w.hi[1] - w.lo[1]) / view.height * s1);
       break;
     }
     case SliceKind::meridional:
-      p.org0 = static_cast<float>(w.lo[0]);
+      p.mid0 = static_cast<float>(0.5 * (w.lo[0] + w.hi[0]));
       p.step0 = static_cast<float>((w.hi[0] - w.lo[0]) / view.width);
-      p.org1 = static_cast<float>(w.hi[1]);
+      p.mid1 = static_cast<float>(0.5 * (w.lo[1] + w.hi[1]));
       p.step1 = static_cast<float>((w.hi[1] - w.lo[1]) / view.height);
       break;
     case SliceKind::flat_dome: {

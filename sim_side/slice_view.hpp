@@ -5,10 +5,13 @@
 //
 // Pixel (i, j) of a width x height frame (row 0 at the top) is sampled at its centre
 // (i + 1/2, j + 1/2).
+// Both maps are written about the frame centre, with the pixel offsets
+// a = i + 1/2 - width / 2 and b = j + 1/2 - height / 2 (exact in float and antisymmetric, so
+// a mirrored frame samples X and -X alike and an odd frame's middle column lies on X = 0):
 //   flat, meridional: the window [lo, hi] fills the frame, x right and y up:
-//       x = lo0 + (i + 1/2) (hi0 - lo0) / width,   y = hi1 - (j + 1/2) (hi1 - lo1) / height.
-//   domes: disk coordinates u = 2 (i + 1/2) / width - 1, v = 1 - 2 (j + 1/2) / height,
-//       q = sqrt(u^2 + v^2) (1 on the inscribed circle); pixels with q > 1 are outside.
+//       x = (lo0 + hi0) / 2 + a (hi0 - lo0) / width,   y = (lo1 + hi1) / 2 - b (hi1 - lo1) / height.
+//   domes: disk coordinates u = 2 a / width, v = -2 b / height, q = sqrt(u^2 + v^2)
+//       (1 on the inscribed circle); pixels with q > 1 are outside.
 //     flat dome (a fisheye of the plane): the zenith angle is psi = q fov / 2, and the point
 //       lies at world distance rho = radius P(psi) / P(fov / 2) from `center`, along (u, v):
 //       world = center + rho (u, v) / q (center itself at q = 0), with the projection

@@ -103,7 +103,44 @@ TEST(SliceSeamless, CartesianOneCellThickBlock) {
   EXPECT_EQ(d.pixels_differing, 0);
 }
 
-TEST(SliceSeamless, SphericalMirror) { expect_seamless(meridional(Metric::spherical, 0.3, 4.0), "spherical mirror"); }
+TEST(SliceSeamless, SphericalMirror) {
+  SliceCase c = meridional(Metric::spherical, 0.0, 4.0);
+  c.render.width = c.render.height = 161;  // odd: the middle column samples theta = 0 and pi exactly
+  expect_seamless(c, "spherical mirror");
+}
+
+TEST(SliceSeamless, PixelCentresExactlyOnFacesAreDrawnOnce) {
+  // A 129 x 129 frame whose pixel centres fall exactly on x, y = 0, 1/128, ..., 1: on both
+  // outer faces of the grid (closed: drawn) and on every block face (owned by one block).
+  SliceCase c = flat();
+  c.grid.resolution = {64, 64};
+  c.grid.extent = {{0.0, 1.0}, {0.0, 1.0}};
+  c.render.width = c.render.height = 129;
+  Prepared p = prepare(c);
+  const double h = 1.0 / 128;
+  p.view.window = {{-h / 2, -h / 2}, {1 + h / 2, 1 + h / 2}};
+  const CellBox global{{0, 0, 0}, {64, 64, 1}};
+  const KernelFrame one = render_kernel(p, {global}, c);
+  const std::array<std::uint8_t, 3> bg{to_8bit(c.background[0]), to_8bit(c.background[1]), to_8bit(c.background[2])};
+  int background = 0;
+  for (std::size_t i = 0; i < one.frame.rgb.size(); i += 3)
+    background += one.frame.rgb[i] == bg[0] && one.frame.rgb[i + 1] == bg[1] && one.frame.rgb[i + 2] == bg[2];
+  EXPECT_EQ(background, 0);  // the outer rows and columns sit on the closed faces
+  const reference::SliceImage ref = render_reference(p, c);
+  const Accuracy a = measure(p, one.frame, ref, 1e-4);
+  EXPECT_LE(a.max_lsb_interior, 1);
+  EXPECT_EQ(a.over_1, 0);
+  for (const Split& s : kSplits) {
+    const KernelFrame many = render_kernel(p, make_split(global, s), c);
+    std::int64_t painted = 0;
+    for (const proto::Tile& t : many.tiles) {
+      const DecodedTile dt = to_float_tile(t);
+      for (std::size_t i = 3; i < dt.tile.rgba.size(); i += 4) painted += dt.tile.rgba[i] > 0.0f;
+    }
+    EXPECT_EQ(painted, 129 * 129) << s.name;
+    EXPECT_EQ(compare(one.frame, many.frame).pixels_differing, 0) << s.name;
+  }
+}
 
 TEST(SliceSeamless, SphericalHalfDisk) {
   SliceCase c = meridional(Metric::spherical, 0.0, 4.0);

@@ -104,9 +104,17 @@ struct Accuracy {
 };
 
 // A pixel is at an edge when moving its centre by edge_eps pixels along x or y changes
-// whether the reference's sample point is inside (grid, disk or drawn half).
+// whether the reference's sample point is inside (grid, disk or drawn half), or, in a
+// meridional frame, when its centre lies within edge_eps pixels of the origin r = 0, where
+// theta (and so the sampled cell) is undefined.
 inline bool at_edge(const Prepared& p, int x, int y, double edge_eps) {
-  const bool c = reference::slice_point(p.view, p.geometry, x + 0.5, y + 0.5).inside;
+  const reference::SlicePoint centre = reference::slice_point(p.view, p.geometry, x + 0.5, y + 0.5);
+  const bool c = centre.inside;
+  if (p.view.kind == SliceKind::meridional || p.view.kind == SliceKind::meridional_dome) {
+    const double px = p.view.kind == SliceKind::meridional ? (p.view.window.hi[0] - p.view.window.lo[0]) / p.view.width
+                                                           : 2.0 * p.view.rim_radius / p.view.width;
+    if (std::hypot(centre.x, centre.y) < edge_eps * px) return true;
+  }
   const double d[4][2] = {{edge_eps, 0}, {-edge_eps, 0}, {0, edge_eps}, {0, -edge_eps}};
   for (const auto& o : d)
     if (reference::slice_point(p.view, p.geometry, x + 0.5 + o[0], y + 0.5 + o[1]).inside != c) return true;

@@ -26,6 +26,8 @@ std::uint8_t to8(double v) {
 
 SlicePoint code_point(const MetricGeometry& g, double x, double y) {
   SlicePoint s;
+  s.x = x;
+  s.y = y;
   s.c0 = code_from_physical(g, 0, x);
   s.c1 = code_from_physical(g, 1, y);
   s.inside = s.c0 >= 0.0 && s.c0 <= g.cells[0] && s.c1 >= 0.0 && s.c1 <= g.cells[1];
@@ -33,32 +35,31 @@ SlicePoint code_point(const MetricGeometry& g, double x, double y) {
 }
 
 SlicePoint meridional_point(const MetricGeometry& g, double X, double Z, bool mirror) {
-  if (!mirror && X < 0.0) return {};
-  const double r = std::sqrt(X * X + Z * Z);
-  const double theta = std::atan2(std::abs(X), Z);
-  return code_point(g, r, theta);
+  SlicePoint s;
+  if (mirror || X >= 0.0) s = code_point(g, std::sqrt(X * X + Z * Z), std::atan2(std::abs(X), Z));
+  s.x = X;
+  s.y = Z;
+  return s;
 }
 
 }  // namespace
 
 SlicePoint slice_point(const SliceView& v, const MetricGeometry& g, double px, double py) {
   const Window& w = v.window;
+  // Offsets from the frame centre, in pixels.
+  const double ox = px - 0.5 * v.width, oy = py - 0.5 * v.height;
   switch (v.kind) {
-    case SliceKind::flat: {
-      const double x = w.lo[0] + px * (w.hi[0] - w.lo[0]) / v.width;
-      const double y = w.hi[1] - py * (w.hi[1] - w.lo[1]) / v.height;
-      return code_point(g, x, y);
-    }
+    case SliceKind::flat:
     case SliceKind::meridional: {
-      const double X = w.lo[0] + px * (w.hi[0] - w.lo[0]) / v.width;
-      const double Z = w.hi[1] - py * (w.hi[1] - w.lo[1]) / v.height;
-      return meridional_point(g, X, Z, v.mirror);
+      const double x = 0.5 * (w.lo[0] + w.hi[0]) + ox * (w.hi[0] - w.lo[0]) / v.width;
+      const double y = 0.5 * (w.lo[1] + w.hi[1]) - oy * (w.hi[1] - w.lo[1]) / v.height;
+      return v.kind == SliceKind::flat ? code_point(g, x, y) : meridional_point(g, x, y, v.mirror);
     }
     case SliceKind::flat_dome:
     case SliceKind::meridional_dome: break;
   }
-  const double u = 2.0 * px / v.width - 1.0;
-  const double q_v = 1.0 - 2.0 * py / v.height;
+  const double u = 2.0 * ox / v.width;
+  const double q_v = -2.0 * oy / v.height;
   const double q = std::hypot(u, q_v);
   if (q > 1.0) return {};
   if (v.kind == SliceKind::meridional_dome) return meridional_point(g, v.rim_radius * u, v.rim_radius * q_v, true);

@@ -20,6 +20,7 @@ namespace helio::reference {
 struct SlicePoint {
   bool inside = false;  // in the frame's disk (domes), in the drawn half (no mirror) and the grid
   double c0 = 0.0, c1 = 0.0;  // code coordinates (meaningful when inside)
+  double x = 0.0, y = 0.0;    // the world point: (x, y), or (X, Z) of a meridional frame
 };
 
 // Where continuous pixel position (px, py) samples (pixel (i, j) has its centre at
