@@ -14,13 +14,13 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-std::array<std::uint8_t, 3> pixel(const Rgb8Frame& f, int x, int y) {
+std::array<std::uint8_t, 3> pixel(const Rgb8Image& f, int x, int y) {
   const std::size_t at = 3 * (static_cast<std::size_t>(y) * f.width + x);
-  return {f.rgb[at], f.rgb[at + 1], f.rgb[at + 2]};
+  return {f.pixels[at], f.pixels[at + 1], f.pixels[at + 2]};
 }
 
 std::array<std::uint8_t, 3> code8(const std::array<float, 3>& c) {
-  return {to_8bit(c[0]), to_8bit(c[1]), to_8bit(c[2])};
+  return {to_u8(c[0]), to_u8(c[1]), to_u8(c[2])};
 }
 
 SliceCase square_flat() {
@@ -74,7 +74,7 @@ TEST(SliceFailure, LogSceneDrawsValuesAtOrBelowZeroInTheMinimumColour) {
   for (const proto::Tile& t : k.tiles) EXPECT_FALSE(to_float_tile(t).error);  // every pixel finite, valid
   EXPECT_EQ(k.non_finite, 0u);
   const Rgb lo = evaluate(*p.map, 0.0);
-  const std::array<std::uint8_t, 3> want{to_8bit(lo.r), to_8bit(lo.g), to_8bit(lo.b)};
+  const std::array<std::uint8_t, 3> want{to_u8(lo.r), to_u8(lo.g), to_u8(lo.b)};
   // Cells 0..31 hold values <= 0 (cell 31 samples 0 on its right half and bilinear mixes
   // it with cell 32's 0.078 only for c > 31.5): pixels x < 62 sample cells 0..31 alone.
   for (int y = 0; y < 128; ++y)

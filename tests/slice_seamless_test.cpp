@@ -121,10 +121,10 @@ TEST(SliceSeamless, PixelCentresExactlyOnFacesAreDrawnOnce) {
   p.view.window = {{-h / 2, -h / 2}, {1 + h / 2, 1 + h / 2}};
   const CellBox global{{0, 0, 0}, {64, 64, 1}};
   const KernelFrame one = render_kernel(p, {global}, c);
-  const std::array<std::uint8_t, 3> bg{to_8bit(c.background[0]), to_8bit(c.background[1]), to_8bit(c.background[2])};
+  const std::array<std::uint8_t, 3> bg{to_u8(c.background[0]), to_u8(c.background[1]), to_u8(c.background[2])};
   int background = 0;
-  for (std::size_t i = 0; i < one.frame.rgb.size(); i += 3)
-    background += one.frame.rgb[i] == bg[0] && one.frame.rgb[i + 1] == bg[1] && one.frame.rgb[i + 2] == bg[2];
+  for (std::size_t i = 0; i < one.frame.pixels.size(); i += 3)
+    background += one.frame.pixels[i] == bg[0] && one.frame.pixels[i + 1] == bg[1] && one.frame.pixels[i + 2] == bg[2];
   EXPECT_EQ(background, 0);  // the outer rows and columns sit on the closed faces
   const reference::SliceImage ref = render_reference(p, c);
   const Accuracy a = measure(p, one.frame, ref, 1e-4);

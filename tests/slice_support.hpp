@@ -67,7 +67,7 @@ inline Prepared prepare(const SliceCase& c) {
 }
 
 struct KernelFrame {
-  Rgb8Frame frame;
+  Rgb8Image frame;
   std::uint64_t non_finite = 0;
   std::vector<proto::Tile> tiles;
 };
@@ -121,17 +121,17 @@ inline bool at_edge(const Prepared& p, int x, int y, double edge_eps) {
   return false;
 }
 
-inline Accuracy measure(const Prepared& p, const Rgb8Frame& k, const reference::SliceImage& ref, double edge_eps) {
+inline Accuracy measure(const Prepared& p, const Rgb8Image& k, const reference::SliceImage& ref, double edge_eps) {
   Accuracy a;
-  EXPECT_EQ(k.width, static_cast<std::uint32_t>(ref.width));
-  EXPECT_EQ(k.height, static_cast<std::uint32_t>(ref.height));
-  if (k.rgb.size() != ref.rgb.size()) return a;
+  EXPECT_EQ(k.width, ref.width);
+  EXPECT_EQ(k.height, ref.height);
+  if (k.pixels.size() != ref.rgb.size()) return a;
   for (int y = 0; y < ref.height; ++y)
     for (int x = 0; x < ref.width; ++x) {
       const std::size_t at = static_cast<std::size_t>(y) * ref.width + x;
       a.drawn += ref.drawn[at];
       int worst = 0;
-      for (int ch = 0; ch < 3; ++ch) worst = std::max(worst, std::abs(int{k.rgb[3 * at + ch]} - int{ref.rgb[3 * at + ch]}));
+      for (int ch = 0; ch < 3; ++ch) worst = std::max(worst, std::abs(int{k.pixels[3 * at + ch]} - int{ref.rgb[3 * at + ch]}));
       a.at_1 += worst == 1;
       if (worst >= 2) {
         ++a.over_1;
