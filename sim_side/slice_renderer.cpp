@@ -49,6 +49,8 @@ cl_int projection_code(DomeProjection p) {
 }
 
 bool is_meridional(SliceKind k) { return k == SliceKind::meridional || k == SliceKind::meridional_dome; }
+// The meridional dome always shows the full disk.
+bool mirrored(const SliceView& v) { return v.mirror || v.kind == SliceKind::meridional_dome; }
 
 // The world window the frame's pixel grid spans (the meridional dome's disk is the square
 // [-rim, rim]^2; the flat dome has no linear window).
@@ -60,7 +62,7 @@ Window frame_window(const SliceView& view) {
 SliceParams make_params(const SliceView& view, const MetricGeometry& g) {
   SliceParams p{};
   p.kind = static_cast<cl_int>(view.kind);
-  p.mirror = view.mirror ? 1 : 0;
+  p.mirror = mirrored(view) ? 1 : 0;
   p.projection = projection_code(view.projection);
   p.map0 = map_code(g.map[0]);
   p.map1 = map_code(g.map[1]);
@@ -243,7 +245,7 @@ proto::PixelBox slice_footprint(const SliceView& view, const MetricGeometry& gri
     case SliceKind::meridional:
     case SliceKind::meridional_dome: {
       const Window wedge = wedge_bounding_box(std::max(0.0, a[0]), b[0], std::clamp(a[1], 0.0, kPi),
-                                              std::clamp(b[1], 0.0, kPi), view.mirror);
+                                              std::clamp(b[1], 0.0, kPi), mirrored(view));
       return rect_pixels(frame_window(view), view.width, view.height, wedge.lo, wedge.hi);
     }
   }
