@@ -7,7 +7,10 @@
 #include <cstdio>
 #include <cstdlib>
 
+#include <filesystem>
+
 #include "compositor/ordered_reduce.hpp"
+#include "compositor/png_writer.hpp"
 #include "compositor/tile_decode.hpp"
 #include "sim_side/halo_exchange.hpp"
 
@@ -26,49 +29,37 @@ GlobalField make_field(const CellBox& box, int dim, const std::function<double(d
   return g;
 }
 
-std::vector<CellBox> split_at(const CellBox& global, const std::array<std::vector<std::int64_t>, 3>& cuts) {
-  std::array<std::vector<std::int64_t>, 3> edges;
-  for (int a = 0; a < 3; ++a) {
-    edges[a].push_back(global.lo[a]);
-    for (auto c : cuts[a]) edges[a].push_back(c);
-    edges[a].push_back(global.lo[a] + global.n[a]);
-  }
-  std::vector<CellBox> boxes;
-  for (std::size_t k = 0; k + 1 < edges[2].size(); ++k)
-    for (std::size_t j = 0; j + 1 < edges[1].size(); ++j)
-      for (std::size_t i = 0; i + 1 < edges[0].size(); ++i) {
-        CellBox b;
-        b.lo = {edges[0][i], edges[1][j], edges[2][k]};
-        b.n = {edges[0][i + 1] - edges[0][i], edges[1][j + 1] - edges[1][j], edges[2][k + 1] - edges[2][k]};
-        boxes.push_back(b);
-      }
-  return boxes;
+ScalarBlock block_of(const GlobalField& field, const CellBox& b) {
+  ScalarBlock block(b, field.dim);
+  BlockView v = block.active();
+  for (std::int64_t k = 0; k < b.n[2]; ++k)
+    for (std::int64_t j = 0; j < b.n[1]; ++j)
+      for (std::int64_t i = 0; i < b.n[0]; ++i) v.at(i, j, k) = field.at(b.lo[0] + i, b.lo[1] + j, b.lo[2] + k);
+  return block;
 }
 
-std::vector<CellBox> split_even(const CellBox& global, const std::array<int, 3>& parts) {
-  std::array<std::vector<std::int64_t>, 3> cuts;
-  for (int a = 0; a < 3; ++a)
-    for (int p = 1; p < parts[a]; ++p) cuts[a].push_back(global.lo[a] + global.n[a] * p / parts[a]);
-  return split_at(global, cuts);
+void poison_ghosts(ScalarBlock& block, float value) {
+  const auto e = block.extent();
+  for (std::int64_t k = 0; k < e[2]; ++k)
+    for (std::int64_t j = 0; j < e[1]; ++j)
+      for (std::int64_t i = 0; i < e[0]; ++i) {
+        const std::array<std::int64_t, 3> c{block.box.lo[0] + i - block.ghost(0), block.box.lo[1] + j - block.ghost(1),
+                                            block.box.lo[2] + k - block.ghost(2)};
+        if (!block.box.contains(c)) block.at(c) = value;
+      }
 }
 
 std::vector<ScalarBlock> make_blocks(const GlobalField& field, const std::vector<CellBox>& boxes) {
   HaloExchange halo(boxes, field.box, field.dim, MPI_COMM_NULL);
   std::vector<ScalarBlock> blocks;
-  for (const CellBox& b : boxes) {
-    blocks.emplace_back(b, field.dim);
-    BlockView v = blocks.back().active();
-    for (std::int64_t k = 0; k < b.n[2]; ++k)
-      for (std::int64_t j = 0; j < b.n[1]; ++j)
-        for (std::int64_t i = 0; i < b.n[0]; ++i) v.at(i, j, k) = field.at(b.lo[0] + i, b.lo[1] + j, b.lo[2] + k);
-  }
+  for (const CellBox& b : boxes) blocks.push_back(block_of(field, b));
   std::vector<ScalarBlock*> ptrs;
   for (ScalarBlock& b : blocks) ptrs.push_back(&b);
   halo.fill(ptrs);
   return blocks;
 }
 
-Rgb8Frame composite(const std::vector<proto::Tile>& tiles, std::uint32_t width, std::uint32_t height,
+Rgb8Image composite(const std::vector<proto::Tile>& tiles, std::uint32_t width, std::uint32_t height,
                     const std::array<float, 3>& background) {
   std::vector<const proto::Tile*> sorted;
   for (const proto::Tile& t : tiles) sorted.push_back(&t);
@@ -90,18 +81,18 @@ std::string ImageDiff::summary() const {
   return buf;
 }
 
-ImageDiff compare(const Rgb8Frame& a, const Rgb8Frame& b) {
+ImageDiff compare(const Rgb8Image& a, const Rgb8Image& b) {
   ImageDiff d;
-  if (a.width != b.width || a.height != b.height || a.rgb.size() != b.rgb.size()) {
+  if (a.width != b.width || a.height != b.height || a.pixels.size() != b.pixels.size()) {
     ADD_FAILURE() << "frames differ in size: " << a.width << "x" << a.height << " vs " << b.width << "x" << b.height;
     d.max_lsb = 255;
     return d;
   }
   double sq = 0;
-  for (std::size_t p = 0; p < a.rgb.size() / 3; ++p) {
+  for (std::size_t p = 0; p < a.pixels.size() / 3; ++p) {
     int worst = 0;
     for (int c = 0; c < 3; ++c) {
-      const int e = std::abs(int(a.rgb[3 * p + c]) - int(b.rgb[3 * p + c]));
+      const int e = std::abs(int(a.pixels[3 * p + c]) - int(b.pixels[3 * p + c]));
       worst = std::max(worst, e);
       sq += double(e) * e;
     }
@@ -109,8 +100,16 @@ ImageDiff compare(const Rgb8Frame& a, const Rgb8Frame& b) {
     d.pixels_differing += worst > 0;
     d.pixels_over_1 += worst > 1;
   }
-  d.rmse_lsb = a.rgb.empty() ? 0.0 : std::sqrt(sq / double(a.rgb.size()));
+  d.rmse_lsb = a.pixels.empty() ? 0.0 : std::sqrt(sq / double(a.pixels.size()));
   return d;
+}
+
+void save_artifact(const Rgb8Image& frame, const std::string& name) {
+  const std::filesystem::path dir = std::filesystem::path(HELIO_BINARY_DIR) / "test-artifacts";
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  const PngWriteResult r = write_png((dir / (name + ".png")).string(), frame);
+  EXPECT_TRUE(r.ok()) << r.error;
 }
 
 }  // namespace helio::test

@@ -11,6 +11,7 @@
 #include "compositor/finalize.hpp"
 #include "proto/tile.hpp"
 #include "sim_side/block.hpp"
+#include "sim_side/decomposition.hpp"
 
 namespace helio::test {
 
@@ -27,16 +28,21 @@ struct GlobalField {
 // Samples f at every cell centre (i + 0.5, j + 0.5, k + 0.5) in code coordinates.
 GlobalField make_field(const CellBox& box, int dim, const std::function<double(double, double, double)>& f);
 
-// Splits along each axis at the given global cut indices (uneven splits allowed).
-std::vector<CellBox> split_at(const CellBox& global, const std::array<std::vector<std::int64_t>, 3>& cuts);
-// Splits each axis into parts[a] nearly equal pieces (sizes differ by at most one cell).
-std::vector<CellBox> split_even(const CellBox& global, const std::array<int, 3>& parts);
+// Splits come from sim_side/decomposition.hpp (split_at, split_even).
+using helio::split_at;
+using helio::split_even;
+
+// One ScalarBlock on `box` holding the field's active cells; ghosts left at zero.
+ScalarBlock block_of(const GlobalField& field, const CellBox& box);
+
+// Sets every ghost cell of `block` to `value`, so a test sees which ones a fill reached.
+void poison_ghosts(ScalarBlock& block, float value);
 
 // One ScalarBlock per box holding the field, ghosts filled by HaloExchange (no MPI).
 std::vector<ScalarBlock> make_blocks(const GlobalField& field, const std::vector<CellBox>& boxes);
 
 // Composites tiles as the daemon does; a tile that fails to decode fails the test (ADD_FAILURE).
-Rgb8Frame composite(const std::vector<proto::Tile>& tiles, std::uint32_t width, std::uint32_t height,
+Rgb8Image composite(const std::vector<proto::Tile>& tiles, std::uint32_t width, std::uint32_t height,
                     const std::array<float, 3>& background);
 
 struct ImageDiff {
@@ -46,6 +52,9 @@ struct ImageDiff {
   double rmse_lsb = 0;
   std::string summary() const;
 };
-ImageDiff compare(const Rgb8Frame& a, const Rgb8Frame& b);
+ImageDiff compare(const Rgb8Image& a, const Rgb8Image& b);
+
+// Writes a frame as PNG to HELIO_BINARY_DIR/test-artifacts/<name>.png for a person to look at.
+void save_artifact(const Rgb8Image& frame, const std::string& name);
 
 }  // namespace helio::test
