@@ -2,11 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstring>
 #include <limits>
 #include <stdexcept>
 
-#include "proto/pixel_codec.hpp"
+#include "sim_side/tile_builder.hpp"
 
 namespace helio {
 namespace {
@@ -70,33 +69,6 @@ proto::PixelBox footprint(const Camera& cam, const Box& b, int margin) {
   if (ix1 <= ix0 || iy1 <= iy0) return {};
   return {static_cast<std::uint32_t>(ix0), static_cast<std::uint32_t>(iy0), static_cast<std::uint32_t>(ix1 - ix0),
           static_cast<std::uint32_t>(iy1 - iy0)};
-}
-
-// The bounding box of the pixels with any channel non-zero, and their pixels quantized.
-// (The slice renderer has the same step in sim_side/tile_builder; kept private here until the
-// two are unified.)
-void fill_tight_pixels(const std::vector<float>& rgba, const proto::PixelBox& fp, proto::Tile& tile) {
-  std::uint32_t x0 = fp.width, y0 = fp.height, x1 = 0, y1 = 0;
-  for (std::uint32_t y = 0; y < fp.height; ++y)
-    for (std::uint32_t x = 0; x < fp.width; ++x) {
-      const float* p = rgba.data() + 4 * (std::size_t{y} * fp.width + x);
-      if (p[0] != 0.0f || p[1] != 0.0f || p[2] != 0.0f || p[3] != 0.0f) {
-        x0 = std::min(x0, x);
-        x1 = std::max(x1, x + 1);
-        y0 = std::min(y0, y);
-        y1 = std::max(y1, y + 1);
-      }
-    }
-  if (x1 <= x0) return;  // all transparent: header-only tile
-  tile.box = {fp.x0 + x0, fp.y0 + y0, x1 - x0, y1 - y0};
-  const std::size_t bpp = proto::bytes_per_pixel(tile.encoding);
-  tile.pixels.resize(tile.box.area() * bpp);
-  std::vector<std::uint8_t> row;
-  for (std::uint32_t y = y0; y < y1; ++y) {
-    const float* src = rgba.data() + 4 * (std::size_t{y} * fp.width + x0);
-    proto::encode_pixels(src, x1 - x0, tile.encoding, row);
-    std::memcpy(tile.pixels.data() + std::size_t{y - y0} * (x1 - x0) * bpp, row.data(), row.size());
-  }
 }
 
 void put3(cl_float* dst, const Vec3& v) {
@@ -265,8 +237,7 @@ VolumeFrame VolumeRenderer::render(const VolumeView& view, const MetricGeometry&
   cl::Buffer& lut_buf = buffer(lut_, lut.size() * sizeof(Rgba), CL_MEM_READ_ONLY);
   rt_->queue.enqueueWriteBuffer(lut_buf, CL_TRUE, 0, lut.size() * sizeof(Rgba), lut.data());
 
-  const proto::PixelEncoding encoding =
-      wire == WireFormat::rgba16f ? proto::PixelEncoding::rgba16f : proto::PixelEncoding::rgba8;
+  const proto::PixelEncoding encoding = wire_encoding(wire);
   std::vector<float> pixels;
   for (std::size_t bi = 0; bi < blocks.size(); ++bi) {
     const ScalarBlock& block = *blocks[bi];
@@ -342,8 +313,9 @@ VolumeFrame VolumeRenderer::render(const VolumeView& view, const MetricGeometry&
     rt_->queue.enqueueNDRangeKernel(march_, cl::NullRange, cl::NDRange(gw, gh), cl::NDRange(8, 8));
     pixels.resize(static_cast<std::size_t>(fp.area()) * 4);
     rt_->queue.enqueueReadBuffer(out_buf, CL_TRUE, 0, out_bytes, pixels.data());
-    fill_tight_pixels(pixels, fp, tile);
-    frame.tiles.push_back(std::move(tile));
+    proto::Tile built = build_tile(pixels, fp, tile.canvas_width, tile.canvas_height, encoding);
+    built.order_position = tile.order_position;
+    frame.tiles.push_back(std::move(built));
   }
   return frame;
 }

@@ -144,7 +144,7 @@ TEST(VolumeEdgeCases, OneSampleAndStepsLargerThanTheBox) {
   sc.ramp = {{0.0, 0.01}, {1.0, 0.03}};
   sc.samples = 1;  // ds = region diagonal: at most two samples per ray
   auto drawn = [](const KernelImage& k) {
-    for (std::uint8_t c : k.frame.rgb)
+    for (std::uint8_t c : k.frame.pixels)
       if (c != 0) return true;
     return false;
   };

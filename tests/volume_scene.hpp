@@ -105,7 +105,7 @@ inline GlobalField fourier_field(std::int64_t n) {
 }
 
 struct KernelImage {
-  Rgb8Frame frame;
+  Rgb8Image frame;
   std::vector<proto::Tile> tiles;
   std::int64_t non_finite_cells = 0;
   std::string error;
@@ -114,9 +114,9 @@ struct KernelImage {
 inline std::vector<std::uint32_t> visibility(const VolumeScene& sc, const std::vector<CellBox>& boxes,
                                              const Camera& cam) {
   const MetricGeometry g = sc.grid();
-  std::vector<Box3> world;
+  std::vector<Box> world;
   for (const CellBox& b : boxes) {
-    Box3 w;
+    Box w;
     for (int a = 0; a < 3; ++a) {
       w.lo[a] = physical_from_code(g, a, static_cast<double>(b.lo[a]));
       w.hi[a] = physical_from_code(g, a, static_cast<double>(b.lo[a] + b.n[a]));
@@ -204,17 +204,17 @@ struct RefDiff {
   }
 };
 
-inline RefDiff compare_to_reference(const Rgb8Frame& k, const reference::VolumeRefImage& r) {
+inline RefDiff compare_to_reference(const Rgb8Image& k, const reference::VolumeRefImage& r) {
   RefDiff d;
-  EXPECT_EQ(k.width, static_cast<std::uint32_t>(r.width));
-  EXPECT_EQ(k.height, static_cast<std::uint32_t>(r.height));
-  if (k.rgb.size() != r.rgb8.size()) {
+  EXPECT_EQ(k.width, r.width);
+  EXPECT_EQ(k.height, r.height);
+  if (k.pixels.size() != r.rgb8.size()) {
     d.max_lsb = 255;
     return d;
   }
   for (std::size_t p = 0; p < r.ambiguous.size(); ++p) {
     int worst = 0;
-    for (int c = 0; c < 3; ++c) worst = std::max(worst, std::abs(int(k.rgb[3 * p + c]) - int(r.rgb8[3 * p + c])));
+    for (int c = 0; c < 3; ++c) worst = std::max(worst, std::abs(int(k.pixels[3 * p + c]) - int(r.rgb8[3 * p + c])));
     if (r.ambiguous[p]) {
       ++d.flagged;
       d.max_lsb_flagged = std::max(d.max_lsb_flagged, worst);
