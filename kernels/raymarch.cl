@@ -311,7 +311,9 @@ __kernel void raymarch(MarchParams p, Normalization norm, __global const float* 
           float w = (1.0f - A) * s.w;
           C += w * s.xyz;
           A += w;
-          if (A >= p.early_term) {
+          // Only a visible sample can end the ray: with early_term_alpha = 0 a transparent
+          // one must not, or skipping it would change the result.
+          if (w > 0.0f && A >= p.early_term) {
             alive = 0;
             break;
           }

@@ -208,6 +208,20 @@ TEST(VolumeEdgeCases, EmptySpaceSkippingIsBitwiseIdentical) {
     cases.push_back(c);
   }
   {
+    // early_term_alpha = 0 ends a ray at its first visible sample, whether or not the
+    // transparent ones before it were skipped. Rays along +x cross the empty cells 0..8 (the
+    // skipped brick 0) and meet the value 1 from cell 9 on; were a transparent sample to end
+    // the ray, these pixels would be empty without skipping and drawn with it.
+    Case c{"step at a brick face, early_term_alpha 0", blobs_scene(), {{{20}, {}, {}}}};
+    c.sc.field = make_field(CellBox{{0, 0, 0}, {40, 40, 40}}, 3,
+                            [](double x, double, double) { return x > 9.0 ? 1.0 : 0.0; });
+    c.sc.ramp = {{0.0, 0.0}, {0.02, 0.0}, {1.0, 0.05}};
+    c.sc.early_term_alpha = 0.0;
+    c.sc.step_size = 0.04;  // 0.8 cells: the first sample past cell 8 can land beyond 8.5
+    c.sc.camera.position = std::array<double, 3>{-6.0, 0.1, 0.05};
+    cases.push_back(c);
+  }
+  {
     // Alpha only in a band of the range: bricks entirely below or above it are skipped.
     Case c{"fourier band, log, 3 blocks", {}, {{{}, {}, {9, 27}}}};
     c.sc.field = fourier_field(40);

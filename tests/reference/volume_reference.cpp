@@ -169,7 +169,7 @@ struct Renderer {
         C[1] += w * c.g;
         C[2] += w * c.b;
         A += w;
-        if (A >= sc.early_term_alpha) {
+        if (w > 0.0 && A >= sc.early_term_alpha) {
           terminated = true;
           if (A - sc.early_term_alpha < 1e-5) flags |= kEarlyTermTie;
           break;

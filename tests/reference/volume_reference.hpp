@@ -7,7 +7,7 @@
 // the spine. The rules it implements are the renderer's contract (volume_renderer.hpp):
 // lattice t_k = k ds on [t_enter, t_exit) with t >= 0, ds = step_size or region diagonal /
 // samples, opacity relative to ds0 = domain diagonal / 400, front-to-back "over", early
-// termination once alpha >= early_term_alpha, non-finite corners make a sample transparent,
+// termination once alpha >= early_term_alpha (checked after visible samples only), non-finite corners make a sample transparent,
 // the nearest spine hit ends the ray with the opaque spine colour.
 #include <array>
 #include <cstdint>
