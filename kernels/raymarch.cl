@@ -33,7 +33,7 @@ typedef struct {
   int fx0, fy0, fw, fh;  // footprint: first pixel and size
   int block_lo[3], block_n[3];  // the block's active cells (global index, count)
   int brick_n[3];     // bricks per axis
-  int brick_size;     // cells per brick edge
+  int brick_shift;    // cells per brick edge = 1 << brick_shift
   int perspective, spine_on, skip_empty;
 } MarchParams;
 
@@ -276,6 +276,8 @@ __kernel void raymarch(MarchParams p, Normalization norm, __global const float* 
     int3 nbr = (int3)(p.brick_n[0], p.brick_n[1], p.brick_n[2]);
     float t_stop = fmin(b1, t_spine);
     float ds = p.ds;
+    float inv_dc[3];
+    for (int a = 0; a < 3; ++a) inv_dc[a] = 1.0f / dc[a];
     int k = first_sample(b0, ds);
     float t = (float)k * ds;
     int alive = 1;
@@ -286,13 +288,17 @@ __kernel void raymarch(MarchParams p, Normalization norm, __global const float* 
       float seg_end = t_stop;
       if (p.skip_empty) {
         float3 x = (float3)(oc[0] + t * dc[0], oc[1] + t * dc[1], oc[2] + t * dc[2]);
-        int3 bi = clamp(convert_int3(floor(x - convert_float3(blo))) / p.brick_size, (int3)(0), nbr - 1);
+        // (An arithmetic shift floors, so a point a rounding error below the block lands on
+        // brick -1 and is clamped to 0.)
+        int3 bi = clamp(convert_int3(floor(x - convert_float3(blo))) >> p.brick_shift, (int3)(0), nbr - 1);
         int bia[3] = {bi.x, bi.y, bi.z};
         float t_exit = INFINITY;
         for (int a = 0; a < 3; ++a) {
           if (dc[a] == 0.0f) continue;
-          int face = dc[a] > 0.0f ? min((bia[a] + 1) * p.brick_size, p.block_n[a]) : bia[a] * p.brick_size;
-          t_exit = fmin(t_exit, ((float)(p.block_lo[a] + face) - oc[a]) / dc[a]);
+          int face = dc[a] > 0.0f ? min((bia[a] + 1) << p.brick_shift, p.block_n[a]) : bia[a] << p.brick_shift;
+          // Rounding here only moves the jump by an ulp: the samples skipped stay inside the
+          // brick's one-cell footprint margin, so a reciprocal is as good as a division.
+          t_exit = fmin(t_exit, ((float)(p.block_lo[a] + face) - oc[a]) * inv_dc[a]);
         }
         if (bricks[bi.x + nbr.x * (bi.y + nbr.y * bi.z)]) {
           // Nothing visible in this brick: resume at the first lattice sample past its exit.

@@ -27,7 +27,7 @@ struct MarchParams {
   cl_int fx0, fy0, fw, fh;
   cl_int block_lo[3], block_n[3];
   cl_int brick_n[3];
-  cl_int brick_size;
+  cl_int brick_shift;
   cl_int perspective, spine_on, skip_empty;
 };
 static_assert(sizeof(MarchParams) == 64 * 4, "MarchParams must match kernels/raymarch.cl");
@@ -37,7 +37,8 @@ struct ClNormalization {
   cl_int log_scale, n_lut;
 };
 
-constexpr int kBrick = 8;  // cells per brick edge
+constexpr int kBrickShift = 3;
+constexpr int kBrick = 1 << kBrickShift;  // cells per brick edge
 // Lattice indices are carried as float in the kernel: keep them exact.
 constexpr double kMaxLatticeIndex = 16777216.0;  // 2^24
 
@@ -230,7 +231,7 @@ VolumeFrame VolumeRenderer::render(const VolumeView& view, const MetricGeometry&
   p.skip_empty = view.skip_empty ? 1 : 0;
   p.width = cam.width;
   p.height = cam.height;
-  p.brick_size = kBrick;
+  p.brick_shift = kBrickShift;
 
   const ClNormalization norm{static_cast<cl_float>(normalization.offset), static_cast<cl_float>(normalization.scale),
                              normalization.log ? 1 : 0, static_cast<cl_int>(lut.size())};
