@@ -11,10 +11,12 @@ namespace helio::proto {
 
 struct Rgba {
   float r = 0, g = 0, b = 0, a = 1;  // straight (not premultiplied), each in [0, 1]
+  bool operator==(const Rgba&) const = default;
 };
 
 struct Point {
   float x = 0, y = 0;
+  bool operator==(const Point&) const = default;
 };
 
 // Where a text's reference point sits on its (unrotated) ink box.
@@ -28,11 +30,13 @@ struct Polyline {
   float width = 1;
   Rgba color;
   bool closed = false;
+  bool operator==(const Polyline&) const = default;
 };
 
 struct FilledRect {
   float x0 = 0, y0 = 0, x1 = 0, y1 = 0;
   Rgba color;
+  bool operator==(const FilledRect&) const = default;
 };
 
 // A rectangle filled with evenly spaced colours: colors.front() at the bottom (vertical)
@@ -41,6 +45,7 @@ struct Gradient {
   float x0 = 0, y0 = 0, x1 = 0, y1 = 0;
   bool vertical = true;
   std::vector<Rgba> colors;
+  bool operator==(const Gradient&) const = default;
 };
 
 // UTF-8 text at (x, y) with `size_px` as the font's pixel size (em height), rotated
@@ -52,12 +57,14 @@ struct Text {
   float angle_deg = 0;
   Anchor anchor = Anchor::top_left;
   Rgba color;
+  bool operator==(const Text&) const = default;
 };
 
 using Primitive = std::variant<Polyline, FilledRect, Gradient, Text>;
 
 struct DisplayList {
   std::vector<Primitive> items;  // drawn in order, later items on top
+  bool operator==(const DisplayList&) const = default;
 };
 
 }  // namespace helio::proto

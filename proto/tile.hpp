@@ -47,6 +47,7 @@ struct Tile {
   PixelBox box;                                        // empty: header-only tile
   PixelEncoding encoding = PixelEncoding::rgba8;
   std::vector<std::uint8_t> pixels;  // box.area() * bytes_per_pixel(encoding), row-major
+  bool operator==(const Tile&) const = default;
 };
 
 enum class TileErrorKind : std::uint8_t {
