@@ -1,0 +1,20 @@
+#pragma once
+// The content rules of the wire messages (internal to proto), shared by the encoders (which
+// refuse to send what a decoder would reject) and the decoders (which run them after parsing).
+// Limits on counts are checked here too; the decoder also checks them before allocating.
+#include <optional>
+#include <string_view>
+
+#include "proto/messages.hpp"
+
+namespace helio::proto {
+
+std::optional<DecodeError> check_message(const SessionBegin& msg);
+std::optional<DecodeError> check_message(const Tile& msg);
+std::optional<DecodeError> check_message(const FrameOverlay& msg);
+std::optional<DecodeError> check_message(const SessionEnd& msg);
+
+// Well-formed UTF-8: no overlong forms, no surrogates, nothing above U+10FFFF.
+bool valid_utf8(std::string_view s);
+
+}  // namespace helio::proto
