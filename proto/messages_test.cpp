@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <bit>
 #include <cmath>
 #include <cstring>
@@ -438,7 +439,7 @@ TEST(Messages, RejectsBadStrings) {
   SessionBegin sep = s;
   sep.scenes[1].prefix = "../x_";
   EXPECT_NE(encode(sep, samples::token()).error.find("path separator"), std::string::npos);
-  // The same prefix written over the wire (same length as "Bz_" + 2: re-encode and patch).
+  // The same prefix sent anyway: encode a harmless one, then patch a '/' into the bytes.
   SessionBegin same = s;
   same.scenes[1].prefix = "..ax_";
   Bytes b = encoded(same);
