@@ -1,0 +1,452 @@
+#include "sim_side/renderer.hpp"
+
+#include <unistd.h>
+
+#include <atomic>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <map>
+#include <mutex>
+#include <optional>
+#include <random>
+#include <thread>
+
+#include "proto/routing.hpp"
+#include "sim_side/cadence.hpp"
+#include "sim_side/camera.hpp"
+#include "sim_side/canvas_layout.hpp"
+#include "sim_side/colorbar.hpp"
+#include "sim_side/colormap.hpp"
+#include "sim_side/field_preparation.hpp"
+#include "sim_side/frame_queue.hpp"
+#include "sim_side/halo_exchange.hpp"
+#include "sim_side/metric.hpp"
+#include "sim_side/opencl_runtime.hpp"
+#include "sim_side/region.hpp"
+#include "sim_side/render_mode.hpp"
+#include "sim_side/slice_renderer.hpp"
+#include "sim_side/slice_view.hpp"
+#include "sim_side/time_label.hpp"
+#include "sim_side/transfer_function.hpp"
+#include "sim_side/visibility_order.hpp"
+#include "sim_side/volume_renderer.hpp"
+#include "sim_side/zmq_sink.hpp"
+
+namespace helio {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double ms_since(Clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+}
+
+// A duplicate of the caller's communicator, so heliograph's messages never meet theirs.
+struct CommDup {
+  MPI_Comm comm = MPI_COMM_NULL;
+  explicit CommDup(MPI_Comm c) { MPI_Comm_dup(c, &comm); }
+  ~CommDup() {
+    if (comm != MPI_COMM_NULL) MPI_Comm_free(&comm);
+  }
+  CommDup(const CommDup&) = delete;
+  CommDup& operator=(const CommDup&) = delete;
+};
+
+// Everything about one scene that does not change from frame to frame.
+struct ScenePlan {
+  SceneConfig config;
+  const Colormap* map = nullptr;
+  ValueNormalization norm;
+  std::vector<Rgba> lut;  // slice: opaque; volume: at the reference step (corrected per frame)
+  proto::SceneInfo info;
+};
+
+struct Job {
+  std::uint32_t scene = 0;
+  std::uint64_t cycle = 0;
+  double time = 0;
+  std::vector<ScalarBlock> blocks;
+};
+
+Box world_box(const MetricGeometry& g, const CellBox& c, int dim) {
+  Box b;
+  for (int a = 0; a < 3; ++a) {
+    if (a >= dim) continue;
+    b.lo[a] = physical_from_code(g, a, static_cast<double>(c.lo[a]));
+    b.hi[a] = physical_from_code(g, a, static_cast<double>(c.lo[a] + c.n[a]));
+  }
+  return b;
+}
+
+}  // namespace
+
+struct Renderer::Impl {
+  Config config;
+  RendererOptions options;
+  CommDup comm;
+  int rank = 0, size = 1;
+  RenderMode mode = RenderMode::none;
+  MetricGeometry geometry;
+  std::unique_ptr<HaloExchange> halo;
+  CadenceClock clock{Cadence{}};
+  std::vector<ScenePlan> scenes;
+  std::vector<bool> scene_failed;  // scenes skipped for good (warned once)
+  std::unique_ptr<OpenClRuntime> cl;
+  std::unique_ptr<VolumeRenderer> volume;
+  std::shared_ptr<MessageSink> sink;
+  proto::SessionBegin session;
+  bool session_announced = false;
+  CanvasLayout layout;
+  bool active = false;
+  bool finished = false;
+
+  mutable std::mutex stats_mutex;
+  RendererStats stats;
+  std::uint64_t last_cycle = 0, frames_sent = 0;
+
+  FrameQueue<Job> queue;
+  std::thread worker;
+
+  Impl(const Config& c, std::vector<CellBox> boxes, MPI_Comm caller, RendererOptions o)
+      : config(c), options(std::move(o)), comm(caller), queue(options.queue_frames) {
+    MPI_Comm_rank(comm.comm, &rank);
+    MPI_Comm_size(comm.comm, &size);
+    setup(std::move(boxes));
+    if (active) worker = std::thread([this] { run_worker(); });
+  }
+
+  void log(Severity s, const std::string& msg) const {
+    if (options.log) return options.log(s, msg);
+    if (s == Severity::info && rank != 0) return;
+    const char* tag = s == Severity::error ? "error: " : s == Severity::warning ? "warning: " : "";
+    std::fprintf(stderr, "heliograph: %s%s\n", tag, msg.c_str());
+  }
+
+  void setup(std::vector<CellBox> boxes) {
+    const RenderConfig& r = config.render;
+    if (!r.enable) return;
+    const ModeChoice choice = choose_render_mode(config.simulation.grid);
+    mode = choice.mode;
+    if (mode == RenderMode::none) {
+      log(Severity::info, "rendering is off for this grid: " + choice.reason);
+      return;
+    }
+    std::string warning;
+    const Cadence cadence = resolve_cadence(config, &warning);
+    if (!warning.empty()) log(Severity::warning, warning);
+    if (!cadence.active()) return;
+    clock = CadenceClock(cadence);
+    const MetricBuild mb = make_metric_geometry(config.simulation.grid);
+    if (mb.error) {
+      log(Severity::error, mb.error->key + ": " + mb.error->message);
+      return;
+    }
+    geometry = mb.geometry;
+    const int dim = geometry.dim;
+    halo = std::make_unique<HaloExchange>(std::move(boxes), global_cells(), dim, comm.comm);
+    plan_scenes();
+    if (scenes.empty()) {
+      log(Severity::warning, "render.enable is true but no scene can be rendered");
+      return;
+    }
+    if (!open_device()) return;
+    if (!build_session()) return;
+    sink = options.sink;
+    if (!sink) {
+      const char* env = std::getenv("HELIO_COMPOSITOR");
+      const std::string endpoint = env && *env ? env : r.compositor.endpoint;
+      sink = std::make_shared<ZmqSink>(contact_path_for(endpoint),
+                                       endpoint.rfind("tcp://", 0) == 0 || endpoint.rfind("ipc://", 0) == 0 ? endpoint : "",
+                                       [this](const std::string& m) { log(Severity::warning, m); });
+    }
+    active = true;
+  }
+
+  CellBox global_cells() const {
+    CellBox g;
+    for (int a = 0; a < config.simulation.grid.dim(); ++a) g.n[a] = config.simulation.grid.resolution[a];
+    return g;
+  }
+
+  void plan_scenes() {
+    const RenderConfig& r = config.render;
+    for (const SceneConfig& s : r.scenes) {
+      if (s.request.quantity == Quantity::FieldLines) {
+        log(Severity::warning, "scene \"" + s.field + "\": field lines are not rendered by this version; scene skipped");
+        continue;
+      }
+      ScenePlan p;
+      p.config = s;
+      p.map = find_colormap(s.colormap);
+      if (!p.map) {
+        log(Severity::warning, "scene \"" + s.field + "\": unknown colormap " + s.colormap + "; scene skipped");
+        continue;
+      }
+      p.norm = make_normalization(s.min, s.max, s.log);
+      p.lut = mode == RenderMode::volume ? build_lut(*p.map, s.alpha, r.n_lut) : build_slice_lut(*p.map, r.n_lut);
+      p.info.prefix = s.prefix;
+      p.info.label = s.label;
+      p.info.field = s.field;
+      p.info.min = s.min;
+      p.info.max = s.max;
+      p.info.log = s.log;
+      p.info.colormap = s.colormap;
+      for (const Rgba& e : p.lut) p.info.lut.push_back({e.r, e.g, e.b});
+      scenes.push_back(std::move(p));
+    }
+    scene_failed.assign(scenes.size(), false);
+  }
+
+  bool open_device() {
+    MPI_Comm node;
+    MPI_Comm_split_type(comm.comm, MPI_COMM_TYPE_SHARED, rank, MPI_INFO_NULL, &node);
+    int node_rank = 0;
+    MPI_Comm_rank(node, &node_rank);
+    MPI_Comm_free(&node);
+    std::string err;
+    try {
+      cl = open_opencl(config.render.device, node_rank);
+      if (mode == RenderMode::volume) volume = std::make_unique<VolumeRenderer>(*cl);
+    } catch (const std::exception& e) {
+      err = e.what();
+    }
+    const bool ok = halo->all(err.empty());
+    if (!err.empty()) log(Severity::error, "rendering disabled: " + err);
+    else if (!ok) log(Severity::error, "rendering disabled: another rank could not open its OpenCL device");
+    else log(Severity::info, "OpenCL device: " + cl->description);
+    return ok;
+  }
+
+  bool build_session() {
+    const RenderConfig& r = config.render;
+    const bool dome = r.dome.enable || r.camera.mode == CameraMode::dome;
+    CanvasOptions co;
+    co.colorbar = r.colorbar;
+    co.colorbar_outside = r.colorbar_outside && !dome;  // a dome master stays width x height
+    co.background = r.background;
+    layout = layout_canvas(r.width, r.height, co);
+    std::uint64_t id = 0;
+    if (rank == 0) id = std::random_device{}() * 0x100000001ull ^ static_cast<std::uint64_t>(::getpid());
+    MPI_Bcast(&id, 1, MPI_UINT64_T, 0, comm.comm);
+    session.session_id = id;
+    session.simulation_name = config.simulation.name;
+    session.output_folder = options.output_folder.empty() ? std::filesystem::current_path().string() : options.output_folder;
+    session.sim_ranks = static_cast<std::uint32_t>(halo->boxes().size());
+    session.composite_mode = proto::CompositeMode::ordered;
+    session.wire_encoding = r.wire == WireFormat::rgba16f ? proto::PixelEncoding::rgba16f : proto::PixelEncoding::rgba8;
+    session.region_width = static_cast<std::uint32_t>(r.width);
+    session.region_height = static_cast<std::uint32_t>(r.height);
+    session.canvas_width = static_cast<std::uint32_t>(layout.width);
+    session.canvas_height = static_cast<std::uint32_t>(layout.height);
+    session.region_x = static_cast<std::uint32_t>(layout.region.x);
+    session.region_y = static_cast<std::uint32_t>(layout.region.y);
+    session.background = {static_cast<float>(r.background[0]), static_cast<float>(r.background[1]),
+                          static_cast<float>(r.background[2])};
+    session.frame_timeout_s = r.compositor.frame_timeout;
+    for (const ScenePlan& p : scenes) session.scenes.push_back(p.info);
+    return true;
+  }
+
+  // --- the time-step side ---------------------------------------------------------------
+
+  void render(std::uint64_t step, double time, FieldSource& source) {
+    if (!active || finished) return;
+    const auto t0 = Clock::now();
+    for (std::uint32_t s = 0; s < scenes.size(); ++s) {
+      if (scene_failed[s]) continue;
+      Job job;
+      job.scene = s;
+      job.cycle = step;
+      job.time = time;
+      std::string err;
+      if (!prepare_scalar(scenes[s].config.request, source, *halo, geometry.dim, job.blocks, &err)) {
+        scene_failed[s] = true;
+        log(Severity::warning, "scene \"" + scenes[s].config.field + "\" skipped: " + err);
+        continue;
+      }
+      if (!queue.push(std::move(job))) {
+        std::lock_guard lock(stats_mutex);
+        ++stats.frames_dropped;
+      }
+    }
+    std::lock_guard lock(stats_mutex);
+    stats.blocked_ms.push_back(ms_since(t0));
+  }
+
+  // --- the background side ----------------------------------------------------------------
+
+  void run_worker() {
+    while (auto job = queue.pop()) {
+      try {
+        process(*job);
+      } catch (const std::exception& e) {
+        log(Severity::error, std::string("frame not rendered: ") + e.what());
+        std::lock_guard lock(stats_mutex);
+        ++stats.frames_dropped;
+      }
+      queue.done();
+    }
+  }
+
+  std::vector<std::uint32_t> order_positions(const Camera* cam) const {
+    const auto& boxes = halo->boxes();
+    std::vector<std::uint32_t> all(boxes.size());
+    for (std::uint32_t i = 0; i < all.size(); ++i) all[i] = i;  // 2D tiles are disjoint: any order
+    if (cam) {
+      std::vector<Box> world;
+      for (const CellBox& c : boxes) world.push_back(world_box(geometry, c, geometry.dim));
+      const Eye eye = cam->mode == CameraMode::perspective ? Eye::perspective(cam->eye) : Eye::orthographic(cam->forward);
+      VisibilityOrder vo = visibility_order(world, eye);
+      if (!vo.error.empty()) throw std::runtime_error("visibility order: " + vo.error);
+      all = std::move(vo.position);
+    }
+    std::vector<std::uint32_t> mine;
+    for (int idx : halo->local_indices()) mine.push_back(all[static_cast<std::size_t>(idx)]);
+    return mine;
+  }
+
+  void process(Job& job) {
+    const auto t0 = Clock::now();
+    const RenderConfig& r = config.render;
+    const ScenePlan& plan = scenes[job.scene];
+    std::vector<const ScalarBlock*> blocks;
+    for (const ScalarBlock& b : job.blocks) blocks.push_back(&b);
+    std::vector<proto::Tile> tiles;
+    std::uint64_t non_finite = 0;
+    if (mode == RenderMode::volume) {
+      const Box domain = domain_box(geometry);
+      const RegionResult region = resolve_region(r.extent, domain, 3);
+      if (region.error) throw std::runtime_error(region.error->key + ": " + region.error->message);
+      const PanResult pan = moving_view_offset(r.moving_view, 3, job.time);
+      if (pan.error) throw std::runtime_error(pan.error->key + ": " + pan.error->message);
+      const CameraBuild cam = make_camera(r.camera, region.box, r.width, r.height, pan.offset);
+      if (cam.error) throw std::runtime_error(cam.error->key + ": " + cam.error->message);
+      const VolumeView view = make_volume_view(r, cam.camera, box_shifted(region.box, pan.offset), domain);
+      const auto order = order_positions(&cam.camera);
+      VolumeFrame f = volume->render(view, geometry, blocks, plan.lut, plan.norm, r.wire, order);
+      if (!f.ok()) throw std::runtime_error(f.error);
+      tiles = std::move(f.tiles);
+      non_finite = static_cast<std::uint64_t>(f.non_finite_cells);
+    } else {
+      const SliceViewResult v = resolve_slice_view(r, geometry, job.time);
+      if (v.error) throw std::runtime_error(v.error->key + ": " + v.error->message);
+      const auto order = order_positions(nullptr);
+      SliceRenderResult f = render_slice(*cl, v.view, geometry, blocks, plan.lut, plan.norm, r.wire, order);
+      tiles = std::move(f.tiles);
+      non_finite = f.non_finite;
+    }
+    send(job, tiles);
+    std::lock_guard lock(stats_mutex);
+    ++stats.frames_rendered;
+    stats.non_finite += non_finite;
+    stats.render_ms.push_back(ms_since(t0));
+    last_cycle = job.cycle;
+  }
+
+  void send(const Job& job, std::vector<proto::Tile>& tiles) {
+    bool reconnected = false;
+    if (!sink->ready(&reconnected)) {
+      std::lock_guard lock(stats_mutex);
+      ++stats.frames_dropped;
+      return;
+    }
+    const int k = sink->compositor_ranks();
+    std::uint64_t refused = 0;
+    if (rank == 0 && (reconnected || !session_announced)) {
+      const proto::EncodeResult e = proto::encode(session, sink->token());
+      if (!e.ok()) throw std::runtime_error("session message: " + e.error);
+      for (int c = 0; c < k; ++c) refused += !sink->send(c, e.bytes);
+      session_announced = true;
+    }
+    const auto& local = halo->local_indices();
+    for (std::size_t i = 0; i < tiles.size(); ++i) {
+      proto::Tile& t = tiles[i];
+      t.session_id = session.session_id;
+      t.cycle = job.cycle;
+      t.scene_index = job.scene;
+      t.sim_time = job.time;
+      t.sim_rank = static_cast<std::uint32_t>(local[i]);
+      const proto::EncodeResult e = proto::encode(t, sink->token());
+      if (!e.ok()) throw std::runtime_error("tile message: " + e.error);
+      const auto dest = proto::compositor_rank_for(t.order_position, session.sim_ranks, static_cast<std::uint32_t>(k));
+      refused += !sink->send(static_cast<int>(dest), e.bytes);
+    }
+    if (rank == 0) {
+      proto::FrameOverlay o;
+      o.session_id = session.session_id;
+      o.cycle = job.cycle;
+      o.scene_index = job.scene;
+      o.sim_time = job.time;
+      o.expected_tiles = session.sim_ranks;
+      o.overlay = overlay(job);
+      const proto::EncodeResult e = proto::encode(o, sink->token());
+      if (!e.ok()) throw std::runtime_error("overlay message: " + e.error);
+      refused += !sink->send(0, e.bytes);
+    }
+    std::lock_guard lock(stats_mutex);
+    stats.messages_dropped += refused;
+    if (refused) ++stats.frames_dropped;
+    else ++frames_sent;
+  }
+
+  proto::DisplayList overlay(const Job& job) const {
+    const RenderConfig& r = config.render;
+    const ScenePlan& plan = scenes[job.scene];
+    proto::DisplayList list;
+    if (layout.colorbar) {
+      ColorbarSpec spec;
+      for (const Rgba& e : plan.lut) spec.lut.push_back({e.r, e.g, e.b, 1.0f});
+      spec.min = plan.config.min;
+      spec.max = plan.config.max;
+      spec.log = plan.config.log;
+      spec.ticks = plan.config.colorbar_ticks;
+      spec.label = plan.config.label;
+      if (const std::string w = append_colorbar(list, layout, spec); !w.empty()) log(Severity::warning, w);
+    }
+    if (r.time_label) append_time_label(list, layout, job.time);
+    return list;
+  }
+
+  void finish() {
+    if (finished) return;
+    finished = true;
+    if (!active) return;
+    queue.close();
+    if (worker.joinable()) worker.join();
+    if (rank == 0 && sink && session_announced) {
+      proto::SessionEnd end;
+      end.session_id = session.session_id;
+      end.last_cycle = last_cycle;
+      end.frames_sent = frames_sent;
+      end.frames_dropped = stats.frames_dropped;
+      const proto::EncodeResult e = proto::encode(end, sink->token());
+      if (e.ok())
+        for (int c = 0; c < sink->compositor_ranks(); ++c) sink->send(c, e.bytes);
+    }
+    if (stats.frames_dropped) log(Severity::warning, std::to_string(stats.frames_dropped) + " frame(s) dropped on this rank");
+  }
+};
+
+Renderer::Renderer(const Config& config, std::vector<CellBox> local_boxes, MPI_Comm comm, RendererOptions options)
+    : impl_(std::make_unique<Impl>(config, std::move(local_boxes), comm, std::move(options))) {}
+
+Renderer::~Renderer() {
+  if (impl_) impl_->finish();
+}
+
+bool Renderer::active() const { return impl_->active; }
+
+bool Renderer::due(std::uint64_t step, double time) { return impl_->active && impl_->clock.due(step, time); }
+
+void Renderer::render(std::uint64_t step, double time, FieldSource& source) { impl_->render(step, time, source); }
+
+void Renderer::finish() { impl_->finish(); }
+
+RendererStats Renderer::stats() const {
+  std::lock_guard lock(impl_->stats_mutex);
+  RendererStats s = impl_->stats;
+  s.frames_dropped += impl_->queue.dropped();
+  return s;
+}
+
+}  // namespace helio

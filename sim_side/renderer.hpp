@@ -1,0 +1,70 @@
+#pragma once
+// The simulation-facing renderer. A simulation constructs one per run, asks `due` every step
+// and, when it is, calls `render` with its FieldSource:
+//
+//   helio::Renderer r(config, local_boxes, sim_comm);
+//   if (r.due(step, time)) r.render(step, time, source);
+//   r.finish();
+//
+// `render` asks the source only for the fields the scenes need, fills their ghost layer over
+// MPI, hands the blocks to a background thread and returns: the kernels, the read-back, the
+// tile encoding and the sending all happen there, so the time step waits only for the field
+// preparation. Rendering problems are logged and never stop the simulation: a bad scene is
+// skipped, an unreachable compositor makes frames drop (counted), a device error disables
+// the renderer.
+#include <mpi.h>
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "sim_side/block.hpp"
+#include "sim_side/config.hpp"
+#include "sim_side/field_source.hpp"
+#include "sim_side/message_sink.hpp"
+
+namespace helio {
+
+struct RendererOptions {
+  // Where encoded messages go. Null: the external compositor named by [render.compositor]
+  // endpoint / HELIO_COMPOSITOR / ./compositor.contact.
+  std::shared_ptr<MessageSink> sink;
+  // Receives every log line. Null: stderr ("heliograph: warning: ..."); info lines only from
+  // rank 0, warnings and errors from every rank.
+  std::function<void(Severity, const std::string&)> log;
+  std::size_t queue_frames = 2;  // frames waiting for the background thread before drops
+  std::string output_folder;     // where the compositor writes; empty: this process's cwd
+};
+
+struct RendererStats {
+  std::uint64_t frames_rendered = 0;  // scene frames rendered on this rank
+  std::uint64_t frames_dropped = 0;   // dropped from the full queue or not deliverable
+  std::uint64_t messages_dropped = 0; // tile / overlay messages the sink refused
+  std::uint64_t non_finite = 0;       // NaN / Inf samples or cells met (drawn transparent)
+  std::vector<double> render_ms;      // background time per scene frame
+  std::vector<double> blocked_ms;     // time each render() call held the caller
+};
+
+class Renderer {
+ public:
+  // Collective over `comm`. `local_boxes`: this rank's blocks of the global grid (global cell
+  // indices; usually one, several allowed).
+  Renderer(const Config& config, std::vector<CellBox> local_boxes, MPI_Comm comm, RendererOptions options = {});
+  ~Renderer();
+  Renderer(const Renderer&) = delete;
+  Renderer& operator=(const Renderer&) = delete;
+
+  bool active() const;  // false when nothing will ever be drawn (disabled, no scene, no device)
+  bool due(std::uint64_t step, double time);
+  void render(std::uint64_t step, double time, FieldSource& source);  // collective
+  void finish();  // drains the background thread and ends the session; idempotent
+  RendererStats stats() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace helio

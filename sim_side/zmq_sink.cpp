@@ -1,0 +1,82 @@
+#include "sim_side/zmq_sink.hpp"
+
+#include <sys/stat.h>
+
+#include <zmq.hpp>
+
+#include "proto/token.hpp"
+
+namespace helio {
+
+std::string contact_path_for(const std::string& endpoint) {
+  if (endpoint.empty() || endpoint.rfind("tcp://", 0) == 0 || endpoint.rfind("ipc://", 0) == 0)
+    return "compositor.contact";
+  return endpoint;
+}
+
+ZmqSink::ZmqSink(std::string contact_path, std::string expected_endpoint, std::function<void(const std::string&)> log)
+    : contact_path_(std::move(contact_path)),
+      expected_endpoint_(std::move(expected_endpoint)),
+      log_(std::move(log)),
+      context_(std::make_unique<zmq::context_t>(1)) {}
+
+ZmqSink::~ZmqSink() {
+  sockets_.clear();  // linger (set per socket) bounds how long queued frames may still go out
+  context_.reset();
+}
+
+bool ZmqSink::ready(bool* reconnected) {
+  if (reconnected) *reconnected = false;
+  struct stat st {};
+  if (::stat(contact_path_.c_str(), &st) != 0) return !sockets_.empty();  // keep a live connection
+  if (!sockets_.empty() && st.st_mtim.tv_sec == seen_mtime_.tv_sec && st.st_mtim.tv_nsec == seen_mtime_.tv_nsec)
+    return true;
+  const proto::ContactReadResult c = proto::read_contact_file(contact_path_);
+  const auto token = c.ok() ? proto::token_from_hex(c.info.token_hex) : std::nullopt;
+  std::string problem;
+  if (!c.ok()) problem = c.error;
+  else if (!token) problem = contact_path_ + ": token is not 64 hex digits";
+  else if (c.info.endpoints.empty()) problem = contact_path_ + ": no endpoints";
+  else if (!expected_endpoint_.empty() && c.info.endpoints.front() != expected_endpoint_)
+    problem = contact_path_ + ": its first endpoint " + c.info.endpoints.front() +
+              " is not the configured render.compositor.endpoint " + expected_endpoint_;
+  if (!problem.empty()) {
+    if (problem != problem_ && log_) log_(problem);
+    problem_ = problem;
+    return !sockets_.empty();
+  }
+  problem_.clear();
+  seen_mtime_ = st.st_mtim;
+  sockets_.clear();
+  for (const std::string& e : c.info.endpoints) {
+    auto s = std::make_unique<zmq::socket_t>(*context_, zmq::socket_type::push);
+    s->set(zmq::sockopt::linger, 2000);   // finish() may still deliver the last frames
+    s->set(zmq::sockopt::sndhwm, 256);    // bounded memory when the compositor is slow
+    s->set(zmq::sockopt::immediate, 1);   // queue only on live connections: no compositor, no memory
+    try {
+      s->connect(e);
+    } catch (const zmq::error_t& err) {
+      problem_ = contact_path_ + ": cannot connect to " + e + ": " + err.what();
+      if (log_) log_(problem_);
+      sockets_.clear();
+      return false;
+    }
+    sockets_.push_back(std::move(s));
+  }
+  token_ = *token;
+  if (log_) log_("connected to " + std::to_string(sockets_.size()) + " compositor rank(s) from " + contact_path_);
+  if (reconnected) *reconnected = true;
+  return true;
+}
+
+bool ZmqSink::send(int compositor_rank, std::vector<std::uint8_t> message) {
+  if (compositor_rank < 0 || compositor_rank >= static_cast<int>(sockets_.size())) return false;
+  try {
+    const auto sent = sockets_[compositor_rank]->send(zmq::buffer(message), zmq::send_flags::dontwait);
+    return sent.has_value();
+  } catch (const zmq::error_t&) {
+    return false;
+  }
+}
+
+}  // namespace helio

@@ -1,0 +1,52 @@
+#pragma once
+// The external compositor as a MessageSink: one ZeroMQ PUSH socket per compositor rank,
+// found through the compositor's contact file. Sends never block (a full or unconnected
+// socket drops the message), and a contact file that appears late or changes (a restarted
+// compositor, with a new token) is picked up before the next frame.
+#include <ctime>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "proto/contact.hpp"
+#include "sim_side/message_sink.hpp"
+
+namespace zmq {
+class context_t;
+class socket_t;
+}  // namespace zmq
+
+namespace helio {
+
+// Where to find the compositor: `endpoint` is [render.compositor] endpoint or
+// HELIO_COMPOSITOR: a contact file path, or a tcp:// / ipc:// endpoint (then the token comes
+// from ./compositor.contact). Empty: ./compositor.contact.
+std::string contact_path_for(const std::string& endpoint);
+
+class ZmqSink final : public MessageSink {
+ public:
+  // `log` receives one line per (re)connection and per problem with the contact file.
+  ZmqSink(std::string contact_path, std::string expected_endpoint, std::function<void(const std::string&)> log = {});
+  ~ZmqSink() override;
+  ZmqSink(const ZmqSink&) = delete;
+  ZmqSink& operator=(const ZmqSink&) = delete;
+
+  bool ready(bool* reconnected) override;
+  int compositor_ranks() const override { return static_cast<int>(sockets_.size()); }
+  const proto::SessionToken& token() const override { return token_; }
+  bool send(int compositor_rank, std::vector<std::uint8_t> message) override;
+
+  const std::string& last_problem() const { return problem_; }
+
+ private:
+  std::string contact_path_, expected_endpoint_;
+  std::function<void(const std::string&)> log_;
+  std::unique_ptr<zmq::context_t> context_;
+  std::vector<std::unique_ptr<zmq::socket_t>> sockets_;
+  proto::SessionToken token_{};
+  std::timespec seen_mtime_{};
+  std::string problem_;
+};
+
+}  // namespace helio
