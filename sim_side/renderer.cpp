@@ -418,12 +418,13 @@ struct Renderer::Impl {
       end.session_id = session.session_id;
       end.last_cycle = last_cycle;
       end.frames_sent = frames_sent;
-      end.frames_dropped = stats.frames_dropped;
+      end.frames_dropped = stats.frames_dropped + queue.dropped();
       const proto::EncodeResult e = proto::encode(end, sink->token());
       if (e.ok())
         for (int c = 0; c < sink->compositor_ranks(); ++c) sink->send(c, e.bytes);
     }
-    if (stats.frames_dropped) log(Severity::warning, std::to_string(stats.frames_dropped) + " frame(s) dropped on this rank");
+    const std::uint64_t dropped = stats.frames_dropped + queue.dropped();
+    if (dropped) log(Severity::warning, std::to_string(dropped) + " frame(s) dropped on this rank");
   }
 };
 

@@ -1,0 +1,216 @@
+// The Renderer end to end on the simulation side, over real MPI ranks: a FieldSource, the
+// cadence, the background thread and the messages it sends (decoded here), for a 2D and a
+// 3D run. The tiles of all ranks, composited, equal the renderers' one-block image.
+#include <gtest/gtest.h>
+#include <mpi.h>
+
+#include <cmath>
+#include <mutex>
+
+#include "compositor/png_writer.hpp"
+#include "proto/messages.hpp"
+#include "proto/routing.hpp"
+#include "sim_side/config.hpp"
+#include "sim_side/decomposition.hpp"
+#include "sim_side/renderer.hpp"
+#include "tests/mpi/tile_gather.hpp"
+#include "tests/render_harness.hpp"
+
+namespace helio::test {
+namespace {
+
+int world_rank() {
+  int r = 0;
+  MPI_Comm_rank(MPI_COMM_WORLD, &r);
+  return r;
+}
+int world_size() {
+  int s = 1;
+  MPI_Comm_size(MPI_COMM_WORLD, &s);
+  return s;
+}
+
+struct CollectingSink : MessageSink {
+  std::mutex m;
+  std::vector<std::pair<int, std::vector<std::uint8_t>>> sent;
+  proto::SessionToken tok{};
+  int ranks = 2;
+  CollectingSink() { tok.fill(7); }
+  bool ready(bool* reconnected) override {
+    if (reconnected) *reconnected = false;
+    return true;
+  }
+  int compositor_ranks() const override { return ranks; }
+  const proto::SessionToken& token() const override { return tok; }
+  bool send(int k, std::vector<std::uint8_t> msg) override {
+    std::lock_guard lock(m);
+    sent.emplace_back(k, std::move(msg));
+    return true;
+  }
+};
+
+// An analytic field in cell-centred code coordinates, the same function the test renders.
+double analytic(double x, double y, double z) {
+  return 0.5 + 0.35 * std::sin(0.21 * x + 0.4) * std::cos(0.17 * y) + 0.1 * std::cos(0.3 * z);
+}
+
+struct AnalyticSource : FieldSource {
+  int asked = 0;
+  bool moment(const FieldRequest& r, const BlockView& out) override {
+    if (r.quantity != Quantity::N) return false;
+    ++asked;
+    for (std::int64_t k = 0; k < out.box.n[2]; ++k)
+      for (std::int64_t j = 0; j < out.box.n[1]; ++j)
+        for (std::int64_t i = 0; i < out.box.n[0]; ++i)
+          out.at(i, j, k) = static_cast<float>(
+              analytic(out.box.lo[0] + i + 0.5, out.box.lo[1] + j + 0.5, out.box.n[2] > 1 || out.box.lo[2] > 0 ? out.box.lo[2] + k + 0.5 : 0.0));
+    return true;
+  }
+  bool vector_component(VectorField, int, const BlockView&) override { return false; }
+};
+
+Config load(const std::string& text) {
+  LoadResult r = load_config_string(text, "renderer_mpi");
+  for (const Diagnostic& d : r.diagnostics) ADD_FAILURE() << format(d, "renderer_mpi");
+  return r.config;
+}
+
+// Runs three due steps and checks the messages; returns rank 0's composite of the last frame.
+void run_case(const std::string& toml, const std::array<int, 3>& parts2, const std::array<int, 3>& parts4,
+              const std::string& name) {
+  const Config cfg = load(toml);
+  const GridConfig& g = cfg.simulation.grid;
+  CellBox global;
+  for (int a = 0; a < g.dim(); ++a) global.n[a] = g.resolution[a];
+  const auto boxes = split_even(global, world_size() == 4 ? parts4 : parts2);
+  ASSERT_EQ(boxes.size(), static_cast<std::size_t>(world_size()));
+  auto sink = std::make_shared<CollectingSink>();
+  RendererOptions opt;
+  opt.sink = sink;
+  opt.output_folder = "/tmp";
+  opt.queue_frames = 8;  // the first frame compiles kernels: keep all three (drops are tested elsewhere)
+  std::vector<std::string> errors;
+  opt.log = [&](Severity s, const std::string& m) {
+    if (s != Severity::info) errors.push_back(m);
+  };
+  Renderer r(cfg, {boxes[static_cast<std::size_t>(world_rank())]}, MPI_COMM_WORLD, opt);
+  ASSERT_TRUE(r.active());
+  AnalyticSource src;
+  int frames = 0;
+  for (std::uint64_t step = 0; step < 6; ++step) {
+    if (r.due(step, 0.5 * step)) {
+      r.render(step, 0.5 * step, src);
+      ++frames;
+    }
+  }
+  r.finish();
+  EXPECT_EQ(frames, 3);  // interval = 2
+  EXPECT_EQ(src.asked, 3);
+  EXPECT_TRUE(errors.empty()) << errors.front();
+  const RendererStats st = r.stats();
+  EXPECT_EQ(st.frames_rendered, 3u);
+  EXPECT_EQ(st.frames_dropped, 0u);
+  EXPECT_EQ(st.blocked_ms.size(), 3u);
+
+  // Decode what this rank sent; keep the last frame's tiles.
+  std::vector<proto::Tile> last;
+  int sessions = 0, overlays = 0, ends = 0;
+  for (auto& [k, bytes] : sink->sent) {
+    proto::DecodeResult d = proto::decode(bytes, sink->tok);
+    ASSERT_FALSE(std::holds_alternative<proto::DecodeError>(d)) << std::get<proto::DecodeError>(d).message;
+    if (auto* t = std::get_if<proto::Tile>(&d)) {
+      EXPECT_EQ(static_cast<std::uint32_t>(k), proto::compositor_rank_for(t->order_position, world_size(), 2));
+      if (t->cycle == 4) last.push_back(*t);
+    }
+    if (auto* s = std::get_if<proto::SessionBegin>(&d)) {
+      ++sessions;
+      EXPECT_EQ(s->sim_ranks, static_cast<std::uint32_t>(world_size()));
+      EXPECT_GT(s->canvas_width, s->region_width);  // the outside colorbar margin
+      ASSERT_EQ(s->scenes.size(), 1u);
+      EXPECT_EQ(s->scenes[0].lut.size(), 256u);
+    }
+    if (auto* o = std::get_if<proto::FrameOverlay>(&d)) {
+      ++overlays;
+      EXPECT_EQ(k, 0);
+      EXPECT_GT(o->overlay.items.size(), 5u);  // gradient, frame, ticks, labels, title
+    }
+    ends += std::holds_alternative<proto::SessionEnd>(d);
+  }
+  EXPECT_EQ(sessions, world_rank() == 0 ? 2 : 0) << name;  // one per compositor rank
+  EXPECT_EQ(overlays, world_rank() == 0 ? 3 : 0) << name;
+  EXPECT_EQ(ends, world_rank() == 0 ? 2 : 0) << name;
+  ASSERT_EQ(last.size(), 1u);
+
+  const auto all = gather_tiles(last, MPI_COMM_WORLD);
+  if (world_rank() != 0) return;
+  const Rgb8Image split = composite(all, cfg.render.width, cfg.render.height, {0, 0, 0});
+
+  // The same run on one block, in this process only.
+  auto one_sink = std::make_shared<CollectingSink>();
+  RendererOptions one = opt;
+  one.sink = one_sink;
+  Renderer single(cfg, {global}, MPI_COMM_SELF, one);
+  AnalyticSource src1;
+  single.render(4, 2.0, src1);
+  single.finish();
+  std::vector<proto::Tile> whole;
+  for (auto& [k, bytes] : one_sink->sent) {
+    proto::DecodeResult d = proto::decode(bytes, one_sink->tok);
+    if (auto* t = std::get_if<proto::Tile>(&d)) whole.push_back(*t);
+  }
+  ASSERT_EQ(whole.size(), 1u);
+  const Rgb8Image ref = composite(whole, cfg.render.width, cfg.render.height, {0, 0, 0});
+  const ImageDiff d = compare(split, ref);
+  std::printf("[renderer %d ranks] %s: %s\n", world_size(), name.c_str(), d.summary().c_str());
+  EXPECT_LE(d.max_lsb, 1) << name;
+  save_artifact(split, "renderer_" + name + "_np" + std::to_string(world_size()));
+}
+
+TEST(RendererMpi, FlatSliceAcrossRanks) {
+  run_case(R"(
+[simulation]
+name = "slice"
+[grid]
+resolution = [96, 64]
+extent = [[-3.0, 3.0], [-2.0, 2.0]]
+[render]
+enable = true
+interval = 2
+width = 120
+height = 80
+[[render.scene]]
+field = "N"
+min = 0.0
+max = 1.0
+)",
+           {2, 1, 1}, {2, 2, 1}, "flat");
+}
+
+TEST(RendererMpi, VolumeAcrossRanks) {
+  run_case(R"(
+[simulation]
+name = "volume"
+[grid]
+resolution = [24, 20, 16]
+extent = [[0.0, 3.0], [0.0, 2.5], [0.0, 2.0]]
+[render]
+enable = true
+interval = 2
+width = 96
+height = 96
+wire = "rgba16f"
+[render.volume]
+samples = 120
+early_term_alpha = 1.0
+[[render.scene]]
+field = "N"
+min = 0.2
+max = 1.0
+alpha = [[0.0, 0.0], [1.0, 0.4]]
+colormap = "inferno"
+)",
+           {2, 1, 1}, {2, 1, 2}, "volume");
+}
+
+}  // namespace
+}  // namespace helio::test
