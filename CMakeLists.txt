@@ -44,6 +44,7 @@ if(NOT EXISTS "${HELIO_FONT_FILE}")
                       "or set -DHELIO_FONT_FILE=/path/to/DejaVuSans.ttf")
 endif()
 
+include(GNUInstallDirs)
 include(cmake/HelioEmbed.cmake)
 include(cmake/HelioTargets.cmake)
 
@@ -57,3 +58,25 @@ if(HELIO_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
 add_subdirectory(bench)
+
+# Installation: headers keep their folder (#include "sim_side/renderer.hpp"), libraries and
+# programs go to the usual places, and a CMake package lets a simulation code say
+# find_package(heliograph) and link heliograph::heliograph.
+include(CMakePackageConfigHelpers)
+set(HELIO_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/heliograph)
+foreach(dir proto sim_side compositor kernels)
+  install(DIRECTORY ${dir}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/heliograph/${dir}
+          FILES_MATCHING PATTERN "*.hpp" PATTERN "*_test*" EXCLUDE PATTERN "fuzz" EXCLUDE)
+endforeach()
+install(DIRECTORY kernels/ DESTINATION ${CMAKE_INSTALL_DATADIR}/heliograph/kernels FILES_MATCHING PATTERN "*.cl")
+install(TARGETS heliograph helio_proto helio_kernels helio_compositor EXPORT heliographTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/heliograph)
+install(TARGETS helio-compositor helio-config helio-colormaps RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(EXPORT heliographTargets NAMESPACE heliograph:: DESTINATION ${HELIO_INSTALL_CMAKEDIR})
+configure_package_config_file(cmake/heliographConfig.cmake.in ${CMAKE_BINARY_DIR}/heliographConfig.cmake
+                              INSTALL_DESTINATION ${HELIO_INSTALL_CMAKEDIR})
+write_basic_package_version_file(${CMAKE_BINARY_DIR}/heliographConfigVersion.cmake COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_BINARY_DIR}/heliographConfig.cmake ${CMAKE_BINARY_DIR}/heliographConfigVersion.cmake
+        DESTINATION ${HELIO_INSTALL_CMAKEDIR})
+install(FILES README.md NOTICE DESTINATION ${CMAKE_INSTALL_DOCDIR})

@@ -2,7 +2,8 @@
 # Depends on proto only, never on sim_side.
 helio_library_sources(HELIO_COMPOSITOR_SOURCES ${CMAKE_CURRENT_SOURCE_DIR})
 add_library(helio_compositor STATIC ${HELIO_COMPOSITOR_SOURCES})
-target_include_directories(helio_compositor PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
+target_include_directories(helio_compositor PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/heliograph>)
 target_link_libraries(helio_compositor
   PUBLIC helio_proto MPI::MPI_CXX
   PRIVATE PNG::PNG Freetype::Freetype cppzmq Threads::Threads)

@@ -2,7 +2,8 @@
 helio_library_sources(HELIO_SIM_SOURCES ${CMAKE_CURRENT_SOURCE_DIR})
 add_library(heliograph STATIC ${HELIO_SIM_SOURCES})
 add_library(heliograph::heliograph ALIAS heliograph)
-target_include_directories(heliograph PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
+target_include_directories(heliograph PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/heliograph>)
 target_link_libraries(heliograph
   PUBLIC helio_proto MPI::MPI_CXX
   PRIVATE helio_kernels OpenCL::OpenCL toml11::toml11 cppzmq Threads::Threads)

@@ -30,3 +30,7 @@ foreach(src ${HELIO_MPI_TESTS})
       ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1")
   endforeach()
 endforeach()
+
+# find_package(heliograph) from an installed tree, in an outside project.
+add_test(NAME install_and_find_package COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${CMAKE_BINARY_DIR})
+set_tests_properties(install_and_find_package PROPERTIES TIMEOUT 300 PROCESSORS 2)
