@@ -34,3 +34,7 @@ endforeach()
 # find_package(heliograph) from an installed tree, in an outside project.
 add_test(NAME install_and_find_package COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${CMAKE_BINARY_DIR})
 set_tests_properties(install_and_find_package PROPERTIES TIMEOUT 300 PROCESSORS 2)
+
+# docs/CONFIG.md is generated from the key table; it must not drift from the code.
+add_test(NAME docs_config_matches_code COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/gen_config_doc.sh --check)
+set_tests_properties(docs_config_matches_code PROPERTIES ENVIRONMENT "HELIO_BIN=${CMAKE_BINARY_DIR}/bin")
