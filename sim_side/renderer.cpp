@@ -91,6 +91,7 @@ struct Renderer::Impl {
   CadenceClock clock{Cadence{}};
   std::vector<ScenePlan> scenes;
   std::vector<bool> scene_failed;  // scenes skipped for good (warned once)
+  std::vector<bool> warned_non_finite;  // worker thread only
   std::unique_ptr<OpenClRuntime> cl;
   std::unique_ptr<VolumeRenderer> volume;
   std::shared_ptr<MessageSink> sink;
@@ -195,6 +196,7 @@ struct Renderer::Impl {
       scenes.push_back(std::move(p));
     }
     scene_failed.assign(scenes.size(), false);
+    warned_non_finite.assign(scenes.size(), false);
   }
 
   bool open_device() {
@@ -334,6 +336,12 @@ struct Renderer::Impl {
       SliceRenderResult f = render_slice(*cl, v.view, geometry, blocks, plan.lut, plan.norm, r.wire, order);
       tiles = std::move(f.tiles);
       non_finite = f.non_finite;
+    }
+    if (non_finite && !warned_non_finite[job.scene]) {
+      warned_non_finite[job.scene] = true;  // once per scene: a broken field would flood the log
+      log(Severity::warning, "scene \"" + plan.config.field + "\": " + std::to_string(non_finite) +
+                                 " NaN/Inf value(s) in the field at cycle " + std::to_string(job.cycle) +
+                                 " are drawn transparent (counted in the stats; warned once)");
     }
     send(job, tiles);
     std::lock_guard lock(stats_mutex);

@@ -56,6 +56,7 @@ double analytic(double x, double y, double z) {
 
 struct AnalyticSource : FieldSource {
   int asked = 0;
+  bool poison = false;  // put a NaN into global cell (3, 2, 0)
   bool moment(const FieldRequest& r, const BlockView& out) override {
     if (r.quantity != Quantity::N) return false;
     ++asked;
@@ -64,6 +65,7 @@ struct AnalyticSource : FieldSource {
         for (std::int64_t i = 0; i < out.box.n[0]; ++i)
           out.at(i, j, k) = static_cast<float>(
               analytic(out.box.lo[0] + i + 0.5, out.box.lo[1] + j + 0.5, out.box.n[2] > 1 || out.box.lo[2] > 0 ? out.box.lo[2] + k + 0.5 : 0.0));
+    if (poison && out.box.contains({3, 2, 0})) out.at(3 - out.box.lo[0], 2 - out.box.lo[1], 0) = std::nanf("");
     return true;
   }
   bool vector_component(VectorField, int, const BlockView&) override { return false; }
@@ -210,6 +212,47 @@ alpha = [[0.0, 0.0], [1.0, 0.4]]
 colormap = "inferno"
 )",
            {2, 1, 1}, {2, 1, 2}, "volume");
+}
+
+TEST(RendererMpi, NonFiniteCellsAreCountedAndWarnedOncePerScene) {
+  LoadResult lr = load_config_string(R"(
+[grid]
+resolution = [32, 24]
+extent = [[0.0, 1.0], [0.0, 1.0]]
+[render]
+enable = true
+interval = 1
+width = 64
+height = 48
+[[render.scene]]
+field = "N"
+)", "nan");
+  ASSERT_TRUE(lr.ok());
+  CellBox global;
+  global.n = {32, 24, 1};
+  const auto boxes = split_even(global, {world_size(), 1, 1});
+  RendererOptions opt;
+  opt.sink = std::make_shared<CollectingSink>();
+  opt.queue_frames = 8;
+  std::vector<std::string> warnings;
+  opt.log = [&](Severity s, const std::string& m) {
+    if (s == Severity::warning) warnings.push_back(m);
+  };
+  Renderer r(lr.config, {boxes[static_cast<std::size_t>(world_rank())]}, MPI_COMM_WORLD, opt);
+  AnalyticSource src;
+  src.poison = true;
+  for (std::uint64_t step = 0; step < 3; ++step) r.render(step, 0.1 * step, src);
+  r.finish();
+  const bool owner = boxes[static_cast<std::size_t>(world_rank())].contains({3, 2, 0});
+  const RendererStats st = r.stats();
+  EXPECT_EQ(st.frames_rendered, 3u);
+  if (owner) {
+    ASSERT_EQ(warnings.size(), 1u);  // three frames, one warning
+    EXPECT_NE(warnings[0].find("NaN/Inf"), std::string::npos) << warnings[0];
+    EXPECT_GT(st.non_finite, 0u);
+  } else {
+    EXPECT_TRUE(warnings.empty());
+  }
 }
 
 }  // namespace
