@@ -1,0 +1,310 @@
+#include "compositor/frame_assembler.hpp"
+
+#include <algorithm>
+
+namespace helio {
+
+const char* to_string(Verdict v) {
+  switch (v) {
+    case Verdict::accepted: return "accepted";
+    case Verdict::held: return "held";
+    case Verdict::duplicate: return "duplicate";
+    case Verdict::late: return "late";
+    case Verdict::ended: return "ended";
+    case Verdict::not_mine: return "not_mine";
+    case Verdict::mismatch: return "mismatch";
+    case Verdict::hold_full: return "hold_full";
+  }
+  return "unknown";
+}
+
+FrameAssembler::FrameAssembler(AssemblerLimits limits) : limits_(limits) {
+  limits_.compositors = std::max<std::uint32_t>(limits_.compositors, 1);
+}
+
+std::vector<AddOutcome> FrameAssembler::begin_session(std::uint64_t id, const SessionShape& shape,
+                                                      Clock::time_point now) {
+  if (sessions_.count(id) || retired_.count(id)) return {};
+  Session s;
+  s.shape = shape;
+  s.run = run_of(limits_.rank, shape.sim_ranks, limits_.compositors);
+  sessions_.emplace(id, s);
+
+  std::vector<AddOutcome> out;
+  std::deque<Held> keep;
+  std::deque<Held> held = std::move(held_);
+  held_.clear();
+  for (Held& h : held) {
+    const std::uint64_t owner = h.tile ? h.tile->session_id : h.overlay->session_id;
+    if (owner != id) {
+      keep.push_back(std::move(h));
+      continue;
+    }
+    out.push_back(h.tile ? add_tile(*h.tile, std::move(h.pixels), h.bytes, now)
+                         : add_overlay(std::move(*h.overlay), now));
+  }
+  held_ = std::move(keep);
+  return out;
+}
+
+bool FrameAssembler::end_session(std::uint64_t id, Clock::time_point now, Clock::duration grace) {
+  auto it = sessions_.find(id);
+  if (it == sessions_.end()) return false;
+  it->second.ended = true;
+  for (auto& [key, f] : frames_)
+    if (key.session == id) f.deadline = std::min(f.deadline, now + grace);
+  return true;
+}
+
+bool FrameAssembler::has_session(std::uint64_t id) const { return sessions_.count(id) != 0; }
+
+const SessionShape* FrameAssembler::session(std::uint64_t id) const {
+  auto it = sessions_.find(id);
+  return it == sessions_.end() ? nullptr : &it->second.shape;
+}
+
+bool FrameAssembler::finished(const FrameKey& key) const { return finished_.count(key) != 0; }
+
+bool FrameAssembler::local_complete(const Frame& f, const Session& s) const {
+  return f.tiles.size() >= s.run.size();
+}
+
+FrameAssembler::Frame& FrameAssembler::frame_for(const FrameKey& key, const Session& s,
+                                                 Clock::time_point now, bool& created) {
+  auto it = frames_.find(key);
+  created = it == frames_.end();
+  if (!created) return it->second;
+  Frame f;
+  f.first_seen = now;
+  f.deadline = now + s.shape.frame_timeout;
+  f.order = next_order_++;
+  return frames_.emplace(key, std::move(f)).first->second;
+}
+
+AddOutcome FrameAssembler::refuse_unknown(FrameKey key, Verdict why, std::string what) {
+  AddOutcome o;
+  o.key = key;
+  o.verdict = why;
+  if (why == Verdict::hold_full)
+    o.message = what + ": session " + std::to_string(key.session) + " is unknown and " +
+                std::to_string(limits_.max_held) + " pieces already wait for their session";
+  return o;
+}
+
+AddOutcome FrameAssembler::add_tile(const proto::Tile& tile, FloatTile pixels,
+                                    std::uint64_t wire_bytes, Clock::time_point now) {
+  const FrameKey key{tile.session_id, tile.cycle, tile.scene_index};
+  const std::string what = proto::describe(tile) + " of session " + std::to_string(tile.session_id);
+  AddOutcome o;
+  o.key = key;
+  auto fail = [&](Verdict v, const std::string& why) {
+    o.verdict = v;
+    o.message = what + ": " + why;
+    return o;
+  };
+
+  auto sit = sessions_.find(tile.session_id);
+  if (sit == sessions_.end()) {
+    if (retired_.count(tile.session_id)) return fail(Verdict::ended, "the session has ended");
+    if (held_.size() >= limits_.max_held) return refuse_unknown(key, Verdict::hold_full, what);
+    Held h;
+    h.since = now;
+    h.tile = tile;
+    h.tile->pixels.clear();
+    h.tile->pixels.shrink_to_fit();
+    h.pixels = std::move(pixels);
+    h.bytes = wire_bytes;
+    held_.push_back(std::move(h));
+    o.verdict = Verdict::held;
+    return o;
+  }
+  const Session& s = sit->second;
+  if (finished(key)) return fail(Verdict::late, "the frame was already written");
+  if (s.ended && !frames_.count(key)) return fail(Verdict::ended, "the session has ended");
+  const std::uint32_t n = s.shape.sim_ranks;
+  if (tile.scene_index >= s.shape.scenes)
+    return fail(Verdict::mismatch, "the session has " + std::to_string(s.shape.scenes) + " scenes");
+  if (tile.sim_rank >= n)
+    return fail(Verdict::mismatch, "the session has " + std::to_string(n) + " simulation ranks");
+  if (tile.order_position >= n)
+    return fail(Verdict::mismatch, "order position " + std::to_string(tile.order_position) +
+                                       " is not below the " + std::to_string(n) + " simulation ranks");
+  if (tile.canvas_width != s.shape.region_width || tile.canvas_height != s.shape.region_height)
+    return fail(Verdict::mismatch, "canvas " + std::to_string(tile.canvas_width) + "x" +
+                                       std::to_string(tile.canvas_height) + " is not the session's region " +
+                                       std::to_string(s.shape.region_width) + "x" +
+                                       std::to_string(s.shape.region_height));
+  if (tile.encoding != s.shape.encoding)
+    return fail(Verdict::mismatch, std::string("encoding ") + proto::to_string(tile.encoding) +
+                                       " is not the session's " + proto::to_string(s.shape.encoding));
+  if (!s.run.contains(tile.order_position))
+    return fail(Verdict::not_mine, "order position " + std::to_string(tile.order_position) +
+                                       " belongs to compositor rank " +
+                                       std::to_string(compositor_rank_for(tile.order_position, n, limits_.compositors)) +
+                                       ", not " + std::to_string(limits_.rank));
+
+  Frame& f = frame_for(key, s, now, o.frame_created);
+  if (f.tiles.count(tile.order_position))
+    return fail(Verdict::duplicate, "order position " + std::to_string(tile.order_position) +
+                                        " already arrived for this frame");
+  if (std::find(f.sim_ranks.begin(), f.sim_ranks.end(), tile.sim_rank) != f.sim_ranks.end())
+    return fail(Verdict::duplicate, "this simulation rank already sent a tile for this frame");
+  const bool was_complete = local_complete(f, s);
+  f.tiles.emplace(tile.order_position, std::move(pixels));
+  f.sim_ranks.insert(std::upper_bound(f.sim_ranks.begin(), f.sim_ranks.end(), tile.sim_rank), tile.sim_rank);
+  f.bytes += wire_bytes;
+  f.tile_time = tile.sim_time;
+  o.run_completed = !was_complete && local_complete(f, s);
+  o.verdict = Verdict::accepted;
+  return o;
+}
+
+AddOutcome FrameAssembler::add_overlay(proto::FrameOverlay overlay, Clock::time_point now) {
+  const FrameKey key{overlay.session_id, overlay.cycle, overlay.scene_index};
+  const std::string what = "frame overlay (scene " + std::to_string(overlay.scene_index) + ", cycle " +
+                           std::to_string(overlay.cycle) + ") of session " + std::to_string(overlay.session_id);
+  AddOutcome o;
+  o.key = key;
+  auto fail = [&](Verdict v, const std::string& why) {
+    o.verdict = v;
+    o.message = what + ": " + why;
+    return o;
+  };
+  auto sit = sessions_.find(overlay.session_id);
+  if (sit == sessions_.end()) {
+    if (retired_.count(overlay.session_id)) return fail(Verdict::ended, "the session has ended");
+    if (held_.size() >= limits_.max_held) return refuse_unknown(key, Verdict::hold_full, what);
+    Held h;
+    h.since = now;
+    h.overlay = std::move(overlay);
+    held_.push_back(std::move(h));
+    o.verdict = Verdict::held;
+    return o;
+  }
+  const Session& s = sit->second;
+  if (finished(key)) return fail(Verdict::late, "the frame was already written");
+  if (s.ended && !frames_.count(key)) return fail(Verdict::ended, "the session has ended");
+  if (overlay.scene_index >= s.shape.scenes)
+    return fail(Verdict::mismatch, "the session has " + std::to_string(s.shape.scenes) + " scenes");
+  Frame& f = frame_for(key, s, now, o.frame_created);
+  if (f.overlay) return fail(Verdict::duplicate, "the frame already has its overlay");
+  // One tile per simulation rank is what completeness counts; say so when the sender differs.
+  if (overlay.expected_tiles != 0 && overlay.expected_tiles != s.shape.sim_ranks)
+    o.message = what + ": expects " + std::to_string(overlay.expected_tiles) +
+                " tiles, but completeness counts one per simulation rank (" +
+                std::to_string(s.shape.sim_ranks) + ")";
+  f.overlay = std::move(overlay);
+  o.verdict = Verdict::accepted;
+  return o;
+}
+
+void FrameAssembler::note_remote(const FrameKey& key, std::uint32_t from, bool complete,
+                                 Clock::time_point now) {
+  auto sit = sessions_.find(key.session);
+  if (sit == sessions_.end() || finished(key)) return;
+  if (sit->second.ended && !frames_.count(key)) return;
+  bool created = false;
+  Frame& f = frame_for(key, sit->second, now, created);
+  if (complete) f.remote_complete.insert(from);
+}
+
+bool FrameAssembler::run_complete(const FrameKey& key) const {
+  auto f = frames_.find(key);
+  auto s = sessions_.find(key.session);
+  return f != frames_.end() && s != sessions_.end() && local_complete(f->second, s->second);
+}
+
+bool FrameAssembler::ready(const FrameKey& key) const {
+  auto fit = frames_.find(key);
+  auto sit = sessions_.find(key.session);
+  if (fit == frames_.end() || sit == sessions_.end()) return false;
+  const Frame& f = fit->second;
+  if (!f.overlay || !local_complete(f, sit->second)) return false;
+  for (std::uint32_t c = 0; c < limits_.compositors; ++c) {
+    if (c == limits_.rank || run_of(c, sit->second.shape.sim_ranks, limits_.compositors).size() == 0)
+      continue;
+    if (!f.remote_complete.count(c)) return false;
+  }
+  return true;
+}
+
+std::vector<FrameKey> FrameAssembler::frames() const {
+  std::vector<std::pair<std::uint64_t, FrameKey>> v;
+  v.reserve(frames_.size());
+  for (const auto& [key, f] : frames_) v.emplace_back(f.order, key);
+  std::sort(v.begin(), v.end());
+  std::vector<FrameKey> out;
+  out.reserve(v.size());
+  for (const auto& p : v) out.push_back(p.second);
+  return out;
+}
+
+std::vector<FrameKey> FrameAssembler::ready_frames() const {
+  std::vector<FrameKey> out;
+  for (const FrameKey& k : frames())
+    if (ready(k)) out.push_back(k);
+  return out;
+}
+
+std::vector<FrameKey> FrameAssembler::overdue(Clock::time_point now) const {
+  std::vector<FrameKey> out;
+  for (const FrameKey& k : frames())
+    if (frames_.at(k).deadline <= now) out.push_back(k);
+  return out;
+}
+
+AssembledFrame FrameAssembler::take(const FrameKey& key) {
+  AssembledFrame out;
+  out.key = key;
+  if (auto s = sessions_.find(key.session); s != sessions_.end()) out.run_size = s->second.run.size();
+  if (auto it = frames_.find(key); it != frames_.end()) {
+    Frame& f = it->second;
+    out.known = true;
+    out.tiles.reserve(f.tiles.size());
+    for (auto& [pos, t] : f.tiles) out.tiles.push_back(std::move(t));  // std::map: position order
+    out.sim_ranks = std::move(f.sim_ranks);
+    out.bytes = f.bytes;
+    out.sim_time = f.overlay ? f.overlay->sim_time : f.tile_time;
+    out.overlay = std::move(f.overlay);
+    out.first_seen = f.first_seen;
+    frames_.erase(it);
+  }
+  if (finished_.insert(key).second) {
+    finished_order_.push_back(key);
+    if (finished_order_.size() > limits_.remember_finished) {
+      finished_.erase(finished_order_.front());
+      finished_order_.pop_front();
+    }
+  }
+  return out;
+}
+
+std::size_t FrameAssembler::expire_held(Clock::time_point now) {
+  const std::size_t before = held_.size();
+  std::erase_if(held_, [&](const Held& h) { return now - h.since >= limits_.hold_for; });
+  return before - held_.size();
+}
+
+std::vector<std::uint64_t> FrameAssembler::retire_ended_sessions() {
+  std::vector<std::uint64_t> out;
+  for (auto it = sessions_.begin(); it != sessions_.end();) {
+    const std::uint64_t id = it->first;
+    const bool busy = std::any_of(frames_.begin(), frames_.end(),
+                                  [&](const auto& kv) { return kv.first.session == id; });
+    if (it->second.ended && !busy) {
+      out.push_back(id);
+      retired_.insert(id);
+      retired_order_.push_back(id);
+      if (retired_order_.size() > limits_.remember_finished) {
+        retired_.erase(retired_order_.front());
+        retired_order_.pop_front();
+      }
+      it = sessions_.erase(it);
+    } else {
+      ++it;
+    }
+  }
+  return out;
+}
+
+}  // namespace helio

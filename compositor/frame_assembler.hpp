@@ -1,0 +1,166 @@
+#pragma once
+// Collects the pieces of each frame on one compositor rank and says when a frame may be
+// reduced. Pure bookkeeping (no MPI, no sockets, time passed in), so it is unit-tested alone.
+//
+// Every rank holds, per frame, the tiles of its own run of the visibility order (see
+// routing.hpp). A rank's run is complete when it holds one tile for each position it owns;
+// every simulation rank sends exactly one tile per frame (a header-only one when it has
+// nothing to show). The root additionally holds the frame's overlay and what the other ranks
+// reported (seen / run complete): a frame is ready at the root when the overlay is there and
+// every rank's run is complete. A frame that is not ready by its deadline (first sign of it +
+// the session's frame timeout) is overdue; the daemon then reduces what arrived.
+//
+// Tiles and overlays for a session not yet begun are held (bounded, for at most the hold
+// time), because the simulation's SessionBegin and another rank's first tile travel on
+// different connections and may arrive in either order.
+#include <chrono>
+#include <cstddef>
+#include <cstdint>
+#include <deque>
+#include <map>
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "compositor/float_tile.hpp"
+#include "compositor/frame_key.hpp"
+#include "compositor/routing.hpp"
+#include "proto/messages.hpp"
+
+namespace helio {
+
+using Clock = std::chrono::steady_clock;
+
+struct AssemblerLimits {
+  std::uint32_t rank = 0, compositors = 1;  // this rank and the group size K
+  std::size_t max_held = 4096;              // tiles + overlays held for unknown sessions
+  Clock::duration hold_for = std::chrono::seconds(30);
+  std::size_t remember_finished = 4096;     // finished frames remembered to spot late tiles
+};
+
+// What the assembler keeps of a session (from its SessionBegin).
+struct SessionShape {
+  std::uint32_t sim_ranks = 1;
+  std::uint32_t region_width = 0, region_height = 0;
+  proto::PixelEncoding encoding = proto::PixelEncoding::rgba8;
+  std::uint32_t scenes = 0;
+  Clock::duration frame_timeout = std::chrono::seconds(30);
+};
+
+enum class Verdict {
+  accepted,          // stored in its frame
+  held,              // its session is unknown yet: kept until it begins or the hold expires
+  duplicate,         // this frame already has this position (or this overlay)
+  late,              // the frame was already reduced
+  ended,             // the session has ended
+  not_mine,          // the position belongs to another compositor rank
+  mismatch,          // disagrees with its session: scene, position, rank, canvas or encoding
+  hold_full,         // unknown session and the hold is full
+};
+const char* to_string(Verdict v);
+
+struct AddOutcome {
+  Verdict verdict = Verdict::accepted;
+  FrameKey key;
+  std::string message;         // for anything but accepted / held: why, naming the tile
+  bool frame_created = false;  // the first piece of this frame on this rank
+  bool run_completed = false;  // this piece completed this rank's run
+};
+
+// A frame as handed to the reduction: this rank's tiles in visibility order (absent
+// positions left out: they are transparent), and what arrived.
+struct AssembledFrame {
+  FrameKey key;
+  bool known = false;                  // false when nothing of it was here
+  std::vector<FloatTile> tiles;        // this rank's run, front first
+  std::vector<std::uint32_t> sim_ranks;  // simulation ranks whose tile arrived here, ascending
+  std::uint32_t run_size = 0;          // positions this rank owns
+  std::uint64_t bytes = 0;             // wire bytes of the tiles received
+  double sim_time = 0.0;               // from the overlay, else from a tile
+  std::optional<proto::FrameOverlay> overlay;  // root only
+  Clock::time_point first_seen{};
+};
+
+class FrameAssembler {
+ public:
+  explicit FrameAssembler(AssemblerLimits limits);
+
+  // Registers a session and replays what was held for it; outcomes of the replayed pieces.
+  // A second begin for a known (or ended) session id is ignored (returns nothing).
+  std::vector<AddOutcome> begin_session(std::uint64_t id, const SessionShape& shape, Clock::time_point now);
+  // After the end, frames of the session still held get a deadline at most `grace` away, and
+  // new pieces of it are refused. Returns false for an unknown session.
+  bool end_session(std::uint64_t id, Clock::time_point now, Clock::duration grace);
+  bool has_session(std::uint64_t id) const;
+  const SessionShape* session(std::uint64_t id) const;
+
+  // `tile` carries the header fields (its pixels are not used); `pixels` is its decoded form.
+  AddOutcome add_tile(const proto::Tile& tile, FloatTile pixels, std::uint64_t wire_bytes,
+                      Clock::time_point now);
+  AddOutcome add_overlay(proto::FrameOverlay overlay, Clock::time_point now);
+  // Root: what rank `from` reported about a frame (its run complete or merely started).
+  // Creates the frame if needed so its deadline starts with the first sign anywhere.
+  void note_remote(const FrameKey& key, std::uint32_t from, bool run_complete, Clock::time_point now);
+
+  bool run_complete(const FrameKey& key) const;
+  // Root: overlay present and every rank with a non-empty run complete.
+  bool ready(const FrameKey& key) const;
+
+  // Frames held, oldest first sign first; the three views the daemon's root acts on.
+  std::vector<FrameKey> frames() const;
+  std::vector<FrameKey> ready_frames() const;
+  std::vector<FrameKey> overdue(Clock::time_point now) const;
+  std::size_t frame_count() const { return frames_.size(); }
+
+  // Removes the frame (whatever it holds) and remembers it as finished.
+  AssembledFrame take(const FrameKey& key);
+
+  // Drops held pieces older than the hold time; returns how many were dropped.
+  std::size_t expire_held(Clock::time_point now);
+  std::size_t held_count() const { return held_.size(); }
+
+  // Frees the state of ended sessions whose frames are all taken; returns their ids.
+  std::vector<std::uint64_t> retire_ended_sessions();
+
+ private:
+  struct Session {
+    SessionShape shape;
+    PositionRun run;
+    bool ended = false;
+  };
+  struct Frame {
+    Clock::time_point first_seen{}, deadline{};
+    std::uint64_t order = 0;  // creation order, for "oldest first"
+    std::map<std::uint32_t, FloatTile> tiles;  // by order position
+    std::vector<std::uint32_t> sim_ranks;
+    std::uint64_t bytes = 0;
+    double tile_time = 0.0;
+    std::optional<proto::FrameOverlay> overlay;
+    std::set<std::uint32_t> remote_complete;
+  };
+  struct Held {
+    Clock::time_point since{};
+    std::optional<proto::Tile> tile;  // header only
+    FloatTile pixels;
+    std::uint64_t bytes = 0;
+    std::optional<proto::FrameOverlay> overlay;
+  };
+
+  Frame& frame_for(const FrameKey& key, const Session& s, Clock::time_point now, bool& created);
+  bool finished(const FrameKey& key) const;
+  bool local_complete(const Frame& f, const Session& s) const;
+  AddOutcome refuse_unknown(FrameKey key, Verdict why, std::string what);
+
+  AssemblerLimits limits_;
+  std::map<std::uint64_t, Session> sessions_;
+  std::map<FrameKey, Frame> frames_;
+  std::uint64_t next_order_ = 0;
+  std::deque<Held> held_;
+  std::set<FrameKey> finished_;
+  std::deque<FrameKey> finished_order_;
+  std::set<std::uint64_t> retired_;  // ended sessions whose state is freed
+  std::deque<std::uint64_t> retired_order_;
+};
+
+}  // namespace helio

@@ -1,0 +1,230 @@
+#include "compositor/frame_assembler.hpp"
+
+#include <gtest/gtest.h>
+
+namespace helio {
+namespace {
+
+using namespace std::chrono_literals;
+
+const Clock::time_point t0 = Clock::time_point{} + 1000s;
+
+SessionShape shape(std::uint32_t ranks, std::uint32_t scenes = 2, Clock::duration timeout = 2s) {
+  SessionShape s;
+  s.sim_ranks = ranks;
+  s.region_width = 8;
+  s.region_height = 6;
+  s.encoding = proto::PixelEncoding::rgba8;
+  s.scenes = scenes;
+  s.frame_timeout = timeout;
+  return s;
+}
+
+proto::Tile header(std::uint64_t session, std::uint64_t cycle, std::uint32_t scene,
+                   std::uint32_t sim_rank, std::uint32_t position) {
+  proto::Tile t;
+  t.session_id = session;
+  t.cycle = cycle;
+  t.scene_index = scene;
+  t.sim_rank = sim_rank;
+  t.order_position = position;
+  t.canvas_width = 8;
+  t.canvas_height = 6;
+  t.sim_time = 0.5;
+  return t;
+}
+
+// A one-pixel tile whose alpha identifies it, so tests can see which tile was kept.
+FloatTile marked(float alpha) {
+  FloatTile t = transparent_tile({1, 1, 1, 1});
+  t.rgba = {0, 0, 0, alpha};
+  return t;
+}
+
+proto::FrameOverlay overlay(std::uint64_t session, std::uint64_t cycle, std::uint32_t scene) {
+  proto::FrameOverlay o;
+  o.session_id = session;
+  o.cycle = cycle;
+  o.scene_index = scene;
+  o.sim_time = 1.25;
+  return o;
+}
+
+AssemblerLimits limits(std::uint32_t rank, std::uint32_t k) {
+  AssemblerLimits l;
+  l.rank = rank;
+  l.compositors = k;
+  l.max_held = 3;
+  l.hold_for = 5s;
+  return l;
+}
+
+// 5 positions on 2 ranks: rank 1 owns positions 3 and 4. Its run is complete exactly when
+// both arrived (in any order), and position 1 is refused as another rank's.
+TEST(FrameAssembler, RunCompletenessFollowsTheOwnedPositions) {
+  FrameAssembler a(limits(1, 2));
+  a.begin_session(7, shape(5), t0);
+  AddOutcome first = a.add_tile(header(7, 10, 0, 4, 4), marked(0.4f), 100, t0);
+  EXPECT_EQ(first.verdict, Verdict::accepted);
+  EXPECT_TRUE(first.frame_created);
+  EXPECT_FALSE(first.run_completed);
+  EXPECT_FALSE(a.run_complete({7, 10, 0}));
+  AddOutcome other = a.add_tile(header(7, 10, 0, 1, 1), marked(0.1f), 100, t0);
+  EXPECT_EQ(other.verdict, Verdict::not_mine);
+  EXPECT_NE(other.message.find("compositor rank 0"), std::string::npos) << other.message;
+  AddOutcome second = a.add_tile(header(7, 10, 0, 3, 3), marked(0.3f), 50, t0 + 1ms);
+  EXPECT_EQ(second.verdict, Verdict::accepted);
+  EXPECT_FALSE(second.frame_created);
+  EXPECT_TRUE(second.run_completed);
+  EXPECT_TRUE(a.run_complete({7, 10, 0}));
+
+  // Taken in visibility order (position 3 first), although position 4 arrived first.
+  AssembledFrame f = a.take({7, 10, 0});
+  ASSERT_TRUE(f.known);
+  ASSERT_EQ(f.tiles.size(), 2u);
+  EXPECT_FLOAT_EQ(f.tiles[0].rgba[3], 0.3f);
+  EXPECT_FLOAT_EQ(f.tiles[1].rgba[3], 0.4f);
+  EXPECT_EQ(f.sim_ranks, (std::vector<std::uint32_t>{3, 4}));
+  EXPECT_EQ(f.run_size, 2u);
+  EXPECT_EQ(f.bytes, 150u);
+  EXPECT_EQ(a.frame_count(), 0u);
+}
+
+// The root's frame is ready only with its own run, the overlay and a completion report from
+// every other rank that owns positions.
+TEST(FrameAssembler, RootReadinessNeedsOverlayAndEveryRank) {
+  FrameAssembler a(limits(0, 3));
+  a.begin_session(1, shape(6), t0);  // runs [0,2) [2,4) [4,6)
+  const FrameKey k{1, 3, 1};
+  a.add_tile(header(1, 3, 1, 0, 0), {}, 10, t0);
+  a.add_tile(header(1, 3, 1, 1, 1), {}, 10, t0);
+  EXPECT_TRUE(a.run_complete(k));
+  EXPECT_FALSE(a.ready(k)) << "no overlay yet";
+  EXPECT_EQ(a.add_overlay(overlay(1, 3, 1), t0).verdict, Verdict::accepted);
+  EXPECT_FALSE(a.ready(k)) << "ranks 1 and 2 have not reported";
+  a.note_remote(k, 1, true, t0);
+  a.note_remote(k, 2, false, t0);
+  EXPECT_FALSE(a.ready(k)) << "rank 2 only saw the frame";
+  a.note_remote(k, 2, true, t0);
+  EXPECT_TRUE(a.ready(k));
+  EXPECT_EQ(a.ready_frames(), std::vector<FrameKey>{k});
+  AssembledFrame f = a.take(k);
+  ASSERT_TRUE(f.overlay.has_value());
+  EXPECT_DOUBLE_EQ(f.sim_time, 1.25) << "the overlay's time wins over the tiles'";
+}
+
+// More compositor ranks than simulation ranks: ranks without positions are not waited for.
+TEST(FrameAssembler, RanksWithEmptyRunsAreNotAwaited) {
+  FrameAssembler a(limits(0, 4));
+  a.begin_session(1, shape(2), t0);  // positions 0 -> rank 0, 1 -> rank 2
+  const FrameKey k{1, 0, 0};
+  a.add_tile(header(1, 0, 0, 0, 0), {}, 10, t0);
+  a.add_overlay(overlay(1, 0, 0), t0);
+  EXPECT_FALSE(a.ready(k));
+  a.note_remote(k, 2, true, t0);
+  EXPECT_TRUE(a.ready(k));
+}
+
+// A frame becomes overdue exactly at first sign + the session's timeout; a report from
+// another rank counts as the first sign; the end of the session pulls deadlines in.
+TEST(FrameAssembler, TimeoutsStartAtTheFirstSign) {
+  FrameAssembler a(limits(0, 2));
+  a.begin_session(1, shape(4, 2, 2s), t0);
+  a.add_tile(header(1, 5, 0, 0, 0), {}, 10, t0);
+  a.note_remote({1, 6, 0}, 1, false, t0 + 1s);
+  EXPECT_TRUE(a.overdue(t0 + 1999ms).empty());
+  EXPECT_EQ(a.overdue(t0 + 2s), (std::vector<FrameKey>{FrameKey{1, 5, 0}}));
+  EXPECT_EQ(a.overdue(t0 + 3s), (std::vector<FrameKey>{{1, 5, 0}, {1, 6, 0}})) << "oldest first";
+
+  ASSERT_TRUE(a.end_session(1, t0 + 1s, 100ms));
+  EXPECT_EQ(a.overdue(t0 + 1100ms).size(), 2u);
+  EXPECT_EQ(a.add_tile(header(1, 7, 0, 0, 0), {}, 1, t0 + 1s).verdict, Verdict::ended)
+      << "no new frames after the end";
+  EXPECT_EQ(a.add_tile(header(1, 5, 0, 1, 1), {}, 1, t0 + 1s).verdict, Verdict::accepted)
+      << "frames still held may complete";
+}
+
+// Duplicates are refused and the first copy is the one kept; the same simulation rank cannot
+// fill two positions; a second overlay is refused.
+TEST(FrameAssembler, DuplicatesAreRefused) {
+  FrameAssembler a(limits(0, 1));
+  a.begin_session(1, shape(3), t0);
+  EXPECT_EQ(a.add_tile(header(1, 0, 0, 2, 1), marked(0.2f), 10, t0).verdict, Verdict::accepted);
+  EXPECT_EQ(a.add_tile(header(1, 0, 0, 2, 1), marked(0.9f), 10, t0).verdict, Verdict::duplicate);
+  EXPECT_EQ(a.add_tile(header(1, 0, 0, 0, 1), marked(0.9f), 10, t0).verdict, Verdict::duplicate);
+  EXPECT_EQ(a.add_tile(header(1, 0, 0, 2, 0), marked(0.9f), 10, t0).verdict, Verdict::duplicate);
+  EXPECT_EQ(a.add_overlay(overlay(1, 0, 0), t0).verdict, Verdict::accepted);
+  EXPECT_EQ(a.add_overlay(overlay(1, 0, 0), t0).verdict, Verdict::duplicate);
+  AssembledFrame f = a.take({1, 0, 0});
+  ASSERT_EQ(f.tiles.size(), 1u);
+  EXPECT_FLOAT_EQ(f.tiles[0].rgba[3], 0.2f);
+  EXPECT_EQ(f.bytes, 10u);
+  // And once written, the frame's stragglers are late, not a new frame.
+  AddOutcome late = a.add_tile(header(1, 0, 0, 1, 2), {}, 10, t0);
+  EXPECT_EQ(late.verdict, Verdict::late);
+  EXPECT_EQ(a.frame_count(), 0u);
+}
+
+// Pieces of an unknown session wait (bounded) and join their frame when the session begins.
+TEST(FrameAssembler, UnknownSessionPiecesAreHeldThenReplayed) {
+  FrameAssembler a(limits(0, 1));
+  EXPECT_EQ(a.add_tile(header(9, 1, 0, 0, 0), marked(0.5f), 10, t0).verdict, Verdict::held);
+  EXPECT_EQ(a.add_overlay(overlay(9, 1, 0), t0).verdict, Verdict::held);
+  EXPECT_EQ(a.add_tile(header(8, 1, 0, 0, 0), {}, 10, t0).verdict, Verdict::held);
+  AddOutcome full = a.add_tile(header(8, 1, 0, 1, 1), {}, 10, t0);
+  EXPECT_EQ(full.verdict, Verdict::hold_full);
+  EXPECT_NE(full.message.find("session 8 is unknown"), std::string::npos) << full.message;
+  EXPECT_EQ(a.frame_count(), 0u);
+
+  const std::vector<AddOutcome> replayed = a.begin_session(9, shape(1), t0 + 1s);
+  ASSERT_EQ(replayed.size(), 2u);
+  EXPECT_TRUE(replayed[0].run_completed);
+  EXPECT_EQ(a.held_count(), 1u) << "session 8's tile still waits";
+  EXPECT_TRUE(a.ready({9, 1, 0}));
+  AssembledFrame f = a.take({9, 1, 0});
+  ASSERT_EQ(f.tiles.size(), 1u);
+  EXPECT_FLOAT_EQ(f.tiles[0].rgba[3], 0.5f);
+
+  EXPECT_EQ(a.expire_held(t0 + 4999ms), 0u);
+  EXPECT_EQ(a.expire_held(t0 + 5s), 1u);
+  EXPECT_EQ(a.held_count(), 0u);
+  EXPECT_TRUE(a.begin_session(8, shape(2), t0 + 6s).empty()) << "expired pieces are gone";
+}
+
+// Headers that contradict their session are refused and nothing is stored.
+TEST(FrameAssembler, MismatchesWithTheSessionAreRefused) {
+  FrameAssembler a(limits(0, 1));
+  a.begin_session(1, shape(2, 1), t0);
+  proto::Tile canvas = header(1, 0, 0, 0, 0);
+  canvas.canvas_width = 9;
+  proto::Tile encoding = header(1, 0, 0, 0, 0);
+  encoding.encoding = proto::PixelEncoding::rgba16f;
+  for (const proto::Tile& t : {canvas, encoding, header(1, 0, 1, 0, 0), header(1, 0, 0, 2, 0),
+                               header(1, 0, 0, 0, 2)}) {
+    const AddOutcome o = a.add_tile(t, {}, 1, t0);
+    EXPECT_EQ(o.verdict, Verdict::mismatch) << o.message;
+    EXPECT_FALSE(o.message.empty());
+  }
+  EXPECT_EQ(a.add_overlay(overlay(1, 0, 3), t0).verdict, Verdict::mismatch);
+  EXPECT_EQ(a.frame_count(), 0u);
+}
+
+// An ended session with no frames left is retired: its later pieces are refused as ended
+// rather than held as if the session might still begin.
+TEST(FrameAssembler, RetiredSessionsRefuseLatePieces) {
+  FrameAssembler a(limits(0, 1));
+  a.begin_session(1, shape(1), t0);
+  a.add_tile(header(1, 0, 0, 0, 0), {}, 1, t0);
+  a.end_session(1, t0, 1s);
+  EXPECT_TRUE(a.retire_ended_sessions().empty()) << "a frame is still held";
+  a.take({1, 0, 0});
+  EXPECT_EQ(a.retire_ended_sessions(), std::vector<std::uint64_t>{1});
+  EXPECT_FALSE(a.has_session(1));
+  EXPECT_EQ(a.add_tile(header(1, 1, 0, 0, 0), {}, 1, t0).verdict, Verdict::ended);
+  EXPECT_EQ(a.held_count(), 0u);
+  EXPECT_TRUE(a.begin_session(1, shape(1), t0).empty());
+  EXPECT_FALSE(a.has_session(1)) << "an ended session id is not reused";
+}
+
+}  // namespace
+}  // namespace helio
