@@ -1,0 +1,32 @@
+#pragma once
+// The root's last steps on a reduced frame: the region over the background, the region placed
+// at its offset in the (possibly larger) canvas, the overlay drawn in canvas pixels, and the
+// PNG text chunks that describe the frame.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "compositor/float_tile.hpp"
+#include "compositor/font.hpp"
+#include "compositor/image.hpp"
+#include "compositor/png_writer.hpp"
+#include "proto/messages.hpp"
+
+namespace helio {
+
+// Canvas-sized frame: background everywhere, the composite over the background inside the
+// region, then `overlay` (may be null). An invalid overlay draws nothing and its message is
+// returned in `overlay_error`.
+RgbImage compose_frame(const FloatTile& composite, const proto::SessionBegin& session,
+                       const proto::DisplayList* overlay, Font& font, std::string* overlay_error);
+
+// Text chunks: time, cycle, field, min, max, log, colormap (and label, simulation, software);
+// with missing ranks also `incomplete = missing sim ranks: 3, 5`.
+std::vector<PngText> frame_text(const proto::SessionBegin& session, std::uint32_t scene,
+                                std::uint64_t cycle, double sim_time,
+                                const std::vector<std::uint32_t>& missing_ranks);
+
+// "3, 5" (or "" for none).
+std::string rank_list(const std::vector<std::uint32_t>& ranks);
+
+}  // namespace helio

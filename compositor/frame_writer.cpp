@@ -1,0 +1,96 @@
+#include "compositor/frame_writer.hpp"
+
+#include <chrono>
+#include <cerrno>
+#include <cstring>
+
+#include "compositor/atomic_file.hpp"
+#include "compositor/frame_image.hpp"
+#include "compositor/image.hpp"
+#include "compositor/png_writer.hpp"
+
+namespace helio {
+namespace {
+
+double ms_since(std::chrono::steady_clock::time_point t) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t).count();
+}
+
+}  // namespace
+
+FrameWriter::FrameWriter(int workers, std::size_t queue_capacity)
+    : pool_(std::max(workers, 1), queue_capacity) {
+  for (int w = 0; w < pool_.workers(); ++w) fonts_.push_back(std::make_unique<Font>());
+}
+
+FrameWriter::~FrameWriter() { pool_.shutdown(); }
+
+void FrameWriter::submit(FrameJob job) {
+  {
+    std::lock_guard lock(mutex_);
+    ++submitted_;
+  }
+  auto shared = std::make_shared<FrameJob>(std::move(job));  // std::function needs copyable
+  const bool queued = pool_.submit([this, shared](int worker) {
+    FrameDone d = run(std::move(*shared), worker);
+    std::lock_guard lock(mutex_);
+    done_.push_back(std::move(d));
+  });
+  if (!queued) {
+    FrameDone d;
+    d.job = std::move(*shared);
+    d.error = "the writer has shut down";
+    std::lock_guard lock(mutex_);
+    done_.push_back(std::move(d));
+  }
+}
+
+std::vector<FrameDone> FrameWriter::drain() {
+  std::lock_guard lock(mutex_);
+  std::vector<FrameDone> out = std::move(done_);
+  done_.clear();
+  drained_ += out.size();
+  return out;
+}
+
+std::size_t FrameWriter::pending() const {
+  std::lock_guard lock(mutex_);
+  return submitted_ - drained_;
+}
+
+void FrameWriter::finish() { pool_.shutdown(); }
+
+FrameDone FrameWriter::run(FrameJob job, int worker) {
+  FrameDone d;
+  const auto t0 = std::chrono::steady_clock::now();
+  Font& font = *fonts_[static_cast<std::size_t>(worker)];
+  const proto::DisplayList* overlay = job.overlay ? &job.overlay->overlay : nullptr;
+  if (overlay && !font.ok()) {
+    d.overlay_error = "font: " + font.error();
+    overlay = nullptr;
+  }
+  const RgbImage canvas = compose_frame(job.composite, *job.session, overlay, font, &d.overlay_error);
+  const std::vector<PngText> text =
+      frame_text(*job.session, job.key.scene, job.key.cycle, job.sim_time, job.missing_ranks);
+  PngEncodeResult png = encode_png(to_rgb8(canvas), text);
+  d.encode_ms = ms_since(t0);
+  job.composite = FloatTile{};
+  job.overlay.reset();
+  if (!png.ok()) {
+    d.error = "cannot encode " + job.path + ": " + png.error;
+    d.job = std::move(job);
+    return d;
+  }
+  const auto t1 = std::chrono::steady_clock::now();
+  d.error = write_file_atomically(job.path, [&](std::FILE* f) -> std::string {
+    if (std::fwrite(png.bytes.data(), 1, png.bytes.size(), f) != png.bytes.size())
+      return std::string("short write: ") + std::strerror(errno);
+    return {};
+  });
+  d.write_ms = ms_since(t1);
+  d.png = std::move(png.bytes);
+  d.job = std::move(job);
+  return d;
+}
+
+}  // namespace helio
