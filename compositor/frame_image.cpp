@@ -40,8 +40,23 @@ RgbImage compose_frame(const FloatTile& composite, const proto::SessionBegin& s,
 }
 
 std::string rank_list(const std::vector<std::uint32_t>& ranks) {
+  constexpr int kMaxEntries = 64;
   std::string out;
-  for (std::size_t i = 0; i < ranks.size(); ++i) out += (i ? ", " : "") + std::to_string(ranks[i]);
+  int entries = 0;
+  for (std::size_t i = 0; i < ranks.size();) {
+    std::size_t j = i;
+    while (j + 1 < ranks.size() && ranks[j + 1] == ranks[j] + 1) ++j;
+    if (entries == kMaxEntries) {
+      out.append(", ... (").append(std::to_string(ranks.size())).append(" ranks)");
+      break;
+    }
+    // Appended piece by piece: GCC 12 warns falsely (-Wrestrict) on `"literal" + std::string`.
+    if (entries) out.append(", ");
+    out.append(std::to_string(ranks[i]));
+    if (j > i) out.append("-").append(std::to_string(ranks[j]));
+    ++entries;
+    i = j + 1;
+  }
   return out;
 }
 

@@ -26,7 +26,8 @@ std::vector<PngText> frame_text(const proto::SessionBegin& session, std::uint32_
                                 std::uint64_t cycle, double sim_time,
                                 const std::vector<std::uint32_t>& missing_ranks);
 
-// "3, 5" (or "" for none).
+// Ascending ranks as a short list with runs joined: "3, 5-9, 12" ("" for none). Very long
+// lists stop after 64 entries with "... (N ranks)", so a mass failure cannot bloat a PNG.
 std::string rank_list(const std::vector<std::uint32_t>& ranks);
 
 }  // namespace helio

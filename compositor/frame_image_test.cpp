@@ -94,5 +94,16 @@ TEST(FrameImage, TextChunksDescribeTheFrame) {
   EXPECT_EQ(inc["time"], "0.1");
 }
 
+TEST(FrameImage, RankListsJoinRunsAndStayShort) {
+  EXPECT_EQ(rank_list({}), "");
+  EXPECT_EQ(rank_list({2}), "2");
+  EXPECT_EQ(rank_list({0, 1, 2, 5, 7, 8}), "0-2, 5, 7-8");
+  std::vector<std::uint32_t> every_other;
+  for (std::uint32_t r = 0; r < 1000; r += 2) every_other.push_back(r);
+  const std::string s = rank_list(every_other);
+  EXPECT_NE(s.find("126, ... (500 ranks)"), std::string::npos) << s;
+  EXPECT_LT(s.size(), 400u);
+}
+
 }  // namespace
 }  // namespace helio

@@ -30,6 +30,7 @@ struct FrameJob {
   std::uint64_t bytes = 0;                  // wire bytes received for it
   double composite_ms = 0.0;                // local reduce + tree
   std::uint64_t tree_bytes = 0;             // bytes the root received in the tree
+  std::string reason;                       // why it was reduced: complete, timed out, ...
 };
 
 struct FrameDone {

@@ -30,3 +30,16 @@ foreach(src ${HELIO_MPI_TESTS})
       ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1")
   endforeach()
 endforeach()
+
+# Daemon end-to-end: the test plays the simulation ranks and starts `mpiexec -n 2
+# helio-compositor` and helio-tap itself, so ctest runs it directly (not under mpiexec).
+add_executable(compositor_e2e ${CMAKE_CURRENT_SOURCE_DIR}/daemon/compositor_e2e.cpp)
+target_include_directories(compositor_e2e PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(compositor_e2e PRIVATE helio_compositor PNG::PNG GTest::gtest GTest::gtest_main)
+target_compile_definitions(compositor_e2e PRIVATE
+  HELIO_SOURCE_DIR="${PROJECT_SOURCE_DIR}" HELIO_BINARY_DIR="${CMAKE_BINARY_DIR}"
+  MPIEXEC_EXE="${MPIEXEC_EXECUTABLE}"
+  HELIO_COMPOSITOR_EXE="$<TARGET_FILE:helio-compositor>" HELIO_TAP_EXE="$<TARGET_FILE:helio-tap>")
+add_dependencies(compositor_e2e helio-compositor helio-tap)
+gtest_discover_tests(compositor_e2e DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 180 PROCESSORS 2
+  ENVIRONMENT "HELIO_TEST_TMP=${CMAKE_BINARY_DIR}/test-tmp;OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")

@@ -1,0 +1,578 @@
+#include "compositor/daemon.hpp"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <thread>
+#include <variant>
+#include <vector>
+
+#include "compositor/contact_file.hpp"
+#include "compositor/daemon_log.hpp"
+#include "compositor/endpoints.hpp"
+#include "compositor/frame_assembler.hpp"
+#include "compositor/frame_image.hpp"
+#include "compositor/frame_writer.hpp"
+#include "compositor/group_channel.hpp"
+#include "compositor/live_tap.hpp"
+#include "compositor/ordered_reduce.hpp"
+#include "compositor/output_paths.hpp"
+#include "compositor/tile_decode.hpp"
+#include "proto/token.hpp"
+
+namespace helio {
+namespace {
+
+constexpr int kGroupTag = 1, kTreeTag = 2;
+constexpr auto kPollSolo = std::chrono::milliseconds(5);   // K == 1: nothing else to serve
+constexpr auto kPollGroup = std::chrono::milliseconds(2);  // K > 1: MPI peers wait on us
+constexpr int kBurst = 256;                                // messages read per loop turn
+constexpr auto kDrainWait = std::chrono::seconds(5);       // shutdown: wait for ranks' drains
+
+double ms_between(Clock::time_point a, Clock::time_point b) {
+  return std::chrono::duration<double, std::milli>(b - a).count();
+}
+
+std::string kib(std::uint64_t bytes) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.1f KiB", static_cast<double>(bytes) / 1024.0);
+  return buf;
+}
+
+std::string ms(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.2f ms", v);
+  return buf;
+}
+
+struct SessionRecord {
+  std::shared_ptr<const proto::SessionBegin> begin;
+  std::string renders;  // folder the PNGs go to
+  std::uint64_t written = 0, incomplete = 0, failed = 0;
+};
+
+// Per-rank state of one run_compositor call.
+class Daemon {
+ public:
+  Daemon(const CompositorOptions& o, MPI_Comm comm, zmq::context_t& ctx, const std::atomic<bool>& stop)
+      : opt_(o), ctx_(ctx), stop_(stop), log_(o.log, 0) {
+    solo_ = comm == MPI_COMM_SELF || comm == MPI_COMM_NULL;
+    if (!solo_) {
+      MPI_Comm_dup(comm, &comm_);  // our tags never meet the caller's traffic
+      MPI_Comm_rank(comm_, &rank_);
+      MPI_Comm_size(comm_, &size_);
+      if (size_ == 1) {
+        MPI_Comm_free(&comm_);
+        solo_ = true;
+      }
+    }
+    log_ = DaemonLog(o.log, rank_);
+    if (!solo_) channel_ = std::make_unique<GroupChannel>(comm_, kGroupTag);
+  }
+
+  ~Daemon() {
+    channel_.reset();
+    if (!solo_) MPI_Comm_free(&comm_);
+  }
+
+  int run();
+
+ private:
+  bool root() const { return rank_ == 0; }
+  bool start();
+  void turn();
+  void read_socket(int limit);
+  void on_message(const zmq::message_t& m, Clock::time_point now);
+  void on_session_begin(proto::SessionBegin&& msg, Clock::time_point now);
+  void on_tile(proto::Tile&& tile, std::size_t bytes, Clock::time_point now);
+  void on_overlay(proto::FrameOverlay&& msg, Clock::time_point now);
+  void on_session_end(const proto::SessionEnd& msg, Clock::time_point now);
+  void end_session(std::uint64_t id, Clock::time_point now);
+  void on_outcome(const AddOutcome& o);
+  void on_group(const GroupMessage& m);
+  void schedule(Clock::time_point now);
+  void reduce(const FrameKey& key, const std::string& reason);
+  void on_done(FrameDone&& d);
+  void housekeeping(Clock::time_point now);
+  void shutdown();
+  void reject(const std::string& category, const std::string& text);
+
+  const CompositorOptions& opt_;
+  zmq::context_t& ctx_;
+  const std::atomic<bool>& stop_;
+  DaemonLog log_;
+  bool solo_ = true;
+  MPI_Comm comm_ = MPI_COMM_NULL;
+  int rank_ = 0, size_ = 1;
+  std::unique_ptr<GroupChannel> channel_;
+
+  proto::SessionToken token_{};
+  std::unique_ptr<zmq::socket_t> pull_;
+  std::unique_ptr<LiveTap> tap_;
+  std::unique_ptr<FrameWriter> writer_;
+  std::unique_ptr<FrameAssembler> frames_;
+  std::map<std::uint64_t, SessionRecord> sessions_;
+
+  bool stopping_ = false, stop_requested_ = false, leave_ = false;
+  int drained_ = 0;
+  Clock::time_point last_housekeeping_{};
+  std::uint64_t received_ = 0, received_bytes_ = 0, rejected_ = 0;
+  std::uint64_t written_ = 0, incomplete_ = 0, failed_ = 0;
+};
+
+bool Daemon::start() {
+  std::string error = check_options(opt_);
+  std::string endpoint;
+  if (error.empty()) {
+    const RankEndpoint e = endpoint_for_rank(opt_.listen, static_cast<std::uint32_t>(rank_));
+    if (!e.ok()) error = e.error;
+    endpoint = e.endpoint;
+  }
+  if (error.empty()) {
+    try {
+      pull_ = std::make_unique<zmq::socket_t>(ctx_, zmq::socket_type::pull);
+      pull_->set(zmq::sockopt::maxmsgsize, static_cast<std::int64_t>(opt_.max_message_bytes));
+      pull_->set(zmq::sockopt::linger, 0);
+      pull_->set(zmq::sockopt::rcvhwm, 10000);
+      pull_->bind(endpoint);
+    } catch (const zmq::error_t& e) {
+      error = "cannot listen on " + endpoint + ": " + e.what();
+    }
+  }
+  if (error.empty() && root() && !opt_.tap.empty()) {
+    try {
+      tap_ = std::make_unique<LiveTap>(ctx_, opt_.tap);
+    } catch (const zmq::error_t& e) {
+      error = "cannot open the live tap on " + opt_.tap + ": " + e.what();
+    }
+  }
+  // Every rank must know whether the whole group came up, or the others would wait forever.
+  int ok = error.empty() ? 1 : 0, all_ok = ok;
+  if (!solo_) MPI_Allreduce(&ok, &all_ok, 1, MPI_INT, MPI_MIN, comm_);
+  if (!ok) log_.line("error: " + error);
+  if (!all_ok) {
+    if (root()) log_.line("error: the compositor group could not start (see the lines above)");
+    return false;
+  }
+
+  token_ = opt_.token ? *opt_.token : proto::make_token();
+  // One token for the whole group: the root's.
+  if (!solo_) MPI_Bcast(token_.data(), static_cast<int>(token_.size()), MPI_BYTE, 0, comm_);
+  AssemblerLimits limits;
+  limits.rank = static_cast<std::uint32_t>(rank_);
+  limits.compositors = static_cast<std::uint32_t>(size_);
+  limits.hold_for = std::chrono::duration_cast<Clock::duration>(
+      std::chrono::duration<double>(opt_.frame_timeout_s.value_or(30.0)));
+  frames_ = std::make_unique<FrameAssembler>(limits);
+  if (root()) {
+    writer_ = std::make_unique<FrameWriter>(opt_.writer_threads, opt_.writer_queue);
+    ContactInfo contact;
+    for (int c = 0; c < size_; ++c)
+      contact.endpoints.push_back(endpoint_for_rank(opt_.listen, static_cast<std::uint32_t>(c)).endpoint);
+    contact.token_hex = proto::to_hex(token_);
+    contact.tap = tap_ ? tap_->endpoint() : "";
+    contact.pid = static_cast<long>(::getpid());
+    if (!opt_.contact_path.empty()) {
+      if (std::string e = write_contact_file(opt_.contact_path, contact); !e.empty())
+        log_.line("warning: " + e + " (simulations must be given the endpoints and token another way)");
+      else
+        log_.line("contact file " + opt_.contact_path + " written (mode 0600)");
+    }
+    std::string list;
+    for (const std::string& e : contact.endpoints) list += (list.empty() ? "" : ", ") + e;
+    log_.line("listening on " + list + (tap_ ? "; live tap on " + tap_->endpoint() : "") + "; " +
+              std::to_string(size_) + " rank(s), pid " + std::to_string(contact.pid));
+  }
+  return true;
+}
+
+void Daemon::reject(const std::string& category, const std::string& text) {
+  ++rejected_;
+  log_.limited(category, "rejected " + text, Clock::now());
+}
+
+void Daemon::read_socket(int limit) {
+  for (int i = 0; i < limit; ++i) {
+    zmq::message_t m;
+    zmq::recv_result_t got;
+    try {
+      got = pull_->recv(m, zmq::recv_flags::dontwait);
+    } catch (const zmq::error_t& e) {
+      if (e.num() == EINTR) continue;
+      log_.limited("recv", std::string("warning: receive failed: ") + e.what(), Clock::now());
+      return;
+    }
+    if (!got) return;
+    on_message(m, Clock::now());
+  }
+}
+
+void Daemon::on_message(const zmq::message_t& m, Clock::time_point now) {
+  ++received_;
+  received_bytes_ += m.size();
+  if (m.more()) {
+    // The protocol uses single-part messages; drain the rest so parts do not masquerade as
+    // messages of their own.
+    reject("multipart", "a multipart message (" + std::to_string(m.size()) + " bytes in its first part)");
+    for (bool more = true; more;) {  // ZeroMQ delivers all parts together
+      zmq::message_t part;
+      if (!pull_->recv(part, zmq::recv_flags::dontwait)) break;
+      more = part.more();
+    }
+    return;
+  }
+  const auto* data = static_cast<const std::uint8_t*>(m.data());
+  proto::DecodeResult r = proto::decode({data, m.size()}, token_);
+  if (const auto* e = std::get_if<proto::DecodeError>(&r)) {
+    reject(proto::to_string(e->kind), "message of " + std::to_string(m.size()) + " bytes: " +
+                                          proto::to_string(e->kind) + ": " + e->message);
+    return;
+  }
+  if (auto* s = std::get_if<proto::SessionBegin>(&r)) return on_session_begin(std::move(*s), now);
+  if (auto* t = std::get_if<proto::Tile>(&r)) return on_tile(std::move(*t), m.size(), now);
+  if (auto* o = std::get_if<proto::FrameOverlay>(&r)) return on_overlay(std::move(*o), now);
+  if (auto* e = std::get_if<proto::SessionEnd>(&r)) return on_session_end(*e, now);
+}
+
+void Daemon::on_session_begin(proto::SessionBegin&& msg, Clock::time_point now) {
+  const std::string which = "session begin " + std::to_string(msg.session_id);
+  if (auto it = sessions_.find(msg.session_id); it != sessions_.end()) {
+    if (!(*it->second.begin == msg)) reject("session", which + ": that session id is already in use");
+    return;  // an identical repeat is harmless
+  }
+  if (msg.composite_mode != proto::CompositeMode::ordered) {
+    reject("session", which + ": " + proto::to_string(msg.composite_mode) +
+                          " (depth-merged, dome) sessions are not supported by this compositor yet");
+    return;
+  }
+  const RendersFolder folder = renders_folder(opt_.output_root, msg.output_folder, msg.simulation_name);
+  if (!folder.ok()) {
+    reject("session", which + ": " + folder.error);
+    return;
+  }
+  if (root()) {
+    std::error_code ec;
+    std::filesystem::create_directories(folder.path, ec);
+    if (ec) log_.line("warning: " + which + ": cannot create " + folder.path + ": " + ec.message() +
+                      " (its frames will fail to write)");
+  }
+  SessionShape shape;
+  shape.sim_ranks = msg.sim_ranks;
+  shape.region_width = msg.region_width;
+  shape.region_height = msg.region_height;
+  shape.encoding = msg.wire_encoding;
+  shape.scenes = static_cast<std::uint32_t>(msg.scenes.size());
+  const double timeout = opt_.frame_timeout_s.value_or(msg.frame_timeout_s);
+  shape.frame_timeout = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(timeout));
+  if (root()) {
+    char line[512];
+    std::snprintf(line, sizeof line,
+                  "session %llu begins: simulation \"%s\", %u simulation ranks, %zu scene(s), region %ux%u "
+                  "at (%u, %u) of canvas %ux%u, %s tiles, frame timeout %g s, frames to %s",
+                  static_cast<unsigned long long>(msg.session_id), msg.simulation_name.c_str(), msg.sim_ranks,
+                  msg.scenes.size(), msg.region_width, msg.region_height, msg.region_x, msg.region_y,
+                  msg.canvas_width, msg.canvas_height, proto::to_string(msg.wire_encoding), timeout,
+                  folder.path.c_str());
+    log_.line(line);
+  }
+  SessionRecord rec;
+  rec.renders = folder.path;
+  const std::uint64_t id = msg.session_id;
+  rec.begin = std::make_shared<const proto::SessionBegin>(std::move(msg));
+  sessions_.emplace(id, std::move(rec));
+  for (const AddOutcome& o : frames_->begin_session(id, shape, now)) on_outcome(o);
+}
+
+void Daemon::on_tile(proto::Tile&& tile, std::size_t bytes, Clock::time_point now) {
+  DecodedTile d = to_float_tile(tile);
+  if (d.error) {
+    reject("tile", d.error.message);
+    return;
+  }
+  tile.pixels.clear();
+  tile.pixels.shrink_to_fit();
+  on_outcome(frames_->add_tile(tile, std::move(d.tile), bytes, now));
+}
+
+void Daemon::on_overlay(proto::FrameOverlay&& msg, Clock::time_point now) {
+  if (!root()) {
+    reject("overlay", "frame overlay (scene " + std::to_string(msg.scene_index) + ", cycle " +
+                          std::to_string(msg.cycle) + ") sent to compositor rank " + std::to_string(rank_) +
+                          ": overlays go to rank 0");
+    return;
+  }
+  on_outcome(frames_->add_overlay(std::move(msg), now));
+}
+
+void Daemon::on_session_end(const proto::SessionEnd& msg, Clock::time_point now) {
+  if (!sessions_.count(msg.session_id)) {
+    reject("session", "session end for unknown session " + std::to_string(msg.session_id));
+    return;
+  }
+  if (root()) {
+    log_.line("session " + std::to_string(msg.session_id) + " ended by the simulation: last cycle " +
+              std::to_string(msg.last_cycle) + ", " + std::to_string(msg.frames_sent) + " frame(s) sent, " +
+              std::to_string(msg.frames_dropped) + " dropped on the simulation side");
+    if (!solo_) channel_->send_to_all_but_me(GroupKind::end_session, {msg.session_id, 0, 0});
+  }
+  end_session(msg.session_id, now);
+}
+
+void Daemon::end_session(std::uint64_t id, Clock::time_point now) {
+  frames_->end_session(id, now, std::chrono::duration_cast<Clock::duration>(
+                                    std::chrono::duration<double>(opt_.end_grace_s)));
+}
+
+void Daemon::on_outcome(const AddOutcome& o) {
+  switch (o.verdict) {
+    case Verdict::accepted:
+      if (!o.message.empty()) log_.limited("overlay-count", "warning: " + o.message, Clock::now());
+      if (!root()) {
+        if (o.frame_created) channel_->send(0, GroupKind::seen, o.key);
+        if (o.run_completed) channel_->send(0, GroupKind::complete, o.key);
+      }
+      return;
+    case Verdict::held:
+      return;
+    default:
+      reject(to_string(o.verdict), std::string(to_string(o.verdict)) + ": " + o.message);
+  }
+}
+
+void Daemon::on_group(const GroupMessage& m) {
+  const Clock::time_point now = Clock::now();
+  switch (m.kind) {
+    case GroupKind::seen: frames_->note_remote(m.key, static_cast<std::uint32_t>(m.from), false, now); break;
+    case GroupKind::complete: frames_->note_remote(m.key, static_cast<std::uint32_t>(m.from), true, now); break;
+    case GroupKind::stop_request: stopping_ = true; break;
+    case GroupKind::drained: ++drained_; break;
+    case GroupKind::reduce: reduce(m.key, ""); break;
+    case GroupKind::end_session:
+      if (sessions_.count(m.key.session)) end_session(m.key.session, now);
+      break;
+    case GroupKind::drain:
+      read_socket(1 << 20);  // bounded: a sender that never pauses cannot keep us here
+      channel_->send(0, GroupKind::drained);
+      break;
+    case GroupKind::stop: leave_ = true; break;
+  }
+}
+
+void Daemon::reduce(const FrameKey& key, const std::string& reason) {
+  const Clock::time_point t0 = Clock::now();
+  if (root() && !solo_) channel_->send_to_all_but_me(GroupKind::reduce, key);
+  AssembledFrame a = frames_->take(key);
+  TreePart part;
+  part.tile = ordered_reduce(std::move(a.tiles));
+  part.sim_ranks = std::move(a.sim_ranks);
+  part.bytes = a.bytes;
+  std::uint64_t tree_bytes = 0;
+  if (!solo_) {
+    TreeResult r = tree_reduce(std::move(part), comm_, kTreeTag, opt_.tree_encoding);
+    if (!r.error.empty()) log_.line("error: tree reduction of " + to_string(key) + ": " + r.error);
+    part = std::move(r.part);
+    tree_bytes = r.stats.bytes_received;
+  }
+  if (!root()) return;
+
+  auto sit = sessions_.find(key.session);
+  if (sit == sessions_.end()) return;  // cannot happen: frames exist only for known sessions
+  const SessionRecord& s = sit->second;
+  FrameJob job;
+  job.key = key;
+  job.session = s.begin;
+  const std::string prefix = key.scene < s.begin->scenes.size() ? s.begin->scenes[key.scene].prefix : "";
+  job.path = s.renders + "/" + frame_file_name(prefix, key.cycle);
+  job.composite = std::move(part.tile);
+  job.overlay = std::move(a.overlay);
+  job.sim_time = a.sim_time;
+  for (std::uint32_t r = 0, i = 0; r < s.begin->sim_ranks; ++r) {
+    if (i < part.sim_ranks.size() && part.sim_ranks[i] == r) ++i;
+    else job.missing_ranks.push_back(r);
+  }
+  job.tiles = static_cast<std::uint32_t>(part.sim_ranks.size());
+  job.bytes = part.bytes;
+  job.tree_bytes = tree_bytes;
+  job.composite_ms = ms_between(t0, Clock::now());
+  job.reason = reason;
+  writer_->submit(std::move(job));  // waits while the writers are behind: bounded memory
+}
+
+void Daemon::on_done(FrameDone&& d) {
+  const FrameJob& j = d.job;
+  auto sit = sessions_.find(j.key.session);
+  const std::uint32_t n = j.session ? j.session->sim_ranks : 0;
+  const std::string prefix = j.session && j.key.scene < j.session->scenes.size() ? j.session->scenes[j.key.scene].prefix : "";
+  char head[160];
+  std::snprintf(head, sizeof head, "frame cycle %08llu scene %u (%s): tiles %u/%u, ",
+                static_cast<unsigned long long>(j.key.cycle), j.key.scene, prefix.c_str(), j.tiles, n);
+  std::string line = head;
+  line += j.missing_ranks.empty() ? "complete" : "INCOMPLETE (" + j.reason + "), missing sim ranks " + rank_list(j.missing_ranks);
+  line += ", received " + kib(j.bytes) + ", tree " + kib(j.tree_bytes) + ", composite " + ms(j.composite_ms) +
+          ", encode " + ms(d.encode_ms) + ", write " + ms(d.write_ms);
+  if (!d.overlay_error.empty()) log_.limited("overlay", "warning: overlay not drawn: " + d.overlay_error, Clock::now());
+  if (!d.error.empty()) {
+    ++failed_;
+    if (sit != sessions_.end()) ++sit->second.failed;
+    log_.line(line + ": NOT WRITTEN: " + d.error);
+    return;
+  }
+  ++written_;
+  if (!j.missing_ranks.empty()) ++incomplete_;
+  if (sit != sessions_.end()) {
+    ++sit->second.written;
+    if (!j.missing_ranks.empty()) ++sit->second.incomplete;
+  }
+  log_.line(line + " -> " + j.path);
+  if (tap_) {
+    TapHeader h;
+    h.session = j.key.session;
+    h.cycle = j.key.cycle;
+    h.time = j.sim_time;
+    h.scene = j.key.scene;
+    h.prefix = prefix;
+    h.field = j.session && j.key.scene < j.session->scenes.size() ? j.session->scenes[j.key.scene].field : "";
+    h.width = j.session ? j.session->canvas_width : 0;
+    h.height = j.session ? j.session->canvas_height : 0;
+    h.composite_ms = j.composite_ms;
+    h.encode_ms = d.encode_ms;
+    h.missing_ranks = j.missing_ranks;
+    h.bytes = j.bytes;
+    if (!tap_->publish(h, d.png)) log_.limited("tap", "warning: live tap full, frame not published", Clock::now());
+  }
+}
+
+void Daemon::schedule(Clock::time_point now) {
+  for (const FrameKey& k : frames_->ready_frames()) reduce(k, "complete");
+  for (const FrameKey& k : frames_->overdue(now)) {
+    const SessionShape* s = frames_->session(k.session);
+    char why[64];
+    std::snprintf(why, sizeof why, "timed out after %.1f s",
+                  s ? std::chrono::duration<double>(s->frame_timeout).count() : 0.0);
+    reduce(k, why);
+  }
+  while (frames_->frame_count() > opt_.max_frames_in_flight)
+    reduce(frames_->frames().front(), "more than " + std::to_string(opt_.max_frames_in_flight) + " frames in flight");
+}
+
+void Daemon::housekeeping(Clock::time_point now) {
+  if (now - last_housekeeping_ < std::chrono::seconds(1)) return;
+  last_housekeeping_ = now;
+  if (std::size_t n = frames_->expire_held(now))
+    log_.line("dropped " + std::to_string(n) + " tile(s)/overlay(s) whose session never began");
+  if (!root()) {
+    // Safety net: a frame the root never asks for (it refused the session, say) must not be
+    // held forever. The root reduces overdue frames itself, so this waits well beyond that.
+    for (const FrameKey& k : frames_->overdue(now - std::chrono::seconds(30))) {
+      frames_->take(k);
+      log_.line("warning: dropped " + to_string(k) + ": the root never asked for it");
+    }
+  }
+  for (std::uint64_t id : frames_->retire_ended_sessions()) {
+    auto it = sessions_.find(id);
+    if (it == sessions_.end()) continue;
+    if (root())
+      log_.line("session " + std::to_string(id) + " finished: " + std::to_string(it->second.written) +
+                " frame(s) written, " + std::to_string(it->second.incomplete) + " incomplete, " +
+                std::to_string(it->second.failed) + " failed");
+    sessions_.erase(it);
+  }
+}
+
+void Daemon::turn() {
+  zmq::pollitem_t item{pull_->handle(), 0, ZMQ_POLLIN, 0};
+  try {
+    zmq::poll(&item, 1, solo_ ? kPollSolo : kPollGroup);
+  } catch (const zmq::error_t& e) {
+    if (e.num() != EINTR) throw;
+  }
+  read_socket(kBurst);
+  if (!solo_) {
+    while (auto m = channel_->poll()) {
+      on_group(*m);
+      if (leave_) return;
+    }
+    channel_->progress();
+  }
+  if (stop_.load() && !stop_requested_) {
+    stop_requested_ = true;
+    if (root()) stopping_ = true;
+    else channel_->send(0, GroupKind::stop_request);
+  }
+  const Clock::time_point now = Clock::now();
+  if (root()) {
+    schedule(now);
+    for (FrameDone& d : writer_->drain()) on_done(std::move(d));
+  }
+  housekeeping(now);
+}
+
+void Daemon::shutdown() {
+  log_.line("stopping: writing the frames in flight");
+  read_socket(1 << 20);
+  if (!solo_) {
+    // Let every rank read what already waits on its socket and report it, then reduce all.
+    channel_->send_to_all_but_me(GroupKind::drain);
+    const Clock::time_point until = Clock::now() + kDrainWait;
+    while (drained_ < size_ - 1 && Clock::now() < until) {
+      if (auto m = channel_->poll()) on_group(*m);
+      else std::this_thread::sleep_for(std::chrono::microseconds(200));
+    }
+    if (drained_ < size_ - 1) log_.line("warning: not every rank answered the drain; writing what arrived");
+  }
+  schedule(Clock::now());  // complete frames first, in order
+  for (const FrameKey& k : frames_->frames()) reduce(k, "shutdown");
+  if (!solo_) {
+    channel_->send_to_all_but_me(GroupKind::stop);
+    channel_->flush();
+  }
+  writer_->finish();
+  for (FrameDone& d : writer_->drain()) on_done(std::move(d));
+  log_.line("stopped: " + std::to_string(written_) + " frame(s) written (" + std::to_string(incomplete_) +
+            " incomplete, " + std::to_string(failed_) + " failed), " + std::to_string(received_) +
+            " message(s) received (" + kib(received_bytes_) + "), " + std::to_string(rejected_) + " rejected");
+}
+
+int Daemon::run() {
+  if (!start()) return 1;
+  while (!leave_) {
+    turn();
+    if (root() && stopping_) {
+      shutdown();
+      break;
+    }
+  }
+  if (!solo_) channel_->flush();
+  return 0;
+}
+
+}  // namespace
+
+std::string check_options(const CompositorOptions& o) {
+  const RankEndpoint base = endpoint_for_rank(o.listen, 0);
+  if (!base.ok()) return "--listen: " + base.error;
+  const char* why =
+      " is not a loopback address; messages are checked against the session token but travel "
+      "unencrypted, so the compositor listens only locally unless given --insecure";
+  if (!o.insecure && !is_loopback(o.listen)) return "--listen " + o.listen + why;
+  if (!o.tap.empty() && !o.insecure && !is_loopback(o.tap)) return "--tap " + o.tap + why;
+  if (o.frame_timeout_s && !(*o.frame_timeout_s > 0 && *o.frame_timeout_s <= proto::kMaxFrameTimeout))
+    return "--frame-timeout must be within (0, " + std::to_string(static_cast<int>(proto::kMaxFrameTimeout)) + "] seconds";
+  if (o.max_frames_in_flight == 0) return "--max-frames must be at least 1";
+  if (o.writer_threads < 1) return "--writers must be at least 1";
+  if (o.writer_queue == 0) return "--writer-queue must be at least 1";
+  return {};
+}
+
+int run_compositor(const CompositorOptions& options, MPI_Comm comm, zmq::context_t& context,
+                   const std::atomic<bool>& stop) {
+  Daemon d(options, comm, context, stop);
+  return d.run();
+}
+
+}  // namespace helio

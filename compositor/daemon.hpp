@@ -1,0 +1,54 @@
+#pragma once
+// The compositor daemon's loop, shared by helio-compositor (one MPI job of K ranks) and the
+// embedded mode (a thread of simulation rank 0, inproc endpoints, MPI_COMM_SELF).
+//
+// Each rank binds one PULL socket and alternates, on its one thread, between reading ZeroMQ
+// (short polls) and MPI progress, so neither starves: tiles of the rank's run are collected
+// (frame_assembler), the root decides when a frame is reduced (complete, timed out, too many
+// in flight, session end, shutdown) and tells every rank in order (group_channel), each rank
+// reduces its run and the tree brings the frame to the root (tree_reduce), and the root's
+// writer pool composes, encodes and writes it (frame_writer) while the loop goes on. Finished
+// frames are logged and published on the live tap from the loop thread.
+#include <atomic>
+#include <cstddef>
+#include <cstdio>
+#include <mpi.h>
+#include <optional>
+#include <string>
+
+#include <zmq.hpp>
+
+#include "compositor/tree_reduce.hpp"
+#include "proto/messages.hpp"
+
+namespace helio {
+
+struct CompositorOptions {
+  std::string listen = "tcp://127.0.0.1:5700";  // rank c: see endpoint_for_rank
+  std::string tap;                              // live-tap PUB endpoint on the root; "" = none
+  std::optional<double> frame_timeout_s;        // overrides each session's own timeout
+  std::string contact_path = "compositor.contact";  // written by the root; "" = none
+  std::string output_root;                      // "" = working folder, unconfined
+  bool insecure = false;                        // allow non-loopback listen / tap addresses
+  std::size_t max_frames_in_flight = 8;         // beyond it the oldest frame is written as is
+  int writer_threads = 2;
+  std::size_t writer_queue = 4;                 // frames waiting for a writer
+  TreeEncoding tree_encoding = TreeEncoding::float32;
+  std::size_t max_message_bytes = std::size_t{1} << 30;  // larger ZeroMQ messages are dropped
+  double end_grace_s = 2.0;                     // after SessionEnd, how long stragglers may come
+  std::optional<proto::SessionToken> token;     // embedded mode passes its own; else drawn here
+  std::FILE* log = stderr;
+};
+
+// "" or why the options cannot work (a non-loopback address without `insecure`, a bad
+// endpoint, a zero limit), in words for the user.
+std::string check_options(const CompositorOptions& options);
+
+// Runs until `stop` becomes true or the root tells the group to stop, writing every frame in
+// flight before returning. Collective over `comm` (every rank calls it). With MPI_COMM_SELF
+// or MPI_COMM_NULL it makes no MPI calls at all, so the embedded mode may run it on any thread.
+// Returns 0 after a clean stop, 1 when the group could not start (the reason is logged).
+int run_compositor(const CompositorOptions& options, MPI_Comm comm, zmq::context_t& context,
+                   const std::atomic<bool>& stop);
+
+}  // namespace helio

@@ -1,0 +1,493 @@
+// End-to-end: this program plays N simulation ranks over real ZeroMQ tcp on loopback against
+// `mpiexec -n 2 helio-compositor` and `helio-tap`, both started as child processes. It checks
+// the written PNGs against an in-process composite built from the library's primitives
+// (ordered_reduce, apply_background, draw_display_list), the live tap, the timeout of an
+// incomplete frame, rejection of garbage, and shutdown on SIGTERM. Every wait is bounded and
+// children are killed (their own process group) when a test ends.
+#include <fcntl.h>
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <optional>
+#include <random>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include <zmq.hpp>
+
+#include "compositor/contact_file.hpp"
+#include "compositor/finalize.hpp"
+#include "compositor/font.hpp"
+#include "compositor/ordered_reduce.hpp"
+#include "compositor/overlay_raster.hpp"
+#include "compositor/png_reader.hpp"
+#include "compositor/routing.hpp"
+#include "compositor/temp_dir_for_tests.hpp"
+#include "compositor/tile_decode.hpp"
+#include "proto/messages.hpp"
+#include "proto/pixel_codec.hpp"
+#include "proto/token.hpp"
+
+namespace helio {
+namespace {
+
+using namespace std::chrono_literals;
+using Clock = std::chrono::steady_clock;
+
+constexpr std::uint32_t kSimRanks = 4, kCompositors = 2;
+constexpr std::uint32_t kRegionW = 48, kRegionH = 32, kCanvasW = 64, kCanvasH = 40, kRegionX = 8, kRegionY = 4;
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+// A child process in its own process group, output to files; killed with its group if it is
+// still running when this object goes away.
+class Child {
+ public:
+  Child(const std::vector<std::string>& argv, const std::string& out, const std::string& err) {
+    pid_ = ::fork();
+    if (pid_ == 0) {
+      ::setpgid(0, 0);
+      const int o = ::open(out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+      const int e = ::open(err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+      ::dup2(o, 1);
+      ::dup2(e, 2);
+      ::setenv("OMPI_ALLOW_RUN_AS_ROOT", "1", 1);
+      ::setenv("OMPI_ALLOW_RUN_AS_ROOT_CONFIRM", "1", 1);
+      ::setenv("OMPI_MCA_rmaps_base_oversubscribe", "1", 1);
+      std::vector<char*> args;
+      for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
+      args.push_back(nullptr);
+      ::execv(args[0], args.data());
+      std::_Exit(127);
+    }
+    if (pid_ > 0) ::setpgid(pid_, pid_);  // also here, so it holds before either side runs on
+  }
+  ~Child() {
+    if (running()) {
+      ::killpg(pid_, SIGKILL);
+      wait_for(10s);
+    }
+  }
+  Child(const Child&) = delete;
+  Child& operator=(const Child&) = delete;
+
+  bool running() {
+    if (pid_ <= 0 || status_) return false;
+    int st = 0;
+    if (::waitpid(pid_, &st, WNOHANG) == pid_) status_ = st;
+    return !status_;
+  }
+  // Exit code, or nullopt if it did not end in time (or died from a signal: -signal).
+  std::optional<int> wait_for(Clock::duration limit) {
+    const auto until = Clock::now() + limit;
+    while (running() && Clock::now() < until) std::this_thread::sleep_for(10ms);
+    if (running()) return std::nullopt;
+    if (WIFEXITED(*status_)) return WEXITSTATUS(*status_);
+    return -WTERMSIG(*status_);
+  }
+
+ private:
+  pid_t pid_ = -1;
+  std::optional<int> status_;
+};
+
+template <class Pred>
+bool wait_until(Pred pred, Clock::duration limit) {
+  const auto until = Clock::now() + limit;
+  while (Clock::now() < until) {
+    if (pred()) return true;
+    std::this_thread::sleep_for(20ms);
+  }
+  return pred();
+}
+
+// One compositor group plus (optionally) a tap client, in a fresh folder.
+struct Group {
+  testing::TempDir dir;
+  std::unique_ptr<Child> mpi, tap;
+  ContactInfo contact;
+  proto::SessionToken token{};
+
+  std::string log() const { return slurp(dir.file("compositor.err")); }
+  std::string tap_out() const { return slurp(dir.file("tap.out")); }
+
+  // Starts `mpiexec -n 2 helio-compositor`; a random base port, retried when taken.
+  bool start(double frame_timeout, int tap_count) {
+    std::mt19937 rng(static_cast<unsigned>(::getpid()) ^ static_cast<unsigned>(Clock::now().time_since_epoch().count()));
+    for (int attempt = 0; attempt < 8; ++attempt) {
+      const int port = 20000 + static_cast<int>(rng() % 30000);
+      std::vector<std::string> argv = {MPIEXEC_EXE, "-n", "2", "--oversubscribe", HELIO_COMPOSITOR_EXE,
+                                       "--listen", "tcp://127.0.0.1:" + std::to_string(port),
+                                       "--tap", "tcp://127.0.0.1:" + std::to_string(port + 2),
+                                       "--contact", dir.file("compositor.contact"),
+                                       "--output-root", dir.path(),
+                                       "--frame-timeout", std::to_string(frame_timeout)};
+      mpi = std::make_unique<Child>(argv, dir.file("compositor.out"), dir.file("compositor.err"));
+      const bool up = wait_until([&] { return std::filesystem::exists(dir.file("compositor.contact")) || !mpi->running(); }, 60s);
+      if (up && std::filesystem::exists(dir.file("compositor.contact"))) break;
+      const std::string err = log();
+      mpi.reset();
+      if (err.find("in use") == std::string::npos) {
+        ADD_FAILURE() << "compositor did not start:\n" << err;
+        return false;
+      }
+    }
+    if (!mpi) return false;
+    const ContactReadResult c = read_contact_file(dir.file("compositor.contact"));
+    if (!c.ok()) {
+      ADD_FAILURE() << c.error;
+      return false;
+    }
+    contact = c.info;
+    const auto t = proto::token_from_hex(contact.token_hex);
+    if (!t || contact.endpoints.size() != kCompositors) {
+      ADD_FAILURE() << "contact file content: " << slurp(dir.file("compositor.contact"));
+      return false;
+    }
+    token = *t;
+    if (tap_count > 0) {
+      tap = std::make_unique<Child>(std::vector<std::string>{HELIO_TAP_EXE, contact.tap, "--save", dir.file("tap"),
+                                                             "--count", std::to_string(tap_count), "--timeout", "30"},
+                                    dir.file("tap.out"), dir.file("tap.err"));
+      if (!wait_until([&] { return tap_out().find("connected") != std::string::npos; }, 20s)) {
+        ADD_FAILURE() << "helio-tap did not connect: " << slurp(dir.file("tap.err"));
+        return false;
+      }
+      std::this_thread::sleep_for(300ms);  // the subscription travels after the connection
+    }
+    return true;
+  }
+
+  std::string renders() const { return dir.path() + "/out/e2e-sim/renders"; }
+};
+
+// The simulation side of the test: N PUSH sockets per compositor rank.
+struct Simulation {
+  zmq::context_t ctx;
+  std::vector<std::vector<zmq::socket_t>> push;  // [sim rank][compositor rank]
+  proto::SessionToken token;
+
+  Simulation(const ContactInfo& contact, const proto::SessionToken& t) : token(t) {
+    for (std::uint32_t r = 0; r < kSimRanks; ++r) {
+      push.emplace_back();
+      for (const std::string& e : contact.endpoints) {
+        push[r].emplace_back(ctx, zmq::socket_type::push);
+        push[r].back().set(zmq::sockopt::linger, 2000);
+        push[r].back().connect(e);
+      }
+    }
+  }
+  void send_raw(std::uint32_t sim, std::uint32_t comp, const std::vector<std::uint8_t>& bytes) {
+    push[sim][comp].send(zmq::buffer(bytes), zmq::send_flags::none);
+  }
+  template <class M>
+  void send(std::uint32_t sim, std::uint32_t comp, const M& msg) {
+    const proto::EncodeResult e = proto::encode(msg, token);
+    ASSERT_TRUE(e.ok()) << e.error;
+    send_raw(sim, comp, e.bytes);
+  }
+};
+
+proto::SessionBegin session_begin() {
+  proto::SessionBegin s;
+  s.session_id = 4242;
+  s.simulation_name = "e2e-sim";
+  s.output_folder = "out";
+  s.sim_ranks = kSimRanks;
+  s.wire_encoding = proto::PixelEncoding::rgba8;
+  s.region_width = kRegionW;
+  s.region_height = kRegionH;
+  s.canvas_width = kCanvasW;
+  s.canvas_height = kCanvasH;
+  s.region_x = kRegionX;
+  s.region_y = kRegionY;
+  s.background = {0.1f, 0.15f, 0.3f};
+  s.frame_timeout_s = 30;
+  for (const char* name : {"N", "Bx"}) {
+    proto::SceneInfo sc;
+    sc.prefix = std::string(name) + "_";
+    sc.field = name;
+    sc.label = name;
+    sc.min = 0.0;
+    sc.max = 4.0;
+    sc.colormap = "viridis";
+    s.scenes.push_back(sc);
+  }
+  return s;
+}
+
+// Sim rank r's tile for a frame: a random premultiplied box (rank 3 has nothing to show in
+// scene 1), placed in the visibility order at a position that is not its rank.
+proto::Tile make_tile(std::uint64_t cycle, std::uint32_t scene, std::uint32_t r) {
+  proto::Tile t;
+  t.session_id = 4242;
+  t.cycle = cycle;
+  t.scene_index = scene;
+  t.sim_time = 0.01 * static_cast<double>(cycle);
+  t.sim_rank = r;
+  t.order_position = (r + static_cast<std::uint32_t>(cycle / 10) + scene) % kSimRanks;
+  t.canvas_width = kRegionW;
+  t.canvas_height = kRegionH;
+  t.encoding = proto::PixelEncoding::rgba8;
+  if (r == 3 && scene == 1) return t;  // header only
+  std::mt19937 rng(static_cast<unsigned>(cycle * 131 + scene * 17 + r));
+  std::uniform_int_distribution<std::uint32_t> px(0, kRegionW - 1), py(0, kRegionH - 1);
+  std::uniform_real_distribution<float> u(0.0f, 1.0f);
+  t.box.x0 = px(rng);
+  t.box.y0 = py(rng);
+  t.box.width = 1 + px(rng) % (kRegionW - t.box.x0);
+  t.box.height = 1 + py(rng) % (kRegionH - t.box.y0);
+  std::vector<float> rgba(4 * static_cast<std::size_t>(t.box.area()));
+  for (std::size_t i = 0; i < rgba.size(); i += 4) {
+    const float a = 0.2f + 0.7f * u(rng);
+    rgba[i + 3] = a;
+    for (int c = 0; c < 3; ++c) rgba[i + c] = a * u(rng);
+  }
+  EXPECT_TRUE(proto::encode_pixels(rgba.data(), rgba.size() / 4, t.encoding, t.pixels));
+  return t;
+}
+
+proto::FrameOverlay make_overlay(std::uint64_t cycle, std::uint32_t scene) {
+  proto::FrameOverlay o;
+  o.session_id = 4242;
+  o.cycle = cycle;
+  o.scene_index = scene;
+  o.sim_time = 0.01 * static_cast<double>(cycle);
+  o.expected_tiles = kSimRanks;
+  proto::Gradient bar;  // a colorbar in the canvas margin, outside the region
+  bar.x0 = 58;
+  bar.y0 = 6;
+  bar.x1 = 62;
+  bar.y1 = 34;
+  bar.colors = {{0, 0, 1, 1}, {0, 1, 0, 1}, {1, 0, 0, 1}};
+  o.overlay.items.push_back(bar);
+  proto::Polyline frame_line;  // crosses the region's edge
+  frame_line.points = {{2, 2}, {30, 20}};
+  frame_line.width = 1.5f;
+  frame_line.color = {1, 1, 1, 0.8f};
+  o.overlay.items.push_back(frame_line);
+  proto::Text label;
+  label.utf8 = "t = " + std::to_string(cycle);
+  label.x = 10;
+  label.y = 38;
+  label.size_px = 9;
+  label.anchor = proto::Anchor::bottom_left;
+  label.color = {1, 1, 0.5f, 1};
+  o.overlay.items.push_back(label);
+  return o;
+}
+
+// The in-process reference, written out from the primitives rather than through the
+// daemon's own frame composition.
+Rgb8Image reference(const std::vector<proto::Tile>& tiles, const proto::FrameOverlay& overlay) {
+  std::vector<std::pair<std::uint32_t, FloatTile>> ordered;
+  for (const proto::Tile& t : tiles) {
+    DecodedTile d = to_float_tile(t);
+    EXPECT_FALSE(d.error) << d.error.message;
+    ordered.emplace_back(t.order_position, std::move(d.tile));
+  }
+  std::sort(ordered.begin(), ordered.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::vector<FloatTile> run;
+  for (auto& p : ordered) run.push_back(std::move(p.second));
+  const proto::SessionBegin s = session_begin();
+  const std::array<float, 3> bg{s.background.r, s.background.g, s.background.b};
+  const RgbImage region = apply_background(ordered_reduce(std::move(run)), kRegionW, kRegionH, bg);
+  RgbImage canvas(static_cast<int>(kCanvasW), static_cast<int>(kCanvasH), bg[0], bg[1], bg[2]);
+  for (std::uint32_t y = 0; y < kRegionH; ++y)
+    for (std::uint32_t x = 0; x < kRegionW; ++x)
+      for (int c = 0; c < 3; ++c)
+        canvas.pixel(static_cast<int>(x + kRegionX), static_cast<int>(y + kRegionY))[c] =
+            region.pixel(static_cast<int>(x), static_cast<int>(y))[c];
+  Font font;
+  EXPECT_EQ(draw_display_list(canvas, overlay.overlay, font), "");
+  return to_rgb8(canvas);
+}
+
+// Largest per-channel difference between a written PNG and the reference.
+int max_difference(const DecodedPng& png, const Rgb8Image& ref) {
+  if (png.width != ref.width || png.height != ref.height || png.channels != 3) return 1000;
+  int worst = 0;
+  for (std::size_t i = 0; i < ref.pixels.size(); ++i)
+    worst = std::max(worst, std::abs(int{png.pixels[i]} - int{ref.pixels[i]}));
+  return worst;
+}
+
+std::map<std::string, std::string> text_of(const DecodedPng& png) {
+  std::map<std::string, std::string> m;
+  for (const PngText& t : png.text) m[t.key] = t.value;
+  return m;
+}
+
+// Sends one frame's tiles (all but `skip`) to their compositor ranks, and its overlay.
+void send_frame(Simulation& sim, std::uint64_t cycle, std::uint32_t scene, std::vector<proto::Tile>& sent,
+                std::optional<std::uint32_t> skip = std::nullopt) {
+  for (std::uint32_t r = 0; r < kSimRanks; ++r) {
+    if (skip && *skip == r) continue;
+    proto::Tile t = make_tile(cycle, scene, r);
+    sim.send(r, compositor_rank_for(t.order_position, kSimRanks, kCompositors), t);
+    sent.push_back(std::move(t));
+  }
+  sim.send(0, 0, make_overlay(cycle, scene));
+}
+
+void send_session(Simulation& sim) {
+  for (std::uint32_t c = 0; c < kCompositors; ++c) sim.send(0, c, session_begin());
+}
+
+// Complete frames: named <prefix><cycle %08d>.png under <root>/out/<simulation>/renders,
+// within 1 LSB of the in-process composite, described by their text chunks, all published on
+// the tap; garbage sent first to both ranks is rejected and logged, and does not disturb them.
+TEST(CompositorE2E, FramesMatchTheInProcessCompositeAndReachTheTap) {
+  Group g;
+  ASSERT_TRUE(g.dir.ok());
+  const std::vector<std::uint64_t> cycles{10, 20};
+  ASSERT_TRUE(g.start(30.0, static_cast<int>(2 * cycles.size())));
+  Simulation sim(g.contact, g.token);
+
+  // Garbage first: random bytes, a message with a foreign token, a truncated message, multipart.
+  std::mt19937 rng(7);
+  for (std::uint32_t c = 0; c < kCompositors; ++c) {
+    std::vector<std::uint8_t> noise(300);
+    for (auto& b : noise) b = static_cast<std::uint8_t>(rng());
+    sim.send_raw(1, c, noise);
+    sim.send_raw(1, c, {});
+    proto::SessionToken foreign = g.token;
+    foreign[5] ^= 0x40;
+    const proto::EncodeResult wrong = proto::encode(session_begin(), foreign);
+    sim.send_raw(1, c, wrong.bytes);
+    proto::EncodeResult tile = proto::encode(make_tile(10, 0, 1), g.token);
+    tile.bytes.resize(tile.bytes.size() / 2);
+    sim.send_raw(1, c, tile.bytes);
+    sim.push[1][c].send(zmq::str_buffer("HLIO"), zmq::send_flags::sndmore);
+    sim.push[1][c].send(zmq::str_buffer("part two"), zmq::send_flags::none);
+  }
+
+  send_session(sim);
+  std::map<std::pair<std::uint64_t, std::uint32_t>, std::vector<proto::Tile>> sent;
+  for (std::uint64_t cycle : cycles)
+    for (std::uint32_t scene = 0; scene < 2; ++scene) send_frame(sim, cycle, scene, sent[{cycle, scene}]);
+
+  for (std::uint64_t cycle : cycles)
+    for (std::uint32_t scene = 0; scene < 2; ++scene) {
+      const std::string name = (scene == 0 ? "N_" : "Bx_") + std::string(cycle == 10 ? "00000010" : "00000020") + ".png";
+      const std::string path = g.renders() + "/" + name;
+      ASSERT_TRUE(wait_until([&] { return std::filesystem::exists(path); }, 30s)) << path << "\n" << g.log();
+      const PngReadResult png = read_png(path);
+      ASSERT_TRUE(png.ok()) << png.error;
+      EXPECT_LE(max_difference(png.image, reference(sent[{cycle, scene}], make_overlay(cycle, scene))), 1) << name;
+      std::map<std::string, std::string> text = text_of(png.image);
+      EXPECT_EQ(text["cycle"], std::to_string(cycle));
+      EXPECT_EQ(text["field"], scene == 0 ? "N" : "Bx");
+      EXPECT_EQ(text["colormap"], "viridis");
+      EXPECT_EQ(text["min"], "0");
+      EXPECT_EQ(text["max"], "4");
+      EXPECT_EQ(text["log"], "false");
+      EXPECT_EQ(text["time"], cycle == 10 ? "0.1" : "0.2");
+      EXPECT_EQ(text.count("incomplete"), 0u) << text["incomplete"];
+    }
+  // Nothing but the frames (no temporaries) in the renders folder.
+  std::vector<std::string> names;
+  for (const auto& e : std::filesystem::directory_iterator(g.renders())) names.push_back(e.path().filename().string());
+  std::sort(names.begin(), names.end());
+  EXPECT_EQ(names, (std::vector<std::string>{"Bx_00000010.png", "Bx_00000020.png", "N_00000010.png", "N_00000020.png"}));
+
+  const std::optional<int> tap_rc = g.tap->wait_for(30s);
+  ASSERT_TRUE(tap_rc.has_value()) << "helio-tap did not see every frame:\n" << g.tap_out();
+  EXPECT_EQ(*tap_rc, 0);
+  const std::string tap = g.tap_out();
+  for (const char* line : {"cycle 00000010 scene 0 N_(N) 64x40", "cycle 00000020 scene 0 N_(N) 64x40",
+                           "cycle 00000010 scene 1 Bx_(Bx) 64x40", "cycle 00000020 scene 1 Bx_(Bx) 64x40"})
+    EXPECT_NE(tap.find(line), std::string::npos) << line << " in\n" << tap;
+  for (const char* scene : {"N_", "Bx_"}) {
+    const PngReadResult latest = read_png(g.dir.file("tap") + "/" + scene + "latest.png");
+    ASSERT_TRUE(latest.ok()) << latest.error;
+    const std::string last = slurp(g.renders() + "/" + scene + "00000020.png");
+    const std::string first = slurp(g.renders() + "/" + scene + "00000010.png");
+    const std::string saved = slurp(g.dir.file("tap") + "/" + scene + "latest.png");
+    EXPECT_TRUE(saved == last || saved == first) << "the tap's PNG is one of the written files";
+  }
+
+  const std::string log = g.log();
+  EXPECT_NE(log.find("wrong_token"), std::string::npos) << log;
+  EXPECT_NE(log.find("rejected message of 300 bytes"), std::string::npos) << log;
+  EXPECT_NE(log.find("truncated"), std::string::npos) << log;
+  EXPECT_NE(log.find("multipart"), std::string::npos) << log;
+  EXPECT_NE(log.find("frame cycle 00000020 scene 1 (Bx_): tiles 4/4, complete"), std::string::npos) << log;
+  std::printf("%s", log.c_str());  // the per-frame lines, for the record
+}
+
+// A frame one simulation rank never sends is written after the frame timeout with what
+// arrived, marked in its text chunks, and logged; the frames after it are unaffected.
+TEST(CompositorE2E, IncompleteFrameIsWrittenAfterTheTimeout) {
+  Group g;
+  ASSERT_TRUE(g.dir.ok());
+  ASSERT_TRUE(g.start(1.0, 0));
+  Simulation sim(g.contact, g.token);
+  send_session(sim);
+  std::vector<proto::Tile> partial, full;
+  const auto sent_at = Clock::now();
+  send_frame(sim, 30, 0, partial, 2u);
+  send_frame(sim, 40, 0, full);
+
+  const std::string path = g.renders() + "/N_00000030.png";
+  ASSERT_TRUE(wait_until([&] { return std::filesystem::exists(path); }, 20s)) << g.log();
+  const double waited = std::chrono::duration<double>(Clock::now() - sent_at).count();
+  EXPECT_GE(waited, 0.9) << "written before the timeout";
+  const PngReadResult png = read_png(path);
+  ASSERT_TRUE(png.ok()) << png.error;
+  EXPECT_EQ(text_of(png.image)["incomplete"], "missing sim ranks: 2");
+  EXPECT_LE(max_difference(png.image, reference(partial, make_overlay(30, 0))), 1);
+
+  const std::string next = g.renders() + "/N_00000040.png";
+  ASSERT_TRUE(wait_until([&] { return std::filesystem::exists(next); }, 20s)) << g.log();
+  const PngReadResult png2 = read_png(next);
+  ASSERT_TRUE(png2.ok());
+  EXPECT_EQ(text_of(png2.image).count("incomplete"), 0u);
+  EXPECT_LE(max_difference(png2.image, reference(full, make_overlay(40, 0))), 1);
+  EXPECT_NE(g.log().find("missing sim ranks 2"), std::string::npos) << g.log();
+}
+
+// SIGTERM to the root (pid from the contact file) makes the whole group write the frames in
+// flight, here one still waiting for a tile with a 30 s timeout, and exit 0 promptly.
+TEST(CompositorE2E, SigtermWritesFramesInFlightAndExitsZero) {
+  Group g;
+  ASSERT_TRUE(g.dir.ok());
+  ASSERT_TRUE(g.start(30.0, 0));
+  Simulation sim(g.contact, g.token);
+  send_session(sim);
+  std::vector<proto::Tile> partial;
+  send_frame(sim, 50, 1, partial, 0u);
+  // The tiles must have reached the compositor before the signal: wait for the session line
+  // and give the few messages behind it a moment.
+  ASSERT_TRUE(wait_until([&] { return g.log().find("session 4242 begins") != std::string::npos; }, 20s)) << g.log();
+  std::this_thread::sleep_for(500ms);
+  const auto t0 = Clock::now();
+  ASSERT_EQ(::kill(static_cast<pid_t>(g.contact.pid), SIGTERM), 0);
+  const std::optional<int> rc = g.mpi->wait_for(20s);
+  ASSERT_TRUE(rc.has_value()) << "the group did not exit after SIGTERM\n" << g.log();
+  EXPECT_EQ(*rc, 0) << g.log();
+  EXPECT_LT(std::chrono::duration<double>(Clock::now() - t0).count(), 10.0);
+  const PngReadResult png = read_png(g.renders() + "/Bx_00000050.png");
+  ASSERT_TRUE(png.ok()) << png.error << "\n" << g.log();
+  EXPECT_EQ(text_of(png.image)["incomplete"], "missing sim ranks: 0");
+  EXPECT_LE(max_difference(png.image, reference(partial, make_overlay(50, 1))), 1);
+  EXPECT_NE(g.log().find("stopping"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace helio
