@@ -6,3 +6,8 @@ foreach(src ${HELIO_BENCH_SOURCES})
   add_executable(${exe} ${src})
   target_link_libraries(${exe} PRIVATE heliograph helio_compositor)
 endforeach()
+# bench-compositor starts the daemon under mpiexec.
+if(TARGET bench-compositor)
+  target_compile_definitions(bench-compositor PRIVATE MPIEXEC="${MPIEXEC_EXECUTABLE}")
+  add_dependencies(bench-compositor helio-compositor)
+endif()

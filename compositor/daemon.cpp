@@ -31,7 +31,8 @@ namespace {
 constexpr int kGroupTag = 1, kTreeTag = 2;
 constexpr auto kPollSolo = std::chrono::milliseconds(5);   // K == 1: nothing else to serve
 constexpr auto kPollGroup = std::chrono::milliseconds(2);  // K > 1: MPI peers wait on us
-constexpr int kBurst = 256;                                // messages read per loop turn
+constexpr int kBurst = 256;                                // messages read per loop turn ...
+constexpr auto kBurstTime = std::chrono::milliseconds(5);  // ... or this long, so MPI is served
 constexpr auto kDrainWait = std::chrono::seconds(5);       // shutdown: wait for ranks' drains
 
 double ms_between(Clock::time_point a, Clock::time_point b) {
@@ -197,7 +198,11 @@ void Daemon::reject(const std::string& category, const std::string& text) {
 }
 
 void Daemon::read_socket(int limit) {
+  // In a group, a peer may be blocked in the tree waiting for this rank: decoding a long
+  // backlog of tiles first would stall the whole frame, so a turn's reading is time-boxed.
+  const Clock::time_point until = Clock::now() + kBurstTime;
   for (int i = 0; i < limit; ++i) {
+    if (!solo_ && limit <= kBurst && i > 0 && Clock::now() > until) return;
     zmq::message_t m;
     zmq::recv_result_t got;
     try {

@@ -1,7 +1,6 @@
 #include "compositor/tree_reduce.hpp"
 
 #include <algorithm>
-#include <climits>
 #include <cstring>
 #include <iterator>
 
@@ -11,10 +10,9 @@
 namespace helio {
 namespace {
 
-// Fixed part of a packed part: x0, y0, width, height, encoding, rank count (u32 each), bytes (u64).
+// Fixed part of a header: x0, y0, width, height, encoding, rank count (u32 each), bytes (u64).
 constexpr std::size_t kFixed = 6 * 4 + 8;
-// MPI counts are int: larger messages go in pieces of at most this many bytes.
-constexpr std::size_t kChunk = std::size_t{1} << 30;
+constexpr std::uint64_t kChunk = std::uint64_t{1} << 30;
 
 template <class T>
 void put(std::vector<std::uint8_t>& out, T v) {
@@ -30,24 +28,73 @@ T get(const std::uint8_t*& p) {
   return v;
 }
 
-void send_bytes(const std::vector<std::uint8_t>& bytes, int to, int tag, MPI_Comm comm) {
-  std::uint64_t size = bytes.size();
-  MPI_Send(&size, 1, MPI_UINT64_T, to, tag, comm);
-  for (std::size_t off = 0; off < bytes.size(); off += kChunk) {
-    const int n = static_cast<int>(std::min(kChunk, bytes.size() - off));
-    MPI_Send(bytes.data() + off, n, MPI_BYTE, to, tag, comm);
-  }
+// MPI counts are int: large buffers go in pieces.
+void send_chunked(const void* data, std::uint64_t size, int to, int tag, MPI_Comm comm) {
+  const auto* p = static_cast<const std::uint8_t*>(data);
+  for (std::uint64_t off = 0; off < size; off += kChunk)
+    MPI_Send(p + off, static_cast<int>(std::min<std::uint64_t>(kChunk, size - off)), MPI_BYTE, to, tag, comm);
 }
 
-std::vector<std::uint8_t> recv_bytes(int from, int tag, MPI_Comm comm) {
-  std::uint64_t size = 0;
-  MPI_Recv(&size, 1, MPI_UINT64_T, from, tag, comm, MPI_STATUS_IGNORE);
-  std::vector<std::uint8_t> bytes(size);
-  for (std::size_t off = 0; off < bytes.size(); off += kChunk) {
-    const int n = static_cast<int>(std::min<std::size_t>(kChunk, bytes.size() - off));
-    MPI_Recv(bytes.data() + off, n, MPI_BYTE, from, tag, comm, MPI_STATUS_IGNORE);
+void recv_chunked(void* data, std::uint64_t size, int from, int tag, MPI_Comm comm) {
+  auto* p = static_cast<std::uint8_t*>(data);
+  for (std::uint64_t off = 0; off < size; off += kChunk)
+    MPI_Recv(p + off, static_cast<int>(std::min<std::uint64_t>(kChunk, size - off)), MPI_BYTE, from, tag, comm,
+             MPI_STATUS_IGNORE);
+}
+
+// Returns the bytes sent.
+std::uint64_t send_part(const TreePart& part, TreeEncoding encoding, int to, int tag, MPI_Comm comm) {
+  const std::vector<std::uint8_t> header = pack_header(part, encoding);
+  const std::size_t values = part.tile.empty() ? 0 : part.tile.rgba.size();
+  // Sizes first, so a receiver that cannot read the header still takes the pixels off the wire.
+  const std::uint64_t sizes[2] = {header.size(), values * (encoding == TreeEncoding::half ? 2u : 4u)};
+  MPI_Send(sizes, 2, MPI_UINT64_T, to, tag, comm);
+  MPI_Send(header.data(), static_cast<int>(header.size()), MPI_BYTE, to, tag, comm);
+  if (values == 0) return header.size();
+  if (encoding == TreeEncoding::half) {
+    std::vector<std::uint16_t> half(values);
+    for (std::size_t i = 0; i < values; ++i) half[i] = proto::float_to_half(part.tile.rgba[i]);
+    send_chunked(half.data(), values * 2, to, tag, comm);
+    return header.size() + values * 2;
   }
-  return bytes;
+  send_chunked(part.tile.rgba.data(), values * sizeof(float), to, tag, comm);
+  return header.size() + values * sizeof(float);
+}
+
+// Returns "" or what was wrong; the pixels are taken off the wire whatever the header said, so
+// the message pattern stays intact even for a bad header (which only a bug can produce).
+std::string recv_part(int from, int tag, MPI_Comm comm, TreePart& out, std::uint64_t& received) {
+  std::uint64_t sizes[2] = {0, 0};
+  MPI_Recv(sizes, 2, MPI_UINT64_T, from, tag, comm, MPI_STATUS_IGNORE);
+  std::vector<std::uint8_t> header(sizes[0]);
+  MPI_Recv(header.data(), static_cast<int>(header.size()), MPI_BYTE, from, tag, comm, MPI_STATUS_IGNORE);
+  received += header.size() + sizes[1];
+  PartHeader h;
+  std::string error = unpack_header(header.data(), header.size(), h);
+  if (error.empty() && payload_bytes(h) != sizes[1])
+    error = "tree header announces " + std::to_string(payload_bytes(h)) + " pixel bytes, " +
+            std::to_string(sizes[1]) + " follow";
+  if (!error.empty()) {
+    std::vector<std::uint8_t> discard(sizes[1]);
+    recv_chunked(discard.data(), sizes[1], from, tag, comm);
+    return error;
+  }
+  out = TreePart{};
+  out.sim_ranks = std::move(h.sim_ranks);
+  out.bytes = h.bytes;
+  if (h.box.empty()) return {};
+  out.tile.box = h.box;
+  const std::size_t values = 4 * static_cast<std::size_t>(h.box.area());
+  if (h.encoding == TreeEncoding::half) {
+    std::vector<std::uint16_t> half(values);
+    recv_chunked(half.data(), values * 2, from, tag, comm);
+    out.tile.rgba.resize(values);
+    for (std::size_t i = 0; i < values; ++i) out.tile.rgba[i] = proto::half_to_float(half[i]);
+  } else {
+    out.tile.rgba.resize(values);
+    recv_chunked(out.tile.rgba.data(), values * sizeof(float), from, tag, comm);
+  }
+  return {};
 }
 
 }  // namespace
@@ -60,12 +107,11 @@ const char* to_string(TreeEncoding e) {
   return "unknown";
 }
 
-std::vector<std::uint8_t> pack_part(const TreePart& part, TreeEncoding encoding) {
-  const proto::PixelBox& b = part.tile.box;
-  const std::size_t values = part.tile.empty() ? 0 : 4 * static_cast<std::size_t>(b.area());
-  std::vector<std::uint8_t> out;
-  out.reserve(kFixed + 4 * part.sim_ranks.size() + values * (encoding == TreeEncoding::half ? 2 : 4));
+std::vector<std::uint8_t> pack_header(const TreePart& part, TreeEncoding encoding) {
   const bool empty = part.tile.empty();
+  const proto::PixelBox& b = part.tile.box;
+  std::vector<std::uint8_t> out;
+  out.reserve(kFixed + 4 * part.sim_ranks.size());
   put<std::uint32_t>(out, empty ? 0 : b.x0);
   put<std::uint32_t>(out, empty ? 0 : b.y0);
   put<std::uint32_t>(out, empty ? 0 : b.width);
@@ -74,43 +120,32 @@ std::vector<std::uint8_t> pack_part(const TreePart& part, TreeEncoding encoding)
   put<std::uint32_t>(out, static_cast<std::uint32_t>(part.sim_ranks.size()));
   put<std::uint64_t>(out, part.bytes);
   for (std::uint32_t r : part.sim_ranks) put(out, r);
-  if (encoding == TreeEncoding::half) {
-    for (std::size_t i = 0; i < values; ++i) put(out, proto::float_to_half(part.tile.rgba[i]));
-  } else {
-    const auto* p = reinterpret_cast<const std::uint8_t*>(part.tile.rgba.data());
-    out.insert(out.end(), p, p + values * sizeof(float));
-  }
   return out;
 }
 
-std::string unpack_part(const std::uint8_t* data, std::size_t size, TreePart& out) {
-  out = TreePart{};
-  if (size < kFixed) return "tree part of " + std::to_string(size) + " bytes is shorter than its header";
+std::string unpack_header(const std::uint8_t* data, std::size_t size, PartHeader& out) {
+  out = PartHeader{};
+  if (size < kFixed) return "tree header of " + std::to_string(size) + " bytes is shorter than its fixed part";
   const std::uint8_t* p = data;
-  proto::PixelBox b;
-  b.x0 = get<std::uint32_t>(p);
-  b.y0 = get<std::uint32_t>(p);
-  b.width = get<std::uint32_t>(p);
-  b.height = get<std::uint32_t>(p);
+  out.box.x0 = get<std::uint32_t>(p);
+  out.box.y0 = get<std::uint32_t>(p);
+  out.box.width = get<std::uint32_t>(p);
+  out.box.height = get<std::uint32_t>(p);
   const auto encoding = get<std::uint32_t>(p);
   const auto ranks = get<std::uint32_t>(p);
   out.bytes = get<std::uint64_t>(p);
-  if (encoding > 1) return "tree part has unknown pixel encoding " + std::to_string(encoding);
-  const std::size_t per_value = encoding == 1 ? 2 : 4;
-  const std::size_t values = b.empty() ? 0 : 4 * static_cast<std::size_t>(b.area());
-  const std::size_t expect = kFixed + std::size_t{4} * ranks + values * per_value;
-  if (size != expect)
-    return "tree part is " + std::to_string(size) + " bytes, its header says " + std::to_string(expect);
+  if (encoding > 1) return "tree header has unknown pixel encoding " + std::to_string(encoding);
+  out.encoding = static_cast<TreeEncoding>(encoding);
+  if (size != kFixed + std::size_t{4} * ranks)
+    return "tree header is " + std::to_string(size) + " bytes for " + std::to_string(ranks) + " simulation ranks";
   out.sim_ranks.resize(ranks);
   for (std::uint32_t i = 0; i < ranks; ++i) out.sim_ranks[i] = get<std::uint32_t>(p);
-  if (b.empty()) return {};
-  out.tile = transparent_tile(b);
-  if (encoding == 1) {
-    for (std::size_t i = 0; i < values; ++i) out.tile.rgba[i] = proto::half_to_float(get<std::uint16_t>(p));
-  } else {
-    std::memcpy(out.tile.rgba.data(), p, values * sizeof(float));
-  }
   return {};
+}
+
+std::uint64_t payload_bytes(const PartHeader& h) {
+  if (h.box.empty()) return 0;
+  return 4 * h.box.area() * (h.encoding == TreeEncoding::half ? 2 : 4);
 }
 
 TreePart combine(TreePart front, TreePart back) {
@@ -130,19 +165,14 @@ TreeResult tree_reduce(TreePart mine, MPI_Comm comm, int tag, TreeEncoding encod
   for (int stride = 1; stride < size; stride *= 2) {
     if (rank % (2 * stride) == 0) {
       if (rank + stride >= size) continue;  // odd one out: carries over to the next round
-      const std::vector<std::uint8_t> bytes = recv_bytes(rank + stride, tag, comm);
-      result.stats.bytes_received += bytes.size();
       TreePart theirs;
-      if (std::string e = unpack_part(bytes.data(), bytes.size(), theirs); !e.empty()) {
-        // Keep going so the tree's message pattern stays intact; the frame reports the fault.
+      if (std::string e = recv_part(rank + stride, tag, comm, theirs, result.stats.bytes_received); !e.empty()) {
         if (result.error.empty()) result.error = "from compositor rank " + std::to_string(rank + stride) + ": " + e;
         continue;
       }
       mine = combine(std::move(mine), std::move(theirs));
     } else {
-      const std::vector<std::uint8_t> bytes = pack_part(mine, encoding);
-      result.stats.bytes_sent += bytes.size();
-      send_bytes(bytes, rank - stride, tag, comm);
+      result.stats.bytes_sent += send_part(mine, encoding, rank - stride, tag, comm);
       return result;
     }
   }

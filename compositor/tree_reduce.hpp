@@ -28,10 +28,21 @@ struct TreePart {
 enum class TreeEncoding : std::uint8_t { float32 = 0, half = 1 };
 const char* to_string(TreeEncoding e);
 
-// Serialized form of a part (rank-local byte order: all ranks of one job share it).
-std::vector<std::uint8_t> pack_part(const TreePart& part, TreeEncoding encoding);
-// Returns "" or why the bytes are not a part.
-std::string unpack_part(const std::uint8_t* data, std::size_t size, TreePart& out);
+// A part travels as a small header message (box, encoding, simulation ranks, bytes) and then
+// its pixels, sent straight from the tile's buffer (float32) or from a binary16 copy (half),
+// and received straight into the new tile: a frame costs no serialization copy.
+struct PartHeader {
+  proto::PixelBox box;  // empty: no pixels follow
+  TreeEncoding encoding = TreeEncoding::float32;
+  std::vector<std::uint32_t> sim_ranks;
+  std::uint64_t bytes = 0;
+};
+// Header bytes (rank-local byte order: all ranks of one job share it).
+std::vector<std::uint8_t> pack_header(const TreePart& part, TreeEncoding encoding);
+// Returns "" or why the bytes are not a header.
+std::string unpack_header(const std::uint8_t* data, std::size_t size, PartHeader& out);
+// Bytes of the pixel message that follows a header.
+std::uint64_t payload_bytes(const PartHeader& header);
 
 // "front over back", with the bookkeeping merged.
 TreePart combine(TreePart front, TreePart back);

@@ -25,6 +25,7 @@
 
 #include <zmq.hpp>
 
+#include "tests/daemon/child_process.hpp"
 #include "compositor/contact_file.hpp"
 #include "compositor/finalize.hpp"
 #include "compositor/font.hpp"
@@ -54,58 +55,6 @@ std::string slurp(const std::string& path) {
   return ss.str();
 }
 
-// A child process in its own process group, output to files; killed with its group if it is
-// still running when this object goes away.
-class Child {
- public:
-  Child(const std::vector<std::string>& argv, const std::string& out, const std::string& err) {
-    pid_ = ::fork();
-    if (pid_ == 0) {
-      ::setpgid(0, 0);
-      const int o = ::open(out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-      const int e = ::open(err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-      ::dup2(o, 1);
-      ::dup2(e, 2);
-      ::setenv("OMPI_ALLOW_RUN_AS_ROOT", "1", 1);
-      ::setenv("OMPI_ALLOW_RUN_AS_ROOT_CONFIRM", "1", 1);
-      ::setenv("OMPI_MCA_rmaps_base_oversubscribe", "1", 1);
-      std::vector<char*> args;
-      for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
-      args.push_back(nullptr);
-      ::execv(args[0], args.data());
-      std::_Exit(127);
-    }
-    if (pid_ > 0) ::setpgid(pid_, pid_);  // also here, so it holds before either side runs on
-  }
-  ~Child() {
-    if (running()) {
-      ::killpg(pid_, SIGKILL);
-      wait_for(10s);
-    }
-  }
-  Child(const Child&) = delete;
-  Child& operator=(const Child&) = delete;
-
-  bool running() {
-    if (pid_ <= 0 || status_) return false;
-    int st = 0;
-    if (::waitpid(pid_, &st, WNOHANG) == pid_) status_ = st;
-    return !status_;
-  }
-  // Exit code, or nullopt if it did not end in time (or died from a signal: -signal).
-  std::optional<int> wait_for(Clock::duration limit) {
-    const auto until = Clock::now() + limit;
-    while (running() && Clock::now() < until) std::this_thread::sleep_for(10ms);
-    if (running()) return std::nullopt;
-    if (WIFEXITED(*status_)) return WEXITSTATUS(*status_);
-    return -WTERMSIG(*status_);
-  }
-
- private:
-  pid_t pid_ = -1;
-  std::optional<int> status_;
-};
-
 template <class Pred>
 bool wait_until(Pred pred, Clock::duration limit) {
   const auto until = Clock::now() + limit;
@@ -119,7 +68,7 @@ bool wait_until(Pred pred, Clock::duration limit) {
 // One compositor group plus (optionally) a tap client, in a fresh folder.
 struct Group {
   testing::TempDir dir;
-  std::unique_ptr<Child> mpi, tap;
+  std::unique_ptr<testing::Child> mpi, tap;
   ContactInfo contact;
   proto::SessionToken token{};
 
@@ -137,7 +86,7 @@ struct Group {
                                        "--contact", dir.file("compositor.contact"),
                                        "--output-root", dir.path(),
                                        "--frame-timeout", std::to_string(frame_timeout)};
-      mpi = std::make_unique<Child>(argv, dir.file("compositor.out"), dir.file("compositor.err"));
+      mpi = std::make_unique<testing::Child>(argv, dir.file("compositor.out"), dir.file("compositor.err"));
       const bool up = wait_until([&] { return std::filesystem::exists(dir.file("compositor.contact")) || !mpi->running(); }, 60s);
       if (up && std::filesystem::exists(dir.file("compositor.contact"))) break;
       const std::string err = log();
@@ -161,7 +110,7 @@ struct Group {
     }
     token = *t;
     if (tap_count > 0) {
-      tap = std::make_unique<Child>(std::vector<std::string>{HELIO_TAP_EXE, contact.tap, "--save", dir.file("tap"),
+      tap = std::make_unique<testing::Child>(std::vector<std::string>{HELIO_TAP_EXE, contact.tap, "--save", dir.file("tap"),
                                                              "--count", std::to_string(tap_count), "--timeout", "30"},
                                     dir.file("tap.out"), dir.file("tap.err"));
       if (!wait_until([&] { return tap_out().find("connected") != std::string::npos; }, 20s)) {

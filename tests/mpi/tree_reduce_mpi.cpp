@@ -61,6 +61,10 @@ void check_tree(MPI_Comm comm, TreeEncoding encoding, float tolerance) {
   for (std::size_t i = 0; i < expect.rgba.size(); ++i)
     worst = std::max(worst, std::fabs(r.part.tile.rgba[i] - expect.rgba[i]));
   EXPECT_LE(worst, tolerance) << to_string(encoding) << " over " << size << " ranks";
+  // Rank 1's part has no pixels, but its header (32 bytes + 2 simulation ranks) still comes.
+  if (size > 1) {
+    EXPECT_GE(r.stats.bytes_received, 40u);
+  }
 }
 
 TEST(TreeReduceMpi, Float32TreeEqualsTheInProcessReduction) {
@@ -68,6 +72,8 @@ TEST(TreeReduceMpi, Float32TreeEqualsTheInProcessReduction) {
   check_tree(MPI_COMM_WORLD, TreeEncoding::float32, 1e-6f);
 }
 
+// binary16 keeps 11 significant bits: each hop rounds a value in [0, 1] by at most 2^-12,
+// and log2 K hops stay far below one 8-bit step (1/255).
 TEST(TreeReduceMpi, HalfTreeStaysFarBelowOne8BitStep) {
   check_tree(MPI_COMM_WORLD, TreeEncoding::half, 0.1f / 255.0f);
 }
