@@ -35,13 +35,16 @@ std::vector<AddOutcome> FrameAssembler::begin_session(std::uint64_t id, const Se
   std::deque<Held> held = std::move(held_);
   held_.clear();
   for (Held& h : held) {
-    const std::uint64_t owner = h.tile ? h.tile->session_id : h.overlay->session_id;
+    const std::uint64_t owner = h.tile ? h.tile->session_id : h.overlay ? h.overlay->session_id : h.note->session;
     if (owner != id) {
       keep.push_back(std::move(h));
       continue;
     }
-    out.push_back(h.tile ? add_tile(*h.tile, std::move(h.pixels), h.bytes, now)
-                         : add_overlay(std::move(*h.overlay), now));
+    if (h.note)
+      note_remote(*h.note, h.note_from, h.note_complete, now);
+    else
+      out.push_back(h.tile ? add_tile(*h.tile, std::move(h.pixels), h.bytes, now)
+                           : add_overlay(std::move(*h.overlay), now));
   }
   held_ = std::move(keep);
   return out;
@@ -201,7 +204,17 @@ AddOutcome FrameAssembler::add_overlay(proto::FrameOverlay overlay, Clock::time_
 void FrameAssembler::note_remote(const FrameKey& key, std::uint32_t from, bool complete,
                                  Clock::time_point now) {
   auto sit = sessions_.find(key.session);
-  if (sit == sessions_.end() || finished(key)) return;
+  if (sit == sessions_.end()) {
+    if (retired_.count(key.session) || held_.size() >= limits_.max_held) return;
+    Held h;
+    h.since = now;
+    h.note = key;
+    h.note_from = from;
+    h.note_complete = complete;
+    held_.push_back(std::move(h));
+    return;
+  }
+  if (finished(key)) return;
   if (sit->second.ended && !frames_.count(key)) return;
   bool created = false;
   Frame& f = frame_for(key, sit->second, now, created);

@@ -100,7 +100,9 @@ class FrameAssembler {
                       Clock::time_point now);
   AddOutcome add_overlay(proto::FrameOverlay overlay, Clock::time_point now);
   // Root: what rank `from` reported about a frame (its run complete or merely started).
-  // Creates the frame if needed so its deadline starts with the first sign anywhere.
+  // Creates the frame if needed so its deadline starts with the first sign anywhere. Reports
+  // for a session the root has not begun yet are held like tiles: another rank may have had
+  // its SessionBegin first.
   void note_remote(const FrameKey& key, std::uint32_t from, bool run_complete, Clock::time_point now);
 
   bool run_complete(const FrameKey& key) const;
@@ -145,6 +147,9 @@ class FrameAssembler {
     FloatTile pixels;
     std::uint64_t bytes = 0;
     std::optional<proto::FrameOverlay> overlay;
+    std::optional<FrameKey> note;  // a remote report: frame, rank, run complete
+    std::uint32_t note_from = 0;
+    bool note_complete = false;
   };
 
   Frame& frame_for(const FrameKey& key, const Session& s, Clock::time_point now, bool& created);

@@ -191,6 +191,19 @@ TEST(FrameAssembler, UnknownSessionPiecesAreHeldThenReplayed) {
   EXPECT_TRUE(a.begin_session(8, shape(2), t0 + 6s).empty()) << "expired pieces are gone";
 }
 
+// The root may hear from another rank about a session before its own SessionBegin arrives:
+// the report is held and counts once the session begins.
+TEST(FrameAssembler, RemoteReportsBeforeTheSessionAreHeld) {
+  FrameAssembler a(limits(0, 2));
+  a.note_remote({9, 1, 0}, 1, true, t0);
+  EXPECT_EQ(a.held_count(), 1u);
+  a.begin_session(9, shape(2), t0 + 1s);  // runs [0,1) and [1,2)
+  a.add_tile(header(9, 1, 0, 0, 0), {}, 1, t0 + 1s);
+  a.add_overlay(overlay(9, 1, 0), t0 + 1s);
+  EXPECT_TRUE(a.ready({9, 1, 0})) << "rank 1's report must not be lost";
+  EXPECT_EQ(a.held_count(), 0u);
+}
+
 // Headers that contradict their session are refused and nothing is stored.
 TEST(FrameAssembler, MismatchesWithTheSessionAreRefused) {
   FrameAssembler a(limits(0, 1));
