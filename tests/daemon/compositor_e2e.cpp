@@ -371,6 +371,7 @@ TEST(CompositorE2E, FramesMatchTheInProcessCompositeAndReachTheTap) {
     EXPECT_TRUE(saved == last || saved == first) << "the tap's PNG is one of the written files";
   }
 
+  ASSERT_TRUE(wait_until([&] { return g.log().find("frame cycle 00000020 scene 1") != std::string::npos; }, 10s));
   const std::string log = g.log();
   EXPECT_NE(log.find("wrong_token"), std::string::npos) << log;
   EXPECT_NE(log.find("rejected message of 300 bytes"), std::string::npos) << log;
@@ -408,7 +409,8 @@ TEST(CompositorE2E, IncompleteFrameIsWrittenAfterTheTimeout) {
   ASSERT_TRUE(png2.ok());
   EXPECT_EQ(text_of(png2.image).count("incomplete"), 0u);
   EXPECT_LE(max_difference(png2.image, reference(full, make_overlay(40, 0))), 1);
-  EXPECT_NE(g.log().find("missing sim ranks 2"), std::string::npos) << g.log();
+  // The log line follows the file (the loop logs once the writer reports back).
+  EXPECT_TRUE(wait_until([&] { return g.log().find("missing sim ranks 2") != std::string::npos; }, 10s)) << g.log();
 }
 
 // SIGTERM to the root (pid from the contact file) makes the whole group write the frames in
