@@ -417,7 +417,13 @@ void Daemon::on_done(FrameDone&& d) {
   std::snprintf(head, sizeof head, "frame cycle %08llu scene %u (%s): tiles %u/%u, ",
                 static_cast<unsigned long long>(j.key.cycle), j.key.scene, prefix.c_str(), j.tiles, n);
   std::string line = head;
-  line += j.missing_ranks.empty() ? "complete" : "INCOMPLETE (" + j.reason + "), missing sim ranks " + rank_list(j.missing_ranks);
+  if (j.missing_ranks.empty() && !j.missing_overlay) {
+    line += "complete";
+  } else {
+    line += "INCOMPLETE (" + j.reason + ")";
+    if (!j.missing_ranks.empty()) line += ", missing sim ranks " + rank_list(j.missing_ranks);
+    if (j.missing_overlay) line += ", missing overlay";
+  }
   line += ", received " + kib(j.bytes) + ", tree " + kib(j.tree_bytes) + ", composite " + ms(j.composite_ms) +
           ", encode " + ms(d.encode_ms) + ", write " + ms(d.write_ms);
   if (!d.overlay_error.empty()) log_.limited("overlay", "warning: overlay not drawn: " + d.overlay_error, Clock::now());
@@ -427,11 +433,12 @@ void Daemon::on_done(FrameDone&& d) {
     log_.line(line + ": NOT WRITTEN: " + d.error);
     return;
   }
+  const bool incomplete = !j.missing_ranks.empty() || j.missing_overlay;
   ++written_;
-  if (!j.missing_ranks.empty()) ++incomplete_;
+  if (incomplete) ++incomplete_;
   if (sit != sessions_.end()) {
     ++sit->second.written;
-    if (!j.missing_ranks.empty()) ++sit->second.incomplete;
+    if (incomplete) ++sit->second.incomplete;
   }
   log_.line(line + " -> " + j.path);
   if (tap_) {

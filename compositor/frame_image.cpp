@@ -60,9 +60,16 @@ std::string rank_list(const std::vector<std::uint32_t>& ranks) {
   return out;
 }
 
+std::string incomplete_note(const std::vector<std::uint32_t>& missing_ranks, bool missing_overlay) {
+  std::string note;
+  if (!missing_ranks.empty()) note = "missing sim ranks: " + rank_list(missing_ranks);
+  if (missing_overlay) note += note.empty() ? "missing overlay" : "; missing overlay";
+  return note;
+}
+
 std::vector<PngText> frame_text(const proto::SessionBegin& session, std::uint32_t scene,
                                 std::uint64_t cycle, double sim_time,
-                                const std::vector<std::uint32_t>& missing_ranks) {
+                                const std::vector<std::uint32_t>& missing_ranks, bool missing_overlay) {
   std::vector<PngText> text;
   text.push_back({"time", shortest(sim_time)});
   text.push_back({"cycle", std::to_string(cycle)});
@@ -77,7 +84,8 @@ std::vector<PngText> frame_text(const proto::SessionBegin& session, std::uint32_
   }
   if (!session.simulation_name.empty()) text.push_back({"simulation", session.simulation_name});
   text.push_back({"Software", "heliograph helio-compositor"});
-  if (!missing_ranks.empty()) text.push_back({"incomplete", "missing sim ranks: " + rank_list(missing_ranks)});
+  if (std::string note = incomplete_note(missing_ranks, missing_overlay); !note.empty())
+    text.push_back({"incomplete", note});
   return text;
 }
 

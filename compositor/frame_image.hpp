@@ -21,10 +21,14 @@ RgbImage compose_frame(const FloatTile& composite, const proto::SessionBegin& se
                        const proto::DisplayList* overlay, Font& font, std::string* overlay_error);
 
 // Text chunks: time, cycle, field, min, max, log, colormap (and label, simulation, software);
-// with missing ranks also `incomplete = missing sim ranks: 3, 5`.
+// for an incomplete frame also `incomplete = missing sim ranks: 3, 5`, with "; missing
+// overlay" appended (or alone) when the overlay never came.
 std::vector<PngText> frame_text(const proto::SessionBegin& session, std::uint32_t scene,
                                 std::uint64_t cycle, double sim_time,
-                                const std::vector<std::uint32_t>& missing_ranks);
+                                const std::vector<std::uint32_t>& missing_ranks, bool missing_overlay = false);
+
+// The `incomplete` text ("" for a complete frame).
+std::string incomplete_note(const std::vector<std::uint32_t>& missing_ranks, bool missing_overlay);
 
 // Ascending ranks as a short list with runs joined: "3, 5-9, 12" ("" for none). Very long
 // lists stop after 64 entries with "... (N ranks)", so a mass failure cannot bloat a PNG.

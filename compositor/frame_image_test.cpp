@@ -92,6 +92,11 @@ TEST(FrameImage, TextChunksDescribeTheFrame) {
   for (const PngText& t : frame_text(session(), 0, 1, 0.1, {3, 5})) inc[t.key] = t.value;
   EXPECT_EQ(inc["incomplete"], "missing sim ranks: 3, 5");
   EXPECT_EQ(inc["time"], "0.1");
+  std::map<std::string, std::string> both, overlay_only;
+  for (const PngText& t : frame_text(session(), 0, 1, 0.1, {4}, true)) both[t.key] = t.value;
+  for (const PngText& t : frame_text(session(), 0, 1, 0.1, {}, true)) overlay_only[t.key] = t.value;
+  EXPECT_EQ(both["incomplete"], "missing sim ranks: 4; missing overlay");
+  EXPECT_EQ(overlay_only["incomplete"], "missing overlay");
 }
 
 TEST(FrameImage, RankListsJoinRunsAndStayShort) {

@@ -70,11 +70,12 @@ FrameDone FrameWriter::run(FrameJob job, int worker) {
     overlay = nullptr;
   }
   const RgbImage canvas = compose_frame(job.composite, *job.session, overlay, font, &d.overlay_error);
-  const std::vector<PngText> text =
-      frame_text(*job.session, job.key.scene, job.key.cycle, job.sim_time, job.missing_ranks);
+  const std::vector<PngText> text = frame_text(*job.session, job.key.scene, job.key.cycle, job.sim_time,
+                                               job.missing_ranks, !job.overlay.has_value());
   PngEncodeResult png = encode_png(to_rgb8(canvas), text);
   d.encode_ms = ms_since(t0);
   job.composite = FloatTile{};
+  job.missing_overlay = !job.overlay.has_value();
   job.overlay.reset();
   if (!png.ok()) {
     d.error = "cannot encode " + job.path + ": " + png.error;

@@ -23,7 +23,8 @@ struct FrameJob {
   std::shared_ptr<const proto::SessionBegin> session;
   std::string path;                         // the PNG to write
   FloatTile composite;                      // the region's reduced frame
-  std::optional<proto::FrameOverlay> overlay;
+  std::optional<proto::FrameOverlay> overlay;  // absent: it never came (the PNG says so)
+  bool missing_overlay = false;             // set by the writer from the above, for the log
   double sim_time = 0.0;
   std::vector<std::uint32_t> missing_ranks;
   std::uint32_t tiles = 0;                  // tiles that arrived
