@@ -38,3 +38,16 @@ set_tests_properties(install_and_find_package PROPERTIES TIMEOUT 300 PROCESSORS 
 # docs/CONFIG.md is generated from the key table; it must not drift from the code.
 add_test(NAME docs_config_matches_code COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/gen_config_doc.sh --check)
 set_tests_properties(docs_config_matches_code PROPERTIES ENVIRONMENT "HELIO_BIN=${CMAKE_BINARY_DIR}/bin")
+
+# Daemon end-to-end: the test plays the simulation ranks and starts `mpiexec -n 2
+# helio-compositor` and helio-tap itself, so ctest runs it directly (not under mpiexec).
+add_executable(compositor_e2e ${CMAKE_CURRENT_SOURCE_DIR}/daemon/compositor_e2e.cpp)
+target_include_directories(compositor_e2e PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(compositor_e2e PRIVATE helio_compositor PNG::PNG GTest::gtest GTest::gtest_main)
+target_compile_definitions(compositor_e2e PRIVATE
+  HELIO_SOURCE_DIR="${PROJECT_SOURCE_DIR}" HELIO_BINARY_DIR="${CMAKE_BINARY_DIR}"
+  MPIEXEC_EXE="${MPIEXEC_EXECUTABLE}"
+  HELIO_COMPOSITOR_EXE="$<TARGET_FILE:helio-compositor>" HELIO_TAP_EXE="$<TARGET_FILE:helio-tap>")
+add_dependencies(compositor_e2e helio-compositor helio-tap)
+gtest_discover_tests(compositor_e2e DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 180 PROCESSORS 2
+  ENVIRONMENT "HELIO_TEST_TMP=${CMAKE_BINARY_DIR}/test-tmp;OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
