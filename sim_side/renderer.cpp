@@ -16,9 +16,9 @@
 #include "sim_side/cadence.hpp"
 #include "sim_side/camera.hpp"
 #include "sim_side/canvas_layout.hpp"
-#include "sim_side/colorbar.hpp"
 #include "sim_side/colormap.hpp"
 #include "sim_side/field_preparation.hpp"
+#include "sim_side/frame_overlay.hpp"
 #include "sim_side/frame_queue.hpp"
 #include "sim_side/halo_exchange.hpp"
 #include "sim_side/metric.hpp"
@@ -27,7 +27,6 @@
 #include "sim_side/render_mode.hpp"
 #include "sim_side/slice_renderer.hpp"
 #include "sim_side/slice_view.hpp"
-#include "sim_side/time_label.hpp"
 #include "sim_side/transfer_function.hpp"
 #include "sim_side/visibility_order.hpp"
 #include "sim_side/volume_renderer.hpp"
@@ -219,12 +218,7 @@ struct Renderer::Impl {
 
   bool build_session() {
     const RenderConfig& r = config.render;
-    const bool dome = r.dome.enable || r.camera.mode == CameraMode::dome;
-    CanvasOptions co;
-    co.colorbar = r.colorbar;
-    co.colorbar_outside = r.colorbar_outside && !dome;  // a dome master stays width x height
-    co.background = r.background;
-    layout = layout_canvas(r.width, r.height, co);
+    layout = frame_canvas_layout(r);
     std::uint64_t id = 0;
     if (rank == 0) id = std::random_device{}() * 0x100000001ull ^ static_cast<std::uint64_t>(::getpid());
     MPI_Bcast(&id, 1, MPI_UINT64_T, 0, comm.comm);
@@ -390,21 +384,9 @@ struct Renderer::Impl {
   }
 
   proto::DisplayList overlay(const Job& job) const {
-    const RenderConfig& r = config.render;
-    const ScenePlan& plan = scenes[job.scene];
-    proto::DisplayList list;
-    if (layout.colorbar) {
-      ColorbarSpec spec;
-      for (const Rgba& e : plan.lut) spec.lut.push_back({e.r, e.g, e.b, 1.0f});
-      spec.min = plan.config.min;
-      spec.max = plan.config.max;
-      spec.log = plan.config.log;
-      spec.ticks = plan.config.colorbar_ticks;
-      spec.label = plan.config.label;
-      if (const std::string w = append_colorbar(list, layout, spec); !w.empty()) log(Severity::warning, w);
-    }
-    if (r.time_label) append_time_label(list, layout, job.time);
-    return list;
+    FrameOverlayBuild o = build_frame_overlay(config.render, layout, scenes[job.scene].config, job.time);
+    if (!o.warning.empty()) log(Severity::warning, o.warning);
+    return std::move(o.list);
   }
 
   void finish() {
