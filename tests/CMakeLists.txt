@@ -30,3 +30,17 @@ foreach(src ${HELIO_MPI_TESTS})
       ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1")
   endforeach()
 endforeach()
+
+# scripts/render.py as a user runs it, on Debian's python3 (standard library only): movies from
+# generated frames, checked with ffprobe, and the preview through helio-preview. ffmpeg is one of
+# the dependencies (scripts/deps.sh); without it the test fails saying so.
+find_program(HELIO_SYSTEM_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(NOT HELIO_SYSTEM_PYTHON3)
+  set(HELIO_SYSTEM_PYTHON3 /usr/bin/python3)
+endif()
+if(TARGET cross_tests)
+  add_dependencies(cross_tests helio-preview)
+endif()
+add_test(NAME render_py COMMAND ${HELIO_SYSTEM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/render_py_test.py)
+set_tests_properties(render_py PROPERTIES TIMEOUT 180
+  ENVIRONMENT "HELIO_BIN=$<TARGET_FILE_DIR:helio-preview>")
