@@ -10,7 +10,9 @@
 //  - volume: the 12 edges of the region box (moved by the moving view) projected with the
 //    ray-march camera (camera.hpp project); each edge is one two-point Polyline in the spine's
 //    colour and width, clipped to what the camera draws (t >= 0 orthographic, in front of the
-//    eye in perspective), so an edge fully in view ends exactly on its projected corners.
+//    eye in perspective), so an edge fully in view ends exactly on its projected corners. The
+//    box is drawn whether or not render.axes turns the run's spine on: it shows the framing.
+//    All 12 edges show, as the run's spine does over an empty volume.
 //  - flat slice: the region rectangle in the aspect-widened slice window (slice_view.hpp).
 //  - meridional slice: the wedge r in [r_lo, r_hi], theta in [theta_lo, theta_hi] drawn at
 //    X = r sin theta, Z = r cos theta (arcs and rays), with its mirror image when mirror = true
