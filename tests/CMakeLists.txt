@@ -51,3 +51,17 @@ target_compile_definitions(compositor_e2e PRIVATE
 add_dependencies(compositor_e2e helio-compositor helio-tap)
 gtest_discover_tests(compositor_e2e DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 180 PROCESSORS 2
   ENVIRONMENT "HELIO_TEST_TMP=${CMAKE_BINARY_DIR}/test-tmp;OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+
+# scripts/render.py as a user runs it, on Debian's python3 (standard library only): movies from
+# generated frames, checked with ffprobe, and the preview through helio-preview. ffmpeg is one of
+# the dependencies (scripts/deps.sh); without it the test fails saying so.
+find_program(HELIO_SYSTEM_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(NOT HELIO_SYSTEM_PYTHON3)
+  set(HELIO_SYSTEM_PYTHON3 /usr/bin/python3)
+endif()
+if(TARGET cross_tests)
+  add_dependencies(cross_tests helio-preview)
+endif()
+add_test(NAME render_py COMMAND ${HELIO_SYSTEM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/render_py_test.py)
+set_tests_properties(render_py PROPERTIES TIMEOUT 180
+  ENVIRONMENT "HELIO_BIN=$<TARGET_FILE_DIR:helio-preview>")
