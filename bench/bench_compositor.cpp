@@ -21,7 +21,7 @@
 #include <zmq.hpp>
 
 #include "compositor/contact_file.hpp"
-#include "compositor/routing.hpp"
+#include "proto/routing.hpp"
 #include "proto/messages.hpp"
 #include "proto/pixel_codec.hpp"
 #include "proto/token.hpp"
@@ -115,7 +115,7 @@ Figures run(const std::string& encoding, std::uint32_t n, std::uint32_t k, std::
       t.canvas_width = t.canvas_height = size;
       t.box = {0, 0, size, size};
       t.pixels = pixels[r];
-      push[r][helio::compositor_rank_for(r, n, k)].send(zmq::buffer(helio::proto::encode(t, token).bytes),
+      push[r][helio::proto::compositor_rank_for(r, n, k)].send(zmq::buffer(helio::proto::encode(t, token).bytes),
                                                         zmq::send_flags::none);
     }
     helio::proto::FrameOverlay o;

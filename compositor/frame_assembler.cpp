@@ -27,7 +27,7 @@ std::vector<AddOutcome> FrameAssembler::begin_session(std::uint64_t id, const Se
   if (sessions_.count(id) || retired_.count(id)) return {};
   Session s;
   s.shape = shape;
-  s.run = run_of(limits_.rank, shape.sim_ranks, limits_.compositors);
+  s.run = proto::run_of(limits_.rank, shape.sim_ranks, limits_.compositors);
   sessions_.emplace(id, s);
 
   std::vector<AddOutcome> out;
@@ -143,7 +143,7 @@ AddOutcome FrameAssembler::add_tile(const proto::Tile& tile, FloatTile pixels,
   if (!s.run.contains(tile.order_position))
     return fail(Verdict::not_mine, "order position " + std::to_string(tile.order_position) +
                                        " belongs to compositor rank " +
-                                       std::to_string(compositor_rank_for(tile.order_position, n, limits_.compositors)) +
+                                       std::to_string(proto::compositor_rank_for(tile.order_position, n, limits_.compositors)) +
                                        ", not " + std::to_string(limits_.rank));
 
   Frame& f = frame_for(key, s, now, o.frame_created);
@@ -234,7 +234,7 @@ bool FrameAssembler::ready(const FrameKey& key) const {
   const Frame& f = fit->second;
   if (!f.overlay || !local_complete(f, sit->second)) return false;
   for (std::uint32_t c = 0; c < limits_.compositors; ++c) {
-    if (c == limits_.rank || run_of(c, sit->second.shape.sim_ranks, limits_.compositors).size() == 0)
+    if (c == limits_.rank || proto::run_of(c, sit->second.shape.sim_ranks, limits_.compositors).size() == 0)
       continue;
     if (!f.remote_complete.count(c)) return false;
   }

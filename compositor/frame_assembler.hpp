@@ -25,7 +25,7 @@
 
 #include "compositor/float_tile.hpp"
 #include "compositor/frame_key.hpp"
-#include "compositor/routing.hpp"
+#include "proto/routing.hpp"
 #include "proto/messages.hpp"
 
 namespace helio {
@@ -128,7 +128,7 @@ class FrameAssembler {
  private:
   struct Session {
     SessionShape shape;
-    PositionRun run;
+    proto::PositionRun run;
     bool ended = false;
   };
   struct Frame {

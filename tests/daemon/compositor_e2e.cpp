@@ -32,7 +32,7 @@
 #include "compositor/ordered_reduce.hpp"
 #include "compositor/overlay_raster.hpp"
 #include "compositor/png_reader.hpp"
-#include "compositor/routing.hpp"
+#include "proto/routing.hpp"
 #include "compositor/temp_dir_for_tests.hpp"
 #include "compositor/tile_decode.hpp"
 #include "proto/messages.hpp"
@@ -288,7 +288,7 @@ void send_frame(Simulation& sim, std::uint64_t cycle, std::uint32_t scene, std::
   for (std::uint32_t r = 0; r < kSimRanks; ++r) {
     if (skip && *skip == r) continue;
     proto::Tile t = make_tile(cycle, scene, r);
-    sim.send(r, compositor_rank_for(t.order_position, kSimRanks, kCompositors), t);
+    sim.send(r, proto::compositor_rank_for(t.order_position, kSimRanks, kCompositors), t);
     sent.push_back(std::move(t));
   }
   sim.send(0, 0, make_overlay(cycle, scene));

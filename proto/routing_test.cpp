@@ -1,10 +1,10 @@
-#include "compositor/routing.hpp"
+#include "proto/routing.hpp"
 
 #include <gtest/gtest.h>
 
 #include <vector>
 
-namespace helio {
+namespace helio::proto {
 namespace {
 
 // For every (N, K) pair up to 40: each position maps to exactly one rank, that rank's run
@@ -61,4 +61,4 @@ TEST(Routing, LargeCountsDoNotOverflow) {
 }
 
 }  // namespace
-}  // namespace helio
+}  // namespace helio::proto
