@@ -52,6 +52,7 @@ add_subdirectory(proto)
 add_subdirectory(kernels)
 add_subdirectory(sim_side)
 add_subdirectory(compositor)
+add_subdirectory(embedded)
 add_subdirectory(cmd)
 add_subdirectory(examples)
 if(HELIO_BUILD_TESTS)
@@ -64,12 +65,12 @@ add_subdirectory(bench)
 # find_package(heliograph) and link heliograph::heliograph.
 include(CMakePackageConfigHelpers)
 set(HELIO_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/heliograph)
-foreach(dir proto sim_side compositor kernels)
+foreach(dir proto sim_side compositor kernels embedded)
   install(DIRECTORY ${dir}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/heliograph/${dir}
           FILES_MATCHING PATTERN "*.hpp" PATTERN "*_test*" EXCLUDE PATTERN "fuzz" EXCLUDE)
 endforeach()
 install(DIRECTORY kernels/ DESTINATION ${CMAKE_INSTALL_DATADIR}/heliograph/kernels FILES_MATCHING PATTERN "*.cl")
-install(TARGETS heliograph helio_proto helio_kernels helio_compositor EXPORT heliographTargets
+install(TARGETS heliograph helio_proto helio_kernels helio_compositor helio_embedded EXPORT heliographTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/heliograph)
 install(TARGETS helio-compositor helio-config helio-colormaps RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

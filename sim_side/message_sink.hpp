@@ -19,6 +19,9 @@ class MessageSink {
   virtual int compositor_ranks() const = 0;
   virtual const proto::SessionToken& token() const = 0;
   virtual bool send(int compositor_rank, std::vector<std::uint8_t> message) = 0;
+  // Collective over the simulation ranks, after the session's last message: a sink that owns
+  // a compositor (the embedded one) lets it write what is in flight and stops it.
+  virtual void close() {}
 };
 
 }  // namespace helio

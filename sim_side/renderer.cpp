@@ -151,15 +151,33 @@ struct Renderer::Impl {
     }
     if (!open_device()) return;
     if (!build_session()) return;
-    sink = options.sink;
-    if (!sink) {
-      const char* env = std::getenv("HELIO_COMPOSITOR");
-      const std::string endpoint = env && *env ? env : r.compositor.endpoint;
-      sink = std::make_shared<ZmqSink>(contact_path_for(endpoint),
-                                       endpoint.rfind("tcp://", 0) == 0 || endpoint.rfind("ipc://", 0) == 0 ? endpoint : "",
-                                       [this](const std::string& m) { log(Severity::warning, m); });
-    }
+    sink = options.sink ? options.sink : make_sink();
     active = true;
+  }
+
+  // External when asked for or when an endpoint is configured anywhere; otherwise embedded,
+  // when this program links it. Collective (the embedded start is).
+  std::shared_ptr<MessageSink> make_sink() {
+    const RenderConfig& r = config.render;
+    const char* env = std::getenv("HELIO_COMPOSITOR");
+    const std::string endpoint = env && *env ? env : r.compositor.endpoint;
+    const bool external = (r.compositor.mode_set && r.compositor.mode == CompositorMode::external) || !endpoint.empty();
+    if (!external) {
+      if (options.embedded_factory) {
+        std::string err;
+        if (auto s = options.embedded_factory(config, comm.comm, &err)) {
+          log(Severity::info, "compositor: embedded (a thread of simulation rank 0)");
+          return s;
+        }
+        log(Severity::warning, "embedded compositor not started: " + err + "; looking for an external one");
+      } else {
+        log(Severity::info, "compositor: this program does not link the embedded mode; looking for ./compositor.contact");
+      }
+    }
+    const bool url = endpoint.rfind("tcp://", 0) == 0 || endpoint.rfind("ipc://", 0) == 0;
+    log(Severity::info, "compositor: external, contact file " + contact_path_for(endpoint));
+    return std::make_shared<ZmqSink>(contact_path_for(endpoint), url ? endpoint : "",
+                                     [this](const std::string& m) { log(Severity::warning, m); });
   }
 
   CellBox global_cells() const {
@@ -413,6 +431,7 @@ struct Renderer::Impl {
       if (e.ok())
         for (int c = 0; c < sink->compositor_ranks(); ++c) sink->send(c, e.bytes);
     }
+    if (sink) sink->close();  // collective: an embedded compositor writes what is in flight
     const std::uint64_t dropped = stats.frames_dropped + queue.dropped();
     if (dropped) log(Severity::warning, std::to_string(dropped) + " frame(s) dropped on this rank");
   }

@@ -34,6 +34,10 @@ struct RendererOptions {
   // Receives every log line. Null: stderr ("heliograph: warning: ..."); info lines only from
   // rank 0, warnings and errors from every rank.
   std::function<void(Severity, const std::string&)> log;
+  // Starts the embedded compositor (collective; see embedded/embedded_compositor.hpp, which
+  // fills this in). Used when [render.compositor] asks for the embedded mode, the default
+  // when no endpoint is configured. Null: the embedded mode is not linked into this program.
+  std::function<std::shared_ptr<MessageSink>(const Config&, MPI_Comm, std::string* error)> embedded_factory;
   std::size_t queue_frames = 2;  // frames waiting for the background thread before drops
   std::string output_folder;     // where the compositor writes; empty: this process's cwd
 };

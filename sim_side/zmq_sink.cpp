@@ -20,13 +20,42 @@ ZmqSink::ZmqSink(std::string contact_path, std::string expected_endpoint, std::f
       log_(std::move(log)),
       context_(std::make_unique<zmq::context_t>(1)) {}
 
+ZmqSink::ZmqSink(std::vector<std::string> endpoints, const proto::SessionToken& token,
+                 std::function<void(const std::string&)> log)
+    : log_(std::move(log)), context_(std::make_unique<zmq::context_t>(1)), token_(token), fixed_(true) {
+  connect(endpoints);
+}
+
 ZmqSink::~ZmqSink() {
   sockets_.clear();  // linger (set per socket) bounds how long queued frames may still go out
   context_.reset();
 }
 
+bool ZmqSink::connect(const std::vector<std::string>& endpoints) {
+  sockets_.clear();
+  for (const std::string& e : endpoints) {
+    auto s = std::make_unique<zmq::socket_t>(*context_, zmq::socket_type::push);
+    s->set(zmq::sockopt::linger, 2000);   // finish() may still deliver the last frames
+    s->set(zmq::sockopt::sndhwm, 256);    // bounded memory when the compositor is slow
+    // From a contact file the compositor may be gone: queue only on live connections, so an
+    // absent compositor costs no memory. A fixed (embedded) one exists: let early frames wait.
+    s->set(zmq::sockopt::immediate, fixed_ ? 0 : 1);
+    try {
+      s->connect(e);
+    } catch (const zmq::error_t& err) {
+      problem_ = "cannot connect to " + e + ": " + err.what();
+      if (log_) log_(problem_);
+      sockets_.clear();
+      return false;
+    }
+    sockets_.push_back(std::move(s));
+  }
+  return true;
+}
+
 bool ZmqSink::ready(bool* reconnected) {
   if (reconnected) *reconnected = false;
+  if (fixed_) return !sockets_.empty();
   struct stat st {};
   if (::stat(contact_path_.c_str(), &st) != 0) return !sockets_.empty();  // keep a live connection
   if (!sockets_.empty() && st.st_mtim.tv_sec == seen_mtime_.tv_sec && st.st_mtim.tv_nsec == seen_mtime_.tv_nsec)
@@ -47,22 +76,7 @@ bool ZmqSink::ready(bool* reconnected) {
   }
   problem_.clear();
   seen_mtime_ = st.st_mtim;
-  sockets_.clear();
-  for (const std::string& e : c.info.endpoints) {
-    auto s = std::make_unique<zmq::socket_t>(*context_, zmq::socket_type::push);
-    s->set(zmq::sockopt::linger, 2000);   // finish() may still deliver the last frames
-    s->set(zmq::sockopt::sndhwm, 256);    // bounded memory when the compositor is slow
-    s->set(zmq::sockopt::immediate, 1);   // queue only on live connections: no compositor, no memory
-    try {
-      s->connect(e);
-    } catch (const zmq::error_t& err) {
-      problem_ = contact_path_ + ": cannot connect to " + e + ": " + err.what();
-      if (log_) log_(problem_);
-      sockets_.clear();
-      return false;
-    }
-    sockets_.push_back(std::move(s));
-  }
+  if (!connect(c.info.endpoints)) return false;
   token_ = *token;
   if (log_) log_("connected to " + std::to_string(sockets_.size()) + " compositor rank(s) from " + contact_path_);
   if (reconnected) *reconnected = true;

@@ -28,6 +28,9 @@ class ZmqSink final : public MessageSink {
  public:
   // `log` receives one line per (re)connection and per problem with the contact file.
   ZmqSink(std::string contact_path, std::string expected_endpoint, std::function<void(const std::string&)> log = {});
+  // A compositor known up front (the embedded one): these endpoints and token, no contact file.
+  ZmqSink(std::vector<std::string> endpoints, const proto::SessionToken& token,
+          std::function<void(const std::string&)> log = {});
   ~ZmqSink() override;
   ZmqSink(const ZmqSink&) = delete;
   ZmqSink& operator=(const ZmqSink&) = delete;
@@ -47,6 +50,9 @@ class ZmqSink final : public MessageSink {
   proto::SessionToken token_{};
   std::timespec seen_mtime_{};
   std::string problem_;
+  bool fixed_ = false;  // endpoints given, not read from a contact file
+
+  bool connect(const std::vector<std::string>& endpoints);
 };
 
 }  // namespace helio
