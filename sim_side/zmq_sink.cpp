@@ -2,6 +2,7 @@
 
 #include <sys/stat.h>
 
+#include <thread>
 #include <zmq.hpp>
 
 #include "proto/token.hpp"
@@ -14,14 +15,14 @@ std::string contact_path_for(const std::string& endpoint) {
   return endpoint;
 }
 
-ZmqSink::ZmqSink(std::string contact_path, std::string expected_endpoint, std::function<void(const std::string&)> log)
+ZmqSink::ZmqSink(std::string contact_path, std::string expected_endpoint, std::function<void(Severity, const std::string&)> log)
     : contact_path_(std::move(contact_path)),
       expected_endpoint_(std::move(expected_endpoint)),
       log_(std::move(log)),
       context_(std::make_unique<zmq::context_t>(1)) {}
 
 ZmqSink::ZmqSink(std::vector<std::string> endpoints, const proto::SessionToken& token,
-                 std::function<void(const std::string&)> log)
+                 std::function<void(Severity, const std::string&)> log)
     : log_(std::move(log)), context_(std::make_unique<zmq::context_t>(1)), token_(token), fixed_(true) {
   connect(endpoints);
 }
@@ -44,12 +45,13 @@ bool ZmqSink::connect(const std::vector<std::string>& endpoints) {
       s->connect(e);
     } catch (const zmq::error_t& err) {
       problem_ = "cannot connect to " + e + ": " + err.what();
-      if (log_) log_(problem_);
+      if (log_) log_(Severity::warning, problem_);
       sockets_.clear();
       return false;
     }
     sockets_.push_back(std::move(s));
   }
+  connected_at_ = std::chrono::steady_clock::now();
   return true;
 }
 
@@ -70,7 +72,7 @@ bool ZmqSink::ready(bool* reconnected) {
     problem = contact_path_ + ": its first endpoint " + c.info.endpoints.front() +
               " is not the configured render.compositor.endpoint " + expected_endpoint_;
   if (!problem.empty()) {
-    if (problem != problem_ && log_) log_(problem);
+    if (problem != problem_ && log_) log_(Severity::warning, problem);
     problem_ = problem;
     return !sockets_.empty();
   }
@@ -78,18 +80,25 @@ bool ZmqSink::ready(bool* reconnected) {
   seen_mtime_ = st.st_mtim;
   if (!connect(c.info.endpoints)) return false;
   token_ = *token;
-  if (log_) log_("connected to " + std::to_string(sockets_.size()) + " compositor rank(s) from " + contact_path_);
+ if (log_) log_(Severity::info, "connected to " + std::to_string(sockets_.size()) + " compositor rank(s) from " + contact_path_);
   if (reconnected) *reconnected = true;
   return true;
 }
 
 bool ZmqSink::send(int compositor_rank, std::vector<std::uint8_t> message) {
   if (compositor_rank < 0 || compositor_rank >= static_cast<int>(sockets_.size())) return false;
-  try {
-    const auto sent = sockets_[compositor_rank]->send(zmq::buffer(message), zmq::send_flags::dontwait);
-    return sent.has_value();
-  } catch (const zmq::error_t&) {
-    return false;
+  // Connecting is asynchronous and sockets refuse messages until it completes: just after a
+  // (re)connection, retry for a moment instead of dropping the first frames. This runs on the
+  // render thread, never on the time step.
+  const auto grace = std::chrono::seconds(2);
+  for (;;) {
+    try {
+      if (sockets_[compositor_rank]->send(zmq::buffer(message), zmq::send_flags::dontwait)) return true;
+    } catch (const zmq::error_t&) {
+      return false;
+    }
+    if (std::chrono::steady_clock::now() - connected_at_ > grace) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
   }
 }
 

@@ -3,6 +3,7 @@
 // found through the compositor's contact file. Sends never block (a full or unconnected
 // socket drops the message), and a contact file that appears late or changes (a restarted
 // compositor, with a new token) is picked up before the next frame.
+#include <chrono>
 #include <ctime>
 #include <functional>
 #include <memory>
@@ -10,6 +11,7 @@
 #include <vector>
 
 #include "proto/contact.hpp"
+#include "sim_side/config.hpp"
 #include "sim_side/message_sink.hpp"
 
 namespace zmq {
@@ -27,10 +29,10 @@ std::string contact_path_for(const std::string& endpoint);
 class ZmqSink final : public MessageSink {
  public:
   // `log` receives one line per (re)connection and per problem with the contact file.
-  ZmqSink(std::string contact_path, std::string expected_endpoint, std::function<void(const std::string&)> log = {});
+  ZmqSink(std::string contact_path, std::string expected_endpoint, std::function<void(Severity, const std::string&)> log = {});
   // A compositor known up front (the embedded one): these endpoints and token, no contact file.
   ZmqSink(std::vector<std::string> endpoints, const proto::SessionToken& token,
-          std::function<void(const std::string&)> log = {});
+          std::function<void(Severity, const std::string&)> log = {});
   ~ZmqSink() override;
   ZmqSink(const ZmqSink&) = delete;
   ZmqSink& operator=(const ZmqSink&) = delete;
@@ -44,13 +46,14 @@ class ZmqSink final : public MessageSink {
 
  private:
   std::string contact_path_, expected_endpoint_;
-  std::function<void(const std::string&)> log_;
+  std::function<void(Severity, const std::string&)> log_;
   std::unique_ptr<zmq::context_t> context_;
   std::vector<std::unique_ptr<zmq::socket_t>> sockets_;
   proto::SessionToken token_{};
   std::timespec seen_mtime_{};
   std::string problem_;
   bool fixed_ = false;  // endpoints given, not read from a contact file
+  std::chrono::steady_clock::time_point connected_at_{};
 
   bool connect(const std::vector<std::string>& endpoints);
 };

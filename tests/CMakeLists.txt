@@ -65,3 +65,14 @@ endif()
 add_test(NAME render_py COMMAND ${HELIO_SYSTEM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/render_py_test.py)
 set_tests_properties(render_py PROPERTIES TIMEOUT 180
   ENVIRONMENT "HELIO_BIN=$<TARGET_FILE_DIR:helio-preview>")
+
+# The whole pipeline with real processes: 4 simulation ranks, a 2-rank compositor group, the
+# tap, then the embedded mode (tests/pipeline_e2e.sh drives it).
+add_executable(pipeline_driver ${CMAKE_CURRENT_SOURCE_DIR}/mpi/pipeline_driver.cpp ${HELIO_REFERENCE_SOURCES})
+target_include_directories(pipeline_driver PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(pipeline_driver PRIVATE helio_embedded heliograph helio_compositor GTest::gtest)
+target_compile_definitions(pipeline_driver PRIVATE
+  HELIO_SOURCE_DIR="${PROJECT_SOURCE_DIR}" HELIO_BINARY_DIR="${CMAKE_BINARY_DIR}")
+add_dependencies(pipeline_driver helio-compositor helio-tap)
+add_test(NAME pipeline_e2e COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/pipeline_e2e.sh ${CMAKE_BINARY_DIR}/bin)
+set_tests_properties(pipeline_e2e PROPERTIES TIMEOUT 300 PROCESSORS 2)
