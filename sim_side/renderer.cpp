@@ -102,7 +102,7 @@ struct Renderer::Impl {
 
   mutable std::mutex stats_mutex;
   RendererStats stats;
-  std::uint64_t last_cycle = 0, frames_sent = 0;
+  std::uint64_t last_cycle = 0, frames_sent = 0, undelivered = 0;
 
   FrameQueue<Job> queue;
   std::thread worker;
@@ -363,11 +363,24 @@ struct Renderer::Impl {
     last_cycle = job.cycle;
   }
 
+  // Counts an undeliverable frame; warns on the first and then every kDropWarnEvery-th, so a
+  // compositor that never comes is visible without flooding the log.
+  static constexpr std::uint64_t kDropWarnEvery = 50;
+  void note_drop(const std::string& why) {
+    std::uint64_t n = 0;
+    {
+      std::lock_guard lock(stats_mutex);
+      n = ++undelivered;
+      ++stats.frames_dropped;
+    }
+    if (n == 1 || n % kDropWarnEvery == 0)
+      log(Severity::warning, std::to_string(n) + " frame(s) not delivered so far: " + why);
+  }
+
   void send(const Job& job, std::vector<proto::Tile>& tiles) {
     bool reconnected = false;
     if (!sink->ready(&reconnected)) {
-      std::lock_guard lock(stats_mutex);
-      ++stats.frames_dropped;
+      note_drop("no compositor reachable (is helio-compositor running? see render.compositor.endpoint)");
       return;
     }
     const int k = sink->compositor_ranks();
@@ -403,10 +416,16 @@ struct Renderer::Impl {
       if (!e.ok()) throw std::runtime_error("overlay message: " + e.error);
       refused += !sink->send(0, e.bytes);
     }
+    if (refused) {
+      {
+        std::lock_guard lock(stats_mutex);
+        stats.messages_dropped += refused;
+      }
+      note_drop(std::to_string(refused) + " message(s) refused by the compositor connection");
+      return;
+    }
     std::lock_guard lock(stats_mutex);
-    stats.messages_dropped += refused;
-    if (refused) ++stats.frames_dropped;
-    else ++frames_sent;
+    ++frames_sent;
   }
 
   proto::DisplayList overlay(const Job& job) const {

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 #include <mpi.h>
 
+#include <chrono>
 #include <cmath>
 #include <mutex>
 
@@ -253,6 +254,49 @@ field = "N"
   } else {
     EXPECT_TRUE(warnings.empty());
   }
+}
+
+TEST(RendererMpi, WithoutACompositorTheRunGoesOnAndDropsAreCounted) {
+  LoadResult lr = load_config_string(R"(
+[grid]
+resolution = [16, 12]
+extent = [[0.0, 1.0], [0.0, 1.0]]
+[render]
+enable = true
+interval = 1
+width = 32
+height = 24
+[render.compositor]
+endpoint = "/nonexistent/compositor.contact"
+[[render.scene]]
+field = "N"
+)", "nocompositor");
+  ASSERT_TRUE(lr.ok());
+  CellBox global;
+  global.n = {16, 12, 1};
+  const auto boxes = split_even(global, {world_size(), 1, 1});
+  RendererOptions opt;  // no sink given: the real ZeroMQ path, with nothing at the other end
+  opt.queue_frames = 128;
+  std::vector<std::string> warnings;
+  opt.log = [&](Severity s, const std::string& m) {
+    if (s == Severity::warning) warnings.push_back(m);
+  };
+  const auto t0 = std::chrono::steady_clock::now();
+  Renderer r(lr.config, {boxes[static_cast<std::size_t>(world_rank())]}, MPI_COMM_WORLD, opt);
+  ASSERT_TRUE(r.active());
+  AnalyticSource src;
+  for (std::uint64_t step = 0; step < 100; ++step) r.render(step, 0.1 * step, src);
+  r.finish();
+  const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const RendererStats st = r.stats();
+  EXPECT_EQ(st.frames_rendered, 100u);
+  EXPECT_EQ(st.frames_dropped, 100u);
+  // The first drop and every 50th warn, then finish() reports the total: 4 lines, not 100.
+  ASSERT_EQ(warnings.size(), 4u);
+  EXPECT_NE(warnings[0].find("not delivered"), std::string::npos) << warnings[0];
+  EXPECT_NE(warnings[1].find("50 frame(s)"), std::string::npos) << warnings[1];
+  EXPECT_NE(warnings[3].find("100 frame(s) dropped"), std::string::npos) << warnings[3];
+  EXPECT_LT(s, 60.0);  // never a hang
 }
 
 }  // namespace
