@@ -1,0 +1,121 @@
+#include "examples/demo_run.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <memory>
+
+#include "examples/analytic_source.hpp"
+#include "examples/demo_layout.hpp"
+#include "examples/problem.hpp"
+#include "examples/replay_source.hpp"
+#include "sim_side/cadence.hpp"
+
+namespace helio::demo {
+namespace {
+
+constexpr double kQueueBytes = 512.0 * 1024 * 1024;
+
+// The demo's steps cost next to nothing, so unlike a real code it would outrun the background
+// renderer and lose most frames. Let every frame of the run wait instead, as long as their
+// staged fields fit in kQueueBytes per rank.
+std::size_t whole_run_queue(const Config& config, const DemoOptions& options, std::uint64_t steps, const CellBox& block) {
+  const Cadence c = resolve_cadence(config, nullptr);
+  double times = 1.0;
+  if (c.interval > 0)
+    times = static_cast<double>(steps / c.interval + 1);
+  else if (c.interval_time > 0)
+    times = std::floor(static_cast<double>(steps) * options.dt / c.interval_time) + 2.0;
+  const double frames = times * static_cast<double>(config.render.scenes.size());
+  double bytes = 4.0;
+  for (int a = 0; a < config.simulation.grid.dim(); ++a) bytes *= static_cast<double>(block.n[a] + 2);
+  return static_cast<std::size_t>(std::max(1.0, std::min(frames, kQueueBytes / bytes)));
+}
+
+}  // namespace
+
+DemoResult run_demo(const Config& config, const DemoOptions& options, MPI_Comm comm, RendererOptions renderer_options,
+                    const std::function<void(const DemoProgress&)>& progress) {
+  DemoResult out;
+  int rank = 0, size = 1;
+  MPI_Comm_rank(comm, &rank);
+  MPI_Comm_size(comm, &size);
+  const GridConfig& grid = config.simulation.grid;
+  const Layout layout = choose_layout(grid, options, size);
+  if (layout.error) {
+    out.error = layout.error;
+    return out;
+  }
+  const MetricBuild mb = make_metric_geometry(grid);
+  if (mb.error) {
+    out.error = mb.error;
+    return out;
+  }
+
+  std::unique_ptr<Problem> problem;
+  std::unique_ptr<AnalyticSource> analytic;
+  std::unique_ptr<ReplaySource> replay;
+  out.steps = static_cast<std::uint64_t>(options.steps);
+  if (!options.replay.empty() || !options.replay_vector.empty()) {
+    replay = ReplaySource::open(options, grid, &out.error);
+    if (!replay) return out;
+    const std::size_t files = replay->files_per_run();
+    if (files > 1 && !options.steps_given) out.steps = files - 1;
+    if (files > 1 && out.steps + 1 > files)
+      out.notes.push_back({Severity::warning, "demo.steps", 0,
+                           "the replay has " + std::to_string(files) + " files per field but the run has " +
+                               std::to_string(out.steps + 1) + " steps; the last file stands for the rest"});
+  } else {
+    ProblemSetup setup;
+    setup.grid = mb.geometry;
+    setup.species = options.species;
+    setup.seed = static_cast<std::uint64_t>(options.seed);
+    setup.front_speed = options.front_speed;
+    problem = make_problem(options.problem, setup);
+    analytic = std::make_unique<AnalyticSource>(*problem, mb.geometry, config.simulation.engine, options.species);
+  }
+  FieldSource& source = replay ? static_cast<FieldSource&>(*replay) : *analytic;
+
+  const CellBox& block = layout.boxes[static_cast<std::size_t>(rank)];
+  renderer_options.queue_frames =
+      std::max(renderer_options.queue_frames, whole_run_queue(config, options, out.steps, block));
+  Renderer r(config, {block}, comm, std::move(renderer_options));
+  out.renderer_active = r.active();
+  for (std::uint64_t step = 0; step <= out.steps; ++step) {
+    const double t = static_cast<double>(step) * options.dt;
+    if (!r.due(step, t)) continue;
+    if (replay) replay->set_step(step);
+    else analytic->set_time(t);
+    r.render(step, t, source);
+    out.due_steps.push_back(step);
+    if (progress)
+      progress({step, out.steps, t, static_cast<std::uint64_t>(out.due_steps.size()), r.stats().frames_rendered});
+  }
+  r.finish();
+  out.stats = r.stats();
+  return out;
+}
+
+double median(std::vector<double> v) {
+  if (v.empty()) return 0.0;
+  const std::size_t mid = v.size() / 2;
+  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(mid), v.end());
+  const double hi = v[mid];
+  if (v.size() % 2) return hi;
+  return 0.5 * (hi + *std::max_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(mid)));
+}
+
+std::string summary_line(const RendererStats& stats, MPI_Comm comm) {
+  int rank = 0;
+  MPI_Comm_rank(comm, &rank);
+  unsigned long long mine = stats.frames_dropped, total = 0;
+  MPI_Reduce(&mine, &total, 1, MPI_UNSIGNED_LONG_LONG, MPI_SUM, 0, comm);
+  if (rank != 0) return "";
+  char line[256];
+  std::snprintf(line, sizeof line, "helio-demo: frames=%llu render_ms_median=%.2f blocked_ms_median=%.2f dropped=%llu",
+                static_cast<unsigned long long>(stats.frames_rendered), median(stats.render_ms), median(stats.blocked_ms),
+                total);
+  return line;
+}
+
+}  // namespace helio::demo

@@ -1,0 +1,50 @@
+#pragma once
+// The demo's main loop, callable from the executable and from tests: split the grid over the
+// ranks of `comm`, build the field source (an analytic problem or a replay), and drive
+// heliograph exactly as a simulation would:
+//   for step = 0 (the initial state), 1, ..., steps:  t = step * dt;
+//     if (r.due(step, t)) r.render(step, t, source);
+//   r.finish();
+#include <mpi.h>
+
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "examples/demo_options.hpp"
+#include "sim_side/config.hpp"
+#include "sim_side/renderer.hpp"
+
+namespace helio::demo {
+
+struct DemoProgress {
+  std::uint64_t step = 0, steps = 0;
+  double time = 0.0;
+  std::uint64_t render_calls = 0;     // render() calls so far (frame times queued)
+  std::uint64_t frames_rendered = 0;  // scene frames this rank has finished so far
+};
+
+struct DemoResult {
+  std::optional<Diagnostic> error;  // the run could not start (same on every rank)
+  std::vector<Diagnostic> notes;    // warnings about the run itself
+  RendererStats stats;              // this rank's
+  std::vector<std::uint64_t> due_steps;
+  std::uint64_t steps = 0;  // steps run after the initial state
+  bool renderer_active = false;
+};
+
+// Collective over `comm`. `progress` is called on every rank after each render() call.
+// renderer_options.queue_frames is raised so that the whole run's frames can wait for the
+// background thread (bounded by 512 MiB of staged fields per rank).
+DemoResult run_demo(const Config& config, const DemoOptions& options, MPI_Comm comm, RendererOptions renderer_options,
+                    const std::function<void(const DemoProgress&)>& progress = {});
+
+double median(std::vector<double> values);  // 0 for none
+
+// Collective: "helio-demo: frames=N render_ms_median=X blocked_ms_median=Y dropped=Z" from
+// rank 0's stats, dropped summed over all ranks; the line on rank 0, empty elsewhere.
+std::string summary_line(const RendererStats& stats, MPI_Comm comm);
+
+}  // namespace helio::demo
