@@ -8,7 +8,8 @@ namespace helio::demo {
 namespace {
 
 constexpr double kTorusDensity = 50.0;
-constexpr double kB0 = 1.0;
+constexpr double kB0 = 0.3;
+constexpr double kTorusField = 6.0;  // the torus's own toroidal field at its peak, in B0
 
 class AccretionFields final : public BlockFields {
  public:
@@ -26,7 +27,7 @@ class AccretionFields final : public BlockFields {
         const double inner = r_c_ - w;
         const double sheet = 0.05 * kTorusDensity * g_ * std::exp(-std::pow(z / (0.15 * big_r + 0.3), 2)) * 0.5 *
                              (1.0 - std::tanh((big_r - inner) / 1.0)) * (big_r > rh ? 1.0 : big_r / rh);
-        const double atmosphere = 0.5 * std::pow(rh / r, 1.5);
+        const double atmosphere = 4.0 * rh / r;
         out[0][n] = share * (torus(r, th) + sheet + atmosphere);
       });
     })[0];
@@ -87,7 +88,7 @@ class AccretionFields final : public BlockFields {
         const double s = std::sin(th), co = std::cos(th);
         out[0][n] = kB0 * co * (1.0 + beta * rh2 / (r * r));
         out[1][n] = -kB0 * s;
-        out[2][n] = -2.0 * kB0 * co * torus(r, th) / kTorusDensity - p_.zamo_omega(r, th) * r * s * out[0][n];
+        out[2][n] = kTorusField * kB0 * torus(r, th) / kTorusDensity - p_.zamo_omega(r, th) * r * s * out[0][n];
       });
     });
   }

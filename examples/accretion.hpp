@@ -6,11 +6,11 @@
 //   Torus: n = 50 (1 - ((R - r_c)^2 + 2 Z^2) / w^2)^1.5 inside, R = r sin(theta), Z = r cos(theta),
 //     r_c = 0.4 r_max breathing by 5 % with period r_max, w = 0.2 r_max; a thin inflow sheet
 //     from its inner edge that builds up as g(t) = 1 - exp(-2 t / r_max); an atmosphere
-//     0.5 (r_h / r)^1.5 (r_h the outer horizon, or the inner radius without one).
+//     4 r_h / r (r_h the outer horizon, or the inner radius without one).
 //   B: poloidal from psi = B0 sin^2(theta) (r^2 + beta r_h^2) / 2, so div B = 0: a vertical field
-//     B0 = 1 whose flux piles up on the hole as beta = 3 g(t) grows; toroidal
-//     B_phi = -2 B0 cos(theta) n_torus / 50 - omega R B_r (wound by the torus and by frame
-//     dragging, omega the ZAMO angular velocity of the Kerr metric).
+//     B0 = 0.3 whose flux piles up on the hole as beta = 3 g(t) grows; toroidal
+//     B_phi = 6 B0 n_torus / 50 - omega R B_r (the torus's own loops, and the vertical field
+//     wound by frame dragging, omega the ZAMO angular velocity of the Kerr metric).
 //   V: Keplerian rotation 1 / sqrt(R) in the torus; elsewhere free-fall-like infall
 //     0.9 sqrt(2 / (r + 2)) and frame dragging omega R (kept below c).
 //   D (the E slot in grpic) = -V x B. J is not defined here (the scene is skipped).

@@ -12,13 +12,17 @@ AnalyticSource::AnalyticSource(const Problem& problem, const MetricGeometry& gri
 void AnalyticSource::set_time(double t) {
   if (t == time_ && !blocks_.empty()) return;
   time_ = t;
+  for (auto& [key, fields] : blocks_) fields->release();
   blocks_.clear();
 }
 
 BlockFields& AnalyticSource::fields_on(const CellBox& box) {
   const std::array<std::int64_t, 6> key{box.lo[0], box.lo[1], box.lo[2], box.n[0], box.n[1], box.n[2]};
   auto& slot = blocks_[key];
-  if (!slot) slot = problem_.on(cell_centres(grid_, box), time_);
+  if (!slot) {
+    slot = problem_.on(cell_centres(grid_, box), time_);
+    slot->use_spare(&spare_);
+  }
   return *slot;
 }
 

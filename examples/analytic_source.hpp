@@ -31,6 +31,7 @@ class AnalyticSource final : public FieldSource {
   std::vector<SpeciesParams> species_;
   double time_ = 0.0;
   std::map<std::array<std::int64_t, 6>, std::unique_ptr<BlockFields>> blocks_;
+  std::vector<Array> spare_;  // the previous step's arrays, reused
 };
 
 }  // namespace helio::demo

@@ -48,6 +48,12 @@ Mode base_mode(const std::array<int, 3>& n, const SpectrumSpec& spec, Rng& rng) 
   return m;
 }
 
+// o[i] += Re((a + i b) tx[i]); `o` and `tx` never overlap, which lets the loop vectorize.
+void add_row(double* __restrict o, const Complex* __restrict tx, std::size_t n, double a, double b) {
+  const double* t = reinterpret_cast<const double*>(tx);  // std::complex is (re, im) pairs
+  for (std::size_t i = 0; i < n; ++i) o[i] += a * t[2 * i] - b * t[2 * i + 1];
+}
+
 }  // namespace
 
 Rng::Rng(std::uint64_t seed, std::uint64_t stream) {
@@ -126,27 +132,38 @@ void normalize_rms(std::vector<Mode>& modes, double rms) {
 
 void add_modes(const std::vector<Mode>& modes, const Cells& cells, double t, std::vector<Array>& out) {
   const std::size_t n0 = cells.x[0].size(), n1 = cells.x[1].size(), n2 = cells.x[2].size();
-  const std::size_t nc = out.size();
+  const std::size_t nc = out.size(), nm = modes.size();
+  // Per-axis phase tables, mode-major: table[a][m * n_a + i] = e^{i k_a x_a[i]}; the time
+  // factor is folded into the x2 table.
   std::array<std::vector<Complex>, 3> table;
-  std::vector<Complex> w(nc);
-  for (const Mode& m : modes) {
-    for (int a = 0; a < 3; ++a) {
-      table[a].resize(cells.x[a].size());
-      for (std::size_t i = 0; i < cells.x[a].size(); ++i) table[a][i] = std::polar(1.0, m.k[a] * cells.x[a][i]);
-    }
-    const Complex time_factor = std::polar(1.0, -m.omega * t);
-    for (std::size_t k = 0; k < n2; ++k)
-      for (std::size_t j = 0; j < n1; ++j) {
-        const Complex yz = time_factor * table[1][j] * table[2][k];
-        for (std::size_t c = 0; c < nc; ++c) w[c] = m.amp[c] * yz;
-        const std::size_t row = cells.index(0, j, k);
-        for (std::size_t c = 0; c < nc; ++c) {
-          double* o = out[c].data() + row;
-          const double wr = w[c].real(), wi = w[c].imag();
-          for (std::size_t i = 0; i < n0; ++i) o[i] += wr * table[0][i].real() - wi * table[0][i].imag();
-        }
-      }
+  for (int a = 0; a < 3; ++a) {
+    const std::size_t na = cells.x[a].size();
+    table[a].resize(nm * na);
+    for (std::size_t m = 0; m < nm; ++m)
+      for (std::size_t i = 0; i < na; ++i)
+        table[a][m * na + i] = std::polar(1.0, modes[m].k[a] * cells.x[a][i] - (a == 1 ? modes[m].omega * t : 0.0));
   }
+  // Rows of x1 stay in cache while every mode adds to them (modes outermost would stream the
+  // whole block through memory once per mode). Plain complex products: no NaN/Inf recovery
+  // is needed for unit phases and finite amplitudes.
+  const auto mul = [](const Complex& a, const Complex& b) {
+    return Complex(a.real() * b.real() - a.imag() * b.imag(), a.real() * b.imag() + a.imag() * b.real());
+  };
+  std::vector<double> wr(nc), wi(nc);
+  for (std::size_t k = 0; k < n2; ++k)
+    for (std::size_t j = 0; j < n1; ++j) {
+      const std::size_t row = cells.index(0, j, k);
+      for (std::size_t m = 0; m < nm; ++m) {
+        const Complex yz = mul(table[1][m * n1 + j], table[2][m * n2 + k]);
+        for (std::size_t c = 0; c < nc; ++c) {
+          const Complex w = mul(modes[m].amp[c], yz);
+          wr[c] = w.real();
+          wi[c] = w.imag();
+        }
+        const Complex* tx = table[0].data() + m * n0;
+        for (std::size_t c = 0; c < nc; ++c) add_row(out[c].data() + row, tx, n0, wr[c], wi[c]);
+      }
+    }
 }
 
 }  // namespace helio::demo

@@ -143,11 +143,12 @@ Magnetosphere::Flux Magnetosphere::flux(double r, double theta, double t) const 
   // dipole
   const double pd = mu_ * s * s / r, pd_r = -mu_ * s * s / (r * r), pd_rr = 2.0 * mu_ * s * s / (r * r * r);
   const double pd_t = 2.0 * mu_ * s * c / r, pd_tt = 2.0 * mu_ * (c * c - s * s) / r;
-  // split monopole, smoothed across the equator
-  const double x = c / d;
-  const double pm = psi_c * (1.0 - d * std::log(std::cosh(x)));
-  const double pm_t = psi_c * std::tanh(x) * s;
-  const double pm_tt = psi_c * (c * std::tanh(x) - s * s * sech2(x) / d);
+  // split monopole, smoothed across the equator: |cos| ~ F(cos) = Delta ln cosh(cos / Delta),
+  // scaled by F(1) so that no flux crosses the axis (psi = 0 at both poles)
+  const double x = c / d, f1 = d * std::log(std::cosh(1.0 / d)), scale = psi_c / f1;
+  const double pm = psi_c - scale * d * std::log(std::cosh(x));
+  const double pm_t = scale * std::tanh(x) * s;
+  const double pm_tt = scale * (c * std::tanh(x) - s * s * sech2(x) / d);
   // blend w(r): dipole inside r_open, monopole outside
   const double u = (r - ro) / width;
   const double w = 0.5 * (1.0 - std::tanh(u)), w_r = -0.5 * sech2(u) / width;

@@ -3,7 +3,8 @@
 // dipole whose field lines open into a split monopole beyond r_open(t).
 //   Poloidal field from one flux function, so div B = 0 exactly:
 //     B_r = psi_theta / (r^2 sin theta),  B_theta = -psi_r / (r sin theta),
-//     psi = w(r) mu sin^2(theta) / r + (1 - w(r)) psi_c (1 - Delta ln cosh(cos(theta) / Delta)),
+//     psi = w(r) mu sin^2(theta) / r + (1 - w(r)) psi_c (1 - F(cos theta) / F(1)),
+//     F(c) = Delta ln cosh(c / Delta) (a smooth |c|, so psi = 0 on the axis),
 //   with the dipole moment mu = r_*^3 (|B| = 1 at the pole of the star r_* = the grid's inner
 //   radius; inside w = 1 this is B_r = 2 mu cos(theta) / r^3, B_theta = mu sin(theta) / r^3),
 //   w(r) = (1 - tanh((r - r_open) / (0.15 r_open))) / 2, and the open flux psi_c = mu / r_open,

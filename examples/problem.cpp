@@ -28,9 +28,23 @@ const std::vector<Array>& BlockFields::kept(const std::string& key, std::size_t 
                                             const std::function<void(std::vector<Array>&)>& fill) {
   auto it = kept_.find(key);
   if (it != kept_.end()) return it->second;
-  std::vector<Array> arrays(n, Array(cells_.size(), 0.0));
+  std::vector<Array> arrays(n);
+  for (Array& a : arrays) {
+    if (spare_ && !spare_->empty()) {
+      a = std::move(spare_->back());
+      spare_->pop_back();
+    }
+    a.assign(cells_.size(), 0.0);
+  }
   fill(arrays);
   return kept_.emplace(key, std::move(arrays)).first->second;
+}
+
+void BlockFields::release() {
+  if (spare_)
+    for (auto& [key, arrays] : kept_)
+      for (Array& a : arrays) spare_->push_back(std::move(a));
+  kept_.clear();
 }
 
 void cross_into(const std::vector<Array>& a, const std::vector<Array>& b, double scale, std::vector<Array>& out) {

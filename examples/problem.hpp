@@ -54,6 +54,12 @@ class BlockFields {
   // The lapse alpha of the normal observers (GR problems); nullptr means 1.
   virtual const Array* lapse() { return nullptr; }
 
+  // Recycling: kept() takes arrays from `spare` before allocating, and release() moves every
+  // kept array there. Fresh pages are costly (a block's array is megabytes), so a source that
+  // replaces its blocks every step hands the old arrays on.
+  void use_spare(std::vector<Array>* spare) { spare_ = spare; }
+  void release();
+
  protected:
   // "name<index>", the key of a per-species array.
   static std::string key(const char* name, int index) {
@@ -69,6 +75,7 @@ class BlockFields {
   Cells cells_;
   double time_;
   std::map<std::string, std::vector<Array>> kept_;
+  std::vector<Array>* spare_ = nullptr;
 };
 
 class Problem {

@@ -120,8 +120,7 @@ Turbulence::Turbulence(const ProblemSetup& setup) : setup_(setup) {
 
 double Turbulence::behind_front(double x, double t) const {
   if (!(setup_.front_speed > 0)) return 0.0;
-  // Starts three widths outside the lower face, so the initial state is uncompressed.
-  const double front = setup_.grid.lo[0] + setup_.front_speed * t - 3.0 * front_width_;
+  const double front = setup_.grid.lo[0] + setup_.front_speed * t;  // enters at t = 0
   return 0.5 * (1.0 - std::tanh((x - front) / front_width_));
 }
 
