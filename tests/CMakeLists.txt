@@ -30,3 +30,8 @@ foreach(src ${HELIO_MPI_TESTS})
       ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1")
   endforeach()
 endforeach()
+
+# The demo's MPI test drives helio-demo's core loop (examples/demo_run.hpp).
+if(TARGET demo_mpi AND TARGET helio_demo_core)
+  target_link_libraries(demo_mpi PRIVATE helio_demo_core)
+endif()
