@@ -35,7 +35,7 @@ std::size_t whole_run_queue(const Config& config, const DemoOptions& options, st
 }  // namespace
 
 DemoResult run_demo(const Config& config, const DemoOptions& options, MPI_Comm comm, RendererOptions renderer_options,
-                    const std::function<void(const DemoProgress&)>& progress) {
+                    const DemoHooks& hooks) {
   DemoResult out;
   int rank = 0, size = 1;
   MPI_Comm_rank(comm, &rank);
@@ -61,10 +61,10 @@ DemoResult run_demo(const Config& config, const DemoOptions& options, MPI_Comm c
     if (!replay) return out;
     const std::size_t files = replay->files_per_run();
     if (files > 1 && !options.steps_given) out.steps = files - 1;
-    if (files > 1 && out.steps + 1 > files)
-      out.notes.push_back({Severity::warning, "demo.steps", 0,
-                           "the replay has " + std::to_string(files) + " files per field but the run has " +
-                               std::to_string(out.steps + 1) + " steps; the last file stands for the rest"});
+    if (files > 1 && out.steps + 1 > files && hooks.note)
+      hooks.note({Severity::warning, "demo.steps", 0,
+                  "the replay has " + std::to_string(files) + " files per field but the run has " +
+                      std::to_string(out.steps + 1) + " steps; the last file stands for the rest"});
   } else {
     ProblemSetup setup;
     setup.grid = mb.geometry;
@@ -88,8 +88,8 @@ DemoResult run_demo(const Config& config, const DemoOptions& options, MPI_Comm c
     else analytic->set_time(t);
     r.render(step, t, source);
     out.due_steps.push_back(step);
-    if (progress)
-      progress({step, out.steps, t, static_cast<std::uint64_t>(out.due_steps.size()), r.stats().frames_rendered});
+    if (hooks.progress)
+      hooks.progress({step, out.steps, t, static_cast<std::uint64_t>(out.due_steps.size()), r.stats().frames_rendered});
   }
   r.finish();
   out.stats = r.stats();

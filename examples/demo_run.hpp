@@ -28,18 +28,21 @@ struct DemoProgress {
 
 struct DemoResult {
   std::optional<Diagnostic> error;  // the run could not start (same on every rank)
-  std::vector<Diagnostic> notes;    // warnings about the run itself
   RendererStats stats;              // this rank's
   std::vector<std::uint64_t> due_steps;
   std::uint64_t steps = 0;  // steps run after the initial state
   bool renderer_active = false;
 };
 
-// Collective over `comm`. `progress` is called on every rank after each render() call.
-// renderer_options.queue_frames is raised so that the whole run's frames can wait for the
-// background thread (bounded by 512 MiB of staged fields per rank).
+struct DemoHooks {
+  std::function<void(const DemoProgress&)> progress;  // after each render() call, every rank
+  std::function<void(const Diagnostic&)> note;        // a warning about the run, before it starts
+};
+
+// Collective over `comm`. renderer_options.queue_frames is raised so that the whole run's
+// frames can wait for the background thread (bounded by 512 MiB of staged fields per rank).
 DemoResult run_demo(const Config& config, const DemoOptions& options, MPI_Comm comm, RendererOptions renderer_options,
-                    const std::function<void(const DemoProgress&)>& progress = {});
+                    const DemoHooks& hooks = {});
 
 double median(std::vector<double> values);  // 0 for none
 

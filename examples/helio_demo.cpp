@@ -111,7 +111,9 @@ int run(int argc, char** argv, int rank) {
   }
 
   helio::RendererOptions ropt;
-  const auto progress = [&](const helio::demo::DemoProgress& p) {
+  helio::demo::DemoHooks hooks;
+  hooks.note = [&](const helio::Diagnostic& d) { report({d}, args.file, root); };
+  hooks.progress = [&](const helio::demo::DemoProgress& p) {
     if (!root) return;
     if (p.render_calls != 1 && p.render_calls % 5 != 0 && p.step != p.steps) return;
     std::printf("helio-demo: step %llu/%llu t=%g frames queued %llu (scene frames rendered %llu)\n",
@@ -119,12 +121,11 @@ int run(int argc, char** argv, int rank) {
                 static_cast<unsigned long long>(p.render_calls), static_cast<unsigned long long>(p.frames_rendered));
     std::fflush(stdout);
   };
-  const helio::demo::DemoResult result = helio::demo::run_demo(config.config, opt, MPI_COMM_WORLD, ropt, progress);
+  const helio::demo::DemoResult result = helio::demo::run_demo(config.config, opt, MPI_COMM_WORLD, ropt, hooks);
   if (result.error) {
     report({*result.error}, args.file, root);
     return 1;
   }
-  report(result.notes, args.file, root);
   if (root && !result.renderer_active)
     std::printf("helio-demo: rendering is inactive for this configuration (see heliograph's messages)\n");
   const std::string line = helio::demo::summary_line(result.stats, MPI_COMM_WORLD);
