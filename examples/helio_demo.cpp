@@ -9,10 +9,12 @@
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
+#include <optional>
 #include <string>
 
 #include "examples/demo_options.hpp"
 #include "examples/demo_run.hpp"
+#include "examples/replay_source.hpp"
 #include "sim_side/config.hpp"
 
 namespace {
@@ -103,6 +105,13 @@ int run(int argc, char** argv, int rank) {
     opt.steps_given = true;
   }
   if (args.check) {
+    if (!opt.replay.empty() || !opt.replay_vector.empty()) {
+      std::optional<helio::Diagnostic> why;
+      if (!helio::demo::ReplaySource::open(opt, config.config.simulation.grid, &why)) {
+        report({*why}, args.file, root);
+        return 1;
+      }
+    }
     if (root)
       std::printf("%s: demo ok: problem %s, %lld steps of dt = %g%s\n", args.file.c_str(),
                   helio::demo::problem_name(opt.problem), static_cast<long long>(opt.steps), opt.dt,
