@@ -93,12 +93,10 @@ class AccretionFields final : public BlockFields {
     });
   }
 
+  // Calls f(n, r, theta) for every cell (axisymmetric: phi plays no part).
   template <class F>
-  void each(F&& f) {
-    const Cells& c = cells();
-    for (std::size_t k = 0; k < c.x[2].size(); ++k)
-      for (std::size_t j = 0; j < c.x[1].size(); ++j)
-        for (std::size_t i = 0; i < c.x[0].size(); ++i) f(c.index(i, j, k), c.x[0][i], c.x[1][j]);
+  void each(F&& f) const {
+    each_cell([&](std::size_t n, double r, double th, double) { f(n, r, th); });
   }
 
   const Accretion& p_;

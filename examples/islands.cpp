@@ -72,19 +72,17 @@ class IslandsFields final : public BlockFields {
     double kx, ky, d;  // k x', k y', cosh(k y') + eps cos(k x')
   };
 
+  // Calls f(n, point) for every cell (z plays no part).
   template <class F>
-  void each(F&& f) {
-    const Cells& c = cells();
+  void each(F&& f) const {
     const double k = p_.k(), shift = p_.x_mid() + Islands::kDrift * time();
-    for (std::size_t kk = 0; kk < c.x[2].size(); ++kk)
-      for (std::size_t j = 0; j < c.x[1].size(); ++j)
-        for (std::size_t i = 0; i < c.x[0].size(); ++i) {
-          Point q;
-          q.kx = k * (c.x[0][i] - shift);
-          q.ky = k * (c.x[1][j] - p_.y_mid());
-          q.d = std::cosh(q.ky) + eps_ * std::cos(q.kx);
-          f(c.index(i, j, kk), q);
-        }
+    each_cell([&](std::size_t n, double x, double y, double) {
+      Point q;
+      q.kx = k * (x - shift);
+      q.ky = k * (y - p_.y_mid());
+      q.d = std::cosh(q.ky) + eps_ * std::cos(q.kx);
+      f(n, q);
+    });
   }
 
   double sheet(const Point& q) const { return (1.0 - eps_ * eps_) / (q.d * q.d); }

@@ -61,6 +61,15 @@ class BlockFields {
   void release();
 
  protected:
+  // Calls f(n, x1, x2, x3) for every cell, n its index into the block's arrays.
+  template <class F>
+  void each_cell(F&& f) const {
+    for (std::size_t k = 0; k < cells_.x[2].size(); ++k)
+      for (std::size_t j = 0; j < cells_.x[1].size(); ++j)
+        for (std::size_t i = 0; i < cells_.x[0].size(); ++i)
+          f(cells_.index(i, j, k), cells_.x[0][i], cells_.x[1][j], cells_.x[2][k]);
+  }
+
   // "name<index>", the key of a per-species array.
   static std::string key(const char* name, int index) {
     std::string k(name);

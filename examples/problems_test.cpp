@@ -255,7 +255,7 @@ TEST_F(IslandsTest, DensityPeaksInTheIslandsAndSpeciesCarryTheCurrent) {
   const double eps = p.epsilon(t);
   const double x_x = p.x_mid() + Islands::kDrift * t;  // an X point: cos(k x') = 1
   const double x_o = x_x + kPi / p.k();                 // an O point: cos(k x') = -1
-  Cells c = points({x_x, x_o}, {p.y_mid()});
+  const Cells c = points({x_x, x_o}, {p.y_mid()});
   auto f = p.on(c, t);
   const double n_o = f->density(0)[1] + f->density(1)[1], n_x = f->density(0)[0] + f->density(1)[0];
   // Fadeev: n_sheet = (1 - eps^2) / (cosh + eps cos)^2 = (1 + eps) / (1 - eps) at O, (1 - eps) / (1 + eps) at X.
@@ -274,7 +274,7 @@ TEST(Magnetosphere, InsideIsTheDipole) {
   // r_* = 1, so mu = 1; r_open starts at 0.9 r_max = 900, far outside the points checked.
   const MetricGeometry g = geometry({64, 64}, {{1.0, 1000.0}}, Metric::spherical);
   const Magnetosphere p(setup(g));
-  Cells c = points({1.5, 3.0, 7.0, 20.0}, {0.2, 0.9, 1.4, 2.5, 3.0});
+  const Cells c = points({1.5, 3.0, 7.0, 20.0}, {0.2, 0.9, 1.4, 2.5, 3.0});
   auto f = p.on(c, 0.0);
   for (std::size_t j = 0; j < c.x[1].size(); ++j)
     for (std::size_t i = 0; i < c.x[0].size(); ++i) {
@@ -290,7 +290,7 @@ TEST(Magnetosphere, OutsideIsASplitMonopole) {
   const MetricGeometry g = geometry({64, 64}, {{1.0, 50.0}}, Metric::spherical);
   const Magnetosphere p(setup(g));
   const double t = 200.0;  // r_open has settled near the light cylinder (15.7)
-  Cells c = points({30.0, 40.0}, {kPi / 4, 3 * kPi / 4});
+  const Cells c = points({30.0, 40.0}, {kPi / 4, 3 * kPi / 4});
   auto f = p.on(c, t);
   const Array& br = *f->field(VectorField::B, 1);
   // B_r ~ 1 / r^2 with no B_theta, opposite in the two hemispheres.
@@ -310,13 +310,12 @@ TEST(Magnetosphere, OutsideIsASplitMonopole) {
   EXPECT_NEAR(p.r_open(t), 1.0 / p.omega(), 1e-3);
 }
 
-// Spherical-coordinate finite differences of B around (r, theta), step e.
+// Spherical-coordinate finite differences of B around (r, theta), step e (axisymmetric).
 struct SphericalDiff {
-  const Magnetosphere& p;
+  const Problem& p;
   double t, e;
   std::array<double, 3> b(double r, double th) const {
-    Cells c = points({r}, {th});
-    auto f = p.on(c, t);
+    auto f = p.on(points({r}, {th}), t);
     return {(*f->field(VectorField::B, 1))[0], (*f->field(VectorField::B, 2))[0], (*f->field(VectorField::B, 3))[0]};
   }
   double div(double r, double th) const {
@@ -344,8 +343,7 @@ TEST(Magnetosphere, DivergenceFreeAndJIsTheCurlOfB) {
     for (double th : {0.3, 1.2, kPi / 2 - 0.05, kPi / 2 + 0.02, 2.6}) {
       const auto bb = d.b(r, th);
       worst_div = std::max(worst_div, std::fabs(d.div(r, th)) * d.e / std::hypot(bb[0], bb[1]));
-      Cells c = points({r}, {th});
-      auto f = p.on(c, t);
+      auto f = p.on(points({r}, {th}), t);
       const auto curl = d.curl(r, th);
       for (int k = 0; k < 3; ++k) {
         const double j = (*f->field(VectorField::J, k + 1))[0];
@@ -417,19 +415,12 @@ TEST(Accretion, TorusLapseAndIdealDisplacement) {
 TEST(Accretion, PoloidalFieldIsDivergenceFree) {
   const MetricGeometry g = geometry({64, 64}, {{1.2, 30.0}}, Metric::kerr_schild, 0.9);
   const Accretion p(setup(g));
-  const double e = 1e-5, t = 9.0;
-  const auto b = [&](double r, double th) {
-    Cells c = points({r}, {th});
-    auto f = p.on(c, t);
-    return std::array<double, 2>{(*f->field(VectorField::B, 1))[0], (*f->field(VectorField::B, 2))[0]};
-  };
+  const double t = 9.0;
+  const SphericalDiff d{p, t, 1e-5};
   for (double r : {1.5, 4.0, 12.0})
     for (double th : {0.4, 1.5, 2.7}) {
-      const double div = ((r + e) * (r + e) * b(r + e, th)[0] - (r - e) * (r - e) * b(r - e, th)[0]) / (2 * e * r * r) +
-                         (std::sin(th + e) * b(r, th + e)[1] - std::sin(th - e) * b(r, th - e)[1]) /
-                             (2 * e * r * std::sin(th));
-      const auto here = b(r, th);
-      EXPECT_LT(std::fabs(div) * e / std::hypot(here[0], here[1]), 1e-8) << r << " " << th;
+      const auto here = d.b(r, th);
+      EXPECT_LT(std::fabs(d.div(r, th)) * d.e / std::hypot(here[0], here[1]), 1e-8) << r << " " << th;
     }
   EXPECT_GT(p.growth(t), p.growth(0.0));  // the flux piles up
 }

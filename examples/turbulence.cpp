@@ -34,12 +34,9 @@ class TurbulenceFields final : public BlockFields {
     return kept(key("n", s), 1, [&](std::vector<Array>& out) {
       add_modes(p_.density_modes(s), cells(), time(), out);
       const double n0 = 1.0 / static_cast<double>(p_.setup().species.size());
-      for (std::size_t k = 0; k < cells().x[2].size(); ++k)
-        for (std::size_t j = 0; j < cells().x[1].size(); ++j)
-          for (std::size_t i = 0; i < cells().x[0].size(); ++i) {
-            double& v = out[0][cells().index(i, j, k)];
-            v = n0 * std::exp(v) * (1.0 + (Turbulence::kCompression - 1.0) * behind(i));
-          }
+      each_cell([&](std::size_t n, double x, double, double) {
+        out[0][n] = n0 * std::exp(out[0][n]) * (1.0 + (Turbulence::kCompression - 1.0) * behind(x));
+      });
     })[0];
   }
 
@@ -71,7 +68,7 @@ class TurbulenceFields final : public BlockFields {
   }
 
  private:
-  double behind(std::size_t i) { return p_.behind_front(cells().x[0][i], time()); }
+  double behind(double x) const { return p_.behind_front(x, time()); }
 
   const std::vector<Array>& kept_b() {
     return kept("B", 3, [&](std::vector<Array>& out) { add_modes(p_.b_modes(), cells(), time(), out); });
@@ -82,10 +79,7 @@ class TurbulenceFields final : public BlockFields {
     return kept("V", 3, [&](std::vector<Array>& out) {
       add_modes(p_.v_modes(), cells(), time(), out);
       const double u = p_.setup().front_speed * (1.0 - 1.0 / Turbulence::kCompression);
-      if (u > 0)
-        for (std::size_t k = 0; k < cells().x[2].size(); ++k)
-          for (std::size_t j = 0; j < cells().x[1].size(); ++j)
-            for (std::size_t i = 0; i < cells().x[0].size(); ++i) out[0][cells().index(i, j, k)] += u * behind(i);
+      if (u > 0) each_cell([&](std::size_t n, double x, double, double) { out[0][n] += u * behind(x); });
       cap_speed(out, Turbulence::kFlowCap);
     });
   }
