@@ -8,8 +8,9 @@
 // size, before any data is read; every error names the file and what is wrong.
 //
 // Cost of a block read: an array indexed [i1, i2, i3] keeps i3 contiguous, so a rank's block
-// is n1 * n2 runs of n3 values; each run is one seek and one read, and no rank reads more
-// than its own block (plus nothing: rows are read exactly, not whole planes).
+// is n1 * n2 runs of n3 values, each one seek and one read. A rank reads exactly its own
+// cells, never whole rows or planes of the global array; the price is many small reads
+// (a 64 x 64 x 128 block of a 128^3 array: 4096 reads of 512 bytes).
 #include <cstdint>
 #include <cstdio>
 #include <memory>

@@ -5,7 +5,8 @@
 // the quantity, so any moment scene shows it; vector scenes have nothing to read and are
 // skipped (heliograph warns), unless [demo] replay_vector = [b1, b2, b3] gives B the same way.
 // Every file is opened and checked (magic, version, dtype, order, size, shape against the
-// grid) before the run starts; each rank then reads only its own block of the files it needs.
+// grid) by every rank before the run starts (headers only: a few hundred bytes per file, and
+// every rank reaches the same verdict); each rank then reads only its own block.
 #include <array>
 #include <map>
 #include <memory>
