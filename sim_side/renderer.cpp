@@ -122,6 +122,11 @@ struct Renderer::Impl {
     std::fprintf(stderr, "heliograph: %s%s\n", tag, msg.c_str());
   }
 
+  // For what every rank decides alike (a scene skipped, a mode unsupported): one line, not N.
+  void log_collective(Severity s, const std::string& msg) const {
+    if (rank == 0) log(s, msg);
+  }
+
   void setup(std::vector<CellBox> boxes) {
     const RenderConfig& r = config.render;
     if (!r.enable) return;
@@ -143,6 +148,11 @@ struct Renderer::Impl {
     }
     geometry = mb.geometry;
     const int dim = geometry.dim;
+    if (mode == RenderMode::volume && r.camera.mode == CameraMode::dome) {
+      log_collective(Severity::warning,
+                     "render.camera.mode = \"dome\": the 3D dome camera is not in this version; rendering is off");
+      return;
+    }
     halo = std::make_unique<HaloExchange>(std::move(boxes), global_cells(), dim, comm.comm);
     plan_scenes();
     if (scenes.empty()) {
@@ -190,14 +200,14 @@ struct Renderer::Impl {
     const RenderConfig& r = config.render;
     for (const SceneConfig& s : r.scenes) {
       if (s.request.quantity == Quantity::FieldLines) {
-        log(Severity::warning, "scene \"" + s.field + "\": field lines are not rendered by this version; scene skipped");
+        log_collective(Severity::warning, "scene \"" + s.field + "\": field lines are not rendered by this version; scene skipped");
         continue;
       }
       ScenePlan p;
       p.config = s;
       p.map = find_colormap(s.colormap);
       if (!p.map) {
-        log(Severity::warning, "scene \"" + s.field + "\": unknown colormap " + s.colormap + "; scene skipped");
+        log_collective(Severity::warning, "scene \"" + s.field + "\": unknown colormap " + s.colormap + "; scene skipped");
         continue;
       }
       p.norm = make_normalization(s.min, s.max, s.log);
@@ -275,13 +285,10 @@ struct Renderer::Impl {
       std::string err;
       if (!prepare_scalar(scenes[s].config.request, source, *halo, geometry.dim, job.blocks, &err)) {
         scene_failed[s] = true;
-        log(Severity::warning, "scene \"" + scenes[s].config.field + "\" skipped: " + err);
+        log_collective(Severity::warning, "scene \"" + scenes[s].config.field + "\" skipped: " + err);
         continue;
       }
-      if (!queue.push(std::move(job))) {
-        std::lock_guard lock(stats_mutex);
-        ++stats.frames_dropped;
-      }
+      queue.push(std::move(job));  // a full queue drops its oldest; stats() adds queue.dropped()
     }
     std::lock_guard lock(stats_mutex);
     stats.blocked_ms.push_back(ms_since(t0));
