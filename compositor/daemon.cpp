@@ -485,7 +485,7 @@ void Daemon::housekeeping(Clock::time_point now) {
       log_.line("warning: dropped " + to_string(k) + ": the root never asked for it");
     }
   }
-  for (std::uint64_t id : frames_->retire_ended_sessions()) {
+  for (std::uint64_t id : frames_->retire_ended_sessions(now)) {
     auto it = sessions_.find(id);
     if (it == sessions_.end()) continue;
     if (root())

@@ -54,6 +54,7 @@ bool FrameAssembler::end_session(std::uint64_t id, Clock::time_point now, Clock:
   auto it = sessions_.find(id);
   if (it == sessions_.end()) return false;
   it->second.ended = true;
+  it->second.accept_until = now + grace;
   for (auto& [key, f] : frames_)
     if (key.session == id) f.deadline = std::min(f.deadline, now + grace);
   return true;
@@ -80,6 +81,7 @@ FrameAssembler::Frame& FrameAssembler::frame_for(const FrameKey& key, const Sess
   Frame f;
   f.first_seen = now;
   f.deadline = now + s.shape.frame_timeout;
+  if (s.ended) f.deadline = std::min(f.deadline, s.accept_until);
   f.order = next_order_++;
   return frames_.emplace(key, std::move(f)).first->second;
 }
@@ -123,7 +125,8 @@ AddOutcome FrameAssembler::add_tile(const proto::Tile& tile, FloatTile pixels,
   }
   const Session& s = sit->second;
   if (finished(key)) return fail(Verdict::late, "the frame was already written");
-  if (s.ended && !frames_.count(key)) return fail(Verdict::ended, "the session has ended");
+  if (s.ended && !frames_.count(key) && now >= s.accept_until)
+    return fail(Verdict::ended, "the session has ended");
   const std::uint32_t n = s.shape.sim_ranks;
   if (tile.scene_index >= s.shape.scenes)
     return fail(Verdict::mismatch, "the session has " + std::to_string(s.shape.scenes) + " scenes");
@@ -186,7 +189,8 @@ AddOutcome FrameAssembler::add_overlay(proto::FrameOverlay overlay, Clock::time_
   }
   const Session& s = sit->second;
   if (finished(key)) return fail(Verdict::late, "the frame was already written");
-  if (s.ended && !frames_.count(key)) return fail(Verdict::ended, "the session has ended");
+  if (s.ended && !frames_.count(key) && now >= s.accept_until)
+    return fail(Verdict::ended, "the session has ended");
   if (overlay.scene_index >= s.shape.scenes)
     return fail(Verdict::mismatch, "the session has " + std::to_string(s.shape.scenes) + " scenes");
   Frame& f = frame_for(key, s, now, o.frame_created);
@@ -215,7 +219,7 @@ void FrameAssembler::note_remote(const FrameKey& key, std::uint32_t from, bool c
     return;
   }
   if (finished(key)) return;
-  if (sit->second.ended && !frames_.count(key)) return;
+  if (sit->second.ended && !frames_.count(key) && now >= sit->second.accept_until) return;
   bool created = false;
   Frame& f = frame_for(key, sit->second, now, created);
   if (complete) f.remote_complete.insert(from);
@@ -298,13 +302,13 @@ std::size_t FrameAssembler::expire_held(Clock::time_point now) {
   return before - held_.size();
 }
 
-std::vector<std::uint64_t> FrameAssembler::retire_ended_sessions() {
+std::vector<std::uint64_t> FrameAssembler::retire_ended_sessions(Clock::time_point now) {
   std::vector<std::uint64_t> out;
   for (auto it = sessions_.begin(); it != sessions_.end();) {
     const std::uint64_t id = it->first;
     const bool busy = std::any_of(frames_.begin(), frames_.end(),
                                   [&](const auto& kv) { return kv.first.session == id; });
-    if (it->second.ended && !busy) {
+    if (it->second.ended && !busy && now >= it->second.accept_until) {
       out.push_back(id);
       retired_.insert(id);
       retired_order_.push_back(id);

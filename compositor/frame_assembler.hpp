@@ -123,13 +123,16 @@ class FrameAssembler {
   std::size_t held_count() const { return held_.size(); }
 
   // Frees the state of ended sessions whose frames are all taken; returns their ids.
-  std::vector<std::uint64_t> retire_ended_sessions();
+  std::vector<std::uint64_t> retire_ended_sessions(Clock::time_point now = Clock::time_point::max());
 
  private:
   struct Session {
     SessionShape shape;
     proto::PositionRun run;
     bool ended = false;
+    // After the end, stragglers (tiles of slower simulation ranks, which may arrive after the
+    // end relayed by the root) are still taken until then.
+    Clock::time_point accept_until{};
   };
   struct Frame {
     Clock::time_point first_seen{}, deadline{};

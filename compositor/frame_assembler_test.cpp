@@ -138,8 +138,11 @@ TEST(FrameAssembler, TimeoutsStartAtTheFirstSign) {
 
   ASSERT_TRUE(a.end_session(1, t0 + 1s, 100ms));
   EXPECT_EQ(a.overdue(t0 + 1100ms).size(), 2u);
-  EXPECT_EQ(a.add_tile(header(1, 7, 0, 0, 0), {}, 1, t0 + 1s).verdict, Verdict::ended)
-      << "no new frames after the end";
+  EXPECT_EQ(a.add_tile(header(1, 7, 0, 0, 0), {}, 1, t0 + 1050ms).verdict, Verdict::accepted)
+      << "a slower rank's straggler within the grace after the end is still taken";
+  EXPECT_EQ(a.overdue(t0 + 1100ms).size(), 3u) << "... but due by the end of the grace";
+  EXPECT_EQ(a.add_tile(header(1, 8, 0, 0, 0), {}, 1, t0 + 1100ms).verdict, Verdict::ended)
+      << "no new frames once the grace is over";
   EXPECT_EQ(a.add_tile(header(1, 5, 0, 1, 1), {}, 1, t0 + 1s).verdict, Verdict::accepted)
       << "frames still held may complete";
 }

@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <filesystem>
 #include <random>
@@ -103,6 +104,9 @@ std::shared_ptr<MessageSink> start_embedded_compositor(const Config& config, MPI
   options.listen = endpoint;
   options.contact_path = "";  // nobody else needs to find it
   options.token = token;
+  // Ranks may run ahead of each other by up to their queue of frames (all scenes): keep that
+  // many in flight before writing the oldest as it is.
+  options.max_frames_in_flight = std::max<std::size_t>(options.max_frames_in_flight, 4 * (config.render.scenes.size() + 1) * 8);
   if (config.render.compositor.frame_timeout > 0) options.frame_timeout_s = config.render.compositor.frame_timeout;
   auto sink = std::make_shared<EmbeddedSink>(comm, dir, token);
   if (rank == 0) sink->start(options);

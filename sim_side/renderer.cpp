@@ -447,6 +447,9 @@ struct Renderer::Impl {
     if (!active) return;
     queue.close();
     if (worker.joinable()) worker.join();
+    // Every rank's frames are sent before rank 0 ends the session, so the end does not
+    // overtake the last tiles of a slower rank (the compositor also takes stragglers briefly).
+    MPI_Barrier(comm.comm);
     if (rank == 0 && sink && session_announced) {
       proto::SessionEnd end;
       end.session_id = session.session_id;
