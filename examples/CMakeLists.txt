@@ -9,7 +9,7 @@ target_include_directories(helio_demo_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(helio_demo_core PUBLIC heliograph MPI::MPI_CXX PRIVATE toml11::toml11)
 
 add_executable(helio-demo ${CMAKE_CURRENT_SOURCE_DIR}/helio_demo.cpp)
-target_link_libraries(helio-demo PRIVATE helio_demo_core heliograph MPI::MPI_CXX)
+target_link_libraries(helio-demo PRIVATE helio_demo_core helio_embedded heliograph MPI::MPI_CXX)
 
 helio_unit_tests(demo_tests ${CMAKE_CURRENT_SOURCE_DIR} helio_demo_core)
 

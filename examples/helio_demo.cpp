@@ -12,6 +12,7 @@
 #include <optional>
 #include <string>
 
+#include "embedded/embedded_compositor.hpp"
 #include "examples/demo_options.hpp"
 #include "examples/demo_run.hpp"
 #include "examples/replay_source.hpp"
@@ -119,7 +120,8 @@ int run(int argc, char** argv, int rank) {
     return 0;
   }
 
-  helio::RendererOptions ropt;
+  // Links the embedded mode, so a run without an endpoint needs no second job.
+  helio::RendererOptions ropt = helio::with_embedded_compositor();
   helio::demo::DemoHooks hooks;
   hooks.note = [&](const helio::Diagnostic& d) { report({d}, args.file, root); };
   hooks.progress = [&](const helio::demo::DemoProgress& p) {
