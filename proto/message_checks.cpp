@@ -93,7 +93,7 @@ std::optional<DecodeError> check_message(const SessionBegin& m) {
   if (bytes_per_pixel(m.wire_encoding) == 0)
     return err(DecodeErrorKind::bad_enum, at + "unknown wire pixel encoding " +
                                               std::to_string(static_cast<int>(m.wire_encoding)));
-  const bool depth = m.wire_encoding == PixelEncoding::abuffer;
+  const bool depth = m.wire_encoding == PixelEncoding::abuffer || m.wire_encoding == PixelEncoding::abuffer16f;
   if (depth != (m.composite_mode == CompositeMode::abuffer))
     return err(DecodeErrorKind::bad_value, at + "composite mode " + to_string(m.composite_mode) +
                                                " cannot use wire encoding " +

@@ -53,7 +53,7 @@ const char* to_string(MessageType type);
 // How the compositor merges the tiles of one frame.
 enum class CompositeMode : std::uint8_t {
   ordered = 0,  // front-to-back "over" in the tiles' order_position (rgba8 / rgba16f tiles)
-  abuffer = 1,  // per-pixel merge by fragment depth (abuffer tiles; the dome)
+  abuffer = 1,  // per-pixel merge by fragment depth (abuffer / abuffer16f tiles; the dome)
 };
 const char* to_string(CompositeMode mode);
 
@@ -82,7 +82,7 @@ struct SessionBegin {
   std::string output_folder;  // non-empty, no NUL; where the PNGs go
   std::uint32_t sim_ranks = 1;  // 1..kMaxSimRanks
   CompositeMode composite_mode = CompositeMode::ordered;
-  // ordered: rgba8 or rgba16f; abuffer: abuffer. Every tile of the session uses it.
+  // ordered: rgba8 or rgba16f; abuffer: abuffer or abuffer16f. Every tile of the session uses it.
   PixelEncoding wire_encoding = PixelEncoding::rgba8;
   // The render region (what tiles cover: Tile::canvas_width/height equal these) ...
   std::uint32_t region_width = 0, region_height = 0;

@@ -293,7 +293,7 @@ TEST(Messages, RejectsUnknownTypeAndEnums) {
             DecodeErrorKind::unknown_type);
   EXPECT_EQ(error_of(edited(samples::session_begin(), [](Bytes& x) { x[kBody + 4] = 7; })).kind,
             DecodeErrorKind::bad_enum);  // composite mode
-  EXPECT_EQ(error_of(edited(samples::session_begin(), [](Bytes& x) { x[kBody + 5] = 3; })).kind,
+  EXPECT_EQ(error_of(edited(samples::session_begin(), [](Bytes& x) { x[kBody + 5] = 4; })).kind,
             DecodeErrorKind::bad_enum);  // wire encoding
   EXPECT_EQ(error_of(edited(samples::session_begin(), [](Bytes& x) { x[kBody + 5] = 2; })).kind,
             DecodeErrorKind::bad_value);  // abuffer pixels in an ordered session
@@ -465,6 +465,10 @@ TEST(Messages, CompositeModeAndEncodingMustAgree) {
   EXPECT_NE(encode(s, samples::token()).error.find("abuffer"), std::string::npos);
   s.wire_encoding = PixelEncoding::abuffer;
   EXPECT_TRUE(encode(s, samples::token()).ok());
+  s.wire_encoding = PixelEncoding::abuffer16f;
+  EXPECT_TRUE(encode(s, samples::token()).ok());
+  s.composite_mode = CompositeMode::ordered;
+  EXPECT_FALSE(encode(s, samples::token()).ok());
 }
 
 }  // namespace

@@ -7,6 +7,7 @@ std::size_t bytes_per_pixel(PixelEncoding encoding) {
     case PixelEncoding::rgba8: return 4;
     case PixelEncoding::rgba16f: return 8;
     case PixelEncoding::abuffer: return 8;
+    case PixelEncoding::abuffer16f: return 12;
   }
   return 0;
 }
@@ -16,6 +17,7 @@ const char* to_string(PixelEncoding encoding) {
     case PixelEncoding::rgba8: return "rgba8";
     case PixelEncoding::rgba16f: return "rgba16f";
     case PixelEncoding::abuffer: return "abuffer";
+    case PixelEncoding::abuffer16f: return "abuffer16f";
   }
   return "unknown";
 }

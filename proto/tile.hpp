@@ -18,6 +18,8 @@ enum class PixelEncoding : std::uint8_t {
   rgba16f = 1,  // 8 bytes: premultiplied R, G, B, A as IEEE binary16, little-endian
   abuffer = 2,  // 8 bytes: rgba8 as above, then the fragment's entry depth (float32,
                 // little-endian); the dome merges these per pixel by depth
+  abuffer16f = 3,  // 12 bytes: rgba16f as above, then the entry depth (float32, little-endian);
+                   // the dome's fragments when the wire asks for rgba16f precision
 };
 
 // Bytes per pixel of an encoding; 0 for a value outside the enum (a corrupt header).

@@ -21,7 +21,8 @@ Tile good_tile() {
 TEST(Tile, PixelSizes) {
   EXPECT_EQ(bytes_per_pixel(PixelEncoding::rgba8), 4u);
   EXPECT_EQ(bytes_per_pixel(PixelEncoding::rgba16f), 8u);
-  EXPECT_EQ(bytes_per_pixel(PixelEncoding::abuffer), 8u);  // rgba8 + float32 depth
+  EXPECT_EQ(bytes_per_pixel(PixelEncoding::abuffer), 8u);      // rgba8 + float32 depth
+  EXPECT_EQ(bytes_per_pixel(PixelEncoding::abuffer16f), 12u);  // rgba16f + float32 depth
   EXPECT_EQ(bytes_per_pixel(static_cast<PixelEncoding>(9)), 0u);
 }
 
