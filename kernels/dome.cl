@@ -1,0 +1,86 @@
+// Dome (fulldome fisheye) march of one block: every pixel of the block's footprint that lies
+// in the disk casts its fisheye ray from the eye (sim_side/dome_camera.hpp), takes the global
+// lattice samples t_k = k * ds in the block's half-open [t_enter, t_exit) of
+// (block box ∩ region) with k below the clip index, and composites them front to back.
+// The pixel's fragment is its premultiplied RGBA and the entry depth t_enter; the compositor
+// merges the fragments of all blocks per pixel by that depth (an A-buffer), so the blocks
+// need no common visibility order.
+// The host side is sim_side/dome_renderer.cpp; DomeParams mirrors the struct there field by
+// field (only 4-byte scalars, so both sides agree on the layout).
+//
+// Frames, as in the volume ray-march: local world (relative to the region centre) for the
+// camera, code coordinates (cell units) for the slab tests and sampling.
+
+// The partition of samples between blocks needs every block to evaluate the same expressions
+// to the same bits: no contraction into fused multiply-adds.
+#pragma OPENCL FP_CONTRACT OFF
+
+#include "lut.cl"
+#include "slab.cl"
+#include "trilinear.cl"
+
+typedef struct {
+  float eye[3], zenith[3], right[3], up[3];  // camera, local world frame
+  float inv_h[3];        // 1 / cell size per axis (world -> code)
+  float centre_code[3];  // code coordinate of the local-world origin
+  float march_lo[3], march_hi[3];  // block box ∩ region, code coordinates
+  float half_fov;        // zenith angle at the rim, radians
+  float t_clip;          // rays end before this distance; INFINITY without a clip
+  float ds;              // lattice step, world units
+  float early_term;      // stop once the block's own alpha reaches this
+  int k_clip;            // rays take lattice indices below this (the host's exact decision)
+  int width, height;     // image (square)
+  int fx0, fy0, fw, fh;  // footprint: first pixel and size
+  int block_lo[3], block_n[3];  // the block's active cells (global index, count)
+} DomeParams;
+
+__kernel void dome(DomeParams p, Normalization norm, __global const float* field,
+                   __global const float4* lut, __global float4* out, __global float* depth) {
+  int gx = get_global_id(0), gy = get_global_id(1);
+  if (gx >= p.fw || gy >= p.fh) return;
+  float px = (float)(p.fx0 + gx) + 0.5f;
+  float py = (float)(p.fy0 + gy) + 0.5f;
+  float u = 2.0f * px / (float)p.width - 1.0f;
+  float v = 1.0f - 2.0f * py / (float)p.height;
+  float q = sqrt(u * u + v * v);
+
+  float A = 0.0f;
+  float3 C = (float3)(0.0f);
+  float entry = INFINITY;
+  if (q <= 1.0f) {
+    float theta = q * p.half_fov;
+    float ct = cos(theta);
+    float sq = q > 0.0f ? sin(theta) / q : p.half_fov;  // sin(theta) / q -> half_fov at q = 0
+    float oc[3], dc[3];
+    for (int a = 0; a < 3; ++a) {
+      float d = ct * p.zenith[a] + sq * (u * p.right[a] + v * p.up[a]);
+      oc[a] = p.eye[a] * p.inv_h[a] + p.centre_code[a];
+      dc[a] = d * p.inv_h[a];
+    }
+    float b0, b1;
+    if (slab(oc, dc, p.march_lo, p.march_hi, &b0, &b1) && b0 < p.t_clip) {
+      entry = b0;
+      int3 blo = (int3)(p.block_lo[0], p.block_lo[1], p.block_lo[2]);
+      int3 bn = (int3)(p.block_n[0], p.block_n[1], p.block_n[2]);
+      float t_stop = b1;
+      float ds = p.ds;
+      int k = first_sample(b0, ds);
+      float t = (float)k * ds;
+      while (t < t_stop && k < p.k_clip) {
+        float3 x = (float3)(oc[0] + t * dc[0], oc[1] + t * dc[1], oc[2] + t * dc[2]);
+        float s = trilinear(field, blo, bn, x);
+        if (isfinite(s)) {
+          float4 c = helio_lookup(lut, norm.n_lut, helio_normalize(norm, s));
+          float w = (1.0f - A) * c.w;
+          C += w * c.xyz;
+          A += w;
+          if (A >= p.early_term) break;
+        }
+        ++k;
+        t = (float)k * ds;
+      }
+    }
+  }
+  out[gx + p.fw * gy] = (float4)(C, A);
+  depth[gx + p.fw * gy] = entry;
+}
