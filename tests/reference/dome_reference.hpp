@@ -1,0 +1,69 @@
+#pragma once
+// Single-domain truth for the dome: plain C++ in double precision over the GLOBAL field
+// array, sharing no code with kernels/dome.cl, sim_side/dome_camera.cpp or
+// sim_side/dome_renderer.cpp. From the camera's frame it computes its own fisheye rays
+// (azimuthal equidistant: zenith angle = disk radius * fov / 2, azimuth = the angle of the disk
+// point), its own slab test on the region, its own trilinear interpolation (indices clamped at
+// the global boundary, as the halo fill does), and the exact transfer function per sample
+// (colormap evaluate, ramp_alpha, the pow of corrected_alpha; no LUT). Rules: lattice
+// t_k = k ds with t_k in [t_enter, t_exit) of the region and, with a clip radius R > 0,
+// k < samples when ds = R / samples, else k * ds < R (so a ray never samples at or beyond R);
+// ds = step_size, else R / samples, else region diagonal / samples; opacity relative
+// to ds0 = domain diagonal / 400; front-to-back "over", stopping once alpha >= early_term_alpha;
+// non-finite corners make a sample transparent; pixels outside the disk are background.
+#include <array>
+#include <cstdint>
+#include <functional>
+#include <span>
+#include <vector>
+
+#include "sim_side/box.hpp"
+#include "sim_side/colormap.hpp"
+#include "sim_side/config.hpp"
+#include "sim_side/vec3.hpp"
+
+namespace helio::reference {
+
+struct DomeRefCamera {
+  Vec3 eye{0, 0, 0};
+  Vec3 zenith{0, 0, 1}, right{-1, 0, 0}, up{0, 1, 0};  // orthonormal, right = zenith x up
+  double fov_deg = 180.0;
+  double clip_radius = 0.0;  // 0 = no clip
+  int size = 1;              // square image
+};
+
+struct DomeRefScene {
+  std::span<const float> values;  // the global field, cell-centred, x1 fastest
+  std::array<std::int64_t, 3> cells{1, 1, 1};
+  // When set, sampled instead of the grid (world point -> value): the continuous field.
+  std::function<double(const Vec3&)> analytic;
+  Box domain;  // world box of the grid
+  Box region;  // render region (inside the domain)
+  int samples = 400;
+  double step_size = 0.0;
+  double early_term_alpha = 0.99;
+  const Colormap* colormap = nullptr;
+  std::vector<AlphaPoint> ramp;
+  double min = 0.0, max = 1.0;
+  bool log = false;
+  std::array<double, 3> background{0, 0, 0};
+};
+
+// Pixels a float renderer may legitimately resolve the other way.
+enum DomeAmbiguity : std::uint8_t {
+  kDomeBoundary = 1,   // a lattice point within rounding of the region's entry or exit
+  kDomeRim = 2,        // the pixel centre within rounding of the disk's rim
+  kDomeEarlyTerm = 4,  // alpha within rounding of early_term_alpha where the march stops
+};
+
+struct DomeRefImage {
+  int size = 0;
+  std::vector<double> rgba;             // premultiplied, before the background; 4 per pixel
+  std::vector<std::uint8_t> rgb8;       // over the background, rounded to 8 bits; 3 per pixel
+  std::vector<std::uint8_t> ambiguous;  // DomeAmbiguity bits per pixel
+  std::vector<std::uint8_t> in_disk;    // 1 where the pixel centre lies in the disk
+};
+
+DomeRefImage render_dome_reference(const DomeRefCamera& camera, const DomeRefScene& scene);
+
+}  // namespace helio::reference
