@@ -2,23 +2,32 @@
 
 #include "sim_side/colorbar.hpp"
 #include "sim_side/colormap.hpp"
+#include "sim_side/frame_axes.hpp"
 #include "sim_side/time_label.hpp"
 #include "sim_side/transfer_function.hpp"
 
 namespace helio {
 
-CanvasLayout frame_canvas_layout(const RenderConfig& r) {
+CanvasLayout frame_canvas_layout(const Config& config) {
+  const RenderConfig& r = config.render;
   const bool dome = r.dome.enable || r.camera.mode == CameraMode::dome;
   CanvasOptions co;
   co.colorbar = r.colorbar;
   co.colorbar_outside = r.colorbar_outside && !dome;
   co.background = r.background;
+  const AxesMargins m = frame_axes_margins(config, annotation_style(r.height, r.background));
+  co.margin_left = m.left;
+  co.margin_right = m.right;
+  co.margin_top = m.top;
+  co.margin_bottom = m.bottom;
   return layout_canvas(r.width, r.height, co);
 }
 
-FrameOverlayBuild build_frame_overlay(const RenderConfig& r, const CanvasLayout& layout, const SceneConfig& scene,
+FrameOverlayBuild build_frame_overlay(const Config& config, const CanvasLayout& layout, const SceneConfig& scene,
                                       double time) {
+  const RenderConfig& r = config.render;
   FrameOverlayBuild out;
+  out.warning = append_frame_axes(out.list, layout, config, time);
   if (layout.colorbar) {
     ColorbarSpec spec;
     if (const Colormap* map = find_colormap(scene.colormap)) {
@@ -29,7 +38,8 @@ FrameOverlayBuild build_frame_overlay(const RenderConfig& r, const CanvasLayout&
     spec.log = scene.log;
     spec.ticks = scene.colorbar_ticks;
     spec.label = scene.label;
-    out.warning = append_colorbar(out.list, layout, spec);
+    const std::string w = append_colorbar(out.list, layout, spec);
+    if (!w.empty()) out.warning = out.warning.empty() ? w : out.warning + "; " + w;
   }
   if (r.time_label) append_time_label(out.list, layout, time);
   return out;

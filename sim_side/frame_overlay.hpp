@@ -1,6 +1,6 @@
 #pragma once
-// The per-frame overlay a run sends with every frame (colorbar, then time label) and the canvas
-// it is laid out on. The Renderer and helio-preview both build them here, so a preview shows the
+// The per-frame overlay a run sends with every frame (axes, colorbar, then time label) and the
+// canvas it is laid out on. The Renderer and helio-preview both build them here, so a preview shows the
 // annotations the run will draw, item for item.
 #include <string>
 
@@ -11,20 +11,22 @@
 namespace helio {
 
 // The PNG canvas of every frame: the region of render.width x render.height plus the colorbar
-// margin. A dome master (2D [render.dome] or the 3D dome camera) keeps the colorbar inside, so
-// the PNG stays width x height.
-CanvasLayout frame_canvas_layout(const RenderConfig& render);
+// margin and the margins the mode's axes need (frame_axes.hpp). A dome master (2D
+// [render.dome] or the 3D dome camera) keeps the colorbar inside and has no axes, so the PNG
+// stays width x height.
+CanvasLayout frame_canvas_layout(const Config& config);
 
 struct FrameOverlayBuild {
   proto::DisplayList list;
   std::string warning;  // "" or what could not be drawn (the rest still is)
 };
 
-// The overlay of one frame of `scene` at sim time `time`: its colorbar when layout.colorbar
-// (the colormap tabulated at render.n_lut entries, the scene's range, scale, ticks and label),
-// then "T = ..." when render.time_label. The colours do not depend on the mode: volume and
-// slice LUTs share their RGB and differ only in alpha, which the colorbar ignores.
-FrameOverlayBuild build_frame_overlay(const RenderConfig& render, const CanvasLayout& layout,
-                                      const SceneConfig& scene, double time);
+// The overlay of one frame of `scene` at sim time `time`: the axes when render.axes (they
+// follow the moving view, hence the time), its colorbar when layout.colorbar (the colormap
+// tabulated at render.n_lut entries, the scene's range, scale, ticks and label), then
+// "T = ..." when render.time_label. The colours do not depend on the mode: volume and slice
+// LUTs share their RGB and differ only in alpha, which the colorbar ignores.
+FrameOverlayBuild build_frame_overlay(const Config& config, const CanvasLayout& layout, const SceneConfig& scene,
+                                      double time);
 
 }  // namespace helio

@@ -322,7 +322,7 @@ Preview build_preview(const Config& config, std::size_t scene, double time) {
                             std::to_string(r.scenes.size()) + " scene(s), 0 to " + std::to_string(r.scenes.size() - 1));
     return p;
   }
-  p.layout = frame_canvas_layout(r);
+  p.layout = frame_canvas_layout(config);
   if (p.mode.mode == RenderMode::volume) preview_volume(p, r, mb.geometry, time);
   else preview_slice(p, r, mb.geometry, time);
   if (p.error) return p;
@@ -335,7 +335,7 @@ Preview build_preview(const Config& config, std::size_t scene, double time) {
     p.warnings.push_back(make_diag(Severity::warning, "render.scene[" + std::to_string(scene) + "].field",
                                    "\"fieldlines\" scenes are not rendered by this version: no colorbar or time label"));
   } else {
-    FrameOverlayBuild o = build_frame_overlay(r, p.layout, r.scenes[scene], time);
+    FrameOverlayBuild o = build_frame_overlay(config, p.layout, r.scenes[scene], time);
     if (!o.warning.empty())
       p.warnings.push_back(make_diag(Severity::warning, "render.scene[" + std::to_string(scene) + "]", o.warning));
     p.overlay = std::move(o.list);

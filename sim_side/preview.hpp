@@ -57,9 +57,9 @@ struct Preview {
 // scenes the overlay is left empty (and a warning says so); an index past the end is an error.
 Preview build_preview(const Config& config, std::size_t scene, double time);
 
-// Extension point for the axes (ticks, tick labels, axis names): the run has none yet, so this
-// appends nothing. When the axes land, the Renderer's own axes builder is called here, so the
-// preview keeps showing exactly what the run draws.
+// The run's axes (ticks, tick labels, axis names) are part of its per-frame overlay
+// (build_frame_overlay, frame_axes.hpp), so the preview draws them with `overlay`, item for item;
+// this extension point for preview-only guides appends nothing.
 void append_preview_axes(proto::DisplayList& out, const Preview& preview, const RenderConfig& render);
 
 // Extension point for the field-line seed lattice (3D): nothing until field lines exist.

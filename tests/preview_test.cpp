@@ -295,10 +295,10 @@ TEST(Preview, OverlayIsTheRunsFrameOverlay) {
   const Config cfg = load(kBox3d);
   const Preview p = build_preview(cfg, 0, 2.0);
   ASSERT_TRUE(p.ok());
-  const CanvasLayout layout = frame_canvas_layout(cfg.render);
+  const CanvasLayout layout = frame_canvas_layout(cfg);
   EXPECT_EQ(p.layout.width, layout.width);
   EXPECT_GT(p.layout.width, cfg.render.width);  // the outside colorbar margin
-  const FrameOverlayBuild o = build_frame_overlay(cfg.render, layout, cfg.render.scenes[0], 2.0);
+  const FrameOverlayBuild o = build_frame_overlay(cfg, layout, cfg.render.scenes[0], 2.0);
   EXPECT_EQ(p.overlay, o.list);
   // Gradient (the colormap from its first to its last entry) and the time label are in it.
   const Colormap* map = find_colormap("viridis");
