@@ -30,6 +30,8 @@
 #include "sim_side/transfer_function.hpp"
 #include "sim_side/visibility_order.hpp"
 #include "sim_side/volume_renderer.hpp"
+#include "sim_side/dome_renderer.hpp"
+#include "proto/tile_crop.hpp"
 #include "sim_side/zmq_sink.hpp"
 
 namespace helio {
@@ -93,6 +95,7 @@ struct Renderer::Impl {
   std::vector<bool> warned_non_finite;  // worker thread only
   std::unique_ptr<OpenClRuntime> cl;
   std::unique_ptr<VolumeRenderer> volume;
+  std::unique_ptr<DomeRenderer> dome;  // the 3D dome camera: fragments merged by depth
   std::shared_ptr<MessageSink> sink;
   proto::SessionBegin session;
   bool session_announced = false;
@@ -207,7 +210,10 @@ struct Renderer::Impl {
     std::string err;
     try {
       cl = open_opencl(config.render.device, node_rank);
-      if (mode == RenderMode::volume) volume = std::make_unique<VolumeRenderer>(*cl);
+      if (mode == RenderMode::volume && config.render.camera.mode == CameraMode::dome)
+        dome = std::make_unique<DomeRenderer>(*cl);
+      else if (mode == RenderMode::volume)
+        volume = std::make_unique<VolumeRenderer>(*cl);
     } catch (const std::exception& e) {
       err = e.what();
     }
@@ -220,7 +226,7 @@ struct Renderer::Impl {
 
   bool build_session() {
     const RenderConfig& r = config.render;
-    layout = frame_canvas_layout(r);
+    layout = frame_canvas_layout(config);
     std::uint64_t id = 0;
     if (rank == 0) id = std::random_device{}() * 0x100000001ull ^ static_cast<std::uint64_t>(::getpid());
     MPI_Bcast(&id, 1, MPI_UINT64_T, 0, comm.comm);
@@ -228,8 +234,9 @@ struct Renderer::Impl {
     session.simulation_name = config.simulation.name;
     session.output_folder = options.output_folder.empty() ? std::filesystem::current_path().string() : options.output_folder;
     session.sim_ranks = static_cast<std::uint32_t>(halo->boxes().size());
-    session.composite_mode = proto::CompositeMode::ordered;
-    session.wire_encoding = r.wire == WireFormat::rgba16f ? proto::PixelEncoding::rgba16f : proto::PixelEncoding::rgba8;
+    session.composite_mode = dome ? proto::CompositeMode::abuffer : proto::CompositeMode::ordered;
+    session.wire_encoding = dome ? fragment_encoding(r.wire)
+                            : r.wire == WireFormat::rgba16f ? proto::PixelEncoding::rgba16f : proto::PixelEncoding::rgba8;
     session.region_width = static_cast<std::uint32_t>(r.width);
     session.region_height = static_cast<std::uint32_t>(r.height);
     session.canvas_width = static_cast<std::uint32_t>(layout.width);
@@ -309,7 +316,22 @@ struct Renderer::Impl {
     for (const ScalarBlock& b : job.blocks) blocks.push_back(&b);
     std::vector<proto::Tile> tiles;
     std::uint64_t non_finite = 0;
-    if (mode == RenderMode::volume) {
+    if (dome) {
+      const Box domain = domain_box(geometry);
+      const RegionResult region = resolve_region(r.extent, domain, 3);
+      if (region.error) throw std::runtime_error(region.error->key + ": " + region.error->message);
+      const PanResult pan = moving_view_offset(r.moving_view, 3, job.time);
+      if (pan.error) throw std::runtime_error(pan.error->key + ": " + pan.error->message);
+      const DomeCameraBuild cam = make_dome_camera(r.camera, domain, r.width, r.height, pan.offset);
+      if (cam.error) throw std::runtime_error(cam.error->key + ": " + cam.error->message);
+      const DomeView view = make_dome_view(r, cam.camera, box_shifted(region.box, pan.offset), domain);
+      DomeFrame f = dome->render(view, geometry, blocks, plan.lut, plan.norm, r.wire);
+      if (!f.ok()) throw std::runtime_error(f.error);
+      tiles = std::move(f.tiles);
+      const auto order = order_positions(nullptr);  // no order is needed; it only breaks depth ties
+      for (std::size_t i = 0; i < tiles.size(); ++i) tiles[i].order_position = order[i];
+      non_finite = static_cast<std::uint64_t>(f.non_finite_cells);
+    } else if (mode == RenderMode::volume) {
       const Box domain = domain_box(geometry);
       const RegionResult region = resolve_region(r.extent, domain, 3);
       if (region.error) throw std::runtime_error(region.error->key + ": " + region.error->message);
@@ -368,6 +390,18 @@ struct Renderer::Impl {
       t.scene_index = job.scene;
       t.sim_time = job.time;
       t.sim_rank = static_cast<std::uint32_t>(local[i]);
+      if (dome) {
+        // Dome fragments go by image strips: every compositor rank gets this tile cut to the
+        // rows it owns (header-only where it misses them), so each receives one tile per rank.
+        for (int c = 0; c < k; ++c) {
+          const proto::RowRange rows = proto::strip_rows(session.region_height, static_cast<std::uint32_t>(k),
+                                                         static_cast<std::uint32_t>(c));
+          const proto::EncodeResult e = proto::encode(proto::crop_rows(t, rows.y0, rows.y1), sink->token());
+          if (!e.ok()) throw std::runtime_error("tile message: " + e.error);
+          refused += !sink->send(c, e.bytes);
+        }
+        continue;
+      }
       const proto::EncodeResult e = proto::encode(t, sink->token());
       if (!e.ok()) throw std::runtime_error("tile message: " + e.error);
       const auto dest = proto::compositor_rank_for(t.order_position, session.sim_ranks, static_cast<std::uint32_t>(k));
@@ -392,7 +426,7 @@ struct Renderer::Impl {
   }
 
   proto::DisplayList overlay(const Job& job) const {
-    FrameOverlayBuild o = build_frame_overlay(config.render, layout, scenes[job.scene].config, job.time);
+    FrameOverlayBuild o = build_frame_overlay(config, layout, scenes[job.scene].config, job.time);
     if (!o.warning.empty()) log(Severity::warning, o.warning);
     return std::move(o.list);
   }
