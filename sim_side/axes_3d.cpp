@@ -24,6 +24,11 @@ bool faces_eye(const Camera& cam, const Box& box, int axis, int sign) {
 
 }  // namespace
 
+AxesMargins volume_axes_margins(const AnnotationStyle& s) {
+  const int m = static_cast<int>(std::ceil(s.line_px + s.tick_px + s.gap_px + 2.8 * s.tick_font_px));
+  return {m, m, m, m};
+}
+
 std::array<std::optional<BoxEdge>, 3> annotated_edges(const Camera& cam, const Box& box, float min_length_px) {
   std::array<std::optional<BoxEdge>, 3> out;
   for (int a = 0; a < 3; ++a) {

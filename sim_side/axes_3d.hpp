@@ -31,6 +31,10 @@ struct BoxEdge {
   Vec3 a{}, b{};  // its end points (a at the box's lo along `axis`)
 };
 
+// A band on every side of the region: the box outline may touch the image edge, and its labels
+// and names reach up to (tick + gap + 2.7 em) beyond it.
+AxesMargins volume_axes_margins(const AnnotationStyle& style);
+
 // The annotated edge per axis, as the header describes; the camera's image is width x height.
 std::array<std::optional<BoxEdge>, 3> annotated_edges(const Camera& cam, const Box& box, float min_length_px = 0);
 

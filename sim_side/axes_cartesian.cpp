@@ -68,7 +68,10 @@ void append_cartesian_axes(proto::DisplayList& out, const CanvasLayout& layout, 
   for (std::size_t i = 0; i < xt.values.size(); ++i) {
     const double xv = r.x + (xt.values[i] - window.lo[0]) * xscale;
     if (xv < r.x - 0.5 || xv > r.right() + 0.5) continue;
-    const float x = crisp_coordinate(static_cast<float>(xv), lw);
+    // A tick on the region's edge joins the frame line, which hugs the region from outside.
+    float x = crisp_coordinate(static_cast<float>(xv), lw);
+    if (std::fabs(xv - x0) < lw) x = x0 - h;
+    if (std::fabs(xv - x1) < lw) x = x1 + h;
     out.items.push_back(proto::Polyline{{{x, y1}, {x, y1 + lw + s.tick_px}}, lw, s.ink, false});
     out.items.push_back(proto::Text{xt.labels[i], x, label_top, em, 0, proto::Anchor::top, s.ink});
   }
@@ -87,7 +90,9 @@ void append_cartesian_axes(proto::DisplayList& out, const CanvasLayout& layout, 
   for (std::size_t i = 0; i < yt.values.size(); ++i) {
     const double yv = r.y + (window.hi[1] - yt.values[i]) * yscale;
     if (yv < r.y - 0.5 || yv > r.bottom() + 0.5) continue;
-    const float y = crisp_coordinate(static_cast<float>(yv), lw);
+    float y = crisp_coordinate(static_cast<float>(yv), lw);
+    if (std::fabs(yv - y0) < lw) y = y0 - h;
+    if (std::fabs(yv - y1) < lw) y = y1 + h;
     out.items.push_back(proto::Polyline{{{x0 - lw - s.tick_px, y}, {x0, y}}, lw, s.ink, false});
     out.items.push_back(proto::Text{yt.labels[i], label_right, y, ysize, 0, proto::Anchor::right, s.ink});
   }

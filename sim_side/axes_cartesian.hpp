@@ -7,7 +7,8 @@
 //  - world x maps to the canvas column region.x + (x - lo0) / (hi0 - lo0) * width, world y to
 //    the row region.y + (hi1 - y) / (hi1 - lo1) * height, with [lo, hi] the frame's window
 //    (slice_view.hpp), so a tick sits exactly over the world value it names (then snapped to
-//    the nearest crisp stroke position, at most half a pixel away);
+//    the nearest crisp stroke position, at most half a pixel away; a tick within a line width
+//    of the region's edge moves onto the frame line, at most a line width away);
 //  - x ticks below the region, labels under them (anchored at their top centre), the x name
 //    centred below the labels; y ticks left of the region, labels right-aligned to them, the y
 //    name reading upwards left of the widest label;

@@ -96,7 +96,9 @@ void append_polar_axes(proto::DisplayList& out, const CanvasLayout& layout, cons
   const proto::Point axis_top = m(f.centre[0], f.centre[1] + f.r_hi);
   const float ax = axis_top.x;
   if (ax >= r.x - 0.5f && ax <= r.right() + 0.5f) {
-    const bool at_edge = ax <= r.x + 1.0f;  // the half disk: the axis is the frame's left edge
+    // The half disk has no data left of the axis: ticks point that way and labels need no
+    // backing. The mirrored disk has data on both sides: ticks cross the axis.
+    const bool at_edge = !f.mirror;
     const float x = crisp_coordinate(ax, lw);
     const NiceTicks nt = nice_ticks(0.0, f.r_hi, spec.target_ticks);
     const std::vector<std::string> labels = format_ticks(nt.values);

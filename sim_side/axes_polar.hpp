@@ -7,9 +7,9 @@
 //    reflected to X < 0: the full disk or annulus);
 //  - the R axis along the symmetry axis X = 0, measured from the centre (R = 0 there): ticks
 //    at Z = +R and Z = -R for nice values R in [0, r_hi], each labelled R. On the half disk the
-//    axis is the frame's left edge, ticks point left and labels sit in the margin; on the
-//    mirrored disk the axis runs through the middle, ticks cross it and labels sit left of it
-//    on a translucent backing. On the half disk the name "r" reads upwards beside the upper
+//    axis is the data's left edge (the frame's, up to the aspect widening), ticks point left and
+//    labels sit left of it, in the margin; on the mirrored disk the axis runs through the
+//    middle, ticks cross it and labels sit left of it on a translucent backing. On the half disk the name "r" reads upwards beside the upper
 //    half (axis_labels name Cartesian axes only);
 //  - the Theta axis along the outer arc: ticks pointing outwards at multiples of pi / d
 //    (d a power of two, at most axis_ticks intervals over [theta_lo, theta_hi]), labelled as pi

@@ -33,6 +33,7 @@ AxesMargins frame_axes_margins(const Config& config, const AnnotationStyle& styl
   if (!r.axes || is_dome(r, mode)) return {};
   if (mode == RenderMode::flat_slice) return cartesian_axes_margins(style);
   if (mode == RenderMode::meridional_slice) return polar_axes_margins(style, r.mirror);
+  if (mode == RenderMode::volume) return volume_axes_margins(style);
   return {};
 }
 

@@ -12,8 +12,7 @@
 
 namespace helio {
 
-// The room the axes need around the region (all zero without axes, for domes and for 3D, whose
-// labels stay inside the image).
+// The room the axes need around the region (all zero without axes and for domes).
 AxesMargins frame_axes_margins(const Config& config, const AnnotationStyle& style);
 
 // Appends the axes of the frame at sim time `time` (the moving view moves them). Returns "" or
