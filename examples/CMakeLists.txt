@@ -30,12 +30,13 @@ if(HELIO_BUILD_TESTS)
   set(demo_env "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1")
   set(demo_run_dir ${CMAKE_BINARY_DIR}/test-tmp/demo-run)
   file(MAKE_DIRECTORY ${demo_run_dir})
+  # No endpoint configured: the embedded compositor (linked into helio-demo) takes every frame.
   add_test(NAME demo_run_islands_np2
            COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 2 --oversubscribe $<TARGET_FILE:helio-demo>
                    ${CMAKE_CURRENT_SOURCE_DIR}/islands_2d.toml --steps 2
            WORKING_DIRECTORY ${demo_run_dir})
   set_tests_properties(demo_run_islands_np2 PROPERTIES TIMEOUT 120 PROCESSORS 2 ENVIRONMENT "${demo_env}"
-    PASS_REGULAR_EXPRESSION "helio-demo: frames=6 render_ms_median=[0-9.]+ blocked_ms_median=[0-9.]+ dropped=12")
+    PASS_REGULAR_EXPRESSION "helio-demo: frames=6 render_ms_median=[0-9.]+ blocked_ms_median=[0-9.]+ dropped=0")
   file(WRITE ${CMAKE_BINARY_DIR}/test-data/bad_demo.toml
        "[grid]\nresolution = [16, 16]\nextent = [[0.0, 1.0], [0.0, 1.0]]\n[demo]\nsteps = -1\n")
   add_test(NAME demo_rejects_bad_demo_table

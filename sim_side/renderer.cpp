@@ -153,7 +153,8 @@ struct Renderer::Impl {
     const int dim = geometry.dim;
     if (mode == RenderMode::volume && r.camera.mode == CameraMode::dome) {
       log_collective(Severity::warning,
-                     "render.camera.mode = \"dome\": the 3D dome camera is not in this version; rendering is off");
+                     "render.camera.mode = \"dome\": the compositor daemon cannot merge dome fragments yet "
+                     "(its A-buffer path is not wired in); rendering is off");
       return;
     }
     halo = std::make_unique<HaloExchange>(std::move(boxes), global_cells(), dim, comm.comm);

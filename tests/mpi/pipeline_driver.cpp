@@ -53,7 +53,7 @@ struct Sink : MessageSink {  // collects the one-block reference frame's tiles
 };
 
 int check(const Config& cfg, const fs::path& out, int cycles) {
-  const CanvasLayout layout = frame_canvas_layout(cfg.render);
+  const CanvasLayout layout = frame_canvas_layout(cfg);
   CellBox global;
   for (int a = 0; a < cfg.simulation.grid.dim(); ++a) global.n[a] = cfg.simulation.grid.resolution[a];
   int bad = 0;
@@ -127,7 +127,7 @@ int main(int argc, char** argv) {
                            "frame_timeout = 20.0\n[[render.scene]]\nfield = \"N\"\n");
   const Config vol = load("[simulation]\nname = \"volume_" + mode + "\"\n[grid]\nresolution = [24, 20, 16]\n"
                           "extent = [[0.0, 3.0], [0.0, 2.5], [0.0, 2.0]]\n[render]\nenable = true\ninterval = 1\n"
-                          "width = 80\nheight = 80\nwire = \"rgba16f\"\naxes = true\n[render.volume]\nsamples = 100\n"
+                          "width = 80\nheight = 80\nwire = \"rgba16f\"\n[render.volume]\nsamples = 100\n"
                           "early_term_alpha = 1.0\n[render.compositor]\nmode = \"" + mode + "\"\nframe_timeout = 20.0\n"
                           "[[render.scene]]\nfield = \"N\"\nmin = 0.2\nalpha = [[0.0, 0.0], [1.0, 0.5]]\n");
   constexpr int kCycles = 3;
