@@ -29,15 +29,46 @@ Direction direction(const LineField& f, const Vec3& p, double sign, double null_
   return out;
 }
 
-// The last inside point of the straight path a -> b (a inside), by bisection on inside().
-Vec3 boundary_crossing(const LineField& f, const Vec3& a, const Vec3& b) {
-  double lo = 0.0, hi = 1.0;
+// One RK4 step of length h from p (k1 = the direction at p). probe: ok, outside (a stage or
+// the end point left the domain) or null (a stage met a null).
+struct Rk4 {
+  Probe probe = Probe::ok;
+  Vec3 q{0.0, 0.0, 0.0};
+  bool turns = false;  // a stage points more than 90 degrees away from k1
+};
+
+Rk4 rk4_step(const LineField& f, const Vec3& p, const Vec3& k1, double h, double sign, double null_level) {
+  Rk4 out;
+  const Direction k2 = direction(f, p + (0.5 * h) * k1, sign, null_level);
+  const Direction k3 = k2.probe == Probe::ok ? direction(f, p + (0.5 * h) * k2.d, sign, null_level) : k2;
+  const Direction k4 = k3.probe == Probe::ok ? direction(f, p + h * k3.d, sign, null_level) : k3;
+  if (k4.probe != Probe::ok) {
+    out.probe = k4.probe;
+    return out;
+  }
+  out.turns = dot(k1, k2.d) < 0.0 || dot(k1, k3.d) < 0.0 || dot(k1, k4.d) < 0.0;
+  out.q = p + (h / 6.0) * (k1 + 2.0 * k2.d + 2.0 * k3.d + k4.d);
+  if (!f.inside(out.q)) out.probe = Probe::outside;
+  return out;
+}
+
+// The step that ends on the boundary: the longest h' <= h whose RK4 step stays inside, by
+// bisection on h' (so the last point lies on the traced curve, within ~1e-12 h of the boundary).
+// Returns p itself when no step fits.
+Vec3 step_to_boundary(const LineField& f, const Vec3& p, const Vec3& k1, double h, double sign, double null_level) {
+  double lo = 0.0, hi = h;
+  Vec3 best = p;
   for (int it = 0; it < 40; ++it) {
     const double mid = 0.5 * (lo + hi);
-    if (f.inside(a + mid * (b - a))) lo = mid;
-    else hi = mid;
+    const Rk4 s = rk4_step(f, p, k1, mid, sign, null_level);
+    if (s.probe == Probe::ok) {
+      lo = mid;
+      best = s.q;
+    } else {
+      hi = mid;
+    }
   }
-  return a + lo * (b - a);
+  return best;
 }
 
 double point_segment_distance(const Vec3& p, const Vec3& a, const Vec3& b) {
@@ -77,29 +108,17 @@ Half trace_half(const LineField& f, const Vec3& seed, const Direction& at_seed, 
       h.stop = LineStop::length;
       break;
     }
-    // RK4 stages; a stage outside the domain ends the line where the straight step leaves it.
-    const Direction k2 = direction(f, p + (0.5 * hs) * k1.d, sign, lim.null_level);
-    const Direction k3 = k2.probe == Probe::ok ? direction(f, p + (0.5 * hs) * k2.d, sign, lim.null_level) : k2;
-    const Direction k4 = k3.probe == Probe::ok ? direction(f, p + hs * k3.d, sign, lim.null_level) : k3;
-    Vec3 q{};
-    bool leaves = false;
-    if (k4.probe == Probe::outside) {
-      q = boundary_crossing(f, p, p + hs * k1.d);
-      leaves = true;
-    } else if (k4.probe == Probe::null) {
+    const Rk4 s = rk4_step(f, p, k1.d, hs, sign, lim.null_level);
+    if (s.probe == Probe::null) {
       h.stop = LineStop::null;
       break;
-    } else {
-      if (dot(k1.d, k2.d) < 0.0 || dot(k1.d, k3.d) < 0.0 || dot(k1.d, k4.d) < 0.0) {
-        h.stop = LineStop::turn;
-        break;
-      }
-      q = p + (hs / 6.0) * (k1.d + 2.0 * k2.d + 2.0 * k3.d + k4.d);
-      if (!f.inside(q)) {
-        q = boundary_crossing(f, p, q);
-        leaves = true;
-      }
     }
+    if (s.probe == Probe::ok && s.turns) {
+      h.stop = LineStop::turn;
+      break;
+    }
+    const bool leaves = s.probe == Probe::outside;
+    const Vec3 q = leaves ? step_to_boundary(f, p, k1.d, hs, sign, lim.null_level) : s.q;
     if (detect_loop && far > 2.0 * hs && point_segment_distance(seed, p, q) <= 0.5 * hs) {
       h.length += norm(seed - p);
       h.points.push_back(seed);
