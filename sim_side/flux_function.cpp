@@ -29,33 +29,41 @@ FluxFunction flux_function(const CoarseField& field, const MetricGeometry& g, in
   for (std::int64_t i = 0; i < n0; ++i) x[i] = physical_from_code(g, 0, f.grid.node(0, i));
   for (std::int64_t j = 0; j < n1; ++j) y[j] = physical_from_code(g, 1, f.grid.node(1, j));
 
-  // Right-hand side D^T g: each edge adds its target difference to its upper node and takes
-  // it from its lower one. Non-finite field values were already left out of the coarse field.
+  // The edges' weights make the sum a quadrature of the area integral of |grad psi - G|^2:
+  // an x-edge stands for a dy-wide strip, so its squared difference of psi weighs dy / dx
+  // (and a y-edge dx / dy). Without them anisotropic cells turn part of a divergence error
+  // into psi at the boundary. The nominal coarse spacing keeps the weights constant per axis
+  // (the solve stays separable); a short last cell only changes its target.
+  const double wx = (g.hi[1] - g.lo[1]) / g.cells[1] / ((g.hi[0] - g.lo[0]) / g.cells[0]);
+  const double wy = 1.0 / wx;
+
+  // Right-hand side D^T W g: each edge adds its weighted target difference to its upper node
+  // and takes it from its lower one. Non-finite field values were left out of the coarse field.
   std::vector<double> rhs(count, 0.0);
   auto node = [&](std::int64_t i, std::int64_t j) { return static_cast<std::size_t>(i + n0 * j); };
   for (std::int64_t j = 0; j < n1; ++j)
     for (std::int64_t i = 0; i + 1 < n0; ++i) {
       const double by = 0.5 * (field.at(i, j, 0)[1] + field.at(i + 1, j, 0)[1]);
-      const double gx = -by * (x[i + 1] - x[i]);
+      const double gx = -by * (x[i + 1] - x[i]) * wx;
       rhs[node(i + 1, j)] += gx;
       rhs[node(i, j)] -= gx;
     }
   for (std::int64_t j = 0; j + 1 < n1; ++j)
     for (std::int64_t i = 0; i < n0; ++i) {
       const double bx = 0.5 * (field.at(i, j, 0)[0] + field.at(i, j + 1, 0)[0]);
-      const double gy = bx * (y[j + 1] - y[j]);
+      const double gy = bx * (y[j + 1] - y[j]) * wy;
       rhs[node(i, j + 1)] += gy;
       rhs[node(i, j)] -= gy;
     }
 
   // Solve L psi = rhs in the DCT basis: L's eigenvalues are
-  // (2 - 2 cos(pi k / n0)) + (2 - 2 cos(pi l / n1)); the constant mode (0, 0) is set to zero.
+  // wx (2 - 2 cos(pi k / n0)) + wy (2 - 2 cos(pi l / n1)); the constant mode (0, 0) is set to zero.
   const CosineTransform t0(static_cast<int>(n0)), t1(static_cast<int>(n1));
   for (std::int64_t j = 0; j < n1; ++j) t0.forward(rhs.data() + node(0, j), 1);
   for (std::int64_t i = 0; i < n0; ++i) t1.forward(rhs.data() + i, static_cast<int>(n0));
   for (std::int64_t l = 0; l < n1; ++l)
     for (std::int64_t k = 0; k < n0; ++k) {
-      const double lambda = (2.0 - 2.0 * std::cos(kPi * k / n0)) + (2.0 - 2.0 * std::cos(kPi * l / n1));
+      const double lambda = wx * (2.0 - 2.0 * std::cos(kPi * k / n0)) + wy * (2.0 - 2.0 * std::cos(kPi * l / n1));
       rhs[node(k, l)] = lambda > 0.0 ? rhs[node(k, l)] / lambda : 0.0;
     }
   for (std::int64_t i = 0; i < n0; ++i) t1.inverse(rhs.data() + i, static_cast<int>(n0));

@@ -9,9 +9,11 @@
 // (the curl of (-B_y, B_x) is div B), so a path integral drifts with the divergence error it
 // crosses. Instead psi is the least-squares fit of its differences along every grid edge to
 // the field there:
-//   minimize  sum over edges (psi_b - psi_a - g_ab)^2,
+//   minimize  sum over edges w_ab (psi_b - psi_a - g_ab)^2,
 //   g_ab = (-B_y, B_x) at the edge midpoint (mean of its two nodes) . (x_b - x_a),
-// whose normal equations are the Neumann graph Laplacian L psi = D^T g. That is the Poisson
+// with w = dy/dx on x-edges and dx/dy on y-edges (a quadrature of the area integral of
+// |grad psi - (-B_y, B_x)|^2), whose normal equations are the weighted Neumann graph
+// Laplacian L psi = D^T W g. That is the Poisson
 // solve for the curl-free (gradient) part of (-B_y, B_x): the divergence part drops out
 // instead of accumulating, and for a divergence-free field psi is exact up to a constant.
 // L is separable and diagonalised by the DCT-II along each axis, so the solve is direct and
