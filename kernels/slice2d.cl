@@ -3,53 +3,7 @@
 // footprint; a block paints only the pixels whose sample lies in its half-open code range,
 // so the tiles of all blocks are disjoint and cover the domain exactly once.
 #include "lut.cl"
-#include "quasi_theta.cl"
-
-// Must match SliceParams in sim_side/slice_renderer.cpp (4-byte fields only: no padding).
-typedef struct {
-  int kind;        // 0 flat, 1 meridional, 2 flat dome, 3 meridional dome
-  int mirror;      // meridional: draw X < 0 as the theta-reflected copy
-  int projection;  // flat dome: 0 equidistant, 1 gnomonic, 2 stereographic, 3 orthographic
-  int map0, map1;  // axis maps: 0 uniform, 1 log radius, 2 quasi theta
-  int pole_lo, pole_hi;  // theta grid reaches 0 / pi: keep the code index inside there
-  int canvas_w, canvas_h;
-  float cells0, cells1;  // global cells per axis
-  float u_lo0, u_lo1;    // code = (u - u_lo) * u_scale, u = X, chi = ln(r - r0) or eta
-  float u_scale0, u_scale1;
-  float r0, h;
-  // flat: code = mid + (centre offset) * step (y: mid1 - ...); meridional: world X, Z the same
-  float mid0, mid1, step0, step1;
-  // domes: flat: code = centre + disk offset * scale; meridional: world = disk offset * scale
-  float dome_c0, dome_c1, dome_scale0, dome_scale1;
-  float dome_half_fov;  // radians
-  float dome_inv_p_rim; // 1 / P(half fov)
-} SliceParams;
-
-typedef struct {
-  int lo0, lo1;  // first active cell (global index)
-  int n0, n1;    // active cells
-} SliceBlock;
-
-inline float helio_axis_code(int map, float x, float u_lo, float u_scale, float r0, float h) {
-  float u = x;
-  if (map == 1) u = x - r0 > 0.0f ? log(x - r0) : -INFINITY;
-  else if (map == 2) u = helio_quasi_eta(x, h);
-  return (u - u_lo) * u_scale;
-}
-
-inline float helio_dome_profile(int projection, float psi) {
-  if (projection == 1) return tan(psi);
-  if (projection == 2) return tan(0.5f * psi);
-  if (projection == 3) return sin(psi);
-  return psi;
-}
-
-// A block owns [lo, lo + n) on an axis; the block at the global upper face also owns the
-// face itself, so that a sample exactly at r_max or theta = pi still belongs to someone.
-inline int helio_owns(float c, int lo, int n, float cells) {
-  float hi = (float)(lo + n);
-  return c >= (float)lo && (c < hi || (hi == cells && c == hi));
-}
+#include "slice_map.cl"
 
 __kernel void slice2d(SliceParams p, SliceBlock b, int box_x0, int box_y0, int box_w, int box_h,
                       __global const float* field,  // (n0 + 2) x (n1 + 2), x1 fastest
@@ -64,60 +18,12 @@ __kernel void slice2d(SliceParams p, SliceBlock b, int box_x0, int box_y0, int b
   float cx = ((float)px + 0.5f) - 0.5f * (float)p.canvas_w;
   float cy = ((float)py + 0.5f) - 0.5f * (float)p.canvas_h;
   float4 result = (float4)(0.0f);
-  float c0 = NAN, c1 = NAN;
-
-  if (p.kind == 0) {
-    c0 = p.mid0 + cx * p.step0;
-    c1 = p.mid1 - cy * p.step1;
-  } else {
-    float X = 0.0f, Z = 0.0f;
-    int inside = 1;
-    if (p.kind == 1) {
-      X = p.mid0 + cx * p.step0;
-      Z = p.mid1 - cy * p.step1;
-    } else {
-      // Disk coordinates: (0, 0) at the frame centre, 1 at the inscribed circle, y up.
-      float u = cx * (2.0f / (float)p.canvas_w);
-      float v = -cy * (2.0f / (float)p.canvas_h);
-      float q = sqrt(u * u + v * v);
-      inside = q <= 1.0f;
-      if (p.kind == 2) {
-        float g = q > 0.0f ? helio_dome_profile(p.projection, q * p.dome_half_fov) * p.dome_inv_p_rim / q : 0.0f;
-        c0 = p.dome_c0 + u * g * p.dome_scale0;
-        c1 = p.dome_c1 + v * g * p.dome_scale1;
-      } else {
-        X = u * p.dome_scale0;
-        Z = v * p.dome_scale1;
-      }
-    }
-    if (p.kind != 2) {
-      if (!p.mirror && X < 0.0f) inside = 0;
-      float r = sqrt(X * X + Z * Z);
-      float theta = atan2(fabs(X), Z);
-      c0 = helio_axis_code(p.map0, r, p.u_lo0, p.u_scale0, p.r0, p.h);
-      c1 = helio_axis_code(p.map1, theta, p.u_lo1, p.u_scale1, p.r0, p.h);
-      if (p.pole_lo) c1 = fmax(c1, 0.0f);
-      if (p.pole_hi) c1 = fmin(c1, p.cells1);
-    }
-    if (!inside) c0 = NAN;
-  }
-
-  if (helio_owns(c0, b.lo0, b.n0, p.cells0) && helio_owns(c1, b.lo1, b.n1, p.cells1)) {
-    // Bilinear between cell centres (cell i at code i + 0.5), in global indices so that every
-    // block computes the same weights for the same pixel; the ghost layer supplies the
-    // neighbours (and the clamped boundary values).
-    float g0 = c0 - 0.5f, g1 = c1 - 0.5f;
-    float fl0 = floor(g0), fl1 = floor(g1);
-    float f0 = g0 - fl0, f1 = g1 - fl1;
-    int i = clamp((int)fl0 - (b.lo0 - 1), 0, b.n0);
-    int j = clamp((int)fl1 - (b.lo1 - 1), 0, b.n1);
-    int stride = b.n0 + 2;
-    __global const float* cell = field + j * stride + i;
-    float v = (1.0f - f1) * ((1.0f - f0) * cell[0] + f0 * cell[1]) +
-              f1 * ((1.0f - f0) * cell[stride] + f0 * cell[stride + 1]);
+  float2 c = helio_slice_code(p, cx, cy);
+  if (helio_block_owns(p, b, c)) {
+    float v = helio_slice_bilinear(field, b, c);
     if (isfinite(v)) {
-      float4 c = helio_lookup(lut, norm.n_lut, helio_normalize(norm, v));
-      result = (float4)(c.x * c.w, c.y * c.w, c.z * c.w, c.w);
+      float4 col = helio_lookup(lut, norm.n_lut, helio_normalize(norm, v));
+      result = (float4)(col.x * col.w, col.y * col.w, col.z * col.w, col.w);
     } else {
       atomic_inc(non_finite);
     }

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -28,6 +29,60 @@ struct NormalizationArg {
   cl_float offset, scale;
   cl_int log_scale, n_lut;
 };
+// Mirrors LineParams in kernels/fieldlines2d.cl.
+struct LineParams {
+  cl_int mode, mono, has_strength;
+  cl_float mono_r, mono_g, mono_b;
+  cl_float half_width;
+  cl_int psi_n0, psi_n1, bin, fine0, fine1, levels;
+  cl_float psi_min, psi_spacing;
+  cl_int bucket_x0, bucket_y0, bucket_nx, bucket_ny, bucket_size;
+};
+static_assert(sizeof(LineParams) == 20 * 4, "LineParams must match kernels/fieldlines2d.cl");
+
+constexpr int kLineBucket = 8;  // pixels per bucket side
+
+// A device buffer from host data, at least 16 bytes so an empty array still binds.
+template <class T>
+cl::Buffer upload(OpenClRuntime& cl, const std::vector<T>& v) {
+  const std::size_t bytes = std::max<std::size_t>(16, v.size() * sizeof(T));
+  cl::Buffer b(cl.context, CL_MEM_READ_ONLY, bytes);
+  if (!v.empty()) cl.queue.enqueueWriteBuffer(b, CL_TRUE, 0, v.size() * sizeof(T), v.data());
+  return b;
+}
+
+std::vector<float> lut_floats(std::span<const Rgba> lut) {
+  std::vector<float> out;
+  out.reserve(4 * lut.size());
+  for (const Rgba& e : lut) out.insert(out.end(), {e.r, e.g, e.b, e.a});
+  return out;
+}
+
+LineParams line_params(const SliceLineOverlay& lines) {
+  LineParams lp{};
+  lp.mode = lines.kind == SliceLineKind::contours ? 0 : 1;
+  lp.mono = lines.style.mono ? 1 : 0;
+  lp.has_strength = lines.style.mono ? 0 : 1;
+  if (lines.style.mono) {
+    lp.mono_r = (*lines.style.mono)[0];
+    lp.mono_g = (*lines.style.mono)[1];
+    lp.mono_b = (*lines.style.mono)[2];
+  }
+  lp.half_width = static_cast<cl_float>(lines.style.half_width);
+  if (lines.kind == SliceLineKind::contours && lines.flux) {
+    const FluxFunction& f = *lines.flux;
+    lp.psi_n0 = static_cast<cl_int>(f.grid.n[0]);
+    lp.psi_n1 = static_cast<cl_int>(f.grid.n[1]);
+    lp.bin = f.grid.bin;
+    lp.fine0 = static_cast<cl_int>(f.grid.fine[0]);
+    lp.fine1 = static_cast<cl_int>(f.grid.fine[1]);
+    lp.levels = f.levels;
+    lp.psi_min = static_cast<cl_float>(f.min);
+    lp.psi_spacing = static_cast<cl_float>(f.spacing());
+  }
+  lp.bucket_size = kLineBucket;
+  return lp;
+}
 
 cl_int map_code(AxisMap m) {
   switch (m) {
@@ -255,8 +310,15 @@ proto::PixelBox slice_footprint(const SliceView& view, const MetricGeometry& gri
 SliceRenderResult render_slice(OpenClRuntime& cl, const SliceView& view, const MetricGeometry& grid,
                                std::span<const ScalarBlock* const> blocks, std::span<const Rgba> lut,
                                const ValueNormalization& norm, WireFormat wire,
-                               std::span<const std::uint32_t> order_positions) {
+                               std::span<const std::uint32_t> order_positions, const SliceLineOverlay* lines) {
   check_inputs(view, grid, blocks, lut, order_positions);
+  if (lines && !lines->style.mono && lines->strength.size() != blocks.size())
+    throw std::invalid_argument("render_slice: the line colour needs one strength block per block");
+  if (lines && !lines->style.mono && lines->style.lut.size() < 2)
+    throw std::invalid_argument("render_slice: the line LUT needs at least 2 entries");
+  if (lines && lines->kind == SliceLineKind::contours && !lines->flux)
+    throw std::invalid_argument("render_slice: contours without a flux function");
+  const bool heatmap = !lines || lines->heatmap;
   SliceRenderResult result;
   result.tiles.resize(blocks.size());
   const proto::PixelEncoding encoding = wire_encoding(wire);
@@ -275,13 +337,27 @@ SliceRenderResult render_slice(OpenClRuntime& cl, const SliceView& view, const M
   if (any) {
     const cl::Program& program = cl.program("slice2d");
     cl::Kernel kernel(program, "slice2d");
-    std::vector<float> lut_floats;
-    lut_floats.reserve(4 * lut.size());
-    for (const Rgba& e : lut) lut_floats.insert(lut_floats.end(), {e.r, e.g, e.b, e.a});
-    cl::Buffer lut_buffer(cl.context, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, lut_floats.size() * sizeof(float),
-                          lut_floats.data());
+    std::optional<cl::Kernel> line_kernel;
+    cl::Buffer lut_buffer = upload(cl, lut_floats(lut));
     cl_int zero = 0;
     cl::Buffer counter(cl.context, CL_MEM_READ_WRITE | CL_MEM_COPY_HOST_PTR, sizeof(cl_int), &zero);
+    LineParams lp{};
+    NormalizationArg line_norm{};
+    std::optional<cl::Buffer> line_lut, psi;
+    if (lines) {
+      line_kernel.emplace(cl.program("fieldlines2d"), "fieldlines2d");
+      lp = line_params(*lines);
+      const ValueNormalization& ln = lines->style.norm;
+      line_norm = {static_cast<float>(ln.offset), static_cast<float>(ln.scale), ln.log ? 1 : 0,
+                   static_cast<cl_int>(std::max<std::size_t>(2, lines->style.lut.size()))};
+      std::vector<float> lf = lut_floats(lines->style.lut);
+      if (lf.empty()) lf.assign(8, 0.0f);
+      line_lut = upload(cl, lf);
+      std::vector<float> psi_f;
+      if (lines->kind == SliceLineKind::contours)
+        for (double v : lines->flux->psi) psi_f.push_back(static_cast<float>(v));
+      psi = upload(cl, psi_f);
+    }
     std::vector<cl::Buffer> keep;  // device buffers must outlive the queued work
     for (std::size_t i = 0; i < blocks.size(); ++i) {
       const proto::PixelBox& fp = footprints[i];
@@ -289,24 +365,69 @@ SliceRenderResult render_slice(OpenClRuntime& cl, const SliceView& view, const M
       const ScalarBlock& block = *blocks[i];
       const SliceBlockArg barg{static_cast<cl_int>(block.box.lo[0]), static_cast<cl_int>(block.box.lo[1]),
                                static_cast<cl_int>(block.box.n[0]), static_cast<cl_int>(block.box.n[1])};
-      cl::Buffer field(cl.context, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, block.data.size() * sizeof(float),
-                       const_cast<float*>(block.data.data()));
       pixels[i].resize(4 * static_cast<std::size_t>(fp.area()));
-      cl::Buffer out(cl.context, CL_MEM_WRITE_ONLY, pixels[i].size() * sizeof(float));
-      kernel.setArg(0, sizeof(params), &params);
-      kernel.setArg(1, sizeof(barg), &barg);
-      kernel.setArg(2, static_cast<cl_int>(fp.x0));
-      kernel.setArg(3, static_cast<cl_int>(fp.y0));
-      kernel.setArg(4, static_cast<cl_int>(fp.width));
-      kernel.setArg(5, static_cast<cl_int>(fp.height));
-      kernel.setArg(6, field);
-      kernel.setArg(7, lut_buffer);
-      kernel.setArg(8, sizeof(narg), &narg);
-      kernel.setArg(9, out);
-      kernel.setArg(10, counter);
-      cl.queue.enqueueNDRangeKernel(kernel, cl::NullRange, cl::NDRange(fp.width, fp.height));
-      cl.queue.enqueueReadBuffer(out, CL_FALSE, 0, pixels[i].size() * sizeof(float), pixels[i].data());
-      keep.push_back(std::move(field));
+      const std::size_t out_bytes = pixels[i].size() * sizeof(float);
+      cl::Buffer out(cl.context, CL_MEM_READ_WRITE, out_bytes);
+      if (heatmap) {
+        cl::Buffer field(cl.context, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, block.data.size() * sizeof(float),
+                         const_cast<float*>(block.data.data()));
+        kernel.setArg(0, sizeof(params), &params);
+        kernel.setArg(1, sizeof(barg), &barg);
+        kernel.setArg(2, static_cast<cl_int>(fp.x0));
+        kernel.setArg(3, static_cast<cl_int>(fp.y0));
+        kernel.setArg(4, static_cast<cl_int>(fp.width));
+        kernel.setArg(5, static_cast<cl_int>(fp.height));
+        kernel.setArg(6, field);
+        kernel.setArg(7, lut_buffer);
+        kernel.setArg(8, sizeof(narg), &narg);
+        kernel.setArg(9, out);
+        kernel.setArg(10, counter);
+        cl.queue.enqueueNDRangeKernel(kernel, cl::NullRange, cl::NDRange(fp.width, fp.height));
+        keep.push_back(std::move(field));
+      } else {
+        cl.queue.enqueueFillBuffer(out, 0.0f, 0, out_bytes);
+      }
+      if (lines) {
+        LineParams blp = lp;
+        SegmentBuckets buckets;
+        if (lines->kind == SliceLineKind::segments) {
+          BucketGrid g;
+          g.origin = {static_cast<double>(fp.x0), static_cast<double>(fp.y0), 0.0};
+          g.cell = {kLineBucket, kLineBucket, 1.0};
+          g.n = {static_cast<int>((fp.width + kLineBucket - 1) / kLineBucket),
+                 static_cast<int>((fp.height + kLineBucket - 1) / kLineBucket), 1};
+          const double m = lines->style.half_width + 1.0;
+          buckets = bucket_segments(lines->segments, g, {m, m, 0.0});
+          blp.bucket_x0 = static_cast<cl_int>(fp.x0);
+          blp.bucket_y0 = static_cast<cl_int>(fp.y0);
+          blp.bucket_nx = g.n[0];
+          blp.bucket_ny = g.n[1];
+        }
+        cl::Buffer strength = lines->style.mono ? upload(cl, std::vector<float>{})
+                                                : upload(cl, lines->strength[i]->data);
+        cl::Buffer segs = upload(cl, buckets.segments);
+        cl::Buffer offs = upload(cl, buckets.offsets);
+        cl::Buffer items = upload(cl, buckets.items);
+        cl::Kernel& lk = *line_kernel;
+        lk.setArg(0, sizeof(params), &params);
+        lk.setArg(1, sizeof(barg), &barg);
+        lk.setArg(2, static_cast<cl_int>(fp.x0));
+        lk.setArg(3, static_cast<cl_int>(fp.y0));
+        lk.setArg(4, static_cast<cl_int>(fp.width));
+        lk.setArg(5, static_cast<cl_int>(fp.height));
+        lk.setArg(6, sizeof(blp), &blp);
+        lk.setArg(7, strength);
+        lk.setArg(8, *line_lut);
+        lk.setArg(9, sizeof(line_norm), &line_norm);
+        lk.setArg(10, *psi);
+        lk.setArg(11, segs);
+        lk.setArg(12, offs);
+        lk.setArg(13, items);
+        lk.setArg(14, out);
+        cl.queue.enqueueNDRangeKernel(lk, cl::NullRange, cl::NDRange(fp.width, fp.height));
+        for (cl::Buffer* b : {&strength, &segs, &offs, &items}) keep.push_back(std::move(*b));
+      }
+      cl.queue.enqueueReadBuffer(out, CL_FALSE, 0, out_bytes, pixels[i].data());
       keep.push_back(std::move(out));
     }
     cl_int count = 0;

@@ -16,6 +16,7 @@
 #include "sim_side/config.hpp"
 #include "sim_side/metric.hpp"
 #include "sim_side/opencl_runtime.hpp"
+#include "sim_side/slice_lines.hpp"
 #include "sim_side/slice_view.hpp"
 #include "sim_side/transfer_function.hpp"
 
@@ -34,10 +35,13 @@ struct SliceRenderResult {
 // frame fields (session, cycle, scene, time, rank) are the caller's. Throws
 // std::invalid_argument on a mismatch between blocks, order positions, grid and view (a
 // programming error, not user input), OpenClError / cl::Error from the device.
+// `lines` (optional) draws field lines over the slice (slice_lines.hpp); with
+// lines->heatmap false the blocks only say where each block is (their data is not read).
 SliceRenderResult render_slice(OpenClRuntime& cl, const SliceView& view, const MetricGeometry& grid,
                                std::span<const ScalarBlock* const> blocks, std::span<const Rgba> lut,
                                const ValueNormalization& norm, WireFormat wire,
-                               std::span<const std::uint32_t> order_positions);
+                               std::span<const std::uint32_t> order_positions,
+                               const SliceLineOverlay* lines = nullptr);
 
 // The pixels a block can paint (canvas coordinates, possibly larger than what it paints;
 // empty when it shows nowhere in the frame). Exposed for tests.

@@ -55,4 +55,10 @@ inline CellBox whole(const MetricGeometry& g) {
   return b;
 }
 
+inline CellBox whole(const GridConfig& g) {
+  CellBox b;
+  for (int a = 0; a < g.dim(); ++a) b.n[a] = g.resolution[a];
+  return b;
+}
+
 }  // namespace helio::test

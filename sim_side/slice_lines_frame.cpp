@@ -1,0 +1,65 @@
+#include "sim_side/slice_lines_frame.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "sim_side/colormap.hpp"
+#include "sim_side/transfer_function.hpp"
+
+namespace helio {
+
+LineStyle make_line_style(const FieldLinesConfig& config, double color_min, double color_max, int n_lut,
+                          std::string* error) {
+  LineStyle style;
+  style.half_width = 0.5 * config.tube_px;
+  if (config.color) {
+    style.mono = std::array<float, 3>{static_cast<float>((*config.color)[0]), static_cast<float>((*config.color)[1]),
+                                      static_cast<float>((*config.color)[2])};
+    return style;
+  }
+  const Colormap* map = find_colormap(config.colormap);
+  if (!map) {
+    if (error) *error = "render.fieldlines.colormap: unknown colormap " + config.colormap;
+    style.mono = std::array<float, 3>{1.0f, 1.0f, 1.0f};
+    return style;
+  }
+  style.lut = build_slice_lut(*map, std::max(2, n_lut));
+  style.norm = make_normalization(color_min, color_max, config.log);
+  return style;
+}
+
+SliceLinesFrame build_slice_lines(const CoarseField& field, const MetricGeometry& grid, const SliceView& view,
+                                  const Box& region, const FieldLinesConfig& config, int n_lut) {
+  SliceLinesFrame out;
+  const bool meridional = view.kind == SliceKind::meridional || view.kind == SliceKind::meridional_dome;
+  if (meridional) {
+    out.lines = trace_meridional_lines(field, grid, view, region, config);
+    out.overlay.kind = SliceLineKind::segments;
+    out.overlay.segments = meridional_pixel_segments(out.lines.set.lines, view);
+    const auto range = line_color_range(config, out.lines.set);
+    out.color_min = range.first;
+    out.color_max = range.second;
+  } else {
+    auto flux = std::make_shared<FluxFunction>(flux_function(field, grid, config.levels));
+    out.overlay.kind = SliceLineKind::contours;
+    out.overlay.flux = flux.get();
+    out.flux = std::move(flux);
+    LineSet nodes;  // the coarse |B| range stands in for the lines' range
+    bool any = false;
+    for (std::int64_t c = 0; c < field.grid.cells(); ++c) {
+      const float* v = field.values.data() + 3 * c;
+      const float m = std::sqrt(v[0] * v[0] + v[1] * v[1]);
+      if (!std::isfinite(m)) continue;
+      nodes.strength_min = any ? std::min(nodes.strength_min, m) : m;
+      nodes.strength_max = any ? std::max(nodes.strength_max, m) : m;
+      any = true;
+    }
+    const auto range = line_color_range(config, nodes);
+    out.color_min = range.first;
+    out.color_max = range.second;
+  }
+  out.overlay.style = make_line_style(config, out.color_min, out.color_max, n_lut, &out.error);
+  return out;
+}
+
+}  // namespace helio

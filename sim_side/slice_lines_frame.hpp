@@ -1,0 +1,38 @@
+#pragma once
+// Everything a 2D frame needs to draw its field lines, built from the coarse field: the flux
+// function and its contours (flat frames) or the traced meridional streamlines as pixel
+// segments (meridional frames), and the line style from [render.fieldlines].
+// Colour range when min >= max: the |field| range along the traced lines (meridional), or
+// over the coarse nodes of the grid (contours: every node lies on some contour).
+#include <memory>
+#include <string>
+
+#include "sim_side/box.hpp"
+#include "sim_side/coarse_field.hpp"
+#include "sim_side/config.hpp"
+#include "sim_side/fieldline_geometry.hpp"
+#include "sim_side/flux_function.hpp"
+#include "sim_side/metric.hpp"
+#include "sim_side/slice_lines.hpp"
+#include "sim_side/slice_view.hpp"
+
+namespace helio {
+
+struct SliceLinesFrame {
+  std::shared_ptr<const FluxFunction> flux;  // contours
+  FrameLines lines;                          // meridional
+  SliceLineOverlay overlay;                  // style, flux / segments; strength left to the caller
+  double color_min = 0.0, color_max = 1.0;
+  std::string error;                         // e.g. an unknown colormap; nothing to draw then
+};
+
+// `region`: the resolved render region (physical coordinates of the grid).
+SliceLinesFrame build_slice_lines(const CoarseField& field, const MetricGeometry& grid, const SliceView& view,
+                                  const Box& region, const FieldLinesConfig& config, int n_lut);
+
+// Line style from the config and a colour range: the colormap as an opaque LUT (or the
+// monochrome colour) and half the line width tube_px.
+LineStyle make_line_style(const FieldLinesConfig& config, double color_min, double color_max, int n_lut,
+                          std::string* error);
+
+}  // namespace helio
