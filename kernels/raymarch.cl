@@ -16,6 +16,7 @@
 #pragma OPENCL FP_CONTRACT OFF
 
 #include "lut.cl"
+#include "tubes.cl"
 
 typedef struct {
   float eye[3], right[3], up[3], fwd[3];  // camera, local world frame
@@ -35,6 +36,10 @@ typedef struct {
   int brick_n[3];     // bricks per axis
   int brick_shift;    // cells per brick edge = 1 << brick_shift
   int perspective, spine_on, skip_empty;
+  // Field-line tubes (tubes.cl): radius = max(tube_min, tube_radius + tube_per_t t), world.
+  int tubes_on, volume_on, tube_mono;
+  float tube_radius, tube_per_t, tube_min;
+  float tube_rgb[3];  // tube_mono: the colour of every tube
 } MarchParams;
 
 // Half-open slab test along one axis, mirroring sim_side/ray_box.cpp: a zero direction gives
@@ -178,7 +183,12 @@ __kernel void classify_bricks(__global const float* field, int nx, int ny, int n
 
 __kernel void raymarch(MarchParams p, Normalization norm, __global const float* field,
                        __global const float4* lut, __global const uchar* bricks,
-                       __global float4* out) {
+                       __global float4* out,
+                       __global const float4* tube_segs,   // a, b per segment (local world)
+                       __global const uint* tube_offsets,  // per brick + 1
+                       __global const uint* tube_items,
+                       __global const float* tube_strength,  // |field|, the block with ghosts
+                       __global const float4* tube_lut, Normalization tube_norm) {
   int gx = get_global_id(0), gy = get_global_id(1);
   if (gx >= p.fw || gy >= p.fh) return;
   float px = (float)(p.fx0 + gx) + 0.5f;
@@ -281,12 +291,17 @@ __kernel void raymarch(MarchParams p, Normalization norm, __global const float* 
     int k = first_sample(b0, ds);
     float t = (float)k * ds;
     int alive = 1;
-    // Segments: with skipping, one brick at a time (its flag read once); without, the whole
-    // interval. Either way the samples composited are the lattice samples with t < t_stop
-    // outside transparent bricks, computed the same way, so skipping changes no bit.
+    // Segments: with skipping or tubes, one brick at a time (its flag and bucket read once);
+    // otherwise the whole interval. Either way the samples composited are the lattice samples
+    // with t < t_stop outside transparent bricks, computed the same way, so skipping changes
+    // no bit. A tube hit at sample k ends the ray there: samples before k, then the tube.
+    int walk = p.skip_empty || p.tubes_on;
     while (alive && t < t_stop) {
       float seg_end = t_stop;
-      if (p.skip_empty) {
+      int tube_k = -1;
+      float tube_q = 0.0f;
+      int transparent = 0;
+      if (walk) {
         float3 x = (float3)(oc[0] + t * dc[0], oc[1] + t * dc[1], oc[2] + t * dc[2]);
         // (An arithmetic shift floors, so a point a rounding error below the block lands on
         // brick -1 and is clamped to 0.)
@@ -300,7 +315,14 @@ __kernel void raymarch(MarchParams p, Normalization norm, __global const float* 
           // brick's one-cell footprint margin, so a reciprocal is as good as a division.
           t_exit = fmin(t_exit, ((float)(p.block_lo[a] + face) - oc[a]) * inv_dc[a]);
         }
-        if (bricks[bi.x + nbr.x * (bi.y + nbr.y * bi.z)]) {
+        int brick = bi.x + nbr.x * (bi.y + nbr.y * bi.z);
+        transparent = p.skip_empty && bricks[brick];
+        uint i0 = 0, i1 = 0;
+        if (p.tubes_on) {
+          i0 = tube_offsets[brick];
+          i1 = tube_offsets[brick + 1];
+        }
+        if (transparent && i0 == i1) {
           // Nothing visible in this brick: resume at the first lattice sample past its exit.
           if (!(t_exit < t_stop)) break;
           k = max(first_sample(t_exit, ds), k + 1);
@@ -308,20 +330,41 @@ __kernel void raymarch(MarchParams p, Normalization norm, __global const float* 
           continue;
         }
         seg_end = fmin(t_exit, t_stop);
+        if (i0 < i1) {
+          // The samples of this span: k up to the first at or past seg_end (at least one).
+          int k_end = max(first_sample(seg_end, ds), k + 1);
+          tube_k = helio_tube_hit(o, d, tube_segs, tube_items, i0, i1, ds, k, k_end, p.tube_radius,
+                                  p.tube_per_t, p.tube_min, &tube_q);
+        }
       }
       do {  // at least one sample, so a rounding-sized segment still advances
         float3 x = (float3)(oc[0] + t * dc[0], oc[1] + t * dc[1], oc[2] + t * dc[2]);
-        float v = trilinear(field, blo, bn, x);
-        if (isfinite(v)) {
-          float4 s = helio_lookup(lut, norm.n_lut, helio_normalize(norm, v));
-          float w = (1.0f - A) * s.w;
-          C += w * s.xyz;
-          A += w;
-          // Only a visible sample can end the ray: with early_term_alpha = 0 a transparent
-          // one must not, or skipping it would change the result.
-          if (w > 0.0f && A >= p.early_term) {
-            alive = 0;
-            break;
+        if (k == tube_k) {
+          // The tube: opaque, coloured by |field| at this sample (inside the block, so every
+          // decomposition reads the same value), shaded by how far off its axis the ray passes.
+          float3 rgb = (float3)(p.tube_rgb[0], p.tube_rgb[1], p.tube_rgb[2]);
+          if (!p.tube_mono)
+            rgb = helio_lookup(tube_lut, tube_norm.n_lut,
+                               helio_normalize(tube_norm, trilinear(tube_strength, blo, bn, x))).xyz;
+          float shade = 0.45f + 0.55f * sqrt(fmax(0.0f, 1.0f - tube_q * tube_q));
+          C += (1.0f - A) * shade * rgb;
+          A = 1.0f;
+          alive = 0;
+          break;
+        }
+        if (p.volume_on && !transparent) {
+          float v = trilinear(field, blo, bn, x);
+          if (isfinite(v)) {
+            float4 s = helio_lookup(lut, norm.n_lut, helio_normalize(norm, v));
+            float w = (1.0f - A) * s.w;
+            C += w * s.xyz;
+            A += w;
+            // Only a visible sample can end the ray: with early_term_alpha = 0 a transparent
+            // one must not, or skipping it would change the result.
+            if (w > 0.0f && A >= p.early_term) {
+              alive = 0;
+              break;
+            }
           }
         }
         ++k;

@@ -26,6 +26,7 @@
 #include "sim_side/fieldline_segments.hpp"
 #include "sim_side/fieldline_tracer.hpp"
 #include "sim_side/flux_function.hpp"
+#include "sim_side/line_style.hpp"
 #include "sim_side/slice_view.hpp"
 #include "sim_side/transfer_function.hpp"
 
@@ -33,12 +34,6 @@ namespace helio {
 
 enum class SliceLineKind { contours, segments };
 
-struct LineStyle {
-  std::vector<Rgba> lut;   // the line colormap (alpha ignored); unused with mono
-  ValueNormalization norm;
-  std::optional<std::array<float, 3>> mono;  // one colour for every line
-  double half_width = 0.75;                  // pixels
-};
 
 struct SliceLineOverlay {
   SliceLineKind kind = SliceLineKind::contours;

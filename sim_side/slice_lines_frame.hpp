@@ -13,6 +13,7 @@
 #include "sim_side/fieldline_geometry.hpp"
 #include "sim_side/flux_function.hpp"
 #include "sim_side/metric.hpp"
+#include "sim_side/line_style.hpp"
 #include "sim_side/slice_lines.hpp"
 #include "sim_side/slice_view.hpp"
 
@@ -29,10 +30,5 @@ struct SliceLinesFrame {
 // `region`: the resolved render region (physical coordinates of the grid).
 SliceLinesFrame build_slice_lines(const CoarseField& field, const MetricGeometry& grid, const SliceView& view,
                                   const Box& region, const FieldLinesConfig& config, int n_lut);
-
-// Line style from the config and a colour range: the colormap as an opaque LUT (or the
-// monochrome colour) and half the line width tube_px.
-LineStyle make_line_style(const FieldLinesConfig& config, double color_min, double color_max, int n_lut,
-                          std::string* error);
 
 }  // namespace helio

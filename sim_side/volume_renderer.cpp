@@ -5,6 +5,7 @@
 #include <limits>
 #include <stdexcept>
 
+#include "sim_side/fieldline_segments.hpp"
 #include "sim_side/tile_builder.hpp"
 
 namespace helio {
@@ -29,8 +30,11 @@ struct MarchParams {
   cl_int brick_n[3];
   cl_int brick_shift;
   cl_int perspective, spine_on, skip_empty;
+  cl_int tubes_on, volume_on, tube_mono;
+  cl_float tube_radius, tube_per_t, tube_min;
+  cl_float tube_rgb[3];
 };
-static_assert(sizeof(MarchParams) == 64 * 4, "MarchParams must match kernels/raymarch.cl");
+static_assert(sizeof(MarchParams) == 73 * 4, "MarchParams must match kernels/raymarch.cl");
 
 struct ClNormalization {
   cl_float offset, scale;
@@ -141,8 +145,12 @@ VolumeFrame VolumeRenderer::render(const VolumeView& view, const MetricGeometry&
                                    std::span<const ScalarBlock* const> blocks,
                                    std::span<const Rgba> reference_lut,
                                    const ValueNormalization& normalization, WireFormat wire,
-                                   std::span<const std::uint32_t> order_positions) {
+                                   std::span<const std::uint32_t> order_positions, const VolumeTubes* tubes) {
   VolumeFrame frame;
+  if (tubes && !tubes->style.mono && (tubes->strength.size() != blocks.size() || tubes->style.lut.size() < 2)) {
+    frame.error = "volume renderer: tubes coloured by |field| need one strength block per block and a LUT";
+    return frame;
+  }
   const Camera& cam = view.camera;
   if (grid.dim != 3 || grid.metric != Metric::minkowski) {
     frame.error = std::string("grid.metric: volume rendering needs a 3D minkowski grid, got ") +
@@ -232,6 +240,31 @@ VolumeFrame VolumeRenderer::render(const VolumeView& view, const MetricGeometry&
   p.width = cam.width;
   p.height = cam.height;
   p.brick_shift = kBrickShift;
+  const bool volume_on = !tubes || tubes->volume;
+  p.volume_on = volume_on ? 1 : 0;
+  if (!volume_on) p.skip_empty = 1;  // no volume: only the bricks with tubes are visited
+  // Tubes: the world radius of radius_px pixels at the depth t, never under half a step.
+  std::vector<LineSegment> tube_segments;
+  if (tubes) {
+    p.tube_mono = tubes->style.mono ? 1 : 0;
+    if (tubes->style.mono)
+      for (int a = 0; a < 3; ++a) p.tube_rgb[a] = (*tubes->style.mono)[a];
+    if (p.perspective) p.tube_per_t = static_cast<cl_float>(tubes->radius_px * 2.0 * cam.tan_half_fov / cam.height);
+    else p.tube_radius = static_cast<cl_float>(tubes->radius_px * cam.ortho_height / cam.height);
+    p.tube_min = static_cast<cl_float>(0.5 * ds);
+    tube_segments = line_segments(tubes->lines, [&](const Vec3& q) { return q - centre; });
+  }
+  std::vector<float> tube_lut_floats;
+  if (tubes && !tubes->style.mono)
+    for (const Rgba& e : tubes->style.lut) tube_lut_floats.insert(tube_lut_floats.end(), {e.r, e.g, e.b, 1.0f});
+  if (tube_lut_floats.empty()) tube_lut_floats.assign(8, 0.0f);
+  const ClNormalization tube_norm{
+      tubes ? static_cast<cl_float>(tubes->style.norm.offset) : 0.0f,
+      tubes ? static_cast<cl_float>(tubes->style.norm.scale) : 0.0f, tubes && tubes->style.norm.log ? 1 : 0,
+      static_cast<cl_int>(tube_lut_floats.size() / 4)};
+  cl::Buffer& tube_lut_buf = buffer(tube_lut_, tube_lut_floats.size() * sizeof(float), CL_MEM_READ_ONLY);
+  rt_->queue.enqueueWriteBuffer(tube_lut_buf, CL_TRUE, 0, tube_lut_floats.size() * sizeof(float),
+                                tube_lut_floats.data());
 
   const ClNormalization norm{static_cast<cl_float>(normalization.offset), static_cast<cl_float>(normalization.scale),
                              normalization.log ? 1 : 0, static_cast<cl_int>(lut.size())};
@@ -254,7 +287,7 @@ VolumeFrame VolumeRenderer::render(const VolumeView& view, const MetricGeometry&
       frame.tiles.clear();
       return frame;
     }
-    frame.non_finite_cells += count_non_finite(block);
+    if (volume_on) frame.non_finite_cells += count_non_finite(block);
 
     // Block box ∩ region in code coordinates, as floats every block derives the same way.
     bool inside = true;
@@ -287,7 +320,9 @@ VolumeFrame VolumeRenderer::render(const VolumeView& view, const MetricGeometry&
     rt_->queue.enqueueWriteBuffer(field_buf, CL_TRUE, 0, field_bytes, block.data.data());
     const std::size_t n_bricks = static_cast<std::size_t>(p.brick_n[0]) * p.brick_n[1] * p.brick_n[2];
     cl::Buffer& brick_buf = buffer(bricks_, n_bricks, CL_MEM_READ_WRITE);
-    if (view.skip_empty) {
+    if (!volume_on) {
+      rt_->queue.enqueueFillBuffer(brick_buf, cl_uchar{1}, 0, n_bricks);
+    } else if (view.skip_empty) {
       classify_.setArg(0, field_buf);
       classify_.setArg(1, static_cast<cl_int>(block.box.n[0]));
       classify_.setArg(2, static_cast<cl_int>(block.box.n[1]));
@@ -309,6 +344,45 @@ VolumeFrame VolumeRenderer::render(const VolumeView& view, const MetricGeometry&
     march_.setArg(3, lut_buf);
     march_.setArg(4, brick_buf);
     march_.setArg(5, out_buf);
+    // The block's tube buckets: one per brick, in the local world frame.
+    SegmentBuckets buckets;
+    if (tubes) {
+      BucketGrid g;
+      double far = 0.0;
+      for (int c = 0; c < 8; ++c) {
+        const Vec3 q{(c & 1) ? march_world.hi[0] : march_world.lo[0], (c & 2) ? march_world.hi[1] : march_world.lo[1],
+                     (c & 4) ? march_world.hi[2] : march_world.lo[2]};
+        far = std::max(far, helio::norm(q - cam.eye));
+      }
+      double slop = 1e300;
+      for (int a = 0; a < 3; ++a) {
+        const double h = (grid.hi[a] - grid.lo[a]) / grid.cells[a];
+        g.origin[a] = physical_from_code(grid, a, static_cast<double>(block.box.lo[a])) - centre[a];
+        g.cell[a] = kBrick * h;
+        g.n[a] = p.brick_n[a];
+        slop = std::min(slop, 0.01 * h);
+      }
+      // Every segment that can be hit in the window of a sample of a brick: within the largest
+      // radius of the block plus half a step of it (and a hair for rounding).
+      const double r_max = std::max(static_cast<double>(p.tube_min), p.tube_radius + p.tube_per_t * far);
+      const double m = r_max + 0.5 * ds + slop;
+      buckets = bucket_segments(tube_segments, g, {m, m, m});
+    }
+    p.tubes_on = !buckets.empty() ? 1 : 0;
+    march_.setArg(0, sizeof(p), &p);
+    const auto put = [&](DeviceBuffer& db, const auto& v) -> cl::Buffer& {
+      const std::size_t bytes = v.size() * sizeof(v[0]);
+      cl::Buffer& b = buffer(db, bytes, CL_MEM_READ_ONLY);
+      if (bytes) rt_->queue.enqueueWriteBuffer(b, CL_TRUE, 0, bytes, v.data());
+      return b;
+    };
+    march_.setArg(6, put(tube_segs_, buckets.segments));
+    march_.setArg(7, put(tube_offsets_, buckets.offsets));
+    march_.setArg(8, put(tube_items_, buckets.items));
+    if (p.tubes_on && !p.tube_mono) march_.setArg(9, put(tube_strength_, tubes->strength[bi]->data));
+    else march_.setArg(9, buffer(tube_strength_, 16, CL_MEM_READ_ONLY));
+    march_.setArg(10, tube_lut_buf);
+    march_.setArg(11, sizeof(tube_norm), &tube_norm);
     // Work-groups of 8 x 8 pixels, the range rounded up (the kernel ignores the excess).
     const std::size_t gw = (fp.width + 7) / 8 * 8, gh = (fp.height + 7) / 8 * 8;
     rt_->queue.enqueueNDRangeKernel(march_, cl::NullRange, cl::NDRange(gw, gh), cl::NDRange(8, 8));

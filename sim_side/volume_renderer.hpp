@@ -41,6 +41,7 @@
 #include "sim_side/opencl.hpp"
 #include "sim_side/opencl_runtime.hpp"
 #include "sim_side/transfer_function.hpp"
+#include "sim_side/volume_tubes.hpp"
 
 namespace helio {
 
@@ -87,12 +88,14 @@ class VolumeRenderer {
   // reference step ds0 (build_lut); its opacity is corrected here for the frame's ds;
   // `order_positions[i]`: block i's place in the visibility order. The tiles carry canvas,
   // box, encoding, pixels and order position; the caller fills the frame and sender fields.
+  // `tubes` (optional): field-line tubes drawn inside the march (volume_tubes.hpp); with
+  // tubes->volume false the blocks' scalar is not sampled.
   // Bad input (grid not 3D minkowski, a dome camera, a step too fine) gives `error`;
   // OpenCL failures throw OpenClError.
   VolumeFrame render(const VolumeView& view, const MetricGeometry& grid,
                      std::span<const ScalarBlock* const> blocks, std::span<const Rgba> reference_lut,
                      const ValueNormalization& normalization, WireFormat wire,
-                     std::span<const std::uint32_t> order_positions);
+                     std::span<const std::uint32_t> order_positions, const VolumeTubes* tubes = nullptr);
 
  private:
   struct DeviceBuffer {
@@ -105,6 +108,7 @@ class VolumeRenderer {
   cl::Kernel march_;
   cl::Kernel classify_;
   DeviceBuffer field_, lut_, bricks_, out_;
+  DeviceBuffer tube_segs_, tube_offsets_, tube_items_, tube_strength_, tube_lut_;
 };
 
 }  // namespace helio
