@@ -1,0 +1,45 @@
+#pragma once
+// CPU reference for field-line tubes drawn alone (no volume; sim_side/volume_tubes.hpp is the
+// definition), in double precision, over every segment (no buckets) and the GLOBAL strength
+// field: own camera rays, own slab test on the region, the closest approach of each ray to
+// each segment, the hit owned by the lattice sample round(t / ds) when that sample lies in
+// the region's [t_enter, t_exit), the nearest such hit, its colour from the exact colormap at
+// the trilinear strength of that sample (or the mono colour), the shading, over the background.
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <span>
+#include <vector>
+
+#include "sim_side/box.hpp"
+#include "sim_side/colormap.hpp"
+#include "sim_side/fieldline_tracer.hpp"
+#include "sim_side/transfer_function.hpp"
+#include "tests/reference/volume_reference.hpp"
+
+namespace helio::reference {
+
+struct TubeRefScene {
+  std::span<const FieldLine> lines;        // world coordinates
+  std::span<const float> strength;         // global |field|, cell-centred, x1 fastest
+  std::array<std::int64_t, 3> cells{1, 1, 1};
+  Box domain, region;
+  double ds = 0.0;                         // the lattice step
+  double radius_px = 2.0;
+  const Colormap* colormap = nullptr;      // null: mono
+  ValueNormalization norm;
+  std::array<double, 3> mono{1, 1, 1};
+  std::array<double, 3> background{0, 0, 0};
+};
+
+struct TubeRefImage {
+  int width = 0, height = 0;
+  std::vector<std::uint8_t> rgb8;       // 3 per pixel
+  std::vector<std::uint8_t> hit;        // 1 where a tube is drawn
+  std::vector<std::uint8_t> ambiguous;  // 1 where a float renderer may decide otherwise
+  std::vector<double> depth;            // hit t (infinity where none)
+};
+
+TubeRefImage render_tube_reference(const VolumeRefCamera& camera, const TubeRefScene& scene);
+
+}  // namespace helio::reference
