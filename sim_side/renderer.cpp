@@ -10,6 +10,7 @@
 #include <mutex>
 #include <optional>
 #include <random>
+#include <set>
 #include <thread>
 
 #include "proto/routing.hpp"
@@ -18,6 +19,7 @@
 #include "sim_side/canvas_layout.hpp"
 #include "sim_side/colormap.hpp"
 #include "sim_side/field_preparation.hpp"
+#include "sim_side/frame_fieldlines.hpp"
 #include "sim_side/frame_overlay.hpp"
 #include "sim_side/frame_queue.hpp"
 #include "sim_side/halo_exchange.hpp"
@@ -58,6 +60,7 @@ struct ScenePlan {
   ValueNormalization norm;
   std::vector<Rgba> lut;  // slice: opaque; volume: at the reference step (corrected per frame)
   proto::SceneInfo info;
+  bool lines_only = false;  // field = "fieldlines": the lines alone, no scalar
 };
 
 struct Job {
@@ -65,6 +68,9 @@ struct Job {
   std::uint64_t cycle = 0;
   double time = 0;
   std::vector<ScalarBlock> blocks;
+  std::shared_ptr<const FieldLineInputs> lines;  // shared by the frame's scenes; null: none
+  std::optional<SceneConfig> colorbar;           // what the colorbar shows, when not the scene
+  bool no_colorbar = false;
 };
 
 Box world_box(const MetricGeometry& g, const CellBox& c, int dim) {
@@ -91,6 +97,11 @@ struct Renderer::Impl {
   std::vector<ScenePlan> scenes;
   std::vector<bool> scene_failed;  // scenes skipped for good (warned once)
   std::vector<bool> warned_non_finite;  // worker thread only
+  // Field lines: built only when a planned scene draws them.
+  bool lines_used = false, lines_strength = false, lines_failed = false, warned_lines_nan = false;
+  std::uint64_t lines_cycle = 0;                 // worker thread only: the cycle lines_frame is for
+  std::shared_ptr<const FieldLineFrame> lines_frame;
+  std::set<std::string> lines_noted;             // one-time notes already logged
   std::unique_ptr<OpenClRuntime> cl;
   std::unique_ptr<VolumeRenderer> volume;
   std::shared_ptr<MessageSink> sink;
@@ -189,31 +200,42 @@ struct Renderer::Impl {
   void plan_scenes() {
     const RenderConfig& r = config.render;
     for (const SceneConfig& s : r.scenes) {
-      if (s.request.quantity == Quantity::FieldLines) {
-        log(Severity::warning, "scene \"" + s.field + "\": field lines are not rendered by this version; scene skipped");
-        continue;
-      }
       ScenePlan p;
       p.config = s;
-      p.map = find_colormap(s.colormap);
+      p.lines_only = s.request.quantity == Quantity::FieldLines;
+      if (p.lines_only) {
+        // The colorbar and the session show |field| in the line colormap.
+        p.config.colormap = r.fieldlines.colormap;
+        p.config.min = r.fieldlines.min;
+        p.config.max = r.fieldlines.max;
+        p.config.log = r.fieldlines.log;
+      }
+      p.map = find_colormap(p.config.colormap);
       if (!p.map) {
         log(Severity::warning, "scene \"" + s.field + "\": unknown colormap " + s.colormap + "; scene skipped");
         continue;
       }
-      p.norm = make_normalization(s.min, s.max, s.log);
-      p.lut = mode == RenderMode::volume ? build_lut(*p.map, s.alpha, r.n_lut) : build_slice_lut(*p.map, r.n_lut);
+      p.norm = make_normalization(p.config.min, p.config.max, p.config.log);
+      p.lut = mode == RenderMode::volume && !p.lines_only ? build_lut(*p.map, s.alpha, r.n_lut)
+                                                          : build_slice_lut(*p.map, r.n_lut);
       p.info.prefix = s.prefix;
       p.info.label = s.label;
       p.info.field = s.field;
-      p.info.min = s.min;
-      p.info.max = s.max;
-      p.info.log = s.log;
-      p.info.colormap = s.colormap;
+      p.info.min = p.config.min;
+      p.info.max = p.config.max;
+      p.info.log = p.config.log;
+      p.info.colormap = p.config.colormap;
       for (const Rgba& e : p.lut) p.info.lut.push_back({e.r, e.g, e.b});
       scenes.push_back(std::move(p));
     }
     scene_failed.assign(scenes.size(), false);
     warned_non_finite.assign(scenes.size(), false);
+    for (const ScenePlan& p : scenes) {
+      lines_used = lines_used || p.lines_only || p.config.fieldlines;
+      lines_strength = lines_strength || p.lines_only || (p.config.fieldlines && !r.fieldlines.color);
+    }
+    if (r.fieldlines.enable && !lines_used)
+      log(Severity::info, "render.fieldlines.enable is set but no scene draws field lines: none are built");
   }
 
   bool open_device() {
@@ -266,6 +288,7 @@ struct Renderer::Impl {
   void render(std::uint64_t step, double time, FieldSource& source) {
     if (!active || finished) return;
     const auto t0 = Clock::now();
+    std::shared_ptr<const FieldLineInputs> lines = prepare_lines(source);
     for (std::uint32_t s = 0; s < scenes.size(); ++s) {
       if (scene_failed[s]) continue;
       Job job;
@@ -273,7 +296,14 @@ struct Renderer::Impl {
       job.cycle = step;
       job.time = time;
       std::string err;
-      if (!prepare_scalar(scenes[s].config.request, source, *halo, geometry.dim, job.blocks, &err)) {
+      if (scenes[s].lines_only || scenes[s].config.fieldlines) job.lines = lines;
+      if (scenes[s].lines_only) {
+        if (!lines) {
+          scene_failed[s] = true;
+          log(Severity::warning, "scene \"" + scenes[s].config.field + "\" skipped: no field lines");
+          continue;
+        }
+      } else if (!prepare_scalar(scenes[s].config.request, source, *halo, geometry.dim, job.blocks, &err)) {
         scene_failed[s] = true;
         log(Severity::warning, "scene \"" + scenes[s].config.field + "\" skipped: " + err);
         continue;
@@ -285,6 +315,46 @@ struct Renderer::Impl {
     }
     std::lock_guard lock(stats_mutex);
     stats.blocked_ms.push_back(ms_since(t0));
+  }
+
+  // The frame's coarse field (and fine strength) when some scene draws lines. Collective; on
+  // failure (a source without the components) every rank warns once and draws no lines.
+  std::shared_ptr<const FieldLineInputs> prepare_lines(FieldSource& source) {
+    if (!lines_used || lines_failed) return nullptr;
+    auto in = std::make_shared<FieldLineInputs>();
+    std::string err;
+    if (!prepare_fieldline_inputs(config.render.fieldlines, source, *halo, geometry, comm.comm, lines_strength, *in,
+                                  &err)) {
+      lines_failed = true;
+      log(Severity::warning, "field lines disabled: " + err);
+      return nullptr;
+    }
+    if (in->coarse->non_finite_cells > 0 && !warned_lines_nan) {
+      warned_lines_nan = true;
+      log(Severity::warning, "field lines: " + std::to_string(in->coarse->non_finite_cells) +
+                                 " cell(s) with NaN/Inf field components left out of the coarse field (warned once)");
+    }
+    return in;
+  }
+
+  // The frame's line geometry, built once per cycle (the scenes of a frame share it).
+  template <class Build>
+  const FieldLineFrame& line_frame(const Job& job, Build build) {
+    if (!lines_frame || lines_cycle != job.cycle) {
+      lines_frame = std::make_shared<const FieldLineFrame>(build());
+      lines_cycle = job.cycle;
+      for (const std::string& n : lines_frame->notes)
+        if (lines_noted.insert(n).second) log(Severity::info, n + " (logged once)");
+      if (!lines_frame->error.empty()) log(Severity::warning, lines_frame->error);
+    }
+    return *lines_frame;
+  }
+
+  std::vector<const ScalarBlock*> strength_blocks(const Job& job) const {
+    std::vector<const ScalarBlock*> out;
+    if (job.lines)
+      for (const ScalarBlock& b : job.lines->strength) out.push_back(&b);
+    return out;
   }
 
   // --- the background side ----------------------------------------------------------------
@@ -325,6 +395,9 @@ struct Renderer::Impl {
     const ScenePlan& plan = scenes[job.scene];
     std::vector<const ScalarBlock*> blocks;
     for (const ScalarBlock& b : job.blocks) blocks.push_back(&b);
+    if (plan.lines_only) blocks = strength_blocks(job);  // the lines' strength stands in for the scalar
+    const FieldLinesConfig& fl = r.fieldlines;
+    const FieldLineFrame* lf = nullptr;
     std::vector<proto::Tile> tiles;
     std::uint64_t non_finite = 0;
     if (mode == RenderMode::volume) {
@@ -337,7 +410,19 @@ struct Renderer::Impl {
       if (cam.error) throw std::runtime_error(cam.error->key + ": " + cam.error->message);
       const VolumeView view = make_volume_view(r, cam.camera, box_shifted(region.box, pan.offset), domain);
       const auto order = order_positions(&cam.camera);
-      VolumeFrame f = volume->render(view, geometry, blocks, plan.lut, plan.norm, r.wire, order);
+      VolumeTubes tubes;
+      if (job.lines) {
+        lf = &line_frame(job, [&] {
+          return build_volume_fieldlines(*job.lines->coarse, geometry, view.region, view.camera, fl, r.n_lut);
+        });
+        tubes.lines = lf->volume_lines.set.lines;
+        tubes.style = lf->style;
+        tubes.radius_px = fl.tube_px;
+        tubes.volume = !plan.lines_only;
+        if (!lf->style.mono) tubes.strength = strength_blocks(job);
+      }
+      VolumeFrame f = volume->render(view, geometry, blocks, plan.lut, plan.norm, r.wire, order,
+                                     job.lines ? &tubes : nullptr);
       if (!f.ok()) throw std::runtime_error(f.error);
       tiles = std::move(f.tiles);
       non_finite = static_cast<std::uint64_t>(f.non_finite_cells);
@@ -345,9 +430,24 @@ struct Renderer::Impl {
       const SliceViewResult v = resolve_slice_view(r, geometry, job.time);
       if (v.error) throw std::runtime_error(v.error->key + ": " + v.error->message);
       const auto order = order_positions(nullptr);
-      SliceRenderResult f = render_slice(*cl, v.view, geometry, blocks, plan.lut, plan.norm, r.wire, order);
+      SliceLineOverlay lines;
+      if (job.lines) {
+        const RegionResult region = resolve_region(r.extent, domain_box(geometry), 2);
+        lf = &line_frame(job, [&] {
+          return build_slice_fieldlines(*job.lines->coarse, geometry, v.view, region.box, fl, r.n_lut);
+        });
+        lines = lf->slice.overlay;
+        lines.heatmap = !plan.lines_only;
+        if (!lf->style.mono) lines.strength = strength_blocks(job);
+      }
+      SliceRenderResult f = render_slice(*cl, v.view, geometry, blocks, plan.lut, plan.norm, r.wire, order,
+                                         job.lines ? &lines : nullptr);
       tiles = std::move(f.tiles);
       non_finite = f.non_finite;
+    }
+    if (plan.lines_only && lf) {
+      job.colorbar = fieldline_colorbar_scene(plan.config, fl, lf->color_min, lf->color_max);
+      job.no_colorbar = !job.colorbar;
     }
     if (non_finite && !warned_non_finite[job.scene]) {
       warned_non_finite[job.scene] = true;  // once per scene: a broken field would flood the log
@@ -410,7 +510,10 @@ struct Renderer::Impl {
   }
 
   proto::DisplayList overlay(const Job& job) const {
-    FrameOverlayBuild o = build_frame_overlay(config.render, layout, scenes[job.scene].config, job.time);
+    CanvasLayout l = layout;
+    l.colorbar = l.colorbar && !job.no_colorbar;  // monochrome lines alone have no scale
+    FrameOverlayBuild o =
+        build_frame_overlay(config.render, l, job.colorbar ? *job.colorbar : scenes[job.scene].config, job.time);
     if (!o.warning.empty()) log(Severity::warning, o.warning);
     return std::move(o.list);
   }
