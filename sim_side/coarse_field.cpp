@@ -130,7 +130,7 @@ Vec3 CoarseField::sample(const Vec3& code) const {
 }
 
 CoarseBuild build_coarse_field(FieldSource& source, VectorField which, const MetricGeometry& g, int bin,
-                               std::span<const CellBox> local, MPI_Comm comm) {
+                               std::span<const CellBox> local, MPI_Comm comm, std::vector<ScalarBlock>* strength) {
   CoarseBuild result;
   const CoarseGrid cg = make_coarse_grid(g, bin);
   const std::int64_t count = kSums * cg.cells() + 2;  // + non-finite cells + failed ranks
@@ -147,17 +147,30 @@ CoarseBuild build_coarse_field(FieldSource& source, VectorField which, const Met
   // makes a second pass over everything with the now complete masks (rare: bad input only).
   for (int attempt = 0; attempt < 2 && ok; ++attempt) {
     std::fill(sums.begin(), sums.end(), 0.0);
+    if (strength) {
+      strength->clear();
+      for (const CellBox& box : local) strength->emplace_back(box, g.dim);
+    }
     bool late = false;
     for (std::size_t b = 0; b < local.size() && ok; ++b) {
       ScalarBlock scratch(local[b], g.dim);
       const CellWeights w = cell_weights(g, local[b]);
       for (int c = 0; c < 3 && ok; ++c) {
         ok = source.vector_component(which, c + 1, scratch.active());
-        if (ok) late = accumulate(cg, scratch, w, c, masks[b], sums) || late;
+        if (!ok) break;
+        late = accumulate(cg, scratch, w, c, masks[b], sums) || late;
+        // The same sum of squares, in the same order, as prepare_line_strength.
+        if (strength && c < g.dim) {
+          std::vector<float>& acc = (*strength)[b].data;
+          for (std::size_t i = 0; i < acc.size(); ++i) acc[i] += scratch.data[i] * scratch.data[i];
+        }
       }
     }
     if (!late) break;
   }
+  if (strength)
+    for (ScalarBlock& blk : *strength)
+      for (float& v : blk.data) v = std::sqrt(v);
   std::int64_t masked = 0;
   for (const auto& m : masks) masked += static_cast<std::int64_t>(std::count(m.begin(), m.end(), std::uint8_t{1}));
   sums[sums.size() - 2] = static_cast<double>(masked);

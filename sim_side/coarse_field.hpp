@@ -79,8 +79,12 @@ struct CoarseBuild {
 // grid g). Collective over `comm` (MPI_COMM_NULL: the local blocks are the whole grid, no
 // MPI): asks the source for components 1..3 one at a time and ends in one MPI_Allreduce.
 // Every rank gets the same result, failure included.
+// `strength` (optional) receives, from the same fetches, one ScalarBlock per local box with
+// |field| over the first g.dim components in its active cells (line_strength.hpp; the ghost
+// layer is left for the caller's halo fill).
 CoarseBuild build_coarse_field(FieldSource& source, VectorField which, const MetricGeometry& g, int bin,
-                               std::span<const CellBox> local, MPI_Comm comm);
+                               std::span<const CellBox> local, MPI_Comm comm,
+                               std::vector<ScalarBlock>* strength = nullptr);
 
 // Memory the coarse field costs every rank: the reduction buffer (4 doubles per coarse cell,
 // freed after the reduction) and the field kept for tracing (3 floats per coarse cell).

@@ -2,7 +2,6 @@
 
 #include <cstdio>
 
-#include "sim_side/line_strength.hpp"
 
 namespace helio {
 namespace {
@@ -28,14 +27,20 @@ bool prepare_fieldline_inputs(const FieldLinesConfig& config, FieldSource& sourc
                               std::string* error) {
   std::vector<CellBox> local;
   for (int idx : halo.local_indices()) local.push_back(halo.boxes()[static_cast<std::size_t>(idx)]);
-  const CoarseBuild cb = build_coarse_field(source, config.field, grid, config.bin, local, comm);
+  // One pass over the source for both: three component fetches per block, not six.
+  out.strength.clear();
+  const CoarseBuild cb =
+      build_coarse_field(source, config.field, grid, config.bin, local, comm, with_strength ? &out.strength : nullptr);
   if (!cb.field) {
     if (error) *error = cb.error;
     return false;
   }
   out.coarse = cb.field;
-  out.strength.clear();
-  if (with_strength && !prepare_line_strength(config.field, source, halo, grid.dim, out.strength, error)) return false;
+  if (with_strength) {
+    std::vector<ScalarBlock*> ptrs;
+    for (ScalarBlock& b : out.strength) ptrs.push_back(&b);
+    halo.fill(ptrs);  // collective; every rank is here (the build agreed on success)
+  }
   return true;
 }
 

@@ -225,6 +225,24 @@ TEST(CoarseField, VolumeAverageOnALogRadiusGrid) {
   EXPECT_GT(worst_mid, 10 * worst);  // the test can tell a plain mean from the volume mean
 }
 
+TEST(CoarseField, StrengthFromTheSameFetchesAsTheCoarseField) {
+  const MetricGeometry g = make_grid(Metric::spherical, {40, 30}, {{1.0, 5.0}, {0.0, kPi}});
+  AnalyticVectorSource src(g, [](const Vec3& p) { return Vec3{p[0], std::cos(p[1]), 7.0}; });
+  const std::vector<CellBox> boxes = split_even(whole(g), {2, 2, 1});
+  std::vector<ScalarBlock> strength;
+  const CoarseBuild b = build_coarse_field(src, VectorField::B, g, 4, boxes, MPI_COMM_NULL, &strength);
+  ASSERT_TRUE(b.field);
+  EXPECT_EQ(src.component_calls, 3 * 4);
+  ASSERT_EQ(strength.size(), boxes.size());
+  for (const ScalarBlock& blk : strength)
+    for (std::int64_t j = 0; j < blk.box.n[1]; ++j)
+      for (std::int64_t i = 0; i < blk.box.n[0]; ++i) {
+        const Vec3 p = physical_from_code(g, Vec3{blk.box.lo[0] + i + 0.5, blk.box.lo[1] + j + 0.5, 0.0});
+        // The in-plane (poloidal) part only: B_phi = 7 is not in it.
+        EXPECT_NEAR(blk.at({blk.box.lo[0] + i, blk.box.lo[1] + j, 0}), std::hypot(p[0], std::cos(p[1])), 1e-5);
+      }
+}
+
 TEST(CoarseField, MemoryPerRankFor512Cubed) {
   for (int bin : {4, 8}) {
     const CoarseFieldMemory m = coarse_field_memory({512, 512, 512}, 3, bin);

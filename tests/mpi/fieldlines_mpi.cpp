@@ -139,6 +139,8 @@ void expect_seamless(const std::string& toml, const std::array<int, 3>& parts2, 
   const RunResult split = run(cfg, {boxes[static_cast<std::size_t>(world_rank())]}, MPI_COMM_WORLD, b);
   for (const std::string& w : split.warnings) ADD_FAILURE() << name << ": " << w;
   EXPECT_EQ(split.stats.frames_dropped, 0u);
+  // Coarse field and strength from one pass: three components per frame (two frames).
+  EXPECT_EQ(split.vector_calls, 6) << name;
   std::map<std::uint32_t, std::vector<proto::Tile>> all;
   for (std::uint32_t s = 0; s < cfg.render.scenes.size(); ++s) {
     ASSERT_EQ(split.tiles.count(s), 1u) << name << " scene " << s;
