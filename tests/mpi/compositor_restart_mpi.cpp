@@ -119,8 +119,11 @@ field = "N"
   Source src;
   auto frame = [&](int cycle) {
     r.render(static_cast<std::uint64_t>(cycle), 0.1 * cycle, src);
-    // Let the background thread send before the scenario moves on (drops are the point here).
-    std::this_thread::sleep_for(std::chrono::milliseconds(400));
+    // The background thread must have sent (or dropped) this frame before the scenario moves
+    // on: drops are the point here, so wait for it rather than for a guessed time.
+    const auto end = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+    while (r.stats().frames_rendered < static_cast<std::uint64_t>(cycle + 1) && std::chrono::steady_clock::now() < end)
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
     MPI_Barrier(MPI_COMM_WORLD);
   };
 
