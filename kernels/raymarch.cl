@@ -42,70 +42,9 @@ typedef struct {
   float tube_rgb[3];  // tube_mono: the colour of every tube
 } MarchParams;
 
-// Half-open slab test along one axis, mirroring sim_side/ray_box.cpp: a zero direction gives
-// no time bound and keeps the ray when lo <= o < hi.
-inline int slab_axis(float o, float d, float lo, float hi, float* t0, float* t1) {
-  if (d == 0.0f) return o >= lo && o < hi;
-  float ta = (lo - o) / d;
-  float tb = (hi - o) / d;
-  if (ta > tb) {
-    float s = ta;
-    ta = tb;
-    tb = s;
-  }
-  if (ta > *t0) *t0 = ta;
-  if (tb < *t1) *t1 = tb;
-  return 1;
-}
-
-// [t0, t1) of the ray in the box [lo, hi], t >= 0; 0 when missed.
-inline int slab(const float o[3], const float d[3], const float lo[3], const float hi[3],
-                float* t0, float* t1) {
-  *t0 = 0.0f;
-  *t1 = INFINITY;
-  for (int a = 0; a < 3; ++a)
-    if (!slab_axis(o[a], d[a], lo[a], hi[a], t0, t1)) return 0;
-  return *t1 > *t0;
-}
-
-// First k >= 0 with k * ds >= t, decided by the product itself (as sample_range on the host).
-inline int first_sample(float t, float ds) {
-  float q = ceil(t / ds);
-  int k = q > 0.0f ? (int)q : 0;
-  while (k > 0 && (float)(k - 1) * ds >= t) --k;
-  while ((float)k * ds < t) ++k;
-  return k;
-}
-
-inline int cell_index(int3 i, int3 n) {
-  // Local cell i in [-1, n] per axis; storage has one ghost layer, x fastest. (The host
-  // refuses blocks whose storage does not fit an int.)
-  return (i.x + 1) + (n.x + 2) * ((i.y + 1) + (n.y + 2) * (i.z + 1));
-}
-
-inline float lerp1(float a, float b, float f) { return a * (1.0f - f) + b * f; }
-
-// Trilinear value of cell-centred data at code point x (global code coordinates). The cell
-// index and weights come from the global coordinate, so every block that holds the same cells
-// computes the same value. A non-finite corner makes the result non-finite (NaN or Inf
-// propagate, Inf * 0 is NaN), which the caller treats as a transparent sample.
-inline float trilinear(__global const float* f, int3 lo, int3 n, float3 x) {
-  float3 g = x - 0.5f;
-  float3 gl = floor(g);
-  float3 w = g - gl;
-  int3 i = convert_int3(gl) - lo;
-  // Rounding can put x a few ulp outside the block; the ghost layer covers that. The clamp
-  // only guards memory.
-  i = clamp(i, (int3)(-1), n - 1);
-  w = clamp(w, 0.0f, 1.0f);
-  int sy = n.x + 2, sz = sy * (n.y + 2);
-  int b = cell_index(i, n);
-  float c000 = f[b], c100 = f[b + 1], c010 = f[b + sy], c110 = f[b + sy + 1];
-  float c001 = f[b + sz], c101 = f[b + sz + 1], c011 = f[b + sz + sy], c111 = f[b + sz + sy + 1];
-  float c00 = lerp1(c000, c100, w.x), c10 = lerp1(c010, c110, w.x);
-  float c01 = lerp1(c001, c101, w.x), c11 = lerp1(c011, c111, w.x);
-  return lerp1(lerp1(c00, c10, w.y), lerp1(c01, c11, w.y), w.z);
-}
+// The slab test, the lattice rule and trilinear sampling are shared with the dome kernel.
+#include "slab.cl"
+#include "trilinear.cl"
 
 // Closest approach of the ray (t >= 0) to the segment p + s e_a, s in [0, len], e_a the unit
 // vector of axis a. Returns the squared distance; *t and *s receive the parameters.

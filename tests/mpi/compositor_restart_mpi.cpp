@@ -5,6 +5,8 @@
 #include <gtest/gtest.h>
 #include <mpi.h>
 
+#include "tests/mpi/mpi_support.hpp"
+
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -22,16 +24,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-int world_rank() {
-  int r = 0;
-  MPI_Comm_rank(MPI_COMM_WORLD, &r);
-  return r;
-}
-int world_size() {
-  int s = 1;
-  MPI_Comm_size(MPI_COMM_WORLD, &s);
-  return s;
-}
+using test::world_rank;
+using test::world_size;
 
 struct Source : FieldSource {
   bool moment(const FieldRequest&, const BlockView& out) override {

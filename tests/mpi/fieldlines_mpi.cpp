@@ -6,6 +6,8 @@
 #include <gtest/gtest.h>
 #include <mpi.h>
 
+#include "tests/mpi/mpi_support.hpp"
+
 #include <cmath>
 #include <map>
 #include <mutex>
@@ -23,16 +25,6 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-int world_rank() {
-  int r = 0;
-  MPI_Comm_rank(MPI_COMM_WORLD, &r);
-  return r;
-}
-int world_size() {
-  int s = 1;
-  MPI_Comm_size(MPI_COMM_WORLD, &s);
-  return s;
-}
 
 struct CollectingSink : MessageSink {
   std::mutex m;

@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 #include <mpi.h>
 
+#include "tests/mpi/mpi_support.hpp"
+
 #include <chrono>
 #include <cmath>
 #include <mutex>
@@ -20,16 +22,6 @@
 namespace helio::test {
 namespace {
 
-int world_rank() {
-  int r = 0;
-  MPI_Comm_rank(MPI_COMM_WORLD, &r);
-  return r;
-}
-int world_size() {
-  int s = 1;
-  MPI_Comm_size(MPI_COMM_WORLD, &s);
-  return s;
-}
 
 struct CollectingSink : MessageSink {
   std::mutex m;

@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 #include <mpi.h>
 
+#include "tests/mpi/mpi_support.hpp"
+
 #include <cmath>
 #include <numbers>
 
@@ -13,16 +15,6 @@
 namespace helio::test {
 namespace {
 
-int world_rank() {
-  int r = 0;
-  MPI_Comm_rank(MPI_COMM_WORLD, &r);
-  return r;
-}
-int world_size() {
-  int s = 1;
-  MPI_Comm_size(MPI_COMM_WORLD, &s);
-  return s;
-}
 
 void expect_seamless_over_ranks(const SliceCase& c, const std::string& name) {
   const Prepared p = prepare(c);
