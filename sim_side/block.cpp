@@ -1,6 +1,7 @@
 #include "sim_side/block.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 namespace helio {
 
@@ -39,6 +40,16 @@ BlockView ScalarBlock::active() {
   v.stride = {1, e[0], e[0] * e[1]};
   v.data = data.data() + index(box.lo);
   return v;
+}
+
+std::int64_t count_non_finite(const ScalarBlock& b) {
+  std::int64_t n = 0;
+  for (std::int64_t k = b.box.lo[2]; k < b.box.lo[2] + b.box.n[2]; ++k)
+    for (std::int64_t j = b.box.lo[1]; j < b.box.lo[1] + b.box.n[1]; ++j) {
+      const float* row = b.data.data() + b.index({b.box.lo[0], j, k});
+      for (std::int64_t i = 0; i < b.box.n[0]; ++i) n += std::isfinite(row[i]) ? 0 : 1;
+    }
+  return n;
 }
 
 }  // namespace helio

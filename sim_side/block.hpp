@@ -53,4 +53,7 @@ struct ScalarBlock {
   BlockView active();  // the view a FieldSource fills
 };
 
+// NaN / Inf values among the block's active cells (they are drawn transparent and counted).
+std::int64_t count_non_finite(const ScalarBlock& block);
+
 }  // namespace helio

@@ -41,22 +41,6 @@ void put3(cl_float* dst, const Vec3& v) {
   for (int a = 0; a < 3; ++a) dst[a] = static_cast<cl_float>(v[a]);
 }
 
-std::int64_t count_non_finite(const ScalarBlock& b) {
-  std::int64_t n = 0;
-  for (std::int64_t k = b.box.lo[2]; k < b.box.lo[2] + b.box.n[2]; ++k)
-    for (std::int64_t j = b.box.lo[1]; j < b.box.lo[1] + b.box.n[1]; ++j) {
-      const float* row = b.data.data() + b.index({b.box.lo[0], j, k});
-      for (std::int64_t i = 0; i < b.box.n[0]; ++i) n += std::isfinite(row[i]) ? 0 : 1;
-    }
-  return n;
-}
-
-std::string build_options(const cl::Device& device) {
-  // Correctly rounded division keeps the slab times the IEEE quotient on every device (the
-  // partition needs only determinism; this keeps the kernel and the host in step).
-  const cl_device_fp_config fp = device.getInfo<CL_DEVICE_SINGLE_FP_CONFIG>();
-  return (fp & CL_FP_CORRECTLY_ROUNDED_DIVIDE_SQRT) ? "-cl-fp32-correctly-rounded-divide-sqrt" : "";
-}
 
 // Farthest distance from the eye to the region (a corner), bounding every ray's reach.
 double farthest_corner(const Vec3& eye, const Box& r) {
@@ -131,7 +115,7 @@ proto::Tile build_abuffer_tile(std::span<const float> rgba, std::span<const floa
 }
 
 DomeRenderer::DomeRenderer(OpenClRuntime& runtime) : rt_(&runtime) {
-  const cl::Program& prog = rt_->program("dome", build_options(rt_->device));
+  const cl::Program& prog = rt_->program("dome", exact_division_options(rt_->device));
   march_ = cl::Kernel(prog, "dome");
 }
 

@@ -109,6 +109,11 @@ bool parse_device_request(std::string_view text, DeviceRequest* out, std::string
   return true;
 }
 
+std::string exact_division_options(const cl::Device& device) {
+  const cl_device_fp_config fp = device.getInfo<CL_DEVICE_SINGLE_FP_CONFIG>();
+  return (fp & CL_FP_CORRECTLY_ROUNDED_DIVIDE_SQRT) ? "-cl-fp32-correctly-rounded-divide-sqrt" : "";
+}
+
 std::string list_opencl_devices() {
   std::ostringstream o;
   const auto ps = platforms();

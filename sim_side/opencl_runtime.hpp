@@ -47,6 +47,11 @@ struct OpenClRuntime {
 // was asked for and what exists when nothing matches.
 std::unique_ptr<OpenClRuntime> open_opencl(const std::string& setting, int node_local_rank = 0);
 
+// Build options that make float division correctly rounded where the device can: the ray-box
+// slab times then equal the IEEE quotient everywhere (the block partition needs only
+// determinism, but this keeps kernels and host mirrors in step).
+std::string exact_division_options(const cl::Device& device);
+
 // Every platform and device, one line each (for error messages and `helio-config devices`).
 std::string list_opencl_devices();
 

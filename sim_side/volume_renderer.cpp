@@ -80,22 +80,6 @@ void put3(cl_float* dst, const Vec3& v) {
   for (int a = 0; a < 3; ++a) dst[a] = static_cast<cl_float>(v[a]);
 }
 
-std::int64_t count_non_finite(const ScalarBlock& b) {
-  std::int64_t n = 0;
-  for (std::int64_t k = b.box.lo[2]; k < b.box.lo[2] + b.box.n[2]; ++k)
-    for (std::int64_t j = b.box.lo[1]; j < b.box.lo[1] + b.box.n[1]; ++j) {
-      const float* row = b.data.data() + b.index({b.box.lo[0], j, k});
-      for (std::int64_t i = 0; i < b.box.n[0]; ++i) n += std::isfinite(row[i]) ? 0 : 1;
-    }
-  return n;
-}
-
-std::string build_options(const cl::Device& device) {
-  // Correctly rounded division makes the slab times the IEEE quotient on every device; the
-  // partition only needs determinism, but this keeps the kernel and a host mirror in step.
-  const cl_device_fp_config fp = device.getInfo<CL_DEVICE_SINGLE_FP_CONFIG>();
-  return (fp & CL_FP_CORRECTLY_ROUNDED_DIVIDE_SQRT) ? "-cl-fp32-correctly-rounded-divide-sqrt" : "";
-}
 
 }  // namespace
 
@@ -127,7 +111,7 @@ std::array<float, 3> spine_colour(const std::array<double, 3>& bg) {
 }
 
 VolumeRenderer::VolumeRenderer(OpenClRuntime& runtime) : rt_(&runtime) {
-  const cl::Program& prog = rt_->program("raymarch", build_options(rt_->device));
+  const cl::Program& prog = rt_->program("raymarch", exact_division_options(rt_->device));
   march_ = cl::Kernel(prog, "raymarch");
   classify_ = cl::Kernel(prog, "classify_bricks");
 }
