@@ -5,10 +5,10 @@
 #include <gtest/gtest.h>
 #include <mpi.h>
 
+#include "tests/mpi/collecting_sink.hpp"
 #include "tests/mpi/mpi_support.hpp"
 
 #include <map>
-#include <mutex>
 
 #include "examples/demo_layout.hpp"
 #include "examples/demo_options.hpp"
@@ -21,24 +21,6 @@ namespace helio::test {
 namespace {
 
 
-struct CollectingSink : MessageSink {
-  std::mutex m;
-  std::vector<std::vector<std::uint8_t>> sent;
-  proto::SessionToken tok{};
-  CollectingSink() { tok.fill(5); }
-  bool ready(bool* reconnected) override {
-    if (reconnected) *reconnected = false;
-    return true;
-  }
-  int compositor_ranks() const override { return 1; }
-  const proto::SessionToken& token() const override { return tok; }
-  bool send(int, std::vector<std::uint8_t> msg) override {
-    std::lock_guard lock(m);
-    sent.emplace_back(std::move(msg));
-    return true;
-  }
-};
-
 using FrameKey = std::pair<std::uint64_t, std::uint32_t>;  // cycle, scene
 
 struct Run {
@@ -49,7 +31,7 @@ struct Run {
 
 Run run(const Config& cfg, const demo::DemoOptions& opt, MPI_Comm comm) {
   Run out;
-  auto sink = std::make_shared<CollectingSink>();
+  auto sink = std::make_shared<CollectingSink>(1, 5);
   RendererOptions ro;
   ro.sink = sink;
   ro.output_folder = "/tmp";
@@ -57,7 +39,7 @@ Run run(const Config& cfg, const demo::DemoOptions& opt, MPI_Comm comm) {
     if (s != Severity::info) out.problems.push_back(m);
   };
   out.result = demo::run_demo(cfg, opt, comm, ro);
-  for (const auto& bytes : sink->sent) {
+  for (const auto& [dest, bytes] : sink->sent) {
     proto::DecodeResult d = proto::decode(bytes, sink->tok);
     EXPECT_FALSE(std::holds_alternative<proto::DecodeError>(d));
     if (auto* t = std::get_if<proto::Tile>(&d)) out.tiles[{t->cycle, t->scene_index}].push_back(*t);

@@ -6,11 +6,11 @@
 #include <gtest/gtest.h>
 #include <mpi.h>
 
+#include "tests/mpi/collecting_sink.hpp"
 #include "tests/mpi/mpi_support.hpp"
 
 #include <cmath>
 #include <map>
-#include <mutex>
 
 #include "proto/messages.hpp"
 #include "sim_side/config.hpp"
@@ -25,24 +25,6 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-
-struct CollectingSink : MessageSink {
-  std::mutex m;
-  std::vector<std::vector<std::uint8_t>> sent;
-  proto::SessionToken tok{};
-  CollectingSink() { tok.fill(3); }
-  bool ready(bool* reconnected) override {
-    if (reconnected) *reconnected = false;
-    return true;
-  }
-  int compositor_ranks() const override { return 1; }
-  const proto::SessionToken& token() const override { return tok; }
-  bool send(int, std::vector<std::uint8_t> msg) override {
-    std::lock_guard lock(m);
-    sent.push_back(std::move(msg));
-    return true;
-  }
-};
 
 // Moments and a physical-basis B from analytic functions of the physical coordinates.
 struct Source : FieldSource {
@@ -91,7 +73,7 @@ struct RunResult {
 RunResult run(const Config& cfg, const std::vector<CellBox>& mine, MPI_Comm comm, std::function<Vec3(const Vec3&)> b,
         bool has_vectors = true) {
   RunResult out;
-  auto sink = std::make_shared<CollectingSink>();
+  auto sink = std::make_shared<CollectingSink>(1, 3);
   RendererOptions opt;
   opt.sink = sink;
   opt.output_folder = "/tmp";
@@ -109,7 +91,7 @@ RunResult run(const Config& cfg, const std::vector<CellBox>& mine, MPI_Comm comm
     out.stats = r.stats();
   }
   out.vector_calls = src.vector_calls;
-  for (auto& bytes : sink->sent) {
+  for (auto& [dest, bytes] : sink->sent) {
     proto::DecodeResult d = proto::decode(bytes, sink->tok);
     EXPECT_FALSE(std::holds_alternative<proto::DecodeError>(d));
     if (auto* t = std::get_if<proto::Tile>(&d); t && t->cycle == 1) out.tiles[t->scene_index].push_back(*t);

@@ -6,7 +6,6 @@
 #include <mpi.h>
 
 #include <map>
-#include <mutex>
 
 #include "proto/messages.hpp"
 #include "sim_side/config.hpp"
@@ -14,26 +13,9 @@
 #include "sim_side/preview.hpp"
 #include "sim_side/renderer.hpp"
 
+#include "tests/mpi/collecting_sink.hpp"
 namespace helio::test {
 namespace {
-
-struct CollectingSink : MessageSink {
-  std::mutex m;
-  std::vector<std::vector<std::uint8_t>> sent;
-  proto::SessionToken tok{};
-  CollectingSink() { tok.fill(3); }
-  bool ready(bool* reconnected) override {
-    if (reconnected) *reconnected = false;
-    return true;
-  }
-  int compositor_ranks() const override { return 1; }
-  const proto::SessionToken& token() const override { return tok; }
-  bool send(int, std::vector<std::uint8_t> msg) override {
-    std::lock_guard lock(m);
-    sent.push_back(std::move(msg));
-    return true;
-  }
-};
 
 struct ConstantSource : FieldSource {
   bool fill(const BlockView& out) {
@@ -61,7 +43,7 @@ void expect_preview_overlays_equal_the_renderers(const std::string& toml, double
   const auto boxes = split_even(global, parts);
   ASSERT_EQ(boxes.size(), static_cast<std::size_t>(size));
 
-  auto sink = std::make_shared<CollectingSink>();
+  auto sink = std::make_shared<CollectingSink>(1, 3);
   RendererOptions opt;
   opt.sink = sink;
   opt.output_folder = "/tmp";
@@ -82,7 +64,7 @@ void expect_preview_overlays_equal_the_renderers(const std::string& toml, double
 
   std::map<std::uint32_t, proto::DisplayList> sent;
   std::uint32_t canvas_w = 0, canvas_h = 0;
-  for (const auto& bytes : sink->sent) {
+  for (const auto& [dest, bytes] : sink->sent) {
     proto::DecodeResult d = proto::decode(bytes, sink->tok);
     ASSERT_FALSE(std::holds_alternative<proto::DecodeError>(d)) << std::get<proto::DecodeError>(d).message;
     if (const auto* o = std::get_if<proto::FrameOverlay>(&d)) {

@@ -4,11 +4,11 @@
 #include <gtest/gtest.h>
 #include <mpi.h>
 
+#include "tests/mpi/collecting_sink.hpp"
 #include "tests/mpi/mpi_support.hpp"
 
 #include <chrono>
 #include <cmath>
-#include <mutex>
 
 #include "compositor/png_writer.hpp"
 #include "proto/messages.hpp"
@@ -22,25 +22,6 @@
 namespace helio::test {
 namespace {
 
-
-struct CollectingSink : MessageSink {
-  std::mutex m;
-  std::vector<std::pair<int, std::vector<std::uint8_t>>> sent;
-  proto::SessionToken tok{};
-  int ranks = 2;
-  CollectingSink() { tok.fill(7); }
-  bool ready(bool* reconnected) override {
-    if (reconnected) *reconnected = false;
-    return true;
-  }
-  int compositor_ranks() const override { return ranks; }
-  const proto::SessionToken& token() const override { return tok; }
-  bool send(int k, std::vector<std::uint8_t> msg) override {
-    std::lock_guard lock(m);
-    sent.emplace_back(k, std::move(msg));
-    return true;
-  }
-};
 
 // An analytic field in cell-centred code coordinates, the same function the test renders.
 double analytic(double x, double y, double z) {
@@ -79,7 +60,7 @@ void run_case(const std::string& toml, const std::array<int, 3>& parts2, const s
   for (int a = 0; a < g.dim(); ++a) global.n[a] = g.resolution[a];
   const auto boxes = split_even(global, world_size() == 4 ? parts4 : parts2);
   ASSERT_EQ(boxes.size(), static_cast<std::size_t>(world_size()));
-  auto sink = std::make_shared<CollectingSink>();
+  auto sink = std::make_shared<CollectingSink>(2, 7);
   RendererOptions opt;
   opt.sink = sink;
   opt.output_folder = "/tmp";
@@ -141,7 +122,7 @@ void run_case(const std::string& toml, const std::array<int, 3>& parts2, const s
   const Rgb8Image split = composite(all, cfg.render.width, cfg.render.height, {0, 0, 0});
 
   // The same run on one block, in this process only.
-  auto one_sink = std::make_shared<CollectingSink>();
+  auto one_sink = std::make_shared<CollectingSink>(2, 7);
   RendererOptions one = opt;
   one.sink = one_sink;
   Renderer single(cfg, {global}, MPI_COMM_SELF, one);
@@ -225,7 +206,7 @@ field = "N"
   global.n = {32, 24, 1};
   const auto boxes = split_even(global, {world_size(), 1, 1});
   RendererOptions opt;
-  opt.sink = std::make_shared<CollectingSink>();
+  opt.sink = std::make_shared<CollectingSink>(2, 7);
   opt.queue_frames = 8;
   std::vector<std::string> warnings;
   opt.log = [&](Severity s, const std::string& m) {
