@@ -12,6 +12,7 @@
 #include <variant>
 #include <vector>
 
+#include "compositor/abuffer_merge.hpp"
 #include "compositor/contact_file.hpp"
 #include "compositor/daemon_log.hpp"
 #include "compositor/endpoints.hpp"
@@ -23,6 +24,8 @@
 #include "compositor/ordered_reduce.hpp"
 #include "compositor/output_paths.hpp"
 #include "compositor/tile_decode.hpp"
+#include "proto/abuffer_codec.hpp"
+#include "proto/routing.hpp"
 #include "proto/token.hpp"
 
 namespace helio {
@@ -250,11 +253,6 @@ void Daemon::on_session_begin(proto::SessionBegin&& msg, Clock::time_point now) 
     if (!(*it->second.begin == msg)) reject("session", which + ": that session id is already in use");
     return;  // an identical repeat is harmless
   }
-  if (msg.composite_mode != proto::CompositeMode::ordered) {
-    reject("session", which + ": " + proto::to_string(msg.composite_mode) +
-                          " (depth-merged, dome) sessions are not supported by this compositor yet");
-    return;
-  }
   const RendersFolder folder = renders_folder(opt_.output_root, msg.output_folder, msg.simulation_name);
   if (!folder.ok()) {
     reject("session", which + ": " + folder.error);
@@ -271,6 +269,7 @@ void Daemon::on_session_begin(proto::SessionBegin&& msg, Clock::time_point now) 
   shape.region_width = msg.region_width;
   shape.region_height = msg.region_height;
   shape.encoding = msg.wire_encoding;
+  shape.mode = msg.composite_mode;
   shape.scenes = static_cast<std::uint32_t>(msg.scenes.size());
   const double timeout = opt_.frame_timeout_s.value_or(msg.frame_timeout_s);
   shape.frame_timeout = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(timeout));
@@ -278,10 +277,11 @@ void Daemon::on_session_begin(proto::SessionBegin&& msg, Clock::time_point now) 
     char line[512];
     std::snprintf(line, sizeof line,
                   "session %llu begins: simulation \"%s\", %u simulation ranks, %zu scene(s), region %ux%u "
-                  "at (%u, %u) of canvas %ux%u, %s tiles, frame timeout %g s, frames to %s",
+                  "at (%u, %u) of canvas %ux%u, %s tiles (%s), frame timeout %g s, frames to %s",
                   static_cast<unsigned long long>(msg.session_id), msg.simulation_name.c_str(), msg.sim_ranks,
                   msg.scenes.size(), msg.region_width, msg.region_height, msg.region_x, msg.region_y,
-                  msg.canvas_width, msg.canvas_height, proto::to_string(msg.wire_encoding), timeout,
+                  msg.canvas_width, msg.canvas_height, proto::to_string(msg.wire_encoding),
+                  msg.composite_mode == proto::CompositeMode::abuffer ? "merged by depth" : "ordered", timeout,
                   folder.path.c_str());
     log_.line(line);
   }
@@ -294,6 +294,17 @@ void Daemon::on_session_begin(proto::SessionBegin&& msg, Clock::time_point now) 
 }
 
 void Daemon::on_tile(proto::Tile&& tile, std::size_t bytes, Clock::time_point now) {
+  if (proto::is_fragment_encoding(tile.encoding)) {
+    DecodedFragments f = decode_fragments(tile);
+    if (f.error) {
+      reject("tile", f.error.message);
+      return;
+    }
+    tile.pixels.clear();
+    tile.pixels.shrink_to_fit();
+    on_outcome(frames_->add_fragments(tile, std::move(f.tile), bytes, now));
+    return;
+  }
   DecodedTile d = to_float_tile(tile);
   if (d.error) {
     reject("tile", d.error.message);
@@ -371,9 +382,15 @@ void Daemon::on_group(const GroupMessage& m) {
 void Daemon::reduce(const FrameKey& key, const std::string& reason) {
   const Clock::time_point t0 = Clock::now();
   if (root() && !solo_) channel_->send_to_all_but_me(GroupKind::reduce, key);
+  const SessionShape* shape = frames_->session(key.session);
+  const bool by_depth = shape && shape->mode == proto::CompositeMode::abuffer;
+  const proto::RowRange strip = shape ? proto::strip_rows(shape->region_height, static_cast<std::uint32_t>(size_),
+                                                          static_cast<std::uint32_t>(rank_))
+                                      : proto::RowRange{};
   AssembledFrame a = frames_->take(key);
   TreePart part;
-  part.tile = ordered_reduce(std::move(a.tiles));
+  // A-buffer strips are disjoint, so the tree's "over" just joins them.
+  part.tile = by_depth ? merge_abuffer_rows(a.fragments, strip.y0, strip.y1) : ordered_reduce(std::move(a.tiles));
   part.sim_ranks = std::move(a.sim_ranks);
   part.bytes = a.bytes;
   std::uint64_t tree_bytes = 0;

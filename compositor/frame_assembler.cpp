@@ -27,7 +27,9 @@ std::vector<AddOutcome> FrameAssembler::begin_session(std::uint64_t id, const Se
   if (sessions_.count(id) || retired_.count(id)) return {};
   Session s;
   s.shape = shape;
-  s.run = proto::run_of(limits_.rank, shape.sim_ranks, limits_.compositors);
+  // A-buffer sessions route by image strip: every rank gets a tile from every position.
+  s.run = shape.mode == proto::CompositeMode::abuffer ? proto::PositionRun{0, shape.sim_ranks}
+                                                      : proto::run_of(limits_.rank, shape.sim_ranks, limits_.compositors);
   sessions_.emplace(id, s);
 
   std::vector<AddOutcome> out;
@@ -43,7 +45,7 @@ std::vector<AddOutcome> FrameAssembler::begin_session(std::uint64_t id, const Se
     if (h.note)
       note_remote(*h.note, h.note_from, h.note_complete, now);
     else
-      out.push_back(h.tile ? add_tile(*h.tile, std::move(h.pixels), h.bytes, now)
+      out.push_back(h.tile ? add_piece(*h.tile, std::move(h.pixels), h.bytes, now)
                            : add_overlay(std::move(*h.overlay), now));
   }
   held_ = std::move(keep);
@@ -98,6 +100,21 @@ AddOutcome FrameAssembler::refuse_unknown(FrameKey key, Verdict why, std::string
 
 AddOutcome FrameAssembler::add_tile(const proto::Tile& tile, FloatTile pixels,
                                     std::uint64_t wire_bytes, Clock::time_point now) {
+  FragmentTile piece;
+  piece.box = pixels.box;
+  piece.rgba = std::move(pixels.rgba);
+  return add_piece(tile, std::move(piece), wire_bytes, now);
+}
+
+AddOutcome FrameAssembler::add_fragments(const proto::Tile& tile, FragmentTile pixels,
+                                         std::uint64_t wire_bytes, Clock::time_point now) {
+  return add_piece(tile, std::move(pixels), wire_bytes, now);
+}
+
+AddOutcome FrameAssembler::add_piece(const proto::Tile& tile, FragmentTile pixels,
+                                     std::uint64_t wire_bytes, Clock::time_point now) {
+  pixels.order_position = tile.order_position;
+  pixels.sim_rank = tile.sim_rank;
   const FrameKey key{tile.session_id, tile.cycle, tile.scene_index};
   const std::string what = proto::describe(tile) + " of session " + std::to_string(tile.session_id);
   AddOutcome o;
@@ -148,6 +165,13 @@ AddOutcome FrameAssembler::add_tile(const proto::Tile& tile, FloatTile pixels,
                                        " belongs to compositor rank " +
                                        std::to_string(proto::compositor_rank_for(tile.order_position, n, limits_.compositors)) +
                                        ", not " + std::to_string(limits_.rank));
+  if (s.shape.mode == proto::CompositeMode::abuffer && !tile.box.empty()) {
+    const proto::RowRange rows = proto::strip_rows(s.shape.region_height, limits_.compositors, limits_.rank);
+    if (tile.box.y0 < rows.y0 || tile.box.y1() > rows.y1)
+      return fail(Verdict::not_mine, "rows " + std::to_string(tile.box.y0) + ".." + std::to_string(tile.box.y1()) +
+                                         " reach outside compositor rank " + std::to_string(limits_.rank) +
+                                         "'s strip " + std::to_string(rows.y0) + ".." + std::to_string(rows.y1));
+  }
 
   Frame& f = frame_for(key, s, now, o.frame_created);
   if (f.tiles.count(tile.order_position))
@@ -273,12 +297,24 @@ std::vector<FrameKey> FrameAssembler::overdue(Clock::time_point now) const {
 AssembledFrame FrameAssembler::take(const FrameKey& key) {
   AssembledFrame out;
   out.key = key;
-  if (auto s = sessions_.find(key.session); s != sessions_.end()) out.run_size = s->second.run.size();
+  bool fragments = false;
+  if (auto s = sessions_.find(key.session); s != sessions_.end()) {
+    out.run_size = s->second.run.size();
+    fragments = s->second.shape.mode == proto::CompositeMode::abuffer;
+  }
   if (auto it = frames_.find(key); it != frames_.end()) {
     Frame& f = it->second;
     out.known = true;
-    out.tiles.reserve(f.tiles.size());
-    for (auto& [pos, t] : f.tiles) out.tiles.push_back(std::move(t));  // std::map: position order
+    for (auto& [pos, t] : f.tiles) {  // std::map: position order
+      if (fragments) {
+        out.fragments.push_back(std::move(t));
+      } else {
+        FloatTile colour;
+        colour.box = t.box;
+        colour.rgba = std::move(t.rgba);
+        out.tiles.push_back(std::move(colour));
+      }
+    }
     out.sim_ranks = std::move(f.sim_ranks);
     out.bytes = f.bytes;
     out.sim_time = f.overlay ? f.overlay->sim_time : f.tile_time;

@@ -2,10 +2,12 @@
 // Collects the pieces of each frame on one compositor rank and says when a frame may be
 // reduced. Pure bookkeeping (no MPI, no sockets, time passed in), so it is unit-tested alone.
 //
-// Every rank holds, per frame, the tiles of its own run of the visibility order (see
-// routing.hpp). A rank's run is complete when it holds one tile for each position it owns;
-// every simulation rank sends exactly one tile per frame (a header-only one when it has
-// nothing to show). The root additionally holds the frame's overlay and what the other ranks
+// Ordered sessions: every rank holds, per frame, the tiles of its own run of the visibility
+// order (see routing.hpp). A-buffer (dome) sessions: every rank holds one tile from each
+// simulation rank, cropped to the rank's image strip, so its "run" is every position. A rank's
+// run is complete when it holds one tile for each position it owns; every simulation rank
+// sends exactly one tile per frame and destination (a header-only one when it has nothing to
+// show there). The root additionally holds the frame's overlay and what the other ranks
 // reported (seen / run complete): a frame is ready at the root when the overlay is there and
 // every rank's run is complete. A frame that is not ready by its deadline (first sign of it +
 // the session's frame timeout) is overdue; the daemon then reduces what arrived.
@@ -23,6 +25,7 @@
 #include <string>
 #include <vector>
 
+#include "compositor/abuffer_merge.hpp"
 #include "compositor/float_tile.hpp"
 #include "compositor/frame_key.hpp"
 #include "proto/routing.hpp"
@@ -44,6 +47,7 @@ struct SessionShape {
   std::uint32_t sim_ranks = 1;
   std::uint32_t region_width = 0, region_height = 0;
   proto::PixelEncoding encoding = proto::PixelEncoding::rgba8;
+  proto::CompositeMode mode = proto::CompositeMode::ordered;
   std::uint32_t scenes = 0;
   Clock::duration frame_timeout = std::chrono::seconds(30);
 };
@@ -69,11 +73,13 @@ struct AddOutcome {
 };
 
 // A frame as handed to the reduction: this rank's tiles in visibility order (absent
-// positions left out: they are transparent), and what arrived.
+// positions left out: they are transparent), or for an A-buffer session its fragment tiles,
+// and what arrived.
 struct AssembledFrame {
   FrameKey key;
   bool known = false;                  // false when nothing of it was here
-  std::vector<FloatTile> tiles;        // this rank's run, front first
+  std::vector<FloatTile> tiles;        // ordered session: this rank's run, front first
+  std::vector<FragmentTile> fragments;  // A-buffer session: this rank's strip of each sim rank
   std::vector<std::uint32_t> sim_ranks;  // simulation ranks whose tile arrived here, ascending
   std::uint32_t run_size = 0;          // positions this rank owns
   std::uint64_t bytes = 0;             // wire bytes of the tiles received
@@ -95,9 +101,12 @@ class FrameAssembler {
   bool has_session(std::uint64_t id) const;
   const SessionShape* session(std::uint64_t id) const;
 
-  // `tile` carries the header fields (its pixels are not used); `pixels` is its decoded form.
+  // `tile` carries the header fields (its pixels are not used); `pixels` is its decoded form:
+  // colour for rgba8 / rgba16f tiles, fragments for abuffer / abuffer16f ones.
   AddOutcome add_tile(const proto::Tile& tile, FloatTile pixels, std::uint64_t wire_bytes,
                       Clock::time_point now);
+  AddOutcome add_fragments(const proto::Tile& tile, FragmentTile pixels, std::uint64_t wire_bytes,
+                           Clock::time_point now);
   AddOutcome add_overlay(proto::FrameOverlay overlay, Clock::time_point now);
   // Root: what rank `from` reported about a frame (its run complete or merely started).
   // Creates the frame if needed so its deadline starts with the first sign anywhere. Reports
@@ -137,7 +146,7 @@ class FrameAssembler {
   struct Frame {
     Clock::time_point first_seen{}, deadline{};
     std::uint64_t order = 0;  // creation order, for "oldest first"
-    std::map<std::uint32_t, FloatTile> tiles;  // by order position
+    std::map<std::uint32_t, FragmentTile> tiles;  // by order position; depth empty if ordered
     std::vector<std::uint32_t> sim_ranks;
     std::uint64_t bytes = 0;
     double tile_time = 0.0;
@@ -147,7 +156,7 @@ class FrameAssembler {
   struct Held {
     Clock::time_point since{};
     std::optional<proto::Tile> tile;  // header only
-    FloatTile pixels;
+    FragmentTile pixels;
     std::uint64_t bytes = 0;
     std::optional<proto::FrameOverlay> overlay;
     std::optional<FrameKey> note;  // a remote report: frame, rank, run complete
@@ -155,6 +164,8 @@ class FrameAssembler {
     bool note_complete = false;
   };
 
+  AddOutcome add_piece(const proto::Tile& tile, FragmentTile pixels, std::uint64_t wire_bytes,
+                       Clock::time_point now);
   Frame& frame_for(const FrameKey& key, const Session& s, Clock::time_point now, bool& created);
   bool finished(const FrameKey& key) const;
   bool local_complete(const Frame& f, const Session& s) const;

@@ -242,5 +242,49 @@ TEST(FrameAssembler, RetiredSessionsRefuseLatePieces) {
   EXPECT_FALSE(a.has_session(1)) << "an ended session id is not reused";
 }
 
+// A-buffer (dome) session, 3 simulation ranks on 2 compositor ranks over 6 rows: each
+// compositor rank takes one strip tile from every simulation rank (rank 1 owns rows 3..6),
+// so its run is complete with all three; a tile reaching into rank 0's rows is refused, and
+// the frame comes out as fragments in position order.
+TEST(FrameAssembler, AbufferSessionsTakeEveryRanksStripTile) {
+  FrameAssembler a(limits(1, 2));
+  SessionShape s = shape(3);
+  s.mode = proto::CompositeMode::abuffer;
+  s.encoding = proto::PixelEncoding::abuffer;
+  a.begin_session(4, s, t0);
+  auto tile = [](std::uint32_t rank, std::uint32_t y0, std::uint32_t h) {
+    proto::Tile t = header(4, 2, 0, rank, 2 - rank);
+    t.encoding = proto::PixelEncoding::abuffer;
+    t.box = {0, y0, 8, h};
+    return t;
+  };
+  auto frags = [](proto::PixelBox box, float depth) {
+    FragmentTile f;
+    f.box = box;
+    f.rgba.assign(4 * box.area(), 0.25f);
+    f.depth.assign(box.area(), depth);
+    return f;
+  };
+  EXPECT_EQ(a.add_fragments(tile(0, 3, 3), frags({0, 3, 8, 3}, 1.0f), 10, t0).verdict, Verdict::accepted);
+  const AddOutcome wrong = a.add_fragments(tile(1, 2, 2), frags({0, 2, 8, 2}, 2.0f), 10, t0);
+  EXPECT_EQ(wrong.verdict, Verdict::not_mine);
+  EXPECT_NE(wrong.message.find("strip 3..6"), std::string::npos) << wrong.message;
+  EXPECT_EQ(a.add_fragments(tile(1, 4, 1), frags({0, 4, 8, 1}, 2.0f), 10, t0).verdict, Verdict::accepted);
+  EXPECT_FALSE(a.run_complete({4, 2, 0}));
+  const AddOutcome last = a.add_fragments(tile(2, 0, 0), FragmentTile{}, 10, t0);  // misses the strip
+  EXPECT_EQ(last.verdict, Verdict::accepted);
+  EXPECT_TRUE(last.run_completed);
+
+  AssembledFrame f = a.take({4, 2, 0});
+  EXPECT_TRUE(f.tiles.empty());
+  ASSERT_EQ(f.fragments.size(), 3u);
+  EXPECT_EQ(f.run_size, 3u);
+  EXPECT_EQ(f.fragments[0].sim_rank, 2u);  // position 0
+  EXPECT_EQ(f.fragments[1].box.y0, 4u);
+  EXPECT_EQ(f.fragments[2].order_position, 2u);
+  EXPECT_FLOAT_EQ(f.fragments[2].depth[0], 1.0f);
+  EXPECT_EQ(f.sim_ranks, (std::vector<std::uint32_t>{0, 1, 2}));
+}
+
 }  // namespace
 }  // namespace helio

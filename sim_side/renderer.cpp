@@ -162,12 +162,6 @@ struct Renderer::Impl {
     }
     geometry = mb.geometry;
     const int dim = geometry.dim;
-    if (mode == RenderMode::volume && r.camera.mode == CameraMode::dome) {
-      log_collective(Severity::warning,
-                     "render.camera.mode = \"dome\": the compositor daemon cannot merge dome fragments yet "
-                     "(its A-buffer path is not wired in); rendering is off");
-      return;
-    }
     halo = std::make_unique<HaloExchange>(std::move(boxes), global_cells(), dim, comm.comm);
     plan_scenes();
     if (scenes.empty()) {

@@ -9,9 +9,11 @@
 
 #include <filesystem>
 
+#include "compositor/abuffer_merge.hpp"
 #include "compositor/ordered_reduce.hpp"
 #include "compositor/png_writer.hpp"
 #include "compositor/tile_decode.hpp"
+#include "proto/abuffer_codec.hpp"
 #include "sim_side/halo_exchange.hpp"
 
 namespace helio::test {
@@ -61,6 +63,15 @@ std::vector<ScalarBlock> make_blocks(const GlobalField& field, const std::vector
 
 Rgb8Image composite(const std::vector<proto::Tile>& tiles, std::uint32_t width, std::uint32_t height,
                     const std::array<float, 3>& background) {
+  if (!tiles.empty() && proto::is_fragment_encoding(tiles.front().encoding)) {
+    std::vector<FragmentTile> frags;
+    for (const proto::Tile& t : tiles) {
+      DecodedFragments d = decode_fragments(t);
+      if (d.error) ADD_FAILURE() << d.error.message;
+      frags.push_back(std::move(d.tile));
+    }
+    return to_rgb8(apply_background(merge_abuffer(frags), width, height, background));
+  }
   std::vector<const proto::Tile*> sorted;
   for (const proto::Tile& t : tiles) sorted.push_back(&t);
   std::stable_sort(sorted.begin(), sorted.end(),

@@ -41,7 +41,8 @@ void poison_ghosts(ScalarBlock& block, float value);
 // One ScalarBlock per box holding the field, ghosts filled by HaloExchange (no MPI).
 std::vector<ScalarBlock> make_blocks(const GlobalField& field, const std::vector<CellBox>& boxes);
 
-// Composites tiles as the daemon does; a tile that fails to decode fails the test (ADD_FAILURE).
+// Composites tiles as the daemon does (in order, or merged by depth for fragment tiles); a tile
+// that fails to decode fails the test (ADD_FAILURE).
 Rgb8Image composite(const std::vector<proto::Tile>& tiles, std::uint32_t width, std::uint32_t height,
                     const std::array<float, 3>& background);
 

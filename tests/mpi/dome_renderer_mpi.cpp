@@ -6,7 +6,6 @@
 #include <mpi.h>
 
 #include <cmath>
-#include <mutex>
 
 #include "compositor/abuffer_merge.hpp"
 #include "compositor/finalize.hpp"
@@ -17,6 +16,8 @@
 #include "sim_side/decomposition.hpp"
 #include "sim_side/frame_overlay.hpp"
 #include "sim_side/renderer.hpp"
+#include "tests/mpi/collecting_sink.hpp"
+#include "tests/mpi/mpi_support.hpp"
 #include "tests/mpi/tile_gather.hpp"
 #include "tests/render_harness.hpp"
 
@@ -25,34 +26,6 @@ namespace {
 
 constexpr int kCompositors = 3;
 
-int world_rank() {
-  int r = 0;
-  MPI_Comm_rank(MPI_COMM_WORLD, &r);
-  return r;
-}
-int world_size() {
-  int s = 1;
-  MPI_Comm_size(MPI_COMM_WORLD, &s);
-  return s;
-}
-
-struct CollectingSink : MessageSink {
-  std::mutex m;
-  std::vector<std::pair<int, std::vector<std::uint8_t>>> sent;
-  proto::SessionToken tok{};
-  CollectingSink() { tok.fill(3); }
-  bool ready(bool* reconnected) override {
-    if (reconnected) *reconnected = false;
-    return true;
-  }
-  int compositor_ranks() const override { return kCompositors; }
-  const proto::SessionToken& token() const override { return tok; }
-  bool send(int k, std::vector<std::uint8_t> msg) override {
-    std::lock_guard lock(m);
-    sent.emplace_back(k, std::move(msg));
-    return true;
-  }
-};
 
 struct ShellSource : FieldSource {
   std::array<std::int64_t, 3> n{};
@@ -149,7 +122,7 @@ TEST(DomeRendererMpi, StripsMergedByDepthEqualTheOneBlockDome) {
   const CellBox global{{0, 0, 0}, {24, 20, 22}};
   const auto boxes = split_even(global, world_size() == 4 ? std::array<int, 3>{2, 1, 2} : std::array<int, 3>{1, 2, 1});
   ASSERT_EQ(boxes.size(), static_cast<std::size_t>(world_size()));
-  auto sink = std::make_shared<CollectingSink>();
+  auto sink = std::make_shared<CollectingSink>(kCompositors, 3);
   RendererOptions opt;
   opt.sink = sink;
   opt.output_folder = "/tmp";
@@ -180,7 +153,7 @@ TEST(DomeRendererMpi, StripsMergedByDepthEqualTheOneBlockDome) {
     for (proto::Tile& t : strip) t.encoding = proto::PixelEncoding::abuffer16f;  // gather keeps pixels, not all fields
   const Rgb8Image split = merge_strips(all, 96);
 
-  auto one_sink = std::make_shared<CollectingSink>();
+  auto one_sink = std::make_shared<CollectingSink>(kCompositors, 3);
   RendererOptions one = opt;
   one.sink = one_sink;
   {

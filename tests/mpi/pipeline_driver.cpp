@@ -1,5 +1,5 @@
-// End-to-end driver: real simulation ranks (this program under mpiexec) render a 2D and a 3D
-// run through the Renderer into a compositor, either an external helio-compositor group
+// End-to-end driver: real simulation ranks (this program under mpiexec) render a 2D run, a 3D
+// run and a 3D dome (fragments merged by depth) through the Renderer into a compositor, either an external helio-compositor group
 // (found through HELIO_COMPOSITOR) or the embedded one; rank 0 then waits for the PNGs and
 // checks each against the in-process composite of a one-block render of the same frame.
 // Run by tests/pipeline_e2e.sh, which starts and stops the external group and the tap.
@@ -130,8 +130,15 @@ int main(int argc, char** argv) {
                           "width = 80\nheight = 80\nwire = \"rgba16f\"\n[render.volume]\nsamples = 100\n"
                           "early_term_alpha = 1.0\n[render.compositor]\nmode = \"" + mode + "\"\nframe_timeout = 20.0\n"
                           "[[render.scene]]\nfield = \"N\"\nmin = 0.2\nalpha = [[0.0, 0.0], [1.0, 0.5]]\n");
+  // The eye inside the box: every rank's fragments cover the whole frame and merge by depth.
+  const Config dome = load("[simulation]\nname = \"dome_" + mode + "\"\n[grid]\nresolution = [20, 20, 20]\n"
+                           "extent = [[0.0, 2.0], [0.0, 2.0], [0.0, 2.0]]\n[render]\nenable = true\ninterval = 1\n"
+                           "resolution = 64\nwire = \"rgba16f\"\ncolorbar = false\n[render.camera]\nmode = \"dome\"\ndome_fov = 220.0\n"
+                           "[render.volume]\nsamples = 60\nearly_term_alpha = 1.0\n[render.compositor]\nmode = \"" +
+                           mode + "\"\nframe_timeout = 20.0\n[[render.scene]]\nfield = \"N\"\nmin = 0.2\n"
+                           "alpha = [[0.0, 0.0], [1.0, 0.6]]\n");
   constexpr int kCycles = 3;
-  for (const Config* cfg : {&flat, &vol}) {
+  for (const Config* cfg : {&flat, &vol, &dome}) {
     CellBox global;
     for (int a = 0; a < cfg->simulation.grid.dim(); ++a) global.n[a] = cfg->simulation.grid.resolution[a];
     const std::array<int, 3> parts = cfg->simulation.grid.dim() == 3 ? std::array<int, 3>{2, 1, size / 2}
@@ -148,7 +155,7 @@ int main(int argc, char** argv) {
     if (st.frames_dropped) std::printf("pipeline: rank %d dropped %llu frame(s)\n", rank, (unsigned long long)st.frames_dropped);
   }
   int bad = 0;
-  if (rank == 0) bad = check(flat, out, kCycles) + check(vol, out, kCycles);
+  if (rank == 0) bad = check(flat, out, kCycles) + check(vol, out, kCycles) + check(dome, out, kCycles);
   MPI_Bcast(&bad, 1, MPI_INT, 0, MPI_COMM_WORLD);
   if (rank == 0) std::printf("pipeline (%s, %d simulation ranks): %s\n", mode.c_str(), size, bad ? "FAILED" : "ok");
   MPI_Finalize();
