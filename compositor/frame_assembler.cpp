@@ -3,6 +3,14 @@
 #include <algorithm>
 
 namespace helio {
+namespace {
+
+// Most late pieces come from ranks that are slow, not dead: say what to change.
+constexpr const char* kLate =
+    "the frame was already written without it (if its rank is slow rather than gone, raise "
+    "render.compositor.frame_timeout or helio-compositor --frame-timeout)";
+
+}  // namespace
 
 const char* to_string(Verdict v) {
   switch (v) {
@@ -141,7 +149,7 @@ AddOutcome FrameAssembler::add_piece(const proto::Tile& tile, FragmentTile pixel
     return o;
   }
   const Session& s = sit->second;
-  if (finished(key)) return fail(Verdict::late, "the frame was already written");
+  if (finished(key)) return fail(Verdict::late, kLate);
   if (s.ended && !frames_.count(key) && now >= s.accept_until)
     return fail(Verdict::ended, "the session has ended");
   const std::uint32_t n = s.shape.sim_ranks;
@@ -212,7 +220,7 @@ AddOutcome FrameAssembler::add_overlay(proto::FrameOverlay overlay, Clock::time_
     return o;
   }
   const Session& s = sit->second;
-  if (finished(key)) return fail(Verdict::late, "the frame was already written");
+  if (finished(key)) return fail(Verdict::late, kLate);
   if (s.ended && !frames_.count(key) && now >= s.accept_until)
     return fail(Verdict::ended, "the session has ended");
   if (overlay.scene_index >= s.shape.scenes)

@@ -73,6 +73,7 @@ struct Job {
   std::shared_ptr<const FieldLineInputs> lines;  // shared by the frame's scenes; null: none
   std::optional<SceneConfig> colorbar;           // what the colorbar shows, when not the scene
   bool no_colorbar = false;
+  double capture_ms = 0;  // this scene's share of the time step: fields gathered, halos swapped
 };
 
 Box world_box(const MetricGeometry& g, const CellBox& c, int dim) {
@@ -301,6 +302,7 @@ struct Renderer::Impl {
     if (!active || finished) return;
     const auto t0 = Clock::now();
     std::shared_ptr<const FieldLineInputs> lines = prepare_lines(source);
+    auto scene_t0 = t0;  // the lines' preparation counts towards the first scene
     for (std::uint32_t s = 0; s < scenes.size(); ++s) {
       if (scene_failed[s]) continue;
       Job job;
@@ -320,7 +322,9 @@ struct Renderer::Impl {
         log_collective(Severity::warning, "scene \"" + scenes[s].config.field + "\" skipped: " + err);
         continue;
       }
+      job.capture_ms = std::chrono::duration<double, std::milli>(Clock::now() - scene_t0).count();
       queue.push(std::move(job));  // a full queue drops its oldest; stats() adds queue.dropped()
+      scene_t0 = Clock::now();
     }
     std::lock_guard lock(stats_mutex);
     stats.blocked_ms.push_back(ms_since(t0));
@@ -483,7 +487,7 @@ struct Renderer::Impl {
     std::lock_guard lock(stats_mutex);
     ++stats.frames_rendered;
     stats.non_finite += non_finite;
-    stats.render_ms.push_back(ms_since(t0));
+    stats.render_ms.push_back(job.capture_ms + ms_since(t0));
     last_cycle = job.cycle;
   }
 

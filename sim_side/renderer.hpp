@@ -47,7 +47,7 @@ struct RendererStats {
   std::uint64_t frames_dropped = 0;   // dropped from the full queue or not deliverable
   std::uint64_t messages_dropped = 0; // tile / overlay messages the sink refused
   std::uint64_t non_finite = 0;       // NaN / Inf samples or cells met (drawn transparent)
-  std::vector<double> render_ms;      // background time per scene frame
+  std::vector<double> render_ms;      // per scene frame: its capture in render() + the background work
   std::vector<double> blocked_ms;     // time each render() call held the caller
 };
 
