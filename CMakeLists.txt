@@ -15,6 +15,13 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 
+# Rebuilds of several work trees share object files when ccache is there (optional).
+find_program(HELIO_CCACHE ccache)
+if(HELIO_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  set(CMAKE_C_COMPILER_LAUNCHER ${HELIO_CCACHE})
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${HELIO_CCACHE})
+endif()
+
 option(HELIO_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(HELIO_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
 
