@@ -1,0 +1,42 @@
+# Functions shared by bench/run.sh and the suites (bench/suite_*.sh source it).
+
+# Packages only the benchmarks need (the peers, virtual X for VTK). Add to this list rather
+# than installing from a suite.
+HELIO_BENCH_PACKAGES=(python3-numpy python3-matplotlib)
+
+bench_install_extras() {
+  local missing=() p
+  for p in "${HELIO_BENCH_PACKAGES[@]}"; do
+    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+  done
+  [ ${#missing[@]} -eq 0 ] && return 0
+  echo "bench: installing missing Debian packages: ${missing[*]}"
+  local sudo=""
+  [ "$(id -u)" -ne 0 ] && sudo="sudo"
+  $sudo apt-get update -qq || return 1
+  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+}
+
+# Debian's own interpreter: the python3 first on PATH may be a build that cannot see
+# Debian's numpy and matplotlib.
+bench_find_python() {
+  local py
+  for py in /usr/bin/python3 "$(command -v python3 || true)"; do
+    [ -x "$py" ] && "$py" -c "import numpy, matplotlib" 2>/dev/null && { echo "$py"; return 0; }
+  done
+  echo "bench: no Python 3 with numpy and matplotlib found (install python3-numpy python3-matplotlib)" >&2
+  return 1
+}
+
+# bench_summary SUITE FIGURE VALUE UNIT [NOTE]: one headline figure for the summary table.
+bench_summary() {
+  local note="${5:-}"
+  printf '%s,%s,%s,%s,"%s"\n' "$1" "$2" "$3" "$4" "${note//\"/\'}" >> "$HELIO_RESULTS/summary.csv"
+}
+
+# Drops a suite's old summary rows before it runs again.
+bench_summary_clear() {
+  local f="$HELIO_RESULTS/summary.csv"
+  [ -f "$f" ] || return 0
+  awk -F, -v s="$1" 'NR == 1 || $1 != s' "$f" > "$f.tmp" && mv "$f.tmp" "$f"
+}
