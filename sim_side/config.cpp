@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
@@ -176,6 +177,12 @@ class Reader {
       out = v.as_floating();
     else
       return type_error(v, path, "float");
+    // TOML spells nan and inf; no key means either, and downstream they poison ranges and the
+    // wire (which refuses non-finite values), so they stop here with the key named.
+    if (!std::isfinite(out)) {
+      error(path, line_of(v), "must be a finite number, got " + std::string(std::isnan(out) ? "nan" : out > 0 ? "inf" : "-inf"));
+      return false;
+    }
     return in_range(out, k, path, v);
   }
 
@@ -231,7 +238,7 @@ class Reader {
     std::int64_t x = 0;
     if (!integer(v, k, path, x)) return false;
     if (x < -2147483647 || x > 2147483647) {
-      error(path, line_of(v), std::to_string(x) + " is too large");
+      error(path, line_of(v), std::to_string(x) + " does not fit a 32-bit integer (at most 2147483647 in size)");
       return false;
     }
     out = static_cast<int>(x);

@@ -2,6 +2,7 @@
 
 #include <numbers>
 
+#include "proto/messages.hpp"
 #include "sim_side/cadence.hpp"
 #include "sim_side/config_schema.hpp"
 
@@ -100,6 +101,20 @@ void resolve_render(Config& config, const KeyLines& lines, std::vector<Diagnosti
 
   if (r.resolution > 0) r.width = r.height = r.resolution;
   r.compositor.mode_set = lines.given("render.compositor.mode");
+
+  // The wire carries at most kMaxScenes per session; more could never be sent.
+  if (r.scenes.size() > proto::kMaxScenes)
+    sink.error("render.scene[" + std::to_string(proto::kMaxScenes) + "]", r.scenes[proto::kMaxScenes].line,
+               "one scene too many: a run renders at most " + std::to_string(proto::kMaxScenes) + " scenes (" +
+                   std::to_string(r.scenes.size()) + " given)");
+  if (r.enable && r.scenes.empty())
+    sink.warning("render.enable", lines.at("render.enable"),
+                 "is true but the file has no [[render.scene]]: nothing will be rendered");
+  // Either cadence, not both: the step interval wins, so the time interval would be ignored.
+  if (r.interval > 0 && r.interval_time > 0)
+    sink.warning("render.interval_time", lines.at("render.interval_time"),
+                 "ignored: render.interval = " + std::to_string(r.interval) +
+                     " sets the cadence (give one of render.interval and render.interval_time)");
 
   std::vector<SceneConfig> kept;
   for (std::size_t i = 0; i < r.scenes.size(); ++i) {

@@ -7,6 +7,9 @@
 #include <type_traits>
 #include <utility>
 
+#include "proto/messages.hpp"
+#include "proto/tile.hpp"
+
 namespace helio::schema {
 namespace {
 
@@ -77,6 +80,37 @@ std::string check_device(std::string& value) {
          "(e.g. \"0:1\")";
 }
 
+// The wire format's limits, so that a configuration that loads can always be sent. A frame
+// side gets half the canvas limit: the colorbar and axis margins go around it.
+constexpr double kMaxFrameSide = proto::kMaxCanvasSide / 2;
+
+// Text the compositor receives: bounded and without NUL (TOML can spell one as \u0000).
+std::string check_wire_text(const std::string& value) {
+  if (value.size() > proto::kMaxStringBytes)
+    return "is " + std::to_string(value.size()) + " bytes long; at most " + std::to_string(proto::kMaxStringBytes);
+  if (value.find('\0') != std::string::npos) return "contains a NUL character";
+  return {};
+}
+
+std::string check_text(std::string& value) { return check_wire_text(value); }
+
+// The run name is a folder of the compositor's output: one plain name.
+std::string check_folder_name(std::string& value) {
+  if (std::string e = check_wire_text(value); !e.empty()) return e;
+  if (value.empty()) return "is empty; frames go to <name>/renders/, so it must name a folder";
+  if (value == "." || value == ".." || value.find_first_of("/\\") != std::string::npos)
+    return "\"" + value + "\" cannot be a folder name (frames go to <name>/renders/): no '/', '\\', '.' or '..'";
+  return {};
+}
+
+// The prefix starts a file name in the renders folder.
+std::string check_file_prefix(std::string& value) {
+  if (std::string e = check_wire_text(value); !e.empty()) return e;
+  if (value.find_first_of("/\\") != std::string::npos)
+    return "\"" + value + "\" contains a path separator; the prefix starts a file name in the renders folder";
+  return {};
+}
+
 bool compositor_mode_unset(const Target& t) { return !t.config->render.compositor.mode_set; }
 
 std::vector<Key> make_keys() {
@@ -84,7 +118,7 @@ std::vector<Key> make_keys() {
   return {
       // [simulation]
       {.table = "simulation", .name = "name", .ref = HELIO_CFG(simulation.name),
-       .meaning = "run name; frames go to <name>/renders/"},
+       .meaning = "run name; frames go to <name>/renders/", .check = check_folder_name},
       {.table = "simulation", .name = "engine", .ref = HELIO_CFG(simulation.engine),
        .meaning = "special- or general-relativistic PIC; decides which moments exist (Vt only in "
                   "grpic) and what the E slot holds (D in grpic)",
@@ -126,12 +160,12 @@ std::vector<Key> make_keys() {
                   "(neither set: [output] cadence)"},
       {.table = "render", .name = "width", .ref = HELIO_CFG(render.width),
        .meaning = "frame width in pixels (the data region; an outside colorbar adds a margin)",
-       .range = gt(0)},
+       .range = closed(1, kMaxFrameSide)},
       {.table = "render", .name = "height", .ref = HELIO_CFG(render.height),
-       .meaning = "frame height in pixels", .range = gt(0)},
+       .meaning = "frame height in pixels", .range = closed(1, kMaxFrameSide)},
       {.table = "render", .name = "resolution", .ref = HELIO_CFG(render.resolution),
        .meaning = "when > 0, a square frame of this size replacing width and height",
-       .range = ge(0)},
+       .range = closed(0, kMaxFrameSide)},
       {.table = "render", .name = "background", .ref = HELIO_CFG(render.background),
        .meaning = "opaque RGB behind the data, each channel in 0..1", .range = closed(0, 1),
        .sizes = {3}},
@@ -140,7 +174,8 @@ std::vector<Key> make_keys() {
       {.table = "render", .name = "colorbar_outside", .ref = HELIO_CFG(render.colorbar_outside),
        .meaning = "place the colorbar in an extra right margin rather than over the data"},
       {.table = "render", .name = "n_lut", .ref = HELIO_CFG(render.n_lut),
-       .meaning = "entries of the color and opacity lookup tables", .range = gt(1)},
+       .meaning = "entries of the color and opacity lookup tables",
+       .range = closed(2, proto::kMaxLutEntries)},
       {.table = "render", .name = "mirror", .ref = HELIO_CFG(render.mirror),
        .meaning = "meridional slices: reflect the half plane into a full disk"},
       {.table = "render", .name = "axes", .ref = HELIO_CFG(render.axes),
@@ -285,7 +320,7 @@ std::vector<Key> make_keys() {
       {.table = "render.compositor", .name = "frame_timeout",
        .ref = HELIO_CFG(render.compositor.frame_timeout),
        .meaning = "seconds the compositor waits for a frame's tiles before dropping it",
-       .range = gt(0)},
+       .range = open_closed(0, proto::kMaxFrameTimeout)},
       {.table = "render.compositor", .name = "server_key",
        .ref = HELIO_CFG(render.compositor.server_key),
        .meaning = "CURVE public key of the compositor; empty = no encryption"},
@@ -298,9 +333,10 @@ std::vector<Key> make_keys() {
        .meaning = "quantity to render (field grammar: N, Txy_1, Bmag, fieldlines, ...)",
        .default_text = "(required)", .required = true},
       {.table = "render.scene", .name = "prefix", .ref = HELIO_SCENE(prefix),
-       .meaning = "PNG names are <prefix><8-digit step>.png", .default_text = "\"<field>_\""},
+       .meaning = "PNG names are <prefix><8-digit step>.png", .check = check_file_prefix,
+       .default_text = "\"<field>_\""},
       {.table = "render.scene", .name = "label", .ref = HELIO_SCENE(label),
-       .meaning = "colorbar title", .default_text = "\"<field>\""},
+       .meaning = "colorbar title", .check = check_text, .default_text = "\"<field>\""},
       {.table = "render.scene", .name = "min", .ref = HELIO_SCENE(min),
        .meaning = "value mapped to the low end of the colormap"},
       {.table = "render.scene", .name = "max", .ref = HELIO_SCENE(max),

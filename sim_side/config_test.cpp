@@ -271,6 +271,8 @@ mode = "external"
 frame_timeout = 2.5
 server_key = "S"
 client_key = "C"
+[[render.scene]]
+field = "N"
 )");
   expect_clean(res);
   const RenderConfig& r = res.config.render;
@@ -400,13 +402,13 @@ frame_timeout = 0
 [grid.metric]
 ks_a = 1.0
 )");
-  expect_error(res, "render.width", 2, {"0", "> 0"});
-  expect_error(res, "render.n_lut", 3, {"> 1"});
+  expect_error(res, "render.width", 2, {"0", "[1, 32768]"});
+  expect_error(res, "render.n_lut", 3, {"[2, 65536]"});
   expect_error(res, "render.axis_ticks", 4, {">= 2"});
   expect_error(res, "render.interval", 5, {"-5", ">= 0"});
   expect_error(res, "render.spine_width", 6, {"> 0"});
   expect_error(res, "render.background[1]", 7, {"1.5", "[0, 1]"});
-  expect_error(res, "render.resolution", 8, {">= 0"});
+  expect_error(res, "render.resolution", 8, {"[0, 32768]"});
   expect_error(res, "render.volume.samples", 10, {"> 0"});
   expect_error(res, "render.volume.step_size", 11, {"-0.1", ">= 0"});
   expect_error(res, "render.volume.early_term_alpha", 12, {"1.5", "[0, 1]"});
@@ -419,7 +421,7 @@ ks_a = 1.0
   expect_error(res, "render.fieldlines.max_steps", 21, {"> 0"});
   expect_error(res, "render.fieldlines.color[2]", 22, {"[0, 1]"});
   expect_error(res, "render.dome.fov", 24, {"190", "(0, 180]"});
-  expect_error(res, "render.compositor.frame_timeout", 26, {"> 0"});
+  expect_error(res, "render.compositor.frame_timeout", 26, {"(0, 86400]"});
   expect_error(res, "grid.metric.ks_a", 28, {"[0, 1)"});
 }
 
@@ -785,12 +787,12 @@ TEST(ConfigRules, CompositorModeIsOnlySetWhenWritten) {
 }
 
 TEST(ConfigRules, EnabledWithoutCadenceWarnsOnce) {
-  const LoadResult res = load("[render]\nenable = true\n");
+  const LoadResult res = load("[render]\nenable = true\n[[render.scene]]\nfield = \"N\"\n");
   EXPECT_TRUE(res.ok());
   ASSERT_EQ(res.diagnostics.size(), 1u) << dump(res);
   EXPECT_EQ(res.diagnostics[0].severity, Severity::warning);
   EXPECT_EQ(res.diagnostics[0].line, 2);
-  expect_clean(load("[render]\nenable = true\n[output]\ninterval = 5\n"));
+  expect_clean(load("[render]\nenable = true\n[output]\ninterval = 5\n[[render.scene]]\nfield = \"N\"\n"));
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -916,7 +918,7 @@ Config without_lines(Config c) {
 TEST(ConfigToml, RoundTripGivesAnEqualConfig) {
   const LoadResult res = load(R"(
 [simulation]
-name = "jet \"A\"\twith\\escapes"
+name = "jet \"A\"\twith escapes"
 engine = "grpic"
 [grid]
 resolution = [96, 48]
@@ -967,7 +969,7 @@ alpha = [[0, 0], [0.3, 0.1], [1, 0.7]]
 colorbar_ticks = [0.01, 1, 100]
 [[render.scene]]
 field = "fieldlines"
-label = "|B|"
+label = "|B| \\ \"lines\""
 [[render.scene]]
 field = "Vt_2"
 fieldlines = true
@@ -978,7 +980,8 @@ fieldlines = true
   expect_clean(back);
   EXPECT_TRUE(without_lines(back.config) == without_lines(res.config)) << text;
   EXPECT_EQ(to_toml(back.config), text);
-  EXPECT_EQ(back.config.simulation.name, "jet \"A\"\twith\\escapes");
+  EXPECT_EQ(back.config.simulation.name, "jet \"A\"\twith escapes");
+  EXPECT_EQ(back.config.render.scenes.at(1).label, "|B| \\ \"lines\"");
   EXPECT_EQ(back.config.render.background[2], 0.30000000000000004);
 }
 
