@@ -200,6 +200,10 @@ NpyParse parse_npy_header(std::string_view b, std::uint64_t file_size, const std
     return fail("dtype '" + descr->s + "' is not float32 or float64 (expected '<f4' or '<f8')");
   if (order->b) return fail("fortran_order is True; only C-order arrays are read (save np.ascontiguousarray(a))");
   h.shape = shape->ints;
+  // A grid has 1 to 3 axes, and read_block indexes at most 3.
+  if (h.shape.size() > 3)
+    return fail("shape " + shape_text(h.shape, true) + " has " + std::to_string(h.shape.size()) +
+                " axes; at most 3 are read (one per grid axis)");
   std::uint64_t elements = 1;
   for (std::int64_t d : h.shape) {
     if (d != 0 && elements > std::numeric_limits<std::uint64_t>::max() / 8 / static_cast<std::uint64_t>(d))
@@ -256,6 +260,10 @@ NpyFile::NpyFile(const std::string& path) : path_(path), file_(std::fopen(path.c
 bool NpyFile::read_block(const CellBox& box, std::vector<float>& out) {
   if (!error_.empty()) return false;
   const int rank = static_cast<int>(header_.shape.size());
+  if (rank > 3) {  // the header check refuses these; the strides below hold three axes
+    error_ = path_ + ": more than 3 axes";
+    return false;
+  }
   for (int a = 0; a < 3; ++a) {
     const std::int64_t len = a < rank ? header_.shape[static_cast<std::size_t>(a)] : 1;
     if (box.lo[a] < 0 || box.n[a] < 1 || box.lo[a] + box.n[a] > len) {

@@ -156,6 +156,14 @@ TEST_F(NpyReader, RejectsTruncatedHeaderAndData) {
   EXPECT_NE(error_of(s, c_order(s.shape)).find("truncated header"), std::string::npos);
 }
 
+// A grid has at most three axes; a fourth would also overrun the reader's strides.
+TEST_F(NpyReader, RejectsMoreThanThreeAxes) {
+  NpySpec s;
+  s.shape = {2, 1, 2, 2};
+  const std::string e = error_of(s, std::vector<double>(8, 1.0));
+  EXPECT_NE(e.find("shape (2, 1, 2, 2) has 4 axes; at most 3 are read"), std::string::npos) << e;
+}
+
 TEST_F(NpyReader, ShapeMustMatchTheGrid) {
   NpySpec s;
   s.shape = {5, 7};
