@@ -54,6 +54,7 @@ endif()
 include(GNUInstallDirs)
 include(cmake/HelioEmbed.cmake)
 include(cmake/HelioTargets.cmake)
+include(cmake/HelioFuzz.cmake)
 
 add_subdirectory(proto)
 add_subdirectory(kernels)

@@ -47,3 +47,8 @@ if(HELIO_BUILD_TESTS)
     add_dependencies(demo_tests helio-demo helio-config)
   endif()
 endif()
+
+# libFuzzer target for the demo's .npy reader (cmake/HelioFuzz.cmake).
+if(HELIO_FUZZ)
+  helio_fuzzer(npy_fuzzer fuzz/npy_fuzzer.cpp SOURCES npy_reader.cpp)
+endif()

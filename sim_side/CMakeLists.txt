@@ -12,3 +12,11 @@ helio_unit_tests(sim_side_tests ${CMAKE_CURRENT_SOURCE_DIR} heliograph toml11::t
 if(TARGET sim_side_tests)
   add_dependencies(sim_side_tests helio-config)
 endif()
+
+# libFuzzer target for the configuration loader (cmake/HelioFuzz.cmake): the loader's sources,
+# instrumented, over any text.
+if(HELIO_FUZZ)
+  helio_fuzzer(config_fuzzer fuzz/config_fuzzer.cpp
+    SOURCES config.cpp config_rules.cpp config_schema.cpp config_toml.cpp cadence.cpp field_request.cpp
+    LIBS helio_proto_fuzzing toml11::toml11)
+endif()

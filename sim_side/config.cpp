@@ -79,7 +79,10 @@ class Reader {
     const std::vector<const Key*> keys = schema::keys_of(schema_path);
     if (!path.empty()) lines_.line[path] = line_of(table);
 
-    for (const auto& [name, value] : table.as_table()) {
+    // Not a structured binding: clang before 16 cannot capture one in the lambdas below.
+    for (const auto& entry : table.as_table()) {
+      const std::string& name = entry.first;
+      const Value& value = entry.second;
       const std::string full = path.empty() ? name : path + "." + name;
       const std::string child = schema_path.empty() ? name : schema_path + "." + name;
       const auto key = std::find_if(keys.begin(), keys.end(),
