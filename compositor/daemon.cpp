@@ -444,6 +444,8 @@ void Daemon::on_done(FrameDone&& d) {
   line += ", received " + kib(j.bytes) + ", tree " + kib(j.tree_bytes) + ", composite " + ms(j.composite_ms) +
           ", encode " + ms(d.encode_ms) + ", write " + ms(d.write_ms);
   if (!d.overlay_error.empty()) log_.limited("overlay", "warning: overlay not drawn: " + d.overlay_error, Clock::now());
+  if (d.folder_recreated)
+    log_.line("warning: the renders folder of " + j.path + " had been removed; it was created again");
   if (!d.error.empty()) {
     ++failed_;
     if (sit != sessions_.end()) ++sit->second.failed;

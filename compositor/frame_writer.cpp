@@ -3,6 +3,8 @@
 #include <chrono>
 #include <cerrno>
 #include <cstring>
+#include <filesystem>
+#include <system_error>
 
 #include "compositor/atomic_file.hpp"
 #include "compositor/frame_image.hpp"
@@ -83,11 +85,21 @@ FrameDone FrameWriter::run(FrameJob job, int worker) {
     return d;
   }
   const auto t1 = std::chrono::steady_clock::now();
+  // A renders folder removed while the daemon runs (a clean-up script, a user) is made again,
+  // so the session's later frames are not lost; one that cannot be made fails this frame.
+  std::string folder_error;
+  const std::filesystem::path folder = std::filesystem::path(job.path).parent_path();
+  if (std::error_code ec; !folder.empty() && !std::filesystem::is_directory(folder, ec)) {
+    std::filesystem::create_directories(folder, ec);
+    if (ec) folder_error = " (the folder is missing and cannot be created again: " + ec.message() + ")";
+    else d.folder_recreated = true;
+  }
   d.error = write_file_atomically(job.path, [&](std::FILE* f) -> std::string {
     if (std::fwrite(png.bytes.data(), 1, png.bytes.size(), f) != png.bytes.size())
       return std::string("short write: ") + std::strerror(errno);
     return {};
   });
+  if (!d.error.empty()) d.error += folder_error;
   d.write_ms = ms_since(t1);
   d.png = std::move(png.bytes);
   d.job = std::move(job);

@@ -41,6 +41,7 @@ struct FrameDone {
   double write_ms = 0.0;            // atomic file write
   std::string error;                // empty on success; why the frame was not written
   std::string overlay_error;        // the overlay was invalid and not drawn
+  bool folder_recreated = false;    // the renders folder had gone and was made again
 };
 
 class FrameWriter {
