@@ -121,6 +121,9 @@ int main(int argc, char** argv) {
   sigaddset(&signals, SIGINT);
   sigaddset(&signals, SIGTERM);
   pthread_sigmask(SIG_BLOCK, &signals, nullptr);
+  // A file-size limit (ulimit -f) must fail the frame that crosses it (EFBIG, logged), not
+  // kill the daemon with every frame in flight.
+  ::signal(SIGXFSZ, SIG_IGN);
   // Static: the detached waiter may outlive main's frame while the process exits.
   static std::atomic<bool> stop{false};
   std::thread([signals] {
