@@ -52,6 +52,24 @@ add_dependencies(compositor_e2e helio-compositor helio-tap)
 gtest_discover_tests(compositor_e2e DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 180 PROCESSORS 2
   ENVIRONMENT "HELIO_TEST_TMP=${CMAKE_BINARY_DIR}/test-tmp;OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
 
+# Faults against the real daemon: a full disk, a removed or read-only output folder, the group
+# killed with SIGKILL and restarted under streaming simulation ranks (fault_sim), a simulation
+# rank killed mid-run. Mounting a tmpfs needs root; without it the test takes the unprivileged
+# path it names in its output.
+add_executable(fault_sim ${CMAKE_CURRENT_SOURCE_DIR}/daemon/fault_sim.cpp)
+target_include_directories(fault_sim PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(fault_sim PRIVATE heliograph MPI::MPI_CXX)
+add_executable(faults_e2e ${CMAKE_CURRENT_SOURCE_DIR}/daemon/faults_e2e.cpp)
+target_include_directories(faults_e2e PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(faults_e2e PRIVATE helio_compositor PNG::PNG GTest::gtest GTest::gtest_main)
+target_compile_definitions(faults_e2e PRIVATE
+  HELIO_SOURCE_DIR="${PROJECT_SOURCE_DIR}" HELIO_BINARY_DIR="${CMAKE_BINARY_DIR}"
+  MPIEXEC_EXE="${MPIEXEC_EXECUTABLE}" FAULT_SIM_EXE="$<TARGET_FILE:fault_sim>"
+  HELIO_COMPOSITOR_EXE="$<TARGET_FILE:helio-compositor>" HELIO_TAP_EXE="$<TARGET_FILE:helio-tap>")
+add_dependencies(faults_e2e helio-compositor helio-tap fault_sim)
+gtest_discover_tests(faults_e2e DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 240 PROCESSORS 2
+  ENVIRONMENT "HELIO_TEST_TMP=${CMAKE_BINARY_DIR}/test-tmp;OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+
 # scripts/render.py as a user runs it, on Debian's python3 (standard library only): movies from
 # generated frames, checked with ffprobe, and the preview through helio-preview. ffmpeg is one of
 # the dependencies (scripts/deps.sh); without it the test fails saying so.

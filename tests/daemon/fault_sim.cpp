@@ -1,0 +1,138 @@
+// A stand-in simulation for the fault tests (tests/daemon/faults_e2e.cpp): real MPI ranks that
+// render a small 2D run through the Renderer into the external compositor named by
+// HELIO_COMPOSITOR (its contact file), one step every --pace-ms, until the file STOP exists
+// (rank 0 looks and tells the others) or --max-steps is reached. The test kills and restarts
+// compositors, or kills one of these ranks, while it runs.
+//
+//   mpiexec -n 4 fault_sim OUT STOP [--pace-ms 40] [--max-steps 2000] [--die-rank R --die-at N]
+//
+// --die-rank/--die-at: rank R SIGKILLs itself right after handing step N to its render thread,
+// before that thread can send the tiles, while the other ranks send theirs: a rank that dies
+// mid-frame, by construction rather than by a lucky moment.
+//
+// Each rank writes its pid to OUT/rank<r>.pid on start. At the end every rank prints
+// "fault_sim rank R: rendered=A dropped=B refused=C" and rank 0 the sums as
+// "fault_sim: steps=S rendered=A dropped=B refused=C". Exit 0 unless the arguments are bad.
+#include <mpi.h>
+#include <signal.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <thread>
+
+#include "sim_side/decomposition.hpp"
+#include "sim_side/renderer.hpp"
+
+namespace {
+
+using namespace helio;
+
+struct Source : FieldSource {
+  double phase = 0.0;
+  bool moment(const FieldRequest& r, const BlockView& out) override {
+    if (r.quantity != Quantity::N) return false;
+    for (std::int64_t j = 0; j < out.box.n[1]; ++j)
+      for (std::int64_t i = 0; i < out.box.n[0]; ++i) {
+        const double x = out.box.lo[0] + i + 0.5, y = out.box.lo[1] + j + 0.5;
+        out.at(i, j, 0) = static_cast<float>(0.5 + 0.4 * std::sin(0.3 * x + phase) * std::cos(0.2 * y));
+      }
+    return true;
+  }
+  bool vector_component(VectorField, int, const BlockView&) override { return false; }
+};
+
+const char* kConfig = R"(
+[simulation]
+name = "faults"
+[grid]
+resolution = [32, 32]
+extent = [[0.0, 1.0], [0.0, 1.0]]
+[render]
+enable = true
+interval = 1
+width = 64
+height = 64
+colorbar = false
+[render.compositor]
+frame_timeout = 2.0
+[[render.scene]]
+field = "N"
+)";
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  MPI_Init(&argc, &argv);
+  int rank = 0, size = 1;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  MPI_Comm_size(MPI_COMM_WORLD, &size);
+  if (argc < 3) {
+    if (rank == 0) std::fprintf(stderr, "usage: fault_sim OUT STOP [--pace-ms N] [--max-steps N]\n");
+    MPI_Finalize();
+    return 2;
+  }
+  const std::string out = argv[1], stop = argv[2];
+  long pace_ms = 40, max_steps = 2000, die_rank = -1, die_at = -1;
+  for (int i = 3; i + 1 < argc; i += 2) {
+    const std::string a = argv[i];
+    if (a == "--pace-ms") pace_ms = std::atol(argv[i + 1]);
+    else if (a == "--max-steps") max_steps = std::atol(argv[i + 1]);
+    else if (a == "--die-rank") die_rank = std::atol(argv[i + 1]);
+    else if (a == "--die-at") die_at = std::atol(argv[i + 1]);
+  }
+  std::filesystem::create_directories(out);
+  std::ofstream(out + "/rank" + std::to_string(rank) + ".pid") << ::getpid() << "\n";
+
+  const LoadResult lr = load_config_string(kConfig, "fault_sim");
+  if (!lr.ok()) {
+    if (rank == 0) std::fprintf(stderr, "fault_sim: bad built-in configuration\n");
+    MPI_Finalize();
+    return 2;
+  }
+  CellBox global;
+  global.n = {32, 32, 1};
+  const auto boxes = split_even(global, {size, 1, 1});
+  RendererOptions opt;
+  opt.output_folder = out;
+  opt.queue_frames = 4;
+  opt.log = [rank](Severity s, const std::string& m) {
+    std::fprintf(stderr, "fault_sim rank %d: %s: %s\n", rank, s == Severity::info ? "info" : "warning", m.c_str());
+  };
+  long steps = 0;
+  {
+    Renderer r(lr.config, {boxes[static_cast<std::size_t>(rank)]}, MPI_COMM_WORLD, opt);
+    Source src;
+    for (; steps < max_steps; ++steps) {
+      const auto t0 = std::chrono::steady_clock::now();
+      src.phase = 0.05 * static_cast<double>(steps);
+      r.render(static_cast<std::uint64_t>(steps), 0.01 * static_cast<double>(steps), src);
+      if (rank == die_rank && steps == die_at) {
+        std::fprintf(stderr, "fault_sim rank %d: killing itself mid-frame at step %ld\n", rank, steps);
+        ::kill(::getpid(), SIGKILL);
+      }
+      int stop_now = rank == 0 && std::filesystem::exists(stop) ? 1 : 0;
+      MPI_Bcast(&stop_now, 1, MPI_INT, 0, MPI_COMM_WORLD);
+      if (stop_now) {
+        ++steps;
+        break;
+      }
+      std::this_thread::sleep_until(t0 + std::chrono::milliseconds(pace_ms));
+    }
+    r.finish();
+    const RendererStats st = r.stats();
+    unsigned long long mine[3] = {st.frames_rendered, st.frames_dropped, st.messages_dropped}, sum[3] = {};
+    std::fprintf(stderr, "fault_sim rank %d: rendered=%llu dropped=%llu refused=%llu\n", rank, mine[0], mine[1], mine[2]);
+    MPI_Reduce(mine, sum, 3, MPI_UNSIGNED_LONG_LONG, MPI_SUM, 0, MPI_COMM_WORLD);
+    if (rank == 0)
+      std::printf("fault_sim: steps=%ld rendered=%llu dropped=%llu refused=%llu\n", steps, sum[0], sum[1], sum[2]);
+  }
+  std::fflush(stdout);
+  MPI_Finalize();
+  return 0;
+}
