@@ -89,8 +89,9 @@ bool ZmqSink::send(int compositor_rank, std::vector<std::uint8_t> message) {
   if (compositor_rank < 0 || compositor_rank >= static_cast<int>(sockets_.size())) return false;
   // Connecting is asynchronous and sockets refuse messages until it completes: just after a
   // (re)connection, retry for a moment instead of dropping the first frames. This runs on the
-  // render thread, never on the time step.
-  const auto grace = std::chrono::seconds(2);
+  // render thread, never on the time step. 2 s was too short for the handshake on a machine
+  // whose cores are all busy (a sanitizer build's pipeline test dropped its first frames).
+  const auto grace = std::chrono::seconds(5);
   for (;;) {
     try {
       if (sockets_[compositor_rank]->send(zmq::buffer(message), zmq::send_flags::dontwait)) return true;
