@@ -434,7 +434,9 @@ TEST(CompositorKilled, WithSigkillMidStreamAndRestartedNoRankHangsAndLaterFrames
 TEST(SimulationRankKilled, FramesInFlightAreWrittenIncompleteAndTheNextRunIsServed) {
   Group g;
   ASSERT_TRUE(g.dir.ok());
-  ASSERT_TRUE(g.start(1.0, 0));
+  // A timeout well above a loaded (or sanitizer) build's frame time, so only the dead rank's
+  // frames time out.
+  ASSERT_TRUE(g.start(4.0, 0));
   {
     // Rank 2 dies right after handing step 40 to its render thread; the others send theirs.
     SimRun sim(g, "crash", 4, 40, 3000, {"--die-rank", "2", "--die-at", "40"});
@@ -448,12 +450,12 @@ TEST(SimulationRankKilled, FramesInFlightAreWrittenIncompleteAndTheNextRunIsServ
     // The frame the dead rank never sent is timed out, written with what came, marked in its
     // text chunk, and logged with the ranks missing.
     const std::string head = "frame cycle 00000040 scene 0 (N_): tiles ";
-    ASSERT_TRUE(wait_until([&] { return g.log().find(head) != std::string::npos; }, 20s)) << g.log();
+    ASSERT_TRUE(wait_until([&] { return g.log().find(head) != std::string::npos; }, 60s)) << g.log();
     const double to_written = std::chrono::duration<double>(Clock::now() - killed_at).count();
     std::this_thread::sleep_for(1500ms);
     const std::string log = g.log();
     const std::string line = log.substr(log.find(head), log.find('\n', log.find(head)) - log.find(head));
-    EXPECT_NE(line.find("INCOMPLETE (timed out after 1.0 s), missing sim ranks "), std::string::npos) << line;
+    EXPECT_NE(line.find("INCOMPLETE (timed out after 4.0 s), missing sim ranks "), std::string::npos) << line;
     const PngReadResult torn = read_png(sim.renders() + "/N_00000040.png");
     ASSERT_TRUE(torn.ok()) << torn.error;
     EXPECT_NE(text_of(torn.image)["incomplete"].find("missing sim ranks: "), std::string::npos);
@@ -465,7 +467,7 @@ TEST(SimulationRankKilled, FramesInFlightAreWrittenIncompleteAndTheNextRunIsServ
       ASSERT_TRUE(png.ok()) << e << ": " << png.error;
     }
     EXPECT_TRUE(g.mpi->running()) << log;
-    std::printf("figures: %zu frame(s) written before the kill, %zu written incomplete after it (timeout 1 s, first "
+    std::printf("figures: %zu frame(s) written before the kill, %zu written incomplete after it (timeout 4 s, first "
                 "within %.1f s of the kill), simulation job ended rc %d\n",
                 before, incomplete, to_written, *rc);
   }
