@@ -23,7 +23,6 @@
 #include <cstdio>
 #include <cstring>
 #include <ostream>
-#include <regex>
 
 #include "tests/daemon/e2e_harness.hpp"
 
@@ -323,10 +322,30 @@ struct SimRun {
 
 // "fault_sim: steps=S rendered=R dropped=D refused=F" -> {S, R, D, F}
 std::array<long, 4> sim_figures(const std::string& summary) {
-  std::smatch m;
-  const std::regex re("fault_sim: steps=(\\d+) rendered=(\\d+) dropped=(\\d+) refused=(\\d+)");
-  if (!std::regex_search(summary, m, re)) return {-1, -1, -1, -1};
-  return {std::stol(m[1]), std::stol(m[2]), std::stol(m[3]), std::stol(m[4])};
+  std::array<long, 4> f{-1, -1, -1, -1};
+  const std::size_t at = summary.find("fault_sim: steps=");
+  if (at != std::string::npos)
+    std::sscanf(summary.c_str() + at, "fault_sim: steps=%ld rendered=%ld dropped=%ld refused=%ld", &f[0], &f[1], &f[2], &f[3]);
+  return f;
+}
+
+// The session-end line the daemon logs: "session ID ended by the simulation: last cycle C,
+// N frame(s) sent, D dropped ..."; false when `log` has none for `last_cycle` (any when < 0).
+struct SessionEndLine {
+  unsigned long long id = 0;
+  long last_cycle = -1, sent = -1, dropped = -1;
+};
+bool session_end_line(const std::string& log, long last_cycle, SessionEndLine& out) {
+  for (std::size_t at = log.find("session "); at != std::string::npos; at = log.find("session ", at + 1)) {
+    SessionEndLine l;
+    if (std::sscanf(log.c_str() + at, "session %llu ended by the simulation: last cycle %ld, %ld frame(s) sent, %ld dropped",
+                    &l.id, &l.last_cycle, &l.sent, &l.dropped) == 4 &&
+        (last_cycle < 0 || l.last_cycle == last_cycle)) {
+      out = l;
+      return true;
+    }
+  }
+  return false;
 }
 
 TEST(CompositorKilled, WithSigkillMidStreamAndRestartedNoRankHangsAndLaterFramesAreComplete) {
@@ -406,15 +425,14 @@ TEST(CompositorKilled, WithSigkillMidStreamAndRestartedNoRankHangsAndLaterFrames
   }
   const long written = static_cast<long>(sim.frames().size());
   // Rank 0's own count of frames it handed to a live connection, from the session's end.
-  std::smatch end;
-  const std::regex ended("ended by the simulation: last cycle (\\d+), (\\d+) frame\\(s\\) sent, (\\d+) dropped");
-  ASSERT_TRUE(std::regex_search(second_log, end, ended)) << second_log;
-  const long sent = std::stol(end[2]), dropped0 = std::stol(end[3]);
+  SessionEndLine end;
+  ASSERT_TRUE(session_end_line(second_log, -1, end)) << second_log;
+  const long sent = end.sent, dropped0 = end.dropped;
   // Messages the restarted group refused: tiles still carrying the old token, sent by ranks
   // whose old connection found the new group on the same port before they read its contact file.
-  std::smatch stopped;
-  const std::regex refused_re("message\\(s\\) received \\([0-9.]+ KiB\\), (\\d+) rejected");
-  const long rejected = std::regex_search(second_log, stopped, refused_re) ? std::stol(stopped[1]) : -1;
+  long rejected = -1;
+  if (const std::size_t at = second_log.find("message(s) received ("); at != std::string::npos)
+    std::sscanf(second_log.c_str() + at, "message(s) received (%*f KiB), %ld rejected", &rejected);
   std::string last_line;  // what the killed root wrote last
   {
     std::istringstream in(first_log);
@@ -444,14 +462,23 @@ TEST(SimulationRankKilled, FramesInFlightAreWrittenIncompleteAndTheNextRunIsServ
         << sim.log() << g.log();
     const auto killed_at = Clock::now();
     const std::size_t before = sim.frames().size();
-    const std::optional<int> rc = sim.job->wait_for(60s);
-    ASSERT_TRUE(rc.has_value()) << "the other simulation ranks hang after rank 2 was killed\n" << sim.log();
-    EXPECT_NE(*rc, 0) << "mpiexec reports the killed rank";
     // The frame the dead rank never sent is timed out, written with what came, marked in its
-    // text chunk, and logged with the ranks missing.
+    // text chunk, and logged with the ranks missing; meanwhile mpiexec ends the job.
     const std::string head = "frame cycle 00000040 scene 0 (N_): tiles ";
-    ASSERT_TRUE(wait_until([&] { return g.log().find(head) != std::string::npos; }, 60s)) << g.log();
-    const double to_written = std::chrono::duration<double>(Clock::now() - killed_at).count();
+    std::optional<double> to_written, to_ended;
+    std::optional<int> rc;
+    wait_until([&] {
+      const double t = std::chrono::duration<double>(Clock::now() - killed_at).count();
+      if (!to_written && g.log().find(head) != std::string::npos) to_written = t;
+      if (!to_ended && !sim.job->running()) {
+        to_ended = t;
+        rc = sim.job->wait_for(0s);
+      }
+      return to_written && to_ended;
+    }, 90s);
+    ASSERT_TRUE(to_ended.has_value()) << "the other simulation ranks hang after rank 2 was killed\n" << sim.log();
+    EXPECT_NE(*rc, 0) << "mpiexec reports the killed rank";
+    ASSERT_TRUE(to_written.has_value()) << g.log();
     std::this_thread::sleep_for(1500ms);
     const std::string log = g.log();
     const std::string line = log.substr(log.find(head), log.find('\n', log.find(head)) - log.find(head));
@@ -467,9 +494,9 @@ TEST(SimulationRankKilled, FramesInFlightAreWrittenIncompleteAndTheNextRunIsServ
       ASSERT_TRUE(png.ok()) << e << ": " << png.error;
     }
     EXPECT_TRUE(g.mpi->running()) << log;
-    std::printf("figures: %zu frame(s) written before the kill, %zu written incomplete after it (timeout 4 s, first "
-                "within %.1f s of the kill), simulation job ended rc %d\n",
-                before, incomplete, to_written, *rc);
+    std::printf("figures: %zu frame(s) written before the kill, %zu written incomplete after it (timeout 4 s; frame 40 "
+                "%.1f s after the kill); the simulation job ended %.1f s after the kill, rc %d\n",
+                before, incomplete, *to_written, *to_ended, *rc);
   }
   // The daemon serves the next run as if nothing had happened: every frame the new session
   // sends is written, complete (frames dropped on the simulation side while its kernels
@@ -478,10 +505,9 @@ TEST(SimulationRankKilled, FramesInFlightAreWrittenIncompleteAndTheNextRunIsServ
   const std::optional<int> rc = next.job->wait_for(90s);
   ASSERT_TRUE(rc.has_value()) << next.log();
   EXPECT_EQ(*rc, 0) << next.log();
-  std::smatch m;
-  const std::regex ended("session (\\d+) ended by the simulation: last cycle 11, (\\d+) frame\\(s\\) sent");
-  ASSERT_TRUE(wait_until([&] { const std::string l = g.log(); return std::regex_search(l, m, ended); }, 20s)) << g.log();
-  const std::string id = m[1], sent = m[2];
+  SessionEndLine end;
+  ASSERT_TRUE(wait_until([&] { return session_end_line(g.log(), 11, end); }, 20s)) << g.log();
+  const std::string id = std::to_string(end.id), sent = std::to_string(end.sent);
   const std::string finished = "session " + id + " finished: " + sent + " frame(s) written, 0 incomplete, 0 failed";
   EXPECT_TRUE(wait_until([&] { return g.log().find(finished) != std::string::npos; }, 20s)) << finished << "\n" << g.log();
   EXPECT_EQ(std::to_string(next.frames().size()), sent);
