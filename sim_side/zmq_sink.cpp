@@ -34,6 +34,7 @@ ZmqSink::~ZmqSink() {
 
 bool ZmqSink::connect(const std::vector<std::string>& endpoints) {
   sockets_.clear();
+  delivered_.assign(endpoints.size(), false);
   for (const std::string& e : endpoints) {
     auto s = std::make_unique<zmq::socket_t>(*context_, zmq::socket_type::push);
     s->set(zmq::sockopt::linger, 2000);   // finish() may still deliver the last frames
@@ -91,14 +92,20 @@ bool ZmqSink::send(int compositor_rank, std::vector<std::uint8_t> message) {
   // (re)connection, retry for a moment instead of dropping the first frames. This runs on the
   // render thread, never on the time step. 2 s was too short for the handshake on a machine
   // whose cores are all busy (a sanitizer build's pipeline test dropped its first frames).
+  // Once a socket has delivered, a refusal means the compositor went away: drop at once
+  // rather than hold the render thread (and whatever waits on it) through the grace.
   const auto grace = std::chrono::seconds(5);
+  const auto c = static_cast<std::size_t>(compositor_rank);
   for (;;) {
     try {
-      if (sockets_[compositor_rank]->send(zmq::buffer(message), zmq::send_flags::dontwait)) return true;
+      if (sockets_[c]->send(zmq::buffer(message), zmq::send_flags::dontwait)) {
+        delivered_[c] = true;
+        return true;
+      }
     } catch (const zmq::error_t&) {
       return false;
     }
-    if (std::chrono::steady_clock::now() - connected_at_ > grace) return false;
+    if (delivered_[c] || std::chrono::steady_clock::now() - connected_at_ > grace) return false;
     std::this_thread::sleep_for(std::chrono::milliseconds(2));
   }
 }

@@ -49,6 +49,7 @@ class ZmqSink final : public MessageSink {
   std::function<void(Severity, const std::string&)> log_;
   std::unique_ptr<zmq::context_t> context_;
   std::vector<std::unique_ptr<zmq::socket_t>> sockets_;
+  std::vector<bool> delivered_;  // per socket: a send went through since the connection was made
   proto::SessionToken token_{};
   std::timespec seen_mtime_{};
   std::string problem_;

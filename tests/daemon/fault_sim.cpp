@@ -1,6 +1,7 @@
 // A stand-in simulation for the fault tests (tests/daemon/faults_e2e.cpp): real MPI ranks that
 // render a small 2D run through the Renderer into the external compositor named by
-// HELIO_COMPOSITOR (its contact file), one step every --pace-ms, until the file STOP exists
+// HELIO_COMPOSITOR (its contact file), one step every --pace-ms (or slower: a step also waits
+// for its frame to leave the render thread), until the file STOP exists
 // (rank 0 looks and tells the others) or --max-steps is reached. The test kills and restarts
 // compositors, or kills one of these ranks, while it runs.
 //
@@ -116,6 +117,12 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "fault_sim rank %d: killing itself mid-frame at step %ld\n", rank, steps);
         ::kill(::getpid(), SIGKILL);
       }
+      // A step waits (bounded) until its frame is rendered and sent or dropped, as a simulation
+      // slower than its renderer would: the queue never overflows, so frames drop only for want
+      // of a compositor, on every rank alike, and a frame is never half-sent by back-pressure.
+      const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(30);
+      while (r.stats().frames_rendered < static_cast<std::uint64_t>(steps + 1) && std::chrono::steady_clock::now() < until)
+        std::this_thread::sleep_for(std::chrono::milliseconds(2));
       int stop_now = rank == 0 && std::filesystem::exists(stop) ? 1 : 0;
       MPI_Bcast(&stop_now, 1, MPI_INT, 0, MPI_COMM_WORLD);
       if (stop_now) {

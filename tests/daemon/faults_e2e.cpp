@@ -428,6 +428,10 @@ TEST(CompositorKilled, WithSigkillMidStreamAndRestartedNoRankHangsAndLaterFrames
   SessionEndLine end;
   ASSERT_TRUE(session_end_line(second_log, -1, end)) << second_log;
   const long sent = end.sent, dropped0 = end.dropped;
+  // The simulation kept stepping while no compositor ran: its frames were dropped, not held
+  // (a refused send on a connection that had delivered used to spin out the handshake grace,
+  // stalling the render thread and the steps waiting on it for the whole outage).
+  EXPECT_GE(dropped0, 10) << "rank 0 dropped too few frames for a " << down_s << " s outage";
   // Messages the restarted group refused: tiles still carrying the old token, sent by ranks
   // whose old connection found the new group on the same port before they read its contact file.
   long rejected = -1;
