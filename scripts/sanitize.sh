@@ -1,15 +1,16 @@
 #!/usr/bin/env bash
 # Builds heliograph twice more, with AddressSanitizer + UndefinedBehaviorSanitizer and with
 # ThreadSanitizer, each in its own folder (build-asan, build-tsan), and runs the test suite in
-# each. A finding makes the test that hit it fail (halt_on_error / exitcode), so the ctest
-# summary is the verdict: "100% tests passed" in both means clean.
+# each. A finding stops the process that hit it (halt_on_error, exit 86), and every report is
+# also written to build-<kind>/sanitizer-reports/; the script exits 1 on a failed test or on any
+# report there. Clean means "100% tests passed" and "no sanitizer reports" for both.
 #
 #   scripts/sanitize.sh                 both, build + test
 #   scripts/sanitize.sh asan|tsan       one of them
 #   scripts/sanitize.sh --build-only    build, no tests (same with one kind: tsan --build-only)
 #   HELIO_SANITIZE_JOBS=2 HELIO_SANITIZE_CTEST="-R config" scripts/sanitize.sh asan
 #
-# Suppressions for uninstrumented libraries (Open MPI, PoCL, ZeroMQ) live beside this script,
+# Suppressions for uninstrumented libraries (Open MPI, ZeroMQ) live in scripts/sanitizers/,
 # one file per tool, each entry with the reason it is there.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -22,7 +23,7 @@ for a in "$@"; do
   case "$a" in
     asan|tsan) kinds+=("$a") ;;
     --build-only) build_only=1 ;;
-    -h|--help) sed -n '2,12p' "${BASH_SOURCE[0]}"; exit 0 ;;
+    -h|--help) sed -n '2,14p' "${BASH_SOURCE[0]}"; exit 0 ;;
     *) echo "sanitize.sh: unknown argument '$a' (asan, tsan, --build-only)" >&2; exit 2 ;;
   esac
 done
