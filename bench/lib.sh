@@ -4,18 +4,8 @@
 # than installing from a suite.
 HELIO_BENCH_PACKAGES=(python3-numpy python3-matplotlib)
 
-bench_install_extras() {
-  local missing=() p
-  for p in "${HELIO_BENCH_PACKAGES[@]}"; do
-    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
-  done
-  [ ${#missing[@]} -eq 0 ] && return 0
-  echo "bench: installing missing Debian packages: ${missing[*]}"
-  local sudo=""
-  [ "$(id -u)" -ne 0 ] && sudo="sudo"
-  $sudo apt-get update -qq || return 1
-  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
-}
+# Needs scripts/deps.sh sourced first (bench/run.sh does).
+bench_install_extras() { helio_install_packages "${HELIO_BENCH_PACKAGES[@]}"; }
 
 # Debian's own interpreter: the python3 first on PATH may be a build that cannot see
 # Debian's numpy and matplotlib.
