@@ -70,29 +70,42 @@ FloatTile merge_abuffer_rows(std::span<const FragmentTile> tiles, std::uint32_t 
   box.y0 = static_cast<std::uint32_t>(top);
   FloatTile out = transparent_tile(box);
 
+  // Per row, the covering tiles' row starts; per pixel, its fragments kept sorted by
+  // insertion (a pixel has few, and the per-pixel std::sort dominated the merge).
+  struct RowTile {
+    const FragmentTile* tile;
+    const float* rgba;
+    const float* depth;
+  };
+  std::vector<RowTile> row_tiles;
   std::vector<Entry> frags;
-  std::vector<const FragmentTile*> row_tiles;  // the tiles covering the current row
+  frags.reserve(tiles.size());
+  auto before = [](const Entry& a, const Entry& b) {
+    if (a.depth != b.depth) return a.depth < b.depth;
+    if (a.order != b.order) return a.order < b.order;
+    return a.rank < b.rank;
+  };
   for (std::uint32_t y = box.y0; y < box.y1(); ++y) {
     row_tiles.clear();
-    for (const FragmentTile& t : tiles)
-      if (!t.box.empty() && y >= t.box.y0 && y < t.box.y1()) row_tiles.push_back(&t);
+    for (const FragmentTile& t : tiles) {
+      if (t.box.empty() || y < t.box.y0 || y >= t.box.y1()) continue;
+      const std::size_t row = std::size_t{y - t.box.y0} * t.box.width;
+      row_tiles.push_back({&t, t.rgba.data() + 4 * row, t.depth.data() + row});
+    }
+    if (row_tiles.empty()) continue;
     for (std::uint32_t x = box.x0; x < box.x1(); ++x) {
       frags.clear();
-      for (const FragmentTile* tp : row_tiles) {
-        const FragmentTile& t = *tp;
+      for (const RowTile& rt : row_tiles) {
+        const FragmentTile& t = *rt.tile;
         if (x < t.box.x0 || x >= t.box.x1()) continue;
-        const std::size_t i = std::size_t{y - t.box.y0} * t.box.width + (x - t.box.x0);
-        const float* c = t.rgba.data() + 4 * i;
+        const std::size_t i = x - t.box.x0;
+        const float* c = rt.rgba + 4 * i;
         if (empty_fragment(c)) continue;
-        frags.push_back({t.depth[i], t.order_position, t.sim_rank, c});
+        const Entry e{rt.depth[i], t.order_position, t.sim_rank, c};
+        frags.push_back(e);
+        for (std::size_t k = frags.size() - 1; k > 0 && before(e, frags[k - 1]); --k) std::swap(frags[k], frags[k - 1]);
       }
       if (frags.empty()) continue;
-      std::sort(frags.begin(), frags.end(), [](const Entry& a, const Entry& b) {
-        if (a.depth != b.depth) return a.depth < b.depth;
-        if (a.order != b.order) return a.order < b.order;
-        return a.rank < b.rank;
-      });
-      float* o = out.at(x, y);
       float r = 0, g = 0, bl = 0, a = 0;
       for (const Entry& e : frags) {
         if (a >= 1.0f) break;  // nothing behind an opaque front shows
@@ -102,6 +115,7 @@ FloatTile merge_abuffer_rows(std::span<const FragmentTile> tiles, std::uint32_t 
         bl += w * e.rgba[2];
         a += w * e.rgba[3];
       }
+      float* o = out.at(x, y);
       o[0] = r;
       o[1] = g;
       o[2] = bl;
