@@ -8,6 +8,7 @@
 //   token = "<64 hex digits>"
 //   tap = "tcp://127.0.0.1:5710"                                  # "" when there is no tap
 //   pid = 12345                                                    # root's process id
+//   curve_public = "<40 Z85 characters>"   # only when the group speaks CURVE: its public key
 #include <string>
 #include <vector>
 
@@ -18,6 +19,7 @@ struct ContactInfo {
   std::string token_hex;
   std::string tap;  // empty: no live tap
   long pid = 0;     // root's process id, for stopping the daemon with a signal
+  std::string curve_public;  // the group's CURVE public key (Z85); empty: plain connections
   bool operator==(const ContactInfo&) const = default;
 };
 

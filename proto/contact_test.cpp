@@ -14,6 +14,11 @@ TEST(Contact, RoundTripsThroughItsText) {
   const ContactReadResult r = parse_contact(format_contact(c), "x");
   ASSERT_TRUE(r.ok()) << r.error;
   EXPECT_EQ(r.info, c);
+  EXPECT_EQ(format_contact(c).find("curve_public"), std::string::npos) << "absent without CURVE";
+  c.curve_public = "rq:rM>}U?@Lns47E1%kR.o@n%FcmmsL/@{H8]yf7";
+  const ContactReadResult curve = parse_contact(format_contact(c), "x");
+  ASSERT_TRUE(curve.ok()) << curve.error;
+  EXPECT_EQ(curve.info, c);
 }
 
 TEST(Contact, ErrorsNameTheFileAndLine) {
@@ -25,7 +30,8 @@ TEST(Contact, ErrorsNameTheFileAndLine) {
 }
 
 TEST(Contact, SkipsKeysOfLaterVersions) {
-  const ContactReadResult r = parse_contact("endpoints = [\"e\"]\ntoken = \"t\"\nfuture = 3\n", "f");
+  const ContactReadResult r =
+      parse_contact("endpoints = [\"e\"]\ntoken = \"t\"\nfuture = 3\nlater = 2.5 # x\nflag = true\n", "f");
   ASSERT_TRUE(r.ok()) << r.error;
   EXPECT_EQ(r.info.endpoints, std::vector<std::string>{"e"});
 }
