@@ -86,17 +86,20 @@ FlatParse parse_flat_toml(const std::string& text, const std::string& where) {
       if (i >= line.size()) return fail(e.key + ": missing ']'");
       ++i;
       e.kind = FlatEntry::Kind::list;
-    } else if (i < line.size() && std::isdigit(static_cast<unsigned char>(line[i]))) {
-      const std::size_t b = i;
-      while (i < line.size() && std::isdigit(static_cast<unsigned char>(line[i]))) ++i;
-      if (i - b > 18) return fail(e.key + ": integer too large");
-      e.integer = std::stol(line.substr(b, i - b));
-      e.kind = FlatEntry::Kind::integer;
     } else {
-      const std::size_t hash = line.find('#', i);
-      e.text = line.substr(i, hash == std::string::npos ? std::string::npos : hash - i);
-      r.entries.push_back(std::move(e));
-      continue;
+      std::size_t end = i;
+      while (end < line.size() && std::isdigit(static_cast<unsigned char>(line[end]))) ++end;
+      if (end > i && end - i <= 18 && at_end(line, end)) {
+        e.integer = std::stol(line.substr(i, end - i));
+        e.kind = FlatEntry::Kind::integer;
+        i = end;
+      } else {  // a float, a boolean, a date...: kept raw for the reader to refuse or skip
+        const std::size_t hash = line.find('#', i);
+        e.text = line.substr(i, hash == std::string::npos ? std::string::npos : hash - i);
+        while (!e.text.empty() && (e.text.back() == ' ' || e.text.back() == '\t')) e.text.pop_back();
+        r.entries.push_back(std::move(e));
+        continue;
+      }
     }
     if (!at_end(line, i)) return fail("unexpected text after the value of " + e.key);
     r.entries.push_back(std::move(e));
