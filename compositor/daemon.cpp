@@ -117,6 +117,7 @@ class Daemon {
 
   proto::SessionToken token_{};
   std::unique_ptr<zmq::socket_t> pull_;
+  std::unique_ptr<CurveGate> gate_;  // after pull_: stopped before the socket closes
   std::unique_ptr<LiveTap> tap_;
   std::unique_ptr<FrameWriter> writer_;
   std::unique_ptr<FrameAssembler> frames_;
@@ -143,9 +144,17 @@ bool Daemon::start() {
       pull_->set(zmq::sockopt::maxmsgsize, static_cast<std::int64_t>(opt_.max_message_bytes));
       pull_->set(zmq::sockopt::linger, 0);
       pull_->set(zmq::sockopt::rcvhwm, 10000);
+      if (opt_.curve) {
+        // The gate answers the handshakes, so it exists before anyone can connect.
+        gate_ = std::make_unique<CurveGate>(ctx_, *opt_.curve, opt_.log, rank_);
+        make_curve_server(*pull_, *opt_.curve);
+        gate_->watch(*pull_);
+      }
       pull_->bind(endpoint);
+      if (gate_) gate_->start();
     } catch (const zmq::error_t& e) {
-      error = "cannot listen on " + endpoint + ": " + e.what();
+      error = (opt_.curve && !gate_ ? std::string("cannot start the CURVE handshake handler: ")
+                                    : "cannot listen on " + endpoint + ": ") + e.what();
     }
   }
   if (error.empty() && root() && !opt_.tap.empty()) {
@@ -181,6 +190,7 @@ bool Daemon::start() {
     contact.token_hex = proto::to_hex(token_);
     contact.tap = tap_ ? tap_->endpoint() : "";
     contact.pid = static_cast<long>(::getpid());
+    if (opt_.curve) contact.curve_public = opt_.curve->public_key;
     if (!opt_.contact_path.empty()) {
       if (std::string e = write_contact_file(opt_.contact_path, contact); !e.empty())
         log_.line("warning: " + e + " (simulations must be given the endpoints and token another way)");
@@ -189,8 +199,9 @@ bool Daemon::start() {
     }
     std::string list;
     for (const std::string& e : contact.endpoints) list += (list.empty() ? "" : ", ") + e;
-    log_.line("listening on " + list + (tap_ ? "; live tap on " + tap_->endpoint() : "") + "; " +
-              std::to_string(size_) + " rank(s), pid " + std::to_string(contact.pid));
+    log_.line("listening on " + list + (opt_.curve ? " (CURVE, keys from " + opt_.curve->source + ")" : "") +
+              (tap_ ? "; live tap on " + tap_->endpoint() : "") + "; " + std::to_string(size_) +
+              " rank(s), pid " + std::to_string(contact.pid));
   }
   return true;
 }
@@ -564,7 +575,8 @@ void Daemon::shutdown() {
   for (FrameDone& d : writer_->drain()) on_done(std::move(d));
   log_.line("stopped: " + std::to_string(written_) + " frame(s) written (" + std::to_string(incomplete_) +
             " incomplete, " + std::to_string(failed_) + " failed), " + std::to_string(received_) +
-            " message(s) received (" + kib(received_bytes_) + "), " + std::to_string(rejected_) + " rejected");
+            " message(s) received (" + kib(received_bytes_) + "), " + std::to_string(rejected_) + " rejected" +
+            (gate_ ? ", " + std::to_string(gate_->refused()) + " connection(s) refused by CURVE" : ""));
 }
 
 int Daemon::run() {
@@ -585,11 +597,15 @@ int Daemon::run() {
 std::string check_options(const CompositorOptions& o) {
   const RankEndpoint base = endpoint_for_rank(o.listen, 0);
   if (!base.ok()) return "--listen: " + base.error;
-  const char* why =
-      " is not a loopback address; messages are checked against the session token but travel "
-      "unencrypted, so the compositor listens only locally unless given --insecure";
-  if (!o.insecure && !is_loopback(o.listen)) return "--listen " + o.listen + why;
-  if (!o.tap.empty() && !o.insecure && !is_loopback(o.tap)) return "--tap " + o.tap + why;
+  if (!o.insecure && !o.curve && !is_loopback(o.listen))
+    return "--listen " + o.listen +
+           " is not a loopback address and no --curve-secret is given: messages would travel "
+           "unencrypted and anyone on the network who learns the token could send them; give "
+           "--curve-secret FILE (keys from --keygen DIR) or, on a network you trust, --insecure";
+  if (!o.tap.empty() && !o.insecure && !is_loopback(o.tap))
+    return "--tap " + o.tap +
+           " is not a loopback address; the live tap is not encrypted (CURVE covers the listening "
+           "sockets only), so it is published only locally unless given --insecure";
   if (o.frame_timeout_s && !(*o.frame_timeout_s > 0 && *o.frame_timeout_s <= proto::kMaxFrameTimeout))
     return "--frame-timeout must be within (0, " + std::to_string(static_cast<int>(proto::kMaxFrameTimeout)) + "] seconds";
   if (o.max_frames_in_flight == 0) return "--max-frames must be at least 1";

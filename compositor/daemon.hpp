@@ -18,6 +18,7 @@
 
 #include <zmq.hpp>
 
+#include "compositor/curve_gate.hpp"
 #include "compositor/tree_reduce.hpp"
 #include "proto/messages.hpp"
 
@@ -29,7 +30,8 @@ struct CompositorOptions {
   std::optional<double> frame_timeout_s;        // overrides each session's own timeout
   std::string contact_path = "compositor.contact";  // written by the root; "" = none
   std::string output_root;                      // "" = working folder, unconfined
-  bool insecure = false;                        // allow non-loopback listen / tap addresses
+  bool insecure = false;                        // allow non-loopback addresses without CURVE
+  std::optional<CurveServerKeys> curve;         // CURVE on the listening sockets (--curve-secret)
   std::size_t max_frames_in_flight = 8;         // beyond it the oldest frame is written as is
   int writer_threads = 2;
   std::size_t writer_queue = 4;                 // frames waiting for a writer
@@ -40,8 +42,8 @@ struct CompositorOptions {
   std::FILE* log = stderr;
 };
 
-// "" or why the options cannot work (a non-loopback address without `insecure`, a bad
-// endpoint, a zero limit), in words for the user.
+// "" or why the options cannot work (a non-loopback address neither encrypted nor allowed by
+// `insecure`, a bad endpoint, a zero limit), in words for the user.
 std::string check_options(const CompositorOptions& options);
 
 // Runs until `stop` becomes true or the root tells the group to stop, writing every frame in

@@ -10,9 +10,9 @@
 #include <sstream>
 #include <thread>
 
+#include "compositor/daemon_for_tests.hpp"
 #include "compositor/png_reader.hpp"
 #include "compositor/tap_header.hpp"
-#include "compositor/temp_dir_for_tests.hpp"
 #include "proto/pixel_codec.hpp"
 #include "proto/token.hpp"
 
@@ -21,22 +21,8 @@ namespace {
 
 using namespace std::chrono_literals;
 
-std::string slurp(const std::string& path) {
-  std::ifstream in(path);
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-template <class Pred>
-bool wait_until(Pred pred, std::chrono::steady_clock::duration limit) {
-  const auto until = std::chrono::steady_clock::now() + limit;
-  while (std::chrono::steady_clock::now() < until) {
-    if (pred()) return true;
-    std::this_thread::sleep_for(10ms);
-  }
-  return pred();
-}
+using testing::wait_until;
+using Embedded = testing::DaemonThread;
 
 std::map<std::string, std::string> text_of(const std::string& path) {
   std::map<std::string, std::string> m;
@@ -44,55 +30,6 @@ std::map<std::string, std::string> text_of(const std::string& path) {
   for (const PngText& t : r.image.text) m[t.key] = t.value;
   return m;
 }
-
-// A compositor running on a thread with a PUSH socket to it, torn down in order.
-class Embedded {
- public:
-  explicit Embedded(const std::string& name, CompositorOptions o = {}) : push_(ctx_, zmq::socket_type::push) {
-    token_ = proto::make_token();
-    log_path_ = dir_.file("daemon.log");
-    log_ = std::fopen(log_path_.c_str(), "w");
-    o.listen = "inproc://" + name;
-    o.contact_path.clear();
-    o.output_root = dir_.path();
-    o.token = token_;
-    o.log = log_;
-    options_ = o;
-    push_.set(zmq::sockopt::linger, 0);
-    push_.connect(o.listen);  // inproc may connect before the bind
-    thread_ = std::thread([this] { rc_ = run_compositor(options_, MPI_COMM_SELF, ctx_, stop_); });
-  }
-  ~Embedded() { stop(); }
-
-  int stop() {
-    stop_ = true;
-    if (thread_.joinable()) thread_.join();
-    if (log_) std::fclose(log_);
-    log_ = nullptr;
-    return rc_;
-  }
-  template <class M>
-  void send(const M& msg) {
-    const proto::EncodeResult e = proto::encode(msg, token_);
-    ASSERT_TRUE(e.ok()) << e.error;
-    push_.send(zmq::buffer(e.bytes), zmq::send_flags::none);
-  }
-  std::string log() const { return slurp(log_path_); }
-  std::string frame(const std::string& name) const { return dir_.path() + "/out/sim/renders/" + name; }
-  zmq::context_t& context() { return ctx_; }
-
- private:
-  testing::TempDir dir_;
-  zmq::context_t ctx_;
-  zmq::socket_t push_;
-  proto::SessionToken token_{};
-  std::string log_path_;
-  std::FILE* log_ = nullptr;
-  CompositorOptions options_;
-  std::atomic<bool> stop_{false};
-  int rc_ = -1;
-  std::thread thread_;
-};
 
 proto::SessionBegin session(std::uint32_t ranks) {
   proto::SessionBegin s;

@@ -1,5 +1,6 @@
 // helio-compositor: the MPI compositing daemon (see compositor/daemon.hpp).
 //   mpirun -n K helio-compositor --listen tcp://127.0.0.1:5700 [--tap tcp://127.0.0.1:5701] ...
+//   helio-compositor --keygen DIR [--force]     CURVE keys for it and its simulations (no MPI)
 // Stop it with SIGINT or SIGTERM sent to any rank (the root's pid is in the contact file): the
 // group writes the frames in flight and exits 0. A second signal exits at once.
 #include <mpi.h>
@@ -16,24 +17,30 @@
 
 #include <zmq.hpp>
 
+#include "compositor/curve_keygen.hpp"
 #include "compositor/daemon.hpp"
 
 namespace {
 
 constexpr const char* kUsage =
     "usage: mpirun -n K helio-compositor [options]\n"
+    "       helio-compositor --keygen DIR [--force]\n"
     "  --listen ENDPOINT      rank c binds ENDPOINT's port + c (default tcp://127.0.0.1:5700)\n"
     "  --tap ENDPOINT         publish every finished frame on this PUB endpoint (root)\n"
     "  --frame-timeout S      write a frame as incomplete S seconds after its first tile\n"
     "                         (default: the timeout each simulation session asks for)\n"
     "  --contact PATH         where root writes the contact file (default ./compositor.contact)\n"
     "  --output-root DIR      confine every session's output folder to DIR\n"
-    "  --insecure             allow listening on non-loopback addresses\n"
+    "  --curve-secret FILE    encrypt and authenticate with CURVE: the server.key that\n"
+    "                         --keygen wrote (the simulations get client.key, server.pub)\n"
+    "  --insecure             allow non-loopback addresses without CURVE\n"
     "  --max-frames N         frames in flight before the oldest is written as is (default 8)\n"
     "  --writers N            PNG writer threads on the root (default 2)\n"
     "  --writer-queue N       frames queued for the writers (default 4)\n"
     "  --tree-encoding E      float32 (default) or half: pixels between compositor ranks\n"
     "  --max-message-mib N    drop larger incoming messages (default 1024)\n"
+    "  --keygen DIR           write DIR/server.key, server.pub, client.key (mode 0600) and exit;\n"
+    "                         --force replaces existing ones\n"
     "  --version, --help\n";
 
 struct Parsed {
@@ -74,7 +81,7 @@ Parsed parse(int argc, char** argv) {
     }
     static const char* kWithValue[] = {"--listen", "--tap", "--frame-timeout", "--contact", "--output-root",
                                        "--max-frames", "--writers", "--writer-queue", "--tree-encoding",
-                                       "--max-message-mib"};
+                                       "--max-message-mib", "--curve-secret"};
     bool known = false;
     for (const char* k : kWithValue) known = known || flag == k;
     if (!known) return usage_error("unknown option " + flag);
@@ -89,6 +96,10 @@ Parsed parse(int argc, char** argv) {
       o.contact_path = v;
     } else if (flag == "--output-root") {
       o.output_root = v;
+    } else if (flag == "--curve-secret") {
+      const helio::CurveServerLoad keys = helio::load_curve_server_keys(v);
+      if (!keys.ok()) return usage_error("--curve-secret: " + keys.error);
+      o.curve = keys.keys;
     } else if (flag == "--frame-timeout") {
       double s = 0;
       if (!parse_number(v, s)) return usage_error("--frame-timeout: expected seconds, got \"" + std::string(v) + "\"");
@@ -111,9 +122,45 @@ Parsed parse(int argc, char** argv) {
   return p;
 }
 
+// --keygen DIR [--force]: returns the exit code, or -1 when the command line is not a keygen.
+int keygen(int argc, char** argv) {
+  int at = 0;
+  for (int i = 1; i < argc; ++i)
+    if (!std::strcmp(argv[i], "--keygen")) at = i;
+  if (at == 0) return -1;
+  if (at + 1 >= argc) {
+    std::fprintf(stderr, "helio-compositor: --keygen needs a folder\n%s", kUsage);
+    return 2;
+  }
+  const std::string dir = argv[at + 1];
+  bool force = false;
+  for (int i = 1; i < argc; ++i) {
+    if (i == at || i == at + 1) continue;
+    if (std::strcmp(argv[i], "--force") != 0) {
+      std::fprintf(stderr, "helio-compositor: --keygen takes a folder and --force only, not %s\n", argv[i]);
+      return 2;
+    }
+    force = true;
+  }
+  const helio::KeygenResult r = helio::write_curve_keys(dir, force);
+  if (!r.ok()) {
+    std::fprintf(stderr, "helio-compositor: --keygen: %s\n", r.error.c_str());
+    return 1;
+  }
+  for (const std::string& p : r.written) std::printf("wrote %s (mode 0600)\n", p.c_str());
+  std::printf("compositor:  helio-compositor --curve-secret %s/%s ...\n"
+              "simulation:  [render.compositor] client_key = \"%s/%s\", server_key = \"%s/%s\"\n",
+              dir.c_str(), helio::kServerKeyFile, dir.c_str(), helio::kClientKeyFile, dir.c_str(),
+              helio::kServerPublicFile);
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
+  // Key generation needs no MPI: it runs as a plain command.
+  if (const int rc = keygen(argc, argv); rc >= 0) return rc;
+
   // Signals go to one waiting thread, not to whichever thread (MPI's, ZeroMQ's, a writer)
   // happens to run: blocked here, before any thread exists, so every thread inherits it.
   sigset_t signals;
