@@ -288,10 +288,12 @@ std::vector<Key> make_keys() {
        .range = gt(0)},
       {.table = "render.compositor", .name = "server_key",
        .ref = HELIO_CFG(render.compositor.server_key),
-       .meaning = "CURVE public key of the compositor; empty = no encryption"},
+       .meaning = "file with the compositor's CURVE public key (server.pub of helio-compositor "
+                  "--keygen); empty: from the contact file"},
       {.table = "render.compositor", .name = "client_key",
        .ref = HELIO_CFG(render.compositor.client_key),
-       .meaning = "CURVE key of the simulation side; empty = no encryption"},
+       .meaning = "file with this simulation's CURVE key pair (client.key, mode 0600); empty: "
+                  "no encryption"},
 
       // [[render.scene]]
       {.table = "render.scene", .name = "field", .ref = HELIO_SCENE(field),

@@ -197,7 +197,8 @@ struct Renderer::Impl {
     const bool url = endpoint.rfind("tcp://", 0) == 0 || endpoint.rfind("ipc://", 0) == 0;
     log(Severity::info, "compositor: external, contact file " + contact_path_for(endpoint));
     return std::make_shared<ZmqSink>(contact_path_for(endpoint), url ? endpoint : "",
-                                     [this](Severity s, const std::string& m) { log(s, m); });
+                                     [this](Severity s, const std::string& m) { log(s, m); },
+                                     CurveClientFiles{r.compositor.server_key, r.compositor.client_key});
   }
 
   CellBox global_cells() const {

@@ -5,6 +5,7 @@
 #include <thread>
 #include <zmq.hpp>
 
+#include "proto/curve_keys.hpp"
 #include "proto/token.hpp"
 
 namespace helio {
@@ -15,11 +16,45 @@ std::string contact_path_for(const std::string& endpoint) {
   return endpoint;
 }
 
-ZmqSink::ZmqSink(std::string contact_path, std::string expected_endpoint, std::function<void(Severity, const std::string&)> log)
+ZmqSink::ZmqSink(std::string contact_path, std::string expected_endpoint, std::function<void(Severity, const std::string&)> log,
+                 CurveClientFiles curve)
     : contact_path_(std::move(contact_path)),
       expected_endpoint_(std::move(expected_endpoint)),
       log_(std::move(log)),
+      curve_files_(std::move(curve)),
       context_(std::make_unique<zmq::context_t>(1)) {}
+
+std::string ZmqSink::curve_for(const std::string& contact_public, CurveClient& out) const {
+  out = {};
+  const CurveClientFiles& f = curve_files_;
+  if (f.client_key.empty()) {
+    if (!f.server_key.empty())
+      return "render.compositor.server_key is set but client_key is not: CURVE needs both (the client.key "
+             "and server.pub that helio-compositor --keygen writes)";
+    if (!contact_public.empty())
+      return "the compositor of " + contact_path_ + " requires CURVE: set [render.compositor] client_key "
+             "(and server_key) to the key files from helio-compositor --keygen";
+    return {};
+  }
+  const proto::CurveKeyReadResult mine = proto::read_key_file(f.client_key, true);
+  if (!mine.ok()) return "render.compositor.client_key: " + mine.error;
+  std::string server = contact_public;
+  if (!f.server_key.empty()) {
+    const proto::CurveKeyReadResult s = proto::read_key_file(f.server_key, false);
+    if (!s.ok()) return "render.compositor.server_key: " + s.error;
+    if (!contact_public.empty() && contact_public != s.keys.public_key)
+      return "the compositor's public key in " + contact_path_ + " is not the one in " + f.server_key +
+             " (new keys on one side only?)";
+    server = s.keys.public_key;
+  }
+  if (server.empty())
+    return "render.compositor.client_key is set but the compositor's public key is unknown: set server_key, "
+           "or start the compositor with --curve-secret so its contact file carries it";
+  out.server_public = server;
+  out.public_key = mine.keys.public_key;
+  out.secret_key = mine.keys.secret_key;
+  return {};
+}
 
 ZmqSink::ZmqSink(std::vector<std::string> endpoints, const proto::SessionToken& token,
                  std::function<void(Severity, const std::string&)> log)
@@ -41,6 +76,11 @@ bool ZmqSink::connect(const std::vector<std::string>& endpoints) {
     // From a contact file the compositor may be gone: queue only on live connections, so an
     // absent compositor costs no memory. A fixed (embedded) one exists: let early frames wait.
     s->set(zmq::sockopt::immediate, fixed_ ? 0 : 1);
+    if (!curve_.server_public.empty()) {
+      s->set(zmq::sockopt::curve_serverkey, curve_.server_public);
+      s->set(zmq::sockopt::curve_publickey, curve_.public_key);
+      s->set(zmq::sockopt::curve_secretkey, curve_.secret_key);
+    }
     try {
       s->connect(e);
     } catch (const zmq::error_t& err) {
@@ -71,6 +111,8 @@ bool ZmqSink::ready(bool* reconnected) {
   else if (!expected_endpoint_.empty() && c.info.endpoints.front() != expected_endpoint_)
     problem = contact_path_ + ": its first endpoint " + c.info.endpoints.front() +
               " is not the configured render.compositor.endpoint " + expected_endpoint_;
+  CurveClient curve;
+  if (problem.empty()) problem = curve_for(c.info.curve_public, curve);
   if (!problem.empty()) {
     if (problem != problem_ && log_) log_(Severity::warning, problem);
     problem_ = problem;
@@ -78,9 +120,12 @@ bool ZmqSink::ready(bool* reconnected) {
   }
   problem_.clear();
   seen_mtime_ = st.st_mtim;
+  curve_ = curve;
   if (!connect(c.info.endpoints)) return false;
   token_ = *token;
- if (log_) log_(Severity::info, "connected to " + std::to_string(sockets_.size()) + " compositor rank(s) from " + contact_path_);
+  if (log_)
+    log_(Severity::info, "connected to " + std::to_string(sockets_.size()) + " compositor rank(s) from " +
+                             contact_path_ + (curve_.server_public.empty() ? "" : " (CURVE)"));
   if (reconnected) *reconnected = true;
   return true;
 }

@@ -3,6 +3,13 @@
 // found through the compositor's contact file. Sends never block (a full or unconnected
 // socket drops the message), and a contact file that appears late or changes (a restarted
 // compositor, with a new token) is picked up before the next frame.
+//
+// CURVE: with a client key file ([render.compositor] client_key) every socket is a CURVE
+// client holding that key pair; the compositor's public key comes from server_key's file, or
+// else from the contact file. A compositor that asks for CURVE (its contact file carries a
+// public key) while no client key is configured, an unreadable or unsafe key file, or two
+// different server keys are reported (log) and leave the sink unconnected: frames drop and
+// are counted, the simulation goes on.
 #include <chrono>
 #include <ctime>
 #include <functional>
@@ -26,10 +33,17 @@ namespace helio {
 // from ./compositor.contact). Empty: ./compositor.contact.
 std::string contact_path_for(const std::string& endpoint);
 
+// Key files for CURVE (proto/curve_keys.hpp); both empty: plain connections.
+struct CurveClientFiles {
+  std::string server_key;  // the compositor's public key (server.pub); empty: from the contact file
+  std::string client_key;  // this simulation's key pair (client.key, mode 0600)
+};
+
 class ZmqSink final : public MessageSink {
  public:
   // `log` receives one line per (re)connection and per problem with the contact file.
-  ZmqSink(std::string contact_path, std::string expected_endpoint, std::function<void(Severity, const std::string&)> log = {});
+  ZmqSink(std::string contact_path, std::string expected_endpoint, std::function<void(Severity, const std::string&)> log = {},
+          CurveClientFiles curve = {});
   // A compositor known up front (the embedded one): these endpoints and token, no contact file.
   ZmqSink(std::vector<std::string> endpoints, const proto::SessionToken& token,
           std::function<void(Severity, const std::string&)> log = {});
@@ -45,8 +59,15 @@ class ZmqSink final : public MessageSink {
   const std::string& last_problem() const { return problem_; }
 
  private:
+  // The three Z85 keys of a CURVE client (all empty: plain).
+  struct CurveClient {
+    std::string server_public, public_key, secret_key;
+  };
+
   std::string contact_path_, expected_endpoint_;
   std::function<void(Severity, const std::string&)> log_;
+  CurveClientFiles curve_files_;
+  CurveClient curve_;
   std::unique_ptr<zmq::context_t> context_;
   std::vector<std::unique_ptr<zmq::socket_t>> sockets_;
   proto::SessionToken token_{};
@@ -56,6 +77,8 @@ class ZmqSink final : public MessageSink {
   std::chrono::steady_clock::time_point connected_at_{};
 
   bool connect(const std::vector<std::string>& endpoints);
+  // The CURVE keys for a compositor whose contact file says `contact_public`, or a problem.
+  std::string curve_for(const std::string& contact_public, CurveClient& out) const;
 };
 
 }  // namespace helio
