@@ -54,10 +54,31 @@ std::string ms(double v) {
   return buf;
 }
 
+constexpr auto kIdleReclaim = std::chrono::seconds(60);  // full session table: idle ones may go
+
 struct SessionRecord {
   std::shared_ptr<const proto::SessionBegin> begin;
   std::string renders;  // folder the PNGs go to
   std::uint64_t written = 0, incomplete = 0, failed = 0;
+  bool ended = false;
+  Clock::time_point last_seen{};  // its last accepted message
+};
+
+// How often each limit acted (CompositorOptions), for the "stopped" line.
+struct LimitCounts {
+  std::uint64_t oversize = 0;          // tiles longer than their session's largest legal tile
+  std::uint64_t frames_forced = 0;     // frames written early: too many in flight in their session
+  std::uint64_t sessions_refused = 0;  // session begins beyond --max-sessions
+  std::uint64_t memory_frames = 0;     // frames written early or given up for the fragment budget
+  std::uint64_t memory_refused = 0;    // pieces refused for it (alone too big, or the hold full)
+
+  std::string summary() const {
+    return "limits: " + std::to_string(oversize) + " tile(s) over their session's size, " +
+           std::to_string(frames_forced) + " frame(s) written early (--max-frames), " +
+           std::to_string(sessions_refused) + " session(s) refused (--max-sessions), " +
+           std::to_string(memory_frames) + " frame(s) cut and " + std::to_string(memory_refused) +
+           " piece(s) refused for memory (--max-fragment-mib)";
+  }
 };
 
 // Per-rank state of one run_compositor call.
@@ -105,6 +126,10 @@ class Daemon {
   void housekeeping(Clock::time_point now);
   void shutdown();
   void reject(const std::string& category, const std::string& text);
+  bool make_room(std::uint64_t bytes, const std::string& what);
+  bool oversize(const zmq::message_t& m);
+  bool admit_session(const std::string& which, Clock::time_point now);
+  std::string stopped_line() const;
 
   const CompositorOptions& opt_;
   zmq::context_t& ctx_;
@@ -128,6 +153,7 @@ class Daemon {
   Clock::time_point last_housekeeping_{};
   std::uint64_t received_ = 0, received_bytes_ = 0, rejected_ = 0;
   std::uint64_t written_ = 0, incomplete_ = 0, failed_ = 0;
+  LimitCounts limits_;
 };
 
 bool Daemon::start() {
@@ -143,7 +169,7 @@ bool Daemon::start() {
       pull_ = std::make_unique<zmq::socket_t>(ctx_, zmq::socket_type::pull);
       pull_->set(zmq::sockopt::maxmsgsize, static_cast<std::int64_t>(opt_.max_message_bytes));
       pull_->set(zmq::sockopt::linger, 0);
-      pull_->set(zmq::sockopt::rcvhwm, 10000);
+      pull_->set(zmq::sockopt::rcvhwm, opt_.receive_queue);
       if (opt_.curve) {
         // The gate answers the handshakes, so it exists before anyone can connect.
         gate_ = std::make_unique<CurveGate>(ctx_, *opt_.curve, opt_.log, rank_);
@@ -181,6 +207,7 @@ bool Daemon::start() {
   limits.compositors = static_cast<std::uint32_t>(size_);
   limits.hold_for = std::chrono::duration_cast<Clock::duration>(
       std::chrono::duration<double>(opt_.frame_timeout_s.value_or(30.0)));
+  limits.max_held_bytes = opt_.max_fragment_bytes / 4;
   frames_ = std::make_unique<FrameAssembler>(limits);
   if (root()) {
     writer_ = std::make_unique<FrameWriter>(opt_.writer_threads, opt_.writer_queue);
@@ -245,6 +272,7 @@ void Daemon::on_message(const zmq::message_t& m, Clock::time_point now) {
     }
     return;
   }
+  if (oversize(m)) return;
   const auto* data = static_cast<const std::uint8_t*>(m.data());
   proto::DecodeResult r = proto::decode({data, m.size()}, token_);
   if (const auto* e = std::get_if<proto::DecodeError>(&r)) {
@@ -258,12 +286,84 @@ void Daemon::on_message(const zmq::message_t& m, Clock::time_point now) {
   if (auto* e = std::get_if<proto::SessionEnd>(&r)) return on_session_end(*e, now);
 }
 
+// A tile longer than the largest legal tile of its (known) session is refused from its header,
+// after the token check and before decoding copies its payload.
+bool Daemon::oversize(const zmq::message_t& m) {
+  const proto::PeekResult p = proto::peek_header({static_cast<const std::uint8_t*>(m.data()), m.size()});
+  if (!p.ok || p.header.type != proto::MessageType::tile || !proto::tokens_equal(p.header.token, token_)) return false;
+  const SessionShape* s = frames_->session(p.header.session_id);
+  if (!s) return false;
+  const std::uint64_t most = proto::largest_tile_message(s->region_width, s->region_height, s->encoding);
+  if (m.size() <= most) return false;
+  ++limits_.oversize;
+  reject("oversize", "tile message of " + std::to_string(m.size()) + " bytes for session " +
+                         std::to_string(p.header.session_id) + ": its largest legal tile (" +
+                         std::to_string(s->region_width) + "x" + std::to_string(s->region_height) + " " +
+                         proto::to_string(s->encoding) + ") is " + std::to_string(most) + " bytes");
+  return true;
+}
+
+// Room for `bytes` more of session `session`'s pieces within --max-fragment-mib: while the
+// pieces held would exceed it, the oldest frame of the session holding the most is given up
+// (written as is at the root; another rank drops its part, the frame then lacks it).
+bool Daemon::make_room(std::uint64_t bytes, const std::string& what) {
+  const std::uint64_t budget = opt_.max_fragment_bytes;
+  if (bytes > budget) {
+    ++limits_.memory_refused;
+    reject("memory", what + ": its " + kib(bytes) + " alone exceed --max-fragment-mib");
+    return false;
+  }
+  while (frames_->memory_bytes() + bytes > budget) {
+    const std::optional<FrameKey> victim = frames_->memory_victim();
+    if (!victim) {
+      ++limits_.memory_refused;
+      reject("memory", what + ": no room within --max-fragment-mib (" + kib(frames_->memory_bytes()) + " held)");
+      return false;
+    }
+    ++limits_.memory_frames;
+    log_.limited("memory-frame", "warning: " + to_string(*victim) + " given up early to stay within --max-fragment-mib (" +
+                                     kib(frames_->session_bytes(victim->session)) + " held by its session, " +
+                                     kib(frames_->memory_bytes()) + " in all)",
+                 Clock::now());
+    if (root()) reduce(*victim, "memory budget");
+    else frames_->take(*victim);
+  }
+  return true;
+}
+
+// Room for one more open session: at --max-sessions, the longest idle one is ended when it has
+// been idle long enough (a run that died without its SessionEnd), else the begin is refused.
+bool Daemon::admit_session(const std::string& which, Clock::time_point now) {
+  std::size_t open = 0;
+  auto idle = sessions_.end();
+  for (auto it = sessions_.begin(); it != sessions_.end(); ++it) {
+    if (it->second.ended) continue;
+    ++open;
+    if (idle == sessions_.end() || it->second.last_seen < idle->second.last_seen) idle = it;
+  }
+  if (open < opt_.max_sessions) return true;
+  if (idle != sessions_.end() && now - idle->second.last_seen >= kIdleReclaim) {
+    const std::uint64_t id = idle->first;
+    log_.line("session " + std::to_string(id) + " ended: silent for " +
+              std::to_string(std::chrono::duration_cast<std::chrono::seconds>(now - idle->second.last_seen).count()) +
+              " s and " + std::to_string(open) + " sessions are open (--max-sessions)");
+    idle->second.ended = true;
+    end_session(id, now);
+    return true;
+  }
+  ++limits_.sessions_refused;
+  reject("sessions", which + ": " + std::to_string(open) + " sessions are already open (--max-sessions " +
+                         std::to_string(opt_.max_sessions) + ")");
+  return false;
+}
+
 void Daemon::on_session_begin(proto::SessionBegin&& msg, Clock::time_point now) {
   const std::string which = "session begin " + std::to_string(msg.session_id);
   if (auto it = sessions_.find(msg.session_id); it != sessions_.end()) {
     if (!(*it->second.begin == msg)) reject("session", which + ": that session id is already in use");
     return;  // an identical repeat is harmless
   }
+  if (!admit_session(which, now)) return;
   const RendersFolder folder = renders_folder(opt_.output_root, msg.output_folder, msg.simulation_name);
   if (!folder.ok()) {
     reject("session", which + ": " + folder.error);
@@ -298,6 +398,7 @@ void Daemon::on_session_begin(proto::SessionBegin&& msg, Clock::time_point now) 
   }
   SessionRecord rec;
   rec.renders = folder.path;
+  rec.last_seen = now;
   const std::uint64_t id = msg.session_id;
   rec.begin = std::make_shared<const proto::SessionBegin>(std::move(msg));
   sessions_.emplace(id, std::move(rec));
@@ -305,6 +406,18 @@ void Daemon::on_session_begin(proto::SessionBegin&& msg, Clock::time_point now) 
 }
 
 void Daemon::on_tile(proto::Tile&& tile, std::size_t bytes, Clock::time_point now) {
+  // Room is made before decoding, from the header: decoding is what allocates.
+  const std::uint64_t need = decoded_bytes(tile);
+  if (auto it = sessions_.find(tile.session_id); it != sessions_.end()) {
+    it->second.last_seen = now;
+    if (!make_room(need, proto::describe(tile) + " of session " + std::to_string(tile.session_id)))
+      return;
+  } else if (!frames_->has_session(tile.session_id) && !frames_->hold_has_room(need)) {
+    ++limits_.memory_refused;
+    reject("hold_full", proto::describe(tile) + " of unknown session " + std::to_string(tile.session_id) +
+                            ": the hold for pieces of sessions not yet begun is full");
+    return;
+  }
   if (proto::is_fragment_encoding(tile.encoding)) {
     DecodedFragments f = decode_fragments(tile);
     if (f.error) {
@@ -333,14 +446,21 @@ void Daemon::on_overlay(proto::FrameOverlay&& msg, Clock::time_point now) {
                           ": overlays go to rank 0");
     return;
   }
+  if (auto it = sessions_.find(msg.session_id); it != sessions_.end()) {
+    it->second.last_seen = now;
+    if (!make_room(piece_bytes(msg), "frame overlay (cycle " + std::to_string(msg.cycle) + ")"))
+      return;
+  }
   on_outcome(frames_->add_overlay(std::move(msg), now));
 }
 
 void Daemon::on_session_end(const proto::SessionEnd& msg, Clock::time_point now) {
-  if (!sessions_.count(msg.session_id)) {
+  auto it = sessions_.find(msg.session_id);
+  if (it == sessions_.end()) {
     reject("session", "session end for unknown session " + std::to_string(msg.session_id));
     return;
   }
+  it->second.ended = true;
   if (root()) {
     log_.line("session " + std::to_string(msg.session_id) + " ended by the simulation: last cycle " +
               std::to_string(msg.last_cycle) + ", " + std::to_string(msg.frames_sent) + " frame(s) sent, " +
@@ -380,7 +500,10 @@ void Daemon::on_group(const GroupMessage& m) {
     case GroupKind::drained: ++drained_; break;
     case GroupKind::reduce: reduce(m.key, ""); break;
     case GroupKind::end_session:
-      if (sessions_.count(m.key.session)) end_session(m.key.session, now);
+      if (auto it = sessions_.find(m.key.session); it != sessions_.end()) {
+        it->second.ended = true;
+        end_session(m.key.session, now);
+      }
       break;
     case GroupKind::drain:
       read_socket(1 << 20);  // bounded: a sender that never pauses cannot keep us here
@@ -496,8 +619,16 @@ void Daemon::schedule(Clock::time_point now) {
                   s ? std::chrono::duration<double>(s->frame_timeout).count() : 0.0);
     reduce(k, why);
   }
-  while (frames_->frame_count() > opt_.max_frames_in_flight)
-    reduce(frames_->frames().front(), "more than " + std::to_string(opt_.max_frames_in_flight) + " frames in flight");
+  if (frames_->frame_count() > opt_.max_frames_in_flight) {
+    std::map<std::uint64_t, std::vector<FrameKey>> by_session;  // each oldest first
+    for (const FrameKey& k : frames_->frames()) by_session[k.session].push_back(k);
+    for (const auto& [id, keys] : by_session)
+      for (std::size_t i = 0; i + opt_.max_frames_in_flight < keys.size(); ++i) {
+        ++limits_.frames_forced;
+        reduce(keys[i], "more than " + std::to_string(opt_.max_frames_in_flight) + " frames in flight in session " +
+                            std::to_string(id));
+      }
+  }
 }
 
 void Daemon::housekeeping(Clock::time_point now) {
@@ -573,10 +704,18 @@ void Daemon::shutdown() {
   }
   writer_->finish();
   for (FrameDone& d : writer_->drain()) on_done(std::move(d));
-  log_.line("stopped: " + std::to_string(written_) + " frame(s) written (" + std::to_string(incomplete_) +
-            " incomplete, " + std::to_string(failed_) + " failed), " + std::to_string(received_) +
-            " message(s) received (" + kib(received_bytes_) + "), " + std::to_string(rejected_) + " rejected" +
-            (gate_ ? ", " + std::to_string(gate_->refused()) + " connection(s) refused by CURVE" : ""));
+  log_.line(stopped_line());
+}
+
+std::string Daemon::stopped_line() const {
+  std::string line = "stopped: ";
+  if (root())
+    line += std::to_string(written_) + " frame(s) written (" + std::to_string(incomplete_) + " incomplete, " +
+            std::to_string(failed_) + " failed), ";
+  return line + std::to_string(received_) + " message(s) received (" + kib(received_bytes_) + "), " +
+         std::to_string(rejected_) + " rejected" +
+         (gate_ ? ", " + std::to_string(gate_->refused()) + " connection(s) refused by CURVE" : "") + "; " +
+         limits_.summary();
 }
 
 int Daemon::run() {
@@ -589,6 +728,7 @@ int Daemon::run() {
     }
   }
   if (!solo_) channel_->flush();
+  if (!root()) log_.line(stopped_line());  // the root's went out with its shutdown
   return 0;
 }
 
@@ -609,6 +749,9 @@ std::string check_options(const CompositorOptions& o) {
   if (o.frame_timeout_s && !(*o.frame_timeout_s > 0 && *o.frame_timeout_s <= proto::kMaxFrameTimeout))
     return "--frame-timeout must be within (0, " + std::to_string(static_cast<int>(proto::kMaxFrameTimeout)) + "] seconds";
   if (o.max_frames_in_flight == 0) return "--max-frames must be at least 1";
+  if (o.max_sessions == 0) return "--max-sessions must be at least 1";
+  if (o.max_fragment_bytes < (std::uint64_t{1} << 20)) return "--max-fragment-mib must be at least 1";
+  if (o.receive_queue < 1) return "--queue must be at least 1";
   if (o.writer_threads < 1) return "--writers must be at least 1";
   if (o.writer_queue == 0) return "--writer-queue must be at least 1";
   return {};

@@ -32,11 +32,18 @@ struct CompositorOptions {
   std::string output_root;                      // "" = working folder, unconfined
   bool insecure = false;                        // allow non-loopback addresses without CURVE
   std::optional<CurveServerKeys> curve;         // CURVE on the listening sockets (--curve-secret)
-  std::size_t max_frames_in_flight = 8;         // beyond it the oldest frame is written as is
+  // Limits that keep a rank's memory bounded whatever senders do; each refusal or early write
+  // is logged (rate-limited) and counted, and the counts end the "stopped" line.
+  std::size_t max_frames_in_flight = 8;         // per session; beyond it its oldest is written as is
+  std::size_t max_sessions = 16;                // open sessions; a begin beyond them is refused
+  std::uint64_t max_fragment_bytes = std::uint64_t{4} << 30;  // decoded pieces held (a quarter for
+                                                // unknown sessions); beyond it the biggest session's
+                                                // oldest frame goes first
   int writer_threads = 2;
   std::size_t writer_queue = 4;                 // frames waiting for a writer
   TreeEncoding tree_encoding = TreeEncoding::float32;
   std::size_t max_message_bytes = std::size_t{1} << 30;  // larger ZeroMQ messages are dropped
+  int receive_queue = 1000;                     // messages ZeroMQ queues per connection
   double end_grace_s = 2.0;                     // after SessionEnd, how long stragglers may come
   std::optional<proto::SessionToken> token;     // embedded mode passes its own; else drawn here
   std::FILE* log = stderr;

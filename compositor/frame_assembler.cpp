@@ -1,6 +1,9 @@
 #include "compositor/frame_assembler.hpp"
 
 #include <algorithm>
+#include <numeric>
+
+#include "proto/abuffer_codec.hpp"
 
 namespace helio {
 namespace {
@@ -24,6 +27,27 @@ const char* to_string(Verdict v) {
     case Verdict::hold_full: return "hold_full";
   }
   return "unknown";
+}
+
+std::uint64_t piece_bytes(const FragmentTile& pixels) {
+  return (std::uint64_t{pixels.rgba.size()} + pixels.depth.size()) * sizeof(float);
+}
+
+std::uint64_t piece_bytes(const proto::FrameOverlay& overlay) {
+  std::uint64_t n = sizeof overlay;
+  for (const proto::Primitive& item : overlay.overlay.items) {
+    n += sizeof item;
+    if (const auto* p = std::get_if<proto::Polyline>(&item)) n += p->points.size() * sizeof(proto::Point);
+    if (const auto* g = std::get_if<proto::Gradient>(&item)) n += g->colors.size() * sizeof(proto::Rgba);
+    if (const auto* t = std::get_if<proto::Text>(&item)) n += t->utf8.size();
+  }
+  return n;
+}
+
+std::uint64_t decoded_bytes(const proto::Tile& tile) {
+  if (tile.box.empty()) return 0;
+  const std::uint64_t floats = proto::is_fragment_encoding(tile.encoding) ? 5 : 4;
+  return tile.box.area() * floats * sizeof(float);
 }
 
 FrameAssembler::FrameAssembler(AssemblerLimits limits) : limits_(limits) {
@@ -57,6 +81,8 @@ std::vector<AddOutcome> FrameAssembler::begin_session(std::uint64_t id, const Se
                            : add_overlay(std::move(*h.overlay), now));
   }
   held_ = std::move(keep);
+  held_bytes_ = std::accumulate(held_.begin(), held_.end(), std::uint64_t{0},
+                                [](std::uint64_t n, const Held& h) { return n + h.memory; });
   return out;
 }
 
@@ -101,9 +127,45 @@ AddOutcome FrameAssembler::refuse_unknown(FrameKey key, Verdict why, std::string
   o.key = key;
   o.verdict = why;
   if (why == Verdict::hold_full)
-    o.message = what + ": session " + std::to_string(key.session) + " is unknown and " +
-                std::to_string(limits_.max_held) + " pieces already wait for their session";
+    o.message = what + ": session " + std::to_string(key.session) + " is unknown and the pieces waiting for " +
+                "their session fill the hold (" + std::to_string(held_.size()) + " of " +
+                std::to_string(limits_.max_held) + " pieces, " + std::to_string(held_bytes_ >> 20) + " of " +
+                std::to_string(limits_.max_held_bytes >> 20) + " MiB)";
   return o;
+}
+
+bool FrameAssembler::hold_has_room(std::uint64_t bytes) const {
+  return held_.size() < limits_.max_held && held_bytes_ + bytes <= limits_.max_held_bytes;
+}
+
+void FrameAssembler::hold(Held h) {
+  held_bytes_ += h.memory;
+  held_.push_back(std::move(h));
+}
+
+void FrameAssembler::count(Frame& f, const FrameKey& key, std::uint64_t bytes) {
+  f.memory += bytes;
+  frame_bytes_ += bytes;
+  session_bytes_[key.session] += bytes;
+}
+
+std::uint64_t FrameAssembler::session_bytes(std::uint64_t id) const {
+  auto it = session_bytes_.find(id);
+  return it == session_bytes_.end() ? 0 : it->second;
+}
+
+std::optional<FrameKey> FrameAssembler::memory_victim() const {
+  auto biggest = std::max_element(session_bytes_.begin(), session_bytes_.end(),
+                                  [](const auto& a, const auto& b) { return a.second < b.second; });
+  if (biggest == session_bytes_.end()) return std::nullopt;
+  std::optional<FrameKey> oldest;
+  std::uint64_t order = 0;
+  for (const auto& [key, f] : frames_)
+    if (key.session == biggest->first && f.memory > 0 && (!oldest || f.order < order)) {
+      oldest = key;
+      order = f.order;
+    }
+  return oldest;
 }
 
 AddOutcome FrameAssembler::add_tile(const proto::Tile& tile, FloatTile pixels,
@@ -136,7 +198,8 @@ AddOutcome FrameAssembler::add_piece(const proto::Tile& tile, FragmentTile pixel
   auto sit = sessions_.find(tile.session_id);
   if (sit == sessions_.end()) {
     if (retired_.count(tile.session_id)) return fail(Verdict::ended, "the session has ended");
-    if (held_.size() >= limits_.max_held) return refuse_unknown(key, Verdict::hold_full, what);
+    const std::uint64_t memory = piece_bytes(pixels);
+    if (!hold_has_room(memory)) return refuse_unknown(key, Verdict::hold_full, what);
     Held h;
     h.since = now;
     h.tile = tile;
@@ -144,7 +207,8 @@ AddOutcome FrameAssembler::add_piece(const proto::Tile& tile, FragmentTile pixel
     h.tile->pixels.shrink_to_fit();
     h.pixels = std::move(pixels);
     h.bytes = wire_bytes;
-    held_.push_back(std::move(h));
+    h.memory = memory;
+    hold(std::move(h));
     o.verdict = Verdict::held;
     return o;
   }
@@ -188,6 +252,7 @@ AddOutcome FrameAssembler::add_piece(const proto::Tile& tile, FragmentTile pixel
   if (std::find(f.sim_ranks.begin(), f.sim_ranks.end(), tile.sim_rank) != f.sim_ranks.end())
     return fail(Verdict::duplicate, "this simulation rank already sent a tile for this frame");
   const bool was_complete = local_complete(f, s);
+  count(f, key, piece_bytes(pixels));
   f.tiles.emplace(tile.order_position, std::move(pixels));
   f.sim_ranks.insert(std::upper_bound(f.sim_ranks.begin(), f.sim_ranks.end(), tile.sim_rank), tile.sim_rank);
   f.bytes += wire_bytes;
@@ -211,11 +276,13 @@ AddOutcome FrameAssembler::add_overlay(proto::FrameOverlay overlay, Clock::time_
   auto sit = sessions_.find(overlay.session_id);
   if (sit == sessions_.end()) {
     if (retired_.count(overlay.session_id)) return fail(Verdict::ended, "the session has ended");
-    if (held_.size() >= limits_.max_held) return refuse_unknown(key, Verdict::hold_full, what);
+    const std::uint64_t memory = piece_bytes(overlay);
+    if (!hold_has_room(memory)) return refuse_unknown(key, Verdict::hold_full, what);
     Held h;
     h.since = now;
+    h.memory = memory;
     h.overlay = std::move(overlay);
-    held_.push_back(std::move(h));
+    hold(std::move(h));
     o.verdict = Verdict::held;
     return o;
   }
@@ -232,6 +299,7 @@ AddOutcome FrameAssembler::add_overlay(proto::FrameOverlay overlay, Clock::time_
     o.message = what + ": expects " + std::to_string(overlay.expected_tiles) +
                 " tiles, but completeness counts one per simulation rank (" +
                 std::to_string(s.shape.sim_ranks) + ")";
+  count(f, key, piece_bytes(overlay));
   f.overlay = std::move(overlay);
   o.verdict = Verdict::accepted;
   return o;
@@ -241,13 +309,13 @@ void FrameAssembler::note_remote(const FrameKey& key, std::uint32_t from, bool c
                                  Clock::time_point now) {
   auto sit = sessions_.find(key.session);
   if (sit == sessions_.end()) {
-    if (retired_.count(key.session) || held_.size() >= limits_.max_held) return;
+    if (retired_.count(key.session) || !hold_has_room(0)) return;
     Held h;
     h.since = now;
     h.note = key;
     h.note_from = from;
     h.note_complete = complete;
-    held_.push_back(std::move(h));
+    hold(std::move(h));
     return;
   }
   if (finished(key)) return;
@@ -328,6 +396,11 @@ AssembledFrame FrameAssembler::take(const FrameKey& key) {
     out.sim_time = f.overlay ? f.overlay->sim_time : f.tile_time;
     out.overlay = std::move(f.overlay);
     out.first_seen = f.first_seen;
+    frame_bytes_ -= f.memory;
+    if (auto sb = session_bytes_.find(key.session); sb != session_bytes_.end()) {
+      sb->second -= f.memory;
+      if (sb->second == 0) session_bytes_.erase(sb);
+    }
     frames_.erase(it);
   }
   if (finished_.insert(key).second) {
@@ -342,7 +415,11 @@ AssembledFrame FrameAssembler::take(const FrameKey& key) {
 
 std::size_t FrameAssembler::expire_held(Clock::time_point now) {
   const std::size_t before = held_.size();
-  std::erase_if(held_, [&](const Held& h) { return now - h.since >= limits_.hold_for; });
+  std::erase_if(held_, [&](const Held& h) {
+    const bool expired = now - h.since >= limits_.hold_for;
+    if (expired) held_bytes_ -= h.memory;
+    return expired;
+  });
   return before - held_.size();
 }
 

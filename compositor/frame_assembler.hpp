@@ -38,9 +38,17 @@ using Clock = std::chrono::steady_clock;
 struct AssemblerLimits {
   std::uint32_t rank = 0, compositors = 1;  // this rank and the group size K
   std::size_t max_held = 4096;              // tiles + overlays held for unknown sessions
+  std::uint64_t max_held_bytes = std::uint64_t{1} << 30;  // their decoded pixels (piece_bytes)
   Clock::duration hold_for = std::chrono::seconds(30);
   std::size_t remember_finished = 4096;     // finished frames remembered to spot late tiles
 };
+
+// Memory a piece occupies while it waits: its decoded floats (colour, and depth for
+// fragments), or for an overlay its display list. The daemon's fragment budget counts these.
+std::uint64_t piece_bytes(const FragmentTile& pixels);
+std::uint64_t piece_bytes(const proto::FrameOverlay& overlay);
+// What decoding `tile` will occupy, from its header alone (before anything is decoded).
+std::uint64_t decoded_bytes(const proto::Tile& tile);
 
 // What the assembler keeps of a session (from its SessionBegin).
 struct SessionShape {
@@ -60,7 +68,7 @@ enum class Verdict {
   ended,             // the session has ended
   not_mine,          // the position belongs to another compositor rank
   mismatch,          // disagrees with its session: scene, position, rank, canvas or encoding
-  hold_full,         // unknown session and the hold is full
+  hold_full,         // unknown session and the hold is full (pieces or bytes)
 };
 const char* to_string(Verdict v);
 
@@ -124,6 +132,16 @@ class FrameAssembler {
   std::vector<FrameKey> overdue(Clock::time_point now) const;
   std::size_t frame_count() const { return frames_.size(); }
 
+  // Memory of the pieces held in frames and in the hold (piece_bytes), and of one session.
+  std::uint64_t memory_bytes() const { return frame_bytes_ + held_bytes_; }
+  std::uint64_t held_bytes() const { return held_bytes_; }
+  std::uint64_t session_bytes(std::uint64_t id) const;
+  // Whether a piece of `bytes` for an unknown session would still fit in the hold.
+  bool hold_has_room(std::uint64_t bytes) const;
+  // The frame to give up when memory runs short: the oldest frame of the session holding the
+  // most memory in frames (so a session flooding the compositor pays for itself first).
+  std::optional<FrameKey> memory_victim() const;
+
   // Removes the frame (whatever it holds) and remembers it as finished.
   AssembledFrame take(const FrameKey& key);
 
@@ -152,6 +170,7 @@ class FrameAssembler {
     double tile_time = 0.0;
     std::optional<proto::FrameOverlay> overlay;
     std::set<std::uint32_t> remote_complete;
+    std::uint64_t memory = 0;  // piece_bytes of its tiles and overlay
   };
   struct Held {
     Clock::time_point since{};
@@ -162,6 +181,7 @@ class FrameAssembler {
     std::optional<FrameKey> note;  // a remote report: frame, rank, run complete
     std::uint32_t note_from = 0;
     bool note_complete = false;
+    std::uint64_t memory = 0;
   };
 
   AddOutcome add_piece(const proto::Tile& tile, FragmentTile pixels, std::uint64_t wire_bytes,
@@ -170,12 +190,16 @@ class FrameAssembler {
   bool finished(const FrameKey& key) const;
   bool local_complete(const Frame& f, const Session& s) const;
   AddOutcome refuse_unknown(FrameKey key, Verdict why, std::string what);
+  void count(Frame& f, const FrameKey& key, std::uint64_t bytes);
+  void hold(Held h);
 
   AssemblerLimits limits_;
   std::map<std::uint64_t, Session> sessions_;
   std::map<FrameKey, Frame> frames_;
   std::uint64_t next_order_ = 0;
   std::deque<Held> held_;
+  std::uint64_t held_bytes_ = 0, frame_bytes_ = 0;
+  std::map<std::uint64_t, std::uint64_t> session_bytes_;  // frame memory by session
   std::set<FrameKey> finished_;
   std::deque<FrameKey> finished_order_;
   std::set<std::uint64_t> retired_;  // ended sessions whose state is freed

@@ -288,3 +288,95 @@ TEST(FrameAssembler, AbufferSessionsTakeEveryRanksStripTile) {
 
 }  // namespace
 }  // namespace helio
+
+namespace helio {
+namespace {
+
+// A tile of w x h transparent pixels at the origin: 16 w h bytes once decoded.
+FloatTile sized(std::uint32_t w, std::uint32_t h) { return transparent_tile({0, 0, w, h}); }
+
+// Memory counts each piece's decoded floats while it waits, per session and in the hold,
+// and gives it back when the frame is taken or the held piece expires or is replayed.
+TEST(FrameAssemblerMemory, CountsWhatWaitsAndReleasesIt) {
+  AssemblerLimits l = limits(0, 1);
+  l.max_held = 100;
+  FrameAssembler a(l);
+  a.begin_session(7, shape(3), t0);
+  EXPECT_EQ(a.memory_bytes(), 0u);
+  a.add_tile(header(7, 1, 0, 0, 0), sized(4, 2), 0, t0);
+  a.add_tile(header(7, 1, 0, 1, 1), sized(2, 2), 0, t0);
+  a.add_tile(header(7, 2, 0, 0, 0), sized(8, 6), 0, t0);
+  EXPECT_EQ(a.session_bytes(7), 16u * (8 + 4 + 48));
+  const proto::FrameOverlay o = overlay(7, 1, 0);
+  a.add_overlay(o, t0);
+  EXPECT_EQ(a.session_bytes(7), 16u * 60 + piece_bytes(o));
+  EXPECT_EQ(a.memory_bytes(), a.session_bytes(7));
+
+  EXPECT_EQ(a.add_tile(header(9, 1, 0, 0, 0), sized(3, 1), 0, t0).verdict, Verdict::held);
+  EXPECT_EQ(a.held_bytes(), 48u);
+  EXPECT_EQ(a.memory_bytes(), a.session_bytes(7) + 48);
+
+  a.take({7, 1, 0});
+  EXPECT_EQ(a.session_bytes(7), 16u * 48);
+  a.take({7, 2, 0});
+  EXPECT_EQ(a.session_bytes(7), 0u);
+  a.begin_session(9, shape(3), t0);  // the held tile moves into its frame
+  EXPECT_EQ(a.held_bytes(), 0u);
+  EXPECT_EQ(a.session_bytes(9), 48u);
+  a.take({9, 1, 0});
+  a.add_tile(header(11, 1, 0, 0, 0), sized(1, 1), 0, t0);
+  EXPECT_EQ(a.held_bytes(), 16u);
+  EXPECT_EQ(a.expire_held(t0 + 10s), 1u);
+  EXPECT_EQ(a.memory_bytes(), 0u);
+}
+
+// The hold refuses by bytes as well as by count; a fragment piece counts its depth too.
+TEST(FrameAssemblerMemory, HoldIsBoundedInBytes) {
+  AssemblerLimits l = limits(0, 1);
+  l.max_held = 100;
+  l.max_held_bytes = 1000;
+  FrameAssembler a(l);
+  EXPECT_EQ(a.add_tile(header(5, 1, 0, 0, 0), sized(6, 6), 0, t0).verdict, Verdict::held);  // 576 B
+  EXPECT_TRUE(a.hold_has_room(1000 - 576));
+  EXPECT_FALSE(a.hold_has_room(1000 - 575));
+  const AddOutcome full = a.add_tile(header(5, 2, 0, 0, 0), sized(6, 6), 0, t0);
+  EXPECT_EQ(full.verdict, Verdict::hold_full);
+  EXPECT_NE(full.message.find("fill the hold"), std::string::npos) << full.message;
+  EXPECT_EQ(a.held_count(), 1u);
+
+  FragmentTile f;
+  f.box = {0, 0, 2, 3};
+  f.rgba.assign(24, 0.0f);
+  f.depth.assign(6, 1.0f);
+  EXPECT_EQ(piece_bytes(f), 120u);
+  proto::Tile wire = header(5, 3, 0, 0, 0);
+  wire.box = {0, 0, 2, 3};
+  wire.encoding = proto::PixelEncoding::abuffer;
+  EXPECT_EQ(decoded_bytes(wire), 120u);
+  wire.encoding = proto::PixelEncoding::rgba16f;
+  EXPECT_EQ(decoded_bytes(wire), 96u);
+}
+
+// When memory runs short the victim is the oldest frame of the session holding the most,
+// whatever the order frames arrived in: a session flooding the compositor pays first.
+TEST(FrameAssemblerMemory, VictimIsTheBiggestSessionsOldestFrame) {
+  FrameAssembler a(limits(0, 1));
+  EXPECT_FALSE(a.memory_victim());
+  a.begin_session(1, shape(2), t0);
+  a.begin_session(2, shape(2), t0);
+  a.add_tile(header(1, 10, 0, 0, 0), sized(8, 6), 0, t0);  // session 1's oldest, the biggest frame
+  a.add_tile(header(2, 20, 0, 0, 0), sized(4, 6), 0, t0 + 1ms);
+  a.add_tile(header(2, 21, 0, 0, 0), sized(4, 6), 0, t0 + 2ms);
+  a.add_tile(header(2, 22, 0, 0, 0), sized(4, 6), 0, t0 + 3ms);
+  ASSERT_TRUE(a.memory_victim());
+  EXPECT_EQ(*a.memory_victim(), (FrameKey{2, 20, 0}));  // session 2 holds 72 pixels, session 1 48
+  a.take({2, 20, 0});
+  a.take({2, 21, 0});
+  EXPECT_EQ(*a.memory_victim(), (FrameKey{1, 10, 0}));
+  a.note_remote({1, 11, 0}, 0, true, t0);  // a frame with nothing in memory is never a victim
+  a.take({1, 10, 0});
+  EXPECT_EQ(*a.memory_victim(), (FrameKey{2, 22, 0}));
+}
+
+}  // namespace
+}  // namespace helio

@@ -34,11 +34,18 @@ constexpr const char* kUsage =
     "  --curve-secret FILE    encrypt and authenticate with CURVE: the server.key that\n"
     "                         --keygen wrote (the simulations get client.key, server.pub)\n"
     "  --insecure             allow non-loopback addresses without CURVE\n"
-    "  --max-frames N         frames in flight before the oldest is written as is (default 8)\n"
+    "  --max-frames N         frames in flight per session before its oldest is written as\n"
+    "                         is (default 8)\n"
+    "  --max-sessions N       open sessions; more are refused (default 16)\n"
+    "  --max-fragment-mib N   decoded tiles held per rank, a quarter of it for sessions not\n"
+    "                         yet begun; beyond it the biggest session's oldest frame is\n"
+    "                         written early (default 4096)\n"
+    "  --queue N              messages ZeroMQ queues per connection (default 1000)\n"
     "  --writers N            PNG writer threads on the root (default 2)\n"
     "  --writer-queue N       frames queued for the writers (default 4)\n"
     "  --tree-encoding E      float32 (default) or half: pixels between compositor ranks\n"
-    "  --max-message-mib N    drop larger incoming messages (default 1024)\n"
+    "  --max-message-mib N    drop larger incoming messages (default 1024); a tile longer\n"
+    "                         than its session's largest legal tile is refused anyway\n"
     "  --keygen DIR           write DIR/server.key, server.pub, client.key (mode 0600) and exit;\n"
     "                         --force replaces existing ones\n"
     "  --version, --help\n";
@@ -81,7 +88,8 @@ Parsed parse(int argc, char** argv) {
     }
     static const char* kWithValue[] = {"--listen", "--tap", "--frame-timeout", "--contact", "--output-root",
                                        "--max-frames", "--writers", "--writer-queue", "--tree-encoding",
-                                       "--max-message-mib", "--curve-secret"};
+                                       "--max-message-mib", "--curve-secret", "--max-sessions",
+                                       "--max-fragment-mib", "--queue"};
     bool known = false;
     for (const char* k : kWithValue) known = known || flag == k;
     if (!known) return usage_error("unknown option " + flag);
@@ -115,6 +123,9 @@ Parsed parse(int argc, char** argv) {
       if (flag == "--max-frames") o.max_frames_in_flight = static_cast<std::size_t>(n);
       else if (flag == "--writers") o.writer_threads = static_cast<int>(std::min(n, 64L));
       else if (flag == "--writer-queue") o.writer_queue = static_cast<std::size_t>(n);
+      else if (flag == "--max-sessions") o.max_sessions = static_cast<std::size_t>(n);
+      else if (flag == "--max-fragment-mib") o.max_fragment_bytes = static_cast<std::uint64_t>(std::min(n, 1L << 30)) << 20;
+      else if (flag == "--queue") o.receive_queue = static_cast<int>(std::min(n, 1L << 24));
       else o.max_message_bytes = static_cast<std::size_t>(std::min(n, 1L << 20)) << 20;
     }
   }

@@ -183,4 +183,10 @@ EncodeResult encode(const Message& msg, const SessionToken& token);
 // Bytes of a tile message before its payload (header + fixed tile fields).
 inline constexpr std::size_t kTileFixedSize = kHeaderSize + 57;
 
+// The largest legal tile message of a session whose tiles cover `width` x `height` pixels in
+// `encoding`: a tile covering all of it. Anything longer cannot be a valid tile of that session.
+inline std::uint64_t largest_tile_message(std::uint32_t width, std::uint32_t height, PixelEncoding encoding) {
+  return kTileFixedSize + std::uint64_t{width} * height * bytes_per_pixel(encoding);
+}
+
 }  // namespace helio::proto
