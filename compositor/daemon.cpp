@@ -55,6 +55,13 @@ std::string ms(double v) {
 }
 
 constexpr auto kIdleReclaim = std::chrono::seconds(60);  // full session table: idle ones may go
+constexpr const char* kMemoryReason = "memory budget";
+constexpr const char* kInFlightReason = "more than ";  // ... N frames in flight in session S
+
+// Frames a limit forced out come in floods when a sender misbehaves: their lines are rate-limited.
+bool forced_by_limit(const std::string& reason) {
+  return reason == kMemoryReason || reason.rfind(kInFlightReason, 0) == 0;
+}
 
 struct SessionRecord {
   std::shared_ptr<const proto::SessionBegin> begin;
@@ -325,7 +332,7 @@ bool Daemon::make_room(std::uint64_t bytes, const std::string& what) {
                                      kib(frames_->session_bytes(victim->session)) + " held by its session, " +
                                      kib(frames_->memory_bytes()) + " in all)",
                  Clock::now());
-    if (root()) reduce(*victim, "memory budget");
+    if (root()) reduce(*victim, kMemoryReason);
     else frames_->take(*victim);
   }
   return true;
@@ -578,10 +585,12 @@ void Daemon::on_done(FrameDone&& d) {
   line += ", received " + kib(j.bytes) + ", tree " + kib(j.tree_bytes) + ", composite " + ms(j.composite_ms) +
           ", encode " + ms(d.encode_ms) + ", write " + ms(d.write_ms);
   if (!d.overlay_error.empty()) log_.limited("overlay", "warning: overlay not drawn: " + d.overlay_error, Clock::now());
+  const bool limited = forced_by_limit(j.reason);
   if (!d.error.empty()) {
     ++failed_;
     if (sit != sessions_.end()) ++sit->second.failed;
-    log_.line(line + ": NOT WRITTEN: " + d.error);
+    if (limited) log_.limited("limit-frame", line + ": NOT WRITTEN: " + d.error, Clock::now());
+    else log_.line(line + ": NOT WRITTEN: " + d.error);
     return;
   }
   const bool incomplete = !j.missing_ranks.empty() || j.missing_overlay;
@@ -591,7 +600,8 @@ void Daemon::on_done(FrameDone&& d) {
     ++sit->second.written;
     if (incomplete) ++sit->second.incomplete;
   }
-  log_.line(line + " -> " + j.path);
+  if (limited) log_.limited("limit-frame", line + " -> " + j.path, Clock::now());
+  else log_.line(line + " -> " + j.path);
   if (tap_) {
     TapHeader h;
     h.session = j.key.session;
@@ -625,7 +635,7 @@ void Daemon::schedule(Clock::time_point now) {
     for (const auto& [id, keys] : by_session)
       for (std::size_t i = 0; i + opt_.max_frames_in_flight < keys.size(); ++i) {
         ++limits_.frames_forced;
-        reduce(keys[i], "more than " + std::to_string(opt_.max_frames_in_flight) + " frames in flight in session " +
+        reduce(keys[i], kInFlightReason + std::to_string(opt_.max_frames_in_flight) + " frames in flight in session " +
                             std::to_string(id));
       }
   }

@@ -46,6 +46,8 @@ class Child {
   Child(const Child&) = delete;
   Child& operator=(const Child&) = delete;
 
+  pid_t pid() const { return pid_; }  // also its process group's id
+
   bool running() {
     if (pid_ <= 0 || status_) return false;
     int st = 0;

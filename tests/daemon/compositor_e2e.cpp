@@ -26,6 +26,8 @@
 #include <zmq.hpp>
 
 #include "tests/daemon/child_process.hpp"
+#include "tests/daemon/proc_status.hpp"
+#include "proto/fuzz/reseal.hpp"
 #include "compositor/contact_file.hpp"
 #include "compositor/finalize.hpp"
 #include "compositor/font.hpp"
@@ -76,7 +78,7 @@ struct Group {
   std::string tap_out() const { return slurp(dir.file("tap.out")); }
 
   // Starts `mpiexec -n 2 helio-compositor`; a random base port, retried when taken.
-  bool start(double frame_timeout, int tap_count) {
+  bool start(double frame_timeout, int tap_count, const std::vector<std::string>& extra = {}) {
     std::mt19937 rng(static_cast<unsigned>(::getpid()) ^ static_cast<unsigned>(Clock::now().time_since_epoch().count()));
     for (int attempt = 0; attempt < 8; ++attempt) {
       const int port = 20000 + static_cast<int>(rng() % 30000);
@@ -86,6 +88,7 @@ struct Group {
                                        "--contact", dir.file("compositor.contact"),
                                        "--output-root", dir.path(),
                                        "--frame-timeout", std::to_string(frame_timeout)};
+      argv.insert(argv.end(), extra.begin(), extra.end());
       mpi = std::make_unique<testing::Child>(argv, dir.file("compositor.out"), dir.file("compositor.err"));
       const bool up = wait_until([&] { return std::filesystem::exists(dir.file("compositor.contact")) || !mpi->running(); }, 60s);
       if (up && std::filesystem::exists(dir.file("compositor.contact"))) break;
@@ -438,6 +441,176 @@ TEST(CompositorE2E, SigtermWritesFramesInFlightAndExitsZero) {
   EXPECT_EQ(text_of(png.image)["incomplete"], "missing sim ranks: 0");
   EXPECT_LE(max_difference(png.image, reference(partial, make_overlay(50, 1))), 1);
   EXPECT_NE(g.log().find("stopping"), std::string::npos);
+}
+
+
+// --- Flood: a sender that has the token but plays by no rules ---------------------------
+
+constexpr std::uint32_t kFloodSide = 128;            // its tiles: 128 x 128 rgba8, 64 KiB each
+constexpr std::uint64_t kBogusSessions = 10;         // more than --max-sessions lets in
+constexpr double kFloodSeconds = 8.0;
+
+void put_le64(std::vector<std::uint8_t>& b, std::size_t at, std::uint64_t v) {
+  for (int i = 0; i < 8; ++i) b[at + i] = static_cast<std::uint8_t>(v >> (8 * i));
+}
+
+// The flooding process (a fork of the test): as fast as it can for `seconds`, round robin,
+// valid-looking 64 KiB tiles of sessions that never began, tiles of ever new frames of the
+// bogus sessions it did begin (each frame waits forever for its second rank), tiles under a
+// wrong token, and tiles for the real session far larger than its canvas. Writes how many
+// messages it got out to `report`, then exits without returning into the test.
+[[noreturn]] void flood(const ContactInfo& contact, const proto::SessionToken& token, const std::string& report) {
+  std::uint64_t sent = 0, refused = 0;
+  {
+    zmq::context_t ctx;
+    std::vector<zmq::socket_t> push;
+    for (const std::string& e : contact.endpoints) {
+      push.emplace_back(ctx, zmq::socket_type::push);
+      push.back().set(zmq::sockopt::linger, 0);
+      push.back().set(zmq::sockopt::sndhwm, 1000);
+      push.back().connect(e);
+    }
+    auto send = [&](std::size_t rank, const std::vector<std::uint8_t>& m) {
+      if (push[rank].send(zmq::buffer(m), zmq::send_flags::dontwait)) ++sent;
+      else ++refused;
+    };
+    proto::SessionBegin bogus = session_begin();
+    bogus.simulation_name = "flood";
+    bogus.sim_ranks = 2;
+    bogus.region_width = bogus.canvas_width = bogus.region_height = bogus.canvas_height = kFloodSide;
+    bogus.region_x = bogus.region_y = 0;
+    for (std::uint64_t i = 0; i < kBogusSessions; ++i) {
+      bogus.session_id = 9000 + i;
+      const auto b = proto::encode(bogus, token).bytes;
+      for (std::size_t c = 0; c < push.size(); ++c) send(c, b);
+    }
+    proto::Tile t;
+    t.canvas_width = t.canvas_height = kFloodSide;
+    t.box = {0, 0, kFloodSide, kFloodSide};
+    std::vector<float> grey(4u * kFloodSide * kFloodSide, 0.25f);
+    for (std::size_t i = 3; i < grey.size(); i += 4) grey[i] = 0.5f;
+    proto::encode_pixels(grey.data(), grey.size() / 4, t.encoding, t.pixels);
+    std::vector<std::uint8_t> tile = proto::encode(t, token).bytes;
+    std::vector<std::uint8_t> foreign = tile;
+    foreign[20] ^= 0x5a;  // a token byte
+    const auto until = Clock::now() + std::chrono::duration<double>(kFloodSeconds);
+    for (std::uint64_t i = 0; Clock::now() < until; ++i) {
+      const std::size_t c = i % push.size();
+      const std::uint32_t pos = static_cast<std::uint32_t>(c);  // position c lives on compositor rank c
+      proto::put_le32(tile, 76, pos);                                   // sim rank
+      proto::put_le32(tile, 80, pos);                                   // order position
+      put_le64(tile, 48, 1000000 + i % 50000);                   // a session that never began
+      put_le64(tile, 56, i);                                     // cycle
+      proto::reseal(tile);
+      send(c, tile);
+      put_le64(tile, 48, 9000 + i % kBogusSessions);             // a begun bogus session, a new frame
+      proto::reseal(tile);
+      send(c, tile);
+      put_le64(tile, 48, 4242);                                  // the real session: 64 KiB > its 6 KiB
+      proto::reseal(tile);
+      send(c, tile);
+      send(c, foreign);
+    }
+  }
+  std::ofstream(report) << sent << " " << refused << "\n";
+  std::_Exit(0);
+}
+
+struct RssWatch {
+  std::vector<pid_t> pids;
+  std::vector<long> peak;
+  void sample() {
+    for (std::size_t i = 0; i < pids.size(); ++i)
+      if (const auto kib = testing::status_kib(pids[i], "VmRSS")) peak[i] = std::max(peak[i], *kib);
+  }
+};
+
+// While one process floods both compositor ranks for 8 s, a real session of 4 simulation
+// ranks keeps sending frames: every one of them is written complete and equal (1 LSB) to
+// the in-process composite, and each rank's resident memory stays within a bound set by the
+// limits given here (fragments 32 MiB a rank, ZeroMQ queues of 200 messages a connection).
+// (docs/RELIABILITY.md also records the same flood against a group that admits its sessions.)
+TEST(CompositorE2E, FloodLeavesRealFramesIntactAndMemoryBounded) {
+  Group g;
+  ASSERT_TRUE(g.dir.ok());
+  // One session: the real one (a compositor group serves one simulation); the flood's begins
+  // are refused and its tiles wait for sessions that never come, in a bounded hold.
+  ASSERT_TRUE(g.start(30.0, 0, {"--max-sessions", "1", "--max-fragment-mib", "32", "--queue", "200",
+                                "--max-message-mib", "1", "--max-frames", "8"}));
+  RssWatch rss;
+  ASSERT_TRUE(wait_until([&] { return (rss.pids = testing::children_of(g.mpi->pid(), "helio-compositor")).size() == 2; }, 10s));
+  rss.peak.assign(2, 0);
+  Simulation sim(g.contact, g.token);
+  send_session(sim);
+  std::map<std::uint64_t, std::vector<proto::Tile>> sent;
+  send_frame(sim, 1, 0, sent[1]);
+  ASSERT_TRUE(wait_until([&] { return std::filesystem::exists(g.renders() + "/N_00000001.png"); }, 20s)) << g.log();
+  std::vector<long> baseline;
+  for (pid_t p : rss.pids) baseline.push_back(testing::status_kib(p, "VmRSS").value_or(0));
+
+  const std::string report = g.dir.file("flood.report");
+  const pid_t flooder = ::fork();
+  ASSERT_GE(flooder, 0);
+  if (flooder == 0) flood(g.contact, g.token, report);
+  const auto t0 = Clock::now();
+  std::uint64_t cycle = 2;
+  while (Clock::now() - t0 < std::chrono::duration<double>(kFloodSeconds + 1.0)) {
+    send_frame(sim, cycle, 0, sent[cycle]);
+    ++cycle;
+    for (int i = 0; i < 5; ++i) {
+      rss.sample();
+      std::this_thread::sleep_for(20ms);
+    }
+  }
+  int status = 0;
+  ASSERT_EQ(::waitpid(flooder, &status, 0), flooder);
+  std::uint64_t flood_sent = 0, flood_refused = 0;
+  std::ifstream(report) >> flood_sent >> flood_refused;
+
+  int written = 0, worst = 0;
+  for (const auto& [c, tiles] : sent) {
+    char name[32];
+    std::snprintf(name, sizeof name, "/N_%08llu.png", static_cast<unsigned long long>(c));
+    const std::string path = g.renders() + name;
+    if (!wait_until([&] { rss.sample(); return std::filesystem::exists(path); }, 30s)) {
+      ADD_FAILURE() << path << " never written\n" << g.log().substr(0, 20000);
+      continue;
+    }
+    const PngReadResult png = read_png(path);
+    ASSERT_TRUE(png.ok()) << png.error;
+    ++written;
+    worst = std::max(worst, max_difference(png.image, reference(tiles, make_overlay(c, 0))));
+    EXPECT_EQ(text_of(png.image).count("incomplete"), 0u) << path << ": " << text_of(png.image)["incomplete"];
+  }
+  EXPECT_EQ(written, static_cast<int>(sent.size()));
+  EXPECT_LE(worst, 1);
+  std::vector<long> hwm;
+  for (pid_t p : rss.pids) hwm.push_back(testing::status_kib(p, "VmHWM").value_or(0));
+
+  ASSERT_EQ(::kill(static_cast<pid_t>(g.contact.pid), SIGTERM), 0);
+  ASSERT_TRUE(g.mpi->wait_for(30s).has_value()) << g.log().substr(0, 20000);
+  const std::string log = g.log();
+  std::istringstream lines(log);
+  for (std::string line; std::getline(lines, line);)
+    if (line.find("stopped:") != std::string::npos) std::printf("%s\n", line.c_str());
+  // The bound: what the limits let a rank hold on top of its memory before the flood: 32 MiB
+  // of decoded pieces, ZeroMQ's queue of 200 messages of at most 64 KiB for the flooding
+  // connection (12.5 MiB), and as much again for the payload being decoded, the writer's
+  // frames, PNG buffers and allocator slack. (Measured here: about 45 MiB above the start.)
+  constexpr long kBoundKiB = 96 * 1024;
+  for (std::size_t i = 0; i < rss.pids.size(); ++i) {
+    std::printf("flood: compositor rank %zu RSS before %ld KiB, peak sampled %ld KiB, VmHWM %ld KiB (bound %ld KiB)\n", i,
+                baseline[i], rss.peak[i], hwm[i], baseline[i] + kBoundKiB);
+    EXPECT_LE(hwm[i], baseline[i] + kBoundKiB) << "rank " << i;
+  }
+  std::printf("flood: %llu messages sent in %.0f s (%llu refused by a full queue); real frames written %d of %zu, worst %d LSB\n",
+              static_cast<unsigned long long>(flood_sent), kFloodSeconds, static_cast<unsigned long long>(flood_refused), written,
+              sent.size(), worst);
+  EXPECT_GT(flood_sent, 2000u) << "the flood reached the compositor";
+  EXPECT_NE(log.find("sessions are already open (--max-sessions 1)"), std::string::npos);
+  EXPECT_NE(log.find("the hold for pieces of sessions not yet begun is full"), std::string::npos);
+  EXPECT_NE(log.find("over their session's size"), std::string::npos);
+  EXPECT_NE(log.find("wrong_token"), std::string::npos);
 }
 
 }  // namespace
