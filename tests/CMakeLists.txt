@@ -77,6 +77,16 @@ add_dependencies(pipeline_driver helio-compositor helio-tap)
 add_test(NAME pipeline_e2e COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/pipeline_e2e.sh ${CMAKE_BINARY_DIR}/bin)
 set_tests_properties(pipeline_e2e PROPERTIES TIMEOUT 300 PROCESSORS 2)
 
+# Soak: 8 simulation ranks render many small frames into a 2-rank compositor group while
+# resident memory and descriptors are watched on both sides (tests/soak_e2e.sh drives it; the
+# bench suite bench/suite_soak.sh runs it for 2000 frames).
+add_executable(soak_driver ${CMAKE_CURRENT_SOURCE_DIR}/mpi/soak_driver.cpp)
+target_include_directories(soak_driver PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(soak_driver PRIVATE heliograph)
+add_dependencies(soak_driver helio-compositor)
+add_test(NAME soak_short COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/soak_e2e.sh ${CMAKE_BINARY_DIR}/bin 200)
+set_tests_properties(soak_short PROPERTIES TIMEOUT 120 PROCESSORS 2)
+
 # The demo's MPI test drives helio-demo's core loop (examples/demo_run.hpp).
 if(TARGET demo_mpi AND TARGET helio_demo_core)
   target_link_libraries(demo_mpi PRIVATE helio_demo_core)
