@@ -37,6 +37,7 @@
 #include "proto/routing.hpp"
 #include "compositor/temp_dir_for_tests.hpp"
 #include "compositor/tile_decode.hpp"
+#include "proto/curve_keys.hpp"
 #include "proto/messages.hpp"
 #include "proto/pixel_codec.hpp"
 #include "proto/token.hpp"
@@ -134,12 +135,21 @@ struct Simulation {
   std::vector<std::vector<zmq::socket_t>> push;  // [sim rank][compositor rank]
   proto::SessionToken token;
 
-  Simulation(const ContactInfo& contact, const proto::SessionToken& t) : token(t) {
+  // With `curve` (the simulation's key file and the group's public key) every socket is a
+  // CURVE client.
+  Simulation(const ContactInfo& contact, const proto::SessionToken& t,
+             const std::optional<std::pair<proto::CurveKeyFile, std::string>>& curve = std::nullopt)
+      : token(t) {
     for (std::uint32_t r = 0; r < kSimRanks; ++r) {
       push.emplace_back();
       for (const std::string& e : contact.endpoints) {
         push[r].emplace_back(ctx, zmq::socket_type::push);
         push[r].back().set(zmq::sockopt::linger, 2000);
+        if (curve) {
+          push[r].back().set(zmq::sockopt::curve_serverkey, curve->second);
+          push[r].back().set(zmq::sockopt::curve_publickey, curve->first.public_key);
+          push[r].back().set(zmq::sockopt::curve_secretkey, curve->first.secret_key);
+        }
         push[r].back().connect(e);
       }
     }
@@ -611,6 +621,64 @@ TEST(CompositorE2E, FloodLeavesRealFramesIntactAndMemoryBounded) {
   EXPECT_NE(log.find("the hold for pieces of sessions not yet begun is full"), std::string::npos);
   EXPECT_NE(log.find("over their session's size"), std::string::npos);
   EXPECT_NE(log.find("wrong_token"), std::string::npos);
+}
+
+// CURVE through the command line: `helio-compositor --keygen` writes the keys (and will not
+// overwrite them without --force), `--curve-secret` refuses a key file others may read, and a
+// group started with it on 127.0.0.1 takes frames from senders holding the simulation's keys
+// while a sender without them delivers nothing.
+TEST(CompositorE2E, CurveGroupFromTheCommandLine) {
+  Group g;
+  ASSERT_TRUE(g.dir.ok());
+  const std::string keys = g.dir.file("keys");
+  auto run = [&](std::vector<std::string> argv, const std::string& name) {
+    argv.insert(argv.begin(), HELIO_COMPOSITOR_EXE);
+    testing::Child c(argv, g.dir.file(name + ".out"), g.dir.file(name + ".err"));
+    return c.wait_for(30s);
+  };
+  EXPECT_EQ(run({"--keygen", keys}, "keygen"), 0) << slurp(g.dir.file("keygen.err"));
+  EXPECT_NE(slurp(g.dir.file("keygen.out")).find("wrote " + keys + "/server.key (mode 0600)"), std::string::npos);
+  const std::string client_before = slurp(keys + "/client.key");
+  EXPECT_EQ(run({"--keygen", keys}, "again"), 1);
+  EXPECT_NE(slurp(g.dir.file("again.err")).find("already exists; pass --force"), std::string::npos) << slurp(g.dir.file("again.err"));
+  EXPECT_EQ(slurp(keys + "/client.key"), client_before);
+  ASSERT_EQ(run({"--keygen", keys, "--force"}, "forced"), 0);
+  EXPECT_NE(slurp(keys + "/client.key"), client_before);
+
+  const std::string secret = keys + "/server.key";
+  ASSERT_EQ(::chmod(secret.c_str(), 0640), 0);
+  EXPECT_EQ(run({"--curve-secret", secret, "--contact", ""}, "exposed"), 2);
+  EXPECT_NE(slurp(g.dir.file("exposed.err")).find("chmod 600 " + secret), std::string::npos) << slurp(g.dir.file("exposed.err"));
+  ASSERT_EQ(::chmod(secret.c_str(), 0600), 0);
+
+  ASSERT_TRUE(g.start(30.0, 0, {"--curve-secret", secret}));
+  const proto::CurveKeyReadResult client = proto::read_key_file(keys + "/client.key", true);
+  ASSERT_TRUE(client.ok()) << client.error;
+  ASSERT_EQ(g.contact.curve_public, proto::read_key_file(keys + "/server.pub", false).keys.public_key);
+  Simulation plain(g.contact, g.token);
+  proto::SessionBegin intruder = session_begin();
+  intruder.session_id = 77;
+  intruder.simulation_name = "intruder";
+  for (std::uint32_t c = 0; c < kCompositors; ++c)
+    (void)plain.push[0][c].send(zmq::buffer(proto::encode(intruder, g.token).bytes), zmq::send_flags::dontwait);
+
+  Simulation sim(g.contact, g.token, std::make_pair(client.keys, g.contact.curve_public));
+  send_session(sim);
+  std::vector<proto::Tile> sent;
+  send_frame(sim, 10, 0, sent);
+  const std::string path = g.renders() + "/N_00000010.png";
+  ASSERT_TRUE(wait_until([&] { return std::filesystem::exists(path); }, 30s)) << g.log();
+  const PngReadResult png = read_png(path);
+  ASSERT_TRUE(png.ok()) << png.error;
+  EXPECT_LE(max_difference(png.image, reference(sent, make_overlay(10, 0))), 1);
+  EXPECT_EQ(text_of(png.image).count("incomplete"), 0u);
+  ASSERT_TRUE(wait_until([&] { return g.log().find("refused a connection") != std::string::npos; }, 10s)) << g.log();
+  ASSERT_EQ(::kill(static_cast<pid_t>(g.contact.pid), SIGTERM), 0);
+  ASSERT_TRUE(g.mpi->wait_for(20s).has_value());
+  const std::string log = g.log();
+  EXPECT_NE(log.find("(CURVE, keys from " + secret + ")"), std::string::npos) << log;
+  EXPECT_EQ(log.find("session 77 begins"), std::string::npos) << log;
+  EXPECT_FALSE(std::filesystem::exists(g.dir.path() + "/out/intruder"));
 }
 
 }  // namespace
