@@ -472,7 +472,7 @@ void Daemon::on_done(FrameDone&& d) {
     h.encode_ms = d.encode_ms;
     h.missing_ranks = j.missing_ranks;
     h.bytes = j.bytes;
-    if (!tap_->publish(h, d.png)) log_.limited("tap", "warning: live tap full, frame not published", Clock::now());
+    if (!tap_->publish(std::move(h), d.png)) log_.limited("tap", "warning: live tap full, frame not published", Clock::now());
   }
 }
 

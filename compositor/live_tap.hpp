@@ -18,8 +18,9 @@ class LiveTap {
   // Binds `endpoint`; throws zmq::error_t when that fails (the daemon reports it at start).
   LiveTap(zmq::context_t& context, const std::string& endpoint);
 
-  // Returns false when the frame was not queued (high-water mark reached).
-  bool publish(const TapHeader& header, const std::vector<std::uint8_t>& png);
+  // Numbers the frame (header.seq: published + dropped + 1, so subscribers can count what
+  // they lost) and queues it. Returns false when it was not queued (high-water mark reached).
+  bool publish(TapHeader header, const std::vector<std::uint8_t>& png);
 
   const std::string& endpoint() const { return endpoint_; }
   std::uint64_t published() const { return published_; }

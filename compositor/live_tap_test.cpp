@@ -41,7 +41,12 @@ TEST(LiveTap, PublishesTopicHeaderAndPng) {
   EXPECT_EQ(parts[0].to_string(), "N_");
   const TapHeaderParse back = parse_tap_header(parts[1].to_string());
   ASSERT_TRUE(back.ok()) << back.error;
-  EXPECT_EQ(back.header, h);
+  // The tap numbers frames in publishing order; everything else arrives as given.
+  EXPECT_GE(back.header.seq, 2u);
+  EXPECT_EQ(back.header.seq % 2, 0u) << "h is every second frame published";
+  TapHeader numbered = h;
+  numbered.seq = back.header.seq;
+  EXPECT_EQ(back.header, numbered);
   EXPECT_EQ(std::vector<std::uint8_t>(parts[2].data<std::uint8_t>(), parts[2].data<std::uint8_t>() + parts[2].size()), png);
   EXPECT_GE(tap.published(), 2u);
 }

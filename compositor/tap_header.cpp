@@ -3,40 +3,12 @@
 #include <cctype>
 #include <charconv>
 #include <cmath>
-#include <cstdio>
 #include <optional>
+
+#include "compositor/json_text.hpp"
 
 namespace helio {
 namespace {
-
-void append_string(std::string& out, const std::string& s) {
-  out.push_back('"');
-  for (unsigned char c : s) {
-    switch (c) {
-      case '"': out += "\\\""; break;
-      case '\\': out += "\\\\"; break;
-      case '\n': out += "\\n"; break;
-      case '\r': out += "\\r"; break;
-      case '\t': out += "\\t"; break;
-      default:
-        if (c < 0x20) {
-          char buf[8];
-          std::snprintf(buf, sizeof buf, "\\u%04x", c);
-          out += buf;
-        } else {
-          out.push_back(static_cast<char>(c));  // UTF-8 passes through
-        }
-    }
-  }
-  out.push_back('"');
-}
-
-std::string number(double v) {
-  if (!std::isfinite(v)) return "null";  // JSON has no NaN or infinity
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  return buf;
-}
 
 // A small recursive-descent reader, enough for the header: objects, arrays, strings,
 // numbers, true / false / null. Depth is bounded so hostile input cannot exhaust the stack.
@@ -171,20 +143,21 @@ bool whole(double v, T& out) {
 std::string to_json(const TapHeader& h) {
   std::string out = "{\"session\": " + std::to_string(h.session);
   out += ", \"cycle\": " + std::to_string(h.cycle);
-  out += ", \"time\": " + number(h.time);
+  out += ", \"time\": " + json_number(h.time);
   out += ", \"scene\": " + std::to_string(h.scene);
   out += ", \"prefix\": ";
-  append_string(out, h.prefix);
+  append_json_string(out, h.prefix);
   out += ", \"field\": ";
-  append_string(out, h.field);
+  append_json_string(out, h.field);
   out += ", \"width\": " + std::to_string(h.width);
   out += ", \"height\": " + std::to_string(h.height);
-  out += ", \"composite_ms\": " + number(h.composite_ms);
-  out += ", \"encode_ms\": " + number(h.encode_ms);
+  out += ", \"composite_ms\": " + json_number(h.composite_ms);
+  out += ", \"encode_ms\": " + json_number(h.encode_ms);
   out += ", \"missing_ranks\": [";
   for (std::size_t i = 0; i < h.missing_ranks.size(); ++i)
     out += (i ? ", " : "") + std::to_string(h.missing_ranks[i]);
-  out += "], \"bytes\": " + std::to_string(h.bytes) + "}";
+  out += "], \"bytes\": " + std::to_string(h.bytes);
+  out += ", \"seq\": " + std::to_string(h.seq) + "}";
   return out;
 }
 
@@ -212,6 +185,7 @@ TapHeaderParse parse_tap_header(const std::string& json) {
       else if (key == "width") ok = whole_field(h.width);
       else if (key == "height") ok = whole_field(h.height);
       else if (key == "bytes") ok = whole_field(h.bytes);
+      else if (key == "seq") ok = whole_field(h.seq);
       else if (key == "time") ok = in.number(h.time);
       else if (key == "composite_ms") ok = in.number(h.composite_ms);
       else if (key == "encode_ms") ok = in.number(h.encode_ms);

@@ -5,9 +5,11 @@
 // whole topic) and decide from the header alone whether it wants the image.
 //   {"session": 7, "cycle": 120, "time": 3.5, "scene": 0, "prefix": "N_", "field": "N",
 //    "width": 512, "height": 512, "composite_ms": 1.2, "encode_ms": 4.0,
-//    "missing_ranks": [3], "bytes": 123456}
+//    "missing_ranks": [3], "bytes": 123456, "seq": 41}
 // bytes: wire bytes the compositor received for the frame; missing_ranks: simulation ranks
-// whose tile did not arrive (empty for a complete frame).
+// whose tile did not arrive (empty for a complete frame); seq: the frame's number on this
+// tap, from 1, counting frames the tap could not queue too, so a gap a subscriber sees is
+// the number of frames it lost (0 from a compositor that does not number them).
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -24,6 +26,7 @@ struct TapHeader {
   double composite_ms = 0.0, encode_ms = 0.0;
   std::vector<std::uint32_t> missing_ranks;
   std::uint64_t bytes = 0;
+  std::uint64_t seq = 0;
   bool operator==(const TapHeader&) const = default;
 };
 

@@ -19,6 +19,7 @@ TapHeader sample() {
   h.encode_ms = 0.125;
   h.missing_ranks = {3, 17};
   h.bytes = 98765;
+  h.seq = 41;
   return h;
 }
 
@@ -28,7 +29,7 @@ TEST(TapHeader, JsonHasTheDocumentedKeys) {
   for (const char* key : {"\"session\": 77", "\"cycle\": 12345678901", "\"time\": 3.25", "\"scene\": 2",
                           "\"prefix\": \"Bx_\"", "\"width\": 640", "\"height\": 480",
                           "\"composite_ms\": 1.5", "\"encode_ms\": 0.125",
-                          "\"missing_ranks\": [3, 17]", "\"bytes\": 98765"})
+                          "\"missing_ranks\": [3, 17]", "\"bytes\": 98765", "\"seq\": 41"})
     EXPECT_NE(j.find(key), std::string::npos) << key << " in " << j;
   EXPECT_NE(j.find(R"("field": "B\"x\" \\ θ\n")"), std::string::npos) << j;
 }
