@@ -1,8 +1,10 @@
 # The compositor library (also used by the embedded mode) and the helio-compositor daemon.
 # Depends on proto only, never on sim_side.
 helio_library_sources(HELIO_COMPOSITOR_SOURCES ${CMAKE_CURRENT_SOURCE_DIR})
-# helio_tap_main.cpp is the second executable's main, not library code.
-list(FILTER HELIO_COMPOSITOR_SOURCES EXCLUDE REGEX "/helio_tap_main\\.cpp$")
+# helio_tap_main.cpp is the second executable's main, not library code; the web server and
+# its embedded page are helio-tap's alone (helio_tap_web below), so the installed library
+# needs no HTTP library.
+list(FILTER HELIO_COMPOSITOR_SOURCES EXCLUDE REGEX "/(helio_tap_main|tap_web_server|tap_page)\\.cpp$")
 add_library(helio_compositor STATIC ${HELIO_COMPOSITOR_SOURCES})
 target_include_directories(helio_compositor PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/heliograph>)
@@ -13,7 +15,15 @@ helio_embed(helio_compositor helio_font_dejavu_sans ${HELIO_FONT_FILE})
 
 add_executable(helio-compositor main.cpp)
 target_link_libraries(helio-compositor PRIVATE helio_compositor)
-# helio-tap: subscribes to a compositor's live tap, prints each frame, keeps the latest PNGs.
+# helio-tap's web page: the cpp-httplib server and the page's files, embedded.
+add_library(helio_tap_web STATIC tap_web_server.cpp tap_page.cpp)
+target_link_libraries(helio_tap_web PUBLIC helio_compositor PRIVATE PkgConfig::HTTPLIB)
+helio_embed(helio_tap_web helio_tap_page_html ${CMAKE_CURRENT_SOURCE_DIR}/tap_page.html)
+helio_embed(helio_tap_web helio_tap_page_js ${CMAKE_CURRENT_SOURCE_DIR}/tap_page.js)
+helio_embed(helio_tap_web helio_tap_page_css ${CMAKE_CURRENT_SOURCE_DIR}/tap_page.css)
+
+# helio-tap: subscribes to a compositor's live tap, prints each frame, keeps the latest PNGs,
+# and with --http serves the live page.
 add_executable(helio-tap helio_tap_main.cpp)
-target_link_libraries(helio-tap PRIVATE helio_compositor)
-helio_unit_tests(compositor_tests ${CMAKE_CURRENT_SOURCE_DIR} helio_compositor PNG::PNG)
+target_link_libraries(helio-tap PRIVATE helio_tap_web)
+helio_unit_tests(compositor_tests ${CMAKE_CURRENT_SOURCE_DIR} helio_compositor helio_tap_web PkgConfig::HTTPLIB PNG::PNG)

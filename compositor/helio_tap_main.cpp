@@ -1,42 +1,52 @@
 // helio-tap: watches a compositor's live tap. Prints one line per finished frame and, with
 // --save, keeps the latest PNG of each scene as DIR/<prefix>latest.png (replaced atomically,
-// so an image viewer polling the file never sees half an image).
+// so an image viewer polling the file never sees half an image). With --http it also serves
+// a page of the latest frames of every scene, updated live (tap_web_server.hpp).
 //   helio-tap tcp://127.0.0.1:5701 [--scene PREFIX] [--save DIR] [--count N] [--timeout S]
+//                                   [--http 127.0.0.1:8080 [--keep N] ...]   (tap_options.cpp)
 // Exit status: 0 when --count frames arrived (or, without --count, on timeout or a signal),
 // 1 when --timeout seconds passed without a frame before --count was reached, 2 on usage errors.
-#include <charconv>
+#include <chrono>
 #include <csignal>
 #include <cstdio>
-#include <cstring>
 #include <filesystem>
+#include <memory>
+#include <stdexcept>
 #include <string>
 
 #include <zmq.hpp>
 
 #include "compositor/atomic_file.hpp"
+#include "compositor/tap_feed.hpp"
 #include "compositor/tap_header.hpp"
+#include "compositor/tap_options.hpp"
+#include "compositor/tap_page.hpp"
+#include "compositor/tap_web_server.hpp"
 
 namespace {
-
-constexpr const char* kUsage =
-    "usage: helio-tap ENDPOINT [--scene PREFIX] [--save DIR] [--count N] [--timeout S]\n"
-    "  ENDPOINT       the compositor's tap, e.g. tcp://127.0.0.1:5701 (see its contact file)\n"
-    "  --scene PREFIX only frames of the scene with this file prefix\n"
-    "  --save DIR     keep the latest PNG of each scene as DIR/<prefix>latest.png\n"
-    "  --count N      exit after N frames\n"
-    "  --timeout S    give up after S seconds without a frame\n";
 
 volatile std::sig_atomic_t g_interrupted = 0;  // set by the signal handler only
 void on_signal(int) { g_interrupted = 1; }
 
-// Reports the moment the connection is up, so scripts and tests can start sending then.
-class ConnectMonitor : public zmq::monitor_t {
+std::int64_t unix_ms() {
+  return std::chrono::duration_cast<std::chrono::milliseconds>(std::chrono::system_clock::now().time_since_epoch())
+      .count();
+}
+
+// Reports the connection coming and going, so scripts and tests can start sending once it is
+// up, and the page can say when the compositor has stopped.
+class LinkMonitor : public zmq::monitor_t {
  public:
-  bool connected = false;
+  helio::TapFeed* feed = nullptr;
   void on_event_connected(const zmq_event_t&, const char* addr) override {
-    connected = true;
     std::printf("helio-tap: connected to %s\n", addr);
     std::fflush(stdout);
+    if (feed) feed->set_link(helio::TapLink::connected, unix_ms());
+  }
+  void on_event_disconnected(const zmq_event_t&, const char* addr) override {
+    std::printf("helio-tap: disconnected from %s; waiting for the compositor to come back\n", addr);
+    std::fflush(stdout);
+    if (feed) feed->set_link(helio::TapLink::disconnected, unix_ms());
   }
 };
 
@@ -47,48 +57,20 @@ bool safe_prefix(const std::string& p) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string endpoint, scene, save;
-  long count = 0;
-  double timeout = 0;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    auto value = [&](const char* flag) -> const char* {
-      if (i + 1 >= argc) {
-        std::fprintf(stderr, "helio-tap: %s needs a value\n%s", flag, kUsage);
-        std::exit(2);
-      }
-      return argv[++i];
-    };
-    if (a == "--help" || a == "-h") {
-      std::fputs(kUsage, stdout);
-      return 0;
-    } else if (a == "--scene") {
-      scene = value("--scene");
-    } else if (a == "--save") {
-      save = value("--save");
-    } else if (a == "--count" || a == "--timeout") {
-      const char* v = value(a.c_str());
-      const char* end = v + std::strlen(v);
-      const bool ok = a == "--count" ? std::from_chars(v, end, count).ptr == end && count > 0
-                                     : std::from_chars(v, end, timeout).ptr == end && timeout > 0;
-      if (!ok || v == end) {
-        std::fprintf(stderr, "helio-tap: %s: expected a positive number, got \"%s\"\n%s", a.c_str(), v, kUsage);
-        return 2;
-      }
-    } else if (!a.empty() && a[0] == '-') {
-      std::fprintf(stderr, "helio-tap: unknown option %s\n%s", a.c_str(), kUsage);
-      return 2;
-    } else if (endpoint.empty()) {
-      endpoint = a;
-    } else {
-      std::fprintf(stderr, "helio-tap: more than one endpoint (\"%s\", \"%s\")\n%s", endpoint.c_str(), a.c_str(), kUsage);
-      return 2;
-    }
+  const helio::TapOptions opt = helio::parse_tap_options(std::vector<std::string>(argv + 1, argv + argc));
+  if (opt.help) {
+    std::fputs(helio::tap_usage(), stdout);
+    return 0;
   }
-  if (endpoint.empty()) {
-    std::fprintf(stderr, "helio-tap: no endpoint given\n%s", kUsage);
+  if (!opt.ok()) {
+    std::fprintf(stderr, "helio-tap: %s\n%s", opt.error.c_str(), helio::tap_usage());
     return 2;
   }
+  const std::string& endpoint = opt.endpoint;
+  const std::string& scene = opt.scene;
+  const std::string& save = opt.save;
+  const long count = opt.count;
+  const double timeout = opt.timeout;
   if (!save.empty()) {
     std::error_code ec;
     std::filesystem::create_directories(save, ec);
@@ -100,11 +82,36 @@ int main(int argc, char** argv) {
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
 
+  // The page: the feed outlives the server that reads it (declared first, destroyed last).
+  std::unique_ptr<helio::TapFeed> feed;
+  std::unique_ptr<helio::TapWebServer> web;
+  if (!opt.bind.host.empty()) {
+    helio::FeedSettings fs;
+    fs.limits = opt.keep;
+    fs.endpoint = endpoint;
+    fs.instance = std::to_string(unix_ms());
+    fs.quiet_after_s = opt.quiet_after_s;
+    fs.count_lost = scene.empty();  // with --scene, gaps in the numbering are the other scenes
+    feed = std::make_unique<helio::TapFeed>(fs);
+    try {
+      web = std::make_unique<helio::TapWebServer>(*feed, helio::tap_page_assets(), helio::WebServerOptions{opt.bind});
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "helio-tap: --http: %s\n", e.what());
+      return 2;
+    }
+    if (!opt.warning.empty()) std::fprintf(stderr, "helio-tap: %s\n", opt.warning.c_str());
+    std::printf("helio-tap: page on %s (keeps the last %zu frames of each scene, at most %zu scenes and %zu MiB of "
+                "PNG in all)\n",
+                web->url().c_str(), opt.keep.frames_per_scene, opt.keep.max_scenes, opt.keep.max_bytes >> 20);
+    std::fflush(stdout);
+  }
+
   zmq::context_t ctx;
   zmq::socket_t sub(ctx, zmq::socket_type::sub);
-  ConnectMonitor monitor;
+  LinkMonitor monitor;
+  monitor.feed = feed.get();
   try {
-    monitor.init(sub, "inproc://helio-tap-monitor", ZMQ_EVENT_CONNECTED);
+    monitor.init(sub, "inproc://helio-tap-monitor", ZMQ_EVENT_CONNECTED | ZMQ_EVENT_DISCONNECTED);
     sub.set(zmq::sockopt::subscribe, scene);  // prefix match; the exact topic is checked below
     sub.set(zmq::sockopt::linger, 0);
     sub.connect(endpoint);
@@ -116,7 +123,9 @@ int main(int argc, char** argv) {
   long frames = 0;
   auto last = std::chrono::steady_clock::now();
   while (!g_interrupted && (count == 0 || frames < count)) {
-    if (!monitor.connected) monitor.check_event(0);
+    while (monitor.check_event(0)) {
+    }
+    if (feed) feed->tick(unix_ms());
     zmq::pollitem_t item{sub.handle(), 0, ZMQ_POLLIN, 0};
     try {
       zmq::poll(&item, 1, std::chrono::milliseconds(50));
@@ -152,6 +161,9 @@ int main(int argc, char** argv) {
     last = std::chrono::steady_clock::now();
     ++frames;
     const helio::TapHeader& t = h.header;
+    if (feed)
+      feed->add_frame(topic, t, std::vector<std::uint8_t>(parts[2].data<std::uint8_t>(),
+                                                          parts[2].data<std::uint8_t>() + parts[2].size()), unix_ms());
     std::string status = "complete";
     if (!t.missing_ranks.empty()) {
       status = "missing sim ranks";

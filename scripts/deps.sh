@@ -6,13 +6,15 @@ HELIO_DEBIAN_PACKAGES=(
   libopenmpi-dev openmpi-bin
   libzmq3-dev cppzmq-dev
   libpng-dev libtoml11-dev libgtest-dev libfreetype-dev fonts-dejavu-core
+  libcpp-httplib-dev
   ffmpeg python3 python3-numpy python3-matplotlib
 )
 
-helio_install_deps() {
+# helio_install_packages PKG...: installs those of the Debian packages that are missing.
+helio_install_packages() {
   local missing=()
   local p
-  for p in "${HELIO_DEBIAN_PACKAGES[@]}"; do
+  for p in "$@"; do
     dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
   done
   [ ${#missing[@]} -eq 0 ] && return 0
@@ -22,6 +24,8 @@ helio_install_deps() {
   $sudo apt-get update -qq || return 1
   DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null || return 1
 }
+
+helio_install_deps() { helio_install_packages "${HELIO_DEBIAN_PACKAGES[@]}"; }
 
 # Open MPI refuses to run as root without these; CI and containers run as root.
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
