@@ -72,6 +72,13 @@ FrameHistory::FramePtr FrameHistory::find(std::uint64_t id) const {
   return nullptr;
 }
 
+std::vector<std::uint64_t> FrameHistory::ids(const std::string& prefix) const {
+  std::vector<std::uint64_t> out;
+  if (auto it = scenes_.find(prefix); it != scenes_.end())
+    for (const FramePtr& f : it->second) out.push_back(f->id);
+  return out;
+}
+
 std::vector<FrameHistory::Scene> FrameHistory::scenes() const {
   std::vector<Scene> out;
   out.reserve(scenes_.size());

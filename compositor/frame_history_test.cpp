@@ -41,6 +41,8 @@ TEST(FrameHistory, KeepsTheLastFramesOfEachScene) {
   EXPECT_EQ(h.find(ids[4])->header.cycle, 4u);
   EXPECT_EQ(h.find(ids[4])->received_ms, 1004);
   EXPECT_EQ(h.find(987654), nullptr);
+  EXPECT_EQ(h.ids("N_"), (std::vector<std::uint64_t>{ids[2], ids[3], ids[4]}));
+  EXPECT_TRUE(h.ids("X_").empty());
 }
 
 TEST(FrameHistory, ByteBoundDropsTheOldestFramesOfAnyScene) {

@@ -45,9 +45,7 @@ void TapFeed::add_frame(const std::string& topic, TapHeader header, std::vector<
   }
 
   std::string kept;
-  for (const FrameHistory::Scene& s : history_.scenes())
-    if (s.prefix == topic)
-      for (const FrameHistory::FramePtr& k : s.frames) kept += (kept.empty() ? "" : ", ") + std::to_string(k->id);
+  for (std::uint64_t id : history_.ids(topic)) kept += (kept.empty() ? "" : ", ") + std::to_string(id);
   push_event("frame", "{\"frame\": " + frame_json(*f, topic, settings_.instance) + ", \"point\": " + timing_json(p) +
                           ", \"kept\": [" + kept + "], \"kept_bytes\": " + std::to_string(history_.bytes()) +
                           ", \"status\": " + status_json(status_, now_ms) + "}");
@@ -78,8 +76,9 @@ void TapFeed::push_event(const char* name, std::string data) {
   changed_.notify_all();
 }
 
-std::string TapFeed::state_json(std::int64_t now_ms) const {
+std::string TapFeed::state_json(std::int64_t now_ms, std::uint64_t* last_event) const {
   std::lock_guard<std::mutex> lock(mutex_);
+  if (last_event) *last_event = next_event_ - 1;
   return helio::state_json(settings_, status_, history_.scenes(), history_.bytes(),
                            std::vector<TimingPoint>(points_.begin(), points_.end()), now_ms);
 }

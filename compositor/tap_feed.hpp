@@ -71,7 +71,9 @@ class TapFeed {
   void tick(std::int64_t now_ms);  // notices a quiet compositor
 
   // From the web server's threads.
-  std::string state_json(std::int64_t now_ms) const;  // all a fresh page needs
+  // All a fresh page needs; `last_event`: the last event it already includes (a stream
+  // continues after that one, so nothing arrives twice).
+  std::string state_json(std::int64_t now_ms, std::uint64_t* last_event = nullptr) const;
   FeedWait wait_events(std::uint64_t after, std::chrono::milliseconds timeout) const;
   FrameHistory::FramePtr frame(std::uint64_t id) const;
   FeedStatus status() const;

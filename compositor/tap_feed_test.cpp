@@ -147,5 +147,21 @@ TEST(TapFeed, StateHoldsScenesPointsAndLimits) {
   for (int id = 1; id <= 8; ++id) EXPECT_EQ(contains(j, "\"frame_id\": " + std::to_string(id) + ","), id >= 6) << id;
 }
 
+// A stream starts from a state and goes on after the last event that state includes.
+TEST(TapFeed, StateSaysWhichEventsItIncludes) {
+  TapFeed feed(settings());
+  feed.add_frame("N_", header(1, 1), {}, 1);
+  feed.add_frame("N_", header(2, 2), {}, 2);
+  std::uint64_t last = 0;
+  const std::string j = feed.state_json(3, &last);
+  EXPECT_EQ(last, feed.wait_events(0, milliseconds(0)).last_id);
+  EXPECT_TRUE(contains(j, "\"cycle\": 2"));
+  EXPECT_TRUE(feed.wait_events(last, milliseconds(0)).events.empty());
+  feed.add_frame("N_", header(3, 3), {}, 4);
+  const FeedWait w = feed.wait_events(last, milliseconds(0));
+  ASSERT_EQ(w.events.size(), 1u);
+  EXPECT_TRUE(contains(w.events[0].data, "\"cycle\": 3"));
+}
+
 }  // namespace
 }  // namespace helio

@@ -19,6 +19,7 @@ const live = {
   scenes: new Map(),   // prefix -> {prefix, frames (oldest first), fig, img, cap, shown, loading}
   points: [],          // timing points, oldest first
   viewer: null,        // {prefix, id}: id null follows the latest frame
+  actualSize: false,   // the viewer shows image pixels 1:1 instead of fitting the window
 };
 
 const $ = (id) => document.getElementById(id);
@@ -195,7 +196,7 @@ function drawPlot() {
   const css = getComputedStyle(document.documentElement);
   const color = (name) => css.getPropertyValue(name).trim();
   g.font = '11px system-ui, sans-serif';
-  const L = 52, R = 10, T = 10, B = 20;
+  const L = 52, R = 12, T = 10, B = 24;
   const pw = w - L - R, ph = h - T - B;
   const pts = live.points;
   g.fillStyle = color('--dim');
@@ -224,11 +225,11 @@ function drawPlot() {
     g.stroke();
     g.fillText(String(Number((f * ymax).toPrecision(3))) + ' ms', L - 6, yy);
   }
-  g.textAlign = 'center';
   g.textBaseline = 'top';
   for (let i = 0; i <= 4; ++i) {
     const t = t0 + ((t1 - t0) * i) / 4;
-    g.fillText(i === 4 ? 'now' : '-' + fmtAge(t1 - t), x(t), T + ph + 5);
+    g.textAlign = i === 0 ? 'left' : i === 4 ? 'right' : 'center';
+    g.fillText(i === 4 ? 'now' : '-' + fmtAge(t1 - t), x(t), T + ph + 8);
   }
 
   // Lost frames: red bars from the bottom (taller for more); incomplete ones: purple ticks on top.
@@ -244,14 +245,24 @@ function drawPlot() {
       g.fillRect(xx - 1, T, 3, 8);
     }
   }
-  for (const [key, name] of [['composite_ms', '--composite'], ['encode_ms', '--encode']]) {
+  // Lines join frames that came in one stretch; a pause (the compositor stopped, or a long
+  // render interval) breaks them, so no line pretends to know what happened meanwhile.
+  const gaps = [];
+  for (let i = 1; i < pts.length; ++i) gaps.push(pts[i].received_ms - pts[i - 1].received_ms);
+  const typical = gaps.length ? gaps.slice().sort((a, b) => a - b)[Math.floor(gaps.length / 2)] : 0;
+  const joinWithin = Math.max(2000, 3 * typical);
+  for (const [key, name] of [['encode_ms', '--encode'], ['composite_ms', '--composite']]) {  // composite on top
     g.strokeStyle = color(name);
     g.fillStyle = color(name);
     g.lineWidth = 1.5;
     g.beginPath();
-    pts.forEach((p, i) => (i ? g.lineTo(x(p.received_ms), y(p[key] || 0)) : g.moveTo(x(p.received_ms), y(p[key] || 0))));
+    pts.forEach((p, i) => {
+      const joined = i > 0 && p.received_ms - pts[i - 1].received_ms <= joinWithin;
+      if (joined) g.lineTo(x(p.received_ms), y(p[key] || 0));
+      else g.moveTo(x(p.received_ms), y(p[key] || 0));
+    });
     g.stroke();
-    if (pts.length < 80) for (const p of pts) g.fillRect(x(p.received_ms) - 1.5, y(p[key] || 0) - 1.5, 3, 3);
+    for (const p of pts) g.fillRect(x(p.received_ms) - 1.5, y(p[key] || 0) - 1.5, 3, 3);
   }
 }
 
@@ -268,10 +279,24 @@ function viewerIndex(frames) {
   return i >= 0 ? i : 0;  // dropped from memory meanwhile: the oldest kept
 }
 
+// Fits the image to the viewer (enlarged ones with crisp pixels), or shows it 1:1.
+function fitViewer() {
+  const img = $('v-img');
+  if (!img.naturalWidth) return;
+  const stage = img.parentElement;
+  const scale = live.actualSize ? 1 : Math.min((stage.clientWidth - 16) / img.naturalWidth,
+    (stage.clientHeight - 16) / img.naturalHeight);
+  img.style.width = Math.max(1, Math.floor(img.naturalWidth * scale)) + 'px';
+  img.style.height = Math.max(1, Math.floor(img.naturalHeight * scale)) + 'px';
+  img.style.imageRendering = scale > 1 ? 'pixelated' : 'auto';
+  $('v-scale').textContent = live.actualSize ? 'fit' : '1:1';
+}
+
 function openViewer(prefix) {
   live.viewer = { prefix, id: null };
   $('viewer').hidden = false;
   renderViewer();
+  fitViewer();  // the same image as last time loads no more, but the window may have changed
 }
 
 function closeViewer() {
@@ -302,6 +327,7 @@ function renderViewer() {
   const img = $('v-img');
   if (img.dataset.frame !== String(f.id)) {
     img.dataset.frame = String(f.id);
+    img.onload = fitViewer;
     img.onerror = () => { $('v-info').textContent = 'Frame ' + f.id + ' is no longer kept in helio-tap\u2019s memory.'; };
     img.src = f.url;
   }
@@ -352,7 +378,8 @@ function applyFrame(e) {
   live.keptBytes = e.kept_bytes;
   const isNew = !live.scenes.has(f.prefix);
   const scene = sceneFor(f.prefix);
-  if (!scene.frames.some((k) => k.id === f.id)) scene.frames.push(f);
+  if (scene.frames.some((k) => k.url === f.url)) return;  // already in the state this stream began with
+  scene.frames.push(f);
   const kept = new Set(e.kept);
   scene.frames = scene.frames.filter((k) => kept.has(k.id));
   if (isNew) placeCards();
@@ -398,6 +425,7 @@ window.addEventListener('DOMContentLoaded', () => {
   $('v-newer').addEventListener('click', () => step(1));
   $('v-latest').addEventListener('click', () => { if (live.viewer) { live.viewer.id = null; renderViewer(); } });
   $('v-close').addEventListener('click', closeViewer);
+  $('v-scale').addEventListener('click', () => { live.actualSize = !live.actualSize; fitViewer(); });
   document.addEventListener('keydown', (ev) => {
     if (!live.viewer) return;
     if (ev.key === 'Escape') closeViewer();
@@ -405,7 +433,7 @@ window.addEventListener('DOMContentLoaded', () => {
     else if (ev.key === 'ArrowRight') step(1);
     else if (ev.key === 'End') { live.viewer.id = null; renderViewer(); }
   });
-  window.addEventListener('resize', drawPlot);
+  window.addEventListener('resize', () => { drawPlot(); fitViewer(); });
   setInterval(renderAll, 1000);  // ages, the quiet notice and the plot's time axis move on
   connect();
   renderAll();

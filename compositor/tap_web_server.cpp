@@ -62,18 +62,18 @@ struct TapWebServer::Impl {
     if (!c.started) {
       c.started = true;
       out = format_sse_retry(2000);
-      const FeedWait now = feed.wait_events(0, std::chrono::milliseconds(0));
-      c.last_event = now.last_id;
-      out += format_sse_event("state", c.last_event, feed.state_json(unix_ms()));
+      const std::string state = feed.state_json(unix_ms(), &c.last_event);
+      out += format_sse_event("state", c.last_event, state);
     } else {
       const FeedWait w = feed.wait_events(c.last_event, kStreamWait);
       if (stopping) return false;
       if (w.resync) {
-        out = format_sse_event("state", w.last_id, feed.state_json(unix_ms()));
+        const std::string state = feed.state_json(unix_ms(), &c.last_event);
+        out = format_sse_event("state", c.last_event, state);
       } else {
         for (const FeedEvent& e : w.events) out += format_sse_event(e.name, e.id, e.data);
+        c.last_event = w.last_id;
       }
-      c.last_event = w.last_id;
       if (out.empty() && std::chrono::steady_clock::now() - c.last_write > kKeepAlive)
         out = format_sse_event("clock", c.last_event, "{\"now_ms\": " + std::to_string(unix_ms()) + "}");
     }
