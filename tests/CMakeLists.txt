@@ -77,6 +77,12 @@ add_dependencies(pipeline_driver helio-compositor helio-tap)
 add_test(NAME pipeline_e2e COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/pipeline_e2e.sh ${CMAKE_BINARY_DIR}/bin)
 set_tests_properties(pipeline_e2e PROPERTIES TIMEOUT 300 PROCESSORS 2)
 
+# helio-tap's live page in headless Chromium (installed by the script when missing): a small
+# demo through a compositor and the tap; screenshots in <build>/test-artifacts/live_page/.
+add_test(NAME live_page_e2e COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/live_page_e2e.sh ${CMAKE_BINARY_DIR}/bin
+                                         ${CMAKE_BINARY_DIR}/test-artifacts/live_page)
+set_tests_properties(live_page_e2e PROPERTIES TIMEOUT 300 PROCESSORS 2)
+
 # The demo's MPI test drives helio-demo's core loop (examples/demo_run.hpp).
 if(TARGET demo_mpi AND TARGET helio_demo_core)
   target_link_libraries(demo_mpi PRIVATE helio_demo_core)
