@@ -77,7 +77,9 @@ include(CMakePackageConfigHelpers)
 set(HELIO_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/heliograph)
 foreach(dir proto sim_side compositor kernels embedded)
   install(DIRECTORY ${dir}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/heliograph/${dir}
-          FILES_MATCHING PATTERN "*.hpp" PATTERN "*_test*" EXCLUDE PATTERN "fuzz" EXCLUDE)
+          FILES_MATCHING PATTERN "*.hpp" PATTERN "*_test*" EXCLUDE PATTERN "fuzz" EXCLUDE
+          # helio-tap's web server and page are in no installed library
+          PATTERN "tap_web_server.hpp" EXCLUDE PATTERN "tap_page.hpp" EXCLUDE)
 endforeach()
 install(DIRECTORY kernels/ DESTINATION ${CMAKE_INSTALL_DATADIR}/heliograph/kernels FILES_MATCHING PATTERN "*.cl")
 install(TARGETS heliograph helio_proto helio_kernels helio_compositor helio_embedded EXPORT heliographTargets
