@@ -6,10 +6,11 @@ HELIO_DEBIAN_PACKAGES=(
   libopenmpi-dev openmpi-bin
   libzmq3-dev cppzmq-dev
   libpng-dev libtoml11-dev libgtest-dev libfreetype-dev fonts-dejavu-core
+  libcpp-httplib-dev
   ffmpeg python3 python3-numpy python3-matplotlib
 )
 
-# helio_install_packages PKG...: installs those of the packages that are missing.
+# helio_install_packages PKG...: installs those of the Debian packages that are missing.
 helio_install_packages() {
   local missing=()
   local p
