@@ -11,3 +11,9 @@ if(TARGET bench-compositor)
   target_compile_definitions(bench-compositor PRIVATE MPIEXEC="${MPIEXEC_EXECUTABLE}")
   add_dependencies(bench-compositor helio-compositor)
 endif()
+
+# bench-peers: heliograph's side of the comparison with VTK and yt (bench/suite_peers.sh),
+# judged by the double-precision reference renderer of tests/reference/.
+add_executable(bench-peers peers/bench_peers.cpp peers/peer_scene.cpp peers/npy_file.cpp
+  ${PROJECT_SOURCE_DIR}/tests/reference/volume_reference.cpp)
+target_link_libraries(bench-peers PRIVATE heliograph helio_compositor)

@@ -2,7 +2,7 @@
 
 # Packages only the benchmarks need (the peers, virtual X for VTK). Add to this list rather
 # than installing from a suite.
-HELIO_BENCH_PACKAGES=(python3-numpy python3-matplotlib)
+HELIO_BENCH_PACKAGES=(python3-numpy python3-matplotlib python3-vtk9 python3-yt xvfb)
 
 bench_install_extras() {
   local missing=() p
