@@ -51,15 +51,17 @@ def sweep_chart(rows, knob, fixed, out, title):
                                    dict(marker="s", color="tab:blue", markerfacecolor="none"))):
             y = [r[key] for r in pts]
             ax.plot(x, y, label=label, **style)
-            for r, xi, yi in zip(pts, x, y):
+            for k, (r, xi, yi) in enumerate(zip(pts, x, y)):
                 default = r[knob] == (DEFAULT_BIN if knob == "bin" else DEFAULT_STEP)
+                # Labels alternate above and below the points, so close points stay readable.
                 ax.annotate(f"{knob} {r[knob]:g}" + (" (default)" if default else ""), (xi, yi),
-                            textcoords="offset points", xytext=(5, 4), fontsize=8,
+                            textcoords="offset points", xytext=(5, 5 if k % 2 == 0 else -12), fontsize=8,
                             fontweight="bold" if default else "normal")
         ax.axhline(1.0, color="grey", linestyle=":", linewidth=1)
         ax.text(0.01, 1.05, "1 pixel", fontsize=8, color="grey", va="bottom", transform=ax.get_yaxis_transform())
         ax.set_xscale("log")
         ax.set_yscale("log")
+        ax.margins(x=0.15)
         ax.set_xlabel("trace ms (one frame's lines, best of 3; log)")
         ax.set_ylabel("distance from the analytic line (pixels of a 512² frame; log)")
         ax.set_title(CASES[case].format(n=pts[0]["cells"]) + f", {pts[0]['lines']} lines", fontsize=10)
@@ -99,17 +101,19 @@ def memory_chart(rows, out):
 
 def headlines(rows):
     out = []
+    # Figure names carry no commas: bench_summary writes them unquoted.
     for case, what in (("cartesian", "3D dipole"), ("meridional", "2D meridional dipole")):
         d = [r for r in rows if r["case"] == case and r["bin"] == DEFAULT_BIN and r["step_frac"] == DEFAULT_STEP][0]
-        out.append((f"field-line deviation at the defaults (bin 4, step_frac 0.5), {what}",
+        out.append((f"field-line deviation at the defaults (bin 4 and step_frac 0.5): {what}",
                     f"{d['dev_px_median']:.3f}", "px",
                     f"median over the drawn lines on a 512-px frame of a {d['cells']}-cell grid; worst line "
                     f"{d['dev_px_max']:.2f} px ({100 * d['dev_max']:.2f}% of r); trace {d['trace_ms']:.1f} ms for "
                     f"{d['lines']} lines"))
     m = {(r["cells"], r["bin"]): r for r in rows if r["case"] == "memory"}
     r512, r1024 = m[(512, DEFAULT_BIN)], m[(1024, DEFAULT_BIN)]
-    out.append(("replicated coarse field-line grid per rank, bin 4, 512^3 grid", f"{r512['coarse_bytes'] / 2**20:.1f}",
-                "MiB", f"peak {r512['peak_bytes'] / 2**20:.0f} MiB with the reduction buffer; 1024^3: "
+    out.append(("replicated coarse field-line grid per rank at bin 4 for a 512^3 grid",
+                f"{r512['coarse_bytes'] / 2**20:.1f}", "MiB",
+                f"peak {r512['peak_bytes'] / 2**20:.0f} MiB with the reduction buffer; 1024^3: "
                 f"{r1024['coarse_bytes'] / 2**20:.0f} MiB (peak {r1024['peak_bytes'] / 2**20:.0f})"))
     return out
 

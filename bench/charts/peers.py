@@ -84,7 +84,7 @@ def error_map(img, ref):
 def montage(images, work, field, names, out, title):
     ref = np.load(os.path.join(work, field, "reference.npy"))
     n = len(names) + 1
-    fig, axes = plt.subplots(2, n, figsize=(3.1 * n, 6.6))
+    fig, axes = plt.subplots(2, n, figsize=(4.2 * n, 8.8))
     axes[0][0].imshow(ref, interpolation="nearest")
     axes[0][0].set_title("reference (double precision)", fontsize=9)
     axes[1][0].axis("off")
@@ -103,7 +103,7 @@ def montage(images, work, field, names, out, title):
         ax.set_yticks([])
     fig.colorbar(shown, ax=list(axes[1][1:]), shrink=0.8, label="|error| (LSB, clipped at 8)")
     fig.suptitle(title, fontsize=11)
-    fig.savefig(out, dpi=100)
+    fig.savefig(out, dpi=110)
     plt.close(fig)
 
 
@@ -128,8 +128,9 @@ def headlines(images, times):
         ("time yt / heliograph (256^3 field; >1: heliograph faster)", f"{yt / ours:.2f}", "x",
          f"warm: yt {yt:.0f} ms at 1 sample per cell; yt {new('yt', '1')}"),
     ]
-    for tool, what in (("heliograph", "heliograph, 400 samples"), ("vtk", "VTK, sample distance diag/400"),
-                       ("yt", "yt, 1 sample per cell")):
+    # Figure names carry no commas: bench_summary writes them unquoted.
+    for tool, what in (("heliograph", "heliograph at 400 samples"), ("vtk", "VTK at sample distance diag/400"),
+                       ("yt", "yt at 1 sample per cell")):
         r = one(images, field="blobs", tool=tool, setting=COMPARABLE[tool])
         note = f"max {r['max_lsb']} LSB, {float(r['over2_pct']):.2f}% of pixels off by more than 2"
         if tool == "vtk":

@@ -1,7 +1,7 @@
 // bench-peers: heliograph's side of the comparison with VTK and yt (bench/suite_peers.sh).
 //
 //   bench-peers --dir DIR [--field blobs|constant] [--cells N] [--image W]
-//               [--samples S1,S2,...] [--ref-samples S] [--frames K] [--device SPEC]
+//               [--samples S1,S2,...] [--ref-samples S] [--frames K] [--device SPEC] [--no-skip]
 //
 // Writes into DIR what the peers read and what every image is judged against:
 //   field.npy       the n^3 field, float32, shape (n, n, n) indexed [z, y, x] (cell-centred)
@@ -11,7 +11,7 @@
 // and prints CSV rows tool,setting,samples_per_ray,ms: for heliograph the best of K warm
 // frames, each frame uploading the field, marching, reading back the tile and finishing it
 // over the background to 8 bits as the compositor does; for the reference its one run; and
-// heliograph-fixed: the same frame at 8 x 8 pixels, i.e. what a frame costs whatever the
+// heliograph-fixed: the same frames at 8 x 8 pixels, i.e. what a frame costs whatever the
 // image size (field upload, brick classification, launches, read-back).
 #include <algorithm>
 #include <chrono>
@@ -51,11 +51,16 @@ struct Args {
   std::vector<int> samples{400};
   int ref_samples = 4000;
   int frames = 3;
+  bool skip_empty = true;  // --no-skip: heliograph without empty-space skipping (a diagnostic)
 };
 
 bool parse(int argc, char** argv, Args& a) {
   for (int i = 1; i < argc; ++i) {
     const std::string k = argv[i];
+    if (k == "--no-skip") {
+      a.skip_empty = false;
+      continue;
+    }
     if (i + 1 >= argc) return false;
     const std::string v = argv[++i];
     if (k == "--dir") {
@@ -107,7 +112,7 @@ int main(int argc, char** argv) {
   if (!parse(argc, argv, a)) {
     std::fprintf(stderr,
                  "usage: bench-peers --dir DIR [--field blobs|constant] [--cells N] [--image W] [--samples S1,S2,...] "
-                 "[--ref-samples S] [--frames K] [--device SPEC]\n");
+                 "[--ref-samples S] [--frames K] [--device SPEC] [--no-skip]\n");
     return 2;
   }
   const bench::PeerScene& sc = a.scene;
@@ -142,6 +147,7 @@ int main(int argc, char** argv) {
   view.region = domain;
   view.domain = domain;
   view.background = sc.background;
+  view.skip_empty = a.skip_empty;
   std::printf("tool,setting,samples_per_ray,ms\n");
 
   // The truth: double precision, exact transfer function, dense lattice.
@@ -218,12 +224,14 @@ int main(int argc, char** argv) {
       std::fflush(stdout);
     }
     VolumeView tiny = view;
-    tiny.samples = a.samples.front();
     tiny.camera = make_camera(cc, domain, 8, 8).camera;
-    double fixed = 0.0;
-    std::vector<std::uint8_t> unused;
-    if (!time_frames(tiny, fixed, unused)) return 1;
-    std::printf("heliograph-fixed,%d,%.1f,%.2f\n", tiny.samples, depth / volume_step(tiny), fixed);
+    for (int s : a.samples) {
+      tiny.samples = s;
+      double fixed = 0.0;
+      std::vector<std::uint8_t> unused;
+      if (!time_frames(tiny, fixed, unused)) return 1;
+      std::printf("heliograph-fixed,%d,%.1f,%.2f\n", s, depth / volume_step(tiny), fixed);
+    }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "bench-peers: %s\n", e.what());
     return 1;
