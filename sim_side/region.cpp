@@ -36,6 +36,15 @@ Box domain_box(const MetricGeometry& g) {
   return b;
 }
 
+Box world_box(const MetricGeometry& g, const CellBox& c, int dim) {
+  Box b;
+  for (int a = 0; a < std::min(dim, 3); ++a) {
+    b.lo[a] = physical_from_code(g, a, static_cast<double>(c.lo[a]));
+    b.hi[a] = physical_from_code(g, a, static_cast<double>(c.lo[a] + c.n[a]));
+  }
+  return b;
+}
+
 RegionResult resolve_region(const ExtentConfig& extent, const Box& domain, int dim) {
   RegionResult out;
   out.box = domain;

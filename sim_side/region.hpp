@@ -14,6 +14,7 @@
 #include <optional>
 #include <vector>
 
+#include "sim_side/block.hpp"
 #include "sim_side/box.hpp"
 #include "sim_side/config.hpp"
 #include "sim_side/metric.hpp"
@@ -23,6 +24,9 @@ namespace helio {
 
 // The grid's physical extent as a box (axes beyond dim are [0, 0]).
 Box domain_box(const MetricGeometry& g);
+
+// The physical box of a block of cells (axes beyond dim are [0, 0]).
+Box world_box(const MetricGeometry& g, const CellBox& c, int dim);
 
 struct RegionResult {
   Box box;                            // the clamped region, or the domain when unset

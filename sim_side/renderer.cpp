@@ -76,16 +76,6 @@ struct Job {
   double capture_ms = 0;  // this scene's share of the time step: fields gathered, halos swapped
 };
 
-Box world_box(const MetricGeometry& g, const CellBox& c, int dim) {
-  Box b;
-  for (int a = 0; a < 3; ++a) {
-    if (a >= dim) continue;
-    b.lo[a] = physical_from_code(g, a, static_cast<double>(c.lo[a]));
-    b.hi[a] = physical_from_code(g, a, static_cast<double>(c.lo[a] + c.n[a]));
-  }
-  return b;
-}
-
 }  // namespace
 
 struct Renderer::Impl {
