@@ -11,3 +11,8 @@ if(TARGET bench-compositor)
   target_compile_definitions(bench-compositor PRIVATE MPIEXEC="${MPIEXEC_EXECUTABLE}")
   add_dependencies(bench-compositor helio-compositor)
 endif()
+# bench-accuracy: several files, and the volume reference renderer from tests/reference.
+file(GLOB HELIO_BENCH_ACCURACY_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench_accuracy/*.cpp)
+add_executable(bench-accuracy ${HELIO_BENCH_ACCURACY_SOURCES} ${PROJECT_SOURCE_DIR}/tests/reference/volume_reference.cpp)
+target_include_directories(bench-accuracy PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(bench-accuracy PRIVATE heliograph helio_compositor)
