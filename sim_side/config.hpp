@@ -125,7 +125,9 @@ struct RenderConfig {
   double spine_width = 2.0;
   bool time_label = false;
   std::string device = "auto";
-  WireFormat wire = WireFormat::rgba8;
+  // rgba16f: rgba8 tiles add up to more than 1 LSB from 4 subdomains along a ray
+  // (docs/PERFORMANCE.md, "Speed against accuracy: volume").
+  WireFormat wire = WireFormat::rgba16f;
   ExtentConfig extent;
   MovingViewConfig moving_view;
   VolumeConfig volume;

@@ -157,8 +157,8 @@ std::vector<Key> make_keys() {
        .meaning = "OpenCL device: auto picks a GPU when there is one, else the CPU",
        .check = check_device, .range_text = "auto | cpu | gpu | <platform>:<device>"},
       {.table = "render", .name = "wire", .ref = HELIO_CFG(render.wire),
-       .meaning = "pixel format of tiles sent to the compositor (rgba16f: less error over "
-                  "many ranks, twice the bytes)",
+       .meaning = "pixel format of tiles sent to the compositor (rgba8: half the bytes, but "
+                  "its rounding adds up past 1 LSB once a ray crosses a few subdomains)",
        .choices = {"rgba8", "rgba16f"}},
 
       // [render.extent]

@@ -100,7 +100,7 @@ field = "N"
   EXPECT_EQ(r.spine_width, 2.0);
   EXPECT_FALSE(r.time_label);
   EXPECT_EQ(r.device, "auto");
-  EXPECT_EQ(r.wire, WireFormat::rgba8);
+  EXPECT_EQ(r.wire, WireFormat::rgba16f);
 
   for (const auto& a : r.extent.axis) EXPECT_FALSE(a.has_value());
   EXPECT_TRUE(r.moving_view.velocity.empty());
@@ -224,7 +224,7 @@ axis_ticks = 3
 spine_width = 1.5
 time_label = true
 device = "0:1"
-wire = "rgba16f"
+wire = "rgba8"
 [render.extent]
 x1 = [-64.0, 64]
 x3 = [0.0, 128.0]
@@ -288,7 +288,7 @@ client_key = "C"
   EXPECT_EQ(r.spine_width, 1.5);
   EXPECT_TRUE(r.time_label);
   EXPECT_EQ(r.device, "0:1");
-  EXPECT_EQ(r.wire, WireFormat::rgba16f);
+  EXPECT_EQ(r.wire, WireFormat::rgba8);  // not the default
   EXPECT_EQ(r.extent.axis[0], (std::array<double, 2>{-64.0, 64.0}));
   EXPECT_FALSE(r.extent.axis[1].has_value());
   EXPECT_EQ(r.extent.axis[2], (std::array<double, 2>{0.0, 128.0}));
@@ -935,7 +935,7 @@ resolution = 640
 background = [0.1, 0.2, 0.30000000000000004]
 axis_labels = ["R", "Z"]
 device = "gpu"
-wire = "rgba16f"
+wire = "rgba8"
 [render.extent]
 x1 = [1.5, 12.0]
 [render.moving_view]
@@ -993,7 +993,7 @@ TEST(ConfigToml, DefaultsAreWrittenOutAndReadBack) {
   for (const char* line : {"\n[render.volume]\nsamples = 400\nstep_size = 0.0\n"
                            "early_term_alpha = 0.99\n",
                            "\ncolormap = \"inferno\"\n", "\nalpha = [[0.0, 0.0], [1.0, 0.5]]\n",
-                           "\nprefix = \"N_\"\n", "\nwire = \"rgba8\"\n", "\nwidth = 1024\n",
+                           "\nprefix = \"N_\"\n", "\nwire = \"rgba16f\"\n", "\nwidth = 1024\n",
                            "\nengine = \"srpic\"\n", "\n# position : unset"})
     EXPECT_NE(squeezed.find(line), std::string::npos) << line << "\n" << text;
   const LoadResult back = load(text);
