@@ -25,12 +25,12 @@ SweepPlan quick_plan() {
   SweepPlan p;
   p.field_n = 128;
   p.sample_sizes = {256};
-  p.samples = {50, 200, 800, 3200};
+  p.samples = {50, 200, 800};
   p.knob_size = 256;
-  p.n_luts = {16, 64, 256, 1024, 4096};
+  p.n_luts = {16, 256, 4096};
   p.early_terms = {0.9, 0.99, 1.0};
-  p.real_slabs = {1, 4, 16, 64};
-  p.emulated_slabs = {1, 16, 256, 4096};
+  p.real_slabs = {1, 8, 64};
+  p.emulated_slabs = {16, 256, 4096};
   p.check_slabs = {16};
   p.emulated_size = 64;
   p.pattern_n = 32;
