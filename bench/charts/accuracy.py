@@ -3,8 +3,8 @@
   accuracy.py --results DIR --charts DIR   draws DIR/accuracy_{samples,lut,early_term,wire}.png
   accuracy.py --results DIR --headlines    prints one headline per line: figure|value|unit|note
 
-Reads the CSVs bench-accuracy wrote (bench/results/accuracy_*.csv). Needs numpy-free
-matplotlib only (Debian's python3-matplotlib); run it with /usr/bin/python3."""
+Reads the CSVs bench-accuracy wrote (bench/results/accuracy_*.csv). Needs matplotlib
+(Debian's python3-matplotlib); run it with /usr/bin/python3."""
 import argparse
 import csv
 import os
@@ -241,7 +241,6 @@ def headlines(results):
     if s:
         size = min(r["image"] for r in s)
         skip = sorted(pick(s, series="skip", image=size), key=lambda r: r["value"])
-        noskip = {r["value"]: r for r in pick(s, series="noskip", image=size)}
         at = {r["value"]: r for r in skip}
         first = None
         for i, r in enumerate(skip):
@@ -269,7 +268,6 @@ def headlines(results):
             out.append((f"error with every default ({size}^2)", f"{r['max_lsb']}", "LSB max",
                         f"RMSE {r['rmse_lsb']:.3f} LSB against the dense reference; samples 400, n_lut {r['n_lut']}, "
                         f"early_term {r['early_term']}, wire {r['wire']}"))
-        _ = noskip
     lut = load(results, "lut")
     if lut:
         f = {r["value"]: r for r in pick(lut, series="cmr.fusion", ref="lattice")}
