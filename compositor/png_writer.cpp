@@ -8,6 +8,7 @@
 #include <new>
 
 #include "compositor/atomic_file.hpp"
+#include "compositor/png_strips.hpp"
 
 namespace helio {
 namespace {
@@ -104,13 +105,29 @@ struct WriteState {
   ~WriteState() { png_destroy_write_struct(&png, info ? &info : nullptr); }
 };
 
+// The PNG filter type of a fixed filter; -1 for the adaptive choices, which libpng makes.
+int fixed_filter_type(PngFilter f) {
+  switch (f) {
+    case PngFilter::none: return 0;
+    case PngFilter::sub: return 1;
+    case PngFilter::up: return 2;
+    case PngFilter::avg: return 3;
+    case PngFilter::paeth: return 4;
+    case PngFilter::all:
+    case PngFilter::library_default: break;
+  }
+  return -1;
+}
+
 // Everything libpng needs, prepared by the caller so that the setjmp frame below holds no
-// object with a destructor.
+// object with a destructor. `idat`: the compressed rows in parts (one IDAT chunk each), or
+// null when libpng compresses the rows itself.
 struct Job {
   const Rgb8Image* image;
   const PngOptions* options;
   png_text* text;
   int n_text;
+  const std::vector<std::vector<std::uint8_t>>* idat;
 };
 
 // The only frame that libpng's longjmp returns into. Returns false after a libpng error.
@@ -127,6 +144,13 @@ bool run_libpng(png_structp png, png_infop info, const Job& job) {
   png_set_compression_buffer_size(png, 1 << 17);
   if (job.n_text > 0) png_set_text(png, info, job.text, job.n_text);
   png_write_info(png, info);
+  if (job.idat) {
+    // libpng frames the chunks (length, type, CRC); every text chunk went out before IDAT.
+    for (const std::vector<std::uint8_t>& part : *job.idat)
+      png_write_chunk(png, reinterpret_cast<png_const_bytep>("IDAT"), part.data(), part.size());
+    png_write_chunk(png, reinterpret_cast<png_const_bytep>("IEND"), nullptr, 0);
+    return true;
+  }
   const std::size_t stride = 3 * static_cast<std::size_t>(image.width);
   for (int y = 0; y < image.height; ++y) {
     png_write_row(png, const_cast<png_bytep>(image.pixels.data() + y * stride));
@@ -168,10 +192,19 @@ std::string encode(Sink& sink, const Rgb8Image& image, const std::vector<PngText
       c.itxt_length = text[i].value.size();
     }
   }
+  PngStrips strips;
+  const int filter_type = fixed_filter_type(options.filter);
+  if (options.threads >= 2 && filter_type >= 0) {
+    int strategy = zlib_strategy(options.strategy);
+    if (strategy < 0) strategy = filter_type == 0 ? Z_DEFAULT_STRATEGY : Z_FILTERED;  // libpng's own choice
+    strips = deflate_png_strips(image, filter_type, options.zlib_level, strategy, options.threads);
+    if (!strips.ok()) return "PNG encoding failed: " + strips.error;
+  }
   WriteState state(sink);
   if (!state.png || !state.info) return "libpng could not allocate its state";
   png_set_write_fn(state.png, &sink, on_write, on_flush);
-  const Job job{&image, &options, chunks.data(), static_cast<int>(chunks.size())};
+  const Job job{&image, &options, chunks.data(), static_cast<int>(chunks.size()),
+                strips.parts.empty() ? nullptr : &strips.parts};
   if (!run_libpng(state.png, state.info, job)) {
     return std::string("PNG encoding failed: ") + (sink.message[0] ? sink.message : "libpng error");
   }

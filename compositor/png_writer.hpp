@@ -25,10 +25,19 @@ enum class PngStrategy { library_default, default_strategy, filtered, rle, huffm
 // smooth gradients and flat backgrounds, and it makes the zlib level irrelevant (it is kept at
 // 1 so a change of strategy stays fast). Frames come at simulation cadence, so encode time
 // matters more than the last 30% of disk.
+//
+// threads >= 2 deflates horizontal strips in parallel (png_strips.hpp) for the fixed filters
+// (none .. paeth); the bytes are the same for any count >= 2. threads <= 1, and the adaptive
+// filters (all, library_default) whatever the count, let libpng write the rows as one stream.
+// The default of 4 (bench/suite_png.sh, docs/PERFORMANCE.md): a lone 1024^2 frame encodes
+// about as many times faster as there are free cores up to 4, while the root's writer pool
+// (2 workers by default) with two frames in flight asks for at most 8 threads, which a node
+// sharing its cores with a simulation can absorb; on 2 cores 4 costs nothing against 2.
 struct PngOptions {
   int zlib_level = 1;  // 0 (store) .. 9 (smallest); -1 = libpng's default (6)
   PngFilter filter = PngFilter::up;
   PngStrategy strategy = PngStrategy::rle;
+  int threads = 4;     // see above; the calling thread is one of them
 };
 
 // One text chunk. Written as tEXt when the value is plain ASCII, as iTXt (UTF-8) otherwise,
