@@ -18,6 +18,9 @@
 #include "lut.cl"
 #include "tubes.cl"
 
+// Samples computed together before they are composited (see the march loop).
+#define HELIO_MARCH_CHUNK 16
+
 typedef struct {
   float eye[3], right[3], up[3], fwd[3];  // camera, local world frame
   float inv_h[3];        // 1 / cell size per axis (world -> code)
@@ -118,6 +121,69 @@ __kernel void classify_bricks(__global const float* field, int nx, int ny, int n
       }
   }
   transparent[bx + nbx * (by + nby * bz)] = empty;
+}
+
+// Composites the lattice samples k_from .. k_to - 1 of the ray onto (C, A), front to back.
+// Returns 0 once the ray has ended early (alpha reached early_term on a visible sample).
+// In chunks: first the chunk's values and LUT entries, independent of each other (a loop the
+// compiler vectorizes, in scalar arithmetic), then the compositing in ray order. A non-finite
+// sample gets zero colour and alpha, which composites to exactly nothing, as skipping it
+// would; samples past an early end are computed and dropped. The linear scale has its own
+// loop: log10 is a call that keeps a loop scalar.
+__attribute__((always_inline)) inline int march_span(__global const float* field, int3 blo, int3 bn,
+                                                     const float oc[3], const float dc[3], float ds,
+                                                     __global const float4* lut, Normalization norm,
+                                                     float early_term, int k_from, int k_to, float3* C_io,
+                                                     float* A_io) {
+  __global const float* lutf = (__global const float*)lut;
+  float3 C = *C_io;
+  float A = *A_io;
+  int alive = 1;
+  for (int k0 = k_from; alive && k0 < k_to; k0 += HELIO_MARCH_CHUNK) {
+    int m = min(HELIO_MARCH_CHUNK, k_to - k0);
+    float sr[HELIO_MARCH_CHUNK], sg[HELIO_MARCH_CHUNK], sb[HELIO_MARCH_CHUNK], sa[HELIO_MARCH_CHUNK];
+    if (norm.log_scale) {
+      for (int j = 0; j < m; ++j) {
+        float tj = (float)(k0 + j) * ds;
+        float v = trilinear_at(field, blo.x, blo.y, blo.z, bn.x, bn.y, bn.z, oc[0] + tj * dc[0], oc[1] + tj * dc[1],
+                               oc[2] + tj * dc[2]);
+        float r, g, b, a;
+        helio_lookup_rgba(lutf, norm.n_lut, helio_normalize(norm, v), &r, &g, &b, &a);
+        int ok = isfinite(v);
+        sr[j] = ok ? r : 0.0f;
+        sg[j] = ok ? g : 0.0f;
+        sb[j] = ok ? b : 0.0f;
+        sa[j] = ok ? a : 0.0f;
+      }
+    } else {
+      for (int j = 0; j < m; ++j) {
+        float tj = (float)(k0 + j) * ds;
+        float v = trilinear_at(field, blo.x, blo.y, blo.z, bn.x, bn.y, bn.z, oc[0] + tj * dc[0], oc[1] + tj * dc[1],
+                               oc[2] + tj * dc[2]);
+        float r, g, b, a;
+        helio_lookup_rgba(lutf, norm.n_lut, helio_normalize_f(norm, v), &r, &g, &b, &a);
+        int ok = isfinite(v);
+        sr[j] = ok ? r : 0.0f;
+        sg[j] = ok ? g : 0.0f;
+        sb[j] = ok ? b : 0.0f;
+        sa[j] = ok ? a : 0.0f;
+      }
+    }
+    for (int j = 0; j < m; ++j) {
+      float w = (1.0f - A) * sa[j];
+      C += w * (float3)(sr[j], sg[j], sb[j]);
+      A += w;
+      // Only a visible sample can end the ray: with early_term_alpha = 0 a transparent one
+      // must not, or skipping it would change the result.
+      if (w > 0.0f && A >= early_term) {
+        alive = 0;
+        break;
+      }
+    }
+  }
+  *C_io = C;
+  *A_io = A;
+  return alive;
 }
 
 __kernel void raymarch(MarchParams p, Normalization norm, __global const float* field,
@@ -230,85 +296,94 @@ __kernel void raymarch(MarchParams p, Normalization norm, __global const float* 
     int k = first_sample(b0, ds);
     float t = (float)k * ds;
     int alive = 1;
-    // Segments: with skipping or tubes, one brick at a time (its flag and bucket read once);
-    // otherwise the whole interval. Either way the samples composited are the lattice samples
-    // with t < t_stop outside transparent bricks, computed the same way, so skipping changes
-    // no bit. A tube hit at sample k ends the ray there: samples before k, then the tube.
-    int walk = p.skip_empty || p.tubes_on;
-    while (alive && t < t_stop) {
-      float seg_end = t_stop;
-      int tube_k = -1;
-      float tube_q = 0.0f;
-      int transparent = 0;
-      if (walk) {
-        float3 x = (float3)(oc[0] + t * dc[0], oc[1] + t * dc[1], oc[2] + t * dc[2]);
-        // (An arithmetic shift floors, so a point a rounding error below the block lands on
-        // brick -1 and is clamped to 0.)
-        int3 bi = clamp(convert_int3(floor(x - convert_float3(blo))) >> p.brick_shift, (int3)(0), nbr - 1);
-        int bia[3] = {bi.x, bi.y, bi.z};
-        float t_exit = INFINITY;
-        for (int a = 0; a < 3; ++a) {
-          if (dc[a] == 0.0f) continue;
-          int face = dc[a] > 0.0f ? min((bia[a] + 1) << p.brick_shift, p.block_n[a]) : bia[a] << p.brick_shift;
-          // Rounding here only moves the jump by an ulp: the samples skipped stay inside the
-          // brick's one-cell footprint margin, so a reciprocal is as good as a division.
-          t_exit = fmin(t_exit, ((float)(p.block_lo[a] + face) - oc[a]) * inv_dc[a]);
-        }
-        int brick = bi.x + nbr.x * (bi.y + nbr.y * bi.z);
-        transparent = p.skip_empty && bricks[brick];
+    // The samples composited are the lattice samples with t < t_stop outside transparent
+    // bricks, in ray order, so skipping changes no bit. Without skipping or tubes that is one
+    // span. Otherwise the ray walks the bricks in order (a 3D DDA: each brick's exit is its
+    // nearest face crossing, (face - oc) / dc as a product with the reciprocal, the same
+    // times the slab test gives to rounding), reading each flag and bucket once. A brick owns
+    // the samples with t in [its entry, its exit); rounding can move a sample across a face by
+    // an ulp, which stays within the brick's one-cell footprint margin, so a transparent
+    // brick's samples are transparent whichever side they fall. Consecutive visible bricks
+    // form one span and consecutive transparent ones one jump, so the sample index is worked
+    // out only where the kind changes. A brick with tubes ends the stretch before it: its
+    // samples up to the first tube hit, then the tube, which ends the ray.
+    if (!(p.skip_empty || p.tubes_on)) {
+      march_span(field, blo, bn, oc, dc, ds, lut, norm, p.early_term, k, max(first_sample(t_stop, ds), k), &C, &A);
+    } else {
+      // The brick of the first sample. (An arithmetic shift floors, so a point a rounding
+      // error below the block lands on brick -1 and is clamped to 0.)
+      float3 x = (float3)(oc[0] + t * dc[0], oc[1] + t * dc[1], oc[2] + t * dc[2]);
+      int3 bi = clamp(convert_int3(floor(x - convert_float3(blo))) >> p.brick_shift, (int3)(0), nbr - 1);
+      int b[3] = {bi.x, bi.y, bi.z};
+      int nb[3] = {nbr.x, nbr.y, nbr.z};
+      float t_next[3];  // where the ray leaves the current brick on each axis
+      for (int a = 0; a < 3; ++a) {
+        t_next[a] = INFINITY;
+        if (dc[a] == 0.0f) continue;
+        int face = dc[a] > 0.0f ? min((b[a] + 1) << p.brick_shift, p.block_n[a]) : b[a] << p.brick_shift;
+        t_next[a] = ((float)(p.block_lo[a] + face) - oc[a]) * inv_dc[a];
+      }
+      int pending = 0;  // the open stretch: 0 none, 1 visible (from sample k), 2 transparent
+      float t_in = t;   // entry of the current brick
+      for (;;) {
+        float t_out = fmin(fmin(t_next[0], t_next[1]), t_next[2]);
+        int brick = b[0] + nb[0] * (b[1] + nb[1] * b[2]);
+        int visible = p.volume_on && !(p.skip_empty && bricks[brick]);
         uint i0 = 0, i1 = 0;
         if (p.tubes_on) {
           i0 = tube_offsets[brick];
           i1 = tube_offsets[brick + 1];
         }
-        if (transparent && i0 == i1) {
-          // Nothing visible in this brick: resume at the first lattice sample past its exit.
-          if (!(t_exit < t_stop)) break;
-          k = max(first_sample(t_exit, ds), k + 1);
-          t = (float)k * ds;
-          continue;
+        int kind = i0 < i1 ? 3 : (visible ? 1 : 2);
+        if (pending && pending != kind) {
+          // Close the stretch at this brick's entry.
+          int k_end = max(first_sample(fmin(t_in, t_stop), ds), k);
+          if (pending == 1) alive = march_span(field, blo, bn, oc, dc, ds, lut, norm, p.early_term, k, k_end, &C, &A);
+          pending = 0;
+          if (!alive) break;
+          k = k_end;
         }
-        seg_end = fmin(t_exit, t_stop);
-        if (i0 < i1) {
-          // The samples of this span: k up to the first at or past seg_end (at least one).
-          int k_end = max(first_sample(seg_end, ds), k + 1);
-          tube_k = helio_tube_hit(o, d, tube_segs, tube_items, i0, i1, ds, k, k_end, p.tube_radius,
-                                  p.tube_per_t, p.tube_min, &tube_q);
-        }
-      }
-      do {  // at least one sample, so a rounding-sized segment still advances
-        float3 x = (float3)(oc[0] + t * dc[0], oc[1] + t * dc[1], oc[2] + t * dc[2]);
-        if (k == tube_k) {
-          // The tube: opaque, coloured by |field| at this sample (inside the block, so every
-          // decomposition reads the same value), shaded by how far off its axis the ray passes.
-          float3 rgb = (float3)(p.tube_rgb[0], p.tube_rgb[1], p.tube_rgb[2]);
-          if (!p.tube_mono)
-            rgb = helio_lookup(tube_lut, tube_norm.n_lut,
-                               helio_normalize(tube_norm, trilinear(tube_strength, blo, bn, x))).xyz;
-          float shade = 0.45f + 0.55f * sqrt(fmax(0.0f, 1.0f - tube_q * tube_q));
-          C += (1.0f - A) * shade * rgb;
-          A = 1.0f;
-          alive = 0;
-          break;
-        }
-        if (p.volume_on && !transparent) {
-          float v = trilinear(field, blo, bn, x);
-          if (isfinite(v)) {
-            float4 s = helio_lookup(lut, norm.n_lut, helio_normalize(norm, v));
-            float w = (1.0f - A) * s.w;
-            C += w * s.xyz;
-            A += w;
-            // Only a visible sample can end the ray: with early_term_alpha = 0 a transparent
-            // one must not, or skipping it would change the result.
-            if (w > 0.0f && A >= p.early_term) {
-              alive = 0;
-              break;
-            }
+        if (kind == 3) {
+          int k_end = max(first_sample(fmin(t_out, t_stop), ds), k);
+          float tube_q = 0.0f;
+          int tube_k = helio_tube_hit(o, d, tube_segs, tube_items, i0, i1, ds, k, k_end, p.tube_radius,
+                                      p.tube_per_t, p.tube_min, &tube_q);
+          if (visible)
+            alive = march_span(field, blo, bn, oc, dc, ds, lut, norm, p.early_term, k, tube_k >= 0 ? tube_k : k_end,
+                               &C, &A);
+          if (!alive) break;
+          if (tube_k >= 0) {
+            // The tube: opaque, coloured by |field| at its sample (inside the block, so every
+            // decomposition reads the same value), shaded by how far off its axis the ray passes.
+            float tk = (float)tube_k * ds;
+            float3 xk = (float3)(oc[0] + tk * dc[0], oc[1] + tk * dc[1], oc[2] + tk * dc[2]);
+            float3 rgb = (float3)(p.tube_rgb[0], p.tube_rgb[1], p.tube_rgb[2]);
+            if (!p.tube_mono)
+              rgb = helio_lookup(tube_lut, tube_norm.n_lut,
+                                 helio_normalize(tube_norm, trilinear(tube_strength, blo, bn, xk))).xyz;
+            float shade = 0.45f + 0.55f * sqrt(fmax(0.0f, 1.0f - tube_q * tube_q));
+            C += (1.0f - A) * shade * rgb;
+            A = 1.0f;
+            alive = 0;
+            break;
           }
+          k = k_end;
+        } else {
+          pending = kind;
         }
-        ++k;
-        t = (float)k * ds;
-      } while (t < seg_end);
+        if (!(t_out < t_stop)) break;
+        // Step into the neighbour across the nearest face; at the block's edge the walk ends
+        // (t_stop lies at or within rounding of that face).
+        int a = t_next[0] == t_out ? 0 : (t_next[1] == t_out ? 1 : 2);
+        int nxt = b[a] + (dc[a] > 0.0f ? 1 : -1);
+        if (nxt < 0 || nxt >= nb[a]) break;
+        b[a] = nxt;
+        int face = dc[a] > 0.0f ? min((nxt + 1) << p.brick_shift, p.block_n[a]) : nxt << p.brick_shift;
+        t_next[a] = ((float)(p.block_lo[a] + face) - oc[a]) * inv_dc[a];
+        t_in = t_out;
+      }
+      if (alive && pending == 1)
+        march_span(field, blo, bn, oc, dc, ds, lut, norm, p.early_term, k, max(first_sample(t_stop, ds), k), &C, &A);
     }
   }
   if (owns_spine) {

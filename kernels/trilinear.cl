@@ -10,23 +10,30 @@ inline int cell_index(int3 i, int3 n) {
 
 inline float lerp1(float a, float b, float f) { return a * (1.0f - f) + b * f; }
 
-// Value at code point x (global code coordinates) of the block with first active cell lo and
-// n active cells per axis. A non-finite corner makes the result non-finite (Inf * 0 is NaN),
-// which callers treat as a transparent sample.
-inline float trilinear(__global const float* f, int3 lo, int3 n, float3 x) {
-  float3 g = x - 0.5f;
-  float3 gl = floor(g);
-  float3 w = g - gl;
-  int3 i = convert_int3(gl) - lo;
+// Value at code point (x, y, z) (global code coordinates) of the block with first active cell
+// lo and n active cells per axis. A non-finite corner makes the result non-finite (Inf * 0 is
+// NaN), which callers treat as a transparent sample. Scalar arithmetic only, so a loop over
+// samples can be vectorized (the compiler widens scalars, not float3); trilinear() below is
+// the same operations on vector arguments, bit for bit.
+__attribute__((always_inline)) inline float trilinear_at(__global const float* f, int lox, int loy, int loz, int nx, int ny, int nz,
+                          float x, float y, float z) {
+  float gx = x - 0.5f, gy = y - 0.5f, gz = z - 0.5f;
+  float flx = floor(gx), fly = floor(gy), flz = floor(gz);
   // Rounding can put x a few ulp outside the block; the ghost layer covers that. The clamp
   // only guards memory.
-  i = clamp(i, (int3)(-1), n - 1);
-  w = clamp(w, 0.0f, 1.0f);
-  int sy = n.x + 2, sz = sy * (n.y + 2);
-  int b = cell_index(i, n);
+  int ix = clamp((int)flx - lox, -1, nx - 1);
+  int iy = clamp((int)fly - loy, -1, ny - 1);
+  int iz = clamp((int)flz - loz, -1, nz - 1);
+  float wx = clamp(gx - flx, 0.0f, 1.0f), wy = clamp(gy - fly, 0.0f, 1.0f), wz = clamp(gz - flz, 0.0f, 1.0f);
+  int sy = nx + 2, sz = sy * (ny + 2);
+  int b = (ix + 1) + sy * ((iy + 1) + (ny + 2) * (iz + 1));  // cell_index, in scalars
   float c000 = f[b], c100 = f[b + 1], c010 = f[b + sy], c110 = f[b + sy + 1];
   float c001 = f[b + sz], c101 = f[b + sz + 1], c011 = f[b + sz + sy], c111 = f[b + sz + sy + 1];
-  float c00 = lerp1(c000, c100, w.x), c10 = lerp1(c010, c110, w.x);
-  float c01 = lerp1(c001, c101, w.x), c11 = lerp1(c011, c111, w.x);
-  return lerp1(lerp1(c00, c10, w.y), lerp1(c01, c11, w.y), w.z);
+  float c00 = lerp1(c000, c100, wx), c10 = lerp1(c010, c110, wx);
+  float c01 = lerp1(c001, c101, wx), c11 = lerp1(c011, c111, wx);
+  return lerp1(lerp1(c00, c10, wy), lerp1(c01, c11, wy), wz);
+}
+
+inline float trilinear(__global const float* f, int3 lo, int3 n, float3 x) {
+  return trilinear_at(f, lo.x, lo.y, lo.z, n.x, n.y, n.z, x.x, x.y, x.z);
 }
