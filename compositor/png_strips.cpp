@@ -15,41 +15,40 @@ namespace {
 
 constexpr std::size_t kBpp = 3;  // bytes per pixel, RGB8
 
-// PNG's Paeth predictor: whichever of left, up, upper-left is closest to left + up - upper-left.
-std::uint8_t paeth(int a, int b, int c) {
-  const int p = a + b - c, pa = std::abs(p - a), pb = std::abs(p - b), pc = std::abs(p - c);
-  if (pa <= pb && pa <= pc) return static_cast<std::uint8_t>(a);
-  return static_cast<std::uint8_t>(pb <= pc ? b : c);
-}
-
-// Writes the filter byte and the filtered row (n bytes) to out; prior is the row above, or
-// null on the image's first row (which the PNG rules treat as zeros).
+// Writes the filter byte and the filtered row (n bytes) to out; prior is the row above (a row
+// of zeros above the first, as the PNG rules have it). The first pixel has no left neighbour
+// (zeros too); the loops after it read only the input, so the compiler vectorizes them.
 void filter_row(int type, const std::uint8_t* row, const std::uint8_t* prior, std::size_t n, std::uint8_t* out) {
   *out++ = static_cast<std::uint8_t>(type);
+  const std::size_t first = std::min(kBpp, n);
   switch (type) {
     case 1:
-      for (std::size_t i = 0; i < n; ++i) out[i] = static_cast<std::uint8_t>(row[i] - (i >= kBpp ? row[i - kBpp] : 0));
+      for (std::size_t i = 0; i < first; ++i) out[i] = row[i];
+      for (std::size_t i = first; i < n; ++i) out[i] = static_cast<std::uint8_t>(row[i] - row[i - kBpp]);
       return;
     case 2:
-      if (!prior) break;
       for (std::size_t i = 0; i < n; ++i) out[i] = static_cast<std::uint8_t>(row[i] - prior[i]);
       return;
     case 3:
-      for (std::size_t i = 0; i < n; ++i) {
-        const int a = i >= kBpp ? row[i - kBpp] : 0, b = prior ? prior[i] : 0;
-        out[i] = static_cast<std::uint8_t>(row[i] - ((a + b) >> 1));
-      }
+      for (std::size_t i = 0; i < first; ++i) out[i] = static_cast<std::uint8_t>(row[i] - (prior[i] >> 1));
+      for (std::size_t i = first; i < n; ++i)
+        out[i] = static_cast<std::uint8_t>(row[i] - ((row[i - kBpp] + prior[i]) >> 1));
       return;
     case 4:
-      for (std::size_t i = 0; i < n; ++i) {
-        const int a = i >= kBpp ? row[i - kBpp] : 0, b = prior ? prior[i] : 0;
-        const int c = prior && i >= kBpp ? prior[i - kBpp] : 0;
-        out[i] = static_cast<std::uint8_t>(row[i] - paeth(a, b, c));
+      // Paeth with a = 0 and c = 0 on the first pixel predicts b, the byte above.
+      for (std::size_t i = 0; i < first; ++i) out[i] = static_cast<std::uint8_t>(row[i] - prior[i]);
+      for (std::size_t i = first; i < n; ++i) {
+        // Whichever of left a, up b, upper-left c is closest to a + b - c; ties go a, b, c.
+        const int a = row[i - kBpp], b = prior[i], c = prior[i - kBpp];
+        const int pa = std::abs(b - c), pb = std::abs(a - c), pc = std::abs(a + b - 2 * c);
+        const int pred = (pa <= pb && pa <= pc) ? a : (pb <= pc ? b : c);
+        out[i] = static_cast<std::uint8_t>(row[i] - pred);
       }
       return;
-    default: break;
+    default:
+      std::memcpy(out, row, n);
+      return;
   }
-  std::memcpy(out, row, n);  // none, or up on the first row (the row above counts as zeros)
 }
 
 // One raw deflate stream per thread, reset between its strips.
@@ -134,8 +133,10 @@ PngStrips deflate_png_strips(const Rgb8Image& image, int row_filter, int level, 
   std::vector<std::string> errors(static_cast<std::size_t>(n_strips));
   std::vector<uLong> adler(static_cast<std::size_t>(n_strips), 1);
   std::vector<std::size_t> raw_bytes(static_cast<std::size_t>(n_strips), 0);
+  std::vector<std::uint8_t> zero_row;  // the row above the first
   try {
     out.parts.resize(static_cast<std::size_t>(n_strips));
+    zero_row.assign(stride, 0);
   } catch (const std::bad_alloc&) {
     out.error = "out of memory";
     return out;
@@ -157,7 +158,7 @@ PngStrips deflate_png_strips(const Rgb8Image& image, int row_filter, int level, 
         filtered.resize(static_cast<std::size_t>(y1 - y0) * (stride + 1));
         for (int y = y0; y < y1; ++y) {
           const std::uint8_t* row = image.pixels.data() + static_cast<std::size_t>(y) * stride;
-          filter_row(row_filter, row, y > 0 ? row - stride : nullptr, stride,
+          filter_row(row_filter, row, y > 0 ? row - stride : zero_row.data(), stride,
                      filtered.data() + static_cast<std::size_t>(y - y0) * (stride + 1));
         }
         raw_bytes[i] = filtered.size();

@@ -17,25 +17,26 @@ enum class PngFilter { library_default, none, sub, up, avg, paeth, all };
 // zlib strategies; `library_default` leaves libpng's choice (Z_FILTERED when rows are filtered).
 enum class PngStrategy { library_default, default_strategy, filtered, rle, huffman_only };
 
-// The default is what bench-png found fastest without bloating files, on a 1024^2 frame
-// shaped like a render (colormapped field, black surround), 2 shared cores: `up` + Z_RLE
-// encoded in 12 ms (274 KB) against 87 ms (206 KB) for libpng's defaults (level 6, adaptive
-// filters) and 13 ms (314 KB) for level 1 + `up`; with +-1 LSB of compositing noise added it
-// was 15 ms (593 KB) against 237 ms (617 KB). RLE only looks one pixel back, which suits
-// smooth gradients and flat backgrounds, and it makes the zlib level irrelevant (it is kept at
-// 1 so a change of strategy stays fast). Frames come at simulation cadence, so encode time
-// matters more than the last 30% of disk.
+// The default comes from bench/suite_png.sh (docs/PERFORMANCE.md, "PNG encoding"): on 1024^2
+// crops of frames heliograph renders (a 2D heatmap with contours and axes, a volume render on
+// black), level 1 + Paeth + Z_RLE was within 2x of libpng's smallest files on the heatmap and
+// 1.1x on the volume, at several times libpng's default speed; `up` + RLE (the previous
+// default, chosen on a made-up frame) was 7x larger on the heatmap. RLE only looks one pixel
+// back, which suits Paeth residuals of smooth colour and flat backgrounds, and it makes the
+// zlib level nearly irrelevant (kept at 1 so a change of strategy stays fast). Frames come at
+// simulation cadence, so encode time matters more than the last 30% of disk.
 //
 // threads >= 2 deflates horizontal strips in parallel (png_strips.hpp) for the fixed filters
 // (none .. paeth); the bytes are the same for any count >= 2. threads <= 1, and the adaptive
 // filters (all, library_default) whatever the count, let libpng write the rows as one stream.
-// The default of 4 (bench/suite_png.sh, docs/PERFORMANCE.md): a lone 1024^2 frame encodes
-// about as many times faster as there are free cores up to 4, while the root's writer pool
-// (2 workers by default) with two frames in flight asks for at most 8 threads, which a node
-// sharing its cores with a simulation can absorb; on 2 cores 4 costs nothing against 2.
+// The default of 4: strips run as fast as there are free cores (on this project's 2-core
+// machine 2 threads encoded a 1024^2 heatmap frame up to 2x faster than one stream when the
+// cores were free), and 4 covers a small node while the root's writer pool (2 workers by
+// default) with two frames in flight asks for at most 8 threads; on 2 cores 4 threads
+// measured within the noise of 2.
 struct PngOptions {
   int zlib_level = 1;  // 0 (store) .. 9 (smallest); -1 = libpng's default (6)
-  PngFilter filter = PngFilter::up;
+  PngFilter filter = PngFilter::paeth;
   PngStrategy strategy = PngStrategy::rle;
   int threads = 4;     // see above; the calling thread is one of them
 };
