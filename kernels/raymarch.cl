@@ -51,7 +51,7 @@ typedef struct {
 
 // Closest approach of the ray (t >= 0) to the segment p + s e_a, s in [0, len], e_a the unit
 // vector of axis a. Returns the squared distance; *t and *s receive the parameters.
-inline float ray_segment(const float o[3], const float d[3], const float p[3], int a, float len,
+__attribute__((always_inline)) inline float ray_segment(const float o[3], const float d[3], const float p[3], int a, float len,
                          float* t, float* s) {
   float w[3] = {o[0] - p[0], o[1] - p[1], o[2] - p[2]};
   float b = d[a];  // d . e
