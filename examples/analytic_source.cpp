@@ -26,6 +26,16 @@ BlockFields& AnalyticSource::fields_on(const CellBox& box) {
   return *slot;
 }
 
+void AnalyticSource::compute_state(const CellBox& box) {
+  BlockFields& f = fields_on(box);
+  for (int s = 0; s < static_cast<int>(species_.size()); ++s) {
+    f.density(s);
+    for (int c = 1; c <= 3; ++c) f.velocity(s, c);
+  }
+  for (VectorField v : {VectorField::E, VectorField::B, VectorField::J})
+    for (int c = 1; c <= 3; ++c) f.field(v, c);
+}
+
 bool AnalyticSource::moment(const FieldRequest& request, const BlockView& out) {
   Array values;
   if (!fluid_moment(request, fields_on(out.box), species_, engine_, values)) return false;

@@ -18,6 +18,9 @@ class AnalyticSource final : public FieldSource {
 
   // The time the next requests are for; forgets the arrays kept for the previous time.
   void set_time(double t);
+  // Computes the whole state on `box` at the current time (every species' density and
+  // velocity, each vector field the problem defines) and keeps it for the requests.
+  void compute_state(const CellBox& box);
 
   bool moment(const FieldRequest& request, const BlockView& out) override;
   bool vector_component(VectorField field, int component, const BlockView& out) override;

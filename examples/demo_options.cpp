@@ -23,7 +23,7 @@ using Value = toml::value;
 constexpr ProblemKind kProblems[] = {ProblemKind::turbulence, ProblemKind::islands, ProblemKind::magnetosphere,
                                      ProblemKind::accretion};
 constexpr const char* kKeys[] = {"problem", "steps", "dt", "seed", "decomposition", "front_speed", "replay",
-                                 "replay_vector"};
+                                 "replay_vector", "compute_every_step"};
 
 int line_of(const Value& v) { return static_cast<int>(v.location().line()); }
 
@@ -115,6 +115,9 @@ class Reader {
         string(v, key, o.replay);
       } else if (name == "replay_vector") {
         read_replay_vector(v, key);
+      } else if (name == "compute_every_step") {
+        if (v.is_boolean()) o.compute_every_step = v.as_boolean();
+        else type_error(v, key, "bool");
       } else {
         unknown(name, key, line_of(v));
       }

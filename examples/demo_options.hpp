@@ -34,6 +34,11 @@ struct DemoOptions {
   std::string replay;                      // a .npy path or a glob (one file per step)
   std::vector<std::string> replay_vector;  // empty, or the B1, B2, B3 paths or globs
   std::vector<SpeciesParams> species;      // one per [[particles.species]]
+  // Analytic problems: compute the whole state (every species' density and velocity, E or
+  // D, B and J) on every step, as a simulation advancing its fields would, so the cost of
+  // rendering can be set against steps that cost something (bench/suite_throughput.sh).
+  // Off: a step costs nothing and fields are computed only when a frame is due.
+  bool compute_every_step = false;
 };
 
 struct DemoLoad {

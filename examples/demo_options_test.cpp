@@ -85,9 +85,11 @@ decomposition = [4, 2]
 front_speed = 0.5
 replay = "a/*.npy"
 replay_vector = ["bx.npy", "by.npy", "bz.npy"]
+compute_every_step = true
 )");
   ASSERT_TRUE(l.demo.ok()) << dump(l.demo);
   const DemoOptions& o = l.demo.options;
+  EXPECT_TRUE(o.compute_every_step);
   EXPECT_EQ(o.problem, ProblemKind::islands);
   EXPECT_EQ(o.steps, 7);
   EXPECT_TRUE(o.steps_given);
@@ -110,6 +112,7 @@ decomposition = 4
 replay = 12
 replay_vector = "b.npy"
 front_speed = "fast"
+compute_every_step = 1
 )");
   expect_one(l.demo, Severity::error, "demo.steps", kDemoLine + 1, {"expected integer", "got string"});
   expect_one(l.demo, Severity::error, "demo.dt", kDemoLine + 2, {"expected float", "got bool"});
@@ -119,6 +122,7 @@ front_speed = "fast"
   expect_one(l.demo, Severity::error, "demo.replay", kDemoLine + 6, {"expected string"});
   expect_one(l.demo, Severity::error, "demo.replay_vector", kDemoLine + 7, {"array of 3 strings", "got string"});
   expect_one(l.demo, Severity::error, "demo.front_speed", kDemoLine + 8, {"expected float"});
+  expect_one(l.demo, Severity::error, "demo.compute_every_step", kDemoLine + 9, {"expected bool", "got integer"});
 }
 
 TEST(DemoOptions, RangesNameKeyAndLine) {

@@ -1,6 +1,7 @@
 #include "examples/demo_run.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <memory>
@@ -79,10 +80,16 @@ DemoResult run_demo(const Config& config, const DemoOptions& options, MPI_Comm c
   const CellBox& block = layout.boxes[static_cast<std::size_t>(rank)];
   renderer_options.queue_frames =
       std::max(renderer_options.queue_frames, whole_run_queue(config, options, out.steps, block));
+  const auto t_init = std::chrono::steady_clock::now();
   Renderer r(config, {block}, comm, std::move(renderer_options));
   out.renderer_active = r.active();
+  const auto t_loop = std::chrono::steady_clock::now();
   for (std::uint64_t step = 0; step <= out.steps; ++step) {
     const double t = static_cast<double>(step) * options.dt;
+    if (options.compute_every_step && analytic) {
+      analytic->set_time(t);
+      analytic->compute_state(block);
+    }
     if (!r.due(step, t)) continue;
     if (replay) replay->set_step(step);
     else analytic->set_time(t);
@@ -91,7 +98,12 @@ DemoResult run_demo(const Config& config, const DemoOptions& options, MPI_Comm c
     if (hooks.progress)
       hooks.progress({step, out.steps, t, static_cast<std::uint64_t>(out.due_steps.size()), r.stats().frames_rendered});
   }
+  const auto t_finish = std::chrono::steady_clock::now();
   r.finish();
+  const auto t_end = std::chrono::steady_clock::now();
+  out.init_s = std::chrono::duration<double>(t_loop - t_init).count();
+  out.loop_s = std::chrono::duration<double>(t_finish - t_loop).count();
+  out.finish_s = std::chrono::duration<double>(t_end - t_finish).count();
   out.stats = r.stats();
   return out;
 }
@@ -115,6 +127,19 @@ std::string summary_line(const RendererStats& stats, MPI_Comm comm) {
   std::snprintf(line, sizeof line, "helio-demo: frames=%llu render_ms_median=%.2f blocked_ms_median=%.2f dropped=%llu",
                 static_cast<unsigned long long>(stats.frames_rendered), median(stats.render_ms), median(stats.blocked_ms),
                 total);
+  return line;
+}
+
+std::string timing_line(const DemoResult& result, MPI_Comm comm) {
+  int rank = 0;
+  MPI_Comm_rank(comm, &rank);
+  // The slowest rank sets the pace of a step.
+  double mine[3] = {result.init_s, result.loop_s, result.finish_s}, most[3] = {0, 0, 0};
+  MPI_Reduce(mine, most, 3, MPI_DOUBLE, MPI_MAX, 0, comm);
+  if (rank != 0) return "";
+  char line[256];
+  std::snprintf(line, sizeof line, "helio-demo: steps=%llu init_s=%.3f loop_s=%.3f finish_s=%.3f",
+                static_cast<unsigned long long>(result.steps), most[0], most[1], most[2]);
   return line;
 }
 

@@ -32,6 +32,9 @@ struct DemoResult {
   std::vector<std::uint64_t> due_steps;
   std::uint64_t steps = 0;  // steps run after the initial state
   bool renderer_active = false;
+  // Wall time on this rank: the Renderer's construction, the step loop (state updates and
+  // render() calls), and finish() (the background work still queued, the session end).
+  double init_s = 0.0, loop_s = 0.0, finish_s = 0.0;
 };
 
 struct DemoHooks {
@@ -49,5 +52,9 @@ double median(std::vector<double> values);  // 0 for none
 // Collective: "helio-demo: frames=N render_ms_median=X blocked_ms_median=Y dropped=Z" from
 // rank 0's stats, dropped summed over all ranks; the line on rank 0, empty elsewhere.
 std::string summary_line(const RendererStats& stats, MPI_Comm comm);
+
+// Collective: "helio-demo: steps=N init_s=A loop_s=B finish_s=C", each the largest over the
+// ranks; the line on rank 0, empty elsewhere.
+std::string timing_line(const DemoResult& result, MPI_Comm comm);
 
 }  // namespace helio::demo

@@ -140,8 +140,9 @@ int run(int argc, char** argv, int rank) {
   if (root && !result.renderer_active)
     std::printf("helio-demo: rendering is inactive for this configuration (see heliograph's messages)\n");
   const std::string line = helio::demo::summary_line(result.stats, MPI_COMM_WORLD);
+  const std::string timing = helio::demo::timing_line(result, MPI_COMM_WORLD);
   if (root) {
-    std::printf("%s\n", line.c_str());
+    std::printf("%s\n%s\n", line.c_str(), timing.c_str());
     std::fflush(stdout);
   }
   return 0;
