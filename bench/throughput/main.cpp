@@ -1,0 +1,288 @@
+// bench-throughput: the renderers' rates against the practical limit of this machine, plain
+// OpenMP loops over the same data on the same cores (plain_loops.hpp), in one run:
+//   march: samples/s of VolumeRenderer::render (upload, brick pass, march with LUT and
+//          compositing, read-back, tile) against a plain trilinear loop over the same rays and
+//          the same lattice samples, and against a plain loop that also does the LUT and
+//          compositing (what a straightforward CPU renderer of the same work reaches);
+//   slice: pixels/s of render_slice against a plain bilinear + LUT loop.
+//   bench-throughput [--quick] [--frames N] [--device SPEC] [--csv PATH] [--only march|slice]
+// Best of N rounds after a warm-up round, the methods taking turns in each round. The field is smooth structure everywhere with a
+// faint transfer function, so no ray ends early and every lattice sample is taken.
+#include <omp.h>
+#include <time.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "bench/throughput/plain_loops.hpp"
+#include "sim_side/block.hpp"
+#include "sim_side/camera.hpp"
+#include "sim_side/colormap.hpp"
+#include "sim_side/config.hpp"
+#include "sim_side/halo_exchange.hpp"
+#include "sim_side/metric.hpp"
+#include "sim_side/opencl_runtime.hpp"
+#include "sim_side/ray_box.hpp"
+#include "sim_side/region.hpp"
+#include "sim_side/slice_renderer.hpp"
+#include "sim_side/slice_view.hpp"
+#include "sim_side/transfer_function.hpp"
+#include "sim_side/volume_renderer.hpp"
+
+namespace {
+
+using namespace helio;
+using Clock = std::chrono::steady_clock;
+
+double cpu_seconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
+struct Timing {
+  double wall = 1e300;  // best wall time, s
+  double cpu = 1e300;   // best CPU time of the process (all threads), s
+};
+
+// Best wall and CPU time of each method over `frames` rounds after one warm-up round. The
+// methods take turns within a round, so a change in the machine's load (it is shared)
+// reaches all of them alike; CPU time, summed over the threads, moves less with the load.
+std::vector<Timing> best_of(int frames, const std::vector<std::function<void()>>& methods) {
+  std::vector<Timing> best(methods.size());
+  for (int round = 0; round <= frames; ++round)
+    for (std::size_t m = 0; m < methods.size(); ++m) {
+      const auto t0 = Clock::now();
+      const double c0 = cpu_seconds();
+      methods[m]();
+      const double c = cpu_seconds() - c0;
+      const double s = std::chrono::duration<double>(Clock::now() - t0).count();
+      if (round == 0) continue;
+      best[m].wall = std::min(best[m].wall, s);
+      best[m].cpu = std::min(best[m].cpu, c);
+    }
+  return best;
+}
+
+// Smooth structure in every cell, values in [0.1, 0.9], ghosts filled.
+ScalarBlock smooth_field(std::int64_t n, int dim) {
+  CellBox box;
+  for (int a = 0; a < dim; ++a) box.n[a] = n;
+  ScalarBlock b(box, dim);
+  BlockView v = b.active();
+  const double k = 6.283185307179586 / static_cast<double>(n);
+  const std::int64_t nz = dim == 3 ? n : 1;
+  for (std::int64_t z = 0; z < nz; ++z)
+    for (std::int64_t y = 0; y < n; ++y)
+      for (std::int64_t x = 0; x < n; ++x)
+        v.at(x, y, z) = static_cast<float>(0.5 + 0.4 * std::sin(3 * k * x + 0.3) * std::cos(2 * k * y + 0.5) *
+                                                     std::sin(2 * k * z + 1.0));
+  HaloExchange halo({box}, box, dim, MPI_COMM_NULL);
+  halo.fill({&b});
+  return b;
+}
+
+bench::PlainField plain(const ScalarBlock& b, int dim) {
+  bench::PlainField f;
+  f.data = b.data.data();
+  for (int a = 0; a < dim; ++a) f.n[a] = static_cast<int>(b.box.n[a]);
+  return f;
+}
+
+bench::PlainLut plain_lut(const std::vector<Rgba>& lut, const ValueNormalization& norm, std::vector<float>& store) {
+  store.clear();
+  for (const Rgba& e : lut) store.insert(store.end(), {e.r, e.g, e.b, e.a});
+  return {store.data(), static_cast<int>(lut.size()), static_cast<float>(norm.offset), static_cast<float>(norm.scale)};
+}
+
+struct Csv {
+  std::FILE* f = nullptr;
+  void row(const char* what, const std::string& data, const std::string& image, double work, const char* unit,
+           const char* method, const Timing& t) {
+    const double rate = work / t.wall / 1e6, cpu_rate = work / t.cpu / 1e6;
+    std::printf("%-6s %-8s %-8s %-36s %9.2f %9.1f %11.1f M%s/s\n", what, data.c_str(), image.c_str(), method,
+                1e3 * t.wall, rate, cpu_rate, unit);
+    if (f)
+      std::fprintf(f, "%s,%s,%s,%s,%.0f,%s,%.4f,%.3f,%.4f,%.3f,%d\n", what, data.c_str(), image.c_str(), method, work,
+                   unit, 1e3 * t.wall, rate, 1e3 * t.cpu, cpu_rate, omp_get_max_threads());
+  }
+};
+
+int march(OpenClRuntime& rt, std::int64_t n, int size, int frames, Csv& csv) {
+  const ScalarBlock block = smooth_field(n, 3);
+  GridConfig gc;
+  gc.resolution = {n, n, n};
+  gc.extent = {{-1.0, 1.0}, {-1.0, 1.0}, {-1.0, 1.0}};
+  const MetricGeometry grid = make_metric_geometry(gc).geometry;
+  const Box domain = domain_box(grid);
+  VolumeView view;
+  view.camera = make_camera(CameraConfig{}, domain, size, size).camera;
+  view.region = domain;
+  view.domain = domain;
+  view.samples = 400;
+  view.early_term_alpha = 0.99;
+  const Colormap* map = find_colormap("viridis");
+  // Faint: a ray through the whole diagonal stays far below early_term_alpha.
+  const std::vector<AlphaPoint> ramp{{0.0, 0.0}, {1.0, 0.004}};
+  const std::vector<Rgba> lut = build_lut(*map, ramp, 256);
+  const ValueNormalization norm = make_normalization(0.0, 1.0, false);
+  const double ds = volume_step(view);
+
+  // The same rays in code coordinates and the same lattice samples for the plain loops.
+  std::vector<bench::PlainRay> rays;
+  double nominal = 0.0;
+  for (int j = 0; j < size; ++j)
+    for (int i = 0; i < size; ++i) {
+      const Ray r = pixel_ray(view.camera, i, j);
+      const SampleRange s = sample_range(intersect_ray_box(r, domain), ds);
+      if (s.k_end <= s.k_begin) continue;
+      bench::PlainRay p;
+      for (int a = 0; a < 3; ++a) {
+        const double inv_h = grid.cells[a] / (grid.hi[a] - grid.lo[a]);
+        p.o[a] = static_cast<float>(code_from_physical(grid, a, r.origin[a]));
+        p.d[a] = static_cast<float>(r.dir[a] * inv_h);
+      }
+      p.k0 = static_cast<int>(s.k_begin);
+      p.k1 = static_cast<int>(s.k_end);
+      nominal += static_cast<double>(s.k_end - s.k_begin);
+      rays.push_back(p);
+    }
+  const std::string data = std::to_string(n) + "^3", image = std::to_string(size) + "^2";
+
+  VolumeRenderer renderer(rt);
+  const ScalarBlock* ptr = &block;
+  const std::uint32_t pos = 0;
+  std::string error;
+  const auto render = [&](bool skip) {
+    return [&, skip] {
+      VolumeView v = view;
+      v.skip_empty = skip;
+      const VolumeFrame fr = renderer.render(v, grid, {&ptr, 1}, lut, norm, WireFormat::rgba8, {&pos, 1});
+      if (!fr.ok()) error = fr.error;
+    };
+  };
+  std::vector<float> out;
+  const bench::PlainField f = plain(block, 3);
+  // The plain loop takes the LUT without the opacity correction: the same work per sample.
+  std::vector<float> lut_store;
+  const bench::PlainLut pl = plain_lut(lut, norm, lut_store);
+  double taken = 0.0;
+  const std::vector<Timing> s = best_of(
+      frames, {render(true), render(false), [&] { bench::plain_trilinear(f, rays, static_cast<float>(ds), out); },
+               [&] {
+                 taken = bench::plain_march(f, rays, static_cast<float>(ds), pl,
+                                            static_cast<float>(view.early_term_alpha), out);
+               }});
+  if (!error.empty()) {
+    std::fprintf(stderr, "bench-throughput: volume render failed: %s\n", error.c_str());
+    return 1;
+  }
+  csv.row("march", data, image, nominal, "samples", "heliograph (default: skip_empty on)", s[0]);
+  csv.row("march", data, image, nominal, "samples", "heliograph (skip_empty off)", s[1]);
+  csv.row("march", data, image, nominal, "samples", "plain OpenMP trilinear", s[2]);
+  csv.row("march", data, image, taken, "samples", "plain OpenMP trilinear+LUT+over", s[3]);
+  if (taken < 0.999 * nominal) std::printf("# note: rays ended early: %.0f of %.0f samples taken\n", taken, nominal);
+  return 0;
+}
+
+int slice(OpenClRuntime& rt, std::int64_t n, int size, int frames, Csv& csv) {
+  const std::string toml = "[simulation]\nname = \"bench\"\n[grid]\nresolution = [" + std::to_string(n) + ", " +
+                           std::to_string(n) + "]\nextent = [[-1.0, 1.0], [-1.0, 1.0]]\n[grid.metric]\n"
+                           "metric = \"minkowski\"\n[render]\nwidth = " + std::to_string(size) +
+                           "\nheight = " + std::to_string(size) + "\n[[render.scene]]\nfield = \"N\"\n";
+  const LoadResult cfg = load_config_string(toml, "bench-throughput");
+  for (const Diagnostic& d : cfg.diagnostics)
+    if (d.severity == Severity::error) {
+      std::fprintf(stderr, "bench-throughput: slice config: %s\n", format(d, "bench").c_str());
+      return 1;
+    }
+  const MetricGeometry grid = make_metric_geometry(cfg.config.simulation.grid).geometry;
+  const SliceViewResult v = resolve_slice_view(cfg.config.render, grid, 0.0);
+  if (v.error) {
+    std::fprintf(stderr, "bench-throughput: slice view: %s\n", v.error->message.c_str());
+    return 1;
+  }
+  const ScalarBlock block = smooth_field(n, 2);
+  const ScalarBlock* ptr = &block;
+  const std::uint32_t pos = 0;
+  const std::vector<Rgba> lut = build_slice_lut(*find_colormap("viridis"), 256);
+  const ValueNormalization norm = make_normalization(0.0, 1.0, false);
+  const double px = static_cast<double>(size) * size;
+  const std::string data = std::to_string(n) + "^2", image = std::to_string(size) + "^2";
+  // The same affine pixel -> code map as slice_view.hpp's flat case.
+  const Window& w = v.view.window;
+  float c[2], s[2];
+  for (int a = 0; a < 2; ++a) {
+    const double inv_h = grid.cells[a] / (grid.hi[a] - grid.lo[a]);
+    c[a] = static_cast<float>(code_from_physical(grid, a, 0.5 * (w.lo[a] + w.hi[a])));
+    s[a] = static_cast<float>((w.hi[a] - w.lo[a]) / size * inv_h);
+  }
+  std::vector<float> lut_store, out;
+  const bench::PlainLut pl = plain_lut(lut, norm, lut_store);
+  const bench::PlainField f = plain(block, 2);
+  const std::vector<Timing> t = best_of(
+      frames, {[&] { render_slice(rt, v.view, grid, {&ptr, 1}, lut, norm, WireFormat::rgba8, {&pos, 1}); },
+               [&] { bench::plain_slice(f, size, size, c, s, pl, out); }});
+  csv.row("slice", data, image, px, "px", "heliograph", t[0]);
+  csv.row("slice", data, image, px, "px", "plain OpenMP bilinear+LUT", t[1]);
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  int frames = 4;
+  bool quick = false;
+  std::string device = "auto", csv_path, only;
+  for (int i = 1; i < argc; ++i) {
+    const bool more = i + 1 < argc;
+    if (!std::strcmp(argv[i], "--frames") && more) frames = std::max(1, std::atoi(argv[++i]));
+    else if (!std::strcmp(argv[i], "--device") && more) device = argv[++i];
+    else if (!std::strcmp(argv[i], "--csv") && more) csv_path = argv[++i];
+    else if (!std::strcmp(argv[i], "--only") && more) only = argv[++i];
+    else if (!std::strcmp(argv[i], "--quick")) quick = true;
+    else {
+      std::fprintf(stderr, "usage: bench-throughput [--quick] [--frames N] [--device SPEC] [--csv PATH] [--only march|slice]\n");
+      return 2;
+    }
+  }
+  Csv csv;
+  if (!csv_path.empty()) {
+    csv.f = std::fopen(csv_path.c_str(), "w");
+    if (!csv.f) {
+      std::fprintf(stderr, "bench-throughput: cannot write %s: %s\n", csv_path.c_str(), std::strerror(errno));
+      return 1;
+    }
+    std::fprintf(csv.f, "kind,data,image,method,work,unit,ms,rate_millions_per_s,cpu_ms,rate_per_cpu_s,omp_threads\n");
+  }
+  int rc = 0;
+  try {
+    auto rt = open_opencl(device);
+    std::printf("device: %s; OpenMP threads: %d\n", rt->description.c_str(), omp_get_max_threads());
+    std::printf("%-6s %-8s %-8s %-36s %9s %9s %11s (millions per s)\n", "kind", "data", "image", "method", "ms",
+                "rate", "per CPU-s");
+    const std::vector<std::pair<std::int64_t, int>> volumes =
+        quick ? std::vector<std::pair<std::int64_t, int>>{{128, 256}}
+              : std::vector<std::pair<std::int64_t, int>>{{128, 512}, {256, 512}};
+    for (const auto& [n, size] : volumes)
+      if (only != "slice" && (rc = march(*rt, n, size, frames, csv)) != 0) break;
+    const std::vector<std::pair<std::int64_t, int>> slices =
+        quick ? std::vector<std::pair<std::int64_t, int>>{{512, 512}}
+              : std::vector<std::pair<std::int64_t, int>>{{512, 1024}, {2048, 1024}};
+    for (const auto& [n, size] : slices)
+      if (rc == 0 && only != "march" && (rc = slice(*rt, n, size, frames, csv)) != 0) break;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "bench-throughput: %s\n", e.what());
+    rc = 1;
+  }
+  if (csv.f) std::fclose(csv.f);
+  return rc;
+}
