@@ -123,13 +123,27 @@ __kernel void classify_bricks(__global const float* field, int nx, int ny, int n
   transparent[bx + nbx * (by + nby * bz)] = empty;
 }
 
+// Sample k of the ray: straight RGBA from the LUT, zero for a non-finite value. `log_scale`
+// is a constant at each call, so the branch folds away (log10 is a call that would keep the
+// loop around it scalar).
+__attribute__((always_inline)) inline void march_sample(__global const float* field, int3 blo, int3 bn,
+                                                        const float oc[3], const float dc[3], float ds,
+                                                        __global const float* lutf, Normalization norm,
+                                                        int log_scale, int k, float* r, float* g, float* b,
+                                                        float* a) {
+  float t = (float)k * ds;
+  float v = trilinear_at(field, blo.x, blo.y, blo.z, bn.x, bn.y, bn.z, oc[0] + t * dc[0], oc[1] + t * dc[1],
+                         oc[2] + t * dc[2]);
+  helio_lookup_rgba(lutf, norm.n_lut, log_scale ? helio_normalize(norm, v) : helio_normalize_f(norm, v), r, g, b, a);
+  if (!isfinite(v)) *r = *g = *b = *a = 0.0f;
+}
+
 // Composites the lattice samples k_from .. k_to - 1 of the ray onto (C, A), front to back.
 // Returns 0 once the ray has ended early (alpha reached early_term on a visible sample).
 // In chunks: first the chunk's values and LUT entries, independent of each other (a loop the
 // compiler vectorizes, in scalar arithmetic), then the compositing in ray order. A non-finite
 // sample gets zero colour and alpha, which composites to exactly nothing, as skipping it
-// would; samples past an early end are computed and dropped. The linear scale has its own
-// loop: log10 is a call that keeps a loop scalar.
+// would; samples past an early end are computed and dropped.
 __attribute__((always_inline)) inline int march_span(__global const float* field, int3 blo, int3 bn,
                                                      const float oc[3], const float dc[3], float ds,
                                                      __global const float4* lut, Normalization norm,
@@ -142,33 +156,10 @@ __attribute__((always_inline)) inline int march_span(__global const float* field
   for (int k0 = k_from; alive && k0 < k_to; k0 += HELIO_MARCH_CHUNK) {
     int m = min(HELIO_MARCH_CHUNK, k_to - k0);
     float sr[HELIO_MARCH_CHUNK], sg[HELIO_MARCH_CHUNK], sb[HELIO_MARCH_CHUNK], sa[HELIO_MARCH_CHUNK];
-    if (norm.log_scale) {
-      for (int j = 0; j < m; ++j) {
-        float tj = (float)(k0 + j) * ds;
-        float v = trilinear_at(field, blo.x, blo.y, blo.z, bn.x, bn.y, bn.z, oc[0] + tj * dc[0], oc[1] + tj * dc[1],
-                               oc[2] + tj * dc[2]);
-        float r, g, b, a;
-        helio_lookup_rgba(lutf, norm.n_lut, helio_normalize(norm, v), &r, &g, &b, &a);
-        int ok = isfinite(v);
-        sr[j] = ok ? r : 0.0f;
-        sg[j] = ok ? g : 0.0f;
-        sb[j] = ok ? b : 0.0f;
-        sa[j] = ok ? a : 0.0f;
-      }
-    } else {
-      for (int j = 0; j < m; ++j) {
-        float tj = (float)(k0 + j) * ds;
-        float v = trilinear_at(field, blo.x, blo.y, blo.z, bn.x, bn.y, bn.z, oc[0] + tj * dc[0], oc[1] + tj * dc[1],
-                               oc[2] + tj * dc[2]);
-        float r, g, b, a;
-        helio_lookup_rgba(lutf, norm.n_lut, helio_normalize_f(norm, v), &r, &g, &b, &a);
-        int ok = isfinite(v);
-        sr[j] = ok ? r : 0.0f;
-        sg[j] = ok ? g : 0.0f;
-        sb[j] = ok ? b : 0.0f;
-        sa[j] = ok ? a : 0.0f;
-      }
-    }
+    if (norm.log_scale)
+      for (int j = 0; j < m; ++j) march_sample(field, blo, bn, oc, dc, ds, lutf, norm, 1, k0 + j, &sr[j], &sg[j], &sb[j], &sa[j]);
+    else
+      for (int j = 0; j < m; ++j) march_sample(field, blo, bn, oc, dc, ds, lutf, norm, 0, k0 + j, &sr[j], &sg[j], &sb[j], &sa[j]);
     for (int j = 0; j < m; ++j) {
       float w = (1.0f - A) * sa[j];
       C += w * (float3)(sr[j], sg[j], sb[j]);
