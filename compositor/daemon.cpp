@@ -174,7 +174,7 @@ bool Daemon::start() {
       std::chrono::duration<double>(opt_.frame_timeout_s.value_or(30.0)));
   frames_ = std::make_unique<FrameAssembler>(limits);
   if (root()) {
-    writer_ = std::make_unique<FrameWriter>(opt_.writer_threads, opt_.writer_queue);
+    writer_ = std::make_unique<FrameWriter>(opt_.writer_threads, opt_.writer_queue, opt_.png_threads);
     ContactInfo contact;
     for (int c = 0; c < size_; ++c)
       contact.endpoints.push_back(endpoint_for_rank(opt_.listen, static_cast<std::uint32_t>(c)).endpoint);
@@ -594,6 +594,7 @@ std::string check_options(const CompositorOptions& o) {
     return "--frame-timeout must be within (0, " + std::to_string(static_cast<int>(proto::kMaxFrameTimeout)) + "] seconds";
   if (o.max_frames_in_flight == 0) return "--max-frames must be at least 1";
   if (o.writer_threads < 1) return "--writers must be at least 1";
+  if (o.png_threads < 1) return "--png-threads must be at least 1";
   if (o.writer_queue == 0) return "--writer-queue must be at least 1";
   return {};
 }

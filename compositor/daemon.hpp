@@ -18,6 +18,7 @@
 
 #include <zmq.hpp>
 
+#include "compositor/png_writer.hpp"
 #include "compositor/tree_reduce.hpp"
 #include "proto/messages.hpp"
 
@@ -32,6 +33,7 @@ struct CompositorOptions {
   bool insecure = false;                        // allow non-loopback listen / tap addresses
   std::size_t max_frames_in_flight = 8;         // beyond it the oldest frame is written as is
   int writer_threads = 2;
+  int png_threads = PngOptions{}.threads;       // per frame being encoded (png_writer.hpp)
   std::size_t writer_queue = 4;                 // frames waiting for a writer
   TreeEncoding tree_encoding = TreeEncoding::float32;
   std::size_t max_message_bytes = std::size_t{1} << 30;  // larger ZeroMQ messages are dropped

@@ -224,6 +224,13 @@ TEST(Daemon, SessionEndFlushesItsFrames) {
   EXPECT_NE(d.log().find("the session has ended"), std::string::npos) << d.log();
 }
 
+TEST(Daemon, RefusesZeroPngThreads) {
+  CompositorOptions o;
+  EXPECT_EQ(check_options(o), "");
+  o.png_threads = 0;
+  EXPECT_EQ(check_options(o), "--png-threads must be at least 1");
+}
+
 TEST(Daemon, RefusesNonLoopbackWithoutInsecure) {
   CompositorOptions o;
   o.listen = "tcp://0.0.0.0:5999";

@@ -18,8 +18,9 @@ double ms_since(std::chrono::steady_clock::time_point t) {
 
 }  // namespace
 
-FrameWriter::FrameWriter(int workers, std::size_t queue_capacity)
+FrameWriter::FrameWriter(int workers, std::size_t queue_capacity, int png_threads)
     : pool_(std::max(workers, 1), queue_capacity) {
+  png_.threads = std::max(png_threads, 1);
   for (int w = 0; w < pool_.workers(); ++w) fonts_.push_back(std::make_unique<Font>());
 }
 
@@ -72,7 +73,7 @@ FrameDone FrameWriter::run(FrameJob job, int worker) {
   const RgbImage canvas = compose_frame(job.composite, *job.session, overlay, font, &d.overlay_error);
   const std::vector<PngText> text = frame_text(*job.session, job.key.scene, job.key.cycle, job.sim_time,
                                                job.missing_ranks, !job.overlay.has_value());
-  PngEncodeResult png = encode_png(to_rgb8(canvas), text);
+  PngEncodeResult png = encode_png(to_rgb8(canvas), text, png_);
   d.encode_ms = ms_since(t0);
   job.composite = FloatTile{};
   job.missing_overlay = !job.overlay.has_value();

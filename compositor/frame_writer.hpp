@@ -13,6 +13,7 @@
 #include "compositor/float_tile.hpp"
 #include "compositor/font.hpp"
 #include "compositor/frame_key.hpp"
+#include "compositor/png_writer.hpp"
 #include "compositor/writer_pool.hpp"
 #include "proto/messages.hpp"
 
@@ -45,7 +46,8 @@ struct FrameDone {
 
 class FrameWriter {
  public:
-  FrameWriter(int workers, std::size_t queue_capacity);
+  // png_threads: PngOptions::threads for each frame's encoding.
+  FrameWriter(int workers, std::size_t queue_capacity, int png_threads = PngOptions{}.threads);
   ~FrameWriter();  // writes everything still queued
   FrameWriter(const FrameWriter&) = delete;
   FrameWriter& operator=(const FrameWriter&) = delete;
@@ -62,6 +64,7 @@ class FrameWriter {
  private:
   FrameDone run(FrameJob job, int worker);
 
+  PngOptions png_;
   std::vector<std::unique_ptr<Font>> fonts_;  // one per worker: a Font is not thread-safe
   mutable std::mutex mutex_;
   std::vector<FrameDone> done_;

@@ -31,6 +31,7 @@ constexpr const char* kUsage =
     "  --insecure             allow listening on non-loopback addresses\n"
     "  --max-frames N         frames in flight before the oldest is written as is (default 8)\n"
     "  --writers N            PNG writer threads on the root (default 2)\n"
+    "  --png-threads N        threads deflating one frame's strips (default 4; 1: one stream)\n"
     "  --writer-queue N       frames queued for the writers (default 4)\n"
     "  --tree-encoding E      float32 (default) or half: pixels between compositor ranks\n"
     "  --max-message-mib N    drop larger incoming messages (default 1024)\n"
@@ -73,7 +74,7 @@ Parsed parse(int argc, char** argv) {
       continue;
     }
     static const char* kWithValue[] = {"--listen", "--tap", "--frame-timeout", "--contact", "--output-root",
-                                       "--max-frames", "--writers", "--writer-queue", "--tree-encoding",
+                                       "--max-frames", "--writers", "--png-threads", "--writer-queue", "--tree-encoding",
                                        "--max-message-mib"};
     bool known = false;
     for (const char* k : kWithValue) known = known || flag == k;
@@ -103,6 +104,7 @@ Parsed parse(int argc, char** argv) {
         return usage_error(flag + ": expected a whole number of at least 1, got \"" + std::string(v) + "\"");
       if (flag == "--max-frames") o.max_frames_in_flight = static_cast<std::size_t>(n);
       else if (flag == "--writers") o.writer_threads = static_cast<int>(std::min(n, 64L));
+      else if (flag == "--png-threads") o.png_threads = static_cast<int>(std::min(n, 64L));
       else if (flag == "--writer-queue") o.writer_queue = static_cast<std::size_t>(n);
       else o.max_message_bytes = static_cast<std::size_t>(std::min(n, 1L << 20)) << 20;
     }
