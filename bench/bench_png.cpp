@@ -1,6 +1,7 @@
 // bench-png: PNG encode speed and size over the zlib level x row filter x zlib strategy grid
 // (one thread: libpng writes the rows as one stream) and over the strip thread count
-// (compositor/png_strips.hpp), on a 1024^2 frame. Best of 3 per setting, encoded to memory.
+// (compositor/png_strips.hpp), on a 1024^2 frame. Best of 3 per grid setting (5 for libpng's
+// defaults, heliograph's and the thread sweep), encoded to memory.
 //   bench-png [--input FRAME.png] [--size N] [--quick] [--dither] [--threads 1,2,4] [--csv PATH]
 //     --input: a frame heliograph wrote (bench/suite_png.sh renders them with helio-demo),
 //              cropped to its centre N x N; without it a made-up frame shaped like a render
@@ -68,9 +69,9 @@ struct Figure {
   std::size_t bytes = 0;
 };
 
-Figure measure(const helio::Rgb8Image& img, const helio::PngOptions& opt) {
+Figure measure(const helio::Rgb8Image& img, const helio::PngOptions& opt, int reps = 3) {
   Figure best;
-  for (int rep = 0; rep < 3; ++rep) {
+  for (int rep = 0; rep < reps; ++rep) {
     const auto t0 = Clock::now();
     const helio::PngEncodeResult r = helio::encode_png(img, {}, opt);
     const double s = std::chrono::duration<double>(Clock::now() - t0).count();
@@ -196,15 +197,17 @@ int main(int argc, char** argv) {
     }
     if (fresh) std::fprintf(out.csv, "image,setting,level,filter,strategy,threads,mpx_per_s,mb_per_s,bytes,ms\n");
   }
-  std::printf("# %dx%d RGB8 (%.1f MB raw); best of 3, in memory\n", n, n, out.mb);
+  std::printf("# %dx%d RGB8 (%.1f MB raw); best of 3 (5 for libpng, default, threads), in memory\n", n, n, out.mb);
   std::printf("%-10s %5s %-14s %-14s %7s %9s %9s %10s %7s\n", "setting", "level", "filter", "strategy", "threads",
               "Mpx/s", "MB/s", "bytes", "ms");
 
   // libpng's defaults, one stream: the baseline of the headline ratio.
   const helio::PngOptions libpng{-1, helio::PngFilter::library_default, helio::PngStrategy::library_default, 1};
-  row(out, "libpng", libpng, measure(img, libpng));
+  // The rows the headline ratios come from get more repetitions: the machine is shared.
+  constexpr int kHeadlineReps = 5;
+  row(out, "libpng", libpng, measure(img, libpng, kHeadlineReps));
   const helio::PngOptions ours{};
-  row(out, "default", ours, measure(img, ours));
+  row(out, "default", ours, measure(img, ours, kHeadlineReps));
 
   // The knobs on one thread (libpng writes the rows).
   using F = helio::PngFilter;
@@ -234,7 +237,7 @@ int main(int argc, char** argv) {
     for (int t : thread_counts) {
       helio::PngOptions o = base;
       o.threads = t;
-      row(out, "threads", o, measure(img, o));
+      row(out, "threads", o, measure(img, o, kHeadlineReps));
     }
   }
 

@@ -156,7 +156,7 @@ def headline(rates, demo):
            f"{main_cfg[0]} ranks {main_cfg[1]}: {on['blocked_ms_median']:.1f} ms blocked per render() call, "
            f"{on['render_ms_median']:.0f} ms per scene frame in the background{extra}")
     n_on = len([r for r in demo if (int(r["ranks"]), r["grid"], int(r["steps"])) == main_cfg and r["render"] == "true"])
-    yield ("demo step overhead, a frame per 10 steps", f"{100 * (t_on - t_off) / t_off:.0f}", "%",
+    yield ("demo step overhead at a frame per 10 steps", f"{100 * (t_on - t_off) / t_off:.0f}", "%",
            f"turbulence {main_cfg[1]}, {main_cfg[2]} steps, {main_cfg[0]} ranks: {t_on:.1f} s vs {t_off:.1f} s "
            f"(loop + finish, best of {n_on}); {1000 * t_off / (main_cfg[2] + 1):.0f} ms per demo step")
 
