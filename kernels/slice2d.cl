@@ -1,32 +1,83 @@
 // 2D slice rasterizer: one opaque sample per pixel (see sim_side/slice_view.hpp for the
 // pixel -> world -> code map this follows). One launch per local block over the block's
 // footprint; a block paints only the pixels whose sample lies in its half-open code range,
-// so the tiles of all blocks are disjoint and cover the domain exactly once.
+// so the tiles of all blocks are disjoint and cover the domain exactly once. A painted pixel
+// whose sample is NaN or infinite is left transparent and flagged in `non_finite` (one byte
+// per footprint pixel, counted on the host), so no work-item needs an atomic.
 #include "lut.cl"
 #include "slice_map.cl"
+
+// Pixel centre relative to the frame centre: exact in float, and exactly antisymmetric, so a
+// mirrored frame samples X and -X alike and an odd frame's middle column sits on X = 0.
+inline float helio_pixel_offset(int px, int canvas) { return ((float)px + 0.5f) - 0.5f * (float)canvas; }
+
+// The colour of an owned sample, premultiplied, into out (4 floats); zero and a flag when the
+// sample is not finite. `log_scale` 0 skips the log branch (its call keeps code off vector
+// lanes); it is norm.log_scale or a constant 0 where the scale is known to be linear.
+__attribute__((always_inline)) inline void helio_slice_paint(__global const float* lut, Normalization norm,
+                                                             int log_scale, float v, int owned, __global float* out,
+                                                             __global uchar* flag) {
+  float r, g, b, a;
+  helio_lookup_rgba(lut, norm.n_lut, log_scale ? helio_normalize(norm, v) : helio_normalize_f(norm, v), &r, &g, &b, &a);
+  int ok = owned && isfinite(v);
+  out[0] = ok ? r * a : 0.0f;
+  out[1] = ok ? g * a : 0.0f;
+  out[2] = ok ? b * a : 0.0f;
+  out[3] = ok ? a : 0.0f;
+  *flag = owned && !ok;
+}
 
 __kernel void slice2d(SliceParams p, SliceBlock b, int box_x0, int box_y0, int box_w, int box_h,
                       __global const float* field,  // (n0 + 2) x (n1 + 2), x1 fastest
                       __global const float4* lut, Normalization norm,
                       __global float4* out,         // box_w x box_h
-                      __global int* non_finite) {
+                      __global uchar* non_finite) { // box_w x box_h
   int lx = get_global_id(0), ly = get_global_id(1);
   if (lx >= box_w || ly >= box_h) return;
-  int px = box_x0 + lx, py = box_y0 + ly;
-  // Pixel centre relative to the frame centre: exact in float, and exactly antisymmetric, so
-  // a mirrored frame samples X and -X alike and an odd frame's middle column sits on X = 0.
-  float cx = ((float)px + 0.5f) - 0.5f * (float)p.canvas_w;
-  float cy = ((float)py + 0.5f) - 0.5f * (float)p.canvas_h;
-  float4 result = (float4)(0.0f);
-  float2 c = helio_slice_code(p, cx, cy);
-  if (helio_block_owns(p, b, c)) {
-    float v = helio_slice_bilinear(field, b, c);
-    if (isfinite(v)) {
-      float4 col = helio_lookup(lut, norm.n_lut, helio_normalize(norm, v));
-      result = (float4)(col.x * col.w, col.y * col.w, col.z * col.w, col.w);
-    } else {
-      atomic_inc(non_finite);
-    }
+  float2 c = helio_slice_code(p, helio_pixel_offset(box_x0 + lx, p.canvas_w), helio_pixel_offset(box_y0 + ly, p.canvas_h));
+  int owned = helio_block_owns(p, b, c);
+  float v = owned ? helio_slice_bilinear(field, b, c) : 0.0f;
+  int i = ly * box_w + lx;
+  helio_slice_paint((__global const float*)lut, norm, norm.log_scale, v, owned, (__global float*)(out + i),
+                    non_finite + i);
+}
+
+// Pixels per work-item of slice2d_flat: a run along the row.
+#define HELIO_SLICE_RUN 16
+
+// The same for the flat map (kind 0, slice_view.hpp) on a linear scale, written so that PoCL
+// runs it on vector lanes: each work-item takes a run of HELIO_SLICE_RUN pixels of one row
+// (global size: ceil(box_w / HELIO_SLICE_RUN) x box_h), computes their colours in scalar
+// arithmetic into separate arrays (the loop the compiler vectorizes), then stores them. The
+// code point is helio_slice_code's flat expression; the bilinear read is helio_slice_bilinear,
+// whose clamped indices make it safe for a point the block does not own (then dropped).
+__kernel void slice2d_flat(SliceParams p, SliceBlock b, int box_x0, int box_y0, int box_w, int box_h,
+                           __global const float* field, __global const float4* lut, Normalization norm,
+                           __global float4* out, __global uchar* non_finite) {
+  int lx0 = get_global_id(0) * HELIO_SLICE_RUN, ly = get_global_id(1);
+  if (lx0 >= box_w || ly >= box_h) return;
+  int m = min(HELIO_SLICE_RUN, box_w - lx0);
+  float c1 = p.mid1 - helio_pixel_offset(box_y0 + ly, p.canvas_h) * p.step1;
+  int owned1 = helio_owns(c1, b.lo1, b.n1, p.cells1);
+  __global const float* lutf = (__global const float*)lut;
+  float vr[HELIO_SLICE_RUN], vg[HELIO_SLICE_RUN], vb[HELIO_SLICE_RUN], va[HELIO_SLICE_RUN];
+  uchar bad[HELIO_SLICE_RUN];
+  for (int j = 0; j < m; ++j) {
+    float c0 = p.mid0 + helio_pixel_offset(box_x0 + lx0 + j, p.canvas_w) * p.step0;
+    int owned = owned1 && helio_owns(c0, b.lo0, b.n0, p.cells0);
+    float v = helio_slice_bilinear(field, b, (float2)(c0, c1));
+    float r, g, bl, a;
+    helio_lookup_rgba(lutf, norm.n_lut, helio_normalize_f(norm, v), &r, &g, &bl, &a);
+    int ok = owned && isfinite(v);
+    vr[j] = ok ? r * a : 0.0f;
+    vg[j] = ok ? g * a : 0.0f;
+    vb[j] = ok ? bl * a : 0.0f;
+    va[j] = ok ? a : 0.0f;
+    bad[j] = owned && !ok;
   }
-  out[ly * box_w + lx] = result;
+  int i0 = ly * box_w + lx0;
+  for (int j = 0; j < m; ++j) {
+    out[i0 + j] = (float4)(vr[j], vg[j], vb[j], va[j]);
+    non_finite[i0 + j] = bad[j];
+  }
 }

@@ -42,6 +42,8 @@ static_assert(sizeof(LineParams) == 20 * 4, "LineParams must match kernels/field
 
 constexpr int kLineBucket = 8;  // pixels per bucket side
 
+constexpr std::size_t kSliceRun = 16;  // HELIO_SLICE_RUN in kernels/slice2d.cl
+
 // A device buffer from host data, at least 16 bytes so an empty array still binds.
 template <class T>
 cl::Buffer upload(OpenClRuntime& cl, const std::vector<T>& v) {
@@ -336,11 +338,13 @@ SliceRenderResult render_slice(OpenClRuntime& cl, const SliceView& view, const M
   std::vector<std::vector<float>> pixels(blocks.size());
   if (any) {
     const cl::Program& program = cl.program("slice2d");
-    cl::Kernel kernel(program, "slice2d");
+    // The flat map on a linear scale has a kernel of its own that PoCL vectorizes; a
+    // work-item of it paints a run of kSliceRun pixels along a row.
+    const bool flat = view.kind == SliceKind::flat && !norm.log;
+    cl::Kernel kernel(program, flat ? "slice2d_flat" : "slice2d");
     std::optional<cl::Kernel> line_kernel;
     cl::Buffer lut_buffer = upload(cl, lut_floats(lut));
-    cl_int zero = 0;
-    cl::Buffer counter(cl.context, CL_MEM_READ_WRITE | CL_MEM_COPY_HOST_PTR, sizeof(cl_int), &zero);
+    std::vector<std::vector<cl_uchar>> flags(blocks.size());  // non-finite painted pixels
     LineParams lp{};
     NormalizationArg line_norm{};
     std::optional<cl::Buffer> line_lut, psi;
@@ -381,9 +385,14 @@ SliceRenderResult render_slice(OpenClRuntime& cl, const SliceView& view, const M
         kernel.setArg(7, lut_buffer);
         kernel.setArg(8, sizeof(narg), &narg);
         kernel.setArg(9, out);
-        kernel.setArg(10, counter);
-        cl.queue.enqueueNDRangeKernel(kernel, cl::NullRange, cl::NDRange(fp.width, fp.height));
+        flags[i].resize(static_cast<std::size_t>(fp.area()));
+        cl::Buffer flag_buffer(cl.context, CL_MEM_WRITE_ONLY, flags[i].size());
+        kernel.setArg(10, flag_buffer);
+        const std::size_t range_x = flat ? (fp.width + kSliceRun - 1) / kSliceRun : fp.width;
+        cl.queue.enqueueNDRangeKernel(kernel, cl::NullRange, cl::NDRange(range_x, fp.height));
+        cl.queue.enqueueReadBuffer(flag_buffer, CL_FALSE, 0, flags[i].size(), flags[i].data());
         keep.push_back(std::move(field));
+        keep.push_back(std::move(flag_buffer));
       } else {
         cl.queue.enqueueFillBuffer(out, 0.0f, 0, out_bytes);
       }
@@ -430,10 +439,9 @@ SliceRenderResult render_slice(OpenClRuntime& cl, const SliceView& view, const M
       cl.queue.enqueueReadBuffer(out, CL_FALSE, 0, out_bytes, pixels[i].data());
       keep.push_back(std::move(out));
     }
-    cl_int count = 0;
-    cl.queue.enqueueReadBuffer(counter, CL_TRUE, 0, sizeof(cl_int), &count);
     cl.queue.finish();
-    result.non_finite = static_cast<std::uint64_t>(count);
+    for (const std::vector<cl_uchar>& f : flags)
+      for (cl_uchar x : f) result.non_finite += x;
   }
   for (std::size_t i = 0; i < blocks.size(); ++i) {
     if (footprints[i].empty()) {
