@@ -33,8 +33,8 @@ def label(r):
 
 
 def tradeoff(rows, images, out):
-    fig, axes = plt.subplots(1, len(images), figsize=(6.5 * len(images), 5.2), squeeze=False)
-    for ax, image in zip(axes[0], images):
+    fig, axes = plt.subplots(len(images), 1, figsize=(11, 4.6 * len(images)), squeeze=False)
+    for ax, image in zip(axes[:, 0], images):
         mine = [r for r in rows if r["image"] == image]
         grid = [r for r in mine if r["setting"] == "grid"]
         for r in grid:
@@ -58,11 +58,11 @@ def tradeoff(rows, images, out):
                 ax.scatter([], [], c="grey", marker=m, label=f"filter {f}")
         ax.set_xscale("log")
         ax.set_yscale("log")
-        ax.set_xlabel("encode speed, one thread (megapixels/s, log)")
+        ax.set_xlabel("encode speed (megapixels/s, log); the grid on one thread")
         ax.set_ylabel("PNG size (KB, log)")
         ax.set_title(f"{image}, centre 1024x1024\n(marker size grows with the zlib level 0..9)", fontsize=10)
         ax.grid(True, which="both", alpha=0.3)
-        ax.legend(fontsize=7, loc="upper right")
+        ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0), borderaxespad=0)
     fig.suptitle("PNG encoding of heliograph frames: speed against size, one point per zlib level x row filter "
                  "x strategy", fontsize=11)
     fig.tight_layout()
@@ -86,6 +86,9 @@ def threads(rows, images, out):
             if r["setting"] == "libpng":
                 ax.axhline(r["mpx_per_s"], color="black", ls="--", label=f"libpng defaults, 1 thread")
         ax.set_xscale("log", base=2)
+        counts = sorted({r["threads"] for r in mine if r["setting"] == "threads"})
+        ax.set_xticks(counts)
+        ax.set_xticklabels([str(c) for c in counts])
         ax.set_xlabel("strip threads (1 = libpng writes one stream)")
         ax.set_ylabel("encode speed (megapixels/s)")
         ax.set_ylim(bottom=0)
