@@ -6,8 +6,8 @@
 #include <atomic>
 #include <cstdlib>
 #include <cstring>
+#include <exception>
 #include <new>
-#include <system_error>
 #include <thread>
 
 namespace helio {
@@ -178,7 +178,7 @@ PngStrips deflate_png_strips(const Rgb8Image& image, int row_filter, int level, 
   for (int t = 1; t < n_threads; ++t) {
     try {
       helpers.emplace_back(work);
-    } catch (const std::system_error&) {
+    } catch (const std::exception&) {  // std::system_error, or std::bad_alloc from the vector
       break;  // no more threads: the ones running (and this one) do all the strips
     }
   }
