@@ -23,3 +23,15 @@ file(GLOB HELIO_BENCH_ACCURACY_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_
 add_executable(bench-accuracy ${HELIO_BENCH_ACCURACY_SOURCES} ${PROJECT_SOURCE_DIR}/tests/reference/volume_reference.cpp)
 target_include_directories(bench-accuracy PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(bench-accuracy PRIVATE heliograph helio_compositor)
+
+# bench-throughput: the renderers against plain OpenMP loops; only the loops' file is built
+# for this machine's own instruction set, so the library code stays as shipped.
+find_package(OpenMP COMPONENTS CXX)
+if(OpenMP_CXX_FOUND)
+  add_executable(bench-throughput throughput/main.cpp throughput/plain_loops.cpp)
+  target_link_libraries(bench-throughput PRIVATE heliograph helio_compositor OpenMP::OpenMP_CXX)
+  target_include_directories(bench-throughput PRIVATE ${PROJECT_SOURCE_DIR})
+  set_source_files_properties(throughput/plain_loops.cpp PROPERTIES COMPILE_OPTIONS "-O3;-march=native")
+else()
+  message(STATUS "OpenMP not found: bench-throughput is not built")
+endif()

@@ -10,7 +10,7 @@ target_include_directories(helio_compositor PUBLIC $<BUILD_INTERFACE:${PROJECT_S
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/heliograph>)
 target_link_libraries(helio_compositor
   PUBLIC helio_proto MPI::MPI_CXX cppzmq Threads::Threads
-  PRIVATE PNG::PNG Freetype::Freetype)
+  PRIVATE PNG::PNG ZLIB::ZLIB Freetype::Freetype)
 helio_embed(helio_compositor helio_font_dejavu_sans ${HELIO_FONT_FILE})
 
 add_executable(helio-compositor main.cpp)
@@ -26,4 +26,4 @@ helio_embed(helio_tap_web helio_tap_page_css ${CMAKE_CURRENT_SOURCE_DIR}/tap_pag
 # and with --http serves the live page.
 add_executable(helio-tap helio_tap_main.cpp)
 target_link_libraries(helio-tap PRIVATE helio_tap_web)
-helio_unit_tests(compositor_tests ${CMAKE_CURRENT_SOURCE_DIR} helio_compositor helio_tap_web PkgConfig::HTTPLIB PNG::PNG)
+helio_unit_tests(compositor_tests ${CMAKE_CURRENT_SOURCE_DIR} helio_compositor helio_tap_web PkgConfig::HTTPLIB PNG::PNG ZLIB::ZLIB)

@@ -217,7 +217,7 @@ bool Daemon::start() {
   limits.max_held_bytes = opt_.max_fragment_bytes / 4;
   frames_ = std::make_unique<FrameAssembler>(limits);
   if (root()) {
-    writer_ = std::make_unique<FrameWriter>(opt_.writer_threads, opt_.writer_queue);
+    writer_ = std::make_unique<FrameWriter>(opt_.writer_threads, opt_.writer_queue, opt_.png_threads);
     ContactInfo contact;
     for (int c = 0; c < size_; ++c)
       contact.endpoints.push_back(endpoint_for_rank(opt_.listen, static_cast<std::uint32_t>(c)).endpoint);
@@ -763,6 +763,7 @@ std::string check_options(const CompositorOptions& o) {
   if (o.max_fragment_bytes < (std::uint64_t{1} << 20)) return "--max-fragment-mib must be at least 1";
   if (o.receive_queue < 1) return "--queue must be at least 1";
   if (o.writer_threads < 1) return "--writers must be at least 1";
+  if (o.png_threads < 1) return "--png-threads must be at least 1";
   if (o.writer_queue == 0) return "--writer-queue must be at least 1";
   return {};
 }

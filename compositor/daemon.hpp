@@ -19,6 +19,7 @@
 #include <zmq.hpp>
 
 #include "compositor/curve_gate.hpp"
+#include "compositor/png_writer.hpp"
 #include "compositor/tree_reduce.hpp"
 #include "proto/messages.hpp"
 
@@ -40,6 +41,7 @@ struct CompositorOptions {
                                                 // unknown sessions); beyond it the biggest session's
                                                 // oldest frame goes first
   int writer_threads = 2;
+  int png_threads = PngOptions{}.threads;       // per frame being encoded (png_writer.hpp)
   std::size_t writer_queue = 4;                 // frames waiting for a writer
   TreeEncoding tree_encoding = TreeEncoding::float32;
   std::size_t max_message_bytes = std::size_t{1} << 30;  // larger ZeroMQ messages are dropped

@@ -42,6 +42,7 @@ constexpr const char* kUsage =
     "                         written early (default 4096)\n"
     "  --queue N              messages ZeroMQ queues per connection (default 1000)\n"
     "  --writers N            PNG writer threads on the root (default 2)\n"
+    "  --png-threads N        threads deflating one frame's strips (default 4; 1: one stream)\n"
     "  --writer-queue N       frames queued for the writers (default 4)\n"
     "  --tree-encoding E      float32 (default) or half: pixels between compositor ranks\n"
     "  --max-message-mib N    drop larger incoming messages (default 1024); a tile longer\n"
@@ -87,7 +88,7 @@ Parsed parse(int argc, char** argv) {
       continue;
     }
     static const char* kWithValue[] = {"--listen", "--tap", "--frame-timeout", "--contact", "--output-root",
-                                       "--max-frames", "--writers", "--writer-queue", "--tree-encoding",
+                                       "--max-frames", "--writers", "--png-threads", "--writer-queue", "--tree-encoding",
                                        "--max-message-mib", "--curve-secret", "--max-sessions",
                                        "--max-fragment-mib", "--queue"};
     bool known = false;
@@ -122,6 +123,7 @@ Parsed parse(int argc, char** argv) {
         return usage_error(flag + ": expected a whole number of at least 1, got \"" + std::string(v) + "\"");
       if (flag == "--max-frames") o.max_frames_in_flight = static_cast<std::size_t>(n);
       else if (flag == "--writers") o.writer_threads = static_cast<int>(std::min(n, 64L));
+      else if (flag == "--png-threads") o.png_threads = static_cast<int>(std::min(n, 64L));
       else if (flag == "--writer-queue") o.writer_queue = static_cast<std::size_t>(n);
       else if (flag == "--max-sessions") o.max_sessions = static_cast<std::size_t>(n);
       else if (flag == "--max-fragment-mib") o.max_fragment_bytes = static_cast<std::uint64_t>(std::min(n, 1L << 30)) << 20;
