@@ -11,3 +11,8 @@ if(TARGET bench-compositor)
   target_compile_definitions(bench-compositor PRIVATE MPIEXEC="${MPIEXEC_EXECUTABLE}")
   add_dependencies(bench-compositor helio-compositor)
 endif()
+# helio-loadgen: N emulated simulation ranks against a compositor group (bench/suite_scale.sh).
+file(GLOB HELIO_LOADGEN_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/loadgen/*.cpp)
+add_executable(helio-loadgen ${HELIO_LOADGEN_SOURCES})
+target_link_libraries(helio-loadgen PRIVATE helio_demo_core heliograph helio_compositor)
+add_dependencies(helio-loadgen helio-compositor)

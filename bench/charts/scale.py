@@ -1,0 +1,119 @@
+"""Charts for bench/suite_scale.sh: composite time and latency against the number of emulated
+simulation ranks N for each compositor group size K, and wire bytes per active pixel against
+IceT's sparse-image bound.
+    scale.py RUNS.csv FRAMES.csv PERF_DIR [--summary FILE]
+--summary writes the suite's headline rows as FIGURE|VALUE|UNIT|NOTE lines."""
+import argparse
+import csv
+import os
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+
+def read(path):
+    with open(path, newline="") as f:
+        return list(csv.DictReader(f))
+
+
+def by_k(rows):
+    out = {}
+    for r in rows:
+        out.setdefault(int(r["compositors"]), []).append(r)
+    for k in out:
+        out[k].sort(key=lambda r: int(r["ranks"]))
+    return out
+
+
+def per_active(r, column):
+    return float(r[column]) / max(1.0, float(r["active_px"]))
+
+
+def chart_times(rows, path):
+    groups = by_k(rows)
+    fig, axes = plt.subplots(1, 2, figsize=(12, 4.8))
+    for k, rs in sorted(groups.items()):
+        n = [int(r["ranks"]) for r in rs]
+        axes[0].plot(n, [float(r["composite_ms"]) for r in rs], "o-", label=f"K = {k} compositor rank(s)")
+        axes[1].plot(n, [float(r["latency_ms"]) for r in rs], "o-", label=f"K = {k}")
+    size = f'{rows[0]["width"]}x{rows[0]["height"]} {rows[0]["wire"]}'
+    for ax, what in ((axes[0], "composite (local reduce + MPI tree), ms"), (axes[1], "last tile sent -> PNG on disk, ms")):
+        ax.set_xscale("log", base=2)
+        ax.set_yscale("log")
+        ax.set_xlabel("emulated simulation ranks N")
+        ax.set_ylabel(what)
+        ax.grid(True, which="both", alpha=0.3)
+        ax.legend()
+    axes[0].set_title(f"Composite time per frame, {size} (median of {rows[0]['frames']})")
+    axes[1].set_title("Latency per frame (one frame in flight)")
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+def chart_bytes(rows, path):
+    rs = sorted(by_k(rows)[min(by_k(rows))], key=lambda r: int(r["ranks"]))
+    n = [int(r["ranks"]) for r in rs]
+    fig, ax = plt.subplots(figsize=(8, 5))
+    series = [
+        ("wire_bytes", "sent: bounding-box tiles, " + rs[0]["wire"], "o-"),
+        ("rgba8_bytes", "bounding-box tiles, rgba8", "s-"),
+        ("icet8_bytes", "IceT sparse, 8-bit (4 B/px + 8 B/run)", "k--"),
+        ("icet_float_bytes", "IceT sparse, float (16 B/px + 8 B/run)", "k:"),
+        ("spans8_bytes", "row spans, rgba8 (proposal)", "^-"),
+        ("spans16f_bytes", "row spans, rgba16f (proposal)", "v-"),
+    ]
+    for col, label, style in series:
+        ax.plot(n, [per_active(r, col) for r in rs], style, label=label)
+    ax.set_xscale("log", base=2)
+    ax.set_xlabel("emulated simulation ranks N")
+    ax.set_ylabel("bytes on the wire per active pixel")
+    ax.set_title(f'Tile bytes per active pixel, {rs[0]["width"]}x{rs[0]["height"]} (headers included)')
+    ax.grid(True, which="both", alpha=0.3)
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+def summary(rows, path):
+    groups = by_k(rows)
+    k = 2 if 2 in groups else min(groups)
+    top = max(groups[k], key=lambda r: int(r["ranks"]))
+    one = min(groups[k], key=lambda r: int(r["ranks"]))
+    n = top["ranks"]
+    worst = max(int(r["max_lsb"]) for r in rows)
+    frames = sum(int(r["frames"]) + 1 for r in rows)
+    lines = [
+        (f"composite ms at N={n} K={k}", top["composite_ms"], "ms",
+         f"median of {top['frames']} frames at {top['width']}^2 {top['wire']}; N={one['ranks']}: {one['composite_ms']} ms; shared noisy machine"),
+        (f"latency tile->PNG at N={n} K={k}", top["latency_ms"], "ms", f"N={one['ranks']}: {one['latency_ms']} ms"),
+        (f"rgba8 bytes / IceT 8-bit bound at N={n}", f"{float(top['rgba8_bytes']) / float(top['icet8_bytes']):.2f}", "ratio",
+         f"rgba8 {per_active(top, 'rgba8_bytes'):.2f} B/active px, IceT {per_active(top, 'icet8_bytes'):.2f}, "
+         f"sent {top['wire']} {per_active(top, 'wire_bytes'):.2f}, row spans rgba8 {per_active(top, 'spans8_bytes'):.2f}"),
+        ("max LSB of any N-rank frame vs the one-rank frame", str(worst), "LSB", f"{frames} frames, rgba16f wire"),
+    ]
+    with open(path, "w") as f:
+        for line in lines:
+            f.write("|".join(str(x) for x in line) + "\n")
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("runs")
+    ap.add_argument("frames")
+    ap.add_argument("perf")
+    ap.add_argument("--summary")
+    a = ap.parse_args()
+    rows = read(a.runs)
+    os.makedirs(a.perf, exist_ok=True)
+    chart_times(rows, os.path.join(a.perf, "scale_composite.png"))
+    chart_bytes(rows, os.path.join(a.perf, "scale_bytes.png"))
+    if a.summary:
+        summary(rows, a.summary)
+
+
+if __name__ == "__main__":
+    main()
