@@ -49,18 +49,23 @@ void dequantize_rgba16f(const std::uint8_t* in, float* rgba) {
   for (int c = 0; c < 4; ++c) rgba[c] = half_to_float(get_u16(in + 2 * c));
 }
 
+bool encode_pixels(const float* rgba, std::size_t count, PixelEncoding encoding, std::uint8_t* out) {
+  if (encoding != PixelEncoding::rgba8 && encoding != PixelEncoding::rgba16f) return false;
+  const std::size_t bpp = bytes_per_pixel(encoding);
+  for (std::size_t i = 0; i < count; ++i) {
+    if (encoding == PixelEncoding::rgba8)
+      quantize_rgba8(rgba + 4 * i, out + bpp * i);
+    else
+      quantize_rgba16f(rgba + 4 * i, out + bpp * i);
+  }
+  return true;
+}
+
 bool encode_pixels(const float* rgba, std::size_t count, PixelEncoding encoding,
                    std::vector<std::uint8_t>& out) {
   if (encoding != PixelEncoding::rgba8 && encoding != PixelEncoding::rgba16f) return false;
-  const std::size_t bpp = bytes_per_pixel(encoding);
-  out.resize(count * bpp);
-  for (std::size_t i = 0; i < count; ++i) {
-    if (encoding == PixelEncoding::rgba8)
-      quantize_rgba8(rgba + 4 * i, out.data() + bpp * i);
-    else
-      quantize_rgba16f(rgba + 4 * i, out.data() + bpp * i);
-  }
-  return true;
+  out.resize(count * bytes_per_pixel(encoding));
+  return encode_pixels(rgba, count, encoding, out.data());
 }
 
 }  // namespace helio::proto

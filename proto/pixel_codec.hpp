@@ -29,5 +29,8 @@ void dequantize_rgba16f(const std::uint8_t* in, float* rgba);
 // untouched, for any other encoding (abuffer carries depth and is written by the dome).
 bool encode_pixels(const float* rgba, std::size_t count, PixelEncoding encoding,
                    std::vector<std::uint8_t>& out);
+// The same into `out`, which holds count * bytes_per_pixel(encoding) bytes (a row of a larger
+// payload, say); false, writing nothing, for other encodings.
+bool encode_pixels(const float* rgba, std::size_t count, PixelEncoding encoding, std::uint8_t* out);
 
 }  // namespace helio::proto

@@ -145,5 +145,25 @@ TEST(PixelCodec, EncodePixelsFillsWholeBufferOrRefuses) {
   EXPECT_EQ(out.size(), 3u);
 }
 
+// Into the middle of a larger buffer (one row of a payload): the same bytes as the vector
+// form, and nothing outside the span written; other encodings write nothing.
+TEST(PixelCodec, EncodePixelsIntoASpanWritesOnlyThatSpan) {
+  const float px[8] = {0.1f, 0.2f, 0.3f, 0.4f, 0.05f, 0.0f, 0.5f, 0.5f};
+  for (PixelEncoding e : {PixelEncoding::rgba8, PixelEncoding::rgba16f}) {
+    std::vector<std::uint8_t> whole;
+    ASSERT_TRUE(encode_pixels(px, 2, e, whole));
+    std::vector<std::uint8_t> buf(whole.size() + 6, 0xAB);
+    ASSERT_TRUE(encode_pixels(px, 2, e, buf.data() + 3));
+    EXPECT_EQ(std::vector<std::uint8_t>(buf.begin() + 3, buf.end() - 3), whole);
+    for (int i : {0, 1, 2}) {
+      EXPECT_EQ(buf[i], 0xAB);
+      EXPECT_EQ(buf[buf.size() - 1 - i], 0xAB);
+    }
+  }
+  std::vector<std::uint8_t> buf(16, 0xAB);
+  EXPECT_FALSE(encode_pixels(px, 2, PixelEncoding::abuffer16f, buf.data()));
+  EXPECT_EQ(buf, std::vector<std::uint8_t>(16, 0xAB));
+}
+
 }  // namespace
 }  // namespace helio::proto

@@ -77,6 +77,9 @@ class DomeRenderer {
                    std::span<const Rgba> reference_lut, const ValueNormalization& normalization,
                    WireFormat wire = WireFormat::rgba8);
 
+  // Bytes of the OpenCL buffers kept for the next frame (each grown to the largest size used).
+  std::size_t device_bytes() const { return field_.bytes + lut_.bytes + out_.bytes + depth_.bytes; }
+
  private:
   struct DeviceBuffer {
     cl::Buffer buffer;

@@ -181,6 +181,7 @@ std::unique_ptr<OpenClRuntime> open_opencl(const std::string& setting, int node_
                       " (error " + std::to_string(e.err()) + ")");
   }
   rt->description = describe(rt->platform, rt->device);
+  rt->host_memory = rt->device.getInfo<CL_DEVICE_HOST_UNIFIED_MEMORY>() == CL_TRUE;
   return rt;
 }
 

@@ -31,6 +31,9 @@ struct OpenClRuntime {
   cl::Context context;
   cl::CommandQueue queue;
   std::string description;  // "PoCL / pthread-skylake (CPU, 2 compute units, OpenCL 3.0 ...)"
+  // The device works in host memory (a CPU device, an integrated GPU): a buffer can wrap host
+  // data in place (CL_MEM_USE_HOST_PTR) instead of holding a copy of it.
+  bool host_memory = false;
 
   // Builds kernels/<name>.cl (embedded) with `options` once, then returns the cached program.
   // A compile failure throws OpenClError carrying the compiler log.

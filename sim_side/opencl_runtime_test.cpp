@@ -38,6 +38,7 @@ TEST(OpenClRuntime, OpensCpuDeviceAndRunsAKernel) {
   auto rt = open_opencl("cpu");
   ASSERT_TRUE(rt);
   EXPECT_NE(rt->description.find("CPU"), std::string::npos) << rt->description;
+  EXPECT_TRUE(rt->host_memory) << "a CPU device works in host memory";
   cl::Program p = rt->build_source("add", "__kernel void add(__global const float* a, __global float* b) {"
                                           " size_t i = get_global_id(0); b[i] += a[i]; }");
   std::vector<float> a{1, 2, 3, 4}, b{10, 20, 30, 40};

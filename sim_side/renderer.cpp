@@ -488,6 +488,7 @@ struct Renderer::Impl {
     ++stats.frames_rendered;
     stats.non_finite += non_finite;
     stats.render_ms.push_back(job.capture_ms + ms_since(t0));
+    stats.device_bytes = volume ? volume->device_bytes() : dome ? dome->device_bytes() : 0;
     last_cycle = job.cycle;
   }
 
@@ -539,10 +540,11 @@ struct Renderer::Impl {
         }
         continue;
       }
-      const proto::EncodeResult e = proto::encode(t, sink->token());
+      proto::EncodeResult e = proto::encode(t, sink->token());
       if (!e.ok()) throw std::runtime_error("tile message: " + e.error);
+      std::vector<std::uint8_t>().swap(t.pixels);  // the message holds them now
       const auto dest = proto::compositor_rank_for(t.order_position, session.sim_ranks, static_cast<std::uint32_t>(k));
-      refused += !sink->send(static_cast<int>(dest), e.bytes);
+      refused += !sink->send(static_cast<int>(dest), std::move(e.bytes));
     }
     if (rank == 0) {
       proto::FrameOverlay o;

@@ -51,12 +51,13 @@ proto::Tile build_tile(std::span<const float> rgba, const proto::PixelBox& footp
     tile.box = {};
     return tile;
   }
-  std::vector<float> packed(4 * static_cast<std::size_t>(box.area()));
+  // Row by row straight from the footprint: no float copy of the box.
+  const std::size_t row_bytes = std::size_t{box.width} * proto::bytes_per_pixel(encoding);
+  tile.pixels.resize(row_bytes * box.height);
   for (std::uint32_t y = 0; y < box.height; ++y) {
     const std::size_t src = 4 * ((std::size_t{box.y0 - footprint.y0} + y) * footprint.width + (box.x0 - footprint.x0));
-    std::copy_n(rgba.data() + src, 4 * std::size_t{box.width}, packed.data() + 4 * std::size_t{y} * box.width);
+    proto::encode_pixels(rgba.data() + src, box.width, encoding, tile.pixels.data() + row_bytes * y);
   }
-  proto::encode_pixels(packed.data(), box.area(), encoding, tile.pixels);
   return tile;
 }
 

@@ -76,6 +76,24 @@ proto::PixelBox footprint(const Camera& cam, const Box& b, int margin) {
           static_cast<std::uint32_t>(iy1 - iy0)};
 }
 
+// A buffer mapped for reading while this lives (blocking map, unmapped on every exit path).
+class MappedFloats {
+ public:
+  MappedFloats(cl::CommandQueue& q, const cl::Buffer& b, std::size_t count)
+      : q_(q), b_(b), count_(count),
+        data_(static_cast<const float*>(q.enqueueMapBuffer(b, CL_TRUE, CL_MAP_READ, 0, count * sizeof(float)))) {}
+  ~MappedFloats() { q_.enqueueUnmapMemObject(b_, const_cast<float*>(data_)); }
+  MappedFloats(const MappedFloats&) = delete;
+  MappedFloats& operator=(const MappedFloats&) = delete;
+  std::span<const float> values() const { return {data_, count_}; }
+
+ private:
+  cl::CommandQueue& q_;
+  const cl::Buffer& b_;
+  std::size_t count_;
+  const float* data_;
+};
+
 void put3(cl_float* dst, const Vec3& v) {
   for (int a = 0; a < 3; ++a) dst[a] = static_cast<cl_float>(v[a]);
 }
@@ -123,6 +141,26 @@ cl::Buffer& VolumeRenderer::buffer(DeviceBuffer& b, std::size_t bytes, cl_mem_fl
     b.bytes = bytes;
   }
   return b.buffer;
+}
+
+const cl::Buffer& VolumeRenderer::block_buffer(DeviceBuffer& kept, const std::vector<float>& data, cl::Buffer& in_place) {
+  const std::size_t bytes = data.size() * sizeof(float);
+  if (rt_->host_memory && bytes > 0) {
+    // The kernel only reads it: the host data stays the caller's, untouched.
+    in_place = cl::Buffer(rt_->context, CL_MEM_READ_ONLY | CL_MEM_USE_HOST_PTR, bytes, const_cast<float*>(data.data()));
+    return in_place;
+  }
+  cl::Buffer& b = buffer(kept, bytes, CL_MEM_READ_ONLY);
+  if (bytes) rt_->queue.enqueueWriteBuffer(b, CL_TRUE, 0, bytes, data.data());
+  return b;
+}
+
+std::size_t VolumeRenderer::device_bytes() const {
+  std::size_t n = 0;
+  for (const DeviceBuffer* b : {&field_, &lut_, &bricks_, &out_, &tube_segs_, &tube_offsets_, &tube_items_,
+                                &tube_strength_, &tube_lut_})
+    n += b->bytes;
+  return n;
 }
 
 VolumeFrame VolumeRenderer::render(const VolumeView& view, const MetricGeometry& grid,
@@ -256,7 +294,6 @@ VolumeFrame VolumeRenderer::render(const VolumeView& view, const MetricGeometry&
   rt_->queue.enqueueWriteBuffer(lut_buf, CL_TRUE, 0, lut.size() * sizeof(Rgba), lut.data());
 
   const proto::PixelEncoding encoding = wire_encoding(wire);
-  std::vector<float> pixels;
   for (std::size_t bi = 0; bi < blocks.size(); ++bi) {
     const ScalarBlock& block = *blocks[bi];
     proto::Tile tile;
@@ -299,9 +336,8 @@ VolumeFrame VolumeRenderer::render(const VolumeView& view, const MetricGeometry&
     p.fw = static_cast<cl_int>(fp.width);
     p.fh = static_cast<cl_int>(fp.height);
 
-    const std::size_t field_bytes = block.data.size() * sizeof(float);
-    cl::Buffer& field_buf = buffer(field_, field_bytes, CL_MEM_READ_ONLY);
-    rt_->queue.enqueueWriteBuffer(field_buf, CL_TRUE, 0, field_bytes, block.data.data());
+    cl::Buffer field_in_place;
+    const cl::Buffer& field_buf = block_buffer(field_, block.data, field_in_place);
     const std::size_t n_bricks = static_cast<std::size_t>(p.brick_n[0]) * p.brick_n[1] * p.brick_n[2];
     cl::Buffer& brick_buf = buffer(bricks_, n_bricks, CL_MEM_READ_WRITE);
     if (!volume_on) {
@@ -363,16 +399,18 @@ VolumeFrame VolumeRenderer::render(const VolumeView& view, const MetricGeometry&
     march_.setArg(6, put(tube_segs_, buckets.segments));
     march_.setArg(7, put(tube_offsets_, buckets.offsets));
     march_.setArg(8, put(tube_items_, buckets.items));
-    if (p.tubes_on && !p.tube_mono) march_.setArg(9, put(tube_strength_, tubes->strength[bi]->data));
+    cl::Buffer strength_in_place;
+    if (p.tubes_on && !p.tube_mono) march_.setArg(9, block_buffer(tube_strength_, tubes->strength[bi]->data, strength_in_place));
     else march_.setArg(9, buffer(tube_strength_, 16, CL_MEM_READ_ONLY));
     march_.setArg(10, tube_lut_buf);
     march_.setArg(11, sizeof(tube_norm), &tube_norm);
     // Work-groups of 8 x 8 pixels, the range rounded up (the kernel ignores the excess).
     const std::size_t gw = (fp.width + 7) / 8 * 8, gh = (fp.height + 7) / 8 * 8;
     rt_->queue.enqueueNDRangeKernel(march_, cl::NullRange, cl::NDRange(gw, gh), cl::NDRange(8, 8));
-    pixels.resize(static_cast<std::size_t>(fp.area()) * 4);
-    rt_->queue.enqueueReadBuffer(out_buf, CL_TRUE, 0, out_bytes, pixels.data());
-    proto::Tile built = build_tile(pixels, fp, tile.canvas_width, tile.canvas_height, encoding);
+    // The tile is built from the mapped output: on a host-memory device that is the kernel's
+    // own buffer, no float copy of the footprint.
+    const MappedFloats out(rt_->queue, out_buf, static_cast<std::size_t>(fp.area()) * 4);
+    proto::Tile built = build_tile(out.values(), fp, tile.canvas_width, tile.canvas_height, encoding);
     built.order_position = tile.order_position;
     frame.tiles.push_back(std::move(built));
   }

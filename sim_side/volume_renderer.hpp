@@ -97,12 +97,18 @@ class VolumeRenderer {
                      const ValueNormalization& normalization, WireFormat wire,
                      std::span<const std::uint32_t> order_positions, const VolumeTubes* tubes = nullptr);
 
+  // Bytes of the OpenCL buffers kept for the next frame (each grown to the largest size used).
+  std::size_t device_bytes() const;
+
  private:
   struct DeviceBuffer {
     cl::Buffer buffer;
     std::size_t bytes = 0;
   };
   cl::Buffer& buffer(DeviceBuffer& b, std::size_t bytes, cl_mem_flags flags);
+  // A block-sized input (the field, the line strength): on a host-memory device `in_place`
+  // wraps `data` itself for this block's kernels; elsewhere it is copied into `kept`.
+  const cl::Buffer& block_buffer(DeviceBuffer& kept, const std::vector<float>& data, cl::Buffer& in_place);
 
   OpenClRuntime* rt_;
   cl::Kernel march_;

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "sim_side/halo_exchange.hpp"
@@ -159,6 +160,37 @@ TEST(VolumeTiles, ABlockOutsideTheRegionSendsAHeaderOnlyTile) {
   const VolumeFrame g = render(view, b);
   EXPECT_FALSE(g.tiles[0].box.empty());
   EXPECT_TRUE(g.tiles[1].box.empty());
+}
+
+// Between frames the renderer keeps its footprint image and small tables; the block itself is
+// read in place where the device works in host memory, and copied to the device elsewhere. The
+// same world boxes at twice the resolution (8x the data, the same footprints) show which.
+TEST(VolumeTiles, KeepsACopyOfTheBlockOnlyOnADeviceOfItsOwn) {
+  static std::unique_ptr<OpenClRuntime> rt = open_opencl("auto");
+  VolumeRenderer r(*rt);
+  EXPECT_EQ(r.device_bytes(), 0u);
+  const std::vector<Rgba> lut = build_lut(*find_colormap("gray"), std::vector<AlphaPoint>{{0, 0}, {1, 0.5}}, 16);
+  const VolumeView view = view_along_minus_z({{0, 0, 0}, {4, 4, 4}});
+  std::size_t kept[2] = {0, 0}, block_bytes[2] = {0, 0};
+  for (int pass = 0; pass < 2; ++pass) {
+    const std::int64_t n = pass == 0 ? 16 : 32;
+    const std::vector<CellBox> boxes{{{0, 0, 0}, {n / 2, n, n}}, {{n / 2, 0, 0}, {n / 2, n, n}}};
+    std::vector<ScalarBlock> blocks;
+    for (const CellBox& box : boxes) {
+      blocks.emplace_back(box, 3);
+      std::fill(blocks.back().data.begin(), blocks.back().data.end(), 0.5f);
+    }
+    const std::vector<const ScalarBlock*> ptrs{&blocks[0], &blocks[1]};
+    const VolumeFrame f = r.render(view, cube_grid(n), ptrs, lut, make_normalization(0, 1, false), WireFormat::rgba8,
+                                   std::vector<std::uint32_t>{0, 1});
+    ASSERT_TRUE(f.ok()) << f.error;
+    kept[pass] = r.device_bytes();
+    block_bytes[pass] = blocks[0].data.size() * sizeof(float);
+  }
+  EXPECT_GE(kept[0], 32u * 64u * 4u * sizeof(float));  // a block's footprint: half the 64^2 image
+  const std::size_t growth = kept[1] - kept[0];
+  if (rt->host_memory) EXPECT_LT(growth, 1024u) << "bricks only";
+  else EXPECT_GE(growth, block_bytes[1] - block_bytes[0]);
 }
 
 TEST(VolumeTiles, BadInputIsReportedNotRendered) {
