@@ -7,14 +7,30 @@
 namespace helio {
 
 FloatTile ordered_reduce(std::span<FloatTile> run) {
-  const std::size_t n = run.size();
-  if (n == 0) return {};
-  // In round k, slot i (a multiple of 2^(k+1)) absorbs slot i + 2^k: the partial result of
-  // the next 2^k tiles, which lies behind it. Slots stay in visibility order throughout.
-  for (std::size_t stride = 1; stride < n; stride *= 2)
-    for (std::size_t i = 0; i + stride < n; i += 2 * stride)
-      run[i] = over(std::move(run[i]), std::move(run[i + stride]));
-  return std::move(run[0]);
+  proto::PixelBox all;
+  std::size_t first = run.size();
+  for (std::size_t i = 0; i < run.size(); ++i) {
+    if (run[i].empty()) continue;
+    all = union_box(all, run[i].box);
+    if (first == run.size()) first = i;
+  }
+  if (first == run.size()) return {};
+  // The front tile is the start when it already covers everything; else a transparent one.
+  FloatTile acc;
+  std::size_t next = first;
+  if (run[first].box == all) {
+    acc = std::move(run[first]);
+    run[first] = {};
+    next = first + 1;
+  } else {
+    acc = transparent_tile(all);
+  }
+  for (std::size_t i = next; i < run.size(); ++i) {
+    if (run[i].empty()) continue;
+    over_into(acc, run[i]);
+    run[i] = {};  // each tile's memory goes as soon as it is folded in
+  }
+  return acc;
 }
 
 FloatTile ordered_reduce(std::vector<FloatTile> tiles) {

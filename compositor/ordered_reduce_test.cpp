@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -203,6 +204,34 @@ TEST(OrderedReduce, DeepTreeOf4096SmallTilesIsFastAndAccurate) {
   const double err = max_error(out, ref, canvas, canvas);
   RecordProperty("max_error", scientific(err));
   EXPECT_LE(err, 1e-6);
+}
+
+// A 3D decomposition's visibility order puts neighbours in the order far apart on the image:
+// tiles in a shuffled order over a lattice, some nested in others, still equal the sequential
+// fold in that order, and the result covers exactly their union.
+TEST(OrderedReduce, ScatteredOrderEqualsTheSequentialFold) {
+  constexpr std::uint32_t side = 24, canvas = side * 4 + 12;
+  std::mt19937 rng(77);
+  std::uniform_real_distribution<float> u(0.0f, 1.0f);
+  std::vector<std::uint32_t> order(side * side);
+  for (std::uint32_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::shuffle(order.begin(), order.end(), rng);
+  std::vector<FloatTile> tiles;
+  for (std::uint32_t i : order) {
+    const std::uint32_t s = i % 7 == 0 ? 16 : 8;  // some tiles hold their neighbours' boxes
+    FloatTile t = transparent_tile({(i % side) * 4, (i / side) * 4, s, s});
+    for (std::size_t k = 0; k < t.rgba.size(); k += 4) {
+      const float a = 0.2f * u(rng);
+      t.rgba[k + 3] = a;
+      for (int c = 0; c < 3; ++c) t.rgba[k + c] = a * u(rng);
+    }
+    tiles.push_back(std::move(t));
+  }
+  const std::vector<double> ref = sequential_fold(tiles, canvas, canvas);
+  const PixelBox all = union_of(tiles);
+  const FloatTile out = ordered_reduce(std::move(tiles));
+  EXPECT_EQ(out.box, all);
+  EXPECT_LE(max_error(out, ref, canvas, canvas), 1e-6);
 }
 
 }  // namespace

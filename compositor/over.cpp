@@ -49,6 +49,10 @@ proto::PixelBox union_box(const proto::PixelBox& a, const proto::PixelBox& b) {
   return {x0, y0, static_cast<std::uint32_t>(x1 - x0), static_cast<std::uint32_t>(y1 - y0)};
 }
 
+void over_into(FloatTile& front, const FloatTile& back) {
+  if (!back.empty()) composite_back_into(back, front);
+}
+
 FloatTile over(const FloatTile& front, const FloatTile& back) {
   if (front.empty()) return back.empty() ? FloatTile{} : back;
   if (back.empty()) return front;

@@ -13,4 +13,8 @@ FloatTile over(const FloatTile& front, const FloatTile& back);
 // Same result, reusing one operand's buffer when its box already is the union.
 FloatTile over(FloatTile&& front, FloatTile&& back);
 
+// front := front over back, in place, on back's box, which must lie inside front's box (an
+// empty back changes nothing). The same arithmetic as over(), bit for bit.
+void over_into(FloatTile& front, const FloatTile& back);
+
 }  // namespace helio
