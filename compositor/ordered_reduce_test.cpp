@@ -82,6 +82,18 @@ double max_error(const FloatTile& got, const std::vector<double>& ref, std::uint
   return worst;
 }
 
+// A tile on `box` with random premultiplied pixels, alpha below `alpha_max`.
+FloatTile lattice_tile(std::mt19937& rng, const PixelBox& box, float alpha_max) {
+  std::uniform_real_distribution<float> u(0.0f, 1.0f);
+  FloatTile t = transparent_tile(box);
+  for (std::size_t k = 0; k < t.rgba.size(); k += 4) {
+    const float a = alpha_max * u(rng);
+    t.rgba[k + 3] = a;
+    for (int c = 0; c < 3; ++c) t.rgba[k + c] = a * u(rng);
+  }
+  return t;
+}
+
 TEST(OrderedReduce, NoTilesOrOnlyEmptyOnesGiveAnEmptyTile) {
   EXPECT_TRUE(ordered_reduce(std::vector<FloatTile>{}).empty());
   EXPECT_TRUE(ordered_reduce(std::vector<FloatTile>(5)).empty());
@@ -179,20 +191,13 @@ TEST(OrderedReduce, DeepTreeOf4096SmallTilesIsFastAndAccurate) {
   // grid decomposition seen face-on gives; every 5th rank is empty.
   constexpr std::uint32_t side = 64, canvas = side * 4 + 4;
   std::mt19937 rng(4096);
-  std::uniform_real_distribution<float> u(0.0f, 1.0f);
   std::vector<FloatTile> tiles;
   for (std::uint32_t i = 0; i < side * side; ++i) {
     if (i % 5 == 4) {
       tiles.emplace_back();
       continue;
     }
-    FloatTile t = transparent_tile({(i % side) * 4, (i / side) * 4, 8, 8});
-    for (std::size_t k = 0; k < t.rgba.size(); k += 4) {
-      const float a = 0.5f * u(rng);
-      t.rgba[k + 3] = a;
-      for (int c = 0; c < 3; ++c) t.rgba[k + c] = a * u(rng);
-    }
-    tiles.push_back(std::move(t));
+    tiles.push_back(lattice_tile(rng, {(i % side) * 4, (i / side) * 4, 8, 8}, 0.5f));
   }
   const std::vector<double> ref = sequential_fold(tiles, canvas, canvas);
   const auto start = std::chrono::steady_clock::now();
@@ -212,20 +217,13 @@ TEST(OrderedReduce, DeepTreeOf4096SmallTilesIsFastAndAccurate) {
 TEST(OrderedReduce, ScatteredOrderEqualsTheSequentialFold) {
   constexpr std::uint32_t side = 24, canvas = side * 4 + 12;
   std::mt19937 rng(77);
-  std::uniform_real_distribution<float> u(0.0f, 1.0f);
   std::vector<std::uint32_t> order(side * side);
   for (std::uint32_t i = 0; i < order.size(); ++i) order[i] = i;
   std::shuffle(order.begin(), order.end(), rng);
   std::vector<FloatTile> tiles;
   for (std::uint32_t i : order) {
     const std::uint32_t s = i % 7 == 0 ? 16 : 8;  // some tiles hold their neighbours' boxes
-    FloatTile t = transparent_tile({(i % side) * 4, (i / side) * 4, s, s});
-    for (std::size_t k = 0; k < t.rgba.size(); k += 4) {
-      const float a = 0.2f * u(rng);
-      t.rgba[k + 3] = a;
-      for (int c = 0; c < 3; ++c) t.rgba[k + c] = a * u(rng);
-    }
-    tiles.push_back(std::move(t));
+    tiles.push_back(lattice_tile(rng, {(i % side) * 4, (i / side) * 4, s, s}, 0.2f));
   }
   const std::vector<double> ref = sequential_fold(tiles, canvas, canvas);
   const PixelBox all = union_of(tiles);
