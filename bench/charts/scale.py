@@ -4,18 +4,9 @@ IceT's sparse-image bound.
     scale.py RUNS.csv FRAMES.csv PERF_DIR [--summary FILE]
 --summary writes the suite's headline rows as FIGURE|VALUE|UNIT|NOTE lines."""
 import argparse
-import csv
 import os
 
-import matplotlib
-
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-
-
-def read(path):
-    with open(path, newline="") as f:
-        return list(csv.DictReader(f))
+from suite_chart import plt, read, save, style, write_summary
 
 
 def by_k(rows):
@@ -39,18 +30,11 @@ def chart_times(rows, path):
         axes[0].plot(n, [float(r["composite_ms"]) for r in rs], "o-", label=f"K = {k} compositor rank(s)")
         axes[1].plot(n, [float(r["latency_ms"]) for r in rs], "o-", label=f"K = {k}")
     size = f'{rows[0]["width"]}x{rows[0]["height"]} {rows[0]["wire"]}'
-    for ax, what in ((axes[0], "composite (local reduce + MPI tree), ms"), (axes[1], "last tile sent -> PNG on disk, ms")):
-        ax.set_xscale("log", base=2)
-        ax.set_yscale("log")
-        ax.set_xlabel("emulated simulation ranks N")
-        ax.set_ylabel(what)
-        ax.grid(True, which="both", alpha=0.3)
-        ax.legend()
-    axes[0].set_title(f"Composite time per frame, {size} (median of {rows[0]['frames']})")
-    axes[1].set_title("Latency per frame (one frame in flight)")
-    fig.tight_layout()
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
+    style(axes[0], "emulated simulation ranks N", "composite (local reduce + MPI tree), ms",
+          f"Composite time per frame, {size} (median of {rows[0]['frames']})", xbase=2, legend_size=10)
+    style(axes[1], "emulated simulation ranks N", "last tile sent -> PNG on disk, ms",
+          "Latency per frame (one frame in flight)", xbase=2, legend_size=10)
+    save(fig, path)
 
 
 def chart_bytes(rows, path):
@@ -65,17 +49,11 @@ def chart_bytes(rows, path):
         ("spans8_bytes", "row spans, rgba8 (proposal)", "^-"),
         ("spans16f_bytes", "row spans, rgba16f (proposal)", "v-"),
     ]
-    for col, label, style in series:
-        ax.plot(n, [per_active(r, col) for r in rs], style, label=label)
-    ax.set_xscale("log", base=2)
-    ax.set_xlabel("emulated simulation ranks N")
-    ax.set_ylabel("bytes on the wire per active pixel")
-    ax.set_title(f'Tile bytes per active pixel, {rs[0]["width"]}x{rs[0]["height"]} (headers included)')
-    ax.grid(True, which="both", alpha=0.3)
-    ax.legend(fontsize=8)
-    fig.tight_layout()
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
+    for col, label, fmt in series:
+        ax.plot(n, [per_active(r, col) for r in rs], fmt, label=label)
+    style(ax, "emulated simulation ranks N", "bytes on the wire per active pixel",
+          f'Tile bytes per active pixel, {rs[0]["width"]}x{rs[0]["height"]} (headers included)', xbase=2, ylog=False)
+    save(fig, path)
 
 
 def summary(rows, path):
@@ -95,9 +73,7 @@ def summary(rows, path):
          f"sent {top['wire']} {per_active(top, 'wire_bytes'):.2f}, row spans rgba8 {per_active(top, 'spans8_bytes'):.2f}"),
         ("max LSB of any N-rank frame vs the one-rank frame", str(worst), "LSB", f"{frames} frames, rgba16f wire"),
     ]
-    with open(path, "w") as f:
-        for line in lines:
-            f.write("|".join(str(x) for x in line) + "\n")
+    write_summary(path, lines)
 
 
 def main():

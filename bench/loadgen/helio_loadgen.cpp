@@ -204,7 +204,8 @@ int run(const Args& a) {
   std::printf("tag,compositors,ranks,window,frames,width,height,wire,render_s,sockets,tiles,empty_tiles,wire_bytes,"
               "box_px,active_px,runs,active8_px,runs8,rows,row_runs,rgba8_bytes,icet8_bytes,icet_float_bytes,spans8_bytes,"
               "spans16f_bytes,composite_ms,"
-              "latency_ms,send_ms,encode_png_ms,received_kib,tree_kib,frames_per_s,max_lsb,root_peak_kib,frames_ok\n");
+              "latency_ms,send_ms,encode_png_ms,received_kib,tree_kib,frames_per_s,max_lsb,root_base_kib,root_peak_kib,"
+              "frames_ok\n");
   std::fflush(stdout);
   DecodedPng reference;
   int worst_overall = 0;
@@ -232,6 +233,7 @@ int run(const Args& a) {
     plan.frames = a.frames + 1;  // frame 0 warms the connections up and is left out of the figures
     plan.window = a.window;
     plan.pool = a.pool;
+    const bench::ProcMemory root_before = bench::proc_memory(root_pid);
     const bool reset = bench::reset_peak(root_pid);
     const loadgen::ReplayResult r = loadgen::replay(c.frame, plan);
     const bench::ProcMemory root_mem = bench::proc_memory(root_pid);
@@ -280,14 +282,15 @@ int run(const Args& a) {
     const auto u = [](std::uint64_t v) { return static_cast<unsigned long long>(v); };
     std::printf("%s,%d,%d,%d,%d,%d,%d,%s,%.2f,%zu,%llu,%llu,%llu,%llu,%llu,%llu,%llu,%llu,%llu,%llu,%llu,%llu,%llu,%llu,%llu,"
                 "%.3f,%.3f,%.3f,%.3f,"
-                "%.1f,%.1f,%.2f,%d,%lld,%d\n",
+                "%.1f,%.1f,%.2f,%d,%lld,%lld,%d\n",
                 a.tag.c_str(), k, n, a.window, a.frames, cfg.render.width, cfg.render.height,
                 cfg.render.wire == WireFormat::rgba16f ? "rgba16f" : "rgba8", c.frame.render_s, r.sockets, u(w.tiles),
                 u(w.empty_tiles), u(r.frames.empty() ? 0 : r.frames.back().bytes), u(w.box_pixels), u(w.active), u(w.runs),
                 u(w.active8), u(w.runs8), u(w.rows), u(w.row_runs), u(w.rgba8_bytes()), u(w.icet8_bytes()),
                 u(w.icet_float_bytes()), u(w.spans_bytes(4)), u(w.spans_bytes(8)),
                 median(composite), median(latency), median(send), median(encode_png), median(received), median(tree), fps,
-                worst, reset ? static_cast<long long>(root_mem.peak_kib) : -1LL, ok_frames);
+                worst, static_cast<long long>(root_before.rss_kib), reset ? static_cast<long long>(root_mem.peak_kib) : -1LL,
+                ok_frames);
     std::fflush(stdout);
     std::fprintf(stderr, "helio-loadgen: K = %d, N = %d: %zu frames, composite %.2f ms, latency %.2f ms, max %d LSB from the one-rank frame\n",
                  k, n, r.frames.size(), median(composite), median(latency), worst);
