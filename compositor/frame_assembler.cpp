@@ -165,7 +165,7 @@ AddOutcome FrameAssembler::add_piece(const proto::Tile& tile, FragmentTile pixel
                                        std::to_string(tile.canvas_height) + " is not the session's region " +
                                        std::to_string(s.shape.region_width) + "x" +
                                        std::to_string(s.shape.region_height));
-  if (tile.encoding != s.shape.encoding)
+  if (proto::dense_encoding(tile.encoding) != s.shape.encoding)
     return fail(Verdict::mismatch, std::string("encoding ") + proto::to_string(tile.encoding) +
                                        " is not the session's " + proto::to_string(s.shape.encoding));
   if (!s.run.contains(tile.order_position))

@@ -215,7 +215,9 @@ TEST(FrameAssembler, MismatchesWithTheSessionAreRefused) {
   canvas.canvas_width = 9;
   proto::Tile encoding = header(1, 0, 0, 0, 0);
   encoding.encoding = proto::PixelEncoding::rgba16f;
-  for (const proto::Tile& t : {canvas, encoding, header(1, 0, 1, 0, 0), header(1, 0, 0, 2, 0),
+  proto::Tile spans = header(1, 0, 0, 0, 0);  // row spans of the other pixel format
+  spans.encoding = proto::PixelEncoding::rgba16f_spans;
+  for (const proto::Tile& t : {canvas, encoding, spans, header(1, 0, 1, 0, 0), header(1, 0, 0, 2, 0),
                                header(1, 0, 0, 0, 2)}) {
     const AddOutcome o = a.add_tile(t, {}, 1, t0);
     EXPECT_EQ(o.verdict, Verdict::mismatch) << o.message;
@@ -223,6 +225,10 @@ TEST(FrameAssembler, MismatchesWithTheSessionAreRefused) {
   }
   EXPECT_EQ(a.add_overlay(overlay(1, 0, 3), t0).verdict, Verdict::mismatch);
   EXPECT_EQ(a.frame_count(), 0u);
+  // The session names the pixel format; a tile may carry it densely or in row spans.
+  proto::Tile own_spans = header(1, 0, 0, 0, 0);
+  own_spans.encoding = proto::PixelEncoding::rgba8_spans;
+  EXPECT_EQ(a.add_tile(own_spans, {}, 1, t0).verdict, Verdict::accepted);
 }
 
 // An ended session with no frames left is retired: its later pieces are refused as ended

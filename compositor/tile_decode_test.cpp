@@ -7,6 +7,7 @@
 
 #include "proto/half.hpp"
 #include "proto/pixel_codec.hpp"
+#include "proto/span_codec.hpp"
 
 namespace helio {
 namespace {
@@ -42,6 +43,41 @@ TEST(TileDecode, Rgba8BecomesCodesOver255AtTheBox) {
   EXPECT_FLOAT_EQ(d.tile.at(3, 2)[2], 0.4f);
   EXPECT_FLOAT_EQ(d.tile.at(3, 2)[3], 0.8f);
   EXPECT_EQ(d.tile.at(4, 2)[3], 1.0f);
+}
+
+// A tile in row spans decodes to exactly what its dense form gives: the runs' pixels, and
+// transparent pixels between them; a bad pixel in a run is named at its own coordinates.
+TEST(TileDecode, RowSpansDecodeLikeTheirDenseForm) {
+  for (PixelEncoding enc : {PixelEncoding::rgba8, PixelEncoding::rgba16f}) {
+    const proto::PixelBox box{2, 1, 6, 4};
+    std::vector<float> rgba(4 * box.area(), 0.0f);
+    for (std::size_t i = 0; i < box.area(); ++i)
+      if ((i * 5) % 7 < 3) {
+        const float a = 0.1f + 0.1f * static_cast<float>(i % 8);
+        rgba[4 * i] = 0.5f * a;
+        rgba[4 * i + 3] = a;
+      }
+    proto::Tile dense = wire_tile(enc, box, {});
+    ASSERT_TRUE(proto::encode_pixels(rgba.data(), box.area(), enc, dense.pixels));
+    proto::Tile spans = dense;
+    proto::compact(spans);
+    ASSERT_TRUE(proto::is_span_encoding(spans.encoding)) << proto::to_string(enc);
+    const DecodedTile a = to_float_tile(dense), b = to_float_tile(spans);
+    ASSERT_FALSE(b.error) << b.error.message;
+    EXPECT_EQ(b.tile.box, a.tile.box);
+    EXPECT_EQ(b.tile.rgba, a.tile.rgba);
+  }
+  std::vector<std::uint8_t> px(32, 0);  // pixels 3 and 7 of an 8-pixel row; (10, 3) has r > a
+  px[12] = 10;
+  px[15] = 20;
+  px[28] = 30;
+  px[31] = 20;
+  proto::Tile bad = wire_tile(PixelEncoding::rgba8, {3, 3, 8, 1}, px);
+  proto::compact(bad);
+  ASSERT_EQ(bad.encoding, PixelEncoding::rgba8_spans);
+  const DecodedTile d = to_float_tile(bad);
+  EXPECT_EQ(d.error.kind, TileErrorKind::bad_pixel);
+  EXPECT_NE(d.error.message.find("pixel (10, 3)"), std::string::npos) << d.error.message;
 }
 
 TEST(TileDecode, Rgba16fBecomesItsHalves) {

@@ -93,6 +93,10 @@ std::optional<DecodeError> check_message(const SessionBegin& m) {
   if (bytes_per_pixel(m.wire_encoding) == 0)
     return err(DecodeErrorKind::bad_enum, at + "unknown wire pixel encoding " +
                                               std::to_string(static_cast<int>(m.wire_encoding)));
+  if (is_span_encoding(m.wire_encoding))
+    return err(DecodeErrorKind::bad_value, at + "wire encoding " + to_string(m.wire_encoding) +
+                                               " is a tile layout; the session names the pixel format (" +
+                                               to_string(dense_encoding(m.wire_encoding)) + ")");
   const bool depth = m.wire_encoding == PixelEncoding::abuffer || m.wire_encoding == PixelEncoding::abuffer16f;
   if (depth != (m.composite_mode == CompositeMode::abuffer))
     return err(DecodeErrorKind::bad_value, at + "composite mode " + to_string(m.composite_mode) +

@@ -171,10 +171,12 @@ DecodeResult parse_tile(std::span<const std::uint8_t> body, std::uint64_t sessio
   }
   // Header rules first (canvas, encoding, box, payload = area * pixel size), so a bad tile
   // is refused before its payload is copied. validate() sees no pixels yet, so for a
-  // non-empty box it reports a payload_size error that the announced length may answer.
+  // non-empty box it reports a payload_size error that the announced length may answer; a
+  // span payload (no larger than the message) is checked once copied, by checked() below.
   if (auto e = check_message(t)) {
     const std::size_t bpp = bytes_per_pixel(t.encoding);  // box is inside the canvas here
-    if (e->kind != DecodeErrorKind::payload_size || t.box.area() * bpp != payload) return *e;
+    const bool answered = is_span_encoding(t.encoding) || t.box.area() * bpp == payload;
+    if (e->kind != DecodeErrorKind::payload_size || !answered) return *e;
   } else if (payload != 0) {  // an empty box passed: it must come without payload
     return err(DecodeErrorKind::payload_size,
                describe(t) + ": " + std::to_string(payload) + " payload bytes for an empty box");

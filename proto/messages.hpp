@@ -24,7 +24,7 @@
 
 namespace helio::proto {
 
-inline constexpr std::uint16_t kProtocolVersion = 1;
+inline constexpr std::uint16_t kProtocolVersion = 2;  // 2: span tile encodings
 inline constexpr std::size_t kHeaderSize = 56;
 inline constexpr std::size_t kTokenSize = 32;
 

@@ -119,7 +119,7 @@ struct ByteBuilder {
   }
   void header(std::uint16_t type, std::uint32_t length) {
     for (char c : {'H', 'L', 'I', 'O'}) u8(static_cast<std::uint8_t>(c));
-    le(1, 2);
+    le(2, 2);  // version
     le(type, 2);
     le(length, 4);
     le(0, 4);  // CRC placeholder
@@ -143,8 +143,8 @@ TEST(Messages, SessionEndLayoutIsPinned) {
   const Bytes want = w.sealed();
   ASSERT_EQ(want.size(), 80u);
   EXPECT_EQ(encoded(samples::session_end()), want);
-  // Spelled out: magic, version 1, type 4, length 80 (0x50), all little-endian.
-  const Bytes head = {'H', 'L', 'I', 'O', 0x01, 0x00, 0x04, 0x00, 0x50, 0x00, 0x00, 0x00};
+  // Spelled out: magic, version 2, type 4, length 80 (0x50), all little-endian.
+  const Bytes head = {'H', 'L', 'I', 'O', 0x02, 0x00, 0x04, 0x00, 0x50, 0x00, 0x00, 0x00};
   EXPECT_TRUE(std::equal(head.begin(), head.end(), want.begin()));
   EXPECT_EQ(want[48], 0xEF);  // session id 0x0123456789ABCDEF, lowest byte first
   EXPECT_EQ(want[55], 0x01);
@@ -222,11 +222,14 @@ TEST(Messages, RejectsWrongMagic) {
 }
 
 TEST(Messages, ForeignVersionNamesBothVersions) {
-  const Bytes b = edited(samples::session_end(), [](Bytes& x) { x[4] = 2; });
-  const DecodeError e = error_of(b);
-  EXPECT_EQ(e.kind, DecodeErrorKind::foreign_version);
-  EXPECT_NE(e.message.find("version 2"), std::string::npos) << e.message;
-  EXPECT_NE(e.message.find("version 1"), std::string::npos) << e.message;
+  for (std::uint8_t other : {1, 3}) {  // version 1 (before span tiles) and a future one
+    const Bytes b = edited(samples::session_end(), [&](Bytes& x) { x[4] = other; });
+    const DecodeError e = error_of(b);
+    EXPECT_EQ(e.kind, DecodeErrorKind::foreign_version);
+    EXPECT_NE(e.message.find("version " + std::to_string(other)), std::string::npos) << e.message;
+    EXPECT_NE(e.message.find("speaks version 2"), std::string::npos) << e.message;
+  }
+  const Bytes b = edited(samples::session_end(), [](Bytes& x) { x[4] = 3; });
   // A future version with a longer header is still recognized from its first 8 bytes.
   Bytes future(b.begin(), b.begin() + 8);
   EXPECT_EQ(error_of(future).kind, DecodeErrorKind::foreign_version);
@@ -293,12 +296,14 @@ TEST(Messages, RejectsUnknownTypeAndEnums) {
             DecodeErrorKind::unknown_type);
   EXPECT_EQ(error_of(edited(samples::session_begin(), [](Bytes& x) { x[kBody + 4] = 7; })).kind,
             DecodeErrorKind::bad_enum);  // composite mode
-  EXPECT_EQ(error_of(edited(samples::session_begin(), [](Bytes& x) { x[kBody + 5] = 4; })).kind,
+  EXPECT_EQ(error_of(edited(samples::session_begin(), [](Bytes& x) { x[kBody + 5] = 6; })).kind,
             DecodeErrorKind::bad_enum);  // wire encoding
+  EXPECT_EQ(error_of(edited(samples::session_begin(), [](Bytes& x) { x[kBody + 5] = 5; })).kind,
+            DecodeErrorKind::bad_value);  // a span layout is chosen per tile, not for the session
   EXPECT_EQ(error_of(edited(samples::session_begin(), [](Bytes& x) { x[kBody + 5] = 2; })).kind,
             DecodeErrorKind::bad_value);  // abuffer pixels in an ordered session
   const Message tile = samples::tile(PixelEncoding::rgba8, {0, 0, 1, 1});
-  EXPECT_EQ(error_of(edited(tile, [](Bytes& x) { x[kBody + 52] = 5; })).kind,
+  EXPECT_EQ(error_of(edited(tile, [](Bytes& x) { x[kBody + 52] = 6; })).kind,
             DecodeErrorKind::bad_enum);
   EXPECT_EQ(error_of(edited(samples::frame_overlay(), [](Bytes& x) { x[kOverlayItems] = 4; })).kind,
             DecodeErrorKind::bad_enum);  // primitive kind
@@ -379,6 +384,22 @@ TEST(Messages, RejectsBoxOutsideCanvasAndWrongPayload) {
   Tile short_payload = t;
   short_payload.pixels.pop_back();
   EXPECT_FALSE(encode(short_payload, samples::token()).ok());
+}
+
+// A span tile's payload size follows from its run table, so the decoder reads the payload
+// before it checks it; a broken table is refused like a wrong payload size.
+TEST(Messages, SpanPayloadIsCheckedOnceRead) {
+  const Tile t = samples::span_tile(PixelEncoding::rgba8, {20, 30, 9, 5});
+  ASSERT_TRUE(std::holds_alternative<Tile>(decode(encoded(t), samples::token())));
+  EXPECT_EQ(error_of(edited(t, [](Bytes& x) { x[kTileFixedSize] = 0xFF; })).kind,
+            DecodeErrorKind::payload_size);  // row 0 announces 255 runs
+  EXPECT_EQ(error_of(edited(t, [](Bytes& x) { x[kTileFixedSize + 2] = 40; })).kind,
+            DecodeErrorKind::payload_size);  // its first run starts past the box
+  EXPECT_EQ(error_of(edited(t, [](Bytes& x) { x[kBody + 52] = 0; })).kind,
+            DecodeErrorKind::payload_size);  // dense rgba8 over the span payload
+  Tile broken = t;
+  broken.pixels.pop_back();
+  EXPECT_NE(encode(broken, samples::token()).error.find("rgba8_spans payload"), std::string::npos);
 }
 
 TEST(Messages, RejectsNonFiniteFloats) {

@@ -1,5 +1,7 @@
 #include "proto/tile.hpp"
 
+#include "proto/span_codec.hpp"
+
 namespace helio::proto {
 
 std::size_t bytes_per_pixel(PixelEncoding encoding) {
@@ -8,8 +10,20 @@ std::size_t bytes_per_pixel(PixelEncoding encoding) {
     case PixelEncoding::rgba16f: return 8;
     case PixelEncoding::abuffer: return 8;
     case PixelEncoding::abuffer16f: return 12;
+    case PixelEncoding::rgba8_spans: return 4;
+    case PixelEncoding::rgba16f_spans: return 8;
   }
   return 0;
+}
+
+bool is_span_encoding(PixelEncoding encoding) {
+  return encoding == PixelEncoding::rgba8_spans || encoding == PixelEncoding::rgba16f_spans;
+}
+
+PixelEncoding dense_encoding(PixelEncoding encoding) {
+  if (encoding == PixelEncoding::rgba8_spans) return PixelEncoding::rgba8;
+  if (encoding == PixelEncoding::rgba16f_spans) return PixelEncoding::rgba16f;
+  return encoding;
 }
 
 const char* to_string(PixelEncoding encoding) {
@@ -18,6 +32,8 @@ const char* to_string(PixelEncoding encoding) {
     case PixelEncoding::rgba16f: return "rgba16f";
     case PixelEncoding::abuffer: return "abuffer";
     case PixelEncoding::abuffer16f: return "abuffer16f";
+    case PixelEncoding::rgba8_spans: return "rgba8_spans";
+    case PixelEncoding::rgba16f_spans: return "rgba16f_spans";
   }
   return "unknown";
 }
@@ -56,6 +72,11 @@ TileError validate(const Tile& tile) {
                     std::to_string(b.y0) + "+" + std::to_string(b.height) +
                     " does not fit the canvas " + std::to_string(tile.canvas_width) + "x" +
                     std::to_string(tile.canvas_height));
+  if (is_span_encoding(tile.encoding)) {
+    if (std::string e = check_spans(tile.pixels, b, bpp); !e.empty())
+      return fail(TileErrorKind::payload_size, std::string(to_string(tile.encoding)) + " payload: " + e);
+    return {};
+  }
   const std::uint64_t expected = b.area() * bpp;
   if (tile.pixels.size() != expected)
     return fail(TileErrorKind::payload_size,

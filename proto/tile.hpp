@@ -20,11 +20,19 @@ enum class PixelEncoding : std::uint8_t {
                 // little-endian); the dome merges these per pixel by depth
   abuffer16f = 3,  // 12 bytes: rgba16f as above, then the entry depth (float32, little-endian);
                    // the dome's fragments when the wire asks for rgba16f precision
+  rgba8_spans = 4,    // rgba8 pixels in row spans: only the runs of pixels that are not fully
+                      // transparent travel, after a table of the runs (proto/span_codec.hpp)
+  rgba16f_spans = 5,  // rgba16f pixels in row spans
 };
 
-// Bytes per pixel of an encoding; 0 for a value outside the enum (a corrupt header).
+// Bytes per pixel of an encoding (for the span encodings, of one pixel of a run); 0 for a
+// value outside the enum (a corrupt header).
 std::size_t bytes_per_pixel(PixelEncoding encoding);
 const char* to_string(PixelEncoding encoding);
+bool is_span_encoding(PixelEncoding encoding);
+// The pixel format without the span layout: rgba8_spans -> rgba8, rgba16f_spans -> rgba16f;
+// any other encoding is returned as it is.
+PixelEncoding dense_encoding(PixelEncoding encoding);
 
 struct PixelBox {
   std::uint32_t x0 = 0, y0 = 0;  // top-left pixel
@@ -48,7 +56,9 @@ struct Tile {
   std::uint32_t canvas_width = 0, canvas_height = 0;  // the render region, in pixels
   PixelBox box;                                        // empty: header-only tile
   PixelEncoding encoding = PixelEncoding::rgba8;
-  std::vector<std::uint8_t> pixels;  // box.area() * bytes_per_pixel(encoding), row-major
+  // Dense encodings: box.area() * bytes_per_pixel(encoding), row-major. Span encodings: the
+  // run table and the runs' pixels (proto/span_codec.hpp).
+  std::vector<std::uint8_t> pixels;
   bool operator==(const Tile&) const = default;
 };
 
@@ -57,7 +67,8 @@ enum class TileErrorKind : std::uint8_t {
   bad_canvas,       // zero or larger than kMaxCanvasSide
   bad_encoding,     // not a known PixelEncoding
   box_outside_canvas,
-  payload_size,     // pixels.size() != box.area() * bytes_per_pixel
+  payload_size,     // pixels.size() != box.area() * bytes_per_pixel, or a span payload that
+                    // does not hold together
   bad_pixel,        // non-finite, outside [0, 1], or colour above alpha
   unsupported_encoding,  // valid on the wire but not accepted by this consumer
 };
@@ -69,7 +80,8 @@ struct TileError {
 };
 
 // Checks the header against the payload: canvas, encoding, box inside the canvas, payload
-// size. Pixel values are checked where they are decoded.
+// size (for span encodings: the run table against the box and the pixels that follow it).
+// Pixel values are checked where they are decoded.
 TileError validate(const Tile& tile);
 
 // "tile from rank R (scene S, cycle C)": the prefix error messages start with.

@@ -2,9 +2,12 @@
 
 #include <algorithm>
 
+#include "proto/span_codec.hpp"
+
 namespace helio::proto {
 
 Tile crop_rows(const Tile& tile, std::uint32_t y0, std::uint32_t y1) {
+  if (is_span_encoding(tile.encoding)) return crop_rows(expanded(tile), y0, y1);
   Tile out = tile;
   out.pixels.clear();
   const std::uint64_t lo = std::max<std::uint64_t>(tile.box.y0, y0);

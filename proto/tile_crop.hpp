@@ -1,7 +1,7 @@
 #pragma once
 // Cutting a tile to a band of rows, for routing a dome tile to the compositor ranks that own
-// its image strips (proto::strip_rows). Works on the encoded payload of any encoding, so the
-// bytes of the kept pixels are unchanged.
+// its image strips (proto::strip_rows). Works on the encoded payload of any dense encoding, so
+// the bytes of the kept pixels are unchanged; a span tile is cut in its dense form.
 #include <cstdint>
 
 #include "proto/tile.hpp"

@@ -2,6 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
+#include "proto/span_codec.hpp"
+
 namespace helio::proto {
 namespace {
 
@@ -44,6 +48,17 @@ TEST(TileCrop, BandsCoveringOrMissingTheBox) {
   EXPECT_TRUE(none.pixels.empty());
   EXPECT_FALSE(validate(none));
   EXPECT_TRUE(crop_rows(numbered(PixelEncoding::rgba8, {}), 0, 20).box.empty());
+}
+
+// A span tile is cut like its dense form (and comes out dense).
+TEST(TileCrop, SpanTilesAreCutInTheirDenseForm) {
+  Tile dense = numbered(PixelEncoding::rgba8, {2, 4, 6, 6});
+  for (std::size_t i = 0; i < dense.box.area(); ++i)
+    if (i % 3) std::fill_n(dense.pixels.begin() + static_cast<std::ptrdiff_t>(4 * i), 4, std::uint8_t{0});
+  Tile spans = dense;
+  compact(spans);
+  ASSERT_EQ(spans.encoding, PixelEncoding::rgba8_spans);
+  EXPECT_EQ(crop_rows(spans, 6, 8), crop_rows(dense, 6, 8));
 }
 
 }  // namespace

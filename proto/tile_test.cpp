@@ -80,7 +80,7 @@ TEST(Tile, RejectsBadCanvasAndEncoding) {
   t.canvas_width = kMaxCanvasSide + 1;
   EXPECT_EQ(validate(t).kind, TileErrorKind::bad_canvas);
   t = good_tile();
-  t.encoding = static_cast<PixelEncoding>(5);
+  t.encoding = static_cast<PixelEncoding>(6);
   EXPECT_EQ(validate(t).kind, TileErrorKind::bad_encoding);
 }
 

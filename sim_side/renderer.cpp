@@ -33,6 +33,7 @@
 #include "sim_side/visibility_order.hpp"
 #include "sim_side/volume_renderer.hpp"
 #include "sim_side/dome_renderer.hpp"
+#include "proto/span_codec.hpp"
 #include "proto/tile_crop.hpp"
 #include "sim_side/zmq_sink.hpp"
 
@@ -540,6 +541,7 @@ struct Renderer::Impl {
         }
         continue;
       }
+      proto::compact(t);  // row spans when the box holds enough transparent pixels to pay for them
       proto::EncodeResult e = proto::encode(t, sink->token());
       if (!e.ok()) throw std::runtime_error("tile message: " + e.error);
       std::vector<std::uint8_t>().swap(t.pixels);  // the message holds them now

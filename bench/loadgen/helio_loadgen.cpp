@@ -156,7 +156,7 @@ loadgen::CaptureResult frame_for(const Args& a, const Config& cfg, const demo::D
     std::filesystem::create_directories(a.cache, ec);
     char key[64];
     std::snprintf(key, sizeof key, "%016zx", std::hash<std::string>{}(config_text + "|" + std::to_string(cfg.render.width) +
-                                                                       "|" + a.wire + "|v1"));
+                                                                       "|" + a.wire + "|v2"));
     path = a.cache + "/frame-" + key + "-n" + std::to_string(n) + ".bin";
     if (std::filesystem::exists(path)) {
       loadgen::CaptureResult c = loadgen::load_frame(path);
@@ -201,7 +201,7 @@ int run(const Args& a) {
   std::FILE* frames_csv = a.frames_csv.empty() ? nullptr : std::fopen(a.frames_csv.c_str(), "a");
   if (frames_csv && std::ftell(frames_csv) == 0)
     std::fprintf(frames_csv, "tag,compositors,ranks,frame,encode_ms,send_ms,latency_ms,composite_ms,received_kib,tree_kib,max_lsb\n");
-  std::printf("tag,compositors,ranks,window,frames,width,height,wire,render_s,sockets,tiles,empty_tiles,wire_bytes,"
+  std::printf("tag,compositors,ranks,window,frames,width,height,wire,render_s,sockets,tiles,empty_tiles,span_tiles,wire_bytes,"
               "box_px,active_px,runs,active8_px,runs8,rows,row_runs,rgba8_bytes,icet8_bytes,icet_float_bytes,spans8_bytes,"
               "spans16f_bytes,composite_ms,"
               "latency_ms,send_ms,encode_png_ms,received_kib,tree_kib,frames_per_s,max_lsb,root_base_kib,root_peak_kib,"
@@ -280,12 +280,12 @@ int run(const Args& a) {
     worst_overall = std::max(worst_overall, worst);
     const double fps = r.frames.size() > 1 && r.wall_s > 0 ? static_cast<double>(r.frames.size()) / r.wall_s : 0;
     const auto u = [](std::uint64_t v) { return static_cast<unsigned long long>(v); };
-    std::printf("%s,%d,%d,%d,%d,%d,%d,%s,%.2f,%zu,%llu,%llu,%llu,%llu,%llu,%llu,%llu,%llu,%llu,%llu,%llu,%llu,%llu,%llu,%llu,"
+    std::printf("%s,%d,%d,%d,%d,%d,%d,%s,%.2f,%zu,%llu,%llu,%llu,%llu,%llu,%llu,%llu,%llu,%llu,%llu,%llu,%llu,%llu,%llu,%llu,%llu,"
                 "%.3f,%.3f,%.3f,%.3f,"
                 "%.1f,%.1f,%.2f,%d,%lld,%lld,%d\n",
                 a.tag.c_str(), k, n, a.window, a.frames, cfg.render.width, cfg.render.height,
                 cfg.render.wire == WireFormat::rgba16f ? "rgba16f" : "rgba8", c.frame.render_s, r.sockets, u(w.tiles),
-                u(w.empty_tiles), u(r.frames.empty() ? 0 : r.frames.back().bytes), u(w.box_pixels), u(w.active), u(w.runs),
+                u(w.empty_tiles), u(w.span_tiles), u(r.frames.empty() ? 0 : r.frames.back().bytes), u(w.box_pixels), u(w.active), u(w.runs),
                 u(w.active8), u(w.runs8), u(w.rows), u(w.row_runs), u(w.rgba8_bytes()), u(w.icet8_bytes()),
                 u(w.icet_float_bytes()), u(w.spans_bytes(4)), u(w.spans_bytes(8)),
                 median(composite), median(latency), median(send), median(encode_png), median(received), median(tree), fps,

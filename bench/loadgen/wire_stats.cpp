@@ -3,6 +3,7 @@
 #include <vector>
 
 #include "proto/pixel_codec.hpp"
+#include "proto/span_codec.hpp"
 
 namespace helio::loadgen {
 namespace {
@@ -48,9 +49,11 @@ std::uint64_t runs_of(const proto::Tile& t, const std::vector<char>& on, bool cu
 WireStats wire_stats(std::span<const proto::Tile> tiles) {
   WireStats s;
   std::vector<char> own, eight;
-  for (const proto::Tile& t : tiles) {
+  for (const proto::Tile& sent : tiles) {
     ++s.tiles;
-    s.message_bytes += proto::kTileFixedSize + t.pixels.size();
+    s.message_bytes += proto::kTileFixedSize + sent.pixels.size();
+    s.span_tiles += proto::is_span_encoding(sent.encoding);
+    const proto::Tile t = proto::expanded(sent);  // the box, dense
     if (t.box.empty()) {
       ++s.empty_tiles;
       continue;

@@ -2,12 +2,14 @@
 // Valid messages with rich content (every field set to something non-default, UTF-8 text,
 // every primitive and encoding), shared by the proto tests, the seed-corpus tool and the
 // fuzzer, so all three exercise the same shapes.
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "proto/messages.hpp"
+#include "proto/span_codec.hpp"
 
 namespace helio::proto::samples {
 
@@ -83,6 +85,21 @@ inline Tile tile(PixelEncoding encoding, PixelBox box) {
   return t;
 }
 
+// A tile in row spans: `dense` pixels (rgba8 or rgba16f) with holes, an empty row and a
+// row full to both edges, so the run table has every shape.
+inline Tile span_tile(PixelEncoding dense, PixelBox box) {
+  Tile t = tile(dense, box);
+  const std::size_t bpp = bytes_per_pixel(dense);
+  for (std::size_t i = 0; i < box.area(); ++i) {
+    const std::size_t x = i % box.width, y = i / box.width;
+    const bool hole = y == 1 || (y != 2 && (x * 7 + y * 3) % 5 < 2);
+    if (hole) std::fill_n(t.pixels.begin() + static_cast<std::ptrdiff_t>(bpp * i), bpp, std::uint8_t{0});
+  }
+  t.pixels = to_spans(t.pixels, box, bpp);
+  t.encoding = dense == PixelEncoding::rgba8 ? PixelEncoding::rgba8_spans : PixelEncoding::rgba16f_spans;
+  return t;
+}
+
 inline FrameOverlay frame_overlay() {
   FrameOverlay m;
   m.session_id = kSession;
@@ -142,6 +159,8 @@ inline std::vector<std::pair<std::string, Message>> all() {
       {"tile_rgba16f", tile(PixelEncoding::rgba16f, {0, 140, 4, 10})},
       {"tile_abuffer", tile(PixelEncoding::abuffer, {190, 0, 10, 2})},
       {"tile_empty", tile(PixelEncoding::rgba8, {0, 0, 0, 0})},
+      {"tile_rgba8_spans", span_tile(PixelEncoding::rgba8, {20, 30, 9, 5})},
+      {"tile_rgba16f_spans", span_tile(PixelEncoding::rgba16f, {0, 100, 6, 4})},
       {"frame_overlay", frame_overlay()},
       {"frame_overlay_bare", bare},
       {"session_end", session_end()},
