@@ -12,7 +12,7 @@ source bench/lib.sh
 source bench/compositor_group.sh
 
 if [ "${HELIO_QUICK:-0}" = 1 ]; then
-  cells=(48 96); sim_size=256; size_cells=48; sizes=(1024); fl_cells=48; bins=(8); sim_frames=2
+  cells=(48 96); sim_size=256; size_cells=48; sizes=(512); fl_cells=48; bins=(8); sim_frames=2
   comp_sizes=(256); windows=(1 4); frames=3
 else
   cells=(32 64 96 128 160 192 256); sim_size=512; size_cells=64; sizes=(256 1024 2048); fl_cells=128

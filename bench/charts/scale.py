@@ -42,12 +42,12 @@ def chart_bytes(rows, path):
     n = [int(r["ranks"]) for r in rs]
     fig, ax = plt.subplots(figsize=(8, 5))
     series = [
-        ("wire_bytes", "sent: bounding-box tiles, " + rs[0]["wire"], "o-"),
-        ("rgba8_bytes", "bounding-box tiles, rgba8", "s-"),
+        ("wire_bytes", "sent, " + rs[0]["wire"] + ": box or row spans, whichever is smaller", "o-"),
+        ("rgba8_bytes", "bounding boxes only, rgba8 (protocol 1)", "s-"),
+        ("spans8_bytes", "row spans, rgba8", "^-"),
+        ("spans16f_bytes", "row spans, rgba16f", "v-"),
         ("icet8_bytes", "IceT sparse, 8-bit (4 B/px + 8 B/run)", "k--"),
         ("icet_float_bytes", "IceT sparse, float (16 B/px + 8 B/run)", "k:"),
-        ("spans8_bytes", "row spans, rgba8 (proposal)", "^-"),
-        ("spans16f_bytes", "row spans, rgba16f (proposal)", "v-"),
     ]
     for col, label, fmt in series:
         ax.plot(n, [per_active(r, col) for r in rs], fmt, label=label)
@@ -68,9 +68,11 @@ def summary(rows, path):
         (f"composite ms at N={n} K={k}", top["composite_ms"], "ms",
          f"median of {top['frames']} frames at {top['width']}^2 {top['wire']}; N={one['ranks']}: {one['composite_ms']} ms; shared noisy machine"),
         (f"latency tile->PNG at N={n} K={k}", top["latency_ms"], "ms", f"N={one['ranks']}: {one['latency_ms']} ms"),
-        (f"rgba8 bytes / IceT 8-bit bound at N={n}", f"{float(top['rgba8_bytes']) / float(top['icet8_bytes']):.2f}", "ratio",
-         f"rgba8 {per_active(top, 'rgba8_bytes'):.2f} B/active px, IceT {per_active(top, 'icet8_bytes'):.2f}, "
-         f"sent {top['wire']} {per_active(top, 'wire_bytes'):.2f}, row spans rgba8 {per_active(top, 'spans8_bytes'):.2f}"),
+        (f"rgba8 row spans / IceT 8-bit bound at N={n}", f"{float(top['spans8_bytes']) / float(top['icet8_bytes']):.2f}",
+         "ratio", f"per active px: spans {per_active(top, 'spans8_bytes'):.2f} B, IceT {per_active(top, 'icet8_bytes'):.2f} B, "
+         f"bounding boxes {per_active(top, 'rgba8_bytes'):.2f} B (protocol 1)"),
+        (f"wire bytes per active px at N={n}", f"{per_active(top, 'wire_bytes'):.2f}", "B/px",
+         f"{top['wire']} as sent, {float(top['wire_bytes']) / 2**20:.1f} MiB per frame; {top['span_tiles']} of {top['tiles']} tiles in spans"),
         ("max LSB of any N-rank frame vs the one-rank frame", str(worst), "LSB", f"{frames} frames, rgba16f wire"),
     ]
     write_summary(path, lines)

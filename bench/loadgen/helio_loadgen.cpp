@@ -23,6 +23,7 @@
 
 #include "bench/loadgen/captured_frame.hpp"
 #include "bench/loadgen/frame_log.hpp"
+#include "bench/loadgen/local_costs.hpp"
 #include "bench/loadgen/session_replay.hpp"
 #include "bench/loadgen/wire_stats.hpp"
 #include "bench/proc_memory.hpp"
@@ -205,7 +206,7 @@ int run(const Args& a) {
               "box_px,active_px,runs,active8_px,runs8,rows,row_runs,rgba8_bytes,icet8_bytes,icet_float_bytes,spans8_bytes,"
               "spans16f_bytes,composite_ms,"
               "latency_ms,send_ms,encode_png_ms,received_kib,tree_kib,frames_per_s,max_lsb,root_base_kib,root_peak_kib,"
-              "frames_ok\n");
+              "frames_ok,local_encode_ms,local_decode_ms,local_fold_ms,local_over_ms,local_header_us,frame_px\n");
   std::fflush(stdout);
   DecodedPng reference;
   int worst_overall = 0;
@@ -217,6 +218,7 @@ int run(const Args& a) {
       return 1;
     }
     const loadgen::WireStats w = loadgen::wire_stats(c.frame.tiles);
+    const loadgen::LocalCosts local = loadgen::local_costs(c.frame);
     loadgen::ReplayPlan plan;
     plan.endpoints = contact.info.endpoints;
     plan.token = *token;
@@ -282,7 +284,7 @@ int run(const Args& a) {
     const auto u = [](std::uint64_t v) { return static_cast<unsigned long long>(v); };
     std::printf("%s,%d,%d,%d,%d,%d,%d,%s,%.2f,%zu,%llu,%llu,%llu,%llu,%llu,%llu,%llu,%llu,%llu,%llu,%llu,%llu,%llu,%llu,%llu,%llu,"
                 "%.3f,%.3f,%.3f,%.3f,"
-                "%.1f,%.1f,%.2f,%d,%lld,%lld,%d\n",
+                "%.1f,%.1f,%.2f,%d,%lld,%lld,%d,%.3f,%.3f,%.3f,%.3f,%.3f,%llu\n",
                 a.tag.c_str(), k, n, a.window, a.frames, cfg.render.width, cfg.render.height,
                 cfg.render.wire == WireFormat::rgba16f ? "rgba16f" : "rgba8", c.frame.render_s, r.sockets, u(w.tiles),
                 u(w.empty_tiles), u(w.span_tiles), u(r.frames.empty() ? 0 : r.frames.back().bytes), u(w.box_pixels), u(w.active), u(w.runs),
@@ -290,7 +292,7 @@ int run(const Args& a) {
                 u(w.icet_float_bytes()), u(w.spans_bytes(4)), u(w.spans_bytes(8)),
                 median(composite), median(latency), median(send), median(encode_png), median(received), median(tree), fps,
                 worst, static_cast<long long>(root_before.rss_kib), reset ? static_cast<long long>(root_mem.peak_kib) : -1LL,
-                ok_frames);
+                ok_frames, local.encode_ms, local.decode_ms, local.fold_ms, local.over_ms, local.header_us, u(local.frame_px));
     std::fflush(stdout);
     std::fprintf(stderr, "helio-loadgen: K = %d, N = %d: %zu frames, composite %.2f ms, latency %.2f ms, max %d LSB from the one-rank frame\n",
                  k, n, r.frames.size(), median(composite), median(latency), worst);
