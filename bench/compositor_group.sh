@@ -15,7 +15,7 @@ group_start() {
   mkdir -p "$dir/out"
   for attempt in 1 2 3 4 5; do
     rm -f "$dir/contact"
-    port=$((20000 + (RANDOM * 32768 + RANDOM) % 30000))
+    port=$((20000 + (RANDOM * 32768 + RANDOM) % 12000))  # below the ephemeral range the loadgen's N connections use
     setsid mpiexec -n "$k" --oversubscribe "$HELIO_BIN/helio-compositor" --listen "tcp://127.0.0.1:$port" \
       --contact "$dir/contact" --output-root "$dir/out" "$@" >"$dir/compositor.out" 2>"$dir/compositor.err" &
     GROUP_PID=$!
@@ -27,6 +27,7 @@ group_start() {
     done
     group_stop
     grep -q "in use" "$dir/compositor.err" 2>/dev/null || break
+    echo "bench: port $port is taken, trying another" >&2
   done
   echo "bench: helio-compositor (K = $k) did not start:" >&2
   cat "$dir/compositor.err" >&2
@@ -39,7 +40,7 @@ group_stop() {
   [ -n "$GROUP_PID" ] || return 0
   local root i
   root="$(group_root_pid)"
-  [ -n "$root" ] && kill -TERM "$root" 2>/dev/null
+  if [ -n "$root" ]; then kill -TERM "$root" 2>/dev/null || true; fi
   for i in $(seq 200); do
     kill -0 "$GROUP_PID" 2>/dev/null || break
     sleep 0.1

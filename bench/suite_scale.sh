@@ -14,7 +14,7 @@ source bench/compositor_group.sh
 if [ "${HELIO_QUICK:-0}" = 1 ]; then
   ks=(1); ranks=1,8,64; size=256; frames=2
 else
-  ks=(1 2 4); ranks=1,8,64,512,4096; size=512; frames=4
+  ks=(1 2 4); ranks=1,8,64,512,4096; size=512; frames=6
 fi
 runs="$HELIO_RESULTS/scale_runs.csv"
 per_frame="$HELIO_RESULTS/scale_frames.csv"

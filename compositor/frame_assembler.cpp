@@ -185,7 +185,8 @@ AddOutcome FrameAssembler::add_piece(const proto::Tile& tile, FragmentTile pixel
   if (f.tiles.count(tile.order_position))
     return fail(Verdict::duplicate, "order position " + std::to_string(tile.order_position) +
                                         " already arrived for this frame");
-  if (std::find(f.sim_ranks.begin(), f.sim_ranks.end(), tile.sim_rank) != f.sim_ranks.end())
+  // sim_ranks is kept sorted: a binary search, or N/K tiles would cost (N/K)^2 / 2 compares.
+  if (std::binary_search(f.sim_ranks.begin(), f.sim_ranks.end(), tile.sim_rank))
     return fail(Verdict::duplicate, "this simulation rank already sent a tile for this frame");
   const bool was_complete = local_complete(f, s);
   f.tiles.emplace(tile.order_position, std::move(pixels));
