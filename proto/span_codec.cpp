@@ -39,6 +39,10 @@ void runs_of(std::span<const std::uint8_t> dense, const PixelBox& box, std::size
 
 std::string check_spans(std::span<const std::uint8_t> payload, const PixelBox& box, std::size_t bpp) {
   if (box.empty()) return payload.empty() ? "" : "an empty box has no span payload";
+  // Never larger than the dense box: a receiver can bound a tile by its session's region, and
+  // decoding can never take more memory than the dense form would.
+  if (payload.size() > box.area() * bpp)
+    return std::to_string(payload.size()) + " bytes, more than the dense box's " + std::to_string(box.area() * bpp);
   std::size_t at = 0;
   std::uint64_t pixels = 0;
   for (std::uint32_t y = 0; y < box.height; ++y) {

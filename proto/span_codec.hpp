@@ -22,8 +22,9 @@ struct Span {
 };
 
 // "" when `payload` is a whole span payload for `box` with `bpp`-byte pixels, else what is
-// wrong: a table cut short, a run past its row's end, or pixel bytes that do not match the
-// runs. Reads only the table (O(rows + runs)), never past the payload.
+// wrong: larger than the dense box (box.area() * bpp), a table cut short, a run past its
+// row's end, or pixel bytes that do not match the runs. Reads only the table (O(rows +
+// runs)), never past the payload.
 std::string check_spans(std::span<const std::uint8_t> payload, const PixelBox& box, std::size_t bpp);
 
 // Calls f(const Span&, const std::uint8_t* pixels) for every run in payload order; `payload`
@@ -39,7 +40,8 @@ std::vector<std::uint8_t> to_spans(std::span<const std::uint8_t> dense, const Pi
 std::vector<std::uint8_t> from_spans(std::span<const std::uint8_t> payload, const PixelBox& box, std::size_t bpp);
 
 // The smaller layout for the wire: a dense rgba8 / rgba16f tile becomes rgba8_spans /
-// rgba16f_spans when that takes fewer bytes. Any other tile is left as it is.
+// rgba16f_spans when that takes fewer bytes (so a span payload is never larger than the box,
+// as check_spans requires). Any other tile is left as it is.
 void compact(Tile& tile);
 // A span tile back in its dense encoding (others are returned as they are).
 Tile expanded(const Tile& tile);

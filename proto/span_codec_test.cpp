@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <random>
 
 namespace helio::proto {
@@ -57,15 +58,18 @@ TEST(SpanCodec, RoundTripsOverRandomHoles) {
     for (std::size_t i = 0; i < box.area(); ++i)
       if (u(rng) < fill) dense[bpp * i + rng() % bpp] = static_cast<std::uint8_t>(1 + rng() % 255);
     const Bytes spans = to_spans(dense, box, bpp);
-    ASSERT_EQ(check_spans(spans, box, bpp), "") << trial;
+    // Nearly full boxes come out larger than dense, which the check refuses (compact() never sends them).
+    if (spans.size() <= dense.size()) ASSERT_EQ(check_spans(spans, box, bpp), "") << trial;
+    else ASSERT_NE(check_spans(spans, box, bpp).find("more than the dense box"), std::string::npos) << trial;
     EXPECT_EQ(span_payload_size(dense, box, bpp), spans.size());
     EXPECT_EQ(from_spans(spans, box, bpp), dense) << trial;
   }
 }
 
 TEST(SpanCodec, AFullRowOfTheWidestBoxIsOneRun) {
-  const PixelBox box{0, 0, kMaxCanvasSide, 1};
-  const Bytes dense(static_cast<std::size_t>(box.area()) * 4, 7);
+  const PixelBox box{0, 0, kMaxCanvasSide, 2};  // the second row empty
+  Bytes dense(static_cast<std::size_t>(box.area()) * 4, 0);
+  std::fill_n(dense.begin(), kMaxCanvasSide * 4, std::uint8_t{7});
   const Bytes spans = to_spans(dense, box, 4);
   EXPECT_EQ(Bytes(spans.begin(), spans.begin() + 6), (Bytes{1, 0, 0, 0, 0xFF, 0xFF}));  // length 65536
   EXPECT_EQ(check_spans(spans, box, 4), "");
@@ -91,6 +95,11 @@ TEST(SpanCodec, ChecksEveryWayAPayloadCanBeWrong) {
   EXPECT_NE(check_spans(good, box, 4), "");           // pixels of another size
   EXPECT_EQ(check_spans({}, {0, 0, 0, 0}, 8), "");
   EXPECT_NE(check_spans(Bytes{0, 0}, {0, 0, 0, 0}, 8), "");
+  // Well formed, but larger than the dense box: single-pixel runs cost more than they save.
+  const PixelBox row{0, 0, 3, 1};
+  const Bytes dear = {3, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12};
+  EXPECT_NE(check_spans(dear, row, 4).find("more than the dense box"), std::string::npos) << check_spans(dear, row, 4);
+  EXPECT_EQ(span_payload_size(Bytes(12, 1), row, 4), 18u);  // and the encoder would not pick it
 }
 
 Tile dense_tile(const std::vector<std::string>& rows, PixelEncoding e) {
