@@ -35,3 +35,9 @@ if(OpenMP_CXX_FOUND)
 else()
   message(STATUS "OpenMP not found: bench-throughput is not built")
 endif()
+
+# helio-loadgen: N emulated simulation ranks against a compositor group (bench/suite_scale.sh).
+file(GLOB HELIO_LOADGEN_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/loadgen/*.cpp)
+add_executable(helio-loadgen ${HELIO_LOADGEN_SOURCES})
+target_link_libraries(helio-loadgen PRIVATE helio_demo_core heliograph helio_compositor)
+add_dependencies(helio-loadgen helio-compositor)

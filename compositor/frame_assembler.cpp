@@ -229,7 +229,7 @@ AddOutcome FrameAssembler::add_piece(const proto::Tile& tile, FragmentTile pixel
                                        std::to_string(tile.canvas_height) + " is not the session's region " +
                                        std::to_string(s.shape.region_width) + "x" +
                                        std::to_string(s.shape.region_height));
-  if (tile.encoding != s.shape.encoding)
+  if (proto::dense_encoding(tile.encoding) != s.shape.encoding)
     return fail(Verdict::mismatch, std::string("encoding ") + proto::to_string(tile.encoding) +
                                        " is not the session's " + proto::to_string(s.shape.encoding));
   if (!s.run.contains(tile.order_position))
@@ -249,7 +249,8 @@ AddOutcome FrameAssembler::add_piece(const proto::Tile& tile, FragmentTile pixel
   if (f.tiles.count(tile.order_position))
     return fail(Verdict::duplicate, "order position " + std::to_string(tile.order_position) +
                                         " already arrived for this frame");
-  if (std::find(f.sim_ranks.begin(), f.sim_ranks.end(), tile.sim_rank) != f.sim_ranks.end())
+  // sim_ranks is kept sorted: a binary search, or N/K tiles would cost (N/K)^2 / 2 compares.
+  if (std::binary_search(f.sim_ranks.begin(), f.sim_ranks.end(), tile.sim_rank))
     return fail(Verdict::duplicate, "this simulation rank already sent a tile for this frame");
   const bool was_complete = local_complete(f, s);
   count(f, key, piece_bytes(pixels));
