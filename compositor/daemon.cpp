@@ -137,6 +137,7 @@ class Daemon {
   bool oversize(const zmq::message_t& m);
   bool admit_session(const std::string& which, Clock::time_point now);
   std::string stopped_line() const;
+  bool drained() const;
 
   const CompositorOptions& opt_;
   zmq::context_t& ctx_;
@@ -156,6 +157,7 @@ class Daemon {
   std::map<std::uint64_t, SessionRecord> sessions_;
 
   bool stopping_ = false, stop_requested_ = false, leave_ = false;
+  Clock::time_point drain_until_{};  // with stop_drain_s: stop once drained or at this time
   int drained_ = 0;
   Clock::time_point last_housekeeping_{};
   std::uint64_t received_ = 0, received_bytes_ = 0, rejected_ = 0;
@@ -680,12 +682,22 @@ void Daemon::turn() {
     }
     channel_->progress();
   }
+  const Clock::time_point now = Clock::now();
   if (stop_.load() && !stop_requested_) {
     stop_requested_ = true;
-    if (root()) stopping_ = true;
-    else channel_->send(0, GroupKind::stop_request);
+    if (!root()) channel_->send(0, GroupKind::stop_request);
+    else if (opt_.stop_drain_s <= 0) stopping_ = true;
+    else drain_until_ = now + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(opt_.stop_drain_s));
   }
-  const Clock::time_point now = Clock::now();
+  if (root() && stop_requested_ && !stopping_ && opt_.stop_drain_s > 0 && (drained() || now >= drain_until_)) {
+    if (!drained()) {
+      char line[128];
+      std::snprintf(line, sizeof line, "warning: stopping with frames still owed: waited %.1f s for every session to end",
+                    opt_.stop_drain_s);
+      log_.line(line);
+    }
+    stopping_ = true;
+  }
   if (root()) {
     schedule(now);
     for (FrameDone& d : writer_->drain()) on_done(std::move(d));
@@ -715,6 +727,12 @@ void Daemon::shutdown() {
   writer_->finish();
   for (FrameDone& d : writer_->drain()) on_done(std::move(d));
   log_.line(stopped_line());
+}
+
+// Every session has ended and no frame waits for a tile: nothing more is owed to anyone.
+bool Daemon::drained() const {
+  return frames_->frame_count() == 0 &&
+         std::all_of(sessions_.begin(), sessions_.end(), [](const auto& s) { return s.second.ended; });
 }
 
 std::string Daemon::stopped_line() const {

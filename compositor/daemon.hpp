@@ -47,6 +47,10 @@ struct CompositorOptions {
   std::size_t max_message_bytes = std::size_t{1} << 30;  // larger ZeroMQ messages are dropped
   int receive_queue = 1000;                     // messages ZeroMQ queues per connection
   double end_grace_s = 2.0;                     // after SessionEnd, how long stragglers may come
+  // After `stop`, how long to keep receiving until every open session has ended and its frames
+  // are written (0: stop at once). The embedded mode sets it: its senders are the simulation's
+  // own ranks, whose last tiles may still be on the way when rank 0 asks it to stop.
+  double stop_drain_s = 0;
   std::optional<proto::SessionToken> token;     // embedded mode passes its own; else drawn here
   std::FILE* log = stderr;
 };

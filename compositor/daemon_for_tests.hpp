@@ -67,6 +67,7 @@ class DaemonThread {
   DaemonThread(const DaemonThread&) = delete;
   DaemonThread& operator=(const DaemonThread&) = delete;
 
+  void request_stop() { stop_ = true; }  // as the embedded mode's close() does; stop() joins
   int stop() {
     stop_ = true;
     if (thread_.joinable()) thread_.join();

@@ -161,6 +161,54 @@ TEST(Daemon, SessionEndFlushesItsFrames) {
   EXPECT_NE(d.log().find("the session has ended"), std::string::npos) << d.log();
 }
 
+// The embedded mode's stop: the last tiles of a slower rank and the SessionEnd still arrive
+// after the stop is asked for, and the frame is written whole, not cut by the shutdown.
+TEST(Daemon, StopDrainWaitsForEverySessionToEnd) {
+  CompositorOptions o;
+  o.stop_drain_s = 20;
+  o.frame_timeout_s = 30;
+  Embedded d("daemon-test-drain", o);
+  d.send(session(2));
+  d.send(tile(1, 0));
+  d.send(overlay(1));
+  ASSERT_TRUE(wait_until([&] { return d.log().find("session 5 begins") != std::string::npos; }, 10s)) << d.log();
+  d.request_stop();
+  std::this_thread::sleep_for(300ms);
+  EXPECT_TRUE(d.running()) << d.log();
+  EXPECT_FALSE(std::filesystem::exists(d.frame("rho_00000001.png")));
+  d.send(tile(1, 1));
+  proto::SessionEnd end;
+  end.session_id = 5;
+  end.last_cycle = 1;
+  end.frames_sent = 1;
+  d.send(end);
+  const auto t0 = std::chrono::steady_clock::now();
+  EXPECT_EQ(d.stop(), 0);
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 5.0) << d.log();
+  ASSERT_TRUE(std::filesystem::exists(d.frame("rho_00000001.png"))) << d.log();
+  EXPECT_EQ(text_of(d.frame("rho_00000001.png")).count("incomplete"), 0u) << d.log();
+  EXPECT_EQ(d.log().find("frames still owed"), std::string::npos) << d.log();
+}
+
+// A session that never ends does not hold the stop beyond stop_drain_s: its frame is written
+// as it is, and the log says the wait ran out.
+TEST(Daemon, StopDrainIsBounded) {
+  CompositorOptions o;
+  o.stop_drain_s = 0.3;
+  o.frame_timeout_s = 30;
+  Embedded d("daemon-test-drain-bounded", o);
+  d.send(session(2));
+  d.send(tile(2, 0));
+  d.send(overlay(2));
+  ASSERT_TRUE(wait_until([&] { return d.log().find("session 5 begins") != std::string::npos; }, 10s)) << d.log();
+  const auto t0 = std::chrono::steady_clock::now();
+  EXPECT_EQ(d.stop(), 0);
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 5.0) << d.log();
+  ASSERT_TRUE(std::filesystem::exists(d.frame("rho_00000002.png"))) << d.log();
+  EXPECT_EQ(text_of(d.frame("rho_00000002.png"))["incomplete"], "missing sim ranks: 1");
+  EXPECT_NE(d.log().find("waited 0.3 s for every session to end"), std::string::npos) << d.log();
+}
+
 TEST(Daemon, RefusesZeroPngThreads) {
   CompositorOptions o;
   EXPECT_EQ(check_options(o), "");

@@ -10,6 +10,7 @@
 #include <zmq.hpp>
 
 #include "compositor/daemon.hpp"
+#include "proto/messages.hpp"
 #include "proto/token.hpp"
 #include "sim_side/zmq_sink.hpp"
 
@@ -108,6 +109,9 @@ std::shared_ptr<MessageSink> start_embedded_compositor(const Config& config, MPI
   // many in flight before writing the oldest as it is.
   options.max_frames_in_flight = std::max<std::size_t>(options.max_frames_in_flight, 4 * (config.render.scenes.size() + 1) * 8);
   if (config.render.compositor.frame_timeout > 0) options.frame_timeout_s = config.render.compositor.frame_timeout;
+  // At the end every rank's last tiles are owed a frame: wait for them (a frame missing one
+  // is written when its timeout passes) rather than writing the last frames incomplete.
+  options.stop_drain_s = options.frame_timeout_s.value_or(proto::SessionBegin{}.frame_timeout_s) + options.end_grace_s + 1;
   auto sink = std::make_shared<EmbeddedSink>(comm, dir, token);
   if (rank == 0) sink->start(options);
   MPI_Barrier(comm);  // the compositor is starting before anyone connects (ZeroMQ retries anyway)

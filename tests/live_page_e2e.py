@@ -24,6 +24,7 @@ import os
 import select
 import shutil
 import signal
+import socket
 import struct
 import subprocess
 import sys
@@ -170,13 +171,22 @@ class Processes:
                 pass
 
 
-class Compositor:
-    """A one-rank helio-compositor group on fixed ports, so a restart comes back at the same tap."""
+def free_tcp_port():
+    """A loopback port nobody listens on now (the kernel's pick), for a server the test starts."""
+    with socket.socket(socket.AF_INET, socket.SOCK_STREAM) as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
 
-    def __init__(self, procs, port):
-        self.procs, self.port = procs, port
+
+class Compositor:
+    """A one-rank helio-compositor group on ports kept across restarts, so a restart comes back
+    at the same tap."""
+
+    def __init__(self, procs):
+        self.procs = procs
+        self.port = free_tcp_port()
+        self.tap = "tcp://127.0.0.1:%d" % free_tcp_port()
         self.contact = os.path.join(procs.work, "compositor.contact")
-        self.tap = "tcp://127.0.0.1:%d" % (port + 10)
         self.runs = 0
 
     def start(self):
@@ -186,7 +196,20 @@ class Compositor:
         self.procs.start("compositor%d" % self.runs, [
             "mpiexec", "-n", "1", "--oversubscribe", os.path.join(BIN, "helio-compositor"),
             "--listen", "tcp://127.0.0.1:%d" % self.port, "--tap", self.tap, "--contact", self.contact])
-        wait_for("the compositor's contact file", lambda: os.path.exists(self.contact) and "pid" in open(self.contact).read(), 30)
+        name = "compositor%d" % self.runs
+        p = self.procs.procs[name]
+
+        def contact_written():
+            if p.poll() is not None:  # it will never write it: say why, from its own log
+                raise Failure("the compositor exited with %s before writing its contact file; its log:\n%s"
+                              % (p.returncode, self.procs.log(name)))
+            return os.path.exists(self.contact) and "pid" in open(self.contact).read()
+        try:
+            wait_for("the compositor's contact file", contact_written, 60)
+        except Failure as e:
+            if "exited" in str(e):
+                raise
+            raise Failure("%s; its log so far:\n%s" % (e, self.procs.log(name)))
 
     def stop(self):
         # SIGTERM to the root rank: it writes what is in flight and exits 0 (compositor/README.md).
@@ -430,8 +453,7 @@ def main():
         toml = os.path.join(work, "live_page.toml")
         with open(toml, "w") as f:
             f.write(DEMO_TOML)
-        port = 20000 + (os.getpid() * 7919) % 20000
-        compositor = Compositor(procs, port)
+        compositor = Compositor(procs)
         t = time.monotonic()
         compositor.start()
         lap("compositor start", t)
