@@ -10,9 +10,9 @@
 #include <sstream>
 #include <thread>
 
+#include "compositor/daemon_for_tests.hpp"
 #include "compositor/png_reader.hpp"
 #include "compositor/tap_header.hpp"
-#include "compositor/temp_dir_for_tests.hpp"
 #include "proto/pixel_codec.hpp"
 #include "proto/token.hpp"
 
@@ -21,22 +21,8 @@ namespace {
 
 using namespace std::chrono_literals;
 
-std::string slurp(const std::string& path) {
-  std::ifstream in(path);
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-template <class Pred>
-bool wait_until(Pred pred, std::chrono::steady_clock::duration limit) {
-  const auto until = std::chrono::steady_clock::now() + limit;
-  while (std::chrono::steady_clock::now() < until) {
-    if (pred()) return true;
-    std::this_thread::sleep_for(10ms);
-  }
-  return pred();
-}
+using testing::wait_until;
+using Embedded = testing::DaemonThread;
 
 std::map<std::string, std::string> text_of(const std::string& path) {
   std::map<std::string, std::string> m;
@@ -44,55 +30,6 @@ std::map<std::string, std::string> text_of(const std::string& path) {
   for (const PngText& t : r.image.text) m[t.key] = t.value;
   return m;
 }
-
-// A compositor running on a thread with a PUSH socket to it, torn down in order.
-class Embedded {
- public:
-  explicit Embedded(const std::string& name, CompositorOptions o = {}) : push_(ctx_, zmq::socket_type::push) {
-    token_ = proto::make_token();
-    log_path_ = dir_.file("daemon.log");
-    log_ = std::fopen(log_path_.c_str(), "w");
-    o.listen = "inproc://" + name;
-    o.contact_path.clear();
-    o.output_root = dir_.path();
-    o.token = token_;
-    o.log = log_;
-    options_ = o;
-    push_.set(zmq::sockopt::linger, 0);
-    push_.connect(o.listen);  // inproc may connect before the bind
-    thread_ = std::thread([this] { rc_ = run_compositor(options_, MPI_COMM_SELF, ctx_, stop_); });
-  }
-  ~Embedded() { stop(); }
-
-  int stop() {
-    stop_ = true;
-    if (thread_.joinable()) thread_.join();
-    if (log_) std::fclose(log_);
-    log_ = nullptr;
-    return rc_;
-  }
-  template <class M>
-  void send(const M& msg) {
-    const proto::EncodeResult e = proto::encode(msg, token_);
-    ASSERT_TRUE(e.ok()) << e.error;
-    push_.send(zmq::buffer(e.bytes), zmq::send_flags::none);
-  }
-  std::string log() const { return slurp(log_path_); }
-  std::string frame(const std::string& name) const { return dir_.path() + "/out/sim/renders/" + name; }
-  zmq::context_t& context() { return ctx_; }
-
- private:
-  testing::TempDir dir_;
-  zmq::context_t ctx_;
-  zmq::socket_t push_;
-  proto::SessionToken token_{};
-  std::string log_path_;
-  std::FILE* log_ = nullptr;
-  CompositorOptions options_;
-  std::atomic<bool> stop_{false};
-  int rc_ = -1;
-  std::thread thread_;
-};
 
 proto::SessionBegin session(std::uint32_t ranks) {
   proto::SessionBegin s;
@@ -222,6 +159,61 @@ TEST(Daemon, SessionEndFlushesItsFrames) {
   EXPECT_EQ(d.stop(), 0);
   EXPECT_FALSE(std::filesystem::exists(d.frame("rho_00000005.png")));
   EXPECT_NE(d.log().find("the session has ended"), std::string::npos) << d.log();
+}
+
+// The embedded mode's stop: the last tiles of a slower rank and the SessionEnd still arrive
+// after the stop is asked for, and the frame is written whole, not cut by the shutdown.
+TEST(Daemon, StopDrainWaitsForEverySessionToEnd) {
+  CompositorOptions o;
+  o.stop_drain_s = 20;
+  o.frame_timeout_s = 30;
+  Embedded d("daemon-test-drain", o);
+  d.send(session(2));
+  d.send(tile(1, 0));
+  d.send(overlay(1));
+  ASSERT_TRUE(wait_until([&] { return d.log().find("session 5 begins") != std::string::npos; }, 10s)) << d.log();
+  d.request_stop();
+  std::this_thread::sleep_for(300ms);
+  EXPECT_TRUE(d.running()) << d.log();
+  EXPECT_FALSE(std::filesystem::exists(d.frame("rho_00000001.png")));
+  d.send(tile(1, 1));
+  proto::SessionEnd end;
+  end.session_id = 5;
+  end.last_cycle = 1;
+  end.frames_sent = 1;
+  d.send(end);
+  const auto t0 = std::chrono::steady_clock::now();
+  EXPECT_EQ(d.stop(), 0);
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 5.0) << d.log();
+  ASSERT_TRUE(std::filesystem::exists(d.frame("rho_00000001.png"))) << d.log();
+  EXPECT_EQ(text_of(d.frame("rho_00000001.png")).count("incomplete"), 0u) << d.log();
+  EXPECT_EQ(d.log().find("frames still owed"), std::string::npos) << d.log();
+}
+
+// A session that never ends does not hold the stop beyond stop_drain_s: its frame is written
+// as it is, and the log says the wait ran out.
+TEST(Daemon, StopDrainIsBounded) {
+  CompositorOptions o;
+  o.stop_drain_s = 0.3;
+  o.frame_timeout_s = 30;
+  Embedded d("daemon-test-drain-bounded", o);
+  d.send(session(2));
+  d.send(tile(2, 0));
+  d.send(overlay(2));
+  ASSERT_TRUE(wait_until([&] { return d.log().find("session 5 begins") != std::string::npos; }, 10s)) << d.log();
+  const auto t0 = std::chrono::steady_clock::now();
+  EXPECT_EQ(d.stop(), 0);
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 5.0) << d.log();
+  ASSERT_TRUE(std::filesystem::exists(d.frame("rho_00000002.png"))) << d.log();
+  EXPECT_EQ(text_of(d.frame("rho_00000002.png"))["incomplete"], "missing sim ranks: 1");
+  EXPECT_NE(d.log().find("waited 0.3 s for every session to end"), std::string::npos) << d.log();
+}
+
+TEST(Daemon, RefusesZeroPngThreads) {
+  CompositorOptions o;
+  EXPECT_EQ(check_options(o), "");
+  o.png_threads = 0;
+  EXPECT_EQ(check_options(o), "--png-threads must be at least 1");
 }
 
 TEST(Daemon, RefusesNonLoopbackWithoutInsecure) {

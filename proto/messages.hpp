@@ -24,7 +24,7 @@
 
 namespace helio::proto {
 
-inline constexpr std::uint16_t kProtocolVersion = 1;
+inline constexpr std::uint16_t kProtocolVersion = 2;  // 2: span tile encodings
 inline constexpr std::size_t kHeaderSize = 56;
 inline constexpr std::size_t kTokenSize = 32;
 
@@ -182,5 +182,11 @@ EncodeResult encode(const Message& msg, const SessionToken& token);
 
 // Bytes of a tile message before its payload (header + fixed tile fields).
 inline constexpr std::size_t kTileFixedSize = kHeaderSize + 57;
+
+// The largest legal tile message of a session whose tiles cover `width` x `height` pixels in
+// `encoding`: a tile covering all of it. Anything longer cannot be a valid tile of that session.
+inline std::uint64_t largest_tile_message(std::uint32_t width, std::uint32_t height, PixelEncoding encoding) {
+  return kTileFixedSize + std::uint64_t{width} * height * bytes_per_pixel(encoding);
+}
 
 }  // namespace helio::proto

@@ -192,8 +192,8 @@ std::vector<Key> make_keys() {
        .meaning = "OpenCL device: auto picks a GPU when there is one, else the CPU",
        .check = check_device, .range_text = "auto | cpu | gpu | <platform>:<device>"},
       {.table = "render", .name = "wire", .ref = HELIO_CFG(render.wire),
-       .meaning = "pixel format of tiles sent to the compositor (rgba16f: less error over "
-                  "many ranks, twice the bytes)",
+       .meaning = "pixel format of tiles sent to the compositor (rgba8: half the bytes, but "
+                  "its rounding adds up past 1 LSB once a ray crosses a few subdomains)",
        .choices = {"rgba8", "rgba16f"}},
 
       // [render.extent]
@@ -323,10 +323,12 @@ std::vector<Key> make_keys() {
        .range = open_closed(0, proto::kMaxFrameTimeout)},
       {.table = "render.compositor", .name = "server_key",
        .ref = HELIO_CFG(render.compositor.server_key),
-       .meaning = "CURVE public key of the compositor; empty = no encryption"},
+       .meaning = "file with the compositor's CURVE public key (server.pub of helio-compositor "
+                  "--keygen); empty: from the contact file"},
       {.table = "render.compositor", .name = "client_key",
        .ref = HELIO_CFG(render.compositor.client_key),
-       .meaning = "CURVE key of the simulation side; empty = no encryption"},
+       .meaning = "file with this simulation's CURVE key pair (client.key, mode 0600); empty: "
+                  "no encryption"},
 
       // [[render.scene]]
       {.table = "render.scene", .name = "field", .ref = HELIO_SCENE(field),

@@ -33,6 +33,7 @@
 #include "sim_side/visibility_order.hpp"
 #include "sim_side/volume_renderer.hpp"
 #include "sim_side/dome_renderer.hpp"
+#include "proto/span_codec.hpp"
 #include "proto/tile_crop.hpp"
 #include "sim_side/zmq_sink.hpp"
 
@@ -75,16 +76,6 @@ struct Job {
   bool no_colorbar = false;
   double capture_ms = 0;  // this scene's share of the time step: fields gathered, halos swapped
 };
-
-Box world_box(const MetricGeometry& g, const CellBox& c, int dim) {
-  Box b;
-  for (int a = 0; a < 3; ++a) {
-    if (a >= dim) continue;
-    b.lo[a] = physical_from_code(g, a, static_cast<double>(c.lo[a]));
-    b.hi[a] = physical_from_code(g, a, static_cast<double>(c.lo[a] + c.n[a]));
-  }
-  return b;
-}
 
 }  // namespace
 
@@ -197,7 +188,8 @@ struct Renderer::Impl {
     const bool url = endpoint.rfind("tcp://", 0) == 0 || endpoint.rfind("ipc://", 0) == 0;
     log(Severity::info, "compositor: external, contact file " + contact_path_for(endpoint));
     return std::make_shared<ZmqSink>(contact_path_for(endpoint), url ? endpoint : "",
-                                     [this](Severity s, const std::string& m) { log(s, m); });
+                                     [this](Severity s, const std::string& m) { log(s, m); },
+                                     CurveClientFiles{r.compositor.server_key, r.compositor.client_key});
   }
 
   CellBox global_cells() const {
@@ -488,6 +480,7 @@ struct Renderer::Impl {
     ++stats.frames_rendered;
     stats.non_finite += non_finite;
     stats.render_ms.push_back(job.capture_ms + ms_since(t0));
+    stats.device_bytes = volume ? volume->device_bytes() : dome ? dome->device_bytes() : 0;
     last_cycle = job.cycle;
   }
 
@@ -539,10 +532,12 @@ struct Renderer::Impl {
         }
         continue;
       }
-      const proto::EncodeResult e = proto::encode(t, sink->token());
+      proto::compact(t);  // row spans when the box holds enough transparent pixels to pay for them
+      proto::EncodeResult e = proto::encode(t, sink->token());
       if (!e.ok()) throw std::runtime_error("tile message: " + e.error);
+      std::vector<std::uint8_t>().swap(t.pixels);  // the message holds them now
       const auto dest = proto::compositor_rank_for(t.order_position, session.sim_ranks, static_cast<std::uint32_t>(k));
-      refused += !sink->send(static_cast<int>(dest), e.bytes);
+      refused += !sink->send(static_cast<int>(dest), std::move(e.bytes));
     }
     if (rank == 0) {
       proto::FrameOverlay o;

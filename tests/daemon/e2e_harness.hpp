@@ -24,6 +24,7 @@
 #include "compositor/contact_file.hpp"
 #include "compositor/png_reader.hpp"
 #include "compositor/temp_dir_for_tests.hpp"
+#include "proto/curve_keys.hpp"
 #include "proto/messages.hpp"
 #include "proto/pixel_codec.hpp"
 #include "proto/routing.hpp"
@@ -67,18 +68,20 @@ struct Group {
 
   int port = 0;  // base port of the last start
 
-  // Starts `mpiexec -n 2 helio-compositor`; a random base port, retried when taken, or
-  // `fixed_port` (a restart on the same address).
-  bool start(double frame_timeout, int tap_count, int fixed_port = 0) {
+  // Starts `mpiexec -n 2 helio-compositor` with `extra` flags and --frame-timeout (none when
+  // `frame_timeout` <= 0: each session keeps its own); a random base port, retried when taken,
+  // or `fixed_port` (a restart on the same address).
+  bool start(double frame_timeout, int tap_count, const std::vector<std::string>& extra = {}, int fixed_port = 0) {
     std::mt19937 rng(static_cast<unsigned>(::getpid()) ^ static_cast<unsigned>(Clock::now().time_since_epoch().count()));
     for (int attempt = 0; attempt < 8; ++attempt) {
-      port = fixed_port ? fixed_port : 20000 + static_cast<int>(rng() % 30000);
+      port = fixed_port ? fixed_port : 20000 + static_cast<int>(rng() % 12000);
       std::vector<std::string> argv = {MPIEXEC_EXE, "-n", "2", "--oversubscribe", HELIO_COMPOSITOR_EXE,
                                        "--listen", "tcp://127.0.0.1:" + std::to_string(port),
                                        "--tap", "tcp://127.0.0.1:" + std::to_string(port + 2),
                                        "--contact", dir.file("compositor.contact"),
-                                       "--output-root", dir.path(),
-                                       "--frame-timeout", std::to_string(frame_timeout)};
+                                       "--output-root", dir.path()};
+      if (frame_timeout > 0) argv.insert(argv.end(), {"--frame-timeout", std::to_string(frame_timeout)});
+      argv.insert(argv.end(), extra.begin(), extra.end());
       // A restart overwrites the contact file a killed group left behind: wait for new content.
       const std::string stale = slurp(dir.file("compositor.contact"));
       const auto fresh = [&] {
@@ -131,12 +134,21 @@ struct Simulation {
   std::vector<std::vector<zmq::socket_t>> push;  // [sim rank][compositor rank]
   proto::SessionToken token;
 
-  Simulation(const ContactInfo& contact, const proto::SessionToken& t) : token(t) {
+  // With `curve` (the simulation's key file and the group's public key) every socket is a
+  // CURVE client.
+  Simulation(const ContactInfo& contact, const proto::SessionToken& t,
+             const std::optional<std::pair<proto::CurveKeyFile, std::string>>& curve = std::nullopt)
+      : token(t) {
     for (std::uint32_t r = 0; r < kSimRanks; ++r) {
       push.emplace_back();
       for (const std::string& e : contact.endpoints) {
         push[r].emplace_back(ctx, zmq::socket_type::push);
         push[r].back().set(zmq::sockopt::linger, 2000);
+        if (curve) {
+          push[r].back().set(zmq::sockopt::curve_serverkey, curve->second);
+          push[r].back().set(zmq::sockopt::curve_publickey, curve->first.public_key);
+          push[r].back().set(zmq::sockopt::curve_secretkey, curve->first.secret_key);
+        }
         push[r].back().connect(e);
       }
     }

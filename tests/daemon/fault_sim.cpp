@@ -6,6 +6,10 @@
 // compositors, or kills one of these ranks, while it runs.
 //
 //   mpiexec -n 4 fault_sim OUT STOP [--pace-ms 40] [--max-steps 2000] [--die-rank R --die-at N]
+//                          [--frame-timeout S]
+//
+// --frame-timeout: the session's own frame timeout (render.compositor.frame_timeout, 2 s
+// unless given); a group started with --frame-timeout overrides it.
 //
 // --die-rank/--die-at: rank R SIGKILLs itself right after handing step N to its render thread,
 // before that thread can send the tiles, while the other ranks send theirs: a rank that dies
@@ -80,17 +84,22 @@ int main(int argc, char** argv) {
   }
   const std::string out = argv[1], stop = argv[2];
   long pace_ms = 40, max_steps = 2000, die_rank = -1, die_at = -1;
+  std::string frame_timeout = "2.0";
   for (int i = 3; i + 1 < argc; i += 2) {
     const std::string a = argv[i];
     if (a == "--pace-ms") pace_ms = std::atol(argv[i + 1]);
     else if (a == "--max-steps") max_steps = std::atol(argv[i + 1]);
     else if (a == "--die-rank") die_rank = std::atol(argv[i + 1]);
     else if (a == "--die-at") die_at = std::atol(argv[i + 1]);
+    else if (a == "--frame-timeout") frame_timeout = argv[i + 1];
   }
   std::filesystem::create_directories(out);
   std::ofstream(out + "/rank" + std::to_string(rank) + ".pid") << ::getpid() << "\n";
 
-  const LoadResult lr = load_config_string(kConfig, "fault_sim");
+  std::string config = kConfig;
+  config.replace(config.find("frame_timeout = 2.0"), std::string("frame_timeout = 2.0").size(),
+                 "frame_timeout = " + frame_timeout);
+  const LoadResult lr = load_config_string(config, "fault_sim");
   if (!lr.ok()) {
     if (rank == 0) std::fprintf(stderr, "fault_sim: bad built-in configuration\n");
     MPI_Finalize();

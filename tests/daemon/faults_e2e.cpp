@@ -379,7 +379,7 @@ TEST(CompositorKilled, WithSigkillMidStreamAndRestartedNoRankHangsAndLaterFrames
 
   // The same command again: same address, same contact file (overwritten), a new token.
   g.mpi.reset();
-  ASSERT_TRUE(g.start(2.0, 0, g.port));
+  ASSERT_TRUE(g.start(2.0, 0, {}, g.port));
   const double down_s = std::chrono::duration<double>(Clock::now() - killed_at).count();
   ASSERT_TRUE(wait_until([&] { return count(g.log(), ", complete,") >= 10 || !sim.job->running(); }, 90s))
       << sim.log() << "\n" << g.log();
@@ -456,12 +456,12 @@ TEST(CompositorKilled, WithSigkillMidStreamAndRestartedNoRankHangsAndLaterFrames
 TEST(SimulationRankKilled, FramesInFlightAreWrittenIncompleteAndTheNextRunIsServed) {
   Group g;
   ASSERT_TRUE(g.dir.ok());
-  // A timeout well above a loaded (or sanitizer) build's frame time, so only the dead rank's
-  // frames time out.
-  ASSERT_TRUE(g.start(4.0, 0));
+  // No group-wide timeout: each run's session brings its own. The crashed run's 4 s is well
+  // above a loaded (or sanitizer) build's frame time, so only the dead rank's frames time out.
+  ASSERT_TRUE(g.start(0, 0));
   {
     // Rank 2 dies right after handing step 40 to its render thread; the others send theirs.
-    SimRun sim(g, "crash", 4, 40, 3000, {"--die-rank", "2", "--die-at", "40"});
+    SimRun sim(g, "crash", 4, 40, 3000, {"--die-rank", "2", "--die-at", "40", "--frame-timeout", "4"});
     ASSERT_TRUE(wait_until([&] { return sim.log().find("killing itself mid-frame") != std::string::npos || !sim.job->running(); }, 120s))
         << sim.log() << g.log();
     const auto killed_at = Clock::now();
@@ -505,7 +505,9 @@ TEST(SimulationRankKilled, FramesInFlightAreWrittenIncompleteAndTheNextRunIsServ
   // The daemon serves the next run as if nothing had happened: every frame the new session
   // sends is written, complete (frames dropped on the simulation side while its kernels
   // compile are the renderer's own back-pressure, counted in the session's end).
-  SimRun next(g, "next", 4, 40, 12);
+  // Its 30 s timeout covers a first frame that waits on a rank still compiling its kernels on a
+  // machine busy with other tests: "complete" here is about the daemon, not the machine.
+  SimRun next(g, "next", 4, 40, 12, {"--frame-timeout", "30"});
   const std::optional<int> rc = next.job->wait_for(90s);
   ASSERT_TRUE(rc.has_value()) << next.log();
   EXPECT_EQ(*rc, 0) << next.log();
