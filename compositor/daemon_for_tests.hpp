@@ -54,7 +54,7 @@ class DaemonThread {
     setup(o);
     std::mt19937 rng(std::random_device{}());
     for (int attempt = 0; attempt < 8; ++attempt) {
-      options_.listen = "tcp://127.0.0.1:" + std::to_string(20000 + rng() % 30000);
+      options_.listen = "tcp://127.0.0.1:" + std::to_string(20000 + rng() % 12000);
       launch();
       if (wait_until([&] { return finished_ || log().find("listening on") != std::string::npos; },
                      std::chrono::seconds(10)) && !finished_)
