@@ -62,6 +62,14 @@ proto::Tile tile(std::uint64_t cycle, std::uint32_t r) {
   return t;
 }
 
+proto::SessionEnd session_end(std::uint64_t last_cycle, std::uint64_t frames_sent) {
+  proto::SessionEnd e;
+  e.session_id = 5;
+  e.last_cycle = last_cycle;
+  e.frames_sent = frames_sent;
+  return e;
+}
+
 proto::FrameOverlay overlay(std::uint64_t cycle) {
   proto::FrameOverlay o;
   o.session_id = 5;
@@ -143,12 +151,8 @@ TEST(Daemon, SessionEndFlushesItsFrames) {
   d.send(session(2));
   d.send(tile(4, 1));
   d.send(overlay(4));
-  proto::SessionEnd end;
-  end.session_id = 5;
-  end.last_cycle = 4;
-  end.frames_sent = 1;
   const auto t0 = std::chrono::steady_clock::now();
-  d.send(end);
+  d.send(session_end(4, 1));
   ASSERT_TRUE(wait_until([&] { return std::filesystem::exists(d.frame("rho_00000004.png")); }, 10s)) << d.log();
   EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 5.0);
   EXPECT_EQ(text_of(d.frame("rho_00000004.png"))["incomplete"], "missing sim ranks: 0");
@@ -177,11 +181,7 @@ TEST(Daemon, StopDrainWaitsForEverySessionToEnd) {
   EXPECT_TRUE(d.running()) << d.log();
   EXPECT_FALSE(std::filesystem::exists(d.frame("rho_00000001.png")));
   d.send(tile(1, 1));
-  proto::SessionEnd end;
-  end.session_id = 5;
-  end.last_cycle = 1;
-  end.frames_sent = 1;
-  d.send(end);
+  d.send(session_end(1, 1));
   const auto t0 = std::chrono::steady_clock::now();
   EXPECT_EQ(d.stop(), 0);
   EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 5.0) << d.log();

@@ -22,6 +22,7 @@
 #include <zmq.hpp>
 
 #include "compositor/contact_file.hpp"
+#include "compositor/daemon_for_tests.hpp"
 #include "compositor/png_reader.hpp"
 #include "compositor/temp_dir_for_tests.hpp"
 #include "proto/curve_keys.hpp"
@@ -39,22 +40,8 @@ using Clock = std::chrono::steady_clock;
 constexpr std::uint32_t kSimRanks = 4, kCompositors = 2;
 constexpr std::uint32_t kRegionW = 48, kRegionH = 32, kCanvasW = 64, kCanvasH = 40, kRegionX = 8, kRegionY = 4;
 
-inline std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-template <class Pred>
-bool wait_until(Pred pred, Clock::duration limit) {
-  const auto until = Clock::now() + limit;
-  while (Clock::now() < until) {
-    if (pred()) return true;
-    std::this_thread::sleep_for(20ms);
-  }
-  return pred();
-}
+using testing::slurp;
+using testing::wait_until;
 
 // One compositor group plus (optionally) a tap client, in a fresh folder.
 struct Group {
