@@ -27,6 +27,10 @@ void append_time_label(proto::DisplayList& out, const CanvasLayout& layout, doub
   const float size = std::min({s.label_font_px, by_height, by_width});
   const float x = static_cast<float>(r.right()) - 0.8f * s.tick_font_px;
   const float y = static_cast<float>(r.y) + band / 2;
+  // The band lies over the data: a backing of the background keeps the ink readable on a
+  // field as light as the ink (as axis labels over a disk do).
+  const float w = static_cast<float>(text_width_em(text)) * size, pad = 0.25f * size;
+  out.items.push_back(proto::FilledRect{x - w - pad, y - 0.55f * size, x + pad, y + 0.55f * size, s.backing});
   out.items.push_back(proto::Text{text, x, y, size, 0, proto::Anchor::right, s.ink});
 }
 

@@ -60,5 +60,26 @@ TEST(TimeLabelRaster, ContrastsWithTheBackgroundAndSitsTopRight) {
   }
 }
 
+// Over data as light as the ink (a dark background's white ink on a white field) the label
+// still reads: its backing darkens the field around the glyphs, which stay pure ink.
+TEST(TimeLabelRaster, ReadsOverDataAsLightAsItsInk) {
+  CanvasOptions opt;
+  opt.background = {0, 0, 0};
+  const CanvasLayout l = layout_canvas(256, 256, opt);
+  RgbImage frame(l.width, l.height, 1.0f, 1.0f, 1.0f);  // the field fills the band
+  proto::DisplayList list;
+  append_time_label(list, l, 42.125);
+  Font font;
+  ASSERT_EQ(draw_display_list(frame, list, font), "");
+  float darkest = 1.0f, lightest = 0.0f;
+  for (int y = l.region.y; y < l.colorbar_place.bar.y0; ++y)
+    for (int x = l.region.right() / 2; x < l.region.right(); ++x) {
+      darkest = std::min(darkest, frame.pixel(x, y)[0]);
+      lightest = std::max(lightest, frame.pixel(x, y)[0]);
+    }
+  EXPECT_LT(darkest, 0.5f) << "no backing behind the label";
+  EXPECT_FLOAT_EQ(lightest, 1.0f);
+}
+
 }  // namespace
 }  // namespace helio
