@@ -41,6 +41,7 @@
 #include "proto/fuzz/reseal.hpp"
 #include "tests/daemon/e2e_harness.hpp"
 #include "tests/daemon/proc_status.hpp"
+#include "tests/memory_instrumentation.hpp"
 
 namespace helio {
 namespace {
@@ -382,8 +383,11 @@ TEST(CompositorE2E, FloodLeavesRealFramesIntactAndMemoryBounded) {
   for (std::size_t i = 0; i < rss.pids.size(); ++i) {
     std::printf("flood: compositor rank %zu RSS before %ld KiB, peak sampled %ld KiB, VmHWM %ld KiB (bound %ld KiB)\n", i,
                 baseline[i], rss.peak[i], hwm[i], baseline[i] + kBoundKiB);
-    EXPECT_LE(hwm[i], baseline[i] + kBoundKiB) << "rank " << i;
+    if (!testing::memory_instrumentation()) EXPECT_LE(hwm[i], baseline[i] + kBoundKiB) << "rank " << i;
   }
+  if (const char* tool = testing::memory_instrumentation())
+    std::printf("flood: RSS bound NOT asserted in this %s build (it keeps memory resident that the release "
+                "allocator returns); every other check stands\n", tool);
   std::printf("flood: %llu messages sent in %.0f s (%llu refused by a full queue); real frames written %d of %zu, worst %d LSB\n",
               static_cast<unsigned long long>(flood_sent), kFloodSeconds, static_cast<unsigned long long>(flood_refused), written,
               sent.size(), worst);

@@ -25,6 +25,7 @@
 #include "sim_side/decomposition.hpp"
 #include "sim_side/renderer.hpp"
 #include "tests/daemon/proc_status.hpp"
+#include "tests/memory_instrumentation.hpp"
 
 namespace fs = std::filesystem;
 using namespace helio;
@@ -203,14 +204,17 @@ int main(int argc, char** argv) {
       std::printf("soak: compositor rank %zu (pid %d): RSS %ld KiB at frame %ld, %ld KiB at the end; descriptors %ld, %ld\n", c,
                   static_cast<int>(compositors[c]), w->comp_rss[c], w->frame, end.comp_rss[c], w->comp_fds[c], end.comp_fds[c]);
     failed |= written != frames;
-    failed |= sim_growth > kFlatKiB;
+    const char* tool = testing::memory_instrumentation();  // RSS growth then measures the tool
+    failed |= !tool && sim_growth > kFlatKiB;
     for (int r = 0; r < size; ++r) failed |= end.sim_fds[r] != w->sim_fds[r];
     for (std::size_t c = 0; c < compositors.size(); ++c) {
       long most = 0;  // the compositor's largest count after the warm-up: no creeping growth
       for (const Sample& s : samples)
         if (s.frame >= warm) most = std::max(most, s.comp_fds[c]);
-      failed |= end.comp_rss[c] - w->comp_rss[c] > kFlatKiB || most > w->comp_fds[c] + kWriting;
+      failed |= (!tool && end.comp_rss[c] - w->comp_rss[c] > kFlatKiB) || most > w->comp_fds[c] + kWriting;
     }
+    if (tool)
+      std::printf("soak: RSS growth NOT asserted in this %s build; descriptors and frames are\n", tool);
     std::printf("soak: %s (flat: growth <= %ld KiB after frame %ld, descriptors unchanged)\n", failed ? "FAILED" : "ok",
                 kFlatKiB, warm);
   }
