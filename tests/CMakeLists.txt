@@ -47,8 +47,13 @@ target_link_libraries(compositor_e2e PRIVATE helio_compositor PNG::PNG GTest::gt
 target_compile_definitions(compositor_e2e PRIVATE
   HELIO_SOURCE_DIR="${PROJECT_SOURCE_DIR}" HELIO_BINARY_DIR="${CMAKE_BINARY_DIR}"
   MPIEXEC_EXE="${MPIEXEC_EXECUTABLE}"
-  HELIO_COMPOSITOR_EXE="$<TARGET_FILE:helio-compositor>" HELIO_TAP_EXE="$<TARGET_FILE:helio-tap>")
-add_dependencies(compositor_e2e helio-compositor helio-tap)
+  HELIO_COMPOSITOR_EXE="$<TARGET_FILE:helio-compositor>" HELIO_TAP_EXE="$<TARGET_FILE:helio-tap>"
+  FLOOD_SENDER_EXE="$<TARGET_FILE:flood_sender>")
+add_dependencies(compositor_e2e helio-compositor helio-tap flood_sender)
+# The flood test's hostile sender, a process of its own.
+add_executable(flood_sender ${CMAKE_CURRENT_SOURCE_DIR}/daemon/flood_sender.cpp)
+target_include_directories(flood_sender PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(flood_sender PRIVATE helio_compositor)
 gtest_discover_tests(compositor_e2e DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 180 PROCESSORS 2
   ENVIRONMENT "HELIO_TEST_TMP=${CMAKE_BINARY_DIR}/test-tmp;OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
 

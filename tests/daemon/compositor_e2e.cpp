@@ -228,75 +228,7 @@ TEST(CompositorE2E, SigtermWritesFramesInFlightAndExitsZero) {
 
 // --- Flood: a sender that has the token but plays by no rules ---------------------------
 
-constexpr std::uint32_t kFloodSide = 128;            // its tiles: 128 x 128 rgba8, 64 KiB each
-constexpr std::uint64_t kBogusSessions = 10;         // more than --max-sessions lets in
-constexpr double kFloodSeconds = 8.0;
-
-void put_le64(std::vector<std::uint8_t>& b, std::size_t at, std::uint64_t v) {
-  for (int i = 0; i < 8; ++i) b[at + i] = static_cast<std::uint8_t>(v >> (8 * i));
-}
-
-// The flooding process (a fork of the test): as fast as it can for `seconds`, round robin,
-// valid-looking 64 KiB tiles of sessions that never began, tiles of ever new frames of the
-// bogus sessions it did begin (each frame waits forever for its second rank), tiles under a
-// wrong token, and tiles for the real session far larger than its canvas. Writes how many
-// messages it got out to `report`, then exits without returning into the test.
-[[noreturn]] void flood(const ContactInfo& contact, const proto::SessionToken& token, const std::string& report) {
-  std::uint64_t sent = 0, refused = 0;
-  {
-    zmq::context_t ctx;
-    std::vector<zmq::socket_t> push;
-    for (const std::string& e : contact.endpoints) {
-      push.emplace_back(ctx, zmq::socket_type::push);
-      push.back().set(zmq::sockopt::linger, 0);
-      push.back().set(zmq::sockopt::sndhwm, 1000);
-      push.back().connect(e);
-    }
-    auto send = [&](std::size_t rank, const std::vector<std::uint8_t>& m) {
-      if (push[rank].send(zmq::buffer(m), zmq::send_flags::dontwait)) ++sent;
-      else ++refused;
-    };
-    proto::SessionBegin bogus = session_begin();
-    bogus.simulation_name = "flood";
-    bogus.sim_ranks = 2;
-    bogus.region_width = bogus.canvas_width = bogus.region_height = bogus.canvas_height = kFloodSide;
-    bogus.region_x = bogus.region_y = 0;
-    for (std::uint64_t i = 0; i < kBogusSessions; ++i) {
-      bogus.session_id = 9000 + i;
-      const auto b = proto::encode(bogus, token).bytes;
-      for (std::size_t c = 0; c < push.size(); ++c) send(c, b);
-    }
-    proto::Tile t;
-    t.canvas_width = t.canvas_height = kFloodSide;
-    t.box = {0, 0, kFloodSide, kFloodSide};
-    std::vector<float> grey(4u * kFloodSide * kFloodSide, 0.25f);
-    for (std::size_t i = 3; i < grey.size(); i += 4) grey[i] = 0.5f;
-    proto::encode_pixels(grey.data(), grey.size() / 4, t.encoding, t.pixels);
-    std::vector<std::uint8_t> tile = proto::encode(t, token).bytes;
-    std::vector<std::uint8_t> foreign = tile;
-    foreign[20] ^= 0x5a;  // a token byte
-    const auto until = Clock::now() + std::chrono::duration<double>(kFloodSeconds);
-    for (std::uint64_t i = 0; Clock::now() < until; ++i) {
-      const std::size_t c = i % push.size();
-      const std::uint32_t pos = static_cast<std::uint32_t>(c);  // position c lives on compositor rank c
-      proto::put_le32(tile, 76, pos);                                   // sim rank
-      proto::put_le32(tile, 80, pos);                                   // order position
-      put_le64(tile, 48, 1000000 + i % 50000);                   // a session that never began
-      put_le64(tile, 56, i);                                     // cycle
-      proto::reseal(tile);
-      send(c, tile);
-      put_le64(tile, 48, 9000 + i % kBogusSessions);             // a begun bogus session, a new frame
-      proto::reseal(tile);
-      send(c, tile);
-      put_le64(tile, 48, 4242);                                  // the real session: 64 KiB > its 6 KiB
-      proto::reseal(tile);
-      send(c, tile);
-      send(c, foreign);
-    }
-  }
-  std::ofstream(report) << sent << " " << refused << "\n";
-  std::_Exit(0);
-}
+constexpr double kFloodSeconds = 8.0;  // how long tests/daemon/flood_sender.cpp sends
 
 struct RssWatch {
   std::vector<pid_t> pids;
@@ -330,10 +262,11 @@ TEST(CompositorE2E, FloodLeavesRealFramesIntactAndMemoryBounded) {
   std::vector<long> baseline;
   for (pid_t p : rss.pids) baseline.push_back(testing::status_kib(p, "VmRSS").value_or(0));
 
+  // Its own process (not a fork of this threaded one: ThreadSanitizer, rightly, refuses
+  // threads started after such a fork, and the flood needs a ZeroMQ context).
   const std::string report = g.dir.file("flood.report");
-  const pid_t flooder = ::fork();
-  ASSERT_GE(flooder, 0);
-  if (flooder == 0) flood(g.contact, g.token, report);
+  testing::Child flooder({FLOOD_SENDER_EXE, g.dir.file("compositor.contact"), report, std::to_string(kFloodSeconds)},
+                         g.dir.file("flood.out"), g.dir.file("flood.err"));
   const auto t0 = Clock::now();
   std::uint64_t cycle = 2;
   while (Clock::now() - t0 < std::chrono::duration<double>(kFloodSeconds + 1.0)) {
@@ -344,8 +277,9 @@ TEST(CompositorE2E, FloodLeavesRealFramesIntactAndMemoryBounded) {
       std::this_thread::sleep_for(20ms);
     }
   }
-  int status = 0;
-  ASSERT_EQ(::waitpid(flooder, &status, 0), flooder);
+  const std::optional<int> flood_rc = flooder.wait_for(30s);
+  ASSERT_TRUE(flood_rc.has_value()) << "the flooder did not end";
+  EXPECT_EQ(*flood_rc, 0) << slurp(g.dir.file("flood.err"));
   std::uint64_t flood_sent = 0, flood_refused = 0;
   std::ifstream(report) >> flood_sent >> flood_refused;
 
@@ -383,7 +317,9 @@ TEST(CompositorE2E, FloodLeavesRealFramesIntactAndMemoryBounded) {
   for (std::size_t i = 0; i < rss.pids.size(); ++i) {
     std::printf("flood: compositor rank %zu RSS before %ld KiB, peak sampled %ld KiB, VmHWM %ld KiB (bound %ld KiB)\n", i,
                 baseline[i], rss.peak[i], hwm[i], baseline[i] + kBoundKiB);
-    if (!testing::memory_instrumentation()) EXPECT_LE(hwm[i], baseline[i] + kBoundKiB) << "rank " << i;
+    if (!testing::memory_instrumentation()) {
+      EXPECT_LE(hwm[i], baseline[i] + kBoundKiB) << "rank " << i;
+    }
   }
   if (const char* tool = testing::memory_instrumentation())
     std::printf("flood: RSS bound NOT asserted in this %s build (it keeps memory resident that the release "
