@@ -6,6 +6,7 @@
 #include <string_view>
 
 #include "proto/messages.hpp"
+#include "proto/utf8.hpp"
 
 namespace helio::proto {
 
@@ -13,8 +14,5 @@ std::optional<DecodeError> check_message(const SessionBegin& msg);
 std::optional<DecodeError> check_message(const Tile& msg);
 std::optional<DecodeError> check_message(const FrameOverlay& msg);
 std::optional<DecodeError> check_message(const SessionEnd& msg);
-
-// Well-formed UTF-8: no overlong forms, no surrogates, nothing above U+10FFFF.
-bool valid_utf8(std::string_view s);
 
 }  // namespace helio::proto

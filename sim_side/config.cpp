@@ -9,11 +9,13 @@
 #include <cctype>
 #include <cmath>
 #include <cerrno>
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 
+#include "proto/utf8.hpp"
 #include "sim_side/config_rules.hpp"
 #include "sim_side/config_schema.hpp"
 
@@ -447,6 +449,21 @@ bool RenderConfig::fieldlines_needed() const {
 
 LoadResult load_config_string(const std::string& toml_text, const std::string& source_name) {
   LoadResult result;
+  // TOML is UTF-8 text. Checked before toml11 sees it: its parser (3.7) reads out of bounds on
+  // invalid UTF-8 inside a literal string (found by fuzzing).
+  if (const std::size_t good = proto::utf8_valid_prefix(toml_text); good != toml_text.size()) {
+    const std::string_view before(toml_text.data(), good);
+    const std::size_t nl = before.rfind('\n');
+    const std::size_t column = good - (nl == std::string_view::npos ? 0 : nl + 1) + 1;
+    const int line = 1 + static_cast<int>(std::count(before.begin(), before.end(), '\n'));
+    char byte[8];
+    std::snprintf(byte, sizeof byte, "0x%02X", static_cast<unsigned char>(toml_text[good]));
+    result.diagnostics.push_back({Severity::error, "", line,
+                                  "invalid TOML: byte " + std::string(byte) + " at column " + std::to_string(column) +
+                                      " is not UTF-8 (a TOML file must be UTF-8 text; was it saved in another "
+                                      "encoding?)"});
+    return result;
+  }
   try {
     std::istringstream in(toml_text);
     const Value root = toml::parse(in, source_name);

@@ -229,6 +229,11 @@ const std::vector<BadCase>& cases() {
       {"duplicate_key", "[render]\nwidth = 10\nwidth = 12\n", E, "", 3, {"invalid TOML", "width"}},
       {"unclosed_table_header", "[render\n", E, "", 1, {"invalid TOML"}},
       {"unterminated_string", "[simulation]\nname = \"abc\n", E, "", 2, {"invalid TOML"}},
+      // Latin-1 where UTF-8 belongs: inside a literal string it made toml11 read out of bounds
+      // (the fuzzer's find, sim_side/fuzz/corpus/latin1_literal.toml); refused before parsing.
+      {"latin1_in_literal_string", "[simulation]\nname = 'caf\xe9'\n", E, "", 2,
+       {"invalid TOML", "byte 0xE9 at column 12 is not UTF-8"}},
+      {"truncated_utf8_in_comment", "# \xe2\x82\n[render]\n", E, "", 1, {"byte 0xE2 at column 3", "UTF-8"}},
   };
   return table;
 }
