@@ -3,8 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <utility>
+#include <vector>
 
 #include "sim_side/nice_ticks.hpp"
+#include "sim_side/text_width.hpp"
 #include "sim_side/tick_format.hpp"
 
 namespace helio {
@@ -20,6 +23,31 @@ bool faces_eye(const Camera& cam, const Box& box, int axis, int sign) {
     return sign * (cam.eye[axis] - plane) > 0.0;
   }
   return sign * cam.forward[axis] < 0.0;
+}
+
+// A tick label's rectangle on screen: `w` wide along its reading direction at `rad`, one
+// label height across, hanging from (top) or standing on (bottom) its point.
+struct LabelBox {
+  double cx, cy;   // centre
+  double ux, uy;   // reading direction (y down)
+  double hw, hh;   // half extents along it and across it
+
+  // Separating axes: two rectangles are apart when some edge direction of either splits them.
+  bool overlaps(const LabelBox& o) const {
+    const double ddx = o.cx - cx, ddy = o.cy - cy;
+    for (const auto& [nx, ny] : {std::pair{ux, uy}, std::pair{-uy, ux}, std::pair{o.ux, o.uy}, std::pair{-o.uy, o.ux}}) {
+      const double reach = hw * std::abs(ux * nx + uy * ny) + hh * std::abs(-uy * nx + ux * ny) +
+                           o.hw * std::abs(o.ux * nx + o.uy * ny) + o.hh * std::abs(-o.uy * nx + o.ux * ny);
+      if (std::abs(ddx * nx + ddy * ny) >= reach) return false;
+    }
+    return true;
+  }
+};
+
+LabelBox label_box(double x, double y, double w, double h, double rad, proto::Anchor anchor) {
+  const double ux = std::cos(rad), uy = -std::sin(rad);
+  const double down = anchor == proto::Anchor::top ? 0.5 * h : -0.5 * h;  // along (sin, cos)
+  return {x + down * std::sin(rad), y + down * std::cos(rad), ux, uy, 0.5 * w, 0.5 * h};
 }
 
 }  // namespace
@@ -65,6 +93,10 @@ void append_3d_axes(proto::DisplayList& out, const CanvasLayout& layout, const C
   const Projection centre = project(cam, box_center(box));
   if (!centre.in_front) return;
   const auto edges = annotated_edges(cam, box, 2.0f * em);
+  // Two annotated edges may meet at a corner of the outline, where their end labels would
+  // print over each other: a label that would touch one already placed is left out (its
+  // tick stays).
+  std::vector<LabelBox> placed;
   for (int a = 0; a < 3; ++a) {
     const auto& edge = edges[static_cast<std::size_t>(a)];
     if (!edge) continue;
@@ -105,8 +137,11 @@ void append_3d_axes(proto::DisplayList& out, const CanvasLayout& layout, const C
       out.items.push_back(proto::Polyline{
           {{x, y}, {x + static_cast<float>(nx) * reach, y + static_cast<float>(ny) * reach}}, lw, s.ink, false});
       const float at = reach + s.gap_px;
-      out.items.push_back(proto::Text{labels[i], x + static_cast<float>(nx) * at, y + static_cast<float>(ny) * at, em,
-                                      static_cast<float>(angle), anchor, s.ink});
+      const float lx = x + static_cast<float>(nx) * at, ly = y + static_cast<float>(ny) * at;
+      const LabelBox b = label_box(lx, ly, (text_width_em(labels[i]) + 0.2) * em, kLabelHeight * em, rad, anchor);
+      if (std::any_of(placed.begin(), placed.end(), [&](const LabelBox& o) { return b.overlaps(o); })) continue;
+      placed.push_back(b);
+      out.items.push_back(proto::Text{labels[i], lx, ly, em, static_cast<float>(angle), anchor, s.ink});
     }
     const std::string& name = spec.names[static_cast<std::size_t>(a)];
     if (!name.empty()) {

@@ -189,6 +189,68 @@ TEST(AxesFrames, LabelsStayOnTheCanvasAndApart) {
   }
 }
 
+// The 3D axes' labels turn with their edges, so their ink is found by drawing each alone with
+// the compositor's rasterizer: no two texts of the overlay (tick labels, names, colorbar,
+// time) come near each other's solid ink. The
+// cube seen along its diagonal (the default view) has two annotated edges meeting at its
+// bottom corner, where both end labels ("10") used to print over each other.
+TEST(AxesFrames, RotatedLabelsKeepAGap) {
+  std::vector<std::pair<std::string, std::string>> views;
+  for (const Case& c : cases())
+    if (std::string(c.name).rfind("volume", 0) == 0) views.emplace_back(c.name, c.toml);
+  std::string cube = kVolume;  // as examples/turbulence_volume.toml
+  cube.replace(cube.find("extent = [[0.0, 4.0], [-1.0, 1.0], [0.0, 2.0]]"), 46,
+               "extent = [[0.0, 10.0], [0.0, 10.0], [0.0, 10.0]]");
+  for (const char* size : {"256", "512"}) {
+    std::string c = cube;
+    c.replace(c.find("width = 256"), 11, std::string("width = ") + size);
+    c.replace(c.find("height = 256"), 12, std::string("height = ") + size);
+    views.emplace_back(std::string("cube_default_view_") + size, c);
+  }
+  Font font;
+  ASSERT_TRUE(font.ok());
+  for (const auto& [name, toml] : views) {
+    const Config cfg = load_config(toml);
+    const CanvasLayout l = frame_canvas_layout(cfg);
+    const FrameOverlayBuild o = build_frame_overlay(cfg, l, cfg.render.scenes[0], 1.25);
+    std::vector<std::vector<bool>> inks;
+    std::vector<std::string> texts;
+    for (const auto& item : o.list.items) {
+      const auto* t = std::get_if<proto::Text>(&item);
+      if (!t) continue;
+      RgbImage alone(l.width, l.height, 0.0f, 0.0f, 0.0f);
+      proto::DisplayList one;
+      proto::Text white = *t;
+      white.color = {1, 1, 1, 1};
+      one.items.push_back(white);
+      ASSERT_EQ(draw_display_list(alone, one, font), "");
+      std::vector<bool> ink(static_cast<std::size_t>(l.width) * l.height);
+      for (std::size_t p = 0; p < ink.size(); ++p) ink[p] = alone.rgb[3 * p] > 0.5f;  // solid ink, not its fringe
+      // Apart means a gap: each text's ink grown by a fifth of the tick font must stay clear
+      // of every other's (touching labels read as one: "10" and "10" as "1010").
+      const int r = std::max(1, static_cast<int>(std::lround(0.2 * l.style.tick_font_px)));
+      std::vector<bool> grown(ink.size());
+      for (int y = 0; y < l.height; ++y)
+        for (int x = 0; x < l.width; ++x)
+          if (ink[static_cast<std::size_t>(y) * l.width + x])
+            for (int dy = -r; dy <= r; ++dy)
+              for (int dx = -r; dx <= r; ++dx) {
+                const int X = x + dx, Y = y + dy;
+                if (X >= 0 && Y >= 0 && X < l.width && Y < l.height) grown[static_cast<std::size_t>(Y) * l.width + X] = true;
+              }
+      for (std::size_t i = 0; i < inks.size(); ++i) {
+        std::size_t near = 0;
+        for (std::size_t p = 0; p < ink.size(); ++p) near += grown[p] && inks[i][p];
+        EXPECT_EQ(near, 0u) << name << ": \"" << texts[i] << "\" and \"" << t->utf8 << "\" come within " << r
+                            << " px of each other (" << near << " px)";
+      }
+      inks.push_back(std::move(ink));
+      texts.push_back(t->utf8);
+    }
+    EXPECT_GT(inks.size(), 8u) << name;
+  }
+}
+
 TEST(AxesFrames, ReadableAt4096) {
   // The display list of a 4096^2 Cartesian frame, and one overlay-only image of it.
   std::string text = kFlat;
