@@ -11,9 +11,10 @@
 // --frame-timeout: the session's own frame timeout (render.compositor.frame_timeout, 2 s
 // unless given); a group started with --frame-timeout overrides it.
 //
-// --die-rank/--die-at: rank R SIGKILLs itself right after handing step N to its render thread,
-// before that thread can send the tiles, while the other ranks send theirs: a rank that dies
-// mid-frame, by construction rather than by a lucky moment.
+// --die-rank/--die-at: rank R SIGKILLs itself when its render thread goes to send the first
+// message of step N (its sink is wrapped to do so), so that frame's tile from R never leaves
+// while the other ranks send theirs: a rank that dies mid-frame, by construction rather than
+// by a lucky moment (killing the process right after render() raced the render thread).
 //
 // Each rank writes its pid to OUT/rank<r>.pid on start. At the end every rank prints
 // "fault_sim rank R: rendered=A dropped=B refused=C" and rank 0 the sums as
@@ -22,21 +23,53 @@
 #include <signal.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <memory>
 #include <fstream>
 #include <string>
 #include <thread>
 
 #include "sim_side/decomposition.hpp"
 #include "sim_side/renderer.hpp"
+#include "sim_side/zmq_sink.hpp"
 
 namespace {
 
 using namespace helio;
+
+// The dying rank's sink: once armed, the next message its render thread sends kills the
+// process instead.
+class DyingSink final : public MessageSink {
+ public:
+  DyingSink(std::shared_ptr<MessageSink> inner, int rank) : inner_(std::move(inner)), rank_(rank) {}
+  void arm(long step) {
+    step_ = step;
+    armed_ = true;
+  }
+  bool ready(bool* reconnected) override { return inner_->ready(reconnected); }
+  int compositor_ranks() const override { return inner_->compositor_ranks(); }
+  const proto::SessionToken& token() const override { return inner_->token(); }
+  bool send(int compositor_rank, std::vector<std::uint8_t> message) override {
+    if (armed_) {
+      std::fprintf(stderr, "fault_sim rank %d: killing itself mid-frame at step %ld\n", rank_, step_.load());
+      std::fflush(stderr);
+      ::kill(::getpid(), SIGKILL);
+    }
+    return inner_->send(compositor_rank, std::move(message));
+  }
+  void close() override { inner_->close(); }
+
+ private:
+  std::shared_ptr<MessageSink> inner_;
+  int rank_;
+  std::atomic<bool> armed_{false};
+  std::atomic<long> step_{-1};
+};
 
 struct Source : FieldSource {
   double phase = 0.0;
@@ -114,6 +147,12 @@ int main(int argc, char** argv) {
   opt.log = [rank](Severity s, const std::string& m) {
     std::fprintf(stderr, "fault_sim rank %d: %s: %s\n", rank, s == Severity::info ? "info" : "warning", m.c_str());
   };
+  std::shared_ptr<DyingSink> dying;
+  if (rank == die_rank) {
+    const char* env = std::getenv("HELIO_COMPOSITOR");
+    dying = std::make_shared<DyingSink>(std::make_shared<ZmqSink>(contact_path_for(env ? env : ""), "", opt.log), rank);
+    opt.sink = dying;
+  }
   long steps = 0;
   {
     Renderer r(lr.config, {boxes[static_cast<std::size_t>(rank)]}, MPI_COMM_WORLD, opt);
@@ -121,11 +160,10 @@ int main(int argc, char** argv) {
     for (; steps < max_steps; ++steps) {
       const auto t0 = std::chrono::steady_clock::now();
       src.phase = 0.05 * static_cast<double>(steps);
+      // Earlier frames have all left (each step waits for its frame, below), so the next
+      // message the armed sink sees is this step's.
+      if (dying && steps == die_at) dying->arm(steps);
       r.render(static_cast<std::uint64_t>(steps), 0.01 * static_cast<double>(steps), src);
-      if (rank == die_rank && steps == die_at) {
-        std::fprintf(stderr, "fault_sim rank %d: killing itself mid-frame at step %ld\n", rank, steps);
-        ::kill(::getpid(), SIGKILL);
-      }
       // A step waits (bounded) until its frame is rendered and sent or dropped, as a simulation
       // slower than its renderer would: the queue never overflows, so frames drop only for want
       // of a compositor, on every rank alike, and a frame is never half-sent by back-pressure.
