@@ -165,6 +165,22 @@ TEST(Daemon, SessionEndFlushesItsFrames) {
   EXPECT_NE(d.log().find("the session has ended"), std::string::npos) << d.log();
 }
 
+// Session 5 with two ranks and rank 0's half of `cycle` (tile and overlay); true once the
+// daemon has logged the session's begin.
+bool begin_with_rank0_half(Embedded& d, std::uint64_t cycle) {
+  d.send(session(2));
+  d.send(tile(cycle, 0));
+  d.send(overlay(cycle));
+  return wait_until([&] { return d.log().find("session 5 begins") != std::string::npos; }, 10s);
+}
+
+// Stops the daemon, expecting a clean stop; returns how long it took.
+double seconds_to_stop(Embedded& d) {
+  const auto t0 = std::chrono::steady_clock::now();
+  EXPECT_EQ(d.stop(), 0);
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
 // The embedded mode's stop: the last tiles of a slower rank and the SessionEnd still arrive
 // after the stop is asked for, and the frame is written whole, not cut by the shutdown.
 TEST(Daemon, StopDrainWaitsForEverySessionToEnd) {
@@ -172,19 +188,14 @@ TEST(Daemon, StopDrainWaitsForEverySessionToEnd) {
   o.stop_drain_s = 20;
   o.frame_timeout_s = 30;
   Embedded d("daemon-test-drain", o);
-  d.send(session(2));
-  d.send(tile(1, 0));
-  d.send(overlay(1));
-  ASSERT_TRUE(wait_until([&] { return d.log().find("session 5 begins") != std::string::npos; }, 10s)) << d.log();
+  ASSERT_TRUE(begin_with_rank0_half(d, 1)) << d.log();
   d.request_stop();
   std::this_thread::sleep_for(300ms);
   EXPECT_TRUE(d.running()) << d.log();
   EXPECT_FALSE(std::filesystem::exists(d.frame("rho_00000001.png")));
   d.send(tile(1, 1));
   d.send(session_end(1, 1));
-  const auto t0 = std::chrono::steady_clock::now();
-  EXPECT_EQ(d.stop(), 0);
-  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 5.0) << d.log();
+  EXPECT_LT(seconds_to_stop(d), 5.0) << d.log();
   ASSERT_TRUE(std::filesystem::exists(d.frame("rho_00000001.png"))) << d.log();
   EXPECT_EQ(text_of(d.frame("rho_00000001.png")).count("incomplete"), 0u) << d.log();
   EXPECT_EQ(d.log().find("frames still owed"), std::string::npos) << d.log();
@@ -197,13 +208,8 @@ TEST(Daemon, StopDrainIsBounded) {
   o.stop_drain_s = 0.3;
   o.frame_timeout_s = 30;
   Embedded d("daemon-test-drain-bounded", o);
-  d.send(session(2));
-  d.send(tile(2, 0));
-  d.send(overlay(2));
-  ASSERT_TRUE(wait_until([&] { return d.log().find("session 5 begins") != std::string::npos; }, 10s)) << d.log();
-  const auto t0 = std::chrono::steady_clock::now();
-  EXPECT_EQ(d.stop(), 0);
-  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 5.0) << d.log();
+  ASSERT_TRUE(begin_with_rank0_half(d, 2)) << d.log();
+  EXPECT_LT(seconds_to_stop(d), 5.0) << d.log();
   ASSERT_TRUE(std::filesystem::exists(d.frame("rho_00000002.png"))) << d.log();
   EXPECT_EQ(text_of(d.frame("rho_00000002.png"))["incomplete"], "missing sim ranks: 1");
   EXPECT_NE(d.log().find("waited 0.3 s for every session to end"), std::string::npos) << d.log();

@@ -14,6 +14,10 @@ inline void put_le32(std::vector<std::uint8_t>& b, std::size_t at, std::uint32_t
   for (int i = 0; i < 4; ++i) b[at + i] = static_cast<std::uint8_t>(v >> (8 * i));
 }
 
+inline void put_le64(std::vector<std::uint8_t>& b, std::size_t at, std::uint64_t v) {
+  for (int i = 0; i < 8; ++i) b[at + i] = static_cast<std::uint8_t>(v >> (8 * i));
+}
+
 inline void reseal(std::vector<std::uint8_t>& b) {
   if (b.size() < kHeaderSize) return;
   put_le32(b, 8, static_cast<std::uint32_t>(b.size()));

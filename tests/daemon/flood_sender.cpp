@@ -28,10 +28,6 @@ using namespace helio;
 constexpr std::uint32_t kFloodSide = 128;     // its tiles: 128 x 128 rgba8, 64 KiB each
 constexpr std::uint64_t kBogusSessions = 10;  // more than the test's --max-sessions lets in
 
-void put_le64(std::vector<std::uint8_t>& b, std::size_t at, std::uint64_t v) {
-  for (int i = 0; i < 8; ++i) b[at + i] = static_cast<std::uint8_t>(v >> (8 * i));
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -94,14 +90,14 @@ int main(int argc, char** argv) {
       const std::uint32_t pos = static_cast<std::uint32_t>(r);  // position r lives on compositor rank r
       proto::put_le32(tile, 76, pos);                           // sim rank
       proto::put_le32(tile, 80, pos);                           // order position
-      put_le64(tile, 48, 1000000 + i % 50000);                  // a session that never began
-      put_le64(tile, 56, i);                                    // cycle
+      proto::put_le64(tile, 48, 1000000 + i % 50000);                  // a session that never began
+      proto::put_le64(tile, 56, i);                                    // cycle
       proto::reseal(tile);
       send(r, tile);
-      put_le64(tile, 48, 9000 + i % kBogusSessions);            // a begun bogus session, a new frame
+      proto::put_le64(tile, 48, 9000 + i % kBogusSessions);            // a begun bogus session, a new frame
       proto::reseal(tile);
       send(r, tile);
-      put_le64(tile, 48, 4242);                                 // the real session: 64 KiB > its 6 KiB
+      proto::put_le64(tile, 48, 4242);                                 // the real session: 64 KiB > its 6 KiB
       proto::reseal(tile);
       send(r, tile);
       send(r, foreign);
