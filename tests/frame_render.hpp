@@ -142,6 +142,7 @@ inline FullFrame render_full_frame(const Config& cfg, const GlobalField& field, 
   EXPECT_TRUE(err.empty()) << err;
   out.without_overlay = compose_frame(composite, s, nullptr, font, &err);
   out.image = to_rgb8(out.with_overlay);
+  dump_frame(out.image);
   return out;
 }
 

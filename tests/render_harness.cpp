@@ -61,8 +61,24 @@ std::vector<ScalarBlock> make_blocks(const GlobalField& field, const std::vector
   return blocks;
 }
 
-Rgb8Image composite(const std::vector<proto::Tile>& tiles, std::uint32_t width, std::uint32_t height,
-                    const std::array<float, 3>& background) {
+void dump_frame(const Rgb8Image& frame) {
+  const char* dir = std::getenv("HELIO_TEST_DUMP_DIR");
+  if (!dir || !*dir) return;
+  const ::testing::TestInfo* info = ::testing::UnitTest::GetInstance()->current_test_info();
+  if (!info) return;
+  static int counter = 0;  // one test per process under ctest, so the numbers repeat run to run
+  std::string name = std::string(info->test_suite_name()) + "." + info->name() + "." + std::to_string(counter++);
+  for (char& c : name)
+    if (c == '/') c = '_';
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  const PngWriteResult r = write_png((std::filesystem::path(dir) / (name + ".png")).string(), frame);
+  EXPECT_TRUE(r.ok()) << r.error;
+}
+
+namespace {
+Rgb8Image composite_tiles(const std::vector<proto::Tile>& tiles, std::uint32_t width, std::uint32_t height,
+                          const std::array<float, 3>& background) {
   if (!tiles.empty() && proto::is_fragment_encoding(tiles.front().encoding)) {
     std::vector<FragmentTile> frags;
     for (const proto::Tile& t : tiles) {
@@ -83,6 +99,14 @@ Rgb8Image composite(const std::vector<proto::Tile>& tiles, std::uint32_t width, 
     floats.push_back(std::move(d.tile));
   }
   return to_rgb8(apply_background(ordered_reduce(std::move(floats)), width, height, background));
+}
+}  // namespace
+
+Rgb8Image composite(const std::vector<proto::Tile>& tiles, std::uint32_t width, std::uint32_t height,
+                    const std::array<float, 3>& background) {
+  Rgb8Image out = composite_tiles(tiles, width, height, background);
+  dump_frame(out);
+  return out;
 }
 
 std::string ImageDiff::summary() const {

@@ -55,6 +55,11 @@ struct ImageDiff {
 };
 ImageDiff compare(const Rgb8Image& a, const Rgb8Image& b);
 
+// With HELIO_TEST_DUMP_DIR set, writes `frame` there as <suite>.<test>.<n>.png (n counts the
+// frames of the test): two runs of the suite can then be compared pixel for pixel, as a
+// refactoring that must not change any image needs. composite() calls it on every frame.
+void dump_frame(const Rgb8Image& frame);
+
 // Writes a frame as PNG to HELIO_BINARY_DIR/test-artifacts/<name>.png for a person to look at.
 void save_artifact(const Rgb8Image& frame, const std::string& name);
 
