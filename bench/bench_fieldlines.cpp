@@ -26,22 +26,22 @@
 #include <cstdio>
 #include <cstring>
 #include <memory>
+#include <numbers>
 #include <string>
 #include <tuple>
 #include <utility>
 #include <vector>
 
-#include "sim_side/coarse_field.hpp"
-#include "sim_side/fieldline_geometry.hpp"
-#include "sim_side/fieldline_tracer.hpp"
-#include "sim_side/line_fields.hpp"
+#include "sim_side/fieldlines/coarse_field.hpp"
+#include "sim_side/fieldlines/fieldline_geometry.hpp"
+#include "sim_side/fieldlines/fieldline_tracer.hpp"
+#include "sim_side/fieldlines/line_fields.hpp"
 #include "tests/vector_source.hpp"
 
 namespace {
 
 using namespace helio;
 using Clock = std::chrono::steady_clock;
-constexpr double kPi = 3.14159265358979323846;
 
 struct FileCloser {
   void operator()(std::FILE* f) const { std::fclose(f); }
@@ -54,7 +54,7 @@ double deviation(double rho, double z, double phi, double L, double phi0) {
   const double r = std::hypot(rho, z);
   const double s = rho / r, c = z / r;
   const double meridional = std::abs(r - L * s * s) * s / std::sqrt(1.0 + 3.0 * c * c);
-  const double azimuthal = rho * std::abs(std::remainder(phi - phi0, 2.0 * kPi));
+  const double azimuthal = rho * std::abs(std::remainder(phi - phi0, 2.0 * std::numbers::pi));
   return std::hypot(meridional, azimuthal);
 }
 
@@ -72,7 +72,7 @@ struct Case {
 Case meridional_case(std::int64_t n) {
   Case c;
   c.name = "meridional";
-  c.grid = test::make_grid(Metric::qspherical, {n, n}, {{1.0, 20.0}, {0.0, kPi}});
+  c.grid = test::make_grid(Metric::qspherical, {n, n}, {{1.0, 20.0}, {0.0, std::numbers::pi}});
   c.cells = {n, n, 1};
   c.field = [](const Vec3& p) {
     const double r = p[0], th = p[1];

@@ -20,8 +20,8 @@
 #include <thread>
 
 #include "bench/proc_memory.hpp"
-#include "sim_side/coarse_field.hpp"
-#include "sim_side/config.hpp"
+#include "sim_side/fieldlines/coarse_field.hpp"
+#include "sim_side/config/config.hpp"
 #include "sim_side/renderer.hpp"
 
 namespace {

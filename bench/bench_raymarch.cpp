@@ -9,6 +9,7 @@
 // sample rate: lattice samples inside the region over all pixels, divided by the frame time.
 // Skipped samples count as nominal, so the two columns compare like for like.
 #include <algorithm>
+#include <numbers>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -17,16 +18,16 @@
 #include <string>
 #include <vector>
 
-#include "sim_side/block.hpp"
-#include "sim_side/camera.hpp"
-#include "sim_side/colormap.hpp"
-#include "sim_side/halo_exchange.hpp"
-#include "sim_side/metric.hpp"
-#include "sim_side/opencl_runtime.hpp"
-#include "sim_side/ray_box.hpp"
-#include "sim_side/region.hpp"
-#include "sim_side/transfer_function.hpp"
-#include "sim_side/volume_renderer.hpp"
+#include "sim_side/field/block.hpp"
+#include "sim_side/geometry/camera.hpp"
+#include "sim_side/render/colormap.hpp"
+#include "sim_side/field/halo_exchange.hpp"
+#include "sim_side/geometry/metric.hpp"
+#include "sim_side/render/device/opencl_runtime.hpp"
+#include "sim_side/geometry/ray_box.hpp"
+#include "sim_side/geometry/region.hpp"
+#include "sim_side/render/transfer_function.hpp"
+#include "sim_side/render/volume_renderer.hpp"
 
 namespace {
 
@@ -37,7 +38,7 @@ ScalarBlock half_empty_field(std::int64_t n) {
   const CellBox box{{0, 0, 0}, {n, n, n}};
   ScalarBlock b(box, 3);
   BlockView v = b.active();
-  const double k = 6.283185307179586 / static_cast<double>(n);
+  const double k = 2 * std::numbers::pi / static_cast<double>(n);
   for (std::int64_t z = 0; z < n; ++z)
     for (std::int64_t y = 0; y < n; ++y)
       for (std::int64_t x = 0; x < n; ++x) {

@@ -6,7 +6,7 @@
 #   bench/fuzz.sh [SECONDS] [--keep] [--only NAME]
 #
 #   proto_decode_fuzzer  the wire decoder        seeds: proto/fuzz/corpus
-#   config_fuzzer        the TOML loader         seeds: sim_side/fuzz/corpus, examples/*.toml
+#   config_fuzzer        the TOML loader         seeds: sim_side/config/fuzz/corpus, examples/*.toml
 #   npy_fuzzer           the demo's .npy reader  seeds: examples/fuzz/corpus
 #
 # New inputs go to a scratch corpus (build-fuzz/corpus/<fuzzer>), never into the repository;
@@ -57,7 +57,7 @@ nice cmake --build "$build" -j"${HELIO_FUZZ_JOBS:-2}" --target "${targets[@]}" >
 seeds_for() {
   case "$1" in
     proto_decode_fuzzer) echo "$root/proto/fuzz/corpus" ;;
-    config_fuzzer) echo "$root/sim_side/fuzz/corpus $build/seeds/examples-toml" ;;
+    config_fuzzer) echo "$root/sim_side/config/fuzz/corpus $build/seeds/examples-toml" ;;
     npy_fuzzer) echo "$root/examples/fuzz/corpus" ;;
   esac
 }
@@ -66,7 +66,7 @@ cp "$root"/examples/*.toml "$build/seeds/examples-toml/"
 # The dictionaries steer mutations towards the formats' own tokens.
 dict_for() {
   case "$1" in
-    config_fuzzer) echo "$root/sim_side/fuzz/toml.dict" ;;
+    config_fuzzer) echo "$root/sim_side/config/fuzz/toml.dict" ;;
     npy_fuzzer) echo "$root/examples/fuzz/npy.dict" ;;
     *) echo "" ;;
   esac

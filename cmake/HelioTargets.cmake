@@ -2,20 +2,23 @@
 # <concept>_test.cpp. These helpers pick the two sets apart so folders need no file lists
 # that drift from what is on disk.
 
-# helio_library_sources(<out_var> <dir>): the non-test .cpp files of <dir>.
+# helio_library_sources(<out_var> <dir>): the non-test .cpp files of <dir> and its subfolders
+# (a library's folders sort its concepts; fuzz/ holds libFuzzer entry points, not library code).
 function(helio_library_sources out dir)
-  file(GLOB srcs CONFIGURE_DEPENDS ${dir}/*.cpp)
+  file(GLOB_RECURSE srcs CONFIGURE_DEPENDS ${dir}/*.cpp)
   list(FILTER srcs EXCLUDE REGEX "_test\\.cpp$")
   list(FILTER srcs EXCLUDE REGEX "/main\\.cpp$")
+  list(FILTER srcs EXCLUDE REGEX "/fuzz/")
   set(${out} ${srcs} PARENT_SCOPE)
 endfunction()
 
-# helio_unit_tests(<name> <dir> <libs...>): one GoogleTest executable from <dir>/*_test.cpp.
+# helio_unit_tests(<name> <dir> <libs...>): one GoogleTest executable from the *_test.cpp files
+# of <dir> and its subfolders.
 function(helio_unit_tests name dir)
   if(NOT HELIO_BUILD_TESTS)
     return()
   endif()
-  file(GLOB tests CONFIGURE_DEPENDS ${dir}/*_test.cpp)
+  file(GLOB_RECURSE tests CONFIGURE_DEPENDS ${dir}/*_test.cpp)
   if(NOT tests)
     return()
   endif()

@@ -6,7 +6,7 @@
 #include <string_view>
 #include <vector>
 
-#include "sim_side/config.hpp"
+#include "sim_side/config/config.hpp"
 
 namespace {
 

@@ -1,6 +1,6 @@
 // helio-preview: draws the frame a run would produce from a simulation TOML alone (no data, no
 // ray-march): the region box or slice outline, and the colorbar and time label exactly as the
-// Renderer sends them (sim_side/preview.hpp), into a PNG, with a one-line summary on stdout.
+// Renderer sends them (sim_side/overlay/preview.hpp), into a PNG, with a one-line summary on stdout.
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
@@ -13,10 +13,10 @@
 #include "compositor/image.hpp"
 #include "compositor/overlay_raster.hpp"
 #include "compositor/png_writer.hpp"
-#include "sim_side/config.hpp"
-#include "sim_side/metric.hpp"
-#include "sim_side/preview.hpp"
-#include "sim_side/render_mode.hpp"
+#include "sim_side/config/config.hpp"
+#include "sim_side/geometry/metric.hpp"
+#include "sim_side/overlay/preview.hpp"
+#include "sim_side/geometry/render_mode.hpp"
 
 namespace {
 

@@ -12,7 +12,7 @@
 #include "compositor/daemon.hpp"
 #include "proto/messages.hpp"
 #include "proto/token.hpp"
-#include "sim_side/zmq_sink.hpp"
+#include "sim_side/transport/zmq_sink.hpp"
 
 namespace helio {
 namespace {

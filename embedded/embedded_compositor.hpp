@@ -12,7 +12,7 @@
 
 #include <memory>
 
-#include "sim_side/config.hpp"
+#include "sim_side/config/config.hpp"
 #include "sim_side/renderer.hpp"
 
 namespace helio {

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "examples/problem.hpp"
-#include "sim_side/field_source.hpp"
+#include "sim_side/field/field_source.hpp"
 
 namespace helio::demo {
 

@@ -2,7 +2,7 @@
 
 #include <mpi.h>
 
-#include "sim_side/decomposition.hpp"
+#include "sim_side/field/decomposition.hpp"
 
 namespace helio::demo {
 namespace {

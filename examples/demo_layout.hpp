@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "examples/demo_options.hpp"
-#include "sim_side/block.hpp"
+#include "sim_side/field/block.hpp"
 
 namespace helio::demo {
 

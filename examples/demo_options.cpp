@@ -13,7 +13,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "sim_side/metric.hpp"
+#include "sim_side/geometry/metric.hpp"
 
 namespace helio::demo {
 namespace {

@@ -2,12 +2,12 @@
 // The demo's own settings: the [demo] table of the simulation TOML (which problem to run, how
 // many steps, the time step, the seed, the rank layout, a .npy replay) and the mass and
 // charge of each [[particles.species]]. Loading never throws for user mistakes; diagnostics
-// name the key and its line, as sim_side/config.hpp does for [render].
+// name the key and its line, as sim_side/config/config.hpp does for [render].
 #include <cstdint>
 #include <string>
 #include <vector>
 
-#include "sim_side/config.hpp"
+#include "sim_side/config/config.hpp"
 
 namespace helio::demo {
 

@@ -10,7 +10,7 @@
 #include "examples/demo_layout.hpp"
 #include "examples/problem.hpp"
 #include "examples/replay_source.hpp"
-#include "sim_side/cadence.hpp"
+#include "sim_side/config/cadence.hpp"
 
 namespace helio::demo {
 namespace {

@@ -14,7 +14,7 @@
 #include <vector>
 
 #include "examples/demo_options.hpp"
-#include "sim_side/config.hpp"
+#include "sim_side/config/config.hpp"
 #include "sim_side/renderer.hpp"
 
 namespace helio::demo {

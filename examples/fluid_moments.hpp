@@ -14,7 +14,7 @@
 
 #include "examples/demo_options.hpp"
 #include "examples/problem.hpp"
-#include "sim_side/field_request.hpp"
+#include "sim_side/config/field_request.hpp"
 
 namespace helio::demo {
 

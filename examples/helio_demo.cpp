@@ -16,7 +16,7 @@
 #include "examples/demo_options.hpp"
 #include "examples/demo_run.hpp"
 #include "examples/replay_source.hpp"
-#include "sim_side/config.hpp"
+#include "sim_side/config/config.hpp"
 
 namespace {
 

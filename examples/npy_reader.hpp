@@ -19,7 +19,7 @@
 #include <string_view>
 #include <vector>
 
-#include "sim_side/block.hpp"
+#include "sim_side/field/block.hpp"
 
 namespace helio::demo {
 

@@ -13,9 +13,9 @@
 #include <vector>
 
 #include "examples/demo_options.hpp"
-#include "sim_side/block.hpp"
-#include "sim_side/config.hpp"
-#include "sim_side/metric.hpp"
+#include "sim_side/field/block.hpp"
+#include "sim_side/config/config.hpp"
+#include "sim_side/geometry/metric.hpp"
 
 namespace helio::demo {
 

@@ -17,7 +17,6 @@
 namespace helio::demo {
 namespace {
 
-constexpr double kPi = std::numbers::pi;
 
 MetricGeometry geometry(std::vector<std::int64_t> res, std::vector<std::array<double, 2>> extent, Metric m = Metric::minkowski,
                         double a = 0.0) {
@@ -254,7 +253,7 @@ TEST_F(IslandsTest, CurrentIsMinusTheLaplacianAndFaradayHolds) {
 TEST_F(IslandsTest, DensityPeaksInTheIslandsAndSpeciesCarryTheCurrent) {
   const double eps = p.epsilon(t);
   const double x_x = p.x_mid() + Islands::kDrift * t;  // an X point: cos(k x') = 1
-  const double x_o = x_x + kPi / p.k();                 // an O point: cos(k x') = -1
+  const double x_o = x_x + std::numbers::pi / p.k();                 // an O point: cos(k x') = -1
   const Cells c = points({x_x, x_o}, {p.y_mid()});
   auto f = p.on(c, t);
   const double n_o = f->density(0)[1] + f->density(1)[1], n_x = f->density(0)[0] + f->density(1)[0];
@@ -290,7 +289,7 @@ TEST(Magnetosphere, OutsideIsASplitMonopole) {
   const MetricGeometry g = geometry({64, 64}, {{1.0, 50.0}}, Metric::spherical);
   const Magnetosphere p(setup(g));
   const double t = 200.0;  // r_open has settled near the light cylinder (15.7)
-  const Cells c = points({30.0, 40.0}, {kPi / 4, 3 * kPi / 4});
+  const Cells c = points({30.0, 40.0}, {std::numbers::pi / 4, 3 * std::numbers::pi / 4});
   auto f = p.on(c, t);
   const Array& br = *f->field(VectorField::B, 1);
   // B_r ~ 1 / r^2 with no B_theta, opposite in the two hemispheres.
@@ -301,12 +300,12 @@ TEST(Magnetosphere, OutsideIsASplitMonopole) {
   // flux through the equator beyond r_open: 2 pi mu / r_open (mu = 1).
   std::vector<double> th;  // midpoints: the field, like a grid's cell centres, avoids the axis
   const std::size_t n = 4000;
-  for (std::size_t i = 0; i < n; ++i) th.push_back(0.5 * kPi * (static_cast<double>(i) + 0.5) / n);
+  for (std::size_t i = 0; i < n; ++i) th.push_back(0.5 * std::numbers::pi * (static_cast<double>(i) + 0.5) / n);
   auto ring = p.on(points({40.0}, th), t);
   double flux = 0;
   for (std::size_t i = 0; i < n; ++i) flux += (*ring->field(VectorField::B, 1))[i] * 1600.0 * std::sin(th[i]);
-  flux *= 2 * kPi * (0.5 * kPi / n);
-  EXPECT_NEAR(flux, 2 * kPi / p.r_open(t), 1e-4 * flux);
+  flux *= 2 * std::numbers::pi * (0.5 * std::numbers::pi / n);
+  EXPECT_NEAR(flux, 2 * std::numbers::pi / p.r_open(t), 1e-4 * flux);
   EXPECT_NEAR(p.r_open(t), 1.0 / p.omega(), 1e-3);
 }
 
@@ -340,7 +339,7 @@ TEST(Magnetosphere, DivergenceFreeAndJIsTheCurlOfB) {
   double worst_div = 0, worst_j = 0, j_scale = 0;
   // Points across the dipole, the transition at r_open and the monopole, in and off the sheet.
   for (double r : {2.0, 0.8 * ro, ro, 1.2 * ro, 18.0})
-    for (double th : {0.3, 1.2, kPi / 2 - 0.05, kPi / 2 + 0.02, 2.6}) {
+    for (double th : {0.3, 1.2, std::numbers::pi / 2 - 0.05, std::numbers::pi / 2 + 0.02, 2.6}) {
       const auto bb = d.b(r, th);
       worst_div = std::max(worst_div, std::fabs(d.div(r, th)) * d.e / std::hypot(bb[0], bb[1]));
       auto f = p.on(points({r}, {th}), t);
@@ -387,7 +386,7 @@ TEST(Accretion, TorusLapseAndIdealDisplacement) {
   const Accretion p(s);
   EXPECT_NEAR(p.r_hole(), 1.0 + std::sqrt(1.0 - 0.81), 1e-12);
   const double rc = p.torus_centre(0.0);
-  const Cells c = points({2.0, rc}, {kPi / 2, kPi / 3});
+  const Cells c = points({2.0, rc}, {std::numbers::pi / 2, std::numbers::pi / 3});
   auto f = p.on(c, 0.0);
   // Lapse 1 / sqrt(1 + 2 r / (r^2 + a^2 cos^2)): at r = 2 on the equator, 1 / sqrt(2).
   EXPECT_NEAR((*f->lapse())[c.index(0, 0, 0)], 1.0 / std::sqrt(2.0), 1e-12);

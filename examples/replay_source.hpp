@@ -16,7 +16,7 @@
 
 #include "examples/demo_options.hpp"
 #include "examples/npy_reader.hpp"
-#include "sim_side/field_source.hpp"
+#include "sim_side/field/field_source.hpp"
 
 namespace helio::demo {
 

@@ -3,7 +3,7 @@
 #include <cstddef>
 #include <vector>
 
-#include "sim_side/block.hpp"
+#include "sim_side/field/block.hpp"
 
 namespace helio::demo {
 

@@ -1,12 +1,12 @@
 // Dome (fulldome fisheye) march of one block: every pixel of the block's footprint that lies
-// in the disk casts its fisheye ray from the eye (sim_side/dome_camera.hpp), takes the global
+// in the disk casts its fisheye ray from the eye (sim_side/geometry/dome_camera.hpp), takes the global
 // lattice samples t_k = k * ds in the block's half-open [t_enter, t_exit) of
 // (block box ∩ region) with k below the clip index, and composites them front to back.
 // The pixel's fragment is its premultiplied RGBA and the entry depth t_enter; the compositor
 // merges the fragments of all blocks per pixel by that depth (an A-buffer), so the blocks
 // need no common visibility order.
-// The host side is sim_side/dome_renderer.cpp; DomeParams mirrors the struct there field by
-// field (only 4-byte scalars, so both sides agree on the layout).
+// The host side is sim_side/render/dome_renderer.cpp; both include DomeParams from
+// dome_params.h.
 //
 // Frames, as in the volume ray-march: local world (relative to the region centre) for the
 // camera, code coordinates (cell units) for the slab tests and sampling.
@@ -19,20 +19,7 @@
 #include "slab.cl"
 #include "trilinear.cl"
 
-typedef struct {
-  float eye[3], zenith[3], right[3], up[3];  // camera, local world frame
-  float inv_h[3];        // 1 / cell size per axis (world -> code)
-  float centre_code[3];  // code coordinate of the local-world origin
-  float march_lo[3], march_hi[3];  // block box ∩ region, code coordinates
-  float half_fov;        // zenith angle at the rim, radians
-  float t_clip;          // rays end before this distance; INFINITY without a clip
-  float ds;              // lattice step, world units
-  float early_term;      // stop once the block's own alpha reaches this
-  int k_clip;            // rays take lattice indices below this (the host's exact decision)
-  int width, height;     // image (square)
-  int fx0, fy0, fw, fh;  // footprint: first pixel and size
-  int block_lo[3], block_n[3];  // the block's active cells (global index, count)
-} DomeParams;
+#include "dome_params.h"
 
 __kernel void dome(DomeParams p, Normalization norm, __global const float* field,
                    __global const float4* lut, __global float4* out, __global float* depth) {

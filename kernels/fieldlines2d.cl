@@ -1,4 +1,4 @@
-// Field lines over a 2D frame (sim_side/slice_lines.hpp is the host side and the definition).
+// Field lines over a 2D frame (sim_side/fieldlines/slice_lines.hpp is the host side and the definition).
 // Runs after slice2d on the same output box (or on a cleared one when the scene draws the
 // lines alone) and composites an antialiased line over every pixel the block owns:
 //   contours (flat frames):  d = |psi - nearest level| / |screen gradient of psi| pixels;
@@ -10,26 +10,14 @@
 #include "lut.cl"
 #include "slice_map.cl"
 
-// Must match LineParams in sim_side/slice_renderer.cpp (4-byte fields only).
-typedef struct {
-  int mode;          // 0 contours, 1 segments
-  int mono;          // non-zero: every line in mono_rgb
-  int has_strength;  // the strength field is bound (colour by |field|)
-  float mono_r, mono_g, mono_b;
-  float half_width;  // pixels
-  // contours: psi on coarse nodes (n0 x n1), node c at code c bin + min(bin, fine - c bin) / 2
-  int psi_n0, psi_n1, bin, fine0, fine1, levels;
-  float psi_min, psi_spacing;
-  // segments: buckets of bucket_size pixels from (bucket_x0, bucket_y0), nx x ny of them
-  int bucket_x0, bucket_y0, bucket_nx, bucket_ny, bucket_size;
-} LineParams;
+#include "line_params.h"
 
 inline float helio_node(int c, int bin, int fine) {
   int lo = c * bin;
   return (float)lo + 0.5f * (float)min(bin, fine - lo);
 }
 
-// Bilinear psi between nodes, clamped at the outer nodes (as sim_side/flux_function.cpp).
+// Bilinear psi between nodes, clamped at the outer nodes (as sim_side/fieldlines/flux_function.cpp).
 inline float helio_psi_axis(float code, int n, int bin, int fine, int* c0) {
   if (n < 2 || !isfinite(code)) {
     *c0 = 0;

@@ -1,12 +1,7 @@
 // Transfer-function lookup shared by every kernel; the same definition as
-// sim_side/transfer_function.hpp (normalize, then linear interpolation between LUT entries).
+// sim_side/render/transfer_function.hpp (normalize, then linear interpolation between LUT entries).
 
-typedef struct {
-  float offset;  // f(min), f = identity or log10
-  float scale;   // 1 / (f(max) - f(min)); 0 for an empty range
-  int log_scale; // non-zero: f = log10, values <= 0 count as below min
-  int n_lut;     // entries in the LUT, >= 2
-} Normalization;
+#include "lut_params.h"
 
 // The linear part: t in [0, 1] from f = v or log10 v; NaN gives 0.
 __attribute__((always_inline)) inline float helio_normalize_f(Normalization n, float f) {

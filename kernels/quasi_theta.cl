@@ -1,5 +1,5 @@
 // Inverse of the quasi-spherical polar map theta = Theta(eta) in float, mirroring
-// quasi_eta() in sim_side/metric.hpp (the double-precision definition):
+// quasi_eta() in sim_side/geometry/metric.hpp (the double-precision definition):
 //   Theta(eta) = eta + 2 h eta (pi - 2 eta)(pi - eta) / pi^2,   h in [-1/2, 1].
 // The polar quarters are solved on Theta written as eta * ((1 + 2h) - 2h u (3 - 2u)),
 // u = eta / pi (no cancellation as eta -> 0), the equatorial band on the odd cubic

@@ -1,8 +1,8 @@
 // Volume ray-march of one block: every pixel of the block's footprint casts the camera ray,
 // takes the global lattice samples t_k = k * ds that fall in the block's half-open
 // [t_enter, t_exit) of (block box ∩ region), and composites them front to back.
-// The host side is sim_side/volume_renderer.cpp; the parameter struct mirrors MarchParams
-// there field by field (only 4-byte scalars, so both sides agree on the layout).
+// The host side is sim_side/render/volume_renderer.cpp; both include the parameter struct
+// from march_params.h.
 //
 // Two frames are used, both derived on the host in double and handed over as floats:
 //  - local world: world coordinates relative to the region centre (the camera, the spine);
@@ -21,29 +21,7 @@
 // Samples computed together before they are composited (see the march loop).
 #define HELIO_MARCH_CHUNK 16
 
-typedef struct {
-  float eye[3], right[3], up[3], fwd[3];  // camera, local world frame
-  float inv_h[3];        // 1 / cell size per axis (world -> code)
-  float centre_code[3];  // code coordinate of the local-world origin
-  float region_lo[3], region_hi[3];  // region in code coordinates, clipped to the grid
-  float march_lo[3], march_hi[3];    // block box ∩ region, code coordinates
-  float edge_lo[3], edge_hi[3];      // region in the local world frame (spine edges)
-  float ortho_height, tan_half_fov, aspect;
-  float ds;           // lattice step, world units
-  float early_term;   // stop once the block's own alpha reaches this
-  float spine_radius; // ortho: world radius; perspective: world radius per unit of t
-  float spine_rgb[3]; // opaque spine colour
-  int width, height;  // image
-  int fx0, fy0, fw, fh;  // footprint: first pixel and size
-  int block_lo[3], block_n[3];  // the block's active cells (global index, count)
-  int brick_n[3];     // bricks per axis
-  int brick_shift;    // cells per brick edge = 1 << brick_shift
-  int perspective, spine_on, skip_empty;
-  // Field-line tubes (tubes.cl): radius = max(tube_min, tube_radius + tube_per_t t), world.
-  int tubes_on, volume_on, tube_mono;
-  float tube_radius, tube_per_t, tube_min;
-  float tube_rgb[3];  // tube_mono: the colour of every tube
-} MarchParams;
+#include "march_params.h"
 
 // The slab test, the lattice rule and trilinear sampling are shared with the dome kernel.
 #include "slab.cl"
@@ -190,7 +168,7 @@ __kernel void raymarch(MarchParams p, Normalization norm, __global const float* 
   float px = (float)(p.fx0 + gx) + 0.5f;
   float py = (float)(p.fy0 + gy) + 0.5f;
 
-  // The camera ray (sim_side/camera.hpp), in the local world frame.
+  // The camera ray (sim_side/geometry/camera.hpp), in the local world frame.
   float o[3], d[3];
   if (p.perspective) {
     float x = (2.0f * px / (float)p.width - 1.0f) * p.tan_half_fov * p.aspect;

@@ -1,5 +1,5 @@
 // Ray against axis-aligned box on face coordinates, and the first lattice sample of an
-// interval: the float mirror of sim_side/ray_box.cpp. Every block calls these with the same
+// interval: the float mirror of sim_side/geometry/ray_box.cpp. Every block calls these with the same
 // shared face coordinates, so neighbours get bit-identical times at a shared face and each
 // lattice sample t_k = k * ds falls in exactly one block's half-open [t_enter, t_exit).
 // Include after `#pragma OPENCL FP_CONTRACT OFF` so no call site fuses differently.

@@ -1,4 +1,4 @@
-// 2D slice rasterizer: one opaque sample per pixel (see sim_side/slice_view.hpp for the
+// 2D slice rasterizer: one opaque sample per pixel (see sim_side/geometry/slice_view.hpp for the
 // pixel -> world -> code map this follows). One launch per local block over the block's
 // footprint; a block paints only the pixels whose sample lies in its half-open code range,
 // so the tiles of all blocks are disjoint and cover the domain exactly once. A painted pixel

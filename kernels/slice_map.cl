@@ -1,32 +1,10 @@
-// The pixel -> code map of a 2D frame (sim_side/slice_view.hpp), block ownership and
+// The pixel -> code map of a 2D frame (sim_side/geometry/slice_view.hpp), block ownership and
 // bilinear sampling, shared by the slice rasterizer (slice2d.cl) and the field-line overlay
 // (fieldlines2d.cl), so that both agree on every pixel's sample point and owner.
 #include "quasi_theta.cl"
 
-// Must match SliceParams in sim_side/slice_renderer.cpp (4-byte fields only: no padding).
-typedef struct {
-  int kind;        // 0 flat, 1 meridional, 2 flat dome, 3 meridional dome
-  int mirror;      // meridional: draw X < 0 as the theta-reflected copy
-  int projection;  // flat dome: 0 equidistant, 1 gnomonic, 2 stereographic, 3 orthographic
-  int map0, map1;  // axis maps: 0 uniform, 1 log radius, 2 quasi theta
-  int pole_lo, pole_hi;  // theta grid reaches 0 / pi: keep the code index inside there
-  int canvas_w, canvas_h;
-  float cells0, cells1;  // global cells per axis
-  float u_lo0, u_lo1;    // code = (u - u_lo) * u_scale, u = X, chi = ln(r - r0) or eta
-  float u_scale0, u_scale1;
-  float r0, h;
-  // flat: code = mid + (centre offset) * step (y: mid1 - ...); meridional: world X, Z the same
-  float mid0, mid1, step0, step1;
-  // domes: flat: code = centre + disk offset * scale; meridional: world = disk offset * scale
-  float dome_c0, dome_c1, dome_scale0, dome_scale1;
-  float dome_half_fov;  // radians
-  float dome_inv_p_rim; // 1 / P(half fov)
-} SliceParams;
+#include "slice_params.h"
 
-typedef struct {
-  int lo0, lo1;  // first active cell (global index)
-  int n0, n1;    // active cells
-} SliceBlock;
 
 inline float helio_axis_code(int map, float x, float u_lo, float u_scale, float r0, float h) {
   float u = x;

@@ -1,4 +1,4 @@
-// Field-line tubes tested inside the ray-march (raymarch.cl; sim_side/volume_tubes.hpp is the
+// Field-line tubes tested inside the ray-march (raymarch.cl; sim_side/render/volume_tubes.hpp is the
 // definition and the host side).
 //
 // A ray hits the tube of segment [a, b] when its closest approach to the segment's axis is

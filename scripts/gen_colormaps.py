@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Writes sim_side/colormap_tables.cpp from the published tables in data/colormaps/*.csv.
+"""Writes sim_side/render/colormap_tables.cpp from the published tables in data/colormaps/*.csv.
 
 The tables are kept whole (every published entry, as float), so the renderer's maps match
 their sources to float rounding. Run it again after changing a CSV; `--check` only compares
@@ -19,7 +19,7 @@ MAPS = [
     "fusion", "prinsenvlag",
 ]
 
-OUTPUT = os.path.join("sim_side", "colormap_tables.cpp")
+OUTPUT = os.path.join("sim_side", "render", "colormap_tables.cpp")
 
 
 class TableError(Exception):
@@ -113,7 +113,7 @@ def generate(root):
         out.append(f"//   {stem} ({len(rows)} entries)")
         out.extend(comment("source:", source))
         out.extend(comment("license:", license_))
-    out.append('#include "sim_side/colormap.hpp"')
+    out.append('#include "sim_side/render/colormap.hpp"')
     out.append("")
     out.append("namespace helio {")
     out.append("namespace {")

@@ -16,7 +16,8 @@ endif()
 # libFuzzer target for the configuration loader (cmake/HelioFuzz.cmake): the loader's sources,
 # instrumented, over any text.
 if(HELIO_FUZZ)
-  helio_fuzzer(config_fuzzer fuzz/config_fuzzer.cpp
-    SOURCES config.cpp config_rules.cpp config_schema.cpp config_toml.cpp cadence.cpp field_request.cpp
+  helio_fuzzer(config_fuzzer config/fuzz/config_fuzzer.cpp
+    SOURCES config/config.cpp config/config_rules.cpp config/config_schema.cpp config/config_toml.cpp
+            config/cadence.cpp config/field_request.cpp
     LIBS helio_proto_fuzzing toml11::toml11)
 endif()

@@ -14,28 +14,24 @@
 #include <thread>
 
 #include "proto/routing.hpp"
-#include "sim_side/cadence.hpp"
-#include "sim_side/camera.hpp"
-#include "sim_side/canvas_layout.hpp"
-#include "sim_side/colormap.hpp"
-#include "sim_side/field_preparation.hpp"
-#include "sim_side/frame_fieldlines.hpp"
-#include "sim_side/frame_overlay.hpp"
-#include "sim_side/frame_queue.hpp"
-#include "sim_side/halo_exchange.hpp"
-#include "sim_side/metric.hpp"
-#include "sim_side/opencl_runtime.hpp"
-#include "sim_side/region.hpp"
-#include "sim_side/render_mode.hpp"
-#include "sim_side/slice_renderer.hpp"
-#include "sim_side/slice_view.hpp"
-#include "sim_side/transfer_function.hpp"
-#include "sim_side/visibility_order.hpp"
-#include "sim_side/volume_renderer.hpp"
-#include "sim_side/dome_renderer.hpp"
 #include "proto/span_codec.hpp"
 #include "proto/tile_crop.hpp"
-#include "sim_side/zmq_sink.hpp"
+#include "sim_side/config/cadence.hpp"
+#include "sim_side/field/field_preparation.hpp"
+#include "sim_side/field/halo_exchange.hpp"
+#include "sim_side/fieldlines/frame_fieldlines.hpp"
+#include "sim_side/frame/frame_order.hpp"
+#include "sim_side/frame/frame_setup.hpp"
+#include "sim_side/geometry/metric.hpp"
+#include "sim_side/overlay/canvas_layout.hpp"
+#include "sim_side/overlay/frame_overlay.hpp"
+#include "sim_side/render/colormap.hpp"
+#include "sim_side/render/device/opencl_runtime.hpp"
+#include "sim_side/render/scene_renderer.hpp"
+#include "sim_side/render/tile_builder.hpp"
+#include "sim_side/render/transfer_function.hpp"
+#include "sim_side/transport/frame_queue.hpp"
+#include "sim_side/transport/zmq_sink.hpp"
 
 namespace helio {
 namespace {
@@ -62,6 +58,7 @@ struct ScenePlan {
   const Colormap* map = nullptr;
   ValueNormalization norm;
   std::vector<Rgba> lut;  // slice: opaque; volume: at the reference step (corrected per frame)
+  std::vector<proto::Rgba> colorbar;  // the colorbar's colours, built once
   proto::SceneInfo info;
   bool lines_only = false;  // field = "fieldlines": the lines alone, no scalar
 };
@@ -70,6 +67,7 @@ struct Job {
   std::uint32_t scene = 0;
   std::uint64_t cycle = 0;
   double time = 0;
+  std::shared_ptr<const FrameSetupResult> frame;  // resolved once per render() call, shared by its scenes
   std::vector<ScalarBlock> blocks;
   std::shared_ptr<const FieldLineInputs> lines;  // shared by the frame's scenes; null: none
   std::optional<SceneConfig> colorbar;           // what the colorbar shows, when not the scene
@@ -84,7 +82,8 @@ struct Renderer::Impl {
   RendererOptions options;
   CommDup comm;
   int rank = 0, size = 1;
-  RenderMode mode = RenderMode::none;
+  FrameKind kind;
+  bool dome = false;  // tiles merge by depth (kind.composite is abuffer: the 3D dome)
   MetricGeometry geometry;
   std::unique_ptr<HaloExchange> halo;
   CadenceClock clock{Cadence{}};
@@ -97,8 +96,7 @@ struct Renderer::Impl {
   std::shared_ptr<const FieldLineFrame> lines_frame;
   std::set<std::string> lines_noted;             // one-time notes already logged
   std::unique_ptr<OpenClRuntime> cl;
-  std::unique_ptr<VolumeRenderer> volume;
-  std::unique_ptr<DomeRenderer> dome;  // the 3D dome camera: fragments merged by depth
+  std::unique_ptr<SceneRenderer> scene_renderer;  // every scene of the run, chosen by the frame kind
   std::shared_ptr<MessageSink> sink;
   proto::SessionBegin session;
   bool session_announced = false;
@@ -136,10 +134,10 @@ struct Renderer::Impl {
   void setup(std::vector<CellBox> boxes) {
     const RenderConfig& r = config.render;
     if (!r.enable) return;
-    const ModeChoice choice = choose_render_mode(config.simulation.grid);
-    mode = choice.mode;
-    if (mode == RenderMode::none) {
-      log(Severity::info, "rendering is off for this grid: " + choice.reason);
+    kind = frame_kind(config);
+    dome = kind.composite == proto::CompositeMode::abuffer;
+    if (kind.mode == RenderMode::none) {
+      log(Severity::info, "rendering is off for this grid: " + kind.inactive);
       return;
     }
     std::string warning;
@@ -217,8 +215,9 @@ struct Renderer::Impl {
         continue;
       }
       p.norm = make_normalization(p.config.min, p.config.max, p.config.log);
-      p.lut = mode == RenderMode::volume && !p.lines_only ? build_lut(*p.map, s.alpha, r.n_lut)
-                                                          : build_slice_lut(*p.map, r.n_lut);
+      p.lut = kind.mode == RenderMode::volume && !p.lines_only ? build_lut(*p.map, s.alpha, r.n_lut)
+                                                               : build_slice_lut(*p.map, r.n_lut);
+      p.colorbar = colorbar_colors(p.config, r.n_lut);
       p.info.prefix = s.prefix;
       p.info.label = s.label;
       p.info.field = s.field;
@@ -248,10 +247,7 @@ struct Renderer::Impl {
     std::string err;
     try {
       cl = open_opencl(config.render.device, node_rank);
-      if (mode == RenderMode::volume && config.render.camera.mode == CameraMode::dome)
-        dome = std::make_unique<DomeRenderer>(*cl);
-      else if (mode == RenderMode::volume)
-        volume = std::make_unique<VolumeRenderer>(*cl);
+      scene_renderer = make_scene_renderer(kind, *cl);
     } catch (const std::exception& e) {
       err = e.what();
     }
@@ -272,9 +268,8 @@ struct Renderer::Impl {
     session.simulation_name = config.simulation.name;
     session.output_folder = options.output_folder.empty() ? std::filesystem::current_path().string() : options.output_folder;
     session.sim_ranks = static_cast<std::uint32_t>(halo->boxes().size());
-    session.composite_mode = dome ? proto::CompositeMode::abuffer : proto::CompositeMode::ordered;
-    session.wire_encoding = dome ? fragment_encoding(r.wire)
-                            : r.wire == WireFormat::rgba16f ? proto::PixelEncoding::rgba16f : proto::PixelEncoding::rgba8;
+    session.composite_mode = kind.composite;
+    session.wire_encoding = dome ? fragment_encoding(r.wire) : wire_encoding(r.wire);
     session.region_width = static_cast<std::uint32_t>(r.width);
     session.region_height = static_cast<std::uint32_t>(r.height);
     session.canvas_width = static_cast<std::uint32_t>(layout.width);
@@ -293,6 +288,7 @@ struct Renderer::Impl {
   void render(std::uint64_t step, double time, FieldSource& source) {
     if (!active || finished) return;
     const auto t0 = Clock::now();
+    const auto frame = std::make_shared<const FrameSetupResult>(resolve_frame_setup(config, time));
     std::shared_ptr<const FieldLineInputs> lines = prepare_lines(source);
     auto scene_t0 = t0;  // the lines' preparation counts towards the first scene
     for (std::uint32_t s = 0; s < scenes.size(); ++s) {
@@ -301,6 +297,7 @@ struct Renderer::Impl {
       job.scene = s;
       job.cycle = step;
       job.time = time;
+      job.frame = frame;
       std::string err;
       if (scenes[s].lines_only || scenes[s].config.fieldlines) job.lines = lines;
       if (scenes[s].lines_only) {
@@ -377,20 +374,12 @@ struct Renderer::Impl {
     }
   }
 
-  std::vector<std::uint32_t> order_positions(const Camera* cam) const {
-    const auto& boxes = halo->boxes();
-    std::vector<std::uint32_t> all(boxes.size());
-    for (std::uint32_t i = 0; i < all.size(); ++i) all[i] = i;  // 2D tiles are disjoint: any order
-    if (cam) {
-      std::vector<Box> world;
-      for (const CellBox& c : boxes) world.push_back(world_box(geometry, c, geometry.dim));
-      const Eye eye = cam->mode == CameraMode::perspective ? Eye::perspective(cam->eye) : Eye::orthographic(cam->forward);
-      VisibilityOrder vo = visibility_order(world, eye);
-      if (!vo.error.empty()) throw std::runtime_error("visibility order: " + vo.error);
-      all = std::move(vo.position);
-    }
+  // This rank's blocks' places in the frame's visibility order.
+  std::vector<std::uint32_t> order_positions(const FrameSetup& frame) const {
+    const FrameOrder order = frame_order(frame, halo->boxes());
+    if (!order.error.empty()) throw std::runtime_error("visibility order: " + order.error);
     std::vector<std::uint32_t> mine;
-    for (int idx : halo->local_indices()) mine.push_back(all[static_cast<std::size_t>(idx)]);
+    for (int idx : halo->local_indices()) mine.push_back(order.position[static_cast<std::size_t>(idx)]);
     return mine;
   }
 
@@ -398,89 +387,36 @@ struct Renderer::Impl {
     const auto t0 = Clock::now();
     const RenderConfig& r = config.render;
     const ScenePlan& plan = scenes[job.scene];
+    if (job.frame->error) throw std::runtime_error(job.frame->error->key + ": " + job.frame->error->message);
+    const FrameSetup& frame = job.frame->setup;
     std::vector<const ScalarBlock*> blocks;
     for (const ScalarBlock& b : job.blocks) blocks.push_back(&b);
     if (plan.lines_only) blocks = strength_blocks(job);  // the lines' strength stands in for the scalar
     const FieldLinesConfig& fl = r.fieldlines;
+    const std::vector<std::uint32_t> order = order_positions(frame);
     const FieldLineFrame* lf = nullptr;
-    std::vector<proto::Tile> tiles;
-    std::uint64_t non_finite = 0;
-    if (dome) {
-      const Box domain = domain_box(geometry);
-      const RegionResult region = resolve_region(r.extent, domain, 3);
-      if (region.error) throw std::runtime_error(region.error->key + ": " + region.error->message);
-      const PanResult pan = moving_view_offset(r.moving_view, 3, job.time);
-      if (pan.error) throw std::runtime_error(pan.error->key + ": " + pan.error->message);
-      const DomeCameraBuild cam = make_dome_camera(r.camera, domain, r.width, r.height, pan.offset);
-      if (cam.error) throw std::runtime_error(cam.error->key + ": " + cam.error->message);
-      const DomeView view = make_dome_view(r, cam.camera, box_shifted(region.box, pan.offset), domain);
-      DomeFrame f = dome->render(view, geometry, blocks, plan.lut, plan.norm, r.wire);
-      if (!f.ok()) throw std::runtime_error(f.error);
-      tiles = std::move(f.tiles);
-      const auto order = order_positions(nullptr);  // no order is needed; it only breaks depth ties
-      for (std::size_t i = 0; i < tiles.size(); ++i) tiles[i].order_position = order[i];
-      non_finite = static_cast<std::uint64_t>(f.non_finite_cells);
-    } else if (mode == RenderMode::volume) {
-      const Box domain = domain_box(geometry);
-      const RegionResult region = resolve_region(r.extent, domain, 3);
-      if (region.error) throw std::runtime_error(region.error->key + ": " + region.error->message);
-      const PanResult pan = moving_view_offset(r.moving_view, 3, job.time);
-      if (pan.error) throw std::runtime_error(pan.error->key + ": " + pan.error->message);
-      const CameraBuild cam = make_camera(r.camera, region.box, r.width, r.height, pan.offset);
-      if (cam.error) throw std::runtime_error(cam.error->key + ": " + cam.error->message);
-      const VolumeView view = make_volume_view(r, cam.camera, box_shifted(region.box, pan.offset), domain);
-      const auto order = order_positions(&cam.camera);
-      VolumeTubes tubes;
-      if (job.lines) {
-        lf = &line_frame(job, [&] {
-          return build_volume_fieldlines(*job.lines->coarse, geometry, view.region, view.camera, fl, r.n_lut);
-        });
-        tubes.lines = lf->volume_lines.set.lines;
-        tubes.style = lf->style;
-        tubes.radius_px = fl.tube_px;
-        tubes.volume = !plan.lines_only;
-        if (!lf->style.mono) tubes.strength = strength_blocks(job);
-      }
-      VolumeFrame f = volume->render(view, geometry, blocks, plan.lut, plan.norm, r.wire, order,
-                                     job.lines ? &tubes : nullptr);
-      if (!f.ok()) throw std::runtime_error(f.error);
-      tiles = std::move(f.tiles);
-      non_finite = static_cast<std::uint64_t>(f.non_finite_cells);
-    } else {
-      const SliceViewResult v = resolve_slice_view(r, geometry, job.time);
-      if (v.error) throw std::runtime_error(v.error->key + ": " + v.error->message);
-      const auto order = order_positions(nullptr);
-      SliceLineOverlay lines;
-      if (job.lines) {
-        const RegionResult region = resolve_region(r.extent, domain_box(geometry), 2);
-        lf = &line_frame(job, [&] {
-          return build_slice_fieldlines(*job.lines->coarse, geometry, v.view, region.box, fl, r.n_lut);
-        });
-        lines = lf->slice.overlay;
-        lines.heatmap = !plan.lines_only;
-        if (!lf->style.mono) lines.strength = strength_blocks(job);
-      }
-      SliceRenderResult f = render_slice(*cl, v.view, geometry, blocks, plan.lut, plan.norm, r.wire, order,
-                                         job.lines ? &lines : nullptr);
-      tiles = std::move(f.tiles);
-      non_finite = f.non_finite;
-    }
+    if (job.lines && scene_renderer->draws_lines())
+      lf = &line_frame(job, [&] { return scene_renderer->build_lines(frame, *job.lines->coarse, fl, r.n_lut); });
+    const std::vector<const ScalarBlock*> strength = strength_blocks(job);
+    SceneOutput f = scene_renderer->render(
+        {frame, blocks, plan.lut, plan.norm, r.wire, order, lf, strength, plan.lines_only, fl.tube_px});
     if (plan.lines_only && lf) {
       job.colorbar = fieldline_colorbar_scene(plan.config, fl, lf->color_min, lf->color_max);
       job.no_colorbar = !job.colorbar;
     }
+    const std::uint64_t non_finite = f.non_finite;
     if (non_finite && !warned_non_finite[job.scene]) {
       warned_non_finite[job.scene] = true;  // once per scene: a broken field would flood the log
       log(Severity::warning, "scene \"" + plan.config.field + "\": " + std::to_string(non_finite) +
                                  " NaN/Inf value(s) in the field at cycle " + std::to_string(job.cycle) +
                                  " are drawn transparent (counted in the stats; warned once)");
     }
-    send(job, tiles);
+    send(job, f.tiles);
     std::lock_guard lock(stats_mutex);
     ++stats.frames_rendered;
     stats.non_finite += non_finite;
     stats.render_ms.push_back(job.capture_ms + ms_since(t0));
-    stats.device_bytes = volume ? volume->device_bytes() : dome ? dome->device_bytes() : 0;
+    stats.device_bytes = scene_renderer->device_bytes();
     last_cycle = job.cycle;
   }
 
@@ -566,8 +502,9 @@ struct Renderer::Impl {
   proto::DisplayList overlay(const Job& job) const {
     CanvasLayout l = layout;
     l.colorbar = l.colorbar && !job.no_colorbar;  // monochrome lines alone have no scale
-    FrameOverlayBuild o =
-        build_frame_overlay(config, l, job.colorbar ? *job.colorbar : scenes[job.scene].config, job.time);
+    const ScenePlan& plan = scenes[job.scene];
+    FrameOverlayBuild o = build_frame_overlay(job.frame->setup, config.render, l,
+                                              job.colorbar ? *job.colorbar : plan.config, plan.colorbar);
     if (!o.warning.empty()) log(Severity::warning, o.warning);
     return std::move(o.list);
   }

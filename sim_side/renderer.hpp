@@ -20,10 +20,10 @@
 #include <string>
 #include <vector>
 
-#include "sim_side/block.hpp"
-#include "sim_side/config.hpp"
-#include "sim_side/field_source.hpp"
-#include "sim_side/message_sink.hpp"
+#include "sim_side/field/block.hpp"
+#include "sim_side/config/config.hpp"
+#include "sim_side/field/field_source.hpp"
+#include "sim_side/transport/message_sink.hpp"
 
 namespace helio {
 

@@ -184,7 +184,7 @@ TEST(AxesFrames, LabelsStayOnTheCanvasAndApart) {
     if (std::string(c.name).rfind("volume", 0) == 0) continue;  // rotated labels: see Axes3d tests
     const Config cfg = load_config(c.toml);
     const CanvasLayout l = frame_canvas_layout(cfg);
-    const FrameOverlayBuild o = build_frame_overlay(cfg, l, cfg.render.scenes[0], 1.25);
+    const FrameOverlayBuild o = frame_overlay_at(cfg, l, 1.25);
     expect_readable(l, o.list, c.name);
   }
 }
@@ -212,7 +212,7 @@ TEST(AxesFrames, RotatedLabelsKeepAGap) {
   for (const auto& [name, toml] : views) {
     const Config cfg = load_config(toml);
     const CanvasLayout l = frame_canvas_layout(cfg);
-    const FrameOverlayBuild o = build_frame_overlay(cfg, l, cfg.render.scenes[0], 1.25);
+    const FrameOverlayBuild o = frame_overlay_at(cfg, l, 1.25);
     std::vector<std::vector<bool>> inks;
     std::vector<std::string> texts;
     for (const auto& item : o.list.items) {
@@ -258,7 +258,7 @@ TEST(AxesFrames, ReadableAt4096) {
   text.replace(text.find("height = 256"), 12, "height = 4096");
   const Config cfg = load_config(text);
   const CanvasLayout l = frame_canvas_layout(cfg);
-  const FrameOverlayBuild o = build_frame_overlay(cfg, l, cfg.render.scenes[0], 12.5);
+  const FrameOverlayBuild o = frame_overlay_at(cfg, l, 12.5);
   expect_readable(l, o.list, "flat 4096");
   int ticks = 0;
   for (const auto& item : o.list.items)
@@ -286,7 +286,7 @@ TEST(AxesFrames, DomeMastersHaveNoAxesAndStaySquare) {
   EXPECT_EQ(f.layout.height, 256);
   // The overlay is the colorbar (inside) and the time label only: what it is without axes.
   const CanvasLayout lb = frame_canvas_layout(bare);
-  EXPECT_EQ(f.overlay, build_frame_overlay(bare, lb, bare.render.scenes[0], 0.0).list);
+  EXPECT_EQ(f.overlay, frame_overlay_at(bare, lb, 0.0).list);
   save_artifact(f.image, "dome_fisheye");
 }
 

@@ -6,8 +6,8 @@
 
 #include "compositor/image.hpp"
 #include "compositor/overlay_raster.hpp"
-#include "sim_side/colorbar.hpp"
-#include "sim_side/time_label.hpp"
+#include "sim_side/overlay/colorbar.hpp"
+#include "sim_side/overlay/time_label.hpp"
 #include "tests/overlay_boxes.hpp"
 
 namespace helio {

@@ -11,7 +11,7 @@
 #include "compositor/curve_keygen.hpp"
 #include "compositor/daemon_for_tests.hpp"
 #include "proto/pixel_codec.hpp"
-#include "sim_side/zmq_sink.hpp"
+#include "sim_side/transport/zmq_sink.hpp"
 
 namespace helio {
 namespace {

@@ -11,13 +11,13 @@
 
 #include <cmath>
 #include <cstdio>
+#include <numbers>
 
 #include "tests/dome_scene.hpp"
 
 namespace helio::test {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 struct RefDiffDome {
   int max_lsb = 0, max_lsb_flagged = 0;
@@ -213,8 +213,8 @@ TEST(DomeAccuracy, NoClipRunsOnToTheBoxCorners) {
   };
   // Corner (1, 1, 1) from the default dome (zenith +z, up +y, right -x): zenith angle
   // acos(1/sqrt 3), azimuth atan2(up, right) = atan2(1, -1) = 135 degrees; fov 180.
-  const double q = std::acos(1 / std::sqrt(3.0)) / (kPi / 2);
-  const double u = q * std::cos(0.75 * kPi), v = q * std::sin(0.75 * kPi);
+  const double q = std::acos(1 / std::sqrt(3.0)) / (std::numbers::pi / 2);
+  const double u = q * std::cos(0.75 * std::numbers::pi), v = q * std::sin(0.75 * std::numbers::pi);
   const auto c_clip = pixel(clipped.frame, u, v), c_open = pixel(open.frame, u, v);
   const int gain = (c_open[0] + c_open[1] + c_open[2]) - (c_clip[0] + c_clip[1] + c_clip[2]);
   std::printf("[dome clip] towards the corner: clipped (%d, %d, %d), no clip (%d, %d, %d)\n", c_clip[0], c_clip[1],
@@ -262,7 +262,7 @@ TEST(DomeAccuracy, PointsLandWhereTheEquidistantMapPutsThem) {
   sc.camera.position = std::array<double, 3>{0.0, 0.0, 0.0};
   // Upright dome (zenith +z, up +y, so right = z x y = -x). Direction at zenith angle 60
   // degrees and azimuth 30 degrees from `right` towards `up`.
-  const double th = 60 * kPi / 180, ph = 30 * kPi / 180;
+  const double th = 60 * std::numbers::pi / 180, ph = 30 * std::numbers::pi / 180;
   const Vec3 right{-1, 0, 0}, up{0, 1, 0}, zen{0, 0, 1};
   const Vec3 d = std::cos(th) * zen + std::sin(th) * (std::cos(ph) * right + std::sin(ph) * up);
   const auto got = blob_centroid(sc, {0, 0, 0}, d);

@@ -8,19 +8,19 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <numbers>
 
-#include "sim_side/camera.hpp"
-#include "sim_side/coarse_field.hpp"
-#include "sim_side/fieldline_geometry.hpp"
-#include "sim_side/line_fields.hpp"
-#include "sim_side/region.hpp"
+#include "sim_side/geometry/camera.hpp"
+#include "sim_side/fieldlines/coarse_field.hpp"
+#include "sim_side/fieldlines/fieldline_geometry.hpp"
+#include "sim_side/fieldlines/line_fields.hpp"
+#include "sim_side/geometry/region.hpp"
 #include "tests/fieldlines_support.hpp"
 #include "tests/vector_source.hpp"
 
 namespace helio::test {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 using Clock = std::chrono::steady_clock;
 
 struct Traced3D {
@@ -119,7 +119,7 @@ TEST(FieldLinesFailure, OTypeLoopsCloseAfterOneTurn) {
     }
     ++closed;
     const double R = std::hypot(l.points[0][0], l.points[0][1]);
-    EXPECT_NEAR(l.length, 2.0 * kPi * R, 2.0 * t.step);  // one turn, not several
+    EXPECT_NEAR(l.length, 2.0 * std::numbers::pi * R, 2.0 * t.step);  // one turn, not several
   }
   EXPECT_GT(closed, 5);
 }
@@ -243,7 +243,7 @@ void expect_safe_meridional(const Meridional& m, const std::string& name) {
 
 TEST(FieldLinesFailure, LinesRunningIntoTheSphericalAxis) {
   // B = -X_hat: horizontal lines towards the axis, where they must end (X = 0), not cross.
-  const Meridional m = meridional(Metric::spherical, {{1.0, 10.0}, {0.0, kPi}}, 0.0, [](const Vec3& p) {
+  const Meridional m = meridional(Metric::spherical, {{1.0, 10.0}, {0.0, std::numbers::pi}}, 0.0, [](const Vec3& p) {
     return Vec3{-std::sin(p[1]), -std::cos(p[1]), 0.0};
   });
   expect_safe_meridional(m, "towards the axis, -X");
@@ -251,7 +251,7 @@ TEST(FieldLinesFailure, LinesRunningIntoTheSphericalAxis) {
   for (const FieldLine& l : m.frame.lines.lines.set.lines) at_axis += std::abs(l.points.back()[0]) < 1e-6;
   EXPECT_GT(at_axis, 5);
   // Along the axis: B = Z_hat, the lines next to it stay straight and bounded.
-  const Meridional v = meridional(Metric::spherical, {{1.0, 10.0}, {0.0, kPi}}, 0.0, [](const Vec3& p) {
+  const Meridional v = meridional(Metric::spherical, {{1.0, 10.0}, {0.0, std::numbers::pi}}, 0.0, [](const Vec3& p) {
     return Vec3{std::cos(p[1]), -std::sin(p[1]), 0.0};
   });
   expect_safe_meridional(v, "along the axis, Z");
@@ -260,7 +260,7 @@ TEST(FieldLinesFailure, LinesRunningIntoTheSphericalAxis) {
 TEST(FieldLinesFailure, InnerBoundaryInsideTheHorizon) {
   // Kerr-Schild a = 0.9 (horizon r = 1.44) with the grid from r = 1.2: a monopole's lines
   // run through the horizon and end on the inner boundary.
-  const Meridional m = meridional(Metric::kerr_schild, {{1.2, 10.0}, {0.0, kPi}}, 0.9,
+  const Meridional m = meridional(Metric::kerr_schild, {{1.2, 10.0}, {0.0, std::numbers::pi}}, 0.9,
                                   [](const Vec3& p) { return Vec3{1.0 / (p[0] * p[0]), 0.0, 0.0}; });
   expect_safe_meridional(m, "monopole through the horizon");
   int inner = 0;
@@ -270,12 +270,12 @@ TEST(FieldLinesFailure, InnerBoundaryInsideTheHorizon) {
 }
 
 TEST(FieldLinesFailure, ZeroAndNonFiniteMeridionalFieldsDrawNoGarbage) {
-  const Meridional z = meridional(Metric::spherical, {{1.0, 10.0}, {0.0, kPi}}, 0.0,
+  const Meridional z = meridional(Metric::spherical, {{1.0, 10.0}, {0.0, std::numbers::pi}}, 0.0,
                                   [](const Vec3&) { return Vec3{0.0, 0.0, 0.0}; });
   expect_safe_meridional(z, "zero field (meridional)");
   EXPECT_TRUE(z.frame.lines.lines.set.lines.empty());
   for (std::uint8_t v : z.frame.frame.pixels) ASSERT_EQ(v, 0) << "a zero field draws nothing";
-  const Meridional n = meridional(Metric::spherical, {{1.0, 10.0}, {0.0, kPi}}, 0.0, [](const Vec3& p) {
+  const Meridional n = meridional(Metric::spherical, {{1.0, 10.0}, {0.0, std::numbers::pi}}, 0.0, [](const Vec3& p) {
     const double r = p[0], th = p[1];
     if (r > 4.0 && r < 4.5) return Vec3{NAN, INFINITY, 0.0};
     return Vec3{2.0 * std::cos(th) / (r * r * r), std::sin(th) / (r * r * r), 0.0};

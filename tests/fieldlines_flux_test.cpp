@@ -5,15 +5,15 @@
 
 #include <cmath>
 #include <cstdio>
+#include <numbers>
 
-#include "sim_side/coarse_field.hpp"
-#include "sim_side/flux_function.hpp"
+#include "sim_side/fieldlines/coarse_field.hpp"
+#include "sim_side/fieldlines/flux_function.hpp"
 #include "tests/vector_source.hpp"
 
 namespace helio::test {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 // Fadeev equilibrium: psi = ln(cosh(k y) + eps cos(k x)), B = (d psi/dy, -d psi/dx).
 struct Fadeev {
@@ -29,15 +29,15 @@ struct Fadeev {
 // added (-d phi/dy, d phi/dx) is orthogonal to every gradient and the least-squares psi of the
 // sum is the Fadeev psi again.
 struct DivergenceError {
-  double amp = 0.4, x0 = 0, x1 = 4 * kPi, y0 = -3, y1 = 3;
+  double amp = 0.4, x0 = 0, x1 = 4 * std::numbers::pi, y0 = -3, y1 = 3;
   Vec3 grad(double x, double y) const {
-    const double ax = kPi / (x1 - x0), ay = kPi / (y1 - y0);
+    const double ax = std::numbers::pi / (x1 - x0), ay = std::numbers::pi / (y1 - y0);
     return {amp * ax * std::cos(ax * (x - x0)) * std::sin(ay * (y - y0)),
             amp * ay * std::sin(ax * (x - x0)) * std::cos(ay * (y - y0)), 0.0};
   }
 };
 
-MetricGeometry fadeev_grid() { return make_grid(Metric::minkowski, {128, 96}, {{0.0, 4 * kPi}, {-3.0, 3.0}}); }
+MetricGeometry fadeev_grid() { return make_grid(Metric::minkowski, {128, 96}, {{0.0, 4 * std::numbers::pi}, {-3.0, 3.0}}); }
 
 std::shared_ptr<const CoarseField> coarse_of(AnalyticVectorSource& src, int bin) {
   const CellBox all = whole(src.grid);
@@ -116,7 +116,7 @@ TEST(FluxFunction, StableUnderAKnownDivergenceError) {
   // How large the error is: |div B| against |B| / (domain size).
   std::printf("[flux function] Fadeev + grad(phi) (|div B| up to %.2f): least squares %.4f level spacings, "
               "x-then-y path integral %.4f (on the clean field %.4f)\n",
-              e.amp * (std::pow(kPi / (4 * kPi), 2) + std::pow(kPi / 6.0, 2)), err_ls, err_path, err_path_clean);
+              e.amp * (std::pow(std::numbers::pi / (4 * std::numbers::pi), 2) + std::pow(std::numbers::pi / 6.0, 2)), err_ls, err_path, err_path_clean);
   EXPECT_LT(err_ls, 0.05);
   EXPECT_GT(err_path, 0.5);      // the test field does break a path integral
   EXPECT_LT(err_path_clean, 0.05);  // which was fine without the divergence

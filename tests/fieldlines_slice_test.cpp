@@ -9,13 +9,13 @@
 
 #include <cmath>
 #include <cstdio>
+#include <numbers>
 
 #include "tests/fieldlines_support.hpp"
 
 namespace helio::test {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 struct Fadeev {
   double k = 1.0, eps = 0.5;
@@ -29,7 +29,7 @@ struct Fadeev {
 LineSliceCase fadeev_case(int bin) {
   LineSliceCase c;
   c.grid.resolution = {128, 64};
-  c.grid.extent = {{0.0, 4 * kPi}, {-kPi, kPi}};
+  c.grid.extent = {{0.0, 4 * std::numbers::pi}, {-std::numbers::pi, std::numbers::pi}};
   c.render.width = 256;
   c.render.height = 128;
   c.render.fieldlines.bin = bin;
@@ -145,7 +145,7 @@ LineSliceCase dipole_case(Metric metric, bool mirror) {
   LineSliceCase c;
   c.grid.metric = metric;
   c.grid.resolution = {128, 64};
-  c.grid.extent = {{1.0, 8.0}, {0.0, kPi}};
+  c.grid.extent = {{1.0, 8.0}, {0.0, std::numbers::pi}};
   if (metric == Metric::qspherical) c.grid.qsph_h = 0.3;
   c.render.width = mirror ? 256 : 128;
   c.render.height = 256;

@@ -10,13 +10,13 @@
 #include <string>
 #include <vector>
 
-#include "sim_side/coarse_field.hpp"
-#include "sim_side/halo_exchange.hpp"
-#include "sim_side/line_strength.hpp"
-#include "sim_side/region.hpp"
-#include "sim_side/slice_lines_frame.hpp"
-#include "sim_side/slice_renderer.hpp"
-#include "sim_side/slice_view.hpp"
+#include "sim_side/fieldlines/coarse_field.hpp"
+#include "sim_side/field/halo_exchange.hpp"
+#include "sim_side/fieldlines/line_strength.hpp"
+#include "sim_side/geometry/region.hpp"
+#include "sim_side/fieldlines/slice_lines_frame.hpp"
+#include "sim_side/render/slice_renderer.hpp"
+#include "sim_side/geometry/slice_view.hpp"
 #include "tests/reference/fieldline_reference.hpp"
 #include "tests/render_harness.hpp"
 #include "tests/slice_support.hpp"

@@ -7,17 +7,17 @@
 
 #include <cmath>
 #include <cstdio>
+#include <numbers>
 
-#include "sim_side/coarse_field.hpp"
-#include "sim_side/fieldline_tracer.hpp"
-#include "sim_side/line_fields.hpp"
-#include "sim_side/spatial_metric.hpp"
+#include "sim_side/fieldlines/coarse_field.hpp"
+#include "sim_side/fieldlines/fieldline_tracer.hpp"
+#include "sim_side/fieldlines/line_fields.hpp"
+#include "sim_side/geometry/spatial_metric.hpp"
 #include "tests/vector_source.hpp"
 
 namespace helio::test {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 std::shared_ptr<const CoarseField> coarse(AnalyticVectorSource& src, int bin) {
   const CellBox all = whole(src.grid);
@@ -87,13 +87,13 @@ void dipole_table(const MetricGeometry& g, const char* name, double bound_defaul
 }
 
 TEST(FieldLinesTracing, DipoleStaysOnItsLinesOnASphericalGrid) {
-  const MetricGeometry g = make_grid(Metric::spherical, {128, 128}, {{1.0, 20.0}, {0.0, kPi}});
+  const MetricGeometry g = make_grid(Metric::spherical, {128, 128}, {{1.0, 20.0}, {0.0, std::numbers::pi}});
   dipole_table(g, "spherical", 0.02);
 }
 
 TEST(FieldLinesTracing, DipoleStaysOnItsLinesOnAQuasiSphericalGrid) {
   // Log radius and theta squeezed towards the equator: coarse cells follow the code grid.
-  const MetricGeometry g = make_grid(Metric::qspherical, {128, 128}, {{1.0, 20.0}, {0.0, kPi}}, 0.0, 0.4);
+  const MetricGeometry g = make_grid(Metric::qspherical, {128, 128}, {{1.0, 20.0}, {0.0, std::numbers::pi}}, 0.0, 0.4);
   dipole_table(g, "qspherical h=0.4", 0.02);
 }
 
@@ -103,7 +103,7 @@ TEST(FieldLinesTracing, OrthonormalComponentsFromAKerrSchildSource) {
   // orthonormal field is (1, c), so the drawn line obeys r dtheta/dr = c, the logarithmic
   // spiral theta = theta0 + c ln(r / r0). Feeding B^theta unscaled would bend it by sqrt(h_thth).
   const double a = 0.6, c = 0.3;
-  const MetricGeometry g = make_grid(Metric::kerr_schild, {128, 128}, {{1.5, 12.0}, {0.0, kPi}}, 0.0, 0.0, a);
+  const MetricGeometry g = make_grid(Metric::kerr_schild, {128, 128}, {{1.5, 12.0}, {0.0, std::numbers::pi}}, 0.0, 0.0, a);
   AnalyticVectorSource src(g, [&](const Vec3& p) {
     const SpatialMetric h = spatial_metric(g, p);
     const Vec3 contra{1.0 / std::sqrt(h.rr - h.rph * h.rph / h.phph), c / std::sqrt(h.thth), 0.0};
@@ -146,7 +146,7 @@ HelixResult helix(int bin, double step_frac) {
     std::size_t seed = 0;
     for (std::size_t i = 0; i < l.points.size(); ++i) {
       const double a = std::atan2(l.points[i][1], l.points[i][0]);
-      phi[i] = i == 0 ? a : phi[i - 1] + std::remainder(a - std::atan2(l.points[i - 1][1], l.points[i - 1][0]), 2 * kPi);
+      phi[i] = i == 0 ? a : phi[i - 1] + std::remainder(a - std::atan2(l.points[i - 1][1], l.points[i - 1][0]), 2 * std::numbers::pi);
       if (l.points[i] == Vec3{R, 0.0, z0}) seed = i;
     }
     const double k = z0 - c * phi[seed];
@@ -204,7 +204,7 @@ TEST(CoarseField, VolumeAverageOnALogRadiusGrid) {
   // B_r = r on a qspherical grid: the coarse value of a cell is the r^2-weighted mean of r
   // over the cell's physical radial range, (3/4)(r2^4 - r1^4) / (r2^3 - r1^3), not the value
   // at the cell's middle radius (the midpoint rule per fine cell leaves O(h^2)).
-  const MetricGeometry g = make_grid(Metric::qspherical, {96, 48}, {{1.0, 50.0}, {0.0, kPi}}, 0.0, 0.3);
+  const MetricGeometry g = make_grid(Metric::qspherical, {96, 48}, {{1.0, 50.0}, {0.0, std::numbers::pi}}, 0.0, 0.3);
   AnalyticVectorSource src(g, [](const Vec3& p) { return Vec3{p[0], 0.0, 0.0}; });
   const int bin = 8;
   const auto f = coarse(src, bin);
@@ -226,7 +226,7 @@ TEST(CoarseField, VolumeAverageOnALogRadiusGrid) {
 }
 
 TEST(CoarseField, StrengthFromTheSameFetchesAsTheCoarseField) {
-  const MetricGeometry g = make_grid(Metric::spherical, {40, 30}, {{1.0, 5.0}, {0.0, kPi}});
+  const MetricGeometry g = make_grid(Metric::spherical, {40, 30}, {{1.0, 5.0}, {0.0, std::numbers::pi}});
   AnalyticVectorSource src(g, [](const Vec3& p) { return Vec3{p[0], std::cos(p[1]), 7.0}; });
   const std::vector<CellBox> boxes = split_even(whole(g), {2, 2, 1});
   std::vector<ScalarBlock> strength;

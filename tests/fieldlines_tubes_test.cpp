@@ -9,13 +9,14 @@
 
 #include <cmath>
 #include <cstdio>
+#include <numbers>
 
-#include "sim_side/coarse_field.hpp"
-#include "sim_side/fieldline_geometry.hpp"
-#include "sim_side/fieldline_segments.hpp"
-#include "sim_side/halo_exchange.hpp"
-#include "sim_side/line_strength.hpp"
-#include "sim_side/line_style.hpp"
+#include "sim_side/fieldlines/coarse_field.hpp"
+#include "sim_side/fieldlines/fieldline_geometry.hpp"
+#include "sim_side/fieldlines/fieldline_segments.hpp"
+#include "sim_side/field/halo_exchange.hpp"
+#include "sim_side/fieldlines/line_strength.hpp"
+#include "sim_side/fieldlines/line_style.hpp"
 #include "tests/reference/tube_reference.hpp"
 #include "tests/vector_source.hpp"
 #include "tests/volume_scene.hpp"
@@ -23,7 +24,6 @@
 namespace helio::test {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 struct TubeCase {
   VolumeScene scene;  // grid (its field: the volume scalar), camera, frame, transfer function

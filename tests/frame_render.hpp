@@ -14,18 +14,14 @@
 #include "compositor/frame_image.hpp"
 #include "compositor/ordered_reduce.hpp"
 #include "compositor/tile_decode.hpp"
-#include "sim_side/colormap.hpp"
-#include "sim_side/config.hpp"
-#include "sim_side/dome_renderer.hpp"
-#include "sim_side/frame_overlay.hpp"
-#include "sim_side/metric.hpp"
-#include "sim_side/opencl_runtime.hpp"
-#include "sim_side/region.hpp"
-#include "sim_side/slice_renderer.hpp"
-#include "sim_side/slice_view.hpp"
-#include "sim_side/transfer_function.hpp"
-#include "sim_side/visibility_order.hpp"
-#include "sim_side/volume_renderer.hpp"
+#include "sim_side/config/config.hpp"
+#include "sim_side/frame/frame_order.hpp"
+#include "sim_side/frame/frame_setup.hpp"
+#include "sim_side/overlay/frame_overlay.hpp"
+#include "sim_side/render/colormap.hpp"
+#include "sim_side/render/device/opencl_runtime.hpp"
+#include "sim_side/render/scene_renderer.hpp"
+#include "sim_side/render/transfer_function.hpp"
 #include "tests/render_harness.hpp"
 
 namespace helio::test {
@@ -53,77 +49,43 @@ inline FullFrame render_full_frame(const Config& cfg, const GlobalField& field, 
                                    double time = 0.0) {
   FullFrame out;
   const RenderConfig& r = cfg.render;
-  const MetricBuild mb = make_metric_geometry(cfg.simulation.grid);
-  EXPECT_FALSE(mb.error.has_value());
-  const MetricGeometry& g = mb.geometry;
+  const FrameSetupResult fs = resolve_frame_setup(cfg, time);
+  EXPECT_FALSE(fs.error.has_value()) << (fs.error ? fs.error->key + ": " + fs.error->message : "");
+  const FrameSetup& frame = fs.setup;
   const SceneConfig& scene = r.scenes.at(0);
   const Colormap* map = find_colormap(scene.colormap);
   EXPECT_NE(map, nullptr);
   const std::vector<ScalarBlock> blocks = make_blocks(field, boxes);
   std::vector<const ScalarBlock*> ptrs;
   for (const ScalarBlock& b : blocks) ptrs.push_back(&b);
-  std::vector<std::uint32_t> order(blocks.size());
-  for (std::uint32_t i = 0; i < order.size(); ++i) order[i] = i;
+  const FrameOrder order = frame_order(frame, boxes);
+  EXPECT_TRUE(order.error.empty()) << order.error;
   const ValueNormalization norm = make_normalization(scene.min, scene.max, scene.log);
+  const std::vector<Rgba> lut = frame.kind.mode == RenderMode::volume ? build_lut(*map, scene.alpha, r.n_lut)
+                                                                      : build_slice_lut(*map, r.n_lut);
+  const std::unique_ptr<SceneRenderer> renderer = make_scene_renderer(frame.kind, frame_runtime());
+  SceneOutput f = renderer->render({frame, ptrs, lut, norm, r.wire, order.position});
 
   FloatTile composite;
-  if (g.dim == 3) {
-    const Box domain = domain_box(g);
-    const RegionResult region = resolve_region(r.extent, domain, 3);
-    const PanResult pan = moving_view_offset(r.moving_view, 3, time);
-    const Box moved = box_shifted(region.box, pan.offset);
-    if (r.camera.mode == CameraMode::dome) {
-      const DomeCameraBuild cam = make_dome_camera(r.camera, domain, r.width, r.height, pan.offset);
-      EXPECT_FALSE(cam.error.has_value());
-      DomeRenderer renderer(frame_runtime());
-      DomeFrame f = renderer.render(make_dome_view(r, cam.camera, moved, domain), g, ptrs,
-                                    build_lut(*map, scene.alpha, r.n_lut), norm, r.wire);
-      EXPECT_TRUE(f.ok()) << f.error;
-      std::vector<FragmentTile> frags;
-      for (const proto::Tile& t : f.tiles) {
-        DecodedFragments d = decode_fragments(t);
-        EXPECT_FALSE(d.error) << d.error.message;
-        frags.push_back(std::move(d.tile));
-      }
-      composite = merge_abuffer(frags);
-    } else {
-      const CameraBuild cam = make_camera(r.camera, region.box, r.width, r.height, pan.offset);
-      EXPECT_FALSE(cam.error.has_value());
-      std::vector<Box> world;
-      for (const CellBox& c : boxes) {
-        Box w;
-        for (int a = 0; a < 3; ++a) {
-          w.lo[a] = physical_from_code(g, a, static_cast<double>(c.lo[a]));
-          w.hi[a] = physical_from_code(g, a, static_cast<double>(c.lo[a] + c.n[a]));
-        }
-        world.push_back(w);
-      }
-      const Eye eye = cam.camera.mode == CameraMode::perspective ? Eye::perspective(cam.camera.eye)
-                                                                 : Eye::orthographic(cam.camera.forward);
-      order = visibility_order(world, eye).position;
-      VolumeRenderer renderer(frame_runtime());
-      VolumeFrame f = renderer.render(make_volume_view(r, cam.camera, moved, domain), g, ptrs,
-                                      build_lut(*map, scene.alpha, r.n_lut), norm, r.wire, order);
-      EXPECT_TRUE(f.ok()) << f.error;
-      std::vector<proto::Tile> sorted = f.tiles;
-      std::sort(sorted.begin(), sorted.end(),
-                [](const proto::Tile& a, const proto::Tile& b) { return a.order_position < b.order_position; });
-      std::vector<FloatTile> floats;
-      for (const proto::Tile& t : sorted) floats.push_back(to_float_tile(t).tile);
-      composite = ordered_reduce(std::move(floats));
+  if (frame.kind.composite == proto::CompositeMode::abuffer) {
+    std::vector<FragmentTile> frags;
+    for (const proto::Tile& t : f.tiles) {
+      DecodedFragments d = decode_fragments(t);
+      EXPECT_FALSE(d.error) << d.error.message;
+      frags.push_back(std::move(d.tile));
     }
+    composite = merge_abuffer(frags);
   } else {
-    const SliceViewResult v = resolve_slice_view(r, g, time);
-    EXPECT_FALSE(v.error.has_value());
-    const SliceRenderResult f =
-        render_slice(frame_runtime(), v.view, g, ptrs, build_slice_lut(*map, r.n_lut), norm, r.wire, order);
+    std::vector<proto::Tile> sorted = f.tiles;
+    std::sort(sorted.begin(), sorted.end(),
+              [](const proto::Tile& a, const proto::Tile& b) { return a.order_position < b.order_position; });
     std::vector<FloatTile> floats;
-    for (const proto::Tile& t : f.tiles) floats.push_back(to_float_tile(t).tile);
+    for (const proto::Tile& t : sorted) floats.push_back(to_float_tile(t).tile);
     composite = ordered_reduce(std::move(floats));
   }
 
   out.layout = frame_canvas_layout(cfg);
-  const FrameOverlayBuild o = build_frame_overlay(cfg, out.layout, scene, time);
+  const FrameOverlayBuild o = build_frame_overlay(frame, r, out.layout, scene, colorbar_colors(scene, r.n_lut));
   EXPECT_TRUE(o.warning.empty()) << o.warning;
   out.overlay = o.list;
   proto::SessionBegin s;

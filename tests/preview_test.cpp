@@ -12,17 +12,16 @@
 #include <string>
 #include <vector>
 
-#include "sim_side/colormap.hpp"
-#include "sim_side/config.hpp"
-#include "sim_side/frame_overlay.hpp"
-#include "sim_side/metric.hpp"
-#include "sim_side/opencl_runtime.hpp"
-#include "sim_side/preview.hpp"
-#include "sim_side/region.hpp"
-#include "sim_side/slice_renderer.hpp"
-#include "sim_side/slice_view.hpp"
-#include "sim_side/transfer_function.hpp"
-#include "sim_side/volume_renderer.hpp"
+#include "sim_side/config/config.hpp"
+#include "sim_side/frame/frame_setup.hpp"
+#include "sim_side/geometry/metric.hpp"
+#include "sim_side/geometry/region.hpp"
+#include "sim_side/overlay/frame_overlay.hpp"
+#include "sim_side/overlay/preview.hpp"
+#include "sim_side/render/colormap.hpp"
+#include "sim_side/render/device/opencl_runtime.hpp"
+#include "sim_side/render/scene_renderer.hpp"
+#include "sim_side/render/transfer_function.hpp"
 #include "tests/render_harness.hpp"
 
 namespace helio::test {
@@ -50,9 +49,9 @@ GlobalField constant_field(const GridConfig& g, double value) {
 // on one block.
 Rgb8Image render_frame(const Config& cfg, double time) {
   const RenderConfig& r = cfg.render;
-  const MetricBuild mb = make_metric_geometry(cfg.simulation.grid);
-  EXPECT_FALSE(mb.error.has_value());
-  const MetricGeometry& g = mb.geometry;
+  const FrameSetupResult fs = resolve_frame_setup(cfg, time);
+  EXPECT_FALSE(fs.error.has_value());
+  const FrameSetup& frame = fs.setup;
   const SceneConfig& scene = r.scenes.at(0);
   const Colormap* map = find_colormap(scene.colormap);
   EXPECT_NE(map, nullptr);
@@ -63,26 +62,11 @@ Rgb8Image render_frame(const Config& cfg, double time) {
   const ValueNormalization norm = make_normalization(scene.min, scene.max, scene.log);
   const std::array<float, 3> bg{static_cast<float>(r.background[0]), static_cast<float>(r.background[1]),
                                 static_cast<float>(r.background[2])};
-  std::vector<proto::Tile> tiles;
-  if (g.dim == 3) {
-    const Box domain = domain_box(g);
-    const RegionResult region = resolve_region(r.extent, domain, 3);
-    const PanResult pan = moving_view_offset(r.moving_view, 3, time);
-    const CameraBuild cam = make_camera(r.camera, region.box, r.width, r.height, pan.offset);
-    EXPECT_FALSE(cam.error.has_value());
-    const VolumeView view = make_volume_view(r, cam.camera, box_shifted(region.box, pan.offset), domain);
-    VolumeRenderer renderer(preview_runtime());
-    VolumeFrame f = renderer.render(view, g, ptrs, build_lut(*map, scene.alpha, r.n_lut), norm, WireFormat::rgba8, order);
-    EXPECT_TRUE(f.ok()) << f.error;
-    tiles = std::move(f.tiles);
-  } else {
-    const SliceViewResult v = resolve_slice_view(r, g, time);
-    EXPECT_FALSE(v.error.has_value());
-    tiles = render_slice(preview_runtime(), v.view, g, ptrs, build_slice_lut(*map, r.n_lut), norm, WireFormat::rgba8,
-                         order)
-                .tiles;
-  }
-  return composite(tiles, static_cast<std::uint32_t>(r.width), static_cast<std::uint32_t>(r.height), bg);
+  const std::vector<Rgba> lut = frame.kind.mode == RenderMode::volume ? build_lut(*map, scene.alpha, r.n_lut)
+                                                                      : build_slice_lut(*map, r.n_lut);
+  const std::unique_ptr<SceneRenderer> renderer = make_scene_renderer(frame.kind, preview_runtime());
+  const SceneOutput f = renderer->render({frame, ptrs, lut, norm, WireFormat::rgba8, order});
+  return composite(f.tiles, static_cast<std::uint32_t>(r.width), static_cast<std::uint32_t>(r.height), bg);
 }
 
 struct Pt {
@@ -298,7 +282,7 @@ TEST(Preview, OverlayIsTheRunsFrameOverlay) {
   const CanvasLayout layout = frame_canvas_layout(cfg);
   EXPECT_EQ(p.layout.width, layout.width);
   EXPECT_GT(p.layout.width, cfg.render.width);  // the outside colorbar margin
-  const FrameOverlayBuild o = build_frame_overlay(cfg, layout, cfg.render.scenes[0], 2.0);
+  const FrameOverlayBuild o = frame_overlay_at(cfg, layout, 2.0);
   EXPECT_EQ(p.overlay, o.list);
   // Gradient (the colormap from its first to its last entry) and the time label are in it.
   const Colormap* map = find_colormap("viridis");

@@ -14,7 +14,8 @@
 #include "compositor/png_writer.hpp"
 #include "compositor/tile_decode.hpp"
 #include "proto/abuffer_codec.hpp"
-#include "sim_side/halo_exchange.hpp"
+#include "sim_side/frame/frame_setup.hpp"
+#include "sim_side/field/halo_exchange.hpp"
 
 namespace helio::test {
 
@@ -107,6 +108,13 @@ Rgb8Image composite(const std::vector<proto::Tile>& tiles, std::uint32_t width, 
   Rgb8Image out = composite_tiles(tiles, width, height, background);
   dump_frame(out);
   return out;
+}
+
+FrameOverlayBuild frame_overlay_at(const Config& cfg, const CanvasLayout& layout, double time, std::size_t scene) {
+  const FrameSetupResult fs = resolve_frame_setup(cfg, time);
+  EXPECT_FALSE(fs.error.has_value()) << (fs.error ? fs.error->key + ": " + fs.error->message : "");
+  const SceneConfig& sc = cfg.render.scenes.at(scene);
+  return build_frame_overlay(fs.setup, cfg.render, layout, sc, colorbar_colors(sc, cfg.render.n_lut));
 }
 
 std::string ImageDiff::summary() const {

@@ -10,8 +10,9 @@
 
 #include "compositor/finalize.hpp"
 #include "proto/tile.hpp"
-#include "sim_side/block.hpp"
-#include "sim_side/decomposition.hpp"
+#include "sim_side/field/block.hpp"
+#include "sim_side/field/decomposition.hpp"
+#include "sim_side/overlay/frame_overlay.hpp"
 
 namespace helio::test {
 
@@ -28,7 +29,7 @@ struct GlobalField {
 // Samples f at every cell centre (i + 0.5, j + 0.5, k + 0.5) in code coordinates.
 GlobalField make_field(const CellBox& box, int dim, const std::function<double(double, double, double)>& f);
 
-// Splits come from sim_side/decomposition.hpp (split_at, split_even).
+// Splits come from sim_side/field/decomposition.hpp (split_at, split_even).
 using helio::split_at;
 using helio::split_even;
 
@@ -59,6 +60,10 @@ ImageDiff compare(const Rgb8Image& a, const Rgb8Image& b);
 // frames of the test): two runs of the suite can then be compared pixel for pixel, as a
 // refactoring that must not change any image needs. composite() calls it on every frame.
 void dump_frame(const Rgb8Image& frame);
+
+// The overlay a run sends with a frame of cfg's scene `scene` at sim time `time`, built from the
+// frame set up as the Renderer sets it up (resolve_frame_setup); a setup error fails the test.
+FrameOverlayBuild frame_overlay_at(const Config& cfg, const CanvasLayout& layout, double time, std::size_t scene = 0);
 
 // Writes a frame as PNG to HELIO_BINARY_DIR/test-artifacts/<name>.png for a person to look at.
 void save_artifact(const Rgb8Image& frame, const std::string& name);

@@ -4,13 +4,13 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
 
 #include "tests/slice_support.hpp"
 
 namespace helio::test {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 // Two Gaussian blobs on a smooth Fourier background, values in about [0, 1.4].
 double blobs(double x, double y) {

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <numbers>
 
 #include "compositor/tile_decode.hpp"
 #include "tests/slice_support.hpp"
@@ -12,7 +13,6 @@
 namespace helio::test {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 std::array<std::uint8_t, 3> pixel(const Rgb8Image& f, int x, int y) {
   const std::size_t at = 3 * (static_cast<std::size_t>(y) * f.width + x);

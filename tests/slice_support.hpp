@@ -11,11 +11,11 @@
 #include <string>
 #include <vector>
 
-#include "sim_side/metric.hpp"
-#include "sim_side/opencl_runtime.hpp"
-#include "sim_side/slice_renderer.hpp"
-#include "sim_side/slice_view.hpp"
-#include "sim_side/transfer_function.hpp"
+#include "sim_side/geometry/metric.hpp"
+#include "sim_side/render/device/opencl_runtime.hpp"
+#include "sim_side/render/slice_renderer.hpp"
+#include "sim_side/geometry/slice_view.hpp"
+#include "sim_side/render/transfer_function.hpp"
 #include "tests/reference/slice_reference.hpp"
 #include "tests/render_harness.hpp"
 

@@ -1,5 +1,5 @@
 // sim_side's width table against FreeType's measurement of the embedded font.
-#include "sim_side/text_width.hpp"
+#include "sim_side/overlay/text_width.hpp"
 
 #include <gtest/gtest.h>
 

@@ -5,7 +5,7 @@
 #include <cmath>
 
 #include "compositor/overlay_raster.hpp"
-#include "sim_side/time_label.hpp"
+#include "sim_side/overlay/time_label.hpp"
 
 namespace helio {
 namespace {

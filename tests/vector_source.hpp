@@ -5,11 +5,11 @@
 #include <functional>
 #include <vector>
 
-#include "sim_side/block.hpp"
-#include "sim_side/config.hpp"
-#include "sim_side/decomposition.hpp"
-#include "sim_side/field_source.hpp"
-#include "sim_side/metric.hpp"
+#include "sim_side/field/block.hpp"
+#include "sim_side/config/config.hpp"
+#include "sim_side/field/decomposition.hpp"
+#include "sim_side/field/field_source.hpp"
+#include "sim_side/geometry/metric.hpp"
 
 namespace helio::test {
 

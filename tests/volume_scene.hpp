@@ -10,14 +10,14 @@
 #include <string>
 #include <vector>
 
-#include "sim_side/camera.hpp"
-#include "sim_side/colormap.hpp"
-#include "sim_side/metric.hpp"
-#include "sim_side/opencl_runtime.hpp"
-#include "sim_side/region.hpp"
-#include "sim_side/transfer_function.hpp"
-#include "sim_side/visibility_order.hpp"
-#include "sim_side/volume_renderer.hpp"
+#include "sim_side/geometry/camera.hpp"
+#include "sim_side/render/colormap.hpp"
+#include "sim_side/geometry/metric.hpp"
+#include "sim_side/render/device/opencl_runtime.hpp"
+#include "sim_side/geometry/region.hpp"
+#include "sim_side/render/transfer_function.hpp"
+#include "sim_side/geometry/visibility_order.hpp"
+#include "sim_side/render/volume_renderer.hpp"
 #include "tests/reference/volume_reference.hpp"
 #include "tests/render_harness.hpp"
 

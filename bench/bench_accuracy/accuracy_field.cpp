@@ -1,13 +1,14 @@
 #include "bench/bench_accuracy/accuracy_field.hpp"
 
 #include <algorithm>
+#include <numbers>
 #include <cmath>
 #include <thread>
 
 namespace helio::bench {
 namespace {
 
-constexpr double kTwoPi = 6.283185307179586;
+constexpr double kTwoPi = 2 * std::numbers::pi;
 
 // Fills values[] from f(u, v, w) at cell centres (u, v, w in [0, 1]), one z range per thread.
 void fill(AnalyticField& g, const std::function<double(double, double, double)>& f) {

@@ -11,8 +11,8 @@
 #include <string>
 #include <vector>
 
-#include "sim_side/block.hpp"
-#include "sim_side/box.hpp"
+#include "sim_side/field/block.hpp"
+#include "sim_side/geometry/box.hpp"
 
 namespace helio::bench {
 

@@ -8,11 +8,11 @@
 #include "compositor/finalize.hpp"
 #include "compositor/ordered_reduce.hpp"
 #include "compositor/tile_decode.hpp"
-#include "sim_side/camera.hpp"
-#include "sim_side/colormap.hpp"
-#include "sim_side/region.hpp"
-#include "sim_side/transfer_function.hpp"
-#include "sim_side/visibility_order.hpp"
+#include "sim_side/geometry/camera.hpp"
+#include "sim_side/render/colormap.hpp"
+#include "sim_side/geometry/region.hpp"
+#include "sim_side/render/transfer_function.hpp"
+#include "sim_side/geometry/visibility_order.hpp"
 
 namespace helio::bench {
 namespace {

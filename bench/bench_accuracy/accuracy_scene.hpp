@@ -12,10 +12,10 @@
 #include "bench/bench_accuracy/accuracy_field.hpp"
 #include "compositor/float_tile.hpp"
 #include "compositor/image.hpp"
-#include "sim_side/config.hpp"
-#include "sim_side/metric.hpp"
-#include "sim_side/opencl_runtime.hpp"
-#include "sim_side/volume_renderer.hpp"
+#include "sim_side/config/config.hpp"
+#include "sim_side/geometry/metric.hpp"
+#include "sim_side/render/device/opencl_runtime.hpp"
+#include "sim_side/render/volume_renderer.hpp"
 #include "tests/reference/volume_reference.hpp"
 
 namespace helio::bench {

@@ -11,7 +11,7 @@
 #include "examples/analytic_source.hpp"
 #include "examples/demo_layout.hpp"
 #include "examples/problem.hpp"
-#include "sim_side/metric.hpp"
+#include "sim_side/geometry/metric.hpp"
 #include "sim_side/renderer.hpp"
 #include "tests/mpi/collecting_sink.hpp"
 

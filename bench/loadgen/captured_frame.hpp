@@ -11,7 +11,7 @@
 
 #include "examples/demo_options.hpp"
 #include "proto/messages.hpp"
-#include "sim_side/config.hpp"
+#include "sim_side/config/config.hpp"
 
 namespace helio::loadgen {
 

@@ -32,7 +32,7 @@
 #include "examples/demo_options.hpp"
 #include "proto/contact.hpp"
 #include "proto/token.hpp"
-#include "sim_side/config.hpp"
+#include "sim_side/config/config.hpp"
 
 namespace {
 

@@ -1,10 +1,11 @@
 #include "bench/peers/peer_scene.hpp"
 
 #include <cmath>
+#include <numbers>
 #include <cstdio>
 #include <memory>
 
-#include "sim_side/transfer_function.hpp"
+#include "sim_side/render/transfer_function.hpp"
 
 namespace helio::bench {
 
@@ -35,7 +36,7 @@ std::vector<float> peer_field(const PeerScene& s) {
           // simulation's current sheets have, which the sampling has to resolve.
           const double u = (r1 - 0.5) / 0.012;
           const double shell = 0.6 * std::exp(-u * u);
-          const double ripple = 0.85 + 0.15 * std::cos(8.0 * 3.141592653589793 * x) * std::cos(6.0 * 3.141592653589793 * y);
+          const double ripple = 0.85 + 0.15 * std::cos(8.0 * std::numbers::pi * x) * std::cos(6.0 * std::numbers::pi * y);
           f = blobs * ripple + shell;
         }
         v[static_cast<std::size_t>(i + n * (j + n * k))] = static_cast<float>(f);

@@ -12,8 +12,8 @@
 #include <string>
 #include <vector>
 
-#include "sim_side/colormap.hpp"
-#include "sim_side/config.hpp"
+#include "sim_side/render/colormap.hpp"
+#include "sim_side/config/config.hpp"
 
 namespace helio::bench {
 

@@ -9,6 +9,7 @@
 // Best of N rounds after a warm-up round, the methods taking turns in each round. The field is smooth structure everywhere with a
 // faint transfer function, so no ray ends early and every lattice sample is taken.
 #include <omp.h>
+#include <numbers>
 #include <time.h>
 
 #include <algorithm>
@@ -23,19 +24,19 @@
 #include <vector>
 
 #include "bench/throughput/plain_loops.hpp"
-#include "sim_side/block.hpp"
-#include "sim_side/camera.hpp"
-#include "sim_side/colormap.hpp"
-#include "sim_side/config.hpp"
-#include "sim_side/halo_exchange.hpp"
-#include "sim_side/metric.hpp"
-#include "sim_side/opencl_runtime.hpp"
-#include "sim_side/ray_box.hpp"
-#include "sim_side/region.hpp"
-#include "sim_side/slice_renderer.hpp"
-#include "sim_side/slice_view.hpp"
-#include "sim_side/transfer_function.hpp"
-#include "sim_side/volume_renderer.hpp"
+#include "sim_side/field/block.hpp"
+#include "sim_side/geometry/camera.hpp"
+#include "sim_side/render/colormap.hpp"
+#include "sim_side/config/config.hpp"
+#include "sim_side/field/halo_exchange.hpp"
+#include "sim_side/geometry/metric.hpp"
+#include "sim_side/render/device/opencl_runtime.hpp"
+#include "sim_side/geometry/ray_box.hpp"
+#include "sim_side/geometry/region.hpp"
+#include "sim_side/render/slice_renderer.hpp"
+#include "sim_side/geometry/slice_view.hpp"
+#include "sim_side/render/transfer_function.hpp"
+#include "sim_side/render/volume_renderer.hpp"
 
 namespace {
 
@@ -78,7 +79,7 @@ ScalarBlock smooth_field(std::int64_t n, int dim) {
   for (int a = 0; a < dim; ++a) box.n[a] = n;
   ScalarBlock b(box, dim);
   BlockView v = b.active();
-  const double k = 6.283185307179586 / static_cast<double>(n);
+  const double k = 2 * std::numbers::pi / static_cast<double>(n);
   const std::int64_t nz = dim == 3 ? n : 1;
   for (std::int64_t z = 0; z < nz; ++z)
     for (std::int64_t y = 0; y < n; ++y)

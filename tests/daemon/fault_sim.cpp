@@ -34,9 +34,9 @@
 #include <string>
 #include <thread>
 
-#include "sim_side/decomposition.hpp"
+#include "sim_side/field/decomposition.hpp"
 #include "sim_side/renderer.hpp"
-#include "sim_side/zmq_sink.hpp"
+#include "sim_side/transport/zmq_sink.hpp"
 
 namespace {
 

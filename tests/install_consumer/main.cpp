@@ -4,7 +4,7 @@
 
 #include <cstdio>
 
-#include "sim_side/config.hpp"
+#include "sim_side/config/config.hpp"
 #include "sim_side/renderer.hpp"
 
 int main(int argc, char** argv) {

@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "proto/messages.hpp"
-#include "sim_side/message_sink.hpp"
+#include "sim_side/transport/message_sink.hpp"
 
 namespace helio::test {
 

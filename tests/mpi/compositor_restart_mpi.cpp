@@ -15,8 +15,8 @@
 #include <zmq.hpp>
 
 #include "compositor/daemon.hpp"
-#include "sim_side/config.hpp"
-#include "sim_side/decomposition.hpp"
+#include "sim_side/config/config.hpp"
+#include "sim_side/field/decomposition.hpp"
 #include "sim_side/renderer.hpp"
 
 namespace helio {

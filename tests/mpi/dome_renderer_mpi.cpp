@@ -12,9 +12,9 @@
 #include "compositor/ordered_reduce.hpp"
 #include "proto/messages.hpp"
 #include "proto/routing.hpp"
-#include "sim_side/config.hpp"
-#include "sim_side/decomposition.hpp"
-#include "sim_side/frame_overlay.hpp"
+#include "sim_side/config/config.hpp"
+#include "sim_side/field/decomposition.hpp"
+#include "sim_side/overlay/frame_overlay.hpp"
 #include "sim_side/renderer.hpp"
 #include "tests/mpi/collecting_sink.hpp"
 #include "tests/mpi/mpi_support.hpp"
@@ -90,7 +90,7 @@ std::array<std::vector<proto::Tile>, kCompositors> tiles_by_strip(CollectingSink
       text.replace(text.find("axes = true"), 11, "axes = false");
       const Config bare = load_config_string(text, "bare").config;
       const CanvasLayout l = frame_canvas_layout(bare);
-      EXPECT_EQ(o->overlay, build_frame_overlay(bare, l, bare.render.scenes[0], o->sim_time).list);
+      EXPECT_EQ(o->overlay, frame_overlay_at(bare, l, o->sim_time).list);
     }
     if (auto* t = std::get_if<proto::Tile>(&d)) {
       EXPECT_EQ(t->encoding, proto::PixelEncoding::abuffer16f);

@@ -11,11 +11,12 @@
 
 #include <cmath>
 #include <map>
+#include <numbers>
 
 #include "proto/messages.hpp"
-#include "sim_side/config.hpp"
-#include "sim_side/decomposition.hpp"
-#include "sim_side/metric.hpp"
+#include "sim_side/config/config.hpp"
+#include "sim_side/field/decomposition.hpp"
+#include "sim_side/geometry/metric.hpp"
 #include "sim_side/renderer.hpp"
 #include "tests/mpi/tile_gather.hpp"
 #include "tests/render_harness.hpp"
@@ -23,7 +24,6 @@
 namespace helio::test {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 
 // Moments and a physical-basis B from analytic functions of the physical coordinates.

@@ -4,7 +4,7 @@
 
 #include <algorithm>
 
-#include "sim_side/halo_exchange.hpp"
+#include "sim_side/field/halo_exchange.hpp"
 #include "tests/render_harness.hpp"
 
 namespace helio {

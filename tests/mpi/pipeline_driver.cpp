@@ -15,8 +15,8 @@
 #include "compositor/png_reader.hpp"
 #include "embedded/embedded_compositor.hpp"
 #include "proto/messages.hpp"
-#include "sim_side/decomposition.hpp"
-#include "sim_side/frame_overlay.hpp"
+#include "sim_side/field/decomposition.hpp"
+#include "sim_side/overlay/frame_overlay.hpp"
 #include "sim_side/renderer.hpp"
 #include "tests/render_harness.hpp"
 

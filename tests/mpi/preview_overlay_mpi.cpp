@@ -8,9 +8,9 @@
 #include <map>
 
 #include "proto/messages.hpp"
-#include "sim_side/config.hpp"
-#include "sim_side/decomposition.hpp"
-#include "sim_side/preview.hpp"
+#include "sim_side/config/config.hpp"
+#include "sim_side/field/decomposition.hpp"
+#include "sim_side/overlay/preview.hpp"
 #include "sim_side/renderer.hpp"
 
 #include "tests/mpi/collecting_sink.hpp"

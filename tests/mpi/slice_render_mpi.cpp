@@ -8,7 +8,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "sim_side/halo_exchange.hpp"
+#include "sim_side/field/halo_exchange.hpp"
 #include "tests/mpi/tile_gather.hpp"
 #include "tests/slice_support.hpp"
 

@@ -22,7 +22,7 @@
 #include <thread>
 #include <vector>
 
-#include "sim_side/decomposition.hpp"
+#include "sim_side/field/decomposition.hpp"
 #include "sim_side/renderer.hpp"
 #include "tests/daemon/proc_status.hpp"
 #include "tests/memory_instrumentation.hpp"

@@ -3,15 +3,15 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numbers>
 #include <thread>
 
-#include "sim_side/transfer_function.hpp"
+#include "sim_side/render/transfer_function.hpp"
 
 namespace helio::reference {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
-constexpr double kPi = 3.14159265358979323846;
 
 struct Tracer {
   const DomeRefCamera& cam;
@@ -79,7 +79,7 @@ struct Tracer {
     double C[3] = {0, 0, 0}, A = 0;
     if (radius <= 1.0) {
       img.in_disk[p] = 1;
-      const double zen = radius * cam.fov_deg * kPi / 360.0;  // zenith angle
+      const double zen = radius * cam.fov_deg * std::numbers::pi / 360.0;  // zenith angle
       const double az = std::atan2(y, x);
       const Vec3 d = std::cos(zen) * cam.zenith +
                      std::sin(zen) * (std::cos(az) * cam.right + std::sin(az) * cam.up);

@@ -1,7 +1,7 @@
 #pragma once
 // Single-domain truth for the dome: plain C++ in double precision over the GLOBAL field
-// array, sharing no code with kernels/dome.cl, sim_side/dome_camera.cpp or
-// sim_side/dome_renderer.cpp. From the camera's frame it computes its own fisheye rays
+// array, sharing no code with kernels/dome.cl, sim_side/geometry/dome_camera.cpp or
+// sim_side/render/dome_renderer.cpp. From the camera's frame it computes its own fisheye rays
 // (azimuthal equidistant: zenith angle = disk radius * fov / 2, azimuth = the angle of the disk
 // point), its own slab test on the region, its own trilinear interpolation (indices clamped at
 // the global boundary, as the halo fill does), and the exact transfer function per sample
@@ -17,10 +17,10 @@
 #include <span>
 #include <vector>
 
-#include "sim_side/box.hpp"
-#include "sim_side/colormap.hpp"
-#include "sim_side/config.hpp"
-#include "sim_side/vec3.hpp"
+#include "sim_side/geometry/box.hpp"
+#include "sim_side/render/colormap.hpp"
+#include "sim_side/config/config.hpp"
+#include "sim_side/geometry/vec3.hpp"
 
 namespace helio::reference {
 

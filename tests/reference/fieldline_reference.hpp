@@ -1,5 +1,5 @@
 #pragma once
-// CPU reference for the field lines drawn over a 2D frame (sim_side/slice_lines.hpp is the
+// CPU reference for the field lines drawn over a 2D frame (sim_side/fieldlines/slice_lines.hpp is the
 // definition), in double precision over the GLOBAL strength field: the pixel's sample point
 // from reference::slice_point, psi between nodes (FluxFunction::sample, the definition of the
 // contoured function), the screen gradient and nearest level, or the nearest pixel-space
@@ -8,11 +8,11 @@
 #include <array>
 #include <span>
 
-#include "sim_side/colormap.hpp"
-#include "sim_side/metric.hpp"
-#include "sim_side/slice_lines.hpp"
-#include "sim_side/slice_view.hpp"
-#include "sim_side/transfer_function.hpp"
+#include "sim_side/render/colormap.hpp"
+#include "sim_side/geometry/metric.hpp"
+#include "sim_side/fieldlines/slice_lines.hpp"
+#include "sim_side/geometry/slice_view.hpp"
+#include "sim_side/render/transfer_function.hpp"
 #include "tests/reference/slice_reference.hpp"
 
 namespace helio::reference {

@@ -2,11 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 namespace helio::reference {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 double projection(DomeProjection p, double psi) {
   switch (p) {
@@ -63,7 +63,7 @@ SlicePoint slice_point(const SliceView& v, const MetricGeometry& g, double px, d
   const double q = std::hypot(u, q_v);
   if (q > 1.0) return {};
   if (v.kind == SliceKind::meridional_dome) return meridional_point(g, v.rim_radius * u, v.rim_radius * q_v, true);
-  const double half = v.dome_fov / 2.0 * kPi / 180.0;
+  const double half = v.dome_fov / 2.0 * std::numbers::pi / 180.0;
   double x = v.dome_center[0], y = v.dome_center[1];
   if (q > 0.0) {
     const double rho = v.dome_radius * projection(v.projection, q * half) / projection(v.projection, half);

@@ -1,7 +1,7 @@
 #pragma once
 // CPU reference for the 2D slice modes, in double precision, over the GLOBAL field (no
 // blocks): the single-domain truth the slice kernel is measured against. It follows the map
-// defined in sim_side/slice_view.hpp with its own code (pixel -> world, dome projections,
+// defined in sim_side/geometry/slice_view.hpp with its own code (pixel -> world, dome projections,
 // r/theta, bilinear sampling); from sim_side it uses only the metric's double-precision axis
 // maps (code_from_physical, the definition of the grid) and the exact transfer function
 // (colormap evaluate, normalize), never the LUT, the kernel or the host renderer.
@@ -10,10 +10,10 @@
 #include <span>
 #include <vector>
 
-#include "sim_side/colormap.hpp"
-#include "sim_side/metric.hpp"
-#include "sim_side/slice_view.hpp"
-#include "sim_side/transfer_function.hpp"
+#include "sim_side/render/colormap.hpp"
+#include "sim_side/geometry/metric.hpp"
+#include "sim_side/geometry/slice_view.hpp"
+#include "sim_side/render/transfer_function.hpp"
 
 namespace helio::reference {
 

@@ -3,12 +3,12 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numbers>
 
 namespace helio::reference {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
-constexpr double kPi = 3.14159265358979323846;
 
 std::uint8_t to8(double v) {
   if (!(v > 0.0)) return 0;
@@ -70,7 +70,7 @@ TubeRefImage render_tube_reference(const VolumeRefCamera& cam, const TubeRefScen
   im.hit.assign(n, 0);
   im.ambiguous.assign(n, 0);
   im.depth.assign(n, kInf);
-  const double tan_half = std::tan(cam.fov_deg * kPi / 360.0);
+  const double tan_half = std::tan(cam.fov_deg * std::numbers::pi / 360.0);
   const double aspect = static_cast<double>(cam.width) / cam.height;
   const double px_world = cam.perspective ? 2.0 * tan_half / cam.height : cam.ortho_height / cam.height;
   for (int j = 0; j < cam.height; ++j)

@@ -1,5 +1,5 @@
 #pragma once
-// CPU reference for field-line tubes drawn alone (no volume; sim_side/volume_tubes.hpp is the
+// CPU reference for field-line tubes drawn alone (no volume; sim_side/render/volume_tubes.hpp is the
 // definition), in double precision, over every segment (no buckets) and the GLOBAL strength
 // field: own camera rays, own slab test on the region, the closest approach of each ray to
 // each segment, the hit owned by the lattice sample round(t / ds) when that sample lies in
@@ -11,10 +11,10 @@
 #include <span>
 #include <vector>
 
-#include "sim_side/box.hpp"
-#include "sim_side/colormap.hpp"
-#include "sim_side/fieldline_tracer.hpp"
-#include "sim_side/transfer_function.hpp"
+#include "sim_side/geometry/box.hpp"
+#include "sim_side/render/colormap.hpp"
+#include "sim_side/fieldlines/fieldline_tracer.hpp"
+#include "sim_side/render/transfer_function.hpp"
 #include "tests/reference/volume_reference.hpp"
 
 namespace helio::reference {

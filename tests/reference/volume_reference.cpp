@@ -3,15 +3,15 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numbers>
 #include <thread>
 
-#include "sim_side/transfer_function.hpp"
+#include "sim_side/render/transfer_function.hpp"
 
 namespace helio::reference {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
-constexpr double kPi = 3.14159265358979323846;
 
 struct Line {
   Vec3 o, d;  // d unit
@@ -205,7 +205,7 @@ VolumeRefImage render_volume_reference(const VolumeRefCamera& camera, const Volu
   Renderer R{camera, scene, make_normalization(scene.min, scene.max, scene.log)};
   R.ds = scene.step_size > 0 ? scene.step_size : norm(scene.region.hi - scene.region.lo) / scene.samples;
   R.r_step = R.ds / (norm(scene.domain.hi - scene.domain.lo) / 400.0);
-  R.tan_half = std::tan(camera.fov_deg * kPi / 360.0);
+  R.tan_half = std::tan(camera.fov_deg * std::numbers::pi / 360.0);
   // Radius: half the spine width in pixels, a pixel being one image row at the hit depth.
   R.spine_k = camera.perspective ? 0.5 * scene.spine_width * 2.0 * R.tan_half / camera.height
                                  : 0.5 * scene.spine_width * camera.ortho_height / camera.height;

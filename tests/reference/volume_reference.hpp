@@ -1,6 +1,6 @@
 #pragma once
 // Single-domain truth for the volume renderer: plain C++ in double precision over the GLOBAL
-// field array. It shares no code with kernels/raymarch.cl or sim_side/volume_renderer.cpp; it
+// field array. It shares no code with kernels/raymarch.cl or sim_side/render/volume_renderer.cpp; it
 // computes its own rays from the camera parameters, its own slab test on the region box, its
 // own trilinear interpolation, the exact transfer function per sample (colormap evaluate,
 // ramp_alpha and the pow of corrected_alpha, no LUT), and its own ray-to-edge distances for
@@ -14,10 +14,10 @@
 #include <span>
 #include <vector>
 
-#include "sim_side/box.hpp"
-#include "sim_side/colormap.hpp"
-#include "sim_side/config.hpp"
-#include "sim_side/vec3.hpp"
+#include "sim_side/geometry/box.hpp"
+#include "sim_side/render/colormap.hpp"
+#include "sim_side/config/config.hpp"
+#include "sim_side/geometry/vec3.hpp"
 
 namespace helio::reference {
 

@@ -1,0 +1,28 @@
+#ifndef HELIO_KERNELS_DOME_PARAMS_H
+#define HELIO_KERNELS_DOME_PARAMS_H
+// Shared by the OpenCL C kernels and the C++ host: one definition of a kernel argument
+// struct, so neither side mirrors the other by hand. Only 4-byte members, so both compilers
+// lay it out without padding.
+// The frame and block parameters of the dome march (dome.cl; host: sim_side/render/dome_renderer.cpp).
+#include "abi_types.h"
+
+HELIO_ABI_BEGIN
+
+typedef struct {
+  helio_f32 eye[3], zenith[3], right[3], up[3];  // camera, local world frame
+  helio_f32 inv_h[3];        // 1 / cell size per axis (world -> code)
+  helio_f32 centre_code[3];  // code coordinate of the local-world origin
+  helio_f32 march_lo[3], march_hi[3];  // block box ∩ region, code coordinates
+  helio_f32 half_fov;        // zenith angle at the rim, radians
+  helio_f32 t_clip;          // rays end before this distance; INFINITY without a clip
+  helio_f32 ds;              // lattice step, world units
+  helio_f32 early_term;      // stop once the block's own alpha reaches this
+  helio_i32 k_clip;            // rays take lattice indices below this (the host's exact decision)
+  helio_i32 width, height;     // image (square)
+  helio_i32 fx0, fy0, fw, fh;  // footprint: first pixel and size
+  helio_i32 block_lo[3], block_n[3];  // the block's active cells (global index, count)
+} DomeParams;
+
+HELIO_ABI_END
+
+#endif

@@ -1,0 +1,37 @@
+#ifndef HELIO_KERNELS_MARCH_PARAMS_H
+#define HELIO_KERNELS_MARCH_PARAMS_H
+// Shared by the OpenCL C kernels and the C++ host: one definition of a kernel argument
+// struct, so neither side mirrors the other by hand. Only 4-byte members, so both compilers
+// lay it out without padding.
+// The frame and block parameters of the volume ray-march (raymarch.cl; host: sim_side/render/volume_renderer.cpp).
+#include "abi_types.h"
+
+HELIO_ABI_BEGIN
+
+typedef struct {
+  helio_f32 eye[3], right[3], up[3], fwd[3];  // camera, local world frame
+  helio_f32 inv_h[3];        // 1 / cell size per axis (world -> code)
+  helio_f32 centre_code[3];  // code coordinate of the local-world origin
+  helio_f32 region_lo[3], region_hi[3];  // region in code coordinates, clipped to the grid
+  helio_f32 march_lo[3], march_hi[3];    // block box ∩ region, code coordinates
+  helio_f32 edge_lo[3], edge_hi[3];      // region in the local world frame (spine edges)
+  helio_f32 ortho_height, tan_half_fov, aspect;
+  helio_f32 ds;           // lattice step, world units
+  helio_f32 early_term;   // stop once the block's own alpha reaches this
+  helio_f32 spine_radius; // ortho: world radius; perspective: world radius per unit of t
+  helio_f32 spine_rgb[3]; // opaque spine colour
+  helio_i32 width, height;  // image
+  helio_i32 fx0, fy0, fw, fh;  // footprint: first pixel and size
+  helio_i32 block_lo[3], block_n[3];  // the block's active cells (global index, count)
+  helio_i32 brick_n[3];     // bricks per axis
+  helio_i32 brick_shift;    // cells per brick edge = 1 << brick_shift
+  helio_i32 perspective, spine_on, skip_empty;
+  // Field-line tubes (tubes.cl): radius = max(tube_min, tube_radius + tube_per_t t), world.
+  helio_i32 tubes_on, volume_on, tube_mono;
+  helio_f32 tube_radius, tube_per_t, tube_min;
+  helio_f32 tube_rgb[3];  // tube_mono: the colour of every tube
+} MarchParams;
+
+HELIO_ABI_END
+
+#endif

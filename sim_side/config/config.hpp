@@ -1,0 +1,217 @@
+#pragma once
+// The resolved `[render]` configuration: every key of the reference with its default filled
+// in, validated, plus what the renderer needs from the simulation's own tables
+// (`[simulation]`, `[grid]`, `[grid.metric]`, `[output]`, `[[particles.species]]`).
+// Loading never throws for user mistakes: it returns diagnostics naming the key and line.
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "sim_side/config/field_request.hpp"
+
+namespace helio {
+
+enum class Metric { minkowski, spherical, qspherical, kerr_schild, qkerr_schild, kerr_schild_0 };
+enum class CameraMode { orthographic, perspective, dome };
+enum class DomeProjection { equidistant, gnomonic, stereographic, orthographic };
+enum class CompositorMode { external, embedded };
+enum class WireFormat { rgba8, rgba16f };
+enum class VectorField { B, E, J };
+
+struct AlphaPoint {
+  double position = 0;  // in [0, 1] along the mapped value range
+  double alpha = 0;     // opacity of one reference step ds0, in [0, 1]
+  bool operator==(const AlphaPoint&) const = default;
+};
+
+struct SceneConfig {
+  std::string field;     // as written
+  FieldRequest request;  // parsed
+  std::string prefix;    // default "<field>_"
+  std::string label;     // default "<field>"
+  double min = 0.0;
+  double max = 1.0;
+  bool log = false;
+  std::string colormap = "viridis";  // canonical name, without the "cmr." prefix
+  std::vector<AlphaPoint> alpha;     // default ramp when absent
+  std::vector<double> colorbar_ticks;  // empty = automatic
+  bool fieldlines = false;
+  int line = 0;  // TOML line of the [[render.scene]] table, for later messages
+  bool operator==(const SceneConfig&) const = default;
+};
+
+struct ExtentConfig {
+  std::array<std::optional<std::array<double, 2>>, 3> axis;  // x1, x2, x3; unset = full extent
+  bool operator==(const ExtentConfig&) const = default;
+};
+
+struct MovingViewConfig {
+  std::vector<double> velocity;  // empty = static; else size 2 or 3
+  double start_time = 0.0;
+  bool operator==(const MovingViewConfig&) const = default;
+};
+
+struct VolumeConfig {
+  int samples = 400;
+  double step_size = 0.0;  // 0 = derived from samples
+  double early_term_alpha = 0.99;
+  bool operator==(const VolumeConfig&) const = default;
+};
+
+struct CameraConfig {
+  CameraMode mode = CameraMode::orthographic;
+  std::optional<std::array<double, 3>> position;  // unset = mode's default
+  std::optional<std::array<double, 3>> look_at;
+  std::optional<std::array<double, 3>> up;
+  double fov = 35.0;
+  std::optional<double> ortho_height;
+  double dome_fov = 180.0;
+  std::optional<double> dome_radius;  // unset = half the shortest box side; 0 = no clip
+  bool operator==(const CameraConfig&) const = default;
+};
+
+struct FieldLinesConfig {
+  bool enable = false;  // also implied by any scene using field lines
+  VectorField field = VectorField::B;
+  int bin = 4;
+  double seed_px = 8.0;
+  double tube_px = 2.0;
+  std::string colormap = "inferno";
+  std::optional<std::array<double, 3>> color;  // monochrome lines when set
+  bool log = false;
+  double min = 0.0, max = 0.0;  // min >= max: automatic from the lines
+  double step_frac = 0.5;
+  int max_steps = 4000;
+  double max_length = 3.0;
+  int seed_max = 4096;
+  int levels = 16;  // 2D Cartesian flux contours
+  bool operator==(const FieldLinesConfig&) const = default;
+};
+
+struct DomeConfig {
+  bool enable = false;
+  double fov = 180.0;
+  std::optional<double> radius;
+  std::optional<std::array<double, 2>> center;
+  DomeProjection projection = DomeProjection::equidistant;
+  bool operator==(const DomeConfig&) const = default;
+};
+
+struct CompositorConfig {
+  std::string endpoint;  // empty = contact file / HELIO_COMPOSITOR / embedded
+  CompositorMode mode = CompositorMode::embedded;
+  bool mode_set = false;  // mode given explicitly (otherwise embedded only without endpoint)
+  double frame_timeout = 30.0;  // seconds
+  std::string server_key, client_key;
+  bool operator==(const CompositorConfig&) const = default;
+};
+
+struct RenderConfig {
+  bool enable = false;
+  std::uint64_t interval = 0;   // steps; 0 = use interval_time
+  double interval_time = -1.0;  // < 0 = use interval
+  int width = 1024, height = 1024;  // after `resolution` is applied
+  int resolution = 0;
+  std::array<double, 3> background{0.0, 0.0, 0.0};
+  bool colorbar = true;
+  bool colorbar_outside = true;
+  int n_lut = 256;
+  bool mirror = true;
+  bool axes = false;
+  std::array<std::string, 3> axis_labels{"x", "y", "z"};
+  int axis_ticks = 5;
+  double spine_width = 2.0;
+  bool time_label = false;
+  std::string device = "auto";
+  // rgba16f: rgba8 tiles add up to more than 1 LSB from 4 subdomains along a ray
+  // (docs/PERFORMANCE.md, "Speed against accuracy: volume").
+  WireFormat wire = WireFormat::rgba16f;
+  ExtentConfig extent;
+  MovingViewConfig moving_view;
+  VolumeConfig volume;
+  CameraConfig camera;
+  FieldLinesConfig fieldlines;
+  DomeConfig dome;
+  CompositorConfig compositor;
+  std::vector<SceneConfig> scenes;
+
+  bool fieldlines_needed() const;  // enable, or any scene asks for them
+  bool operator==(const RenderConfig&) const = default;
+};
+
+struct GridConfig {
+  std::vector<std::int64_t> resolution;        // cells per axis; its size is the dimension
+  std::vector<std::array<double, 2>> extent;   // physical [lo, hi] per axis (r, theta for spherical)
+  Metric metric = Metric::minkowski;
+  double qsph_r0 = 0.0, qsph_h = 0.0;  // quasi-spherical parameters
+  double ks_a = 0.0;                   // Kerr spin
+  int dim() const { return static_cast<int>(resolution.size()); }
+  bool operator==(const GridConfig&) const = default;
+};
+
+struct SimulationConfig {
+  std::string name = "heliograph";
+  Engine engine = Engine::srpic;
+  GridConfig grid;
+  int n_species = 0;  // [[particles.species]] count; species suffixes must be in 1..n_species
+  // [output] cadence, the fall-back when [render] sets neither interval nor interval_time.
+  std::uint64_t output_interval = 0;
+  double output_interval_time = -1.0;
+  bool operator==(const SimulationConfig&) const = default;
+};
+
+enum class Severity { info, warning, error };
+
+struct Diagnostic {
+  Severity severity = Severity::error;
+  std::string key;  // full key path, e.g. "render.scene[1].colormap"
+  int line = 0;     // 1-based TOML line, 0 when unknown
+  std::string message;
+};
+
+// A diagnostic naming `key`, its line unknown (the checks after loading see values, not text).
+inline Diagnostic make_diagnostic(Severity severity, std::string key, std::string message) {
+  return Diagnostic{severity, std::move(key), 0, std::move(message)};
+}
+inline Diagnostic error_at(std::string key, std::string message) {
+  return make_diagnostic(Severity::error, std::move(key), std::move(message));
+}
+
+struct Config {
+  SimulationConfig simulation;
+  RenderConfig render;
+  bool operator==(const Config&) const = default;
+};
+
+struct LoadResult {
+  Config config;
+  std::vector<Diagnostic> diagnostics;
+  bool ok() const;  // no error-severity diagnostic
+};
+
+// Parses a whole simulation TOML (file or text). Never throws on bad input: syntax errors,
+// wrong types, ranges and enums all end up in diagnostics. Scenes that cannot be rendered
+// (unknown field, bad species) are dropped with a warning rather than failing the run.
+LoadResult load_config_file(const std::string& path);
+LoadResult load_config_string(const std::string& toml_text, const std::string& source_name = "<string>");
+
+// "file.toml:12: error: render.width: ..." in the usual compiler style.
+std::string format(const Diagnostic& d, const std::string& source_name);
+
+// The resolved configuration as TOML, every default filled in (helio-config show).
+std::string to_toml(const Config& config);
+
+// One entry of the key reference (helio-config reference, docs/CONFIG.md).
+struct KeyInfo {
+  std::string key;          // "render.volume.samples"
+  std::string type;         // "int", "float", "bool", "string", "array<float> [size 3]", ...
+  std::string default_value;
+  std::string range;        // "> 0", "[0, 1]", enum list, or empty
+  std::string meaning;
+};
+const std::vector<KeyInfo>& key_reference();
+
+}  // namespace helio

@@ -1,0 +1,18 @@
+#pragma once
+// Turns a scene's FieldRequest into one scalar per local block, ghosts filled: asks the
+// FieldSource for exactly what is needed and reduces vectors to a component or magnitude.
+#include <string>
+#include <vector>
+
+#include "sim_side/field/field_source.hpp"
+#include "sim_side/field/halo_exchange.hpp"
+
+namespace helio {
+
+// Fills `out` (resized to one block per local box of `halo`) with the scalar for `request`.
+// Collective over the halo's communicator. Returns false with `error` set when the source
+// cannot provide it; every rank must then skip the scene (the caller agrees on that over MPI).
+bool prepare_scalar(const FieldRequest& request, FieldSource& source, const HaloExchange& halo, int dim,
+                    std::vector<ScalarBlock>& out, std::string* error);
+
+}  // namespace helio

@@ -1,0 +1,110 @@
+#include "sim_side/field/field_preparation.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <set>
+
+namespace helio {
+namespace {
+
+// A source with analytic fields that records what it was asked for.
+struct RecordingSource : FieldSource {
+  std::multiset<std::string> asked;
+  static float value(int which, const CellBox& b, std::int64_t i, std::int64_t j, std::int64_t k) {
+    return static_cast<float>(which + 0.5 * (b.lo[0] + i) - 0.25 * (b.lo[1] + j) + 0.125 * (b.lo[2] + k));
+  }
+  bool moment(const FieldRequest& r, const BlockView& out) override {
+    if (r.quantity == Quantity::Charge) return false;  // pretend this code has no charge moment
+    asked.insert(to_string(r));
+    const int which = r.quantity == Quantity::V ? r.index[0] : 0;
+    fill(which, out);
+    return true;
+  }
+  bool vector_component(VectorField f, int c, const BlockView& out) override {
+    // Built char by char: GCC 12 warns falsely (-Wrestrict) on string + to_string here.
+    const char name[3] = {f == VectorField::B ? 'B' : f == VectorField::E ? 'E' : 'J', static_cast<char>('0' + c), 0};
+    asked.insert(name);
+    fill(c, out);
+    return true;
+  }
+  static void fill(int which, const BlockView& out) {
+    for (std::int64_t k = 0; k < out.box.n[2]; ++k)
+      for (std::int64_t j = 0; j < out.box.n[1]; ++j)
+        for (std::int64_t i = 0; i < out.box.n[0]; ++i) out.at(i, j, k) = value(which, out.box, i, j, k);
+  }
+};
+
+CellBox grid() {
+  CellBox g;
+  g.n = {6, 5, 4};
+  return g;
+}
+
+std::vector<CellBox> halves() {
+  CellBox a = grid(), b = grid();
+  a.n[0] = 2;
+  b.lo[0] = 2;
+  b.n[0] = 4;
+  return {a, b};
+}
+
+TEST(FieldPreparation, MagnitudeAsksForThreeComponentsAndFillsGhosts) {
+  RecordingSource src;
+  HaloExchange halo(halves(), grid(), 3, MPI_COMM_NULL);
+  std::vector<ScalarBlock> out;
+  std::string err;
+  FieldRequest r;
+  r.quantity = Quantity::B;
+  r.magnitude = true;
+  ASSERT_TRUE(prepare_scalar(r, src, halo, 3, out, &err)) << err;
+  EXPECT_EQ(src.asked, (std::multiset<std::string>{"B1", "B1", "B2", "B2", "B3", "B3"}));
+  ASSERT_EQ(out.size(), 2u);
+  // A ghost cell of block 0 on the shared face holds block 1's first active cell.
+  const std::array<std::int64_t, 3> c{2, 3, 1};
+  const CellBox whole = grid();
+  auto mag = [&](std::int64_t i, std::int64_t j, std::int64_t k) {
+    double s = 0;
+    for (int w = 1; w <= 3; ++w) s += std::pow(RecordingSource::value(w, whole, i, j, k), 2);
+    return std::sqrt(s);
+  };
+  EXPECT_NEAR(out[0].at(c), mag(2, 3, 1), 1e-5);
+  EXPECT_NEAR(out[1].at({1, 3, 1}), mag(1, 3, 1), 1e-5);
+}
+
+TEST(FieldPreparation, VmagComesFromTheThreeVelocityComponents) {
+  RecordingSource src;
+  HaloExchange halo({grid()}, grid(), 3, MPI_COMM_NULL);
+  std::vector<ScalarBlock> out;
+  std::string err;
+  const auto req = parse_field("Vmag_2", Engine::srpic).request;
+  ASSERT_TRUE(req);
+  ASSERT_TRUE(prepare_scalar(*req, src, halo, 3, out, &err)) << err;
+  EXPECT_EQ(src.asked, (std::multiset<std::string>{"Vx_2", "Vy_2", "Vz_2"}));
+}
+
+TEST(FieldPreparation, AComponentAsksForOneScalarOnly) {
+  RecordingSource src;
+  HaloExchange halo({grid()}, grid(), 3, MPI_COMM_NULL);
+  std::vector<ScalarBlock> out;
+  std::string err;
+  const auto req = parse_field("Ez", Engine::srpic).request;
+  ASSERT_TRUE(req);
+  ASSERT_TRUE(prepare_scalar(*req, src, halo, 3, out, &err)) << err;
+  EXPECT_EQ(src.asked, (std::multiset<std::string>{"E3"}));
+  EXPECT_FLOAT_EQ(out[0].at({0, 0, 0}), RecordingSource::value(3, grid(), 0, 0, 0));
+}
+
+TEST(FieldPreparation, AMissingMomentIsReportedNotThrown) {
+  RecordingSource src;
+  HaloExchange halo({grid()}, grid(), 3, MPI_COMM_NULL);
+  std::vector<ScalarBlock> out;
+  std::string err;
+  const auto req = parse_field("Charge", Engine::srpic).request;
+  ASSERT_TRUE(req);
+  EXPECT_FALSE(prepare_scalar(*req, src, halo, 3, out, &err));
+  EXPECT_NE(err.find("Charge"), std::string::npos) << err;
+}
+
+}  // namespace
+}  // namespace helio

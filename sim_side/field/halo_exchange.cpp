@@ -1,0 +1,164 @@
+#include "sim_side/field/halo_exchange.hpp"
+
+#include <algorithm>
+#include <map>
+#include <stdexcept>
+
+namespace helio {
+namespace {
+
+std::array<std::int64_t, 3> clamp_cell(std::array<std::int64_t, 3> c, const CellBox& g) {
+  for (int a = 0; a < 3; ++a) c[a] = std::clamp(c[a], g.lo[a], g.lo[a] + g.n[a] - 1);
+  return c;
+}
+
+CellBox grow(const CellBox& b, int dim) {
+  CellBox r = b;
+  for (int a = 0; a < dim; ++a) {
+    r.lo[a] -= 1;
+    r.n[a] += 2;
+  }
+  return r;
+}
+
+template <class F>
+void for_each_cell(const CellBox& b, F&& f) {
+  for (std::int64_t k = b.lo[2]; k < b.lo[2] + b.n[2]; ++k)
+    for (std::int64_t j = b.lo[1]; j < b.lo[1] + b.n[1]; ++j)
+      for (std::int64_t i = b.lo[0]; i < b.lo[0] + b.n[0]; ++i) f(std::array<std::int64_t, 3>{i, j, k});
+}
+
+// Ghost cells of `blk` whose clamped cell lies in `region`: the region widened to the grown
+// box wherever it touches the global boundary (clamping maps those ghosts onto it).
+template <class F>
+void for_each_ghost_reading(const ScalarBlock& blk, const CellBox& region, const CellBox& global, F&& f) {
+  const CellBox g = grow(blk.box, blk.dim);
+  CellBox pre = region;
+  for (int a = 0; a < 3; ++a) {
+    std::int64_t lo = region.lo[a], hi = region.lo[a] + region.n[a];
+    if (lo == global.lo[a]) lo = std::min(lo, g.lo[a]);
+    if (hi == global.lo[a] + global.n[a]) hi = std::max(hi, g.lo[a] + g.n[a]);
+    pre.lo[a] = lo;
+    pre.n[a] = hi - lo;
+  }
+  for_each_cell(intersect(pre, g), [&](const std::array<std::int64_t, 3>& c) {
+    if (!blk.box.contains(c)) f(c);
+  });
+}
+
+}  // namespace
+
+HaloExchange::HaloExchange(std::vector<CellBox> local, const CellBox& global, int dim, MPI_Comm comm)
+    : global_(global), dim_(dim), comm_(comm) {
+  int nranks = 1;
+  if (comm_ != MPI_COMM_NULL) {
+    MPI_Comm_rank(comm_, &rank_);
+    MPI_Comm_size(comm_, &nranks);
+  }
+  // Every rank learns every box: counts first, then the boxes as 6 int64 each.
+  std::vector<int> counts(nranks, static_cast<int>(local.size()));
+  std::vector<std::int64_t> mine_flat;
+  for (const CellBox& b : local) {
+    mine_flat.insert(mine_flat.end(), b.lo.begin(), b.lo.end());
+    mine_flat.insert(mine_flat.end(), b.n.begin(), b.n.end());
+  }
+  std::vector<std::int64_t> flat = mine_flat;
+  if (comm_ != MPI_COMM_NULL) {
+    int my = static_cast<int>(local.size());
+    MPI_Allgather(&my, 1, MPI_INT, counts.data(), 1, MPI_INT, comm_);
+    std::vector<int> sizes(nranks), displs(nranks);
+    int total = 0;
+    for (int r = 0; r < nranks; ++r) {
+      sizes[r] = counts[r] * 6;
+      displs[r] = total;
+      total += sizes[r];
+    }
+    flat.resize(total);
+    MPI_Allgatherv(mine_flat.data(), static_cast<int>(mine_flat.size()), MPI_INT64_T, flat.data(), sizes.data(),
+                   displs.data(), MPI_INT64_T, comm_);
+  }
+  for (int r = 0, at = 0; r < nranks; ++r) {
+    for (int i = 0; i < counts[r]; ++i, at += 6) {
+      CellBox b;
+      std::copy_n(flat.begin() + at, 3, b.lo.begin());
+      std::copy_n(flat.begin() + at + 3, 3, b.n.begin());
+      if (r == rank_) mine_.push_back(static_cast<int>(all_.size()));
+      all_.push_back(b);
+      owner_.push_back(r);
+    }
+  }
+  // Every (destination block, source block) pair whose cells some ghost reads. All ranks
+  // build the same list in the same order, so messages need no extra headers.
+  for (int d = 0; d < static_cast<int>(all_.size()); ++d) {
+    const CellBox need = intersect(grow(all_[d], dim_), global_);
+    for (int s = 0; s < static_cast<int>(all_.size()); ++s) {
+      const CellBox region = intersect(need, all_[s]);
+      if (region.cells() == 0) continue;
+      copies_.push_back({d, s, region});
+    }
+  }
+  // Keep only the pairs this rank takes part in.
+  std::erase_if(copies_, [&](const Copy& c) { return owner_[c.dst_block] != rank_ && owner_[c.src_block] != rank_; });
+}
+
+bool HaloExchange::all(bool mine) const {
+  if (comm_ == MPI_COMM_NULL) return mine;
+  int in = mine ? 1 : 0, out = 0;
+  MPI_Allreduce(&in, &out, 1, MPI_INT, MPI_LAND, comm_);
+  return out != 0;
+}
+
+void HaloExchange::fill(const std::vector<ScalarBlock*>& blocks) const {
+  if (blocks.size() != mine_.size()) throw std::invalid_argument("HaloExchange::fill: block count differs");
+  std::map<int, int> local_of;  // global block index -> position in `blocks`
+  for (std::size_t i = 0; i < mine_.size(); ++i) local_of[mine_[i]] = static_cast<int>(i);
+
+  // Pack what other ranks need from us, one buffer per peer, in copies_ order.
+  std::map<int, std::vector<float>> send, recv;
+  for (const Copy& c : copies_) {
+    const int dst_owner = owner_[c.dst_block], src_owner = owner_[c.src_block];
+    if (src_owner == rank_ && dst_owner != rank_) {
+      const ScalarBlock& src = *blocks[local_of.at(c.src_block)];
+      auto& buf = send[dst_owner];
+      for_each_cell(c.region, [&](const auto& cell) { buf.push_back(src.at(cell)); });
+    } else if (dst_owner == rank_ && src_owner != rank_) {
+      recv[src_owner].resize(recv[src_owner].size() + static_cast<std::size_t>(c.region.cells()));
+    }
+  }
+  std::vector<MPI_Request> reqs;
+  constexpr int kTag = 7301;
+  for (auto& [peer, buf] : recv) {
+    reqs.emplace_back();
+    MPI_Irecv(buf.data(), static_cast<int>(buf.size()), MPI_FLOAT, peer, kTag, comm_, &reqs.back());
+  }
+  for (auto& [peer, buf] : send) {
+    reqs.emplace_back();
+    MPI_Isend(buf.data(), static_cast<int>(buf.size()), MPI_FLOAT, peer, kTag, comm_, &reqs.back());
+  }
+  if (!reqs.empty()) MPI_Waitall(static_cast<int>(reqs.size()), reqs.data(), MPI_STATUSES_IGNORE);
+
+  // Each ghost cell takes the value of its clamped cell, from whichever region holds it.
+  std::map<int, std::size_t> recv_at;
+  for (const Copy& c : copies_) {
+    if (owner_[c.dst_block] != rank_) continue;
+    ScalarBlock& dst = *blocks[local_of.at(c.dst_block)];
+    const bool remote = owner_[c.src_block] != rank_;
+    const float* remote_vals = nullptr;
+    if (remote) {
+      remote_vals = recv[owner_[c.src_block]].data() + recv_at[owner_[c.src_block]];
+      recv_at[owner_[c.src_block]] += static_cast<std::size_t>(c.region.cells());
+    }
+    const ScalarBlock* src = remote ? nullptr : blocks[local_of.at(c.src_block)];
+    for_each_ghost_reading(dst, c.region, global_, [&](const std::array<std::int64_t, 3>& g) {
+      const auto s = clamp_cell(g, global_);
+      if (!remote) {
+        dst.at(g) = src->at(s);
+        return;
+      }
+      const std::int64_t i = s[0] - c.region.lo[0], j = s[1] - c.region.lo[1], k = s[2] - c.region.lo[2];
+      dst.at(g) = remote_vals[i + c.region.n[0] * (j + c.region.n[1] * k)];
+    });
+  }
+}
+
+}  // namespace helio

@@ -1,0 +1,47 @@
+#pragma once
+// Fills the one-cell ghost layer of every local block from the neighbouring blocks' active
+// cells (over MPI for blocks of other ranks, by copy for blocks of this process), clamping at
+// the global boundary. Trilinear / bilinear sampling is then continuous across block faces.
+#include <mpi.h>
+
+#include <vector>
+
+#include "sim_side/field/block.hpp"
+
+namespace helio {
+
+class HaloExchange {
+ public:
+  // `local`: this process's blocks (several allowed). `comm` = MPI_COMM_NULL: no MPI, the
+  // local blocks are the whole decomposition. The constructor is collective over comm: it
+  // gathers every rank's boxes once.
+  HaloExchange(std::vector<CellBox> local, const CellBox& global, int dim, MPI_Comm comm);
+
+  // `blocks[i]` is the scalar on local[i] with its active cells filled; fills the ghosts.
+  // Collective over comm.
+  void fill(const std::vector<ScalarBlock*>& blocks) const;
+
+  // True when `mine` is true on every rank (collective); lets ranks agree before a fill.
+  bool all(bool mine) const;
+
+  const std::vector<CellBox>& boxes() const { return all_; }         // every block, rank order
+  const std::vector<int>& owners() const { return owner_; }      // rank of each block
+  const std::vector<int>& local_indices() const { return mine_; }  // indices into boxes()
+
+ private:
+  struct Copy {
+    int dst_block;  // index into all_
+    int src_block;  // index into all_
+    CellBox region;     // source cells, inside all_[src_block]
+  };
+  std::vector<CellBox> all_;
+  std::vector<int> owner_;
+  std::vector<int> mine_;
+  CellBox global_;
+  int dim_ = 3;
+  MPI_Comm comm_ = MPI_COMM_NULL;
+  int rank_ = 0;
+  std::vector<Copy> copies_;  // every region a local block's ghosts read, in a fixed order
+};
+
+}  // namespace helio

@@ -1,0 +1,155 @@
+#include "sim_side/overlay/axes_polar.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <numeric>
+
+#include "sim_side/overlay/nice_ticks.hpp"
+#include "sim_side/overlay/text_width.hpp"
+#include "sim_side/overlay/tick_format.hpp"
+
+namespace helio {
+namespace {
+
+constexpr double kRLabelRoom = 3.6;    // em: widest R label on the half disk
+constexpr double kThetaLabelRoom = 2.8;  // em: "3π/4" is about 2.2 em wide
+constexpr double kLabelHeight = 1.4;   // em: a tick label plus a little air
+constexpr double kNameThickness = 1.2 * 1.17;
+// Points farther out than this are left out: display lists only hold coordinates up to 1e6.
+constexpr double kFar = 5.0e5;
+
+struct Mapper {
+  const PixelRect& r;
+  const Window& w;
+  double sx, sy;
+  Mapper(const PixelRect& rect, const Window& win)
+      : r(rect), w(win), sx(rect.width / (win.hi[0] - win.lo[0])), sy(rect.height / (win.hi[1] - win.lo[1])) {}
+  proto::Point operator()(double X, double Z) const {
+    return {static_cast<float>(r.x + (X - w.lo[0]) * sx), static_cast<float>(r.y + (w.hi[1] - Z) * sy)};
+  }
+};
+
+bool near_canvas(const proto::Point& p) { return std::fabs(p.x) < kFar && std::fabs(p.y) < kFar; }
+
+void add_line(proto::DisplayList& out, std::vector<proto::Point> pts, const AnnotationStyle& s, bool closed = false) {
+  if (pts.size() < 2 || !std::all_of(pts.begin(), pts.end(), near_canvas)) return;
+  out.items.push_back(proto::Polyline{std::move(pts), s.line_px, s.ink, closed});
+}
+
+// The arc r over [a0, a1] on the side `sign` (+1: X >= 0, -1: mirrored), as a polyline with
+// segments of about 3 pixels.
+std::vector<proto::Point> arc(const Mapper& m, const PolarFrame& f, double r, double a0, double a1, double sign) {
+  const double len_px = r * (a1 - a0) * m.sx;
+  const int n = std::clamp(static_cast<int>(std::ceil(len_px / 3.0)), 8, 4096);
+  std::vector<proto::Point> pts;
+  for (int i = 0; i <= n; ++i) {
+    const double a = a0 + (a1 - a0) * i / n;
+    pts.push_back(m(f.centre[0] + sign * r * std::sin(a), f.centre[1] + r * std::cos(a)));
+  }
+  return pts;
+}
+
+}  // namespace
+
+std::string pi_fraction_label(int k, int d) {
+  if (k == 0) return "0";
+  const int g = std::gcd(k, d);
+  k /= g;
+  d /= g;
+  const std::string pi = "\xcf\x80";  // U+03C0
+  const std::string num = (k == 1 ? "" : std::to_string(k)) + pi;
+  return d == 1 ? num : num + "/" + std::to_string(d);
+}
+
+AxesMargins polar_axes_margins(const AnnotationStyle& s, bool mirror) {
+  const double em = s.tick_font_px, reach = s.line_px + s.tick_px + s.gap_px;
+  AxesMargins m;
+  m.right = static_cast<int>(std::ceil(reach + kThetaLabelRoom * em));
+  m.left = mirror ? m.right : static_cast<int>(std::ceil(reach + (kRLabelRoom + 0.4 + kNameThickness + 0.4) * em));
+  m.top = m.bottom = static_cast<int>(std::ceil(reach + kLabelHeight * em));
+  return m;
+}
+
+void append_polar_axes(proto::DisplayList& out, const CanvasLayout& layout, const PolarFrame& f,
+                       const AxesSpec& spec) {
+  const AnnotationStyle& s = layout.style;
+  const PixelRect& r = layout.region;
+  if (!(f.window.hi[0] > f.window.lo[0]) || !(f.window.hi[1] > f.window.lo[1]) || !(f.r_hi > f.r_lo)) return;
+  const Mapper m(r, f.window);
+  const float lw = s.line_px, em = s.tick_font_px;
+  const double th0 = std::clamp(f.theta_lo, 0.0, std::numbers::pi), th1 = std::clamp(f.theta_hi, 0.0, std::numbers::pi);
+
+  // Spine.
+  for (double sign : f.mirror ? std::vector<double>{1.0, -1.0} : std::vector<double>{1.0}) {
+    add_line(out, arc(m, f, f.r_hi, th0, th1, sign), s);
+    if (f.r_lo > 0) add_line(out, arc(m, f, f.r_lo, th0, th1, sign), s);
+    for (double a : {th0, th1}) {
+      if (sign < 0 && (a == 0.0 || a == std::numbers::pi)) continue;  // on the axis: drawn by the right half
+      add_line(out, {m(f.centre[0] + sign * f.r_lo * std::sin(a), f.centre[1] + f.r_lo * std::cos(a)),
+                     m(f.centre[0] + sign * f.r_hi * std::sin(a), f.centre[1] + f.r_hi * std::cos(a))},
+               s);
+    }
+  }
+
+  // R along the symmetry axis.
+  const proto::Point axis_top = m(f.centre[0], f.centre[1] + f.r_hi);
+  const float ax = axis_top.x;
+  if (ax >= r.x - 0.5f && ax <= r.right() + 0.5f) {
+    // The half disk has no data left of the axis: ticks point that way and labels need no
+    // backing. The mirrored disk has data on both sides: ticks cross the axis.
+    const bool at_edge = !f.mirror;
+    const float x = crisp_coordinate(ax, lw);
+    const NiceTicks nt = nice_ticks(0.0, f.r_hi, spec.target_ticks);
+    const std::vector<std::string> labels = format_ticks(nt.values);
+    const double widest = widest_em(labels);
+    const float room = static_cast<float>(kRLabelRoom * em);
+    const float size = widest * em > room ? static_cast<float>(room / widest) : em;
+    const float tick0 = at_edge ? x - lw - s.tick_px : x - s.tick_px / 2, tick1 = at_edge ? x : x + s.tick_px / 2;
+    const float label_right = tick0 - s.gap_px;
+    for (std::size_t i = 0; i < nt.values.size(); ++i) {
+      for (double side : {1.0, -1.0}) {
+        if (nt.values[i] == 0.0 && side < 0) continue;
+        const float yv = m(f.centre[0], f.centre[1] + side * nt.values[i]).y;
+        if (yv < r.y - 0.5f || yv > r.bottom() + 0.5f) continue;
+        const float y = crisp_coordinate(yv, lw);
+        out.items.push_back(proto::Polyline{{{tick0, y}, {tick1, y}}, lw, s.ink, false});
+        if (!at_edge) {
+          const float w = static_cast<float>(text_width_em(labels[i])) * size, pad = 0.2f * em;
+          out.items.push_back(proto::FilledRect{label_right - w - pad, y - 0.55f * size, label_right + pad,
+                                                y + 0.55f * size, s.backing});
+        }
+        out.items.push_back(proto::Text{labels[i], label_right, y, size, 0, proto::Anchor::right, s.ink});
+      }
+    }
+    if (at_edge) {
+      // Reads upwards beside the upper half of the axis, bottom edge facing the labels.
+      const float nx = label_right - static_cast<float>(widest * size + 0.4 * em);
+      const float ny = (axis_top.y + m(f.centre[0], f.centre[1]).y) / 2;
+      out.items.push_back(proto::Text{"r", nx, ny, s.label_font_px, 90, proto::Anchor::bottom, s.ink});
+    }
+  }
+
+  // Theta along the outer arc: multiples of pi / d, d the finest power of two within the target.
+  int d = 1;
+  while (d < 64 && (th1 - th0) * (2 * d) / std::numbers::pi <= spec.target_ticks + 1e-9) d *= 2;
+  for (int k = static_cast<int>(std::ceil(th0 * d / std::numbers::pi - 1e-9)); k <= static_cast<int>(std::floor(th1 * d / std::numbers::pi + 1e-9));
+       ++k) {
+    const double a = k * std::numbers::pi / d;
+    const std::string label = pi_fraction_label(k, d);
+    for (double sign : {1.0, -1.0}) {
+      if (sign < 0 && (!f.mirror || k == 0 || k == d)) continue;
+      const double nx = sign * std::sin(a), ny = -std::cos(a);  // outwards, on screen (y down)
+      const proto::Point p = m(f.centre[0] + sign * f.r_hi * std::sin(a), f.centre[1] + f.r_hi * std::cos(a));
+      if (!near_canvas(p)) continue;
+      const float reach = lw + s.tick_px;
+      out.items.push_back(proto::Polyline{
+          {p, {p.x + static_cast<float>(nx) * reach, p.y + static_cast<float>(ny) * reach}}, lw, s.ink, false});
+      const float at = reach + s.gap_px;
+      out.items.push_back(proto::Text{label, p.x + static_cast<float>(nx) * at, p.y + static_cast<float>(ny) * at, em,
+                                      0, anchor_away_from(nx, ny), s.ink});
+    }
+  }
+}
+
+}  // namespace helio

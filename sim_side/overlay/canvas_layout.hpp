@@ -1,0 +1,57 @@
+#pragma once
+// Where the rendered region sits on the PNG canvas and where the colorbar goes. With an
+// outside colorbar the canvas grows a right-hand margin whose width scales with the region's
+// height (through AnnotationStyle), so it stays legible from 256^2 to 4096^2; with an inside
+// one the colorbar sits over the region's right edge and the canvas is the region.
+//
+// Across the colorbar, left to right (em = the tick font size): 1 em gap from the region
+// edge, the bar (1.1 em), ticks, a gap, tick labels (room for 3.6 em), 0.5 em, the title
+// rotated to read upwards, and 0.8 em before the canvas edge. The bar spans 10%..90% of the
+// region's height; the time label sits in the band above it.
+#include <array>
+
+#include "sim_side/overlay/annotation_style.hpp"
+
+namespace helio {
+
+struct CanvasOptions {
+  bool colorbar = true;
+  bool colorbar_outside = true;
+  std::array<double, 3> background{0.0, 0.0, 0.0};
+  // Room reserved around the region (pixels), for the axes; zero until they need it.
+  int margin_left = 0, margin_right = 0, margin_top = 0, margin_bottom = 0;
+};
+
+struct PixelRect {
+  int x = 0, y = 0, width = 0, height = 0;
+  int right() const { return x + width; }
+  int bottom() const { return y + height; }
+};
+
+struct BoxF {
+  float x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+};
+
+struct ColorbarPlacement {
+  BoxF bar;                    // the gradient, on whole pixels
+  float tick_label_x = 0;      // left edge of the tick labels
+  float tick_label_room = 0;   // width they may take
+  float title_x = 0;           // left edge of the rotated title
+  float title_room = 0;        // length it may take (along the bar)
+  BoxF block;                  // everything above with a little padding (the backing box inside)
+};
+
+struct CanvasLayout {
+  int width = 0, height = 0;  // the PNG
+  PixelRect region;           // where the rendered image goes
+  AnnotationStyle style;
+  bool colorbar = false;
+  bool colorbar_outside = false;
+  // Computed even without a colorbar: bar.y0 is the top of the band the time label centres in.
+  ColorbarPlacement colorbar_place;
+};
+
+// region_width, region_height: the rendered image in pixels (values below 1 count as 1).
+CanvasLayout layout_canvas(int region_width, int region_height, const CanvasOptions& options);
+
+}  // namespace helio

@@ -1,0 +1,74 @@
+#include "sim_side/overlay/canvas_layout.hpp"
+
+#include <gtest/gtest.h>
+
+namespace helio {
+namespace {
+
+TEST(CanvasLayout, OutsideColorbarWidensTheCanvasInProportionToHeight) {
+  const CanvasOptions opt;  // colorbar outside
+  const CanvasLayout small = layout_canvas(1024, 256, opt), big = layout_canvas(1024, 4096, opt);
+  EXPECT_GT(small.width, 1024);
+  EXPECT_EQ(small.height, 256);
+  EXPECT_EQ(small.region.x, 0);
+  EXPECT_EQ(small.region.y, 0);
+  EXPECT_EQ(small.region.width, 1024);
+  const double m_small = small.width - 1024, m_big = big.width - 1024;
+  const double m_mid = layout_canvas(1024, 2048, opt).width - 1024;
+  // Above the font's size floor the margin is proportional to the height ...
+  EXPECT_NEAR(m_big / m_mid, 2.0, 0.01);
+  // ... and below it the margin keeps the floor's width instead of shrinking further.
+  EXPECT_GT(m_small, m_big * 256 / 4096);
+  EXPECT_LT(m_small, m_big);
+  // The bar is right of the region, inside the canvas, and spans 10%..90% of the height.
+  EXPECT_GT(big.colorbar_place.bar.x0, 1024);
+  EXPECT_LT(big.colorbar_place.block.x1, big.width);
+  EXPECT_FLOAT_EQ(big.colorbar_place.bar.y0, 410);
+  EXPECT_FLOAT_EQ(big.colorbar_place.bar.y1, 3686);
+}
+
+TEST(CanvasLayout, InsideColorbarKeepsTheCanvasAndSitsInTheRegion) {
+  CanvasOptions opt;
+  opt.colorbar_outside = false;
+  const CanvasLayout l = layout_canvas(512, 384, opt);
+  EXPECT_EQ(l.width, 512);
+  EXPECT_EQ(l.height, 384);
+  EXPECT_FALSE(l.colorbar_outside);
+  EXPECT_GT(l.colorbar_place.block.x0, 256);
+  EXPECT_LT(l.colorbar_place.block.x1, 512);
+  EXPECT_GT(l.colorbar_place.block.y0, 0);
+  EXPECT_LT(l.colorbar_place.block.y1, 384);
+}
+
+TEST(CanvasLayout, NoColorbarNoMargin) {
+  CanvasOptions opt;
+  opt.colorbar = false;
+  const CanvasLayout l = layout_canvas(300, 200, opt);
+  EXPECT_EQ(l.width, 300);
+  EXPECT_FALSE(l.colorbar);
+  EXPECT_FALSE(l.colorbar_outside);
+  EXPECT_FLOAT_EQ(l.colorbar_place.bar.y0, 20);  // still marks the time label's band
+}
+
+TEST(CanvasLayout, AxisMarginsMoveTheRegion) {
+  CanvasOptions opt;
+  opt.margin_left = 40, opt.margin_top = 10, opt.margin_right = 5, opt.margin_bottom = 30;
+  const CanvasLayout plain = layout_canvas(256, 256, CanvasOptions{});
+  const CanvasLayout l = layout_canvas(256, 256, opt);
+  EXPECT_EQ(l.region.x, 40);
+  EXPECT_EQ(l.region.y, 10);
+  EXPECT_EQ(l.width, plain.width + 45);
+  EXPECT_EQ(l.height, 256 + 40);
+  EXPECT_FLOAT_EQ(l.colorbar_place.bar.x0, plain.colorbar_place.bar.x0 + 45);
+  EXPECT_FLOAT_EQ(l.colorbar_place.bar.y0, plain.colorbar_place.bar.y0 + 10);
+}
+
+TEST(CanvasLayout, DegenerateSizesStillGiveACanvas) {
+  const CanvasLayout l = layout_canvas(0, -5, CanvasOptions{});
+  EXPECT_EQ(l.region.width, 1);
+  EXPECT_EQ(l.region.height, 1);
+  EXPECT_GT(l.width, 1);
+}
+
+}  // namespace
+}  // namespace helio

@@ -1,0 +1,337 @@
+#include "sim_side/overlay/preview.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <numbers>
+#include <utility>
+
+#include "sim_side/frame/frame_setup.hpp"
+#include "sim_side/geometry/region.hpp"
+#include "sim_side/geometry/volume_view.hpp"
+#include "sim_side/overlay/annotation_style.hpp"
+#include "sim_side/overlay/frame_overlay.hpp"
+
+namespace helio {
+namespace {
+
+
+struct P2 {
+  double x = 0, y = 0;
+};
+
+struct LineStyle {
+  float width = 1;
+  proto::Rgba color;
+};
+
+// Lines are kept inside the canvas grown by its own size on every side: far enough that
+// nothing visible is cut, close enough that coordinates stay well inside what a display list
+// accepts.
+struct ClipRect {
+  double x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+  bool inside(const P2& p) const { return p.x >= x0 && p.x <= x1 && p.y >= y0 && p.y <= y1; }
+};
+
+ClipRect clip_rect(const CanvasLayout& layout) {
+  const double m = std::max(layout.width, layout.height);
+  return {-m, -m, layout.width + m, layout.height + m};
+}
+
+// Liang-Barsky: the part of a -> b inside the rectangle; false when none is.
+bool clip_segment(P2& a, P2& b, const ClipRect& r) {
+  double t0 = 0.0, t1 = 1.0;
+  const double dx = b.x - a.x, dy = b.y - a.y;
+  const double p[4] = {-dx, dx, -dy, dy};
+  const double q[4] = {a.x - r.x0, r.x1 - a.x, a.y - r.y0, r.y1 - a.y};
+  for (int i = 0; i < 4; ++i) {
+    if (p[i] == 0.0) {
+      if (q[i] < 0.0) return false;
+      continue;
+    }
+    const double t = q[i] / p[i];
+    if (p[i] < 0.0) t0 = std::max(t0, t);
+    else t1 = std::min(t1, t);
+    if (t0 > t1) return false;
+  }
+  const P2 a0 = a;
+  a = {a0.x + t0 * dx, a0.y + t0 * dy};
+  b = {a0.x + t1 * dx, a0.y + t1 * dy};
+  return true;
+}
+
+proto::Point to_point(const P2& p) { return {static_cast<float>(p.x), static_cast<float>(p.y)}; }
+
+// A polyline as one primitive when it lies inside the clip rectangle (round joins), else as
+// its clipped segments.
+void add_polyline(proto::DisplayList& out, const std::vector<P2>& pts, bool closed, const LineStyle& s,
+                  const ClipRect& clip) {
+  if (pts.size() < 2) return;
+  for (const P2& p : pts)
+    if (!std::isfinite(p.x) || !std::isfinite(p.y)) return;
+  if (std::all_of(pts.begin(), pts.end(), [&](const P2& p) { return clip.inside(p); })) {
+    proto::Polyline line;
+    for (const P2& p : pts) line.points.push_back(to_point(p));
+    line.width = s.width;
+    line.color = s.color;
+    line.closed = closed;
+    out.items.push_back(std::move(line));
+    return;
+  }
+  const std::size_t n = closed ? pts.size() : pts.size() - 1;
+  for (std::size_t i = 0; i < n; ++i) {
+    P2 a = pts[i], b = pts[(i + 1) % pts.size()];
+    if (!clip_segment(a, b, clip)) continue;
+    out.items.push_back(proto::Polyline{{to_point(a), to_point(b)}, s.width, s.color, false});
+  }
+}
+
+// --- 3D ------------------------------------------------------------------------------------
+
+// One box edge as the camera draws it: the part in front (t >= 0 orthographic; in front of the
+// eye in perspective, cut a hair in front of it, where the projection is still finite),
+// projected and clipped.
+void add_edge(proto::DisplayList& out, const Camera& cam, Vec3 a, Vec3 b, double ox, double oy,
+              const LineStyle& s, const ClipRect& clip) {
+  double fa = dot(a - cam.eye, cam.forward), fb = dot(b - cam.eye, cam.forward);
+  const double near =
+      cam.mode == CameraMode::perspective ? 1e-9 * std::max({norm(a - cam.eye), norm(b - cam.eye), 1e-300}) : 0.0;
+  if (fa < near && fb < near) return;
+  if (fa < near) {
+    a = a + ((near - fa) / (fb - fa)) * (b - a);
+    fa = near;
+  } else if (fb < near) {
+    b = b + ((near - fb) / (fa - fb)) * (a - b);
+    fb = near;
+  }
+  const Projection pa = project(cam, a), pb = project(cam, b);
+  add_polyline(out, {{ox + pa.px, oy + pa.py}, {ox + pb.px, oy + pb.py}}, false, s, clip);
+}
+
+void add_box_edges(proto::DisplayList& out, const Camera& cam, const Box& box, double ox, double oy,
+                   const LineStyle& s, const ClipRect& clip) {
+  const std::vector<Vec3> c = box_corners(box);
+  for (int axis = 0; axis < 3; ++axis)
+    for (int k = 0; k < 8; ++k)
+      if (!(k & (1 << axis))) add_edge(out, cam, c[static_cast<std::size_t>(k)], c[static_cast<std::size_t>(k | (1 << axis))], ox, oy, s, clip);
+}
+
+// --- 2D ------------------------------------------------------------------------------------
+
+// World (x, y) or (X, Z) to canvas pixels: the inverse of the slice view's pixel map.
+struct WindowMap {
+  Window w;
+  int width = 1, height = 1;
+  double ox = 0, oy = 0;
+  P2 operator()(double x, double y) const {
+    const double cx = 0.5 * (w.lo[0] + w.hi[0]), cy = 0.5 * (w.lo[1] + w.hi[1]);
+    return {ox + 0.5 * width + (x - cx) * width / (w.hi[0] - w.lo[0]),
+            oy + 0.5 * height - (y - cy) * height / (w.hi[1] - w.lo[1])};
+  }
+  double pixels_per_unit() const { return width / (w.hi[0] - w.lo[0]); }
+};
+
+void add_rect(proto::DisplayList& out, const WindowMap& m, const Box& b, const LineStyle& s, const ClipRect& clip) {
+  add_polyline(out, {m(b.lo[0], b.lo[1]), m(b.hi[0], b.lo[1]), m(b.hi[0], b.hi[1]), m(b.lo[0], b.hi[1])}, true, s,
+               clip);
+}
+
+// Points of the arc of radius r (world) about (cx, cz) from signed angle phi0 to phi1, at
+// X = cx + r sin(phi), Z = cz + r cos(phi): short enough chords to look round.
+void append_arc(std::vector<P2>& pts, const WindowMap& m, double cx, double cz, double r, double phi0,
+                double phi1) {
+  const double chord_px = 1.5;
+  const double len_px = std::fabs(phi1 - phi0) * r * m.pixels_per_unit();
+  const int n = std::clamp(static_cast<int>(std::ceil(len_px / chord_px)), 1, 8192);
+  for (int i = 0; i <= n; ++i) {
+    const double phi = phi0 + (phi1 - phi0) * i / n;
+    pts.push_back(m(cx + r * std::sin(phi), cz + r * std::cos(phi)));
+  }
+}
+
+// The wedge r in [r0, r1] between signed angles phi0 < phi1 (phi measured from +Z towards +X),
+// shifted by (dx, dz): a full turn gives its circles, anything less one closed outline.
+void add_wedge(proto::DisplayList& out, const WindowMap& m, double r0, double r1, double phi0, double phi1,
+               double dx, double dz, const LineStyle& s, const ClipRect& clip) {
+  if (phi1 - phi0 >= 2 * std::numbers::pi - 1e-12) {
+    std::vector<P2> outer;
+    append_arc(outer, m, dx, dz, r1, 0, 2 * std::numbers::pi);
+    outer.pop_back();
+    add_polyline(out, outer, true, s, clip);
+    if (r0 > 0) {
+      std::vector<P2> inner;
+      append_arc(inner, m, dx, dz, r0, 0, 2 * std::numbers::pi);
+      inner.pop_back();
+      add_polyline(out, inner, true, s, clip);
+    }
+    return;
+  }
+  std::vector<P2> pts;
+  append_arc(pts, m, dx, dz, r1, phi0, phi1);
+  if (r0 > 0) append_arc(pts, m, dx, dz, r0, phi1, phi0);
+  else pts.push_back(m(dx, dz));
+  add_polyline(out, pts, true, s, clip);
+}
+
+// The meridional outline of r in [r0, r1], theta in [th0, th1], with its mirror image: the
+// mirrored half spans signed angles [-th1, -th0]; halves touching on the axis (th0 = 0 on top,
+// th1 = pi below) join into one outline without the shared ray, which is not an edge of the disk.
+void add_meridional(proto::DisplayList& out, const WindowMap& m, double r0, double r1, double th0, double th1,
+                    bool mirror, double dx, double dz, const LineStyle& s, const ClipRect& clip) {
+  if (!mirror) return add_wedge(out, m, r0, r1, th0, th1, dx, dz, s, clip);
+  const bool top = th0 <= 0.0, bottom = th1 >= std::numbers::pi;
+  if (top && bottom) return add_wedge(out, m, r0, r1, 0, 2 * std::numbers::pi, dx, dz, s, clip);
+  if (top) return add_wedge(out, m, r0, r1, -th1, th1, dx, dz, s, clip);
+  if (bottom) return add_wedge(out, m, r0, r1, th0, 2 * std::numbers::pi - th0, dx, dz, s, clip);
+  add_wedge(out, m, r0, r1, th0, th1, dx, dz, s, clip);
+  add_wedge(out, m, r0, r1, -th1, -th0, dx, dz, s, clip);
+}
+
+// --- styles --------------------------------------------------------------------------------
+
+LineStyle outline_style(const RenderConfig& r) {
+  const std::array<float, 3> c = spine_colour(r.background);
+  return {static_cast<float>(std::clamp(r.spine_width, 0.01, 1000.0)), {c[0], c[1], c[2], 1.0f}};
+}
+
+LineStyle context_style(const RenderConfig& r) {
+  LineStyle s = outline_style(r);
+  s.width = std::max(1.0f, 0.5f * s.width);
+  s.color.a = 0.45f;
+  return s;
+}
+
+LineStyle horizon_style(const RenderConfig& r) {
+  LineStyle s = context_style(r);
+  s.color = {0.95f, 0.45f, 0.1f, 0.9f};  // orange reads on dark and light backgrounds alike
+  return s;
+}
+
+bool same_box(const Box& a, const Box& b, int dim) {
+  for (int i = 0; i < dim; ++i)
+    if (a.lo[i] != b.lo[i] || a.hi[i] != b.hi[i]) return false;
+  return true;
+}
+
+void preview_volume(Preview& p, const RenderConfig& r, const FrameSetup& f) {
+  if (!f.volume) {
+    // The 3D dome camera: not previewed by this version.
+    p.error = error_at("render.camera.mode", "\"dome\" is not an orthographic or perspective camera");
+    return;
+  }
+  const Camera& cam = f.volume->camera;
+  p.camera = cam;
+  p.region = f.volume->region;
+  const ClipRect clip = clip_rect(p.layout);
+  const double ox = p.layout.region.x, oy = p.layout.region.y;
+  if (!same_box(p.region, f.domain, 3)) add_box_edges(p.context, cam, f.domain, ox, oy, context_style(r), clip);
+  add_box_edges(p.outline, cam, p.region, ox, oy, outline_style(r), clip);
+}
+
+void preview_slice(Preview& p, const RenderConfig& r, const FrameSetup& f) {
+  p.slice = *f.slice;
+  const MetricGeometry& g = f.geometry;
+  const Box& domain = f.domain;
+  const Box& region = f.region;
+  const Vec3& pan = f.pan;
+  const ClipRect clip = clip_rect(p.layout);
+  const SliceView& view = *f.slice;
+  const bool meridional = p.mode.mode == RenderMode::meridional_slice;
+  p.region = meridional ? region : box_shifted(region, pan);
+
+  if (view.kind == SliceKind::flat_dome || view.kind == SliceKind::meridional_dome) {
+    // The dome master is the frame's inscribed disk (q = 1 in slice_view.hpp); the outline runs
+    // just inside its rim, so the frame edges do not cut it.
+    const LineStyle s = outline_style(r);
+    WindowMap disk{{{-1.0, -1.0}, {1.0, 1.0}}, view.width, view.height, 1.0 * p.layout.region.x, 1.0 * p.layout.region.y};
+    const double rim = std::max(0.0, 1.0 - s.width / std::min(view.width, view.height));
+    add_wedge(p.outline, disk, 0.0, rim, 0.0, 2 * std::numbers::pi, 0.0, 0.0, s, clip);
+    return;
+  }
+  const WindowMap m{view.window, view.width, view.height, 1.0 * p.layout.region.x, 1.0 * p.layout.region.y};
+  const bool moved = pan[0] != 0.0 || pan[1] != 0.0;
+  if (!meridional) {
+    if (moved || !same_box(region, domain, 2)) add_rect(p.context, m, domain, context_style(r), clip);
+    add_rect(p.outline, m, p.region, outline_style(r), clip);
+    return;
+  }
+  if (moved || !same_box(region, domain, 2))
+    add_meridional(p.context, m, domain.lo[0], domain.hi[0], domain.lo[1], domain.hi[1], view.mirror, 0, 0,
+                   context_style(r), clip);
+  if (const double rh = horizon_radius(g); rh > 0.0) {
+    if (view.mirror) add_wedge(p.context, m, 0.0, rh, 0.0, 2 * std::numbers::pi, 0, 0, horizon_style(r), clip);
+    else {
+      std::vector<P2> half;
+      append_arc(half, m, 0, 0, rh, 0, std::numbers::pi);
+      add_polyline(p.context, half, false, horizon_style(r), clip);
+    }
+  }
+  // The framed wedge moves with the window; the data (the domain) stays where it is.
+  add_meridional(p.outline, m, region.lo[0], region.hi[0], region.lo[1], region.hi[1], view.mirror, pan[0], pan[1],
+                 outline_style(r), clip);
+}
+
+}  // namespace
+
+std::vector<Vec3> box_corners(const Box& b) {
+  std::vector<Vec3> c(8);
+  for (int k = 0; k < 8; ++k)
+    c[static_cast<std::size_t>(k)] = {(k & 1) ? b.hi[0] : b.lo[0], (k & 2) ? b.hi[1] : b.lo[1],
+                                      (k & 4) ? b.hi[2] : b.lo[2]};
+  return c;
+}
+
+void append_preview_axes(proto::DisplayList&, const Preview&, const RenderConfig&) {}
+
+void append_preview_seeds(proto::DisplayList&, const Preview&, const RenderConfig&) {}
+
+Preview build_preview(const Config& config, std::size_t scene, double time) {
+  Preview p;
+  const RenderConfig& r = config.render;
+  const GridConfig& grid = config.simulation.grid;
+  p.mode = choose_render_mode(grid);
+  p.metric = grid.metric;
+  p.dim = grid.dim();
+  if (p.mode.mode == RenderMode::none) {
+    p.inactive = p.mode.reason;
+    return p;
+  }
+  if (!r.enable)
+    p.warnings.push_back(make_diagnostic(Severity::warning, "render.enable",
+                                   "is false: the run renders nothing; previewing its geometry anyway"));
+  if (!r.scenes.empty() && scene >= r.scenes.size()) {
+    p.error = make_diagnostic(Severity::error, "render.scene",
+                        "scene " + std::to_string(scene) + " does not exist: the file has " +
+                            std::to_string(r.scenes.size()) + " scene(s), 0 to " + std::to_string(r.scenes.size() - 1));
+    return p;
+  }
+  p.layout = frame_canvas_layout(config);
+  FrameSetupResult fs = resolve_frame_setup(config, time);
+  for (Diagnostic& d : fs.setup.warnings) p.warnings.push_back(std::move(d));
+  if (fs.error) {
+    p.error = fs.error;
+    return p;
+  }
+  const FrameSetup& frame = fs.setup;
+  if (p.mode.mode == RenderMode::volume) preview_volume(p, r, frame);
+  else preview_slice(p, r, frame);
+  if (p.error) return p;
+  append_preview_seeds(p.seeds, p, r);
+  append_preview_axes(p.axes, p, r);
+  if (r.scenes.empty()) {
+    p.warnings.push_back(make_diagnostic(Severity::warning, "render.scene", "no scene to render: no colorbar or time label"));
+  } else if (r.scenes[scene].request.quantity == Quantity::FieldLines) {
+    // The Renderer skips such scenes (no field lines yet), so their frames have no overlay.
+    p.warnings.push_back(make_diagnostic(Severity::warning, "render.scene[" + std::to_string(scene) + "].field",
+                                   "\"fieldlines\" scenes are not rendered by this version: no colorbar or time label"));
+  } else {
+    FrameOverlayBuild o =
+        build_frame_overlay(frame, r, p.layout, r.scenes[scene], colorbar_colors(r.scenes[scene], r.n_lut));
+    if (!o.warning.empty())
+      p.warnings.push_back(make_diagnostic(Severity::warning, "render.scene[" + std::to_string(scene) + "]", o.warning));
+    p.overlay = std::move(o.list);
+  }
+  return p;
+}
+
+}  // namespace helio

@@ -1,0 +1,124 @@
+#include "sim_side/render/dome_renderer.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "kernels/dome_params.h"
+#include "sim_side/geometry/dome_footprint.hpp"
+#include "sim_side/render/device/kernel_args.hpp"
+#include "sim_side/render/tile_builder.hpp"
+
+namespace helio {
+
+DomeRenderer::DomeRenderer(OpenClRuntime& runtime) : rt_(&runtime) {
+  const cl::Program& prog = rt_->program("dome", exact_division_options(rt_->device));
+  march_ = cl::Kernel(prog, "dome");
+}
+
+DomeFrame DomeRenderer::render(const DomeView& view, const MetricGeometry& grid,
+                               std::span<const ScalarBlock* const> blocks, std::span<const Rgba> reference_lut,
+                               const ValueNormalization& normalization, WireFormat wire) {
+  DomeFrame frame;
+  const DomeCamera& cam = view.camera;
+  if (const auto e = dome_view_error(view, grid)) {
+    frame.error = e->key + ": " + e->message;
+    return frame;
+  }
+  if (reference_lut.size() < 2) {
+    frame.error = "render.n_lut: the LUT needs at least 2 entries";
+    return frame;
+  }
+  const double ds = dome_step(view);
+  const double ds0 = reference_step(box_diagonal(view.domain));
+  const std::vector<Rgba> lut =
+      correct_opacity(std::vector<Rgba>(reference_lut.begin(), reference_lut.end()), ds / ds0);
+
+  kernel_abi::DomeParams p{};
+  const Vec3 centre = box_center(view.region);
+  put3(p.eye, cam.eye - centre);
+  put3(p.zenith, cam.zenith);
+  put3(p.right, cam.right);
+  put3(p.up, cam.up);
+  std::array<double, 3> region_lo_code{}, region_hi_code{};
+  for (int a = 0; a < 3; ++a) {
+    p.inv_h[a] = static_cast<cl_float>(grid.cells[a] / (grid.hi[a] - grid.lo[a]));
+    p.centre_code[a] = static_cast<cl_float>(code_from_physical(grid, a, centre[a]));
+    region_lo_code[a] = std::max(0.0, code_from_physical(grid, a, view.region.lo[a]));
+    region_hi_code[a] = std::min(grid.cells[a], code_from_physical(grid, a, view.region.hi[a]));
+  }
+  p.half_fov = static_cast<cl_float>(cam.half_fov);
+  p.t_clip = cam.clip_radius > 0.0 ? static_cast<cl_float>(cam.clip_radius) : std::numeric_limits<cl_float>::infinity();
+  p.ds = static_cast<cl_float>(ds);
+  p.k_clip = static_cast<cl_int>(clip_steps(view, ds));
+  p.early_term = static_cast<cl_float>(view.early_term_alpha);
+  p.width = cam.width;
+  p.height = cam.height;
+
+  const kernel_abi::Normalization norm = normalization_arg(normalization, lut.size());
+  const cl::Buffer& lut_buf = upload(*rt_, lut_, lut);
+
+  std::vector<float> rgba, depth;
+  for (std::size_t bi = 0; bi < blocks.size(); ++bi) {
+    const ScalarBlock& block = *blocks[bi];
+    proto::Tile empty;
+    empty.canvas_width = static_cast<std::uint32_t>(cam.width);
+    empty.canvas_height = static_cast<std::uint32_t>(cam.height);
+    empty.encoding = fragment_encoding(wire);
+    const auto extent = block.extent();
+    if (block.dim != 3 || block.data.size() != static_cast<std::size_t>(extent[0] * extent[1] * extent[2]) ||
+        block.data.size() > static_cast<std::size_t>(std::numeric_limits<cl_int>::max())) {
+      frame.error = "dome renderer: block " + std::to_string(bi) +
+                    " is not a 3D block with its ghost layer (or holds 2^31 values or more)";
+      frame.tiles.clear();
+      return frame;
+    }
+    frame.non_finite_cells += count_non_finite(block);
+
+    // Block box ∩ region in code coordinates, as floats every block derives the same way.
+    bool inside = true;
+    Box march_world;
+    for (int a = 0; a < 3; ++a) {
+      const float blo = static_cast<float>(block.box.lo[a]);
+      const float bhi = static_cast<float>(block.box.lo[a] + block.box.n[a]);
+      p.march_lo[a] = std::max(blo, static_cast<cl_float>(region_lo_code[a]));
+      p.march_hi[a] = std::min(bhi, static_cast<cl_float>(region_hi_code[a]));
+      inside = inside && p.march_lo[a] < p.march_hi[a];
+      march_world.lo[a] = physical_from_code(grid, a, std::max<double>(block.box.lo[a], region_lo_code[a]));
+      march_world.hi[a] =
+          physical_from_code(grid, a, std::min<double>(block.box.lo[a] + block.box.n[a], region_hi_code[a]));
+      p.block_lo[a] = static_cast<cl_int>(block.box.lo[a]);
+      p.block_n[a] = static_cast<cl_int>(block.box.n[a]);
+    }
+    const proto::PixelBox fp = inside ? dome_footprint(cam, march_world) : proto::PixelBox{};
+    if (fp.empty()) {
+      frame.tiles.push_back(std::move(empty));
+      continue;
+    }
+    p.fx0 = static_cast<cl_int>(fp.x0);
+    p.fy0 = static_cast<cl_int>(fp.y0);
+    p.fw = static_cast<cl_int>(fp.width);
+    p.fh = static_cast<cl_int>(fp.height);
+
+    const cl::Buffer& field_buf = upload(*rt_, field_, block.data);
+    const std::size_t n = static_cast<std::size_t>(fp.area());
+    cl::Buffer& out_buf = grow(*rt_, out_, n * 4 * sizeof(float), CL_MEM_WRITE_ONLY);
+    cl::Buffer& depth_buf = grow(*rt_, depth_, n * sizeof(float), CL_MEM_WRITE_ONLY);
+    march_.setArg(0, sizeof(p), &p);
+    march_.setArg(1, sizeof(norm), &norm);
+    march_.setArg(2, field_buf);
+    march_.setArg(3, lut_buf);
+    march_.setArg(4, out_buf);
+    march_.setArg(5, depth_buf);
+    const std::size_t gw = (fp.width + 7) / 8 * 8, gh = (fp.height + 7) / 8 * 8;
+    rt_->queue.enqueueNDRangeKernel(march_, cl::NullRange, cl::NDRange(gw, gh), cl::NDRange(8, 8));
+    rgba.resize(4 * n);
+    depth.resize(n);
+    rt_->queue.enqueueReadBuffer(out_buf, CL_TRUE, 0, n * 4 * sizeof(float), rgba.data());
+    rt_->queue.enqueueReadBuffer(depth_buf, CL_TRUE, 0, n * sizeof(float), depth.data());
+    frame.tiles.push_back(build_abuffer_tile(rgba, depth, fp, empty.canvas_width, empty.canvas_height, empty.encoding));
+  }
+  return frame;
+}
+
+}  // namespace helio

@@ -1,0 +1,270 @@
+#include "sim_side/render/volume_renderer.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+#include "kernels/march_params.h"
+#include "sim_side/fieldlines/fieldline_segments.hpp"
+#include "sim_side/render/device/kernel_args.hpp"
+#include "sim_side/render/tile_builder.hpp"
+
+namespace helio {
+namespace {
+
+constexpr int kBrickShift = 3;
+constexpr int kBrick = 1 << kBrickShift;  // cells per brick edge
+// Extra footprint margin for the spine: a tube reaches spine_width / 2 px beyond the box
+// silhouette on axis, a little more off axis in perspective.
+int spine_margin(const VolumeView& v) { return v.spine ? static_cast<int>(std::ceil(v.spine_width)) + 1 : 0; }
+
+// Footprint of a world box: its projected corners' bounding rectangle with `margin` pixels,
+// clipped to the image; the whole image when a perspective corner is not in front of the eye.
+proto::PixelBox footprint(const Camera& cam, const Box& b, int margin) {
+  double x0 = std::numeric_limits<double>::infinity(), y0 = x0, x1 = -x0, y1 = -x0;
+  bool whole = false;
+  for (int c = 0; c < 8; ++c) {
+    const Vec3 p{(c & 1) ? b.hi[0] : b.lo[0], (c & 2) ? b.hi[1] : b.lo[1], (c & 4) ? b.hi[2] : b.lo[2]};
+    const Projection pr = project(cam, p);
+    if (cam.mode == CameraMode::perspective && !pr.in_front) {
+      whole = true;
+      break;
+    }
+    x0 = std::min(x0, pr.px);
+    x1 = std::max(x1, pr.px);
+    y0 = std::min(y0, pr.py);
+    y1 = std::max(y1, pr.py);
+  }
+  if (whole) return {0, 0, static_cast<std::uint32_t>(cam.width), static_cast<std::uint32_t>(cam.height)};
+  auto clip = [](double v, int hi) { return static_cast<int>(std::clamp(v, 0.0, static_cast<double>(hi))); };
+  const int ix0 = clip(std::floor(x0) - margin, cam.width), ix1 = clip(std::ceil(x1) + margin, cam.width);
+  const int iy0 = clip(std::floor(y0) - margin, cam.height), iy1 = clip(std::ceil(y1) + margin, cam.height);
+  if (ix1 <= ix0 || iy1 <= iy0) return {};
+  return {static_cast<std::uint32_t>(ix0), static_cast<std::uint32_t>(iy0), static_cast<std::uint32_t>(ix1 - ix0),
+          static_cast<std::uint32_t>(iy1 - iy0)};
+}
+
+}  // namespace
+
+VolumeRenderer::VolumeRenderer(OpenClRuntime& runtime) : rt_(&runtime) {
+  const cl::Program& prog = rt_->program("raymarch", exact_division_options(rt_->device));
+  march_ = cl::Kernel(prog, "raymarch");
+  classify_ = cl::Kernel(prog, "classify_bricks");
+}
+
+std::size_t VolumeRenderer::device_bytes() const {
+  std::size_t n = 0;
+  for (const DeviceBuffer* b : {&field_, &lut_, &bricks_, &out_, &tube_segs_, &tube_offsets_, &tube_items_,
+                                &tube_strength_, &tube_lut_})
+    n += b->bytes;
+  return n;
+}
+
+VolumeFrame VolumeRenderer::render(const VolumeView& view, const MetricGeometry& grid,
+                                   std::span<const ScalarBlock* const> blocks,
+                                   std::span<const Rgba> reference_lut,
+                                   const ValueNormalization& normalization, WireFormat wire,
+                                   std::span<const std::uint32_t> order_positions, const VolumeTubes* tubes) {
+  VolumeFrame frame;
+  if (tubes && !tubes->style.mono && (tubes->strength.size() != blocks.size() || tubes->style.lut.size() < 2)) {
+    frame.error = "volume renderer: tubes coloured by |field| need one strength block per block and a LUT";
+    return frame;
+  }
+  const Camera& cam = view.camera;
+  if (const auto e = volume_view_error(view, grid)) {
+    frame.error = e->key + ": " + e->message;
+    return frame;
+  }
+  if (blocks.size() != order_positions.size()) {
+    frame.error = "volume renderer: one order position per block is required";
+    return frame;
+  }
+  if (reference_lut.size() < 2) {
+    frame.error = "render.n_lut: the LUT needs at least 2 entries";
+    return frame;
+  }
+  const double ds = volume_step(view);
+  const double ds0 = reference_step(box_diagonal(view.domain));
+  const std::vector<Rgba> lut =
+      correct_opacity(std::vector<Rgba>(reference_lut.begin(), reference_lut.end()), ds / ds0);
+
+  // Frame-wide parameters, shared by every block bit for bit.
+  kernel_abi::MarchParams p{};
+  const Vec3 centre = box_center(view.region);
+  put3(p.eye, cam.eye - centre);
+  put3(p.right, cam.right);
+  put3(p.up, cam.up);
+  put3(p.fwd, cam.forward);
+  std::array<double, 3> region_lo_code{}, region_hi_code{};
+  for (int a = 0; a < 3; ++a) {
+    p.inv_h[a] = static_cast<cl_float>(grid.cells[a] / (grid.hi[a] - grid.lo[a]));
+    p.centre_code[a] = static_cast<cl_float>(code_from_physical(grid, a, centre[a]));
+    region_lo_code[a] = std::max(0.0, code_from_physical(grid, a, view.region.lo[a]));
+    region_hi_code[a] = std::min(grid.cells[a], code_from_physical(grid, a, view.region.hi[a]));
+    p.region_lo[a] = static_cast<cl_float>(region_lo_code[a]);
+    p.region_hi[a] = static_cast<cl_float>(region_hi_code[a]);
+    p.edge_lo[a] = static_cast<cl_float>(view.region.lo[a] - centre[a]);
+    p.edge_hi[a] = static_cast<cl_float>(view.region.hi[a] - centre[a]);
+  }
+  const double aspect = static_cast<double>(cam.width) / cam.height;
+  p.ortho_height = static_cast<cl_float>(cam.ortho_height);
+  p.tan_half_fov = static_cast<cl_float>(cam.tan_half_fov);
+  p.aspect = static_cast<cl_float>(aspect);
+  p.ds = static_cast<cl_float>(ds);
+  p.early_term = static_cast<cl_float>(view.early_term_alpha);
+  p.perspective = cam.mode == CameraMode::perspective ? 1 : 0;
+  // Tube radius spine_width / 2 pixels, a pixel being the world size of one image row at the
+  // hit depth: ortho_height / height, or t * 2 tan(fov / 2) / height in perspective.
+  p.spine_radius = static_cast<cl_float>(p.perspective ? view.spine_width * cam.tan_half_fov / cam.height
+                                                       : 0.5 * view.spine_width * cam.ortho_height / cam.height);
+  const auto spine_rgb = spine_colour(view.background);
+  for (int a = 0; a < 3; ++a) p.spine_rgb[a] = spine_rgb[a];
+  p.spine_on = view.spine ? 1 : 0;
+  p.skip_empty = view.skip_empty ? 1 : 0;
+  p.width = cam.width;
+  p.height = cam.height;
+  p.brick_shift = kBrickShift;
+  const bool volume_on = !tubes || tubes->volume;
+  p.volume_on = volume_on ? 1 : 0;
+  if (!volume_on) p.skip_empty = 1;  // no volume: only the bricks with tubes are visited
+  // Tubes: the world radius of radius_px pixels at the depth t, never under half a step.
+  std::vector<LineSegment> tube_segments;
+  if (tubes) {
+    p.tube_mono = tubes->style.mono ? 1 : 0;
+    if (tubes->style.mono)
+      for (int a = 0; a < 3; ++a) p.tube_rgb[a] = (*tubes->style.mono)[a];
+    if (p.perspective) p.tube_per_t = static_cast<cl_float>(tubes->radius_px * 2.0 * cam.tan_half_fov / cam.height);
+    else p.tube_radius = static_cast<cl_float>(tubes->radius_px * cam.ortho_height / cam.height);
+    p.tube_min = static_cast<cl_float>(0.5 * ds);
+    tube_segments = line_segments(tubes->lines, [&](const Vec3& q) { return q - centre; });
+  }
+  std::vector<float> tube_lut_floats;
+  if (tubes && !tubes->style.mono) tube_lut_floats = lut_floats(tubes->style.lut, /*opaque=*/true);
+  if (tube_lut_floats.empty()) tube_lut_floats.assign(8, 0.0f);
+  const kernel_abi::Normalization tube_norm =
+      normalization_arg(tubes ? tubes->style.norm : ValueNormalization{false, 0.0, 0.0}, tube_lut_floats.size() / 4);
+  const cl::Buffer& tube_lut_buf = upload(*rt_, tube_lut_, tube_lut_floats);
+
+  const kernel_abi::Normalization norm = normalization_arg(normalization, lut.size());
+  const cl::Buffer& lut_buf = upload(*rt_, lut_, lut);
+
+  const proto::PixelEncoding encoding = wire_encoding(wire);
+  for (std::size_t bi = 0; bi < blocks.size(); ++bi) {
+    const ScalarBlock& block = *blocks[bi];
+    proto::Tile tile;
+    tile.order_position = order_positions[bi];
+    tile.canvas_width = static_cast<std::uint32_t>(cam.width);
+    tile.canvas_height = static_cast<std::uint32_t>(cam.height);
+    tile.encoding = encoding;
+    const auto extent = block.extent();
+    if (block.dim != 3 || block.data.size() != static_cast<std::size_t>(extent[0] * extent[1] * extent[2]) ||
+        block.data.size() > static_cast<std::size_t>(std::numeric_limits<cl_int>::max())) {
+      frame.error = "volume renderer: block " + std::to_string(bi) + " is not a 3D block with its ghost layer (or holds 2^31 values or more)";
+      frame.tiles.clear();
+      return frame;
+    }
+    if (volume_on) frame.non_finite_cells += count_non_finite(block);
+
+    // Block box ∩ region in code coordinates, as floats every block derives the same way.
+    bool inside = true;
+    Box march_world;
+    for (int a = 0; a < 3; ++a) {
+      const float blo = static_cast<float>(block.box.lo[a]);
+      const float bhi = static_cast<float>(block.box.lo[a] + block.box.n[a]);
+      p.march_lo[a] = std::max(blo, p.region_lo[a]);
+      p.march_hi[a] = std::min(bhi, p.region_hi[a]);
+      inside = inside && p.march_lo[a] < p.march_hi[a];
+      march_world.lo[a] = physical_from_code(grid, a, std::max<double>(block.box.lo[a], region_lo_code[a]));
+      march_world.hi[a] =
+          physical_from_code(grid, a, std::min<double>(block.box.lo[a] + block.box.n[a], region_hi_code[a]));
+      p.block_lo[a] = static_cast<cl_int>(block.box.lo[a]);
+      p.block_n[a] = static_cast<cl_int>(block.box.n[a]);
+      p.brick_n[a] = static_cast<cl_int>((block.box.n[a] + kBrick - 1) / kBrick);
+    }
+    const proto::PixelBox fp = inside ? footprint(cam, march_world, 1 + spine_margin(view)) : proto::PixelBox{};
+    if (fp.empty()) {
+      frame.tiles.push_back(std::move(tile));  // outside the region or the image: header only
+      continue;
+    }
+    p.fx0 = static_cast<cl_int>(fp.x0);
+    p.fy0 = static_cast<cl_int>(fp.y0);
+    p.fw = static_cast<cl_int>(fp.width);
+    p.fh = static_cast<cl_int>(fp.height);
+
+    cl::Buffer field_in_place;
+    const cl::Buffer& field_buf = block_input(*rt_, field_, block.data, field_in_place);
+    const std::size_t n_bricks = static_cast<std::size_t>(p.brick_n[0]) * p.brick_n[1] * p.brick_n[2];
+    cl::Buffer& brick_buf = grow(*rt_, bricks_, n_bricks, CL_MEM_READ_WRITE);
+    if (!volume_on) {
+      rt_->queue.enqueueFillBuffer(brick_buf, cl_uchar{1}, 0, n_bricks);
+    } else if (view.skip_empty) {
+      classify_.setArg(0, field_buf);
+      classify_.setArg(1, static_cast<cl_int>(block.box.n[0]));
+      classify_.setArg(2, static_cast<cl_int>(block.box.n[1]));
+      classify_.setArg(3, static_cast<cl_int>(block.box.n[2]));
+      classify_.setArg(4, static_cast<cl_int>(kBrick));
+      classify_.setArg(5, sizeof(norm), &norm);
+      classify_.setArg(6, lut_buf);
+      classify_.setArg(7, brick_buf);
+      rt_->queue.enqueueNDRangeKernel(classify_, cl::NullRange,
+                                      cl::NDRange(static_cast<std::size_t>(p.brick_n[0]),
+                                                  static_cast<std::size_t>(p.brick_n[1]),
+                                                  static_cast<std::size_t>(p.brick_n[2])));
+    }
+    const std::size_t out_bytes = static_cast<std::size_t>(fp.area()) * 4 * sizeof(float);
+    cl::Buffer& out_buf = grow(*rt_, out_, out_bytes, CL_MEM_WRITE_ONLY);
+    march_.setArg(0, sizeof(p), &p);
+    march_.setArg(1, sizeof(norm), &norm);
+    march_.setArg(2, field_buf);
+    march_.setArg(3, lut_buf);
+    march_.setArg(4, brick_buf);
+    march_.setArg(5, out_buf);
+    // The block's tube buckets: one per brick, in the local world frame.
+    SegmentBuckets buckets;
+    if (tubes) {
+      BucketGrid g;
+      double far = 0.0;
+      for (int c = 0; c < 8; ++c) {
+        const Vec3 q{(c & 1) ? march_world.hi[0] : march_world.lo[0], (c & 2) ? march_world.hi[1] : march_world.lo[1],
+                     (c & 4) ? march_world.hi[2] : march_world.lo[2]};
+        far = std::max(far, helio::norm(q - cam.eye));
+      }
+      double slop = 1e300;
+      for (int a = 0; a < 3; ++a) {
+        const double h = (grid.hi[a] - grid.lo[a]) / grid.cells[a];
+        g.origin[a] = physical_from_code(grid, a, static_cast<double>(block.box.lo[a])) - centre[a];
+        g.cell[a] = kBrick * h;
+        g.n[a] = p.brick_n[a];
+        slop = std::min(slop, 0.01 * h);
+      }
+      // Every segment that can be hit in the window of a sample of a brick: within the largest
+      // radius of the block plus half a step of it (and a hair for rounding).
+      const double r_max = std::max(static_cast<double>(p.tube_min), p.tube_radius + p.tube_per_t * far);
+      const double m = r_max + 0.5 * ds + slop;
+      buckets = bucket_segments(tube_segments, g, {m, m, m});
+    }
+    p.tubes_on = !buckets.empty() ? 1 : 0;
+    march_.setArg(0, sizeof(p), &p);
+    march_.setArg(6, upload(*rt_, tube_segs_, buckets.segments));
+    march_.setArg(7, upload(*rt_, tube_offsets_, buckets.offsets));
+    march_.setArg(8, upload(*rt_, tube_items_, buckets.items));
+    cl::Buffer strength_in_place;
+    if (p.tubes_on && !p.tube_mono) march_.setArg(9, block_input(*rt_, tube_strength_, tubes->strength[bi]->data, strength_in_place));
+    else march_.setArg(9, grow(*rt_, tube_strength_, 16, CL_MEM_READ_ONLY));
+    march_.setArg(10, tube_lut_buf);
+    march_.setArg(11, sizeof(tube_norm), &tube_norm);
+    // Work-groups of 8 x 8 pixels, the range rounded up (the kernel ignores the excess).
+    const std::size_t gw = (fp.width + 7) / 8 * 8, gh = (fp.height + 7) / 8 * 8;
+    rt_->queue.enqueueNDRangeKernel(march_, cl::NullRange, cl::NDRange(gw, gh), cl::NDRange(8, 8));
+    // The tile is built from the mapped output: on a host-memory device that is the kernel's
+    // own buffer, no float copy of the footprint.
+    const MappedFloats out(rt_->queue, out_buf, static_cast<std::size_t>(fp.area()) * 4);
+    proto::Tile built = build_tile(out.values(), fp, tile.canvas_width, tile.canvas_height, encoding);
+    built.order_position = tile.order_position;
+    frame.tiles.push_back(std::move(built));
+  }
+  return frame;
+}
+
+}  // namespace helio
