@@ -21,6 +21,9 @@ function(helio_unit_tests name dir)
   endif()
   add_executable(${name} ${tests})
   target_link_libraries(${name} PRIVATE ${ARGN} GTest::gtest GTest::gtest_main)
+  # Test helpers shared by every folder (tests/support/) are included from the repository
+  # root; only test targets get it here, not through a library.
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE
     HELIO_SOURCE_DIR="${PROJECT_SOURCE_DIR}" HELIO_BINARY_DIR="${CMAKE_BINARY_DIR}")
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60

@@ -17,7 +17,7 @@
 
 #include "compositor/png_reader.hpp"
 #include "compositor/png_writer.hpp"
-#include "compositor/temp_dir_for_tests.hpp"
+#include "tests/support/temp_dir.hpp"
 
 namespace helio {
 namespace {

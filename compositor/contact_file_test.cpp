@@ -6,7 +6,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "compositor/temp_dir_for_tests.hpp"
+#include "tests/support/temp_dir.hpp"
 
 namespace helio {
 namespace {

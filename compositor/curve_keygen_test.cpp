@@ -7,7 +7,7 @@
 
 #include "compositor/curve_gate.hpp"
 #include "compositor/daemon_for_tests.hpp"
-#include "compositor/temp_dir_for_tests.hpp"
+#include "tests/support/temp_dir.hpp"
 #include "proto/curve_keys.hpp"
 
 namespace helio {

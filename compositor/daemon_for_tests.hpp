@@ -16,7 +16,7 @@
 #include <zmq.hpp>
 
 #include "compositor/daemon.hpp"
-#include "compositor/temp_dir_for_tests.hpp"
+#include "tests/support/temp_dir.hpp"
 #include "proto/messages.hpp"
 #include "proto/token.hpp"
 

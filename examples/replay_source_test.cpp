@@ -2,7 +2,7 @@
 
 #include <gtest/gtest.h>
 
-#include "compositor/temp_dir_for_tests.hpp"
+#include "tests/support/temp_dir.hpp"
 #include "examples/npy_test_files.hpp"
 
 namespace helio::demo {

@@ -5,7 +5,7 @@
 
 #include <fstream>
 
-#include "compositor/temp_dir_for_tests.hpp"
+#include "tests/support/temp_dir.hpp"
 
 namespace helio::proto {
 namespace {

@@ -31,7 +31,7 @@
 #include "compositor/overlay_raster.hpp"
 #include "compositor/png_reader.hpp"
 #include "proto/routing.hpp"
-#include "compositor/temp_dir_for_tests.hpp"
+#include "tests/support/temp_dir.hpp"
 #include "compositor/tile_decode.hpp"
 #include "proto/curve_keys.hpp"
 #include "proto/messages.hpp"

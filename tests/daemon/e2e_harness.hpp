@@ -24,7 +24,7 @@
 #include "compositor/contact_file.hpp"
 #include "compositor/daemon_for_tests.hpp"
 #include "compositor/png_reader.hpp"
-#include "compositor/temp_dir_for_tests.hpp"
+#include "tests/support/temp_dir.hpp"
 #include "proto/curve_keys.hpp"
 #include "proto/messages.hpp"
 #include "proto/pixel_codec.hpp"

@@ -1,6 +1,8 @@
 #pragma once
 // Test-only helper (header, so no library picks it up): a fresh folder under HELIO_TEST_TMP
-// (set by ctest) or <build>/test-tmp, removed with everything in it when the test ends.
+// (set by ctest) or <build>/test-tmp, removed with everything in it when the test ends. It is
+// under tests/ because tests of every folder use it, proto's included, and proto may depend
+// on no other library folder.
 #include <algorithm>
 #include <cstdlib>
 #include <filesystem>
