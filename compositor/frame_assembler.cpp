@@ -59,9 +59,9 @@ std::vector<AddOutcome> FrameAssembler::begin_session(std::uint64_t id, const Se
   if (sessions_.count(id) || retired_.count(id)) return {};
   Session s;
   s.shape = shape;
-  // A-buffer sessions route by image strip: every rank gets a tile from every position.
-  s.run = shape.mode == proto::CompositeMode::abuffer ? proto::PositionRun{0, shape.sim_ranks}
-                                                      : proto::run_of(limits_.rank, shape.sim_ranks, limits_.compositors);
+  // What this rank receives follows the session's composite mode (proto/composite_routing.hpp).
+  s.routing = {shape.mode, shape.sim_ranks, limits_.compositors, shape.region_height};
+  s.share = proto::rank_share(s.routing, limits_.rank);
   sessions_.emplace(id, s);
 
   std::vector<AddOutcome> out;
@@ -106,7 +106,7 @@ const SessionShape* FrameAssembler::session(std::uint64_t id) const {
 bool FrameAssembler::finished(const FrameKey& key) const { return finished_.count(key) != 0; }
 
 bool FrameAssembler::local_complete(const Frame& f, const Session& s) const {
-  return f.tiles.size() >= s.run.size();
+  return f.tiles.size() >= s.share.positions.size();
 }
 
 FrameAssembler::Frame& FrameAssembler::frame_for(const FrameKey& key, const Session& s,
@@ -232,13 +232,13 @@ AddOutcome FrameAssembler::add_piece(const proto::Tile& tile, FragmentTile pixel
   if (proto::dense_encoding(tile.encoding) != s.shape.encoding)
     return fail(Verdict::mismatch, std::string("encoding ") + proto::to_string(tile.encoding) +
                                        " is not the session's " + proto::to_string(s.shape.encoding));
-  if (!s.run.contains(tile.order_position))
+  if (!s.share.positions.contains(tile.order_position))
     return fail(Verdict::not_mine, "order position " + std::to_string(tile.order_position) +
                                        " belongs to compositor rank " +
-                                       std::to_string(proto::compositor_rank_for(tile.order_position, n, limits_.compositors)) +
+                                       std::to_string(proto::tile_destinations(s.routing, tile.order_position).front().rank) +
                                        ", not " + std::to_string(limits_.rank));
-  if (s.shape.mode == proto::CompositeMode::abuffer && !tile.box.empty()) {
-    const proto::RowRange rows = proto::strip_rows(s.shape.region_height, limits_.compositors, limits_.rank);
+  if (!s.share.whole_tiles && !tile.box.empty()) {
+    const proto::RowRange rows = s.share.rows;
     if (tile.box.y0 < rows.y0 || tile.box.y1() > rows.y1)
       return fail(Verdict::not_mine, "rows " + std::to_string(tile.box.y0) + ".." + std::to_string(tile.box.y1()) +
                                          " reach outside compositor rank " + std::to_string(limits_.rank) +
@@ -376,7 +376,7 @@ AssembledFrame FrameAssembler::take(const FrameKey& key) {
   out.key = key;
   bool fragments = false;
   if (auto s = sessions_.find(key.session); s != sessions_.end()) {
-    out.run_size = s->second.run.size();
+    out.run_size = s->second.share.positions.size();
     fragments = s->second.shape.mode == proto::CompositeMode::abuffer;
   }
   if (auto it = frames_.find(key); it != frames_.end()) {

@@ -28,7 +28,7 @@
 #include "compositor/abuffer_merge.hpp"
 #include "compositor/float_tile.hpp"
 #include "compositor/frame_key.hpp"
-#include "proto/routing.hpp"
+#include "proto/composite_routing.hpp"
 #include "proto/messages.hpp"
 
 namespace helio {
@@ -155,7 +155,8 @@ class FrameAssembler {
  private:
   struct Session {
     SessionShape shape;
-    proto::PositionRun run;
+    proto::RoutingShape routing;
+    proto::RankShare share;  // what this rank receives of each frame
     bool ended = false;
     // After the end, stragglers (tiles of slower simulation ranks, which may arrive after the
     // end relayed by the root) are still taken until then.

@@ -13,7 +13,7 @@
 #include <set>
 #include <thread>
 
-#include "proto/routing.hpp"
+#include "proto/composite_routing.hpp"
 #include "sim_side/cadence.hpp"
 #include "sim_side/camera.hpp"
 #include "sim_side/canvas_layout.hpp"
@@ -513,6 +513,8 @@ struct Renderer::Impl {
       session_announced = true;
     }
     const auto& local = halo->local_indices();
+    const proto::RoutingShape routing{session.composite_mode, session.sim_ranks, static_cast<std::uint32_t>(k),
+                                      session.region_height};
     for (std::size_t i = 0; i < tiles.size(); ++i) {
       proto::Tile& t = tiles[i];
       t.session_id = session.session_id;
@@ -520,24 +522,21 @@ struct Renderer::Impl {
       t.scene_index = job.scene;
       t.sim_time = job.time;
       t.sim_rank = static_cast<std::uint32_t>(local[i]);
-      if (dome) {
-        // Dome fragments go by image strips: every compositor rank gets this tile cut to the
-        // rows it owns (header-only where it misses them), so each receives one tile per rank.
-        for (int c = 0; c < k; ++c) {
-          const proto::RowRange rows = proto::strip_rows(session.region_height, static_cast<std::uint32_t>(k),
-                                                         static_cast<std::uint32_t>(c));
-          const proto::EncodeResult e = proto::encode(proto::crop_rows(t, rows.y0, rows.y1), sink->token());
+      // The session's composite mode says which compositor ranks get the tile and which rows
+      // (proto/composite_routing.hpp, the rule the compositor ranks read too).
+      for (const proto::TileDestination& d : proto::tile_destinations(routing, t.order_position)) {
+        if (!d.whole_tile) {
+          const proto::EncodeResult e = proto::encode(proto::crop_rows(t, d.rows.y0, d.rows.y1), sink->token());
           if (!e.ok()) throw std::runtime_error("tile message: " + e.error);
-          refused += !sink->send(c, e.bytes);
+          refused += !sink->send(static_cast<int>(d.rank), e.bytes);
+          continue;
         }
-        continue;
+        proto::compact(t);  // row spans when the box holds enough transparent pixels to pay for them
+        proto::EncodeResult e = proto::encode(t, sink->token());
+        if (!e.ok()) throw std::runtime_error("tile message: " + e.error);
+        std::vector<std::uint8_t>().swap(t.pixels);  // the message holds them now (its only destination)
+        refused += !sink->send(static_cast<int>(d.rank), std::move(e.bytes));
       }
-      proto::compact(t);  // row spans when the box holds enough transparent pixels to pay for them
-      proto::EncodeResult e = proto::encode(t, sink->token());
-      if (!e.ok()) throw std::runtime_error("tile message: " + e.error);
-      std::vector<std::uint8_t>().swap(t.pixels);  // the message holds them now
-      const auto dest = proto::compositor_rank_for(t.order_position, session.sim_ranks, static_cast<std::uint32_t>(k));
-      refused += !sink->send(static_cast<int>(dest), std::move(e.bytes));
     }
     if (rank == 0) {
       proto::FrameOverlay o;
