@@ -2,20 +2,30 @@
 # <concept>_test.cpp. These helpers pick the two sets apart so folders need no file lists
 # that drift from what is on disk.
 
-# helio_library_sources(<out_var> <dir>): the non-test .cpp files of <dir>.
-function(helio_library_sources out dir)
-  file(GLOB srcs CONFIGURE_DEPENDS ${dir}/*.cpp)
+# helio_library_sources(<out_var> <dir>...): the non-test .cpp files of each <dir> (a library
+# may keep a concept's files in a subfolder, e.g. compositor/strategies/).
+function(helio_library_sources out)
+  set(srcs)
+  foreach(dir ${ARGN})
+    file(GLOB dir_srcs CONFIGURE_DEPENDS ${dir}/*.cpp)
+    list(APPEND srcs ${dir_srcs})
+  endforeach()
   list(FILTER srcs EXCLUDE REGEX "_test\\.cpp$")
   list(FILTER srcs EXCLUDE REGEX "/main\\.cpp$")
   set(${out} ${srcs} PARENT_SCOPE)
 endfunction()
 
-# helio_unit_tests(<name> <dir> <libs...>): one GoogleTest executable from <dir>/*_test.cpp.
-function(helio_unit_tests name dir)
+# helio_unit_tests(<name> <dirs> <libs...>): one GoogleTest executable from <dir>/*_test.cpp of
+# each folder in <dirs> (one folder, or a quoted list "a;a/sub").
+function(helio_unit_tests name dirs)
   if(NOT HELIO_BUILD_TESTS)
     return()
   endif()
-  file(GLOB tests CONFIGURE_DEPENDS ${dir}/*_test.cpp)
+  set(tests)
+  foreach(dir ${dirs})
+    file(GLOB dir_tests CONFIGURE_DEPENDS ${dir}/*_test.cpp)
+    list(APPEND tests ${dir_tests})
+  endforeach()
   if(NOT tests)
     return()
   endif()

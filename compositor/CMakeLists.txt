@@ -1,6 +1,8 @@
 # The compositor library (also used by the embedded mode) and the helio-compositor daemon.
 # Depends on proto only, never on sim_side.
-helio_library_sources(HELIO_COMPOSITOR_SOURCES ${CMAKE_CURRENT_SOURCE_DIR})
+# strategies/ holds the compositing strategies (one file each, strategies/strategy.hpp).
+set(HELIO_COMPOSITOR_DIRS ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/strategies)
+helio_library_sources(HELIO_COMPOSITOR_SOURCES ${HELIO_COMPOSITOR_DIRS})
 # helio_tap_main.cpp is the second executable's main, not library code; the web server and
 # its embedded page are helio-tap's alone (helio_tap_web below), so the installed library
 # needs no HTTP library.
@@ -26,4 +28,4 @@ helio_embed(helio_tap_web helio_tap_page_css ${CMAKE_CURRENT_SOURCE_DIR}/tap_pag
 # and with --http serves the live page.
 add_executable(helio-tap helio_tap_main.cpp)
 target_link_libraries(helio-tap PRIVATE helio_tap_web)
-helio_unit_tests(compositor_tests ${CMAKE_CURRENT_SOURCE_DIR} helio_compositor helio_tap_web PkgConfig::HTTPLIB PNG::PNG ZLIB::ZLIB)
+helio_unit_tests(compositor_tests "${HELIO_COMPOSITOR_DIRS}" helio_compositor helio_tap_web PkgConfig::HTTPLIB PNG::PNG ZLIB::ZLIB)

@@ -12,7 +12,6 @@
 #include <variant>
 #include <vector>
 
-#include "compositor/abuffer_merge.hpp"
 #include "compositor/contact_file.hpp"
 #include "compositor/daemon_log.hpp"
 #include "compositor/endpoints.hpp"
@@ -21,8 +20,8 @@
 #include "compositor/frame_writer.hpp"
 #include "compositor/group_channel.hpp"
 #include "compositor/live_tap.hpp"
-#include "compositor/ordered_reduce.hpp"
 #include "compositor/output_paths.hpp"
+#include "compositor/strategies/strategy.hpp"
 #include "compositor/tile_decode.hpp"
 #include "proto/abuffer_codec.hpp"
 #include "proto/routing.hpp"
@@ -526,23 +525,21 @@ void Daemon::reduce(const FrameKey& key, const std::string& reason) {
   const Clock::time_point t0 = Clock::now();
   if (root() && !solo_) channel_->send_to_all_but_me(GroupKind::reduce, key);
   const SessionShape* shape = frames_->session(key.session);
-  const bool by_depth = shape && shape->mode == proto::CompositeMode::abuffer;
-  const proto::RowRange strip = shape ? proto::strip_rows(shape->region_height, static_cast<std::uint32_t>(size_),
-                                                          static_cast<std::uint32_t>(rank_))
-                                      : proto::RowRange{};
+  // The session's composite mode picks the strategy (compositor/strategies/); a frame of no
+  // known session has nothing to composite, and the ordered one handles that.
+  StrategyContext context;
+  context.comm = solo_ ? MPI_COMM_NULL : comm_;
+  context.rank = static_cast<std::uint32_t>(rank_);
+  if (shape)
+    context.routing = {shape->mode, shape->sim_ranks, static_cast<std::uint32_t>(size_), shape->region_height};
+  context.tag = kTreeTag;
+  context.encoding = opt_.tree_encoding;
+  const Strategy strategy = strategy_for(context.routing.mode);
   AssembledFrame a = frames_->take(key);
-  TreePart part;
-  // A-buffer strips are disjoint, so the tree's "over" just joins them.
-  part.tile = by_depth ? merge_abuffer_rows(a.fragments, strip.y0, strip.y1) : ordered_reduce(std::move(a.tiles));
-  part.sim_ranks = std::move(a.sim_ranks);
-  part.bytes = a.bytes;
-  std::uint64_t tree_bytes = 0;
-  if (!solo_) {
-    TreeResult r = tree_reduce(std::move(part), comm_, kTreeTag, opt_.tree_encoding);
-    if (!r.error.empty()) log_.line("error: tree reduction of " + to_string(key) + ": " + r.error);
-    part = std::move(r.part);
-    tree_bytes = r.stats.bytes_received;
-  }
+  TreeResult r = strategy.composite(a, context);
+  if (!r.error.empty()) log_.line("error: tree reduction of " + to_string(key) + ": " + r.error);
+  TreePart part = std::move(r.part);
+  const std::uint64_t tree_bytes = r.stats.bytes_received;
   if (!root()) return;
 
   auto sit = sessions_.find(key.session);
