@@ -2,7 +2,7 @@ cmake_minimum_required(VERSION 3.25)
 project(heliograph VERSION 0.1.0 LANGUAGES C CXX)
 
 # In-situ renderer for MPI plasma simulations. The folder layout follows
-# ../shared/design/ARCHITECTURE.md: proto <- sim_side, proto <- compositor, never sideways.
+# ../shared/design/ARCHITECTURE.md: proto <- sim_side, proto <- compositor, proto <- tap, never sideways.
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -60,9 +60,11 @@ include(cmake/HelioTargets.cmake)
 include(cmake/HelioFuzz.cmake)
 
 add_subdirectory(proto)
+add_subdirectory(common)
 add_subdirectory(kernels)
 add_subdirectory(sim_side)
 add_subdirectory(compositor)
+add_subdirectory(tap)
 add_subdirectory(embedded)
 add_subdirectory(cmd)
 add_subdirectory(examples)
@@ -76,14 +78,13 @@ add_subdirectory(bench)
 # find_package(heliograph) and link heliograph::heliograph.
 include(CMakePackageConfigHelpers)
 set(HELIO_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/heliograph)
-foreach(dir proto sim_side compositor kernels embedded)
+# (tap/ is helio-tap's alone and in no installed library.)
+foreach(dir proto common sim_side compositor kernels embedded)
   install(DIRECTORY ${dir}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/heliograph/${dir}
-          FILES_MATCHING PATTERN "*.hpp" PATTERN "*_test*" EXCLUDE PATTERN "fuzz" EXCLUDE
-          # helio-tap's web server and page are in no installed library
-          PATTERN "tap_web_server.hpp" EXCLUDE PATTERN "tap_page.hpp" EXCLUDE)
+          FILES_MATCHING PATTERN "*.hpp" PATTERN "*_test*" EXCLUDE PATTERN "fuzz" EXCLUDE)
 endforeach()
 install(DIRECTORY kernels/ DESTINATION ${CMAKE_INSTALL_DATADIR}/heliograph/kernels FILES_MATCHING PATTERN "*.cl")
-install(TARGETS heliograph helio_proto helio_kernels helio_compositor helio_embedded EXPORT heliographTargets
+install(TARGETS heliograph helio_proto helio_common helio_kernels helio_compositor helio_embedded EXPORT heliographTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/heliograph)
 install(TARGETS helio-compositor helio-config helio-colormaps RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

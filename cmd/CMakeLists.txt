@@ -1,8 +1,12 @@
-# Programs that a user runs; these may link both sim_side and compositor.
-file(GLOB HELIO_CMD_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-foreach(src ${HELIO_CMD_SOURCES})
-  get_filename_component(name ${src} NAME_WE)
-  string(REPLACE "_" "-" exe ${name})
-  add_executable(${exe} ${src})
-  target_link_libraries(${exe} PRIVATE heliograph helio_compositor)
-endforeach()
+# Programs a user runs, each linking only the libraries it uses (the name is the file's, with
+# '-' for '_').
+add_executable(helio-compositor helio_compositor.cpp)  # the MPI daemon
+target_link_libraries(helio-compositor PRIVATE helio_compositor)
+add_executable(helio-tap helio_tap.cpp)  # watches the live tap: no MPI, no FreeType
+target_link_libraries(helio-tap PRIVATE helio_tap cppzmq)
+add_executable(helio-config helio_config.cpp)
+target_link_libraries(helio-config PRIVATE heliograph)
+add_executable(helio-preview helio_preview.cpp)  # draws the overlay: the compositor's rasterizer
+target_link_libraries(helio-preview PRIVATE heliograph helio_compositor)
+add_executable(helio-colormaps helio_colormaps.cpp)
+target_link_libraries(helio-colormaps PRIVATE heliograph helio_compositor)

@@ -14,7 +14,7 @@
 
 #include "compositor/contact_file.hpp"
 #include "compositor/daemon_log.hpp"
-#include "compositor/endpoints.hpp"
+#include "common/endpoints.hpp"
 #include "compositor/frame_assembler.hpp"
 #include "compositor/frame_image.hpp"
 #include "compositor/frame_writer.hpp"
@@ -604,7 +604,7 @@ void Daemon::on_done(FrameDone&& d) {
   if (limited) log_.limited("limit-frame", line + " -> " + j.path, Clock::now());
   else log_.line(line + " -> " + j.path);
   if (tap_) {
-    TapHeader h;
+    proto::TapHeader h;
     h.session = j.key.session;
     h.cycle = j.key.cycle;
     h.time = j.sim_time;

@@ -12,7 +12,7 @@
 
 #include "compositor/daemon_for_tests.hpp"
 #include "compositor/png_reader.hpp"
-#include "compositor/tap_header.hpp"
+#include "proto/tap_header.hpp"
 #include "proto/pixel_codec.hpp"
 #include "proto/token.hpp"
 
@@ -109,7 +109,7 @@ TEST(Daemon, EmbeddedModeWritesAndPublishesFrames) {
   ASSERT_TRUE(sub.recv(header));
   ASSERT_TRUE(sub.recv(bytes));
   EXPECT_EQ(topic.to_string(), "rho_");
-  const TapHeaderParse h = parse_tap_header(header.to_string());
+  const proto::TapHeaderParse h = proto::parse_tap_header(header.to_string());
   ASSERT_TRUE(h.ok()) << h.error;
   EXPECT_EQ(h.header.cycle, 7u);
   EXPECT_EQ(h.header.field, "Rho");

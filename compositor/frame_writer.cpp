@@ -6,7 +6,7 @@
 #include <filesystem>
 #include <system_error>
 
-#include "compositor/atomic_file.hpp"
+#include "common/atomic_file.hpp"
 #include "compositor/frame_image.hpp"
 #include "compositor/image.hpp"
 #include "compositor/png_writer.hpp"

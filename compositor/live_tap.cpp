@@ -10,7 +10,7 @@ LiveTap::LiveTap(zmq::context_t& context, const std::string& endpoint)
   endpoint_ = socket_.get(zmq::sockopt::last_endpoint);
 }
 
-bool LiveTap::publish(TapHeader header, const std::vector<std::uint8_t>& png) {
+bool LiveTap::publish(proto::TapHeader header, const std::vector<std::uint8_t>& png) {
   header.seq = published_ + dropped_ + 1;
   const std::string json = to_json(header);
   try {

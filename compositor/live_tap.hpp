@@ -9,7 +9,7 @@
 
 #include <zmq.hpp>
 
-#include "compositor/tap_header.hpp"
+#include "proto/tap_header.hpp"
 
 namespace helio {
 
@@ -20,7 +20,7 @@ class LiveTap {
 
   // Numbers the frame (header.seq: published + dropped + 1, so subscribers can count what
   // they lost) and queues it. Returns false when it was not queued (high-water mark reached).
-  bool publish(TapHeader header, const std::vector<std::uint8_t>& png);
+  bool publish(proto::TapHeader header, const std::vector<std::uint8_t>& png);
 
   const std::string& endpoint() const { return endpoint_; }
   std::uint64_t published() const { return published_; }

@@ -18,12 +18,12 @@ TEST(LiveTap, PublishesTopicHeaderAndPng) {
   sub.set(zmq::sockopt::rcvtimeo, 20);
   sub.connect("inproc://live-tap-test");
 
-  TapHeader h;
+  proto::TapHeader h;
   h.cycle = 9;
   h.prefix = "N_";
   h.missing_ranks = {1};
   const std::vector<std::uint8_t> png{0x89, 'P', 'N', 'G', 0, 1, 2};
-  TapHeader other = h;
+  proto::TapHeader other = h;
   other.prefix = "B_";  // filtered out by the subscription
 
   std::vector<zmq::message_t> parts;
@@ -39,12 +39,12 @@ TEST(LiveTap, PublishesTopicHeaderAndPng) {
   }
   ASSERT_EQ(parts.size(), 3u);
   EXPECT_EQ(parts[0].to_string(), "N_");
-  const TapHeaderParse back = parse_tap_header(parts[1].to_string());
+  const proto::TapHeaderParse back = proto::parse_tap_header(parts[1].to_string());
   ASSERT_TRUE(back.ok()) << back.error;
   // The tap numbers frames in publishing order; everything else arrives as given.
   EXPECT_GE(back.header.seq, 2u);
   EXPECT_EQ(back.header.seq % 2, 0u) << "h is every second frame published";
-  TapHeader numbered = h;
+  proto::TapHeader numbered = h;
   numbered.seq = back.header.seq;
   EXPECT_EQ(back.header, numbered);
   EXPECT_EQ(std::vector<std::uint8_t>(parts[2].data<std::uint8_t>(), parts[2].data<std::uint8_t>() + parts[2].size()), png);

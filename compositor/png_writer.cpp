@@ -7,7 +7,7 @@
 #include <cstring>
 #include <new>
 
-#include "compositor/atomic_file.hpp"
+#include "common/atomic_file.hpp"
 #include "compositor/png_strips.hpp"
 
 namespace helio {

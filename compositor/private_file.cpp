@@ -6,7 +6,7 @@
 #include <cstdio>
 #include <cstring>
 
-#include "compositor/atomic_file.hpp"
+#include "common/atomic_file.hpp"
 
 namespace helio {
 

@@ -1,5 +1,5 @@
 #pragma once
-// A file only its owner may read (mode 0600), written atomically (compositor/atomic_file.hpp):
+// A file only its owner may read (mode 0600), written atomically (common/atomic_file.hpp):
 // the contact file with its session token, the CURVE key files with their secret keys. The
 // temporary is restricted before the content goes in, and the rename keeps the mode, so the
 // secret is never readable by anyone else, not even for a moment.
