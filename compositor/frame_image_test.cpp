@@ -18,7 +18,7 @@ proto::SessionBegin session() {
   s.region_y = 1;
   s.background = {0.2f, 0.4f, 0.6f};
   s.scenes = {proto::SceneInfo{.prefix = "N_", .label = "", .field = "N", .min = 0.5, .max = 2e3,
-                               .log = true, .colormap = "viridis", .lut = {}}};
+                               .log = true, .colormap = "viridis"}};
   return s;
 }
 

@@ -104,17 +104,17 @@ TEST(DecodeAllocation, ClaimedHugePayloadIsNeverReserved) {
   EXPECT_LE(right.largest, kSmall);
 }
 
-// Counts in a session begin and an overlay (scenes, LUT entries, display items) are refused
+// Counts in a session begin and an overlay (scenes, string bytes, display items) are refused
 // under a wrong token before any reserve() sized by them.
 TEST(DecodeAllocation, WrongTokenCountsAreNotReserved) {
   SessionBegin s = samples::session_begin();
   s.scenes.assign(200, s.scenes.front());
-  for (SceneInfo& sc : s.scenes) sc.lut.assign(4096, Rgb{0.5f, 0.5f, 0.5f});
+  for (SceneInfo& sc : s.scenes) sc.label.assign(kMaxStringBytes, 'x');
   const EncodeResult big = encode(s, samples::token());
   ASSERT_TRUE(big.ok()) << big.error;
   const Probe right = probe_decode(big.bytes, samples::token());
   ASSERT_TRUE(right.decoded);
-  EXPECT_GE(right.largest, 4096 * sizeof(Rgb));
+  EXPECT_GE(right.largest, std::size_t{kMaxStringBytes});
   const Probe wrong = probe_decode(big.bytes, other_token());
   EXPECT_EQ(wrong.kind, DecodeErrorKind::wrong_token);
   EXPECT_LE(wrong.largest, kSmall);

@@ -46,14 +46,6 @@ std::optional<DecodeError> check_scene(const SceneInfo& s, std::size_t i) {
   if (auto e = check_string(s.colormap, at + "colormap", false)) return e;
   if (!std::isfinite(s.min) || !std::isfinite(s.max))
     return err(DecodeErrorKind::not_finite, at + "min/max is not finite");
-  if (s.lut.size() > kMaxLutEntries)
-    return err(DecodeErrorKind::limit_exceeded, at + "LUT has " + std::to_string(s.lut.size()) +
-                                                    " entries, more than " +
-                                                    std::to_string(kMaxLutEntries));
-  for (std::size_t k = 0; k < s.lut.size(); ++k)
-    if (auto e = check_unit_color(s.lut[k].r, s.lut[k].g, s.lut[k].b,
-                                  at + "LUT entry " + std::to_string(k)))
-      return e;
   return std::nullopt;
 }
 

@@ -20,7 +20,7 @@ DecodeError err(DecodeErrorKind kind, std::string message) { return {kind, std::
 // Minimum encoded sizes of repeated elements: a count is refused when that many elements
 // could not fit in the bytes left, so no allocation exceeds a small multiple of the message.
 constexpr std::size_t kSceneMinBytes = 8 + 8 + 1 + 4 * 4 + 4;
-constexpr std::size_t kRgbBytes = 12, kRgbaBytes = 16, kPointBytes = 8;
+constexpr std::size_t kRgbaBytes = 16, kPointBytes = 8;
 constexpr std::size_t kItemMinBytes = 1 + 16 + 1 + 4;  // an empty gradient is the smallest
 
 class BodyParser {
@@ -131,15 +131,6 @@ DecodeResult parse_session_begin(std::span<const std::uint8_t> body, std::uint64
     p.str(s.label, at + "label");
     p.str(s.field, at + "field");
     p.str(s.colormap, at + "colormap");
-    std::uint32_t n = 0;
-    if (p.count(n, kMaxLutEntries, kRgbBytes, at + "LUT size")) {
-      s.lut.resize(n);
-      for (Rgb& c : s.lut) {
-        c.r = r.f32();
-        c.g = r.f32();
-        c.b = r.f32();
-      }
-    }
     m.scenes.push_back(std::move(s));
   }
   return checked(std::move(m), p);

@@ -106,12 +106,6 @@ EncodeResult encode(const SessionBegin& m, const SessionToken& token) {
     w.str(s.label);
     w.str(s.field);
     w.str(s.colormap);
-    w.u32(static_cast<std::uint32_t>(s.lut.size()));
-    for (const Rgb& c : s.lut) {
-      w.f32(c.r);
-      w.f32(c.g);
-      w.f32(c.b);
-    }
   }
   return finish(std::move(out));
 }

@@ -24,14 +24,14 @@
 
 namespace helio::proto {
 
-inline constexpr std::uint16_t kProtocolVersion = 2;  // 2: span tile encodings
+inline constexpr std::uint16_t kProtocolVersion = 3;  // 2: span tile encodings; 3: no scene LUT
 inline constexpr std::size_t kHeaderSize = 56;
 inline constexpr std::size_t kTokenSize = 32;
 
 // Limits a decoder enforces (an encoder refuses to produce anything beyond them).
 inline constexpr std::uint32_t kMaxScenes = 256;
 inline constexpr std::uint32_t kMaxStringBytes = 4096;
-inline constexpr std::uint32_t kMaxLutEntries = 65536;     // also the cap on gradient colours
+inline constexpr std::uint32_t kMaxLutEntries = 65536;     // the cap on gradient colours
 inline constexpr std::uint32_t kMaxDisplayItems = 100000;
 inline constexpr std::uint32_t kMaxPolylinePoints = 1000000;  // per polyline
 inline constexpr std::uint32_t kMaxSimRanks = 1u << 24;
@@ -70,7 +70,6 @@ struct SceneInfo {
   double min = 0.0, max = 1.0;  // finite
   bool log = false;
   std::string colormap;  // canonical colormap name
-  std::vector<Rgb> lut;  // colorbar LUT, bottom (min) first; empty for field-lines-only scenes
   bool operator==(const SceneInfo&) const = default;
 };
 

@@ -49,11 +49,6 @@ constexpr std::size_t kBody = kHeaderSize;
 std::size_t scene_count_offset(const SessionBegin& m) {
   return kBody + 50 + 4 + m.simulation_name.size() + 4 + m.output_folder.size();
 }
-std::size_t first_scene_lut_count_offset(const SessionBegin& m) {
-  const SceneInfo& s = m.scenes[0];
-  return scene_count_offset(m) + 4 + 17 + 4 + s.prefix.size() + 4 + s.label.size() + 4 +
-         s.field.size() + 4 + s.colormap.size();
-}
 // Frame overlay: items start at kBody + 28; the sample's first item is a polyline.
 constexpr std::size_t kOverlayItems = kBody + 28;
 
@@ -90,10 +85,8 @@ TEST(Messages, RoundTripKeepsEveryField) {
   EXPECT_EQ(s.scenes[0].label, "ρ / n₀");
   EXPECT_TRUE(s.scenes[0].log);
   EXPECT_EQ(s.scenes[0].min, 1e-3);
-  ASSERT_EQ(s.scenes[0].lut.size(), 256u);
-  EXPECT_EQ(s.scenes[0].lut[255].b, 0.0f);
-  EXPECT_EQ(s.scenes[0].lut[128].g, (128.0f / 255.0f) * (128.0f / 255.0f));
-  EXPECT_TRUE(s.scenes[2].lut.empty());
+  EXPECT_EQ(s.scenes[0].colormap, "viridis");
+  EXPECT_EQ(s.scenes[1].colormap, "cmr.iceburn");
 
   const DecodeResult o = decode(encoded(samples::frame_overlay()), samples::token());
   const auto& f = std::get<FrameOverlay>(o);
@@ -321,15 +314,13 @@ TEST(Messages, RejectsUnknownTypeAndEnums) {
 
 TEST(Messages, RejectsHugeCounts) {
   const SessionBegin s = samples::session_begin();
-  const std::size_t scenes = scene_count_offset(s), lut = first_scene_lut_count_offset(s);
+  const std::size_t scenes = scene_count_offset(s);
   auto with = [&](std::size_t at, std::uint32_t v) {
     return error_of(edited(s, [&](Bytes& x) { put_le32(x, at, v); })).kind;
   };
   EXPECT_EQ(with(scenes, kMaxScenes + 1), DecodeErrorKind::limit_exceeded);
   EXPECT_EQ(with(scenes, 0xFFFFFFFFu), DecodeErrorKind::limit_exceeded);
   EXPECT_EQ(with(scenes, kMaxScenes), DecodeErrorKind::malformed);  // within the limit, but absent
-  EXPECT_EQ(with(lut, kMaxLutEntries + 1), DecodeErrorKind::limit_exceeded);
-  EXPECT_EQ(with(lut, kMaxLutEntries), DecodeErrorKind::malformed);
   EXPECT_EQ(with(kBody + 50, kMaxStringBytes + 1), DecodeErrorKind::limit_exceeded);  // name length
   EXPECT_EQ(with(kBody + 50, kMaxStringBytes), DecodeErrorKind::malformed);
 
@@ -415,10 +406,6 @@ TEST(Messages, RejectsNonFiniteFloats) {
             DecodeErrorKind::not_finite);  // frame timeout
   EXPECT_EQ(error_of(edited(s, [&](Bytes& x) { put_f64(x, scene_count_offset(s) + 4, nan); })).kind,
             DecodeErrorKind::not_finite);  // scene 0 min
-  EXPECT_EQ(error_of(edited(s, [&](Bytes& x) {
-              put_f32(x, first_scene_lut_count_offset(s) + 4 + 12 * 10 + 4, std::nanf(""));
-            })).kind,
-            DecodeErrorKind::not_finite);  // LUT entry 10, green
   const FrameOverlay o = samples::frame_overlay();
   EXPECT_EQ(error_of(edited(o, [&](Bytes& x) { put_f64(x, kBody + 12, nan); })).kind,
             DecodeErrorKind::not_finite);

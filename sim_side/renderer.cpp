@@ -223,7 +223,6 @@ struct Renderer::Impl {
       p.info.max = p.config.max;
       p.info.log = p.config.log;
       p.info.colormap = p.config.colormap;
-      for (const Rgba& e : p.lut) p.info.lut.push_back({e.r, e.g, e.b});
       scenes.push_back(std::move(p));
     }
     scene_failed.assign(scenes.size(), false);

@@ -64,7 +64,9 @@ inline FullFrame render_full_frame(const Config& cfg, const GlobalField& field, 
   const std::vector<Rgba> lut = frame.kind.mode == RenderMode::volume ? build_lut(*map, scene.alpha, r.n_lut)
                                                                       : build_slice_lut(*map, r.n_lut);
   const std::unique_ptr<SceneRenderer> renderer = make_scene_renderer(frame.kind, frame_runtime());
-  SceneOutput f = renderer->render({frame, ptrs, lut, norm, r.wire, order.position});
+  SceneOutput f =
+      renderer->render({.frame = frame, .blocks = ptrs, .lut = lut, .norm = norm, .wire = r.wire,
+                        .order = order.position});
 
   FloatTile composite;
   if (frame.kind.composite == proto::CompositeMode::abuffer) {

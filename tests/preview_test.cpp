@@ -65,7 +65,9 @@ Rgb8Image render_frame(const Config& cfg, double time) {
   const std::vector<Rgba> lut = frame.kind.mode == RenderMode::volume ? build_lut(*map, scene.alpha, r.n_lut)
                                                                       : build_slice_lut(*map, r.n_lut);
   const std::unique_ptr<SceneRenderer> renderer = make_scene_renderer(frame.kind, preview_runtime());
-  const SceneOutput f = renderer->render({frame, ptrs, lut, norm, WireFormat::rgba8, order});
+  const SceneOutput f =
+      renderer->render({.frame = frame, .blocks = ptrs, .lut = lut, .norm = norm, .wire = WireFormat::rgba8,
+                        .order = order});
   return composite(f.tiles, static_cast<std::uint32_t>(r.width), static_cast<std::uint32_t>(r.height), bg);
 }
 

@@ -46,10 +46,6 @@ inline SessionBegin session_begin() {
   rho.max = 10.0;
   rho.log = true;
   rho.colormap = "viridis";
-  for (int i = 0; i < 256; ++i) {
-    const float s = static_cast<float>(i) / 255.0f;
-    rho.lut.push_back({s, s * s, 1.0f - s});
-  }
   SceneInfo bz;
   bz.prefix = "Bz_";
   bz.label = "B_z";
@@ -57,8 +53,7 @@ inline SessionBegin session_begin() {
   bz.min = -2.0;
   bz.max = 2.0;
   bz.colormap = "cmr.iceburn";
-  bz.lut = {{0, 0, 0}, {0.5f, 0.5f, 0.5f}, {1, 1, 1}};
-  SceneInfo lines;  // field lines only: no colorbar LUT
+  SceneInfo lines;  // field lines only
   lines.prefix = "lines_";
   lines.label = "";
   lines.field = "fieldlines";
@@ -151,7 +146,6 @@ inline std::vector<std::pair<std::string, Message>> all() {
   dome.composite_mode = CompositeMode::abuffer;
   dome.wire_encoding = PixelEncoding::abuffer;
   dome.scenes.resize(1);
-  dome.scenes[0].lut.resize(4);
   return {
       {"session_begin", session_begin()},
       {"session_begin_dome", dome},

@@ -29,7 +29,7 @@ struct SceneInput {
   // Field lines, when the scene draws them: the frame's line geometry (build_lines) and the
   // fine |field| per block for lines coloured by it.
   const FieldLineFrame* lines = nullptr;
-  std::span<const ScalarBlock* const> strength;
+  std::span<const ScalarBlock* const> strength{};
   bool lines_only = false;  // the lines alone: the blocks' scalar is not drawn
   double tube_px = 1.0;     // 3D tube radius in pixels
 };

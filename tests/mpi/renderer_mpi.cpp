@@ -103,7 +103,7 @@ void run_case(const std::string& toml, const std::array<int, 3>& parts2, const s
       EXPECT_EQ(s->sim_ranks, static_cast<std::uint32_t>(world_size()));
       EXPECT_GT(s->canvas_width, s->region_width);  // the outside colorbar margin
       ASSERT_EQ(s->scenes.size(), 1u);
-      EXPECT_EQ(s->scenes[0].lut.size(), 256u);
+      EXPECT_FALSE(s->scenes[0].colormap.empty());
     }
     if (auto* o = std::get_if<proto::FrameOverlay>(&d)) {
       ++overlays;
