@@ -5,6 +5,7 @@ foreach(src ${HELIO_BENCH_SOURCES})
   string(REPLACE "_" "-" exe ${name})
   add_executable(${exe} ${src})
   target_link_libraries(${exe} PRIVATE heliograph helio_compositor)
+  target_include_directories(${exe} PRIVATE ${PROJECT_SOURCE_DIR})  # benchmarks may use anything
 endforeach()
 # bench-compositor starts the daemon under mpiexec.
 if(TARGET bench-compositor)
@@ -17,6 +18,7 @@ endif()
 add_executable(bench-peers peers/bench_peers.cpp peers/peer_scene.cpp peers/npy_file.cpp
   ${PROJECT_SOURCE_DIR}/tests/reference/volume_reference.cpp)
 target_link_libraries(bench-peers PRIVATE heliograph helio_compositor)
+target_include_directories(bench-peers PRIVATE ${PROJECT_SOURCE_DIR})
 
 # bench-accuracy: several files, and the volume reference renderer from tests/reference.
 file(GLOB HELIO_BENCH_ACCURACY_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench_accuracy/*.cpp)
@@ -40,4 +42,5 @@ endif()
 file(GLOB HELIO_LOADGEN_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/loadgen/*.cpp)
 add_executable(helio-loadgen ${HELIO_LOADGEN_SOURCES})
 target_link_libraries(helio-loadgen PRIVATE helio_demo_core heliograph helio_compositor)
+target_include_directories(helio-loadgen PRIVATE ${PROJECT_SOURCE_DIR})
 add_dependencies(helio-loadgen helio-compositor)

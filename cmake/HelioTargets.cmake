@@ -32,3 +32,20 @@ function(helio_unit_tests name dir)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
     PROPERTIES ENVIRONMENT "HELIO_TEST_TMP=${CMAKE_BINARY_DIR}/test-tmp")
 endfunction()
+
+# helio_include_root(<target> <folder>...): the build-tree include root of <target> holds only
+# the named top-level folders (links into the source tree), so that a library's sources can
+# include its own folder and what it links (whose roots come with the link) and nothing else:
+# sim_side/ including compositor/ does not compile. Installed, every header sits under one
+# include/heliograph/ root, as before.
+function(helio_include_root target)
+  set(root ${CMAKE_BINARY_DIR}/include-roots/${target})
+  file(MAKE_DIRECTORY ${root})
+  foreach(folder ${ARGN})
+    if(NOT EXISTS ${root}/${folder})
+      file(CREATE_LINK ${PROJECT_SOURCE_DIR}/${folder} ${root}/${folder} SYMBOLIC)
+    endif()
+  endforeach()
+  target_include_directories(${target} PUBLIC $<BUILD_INTERFACE:${root}>
+    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/heliograph>)
+endfunction()

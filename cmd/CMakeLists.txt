@@ -10,3 +10,5 @@ add_executable(helio-preview helio_preview.cpp)  # draws the overlay: the compos
 target_link_libraries(helio-preview PRIVATE heliograph helio_compositor)
 add_executable(helio-colormaps helio_colormaps.cpp)
 target_link_libraries(helio-colormaps PRIVATE heliograph helio_compositor)
+add_executable(helio-demo helio_demo.cpp)  # the demo simulation (examples/), compositor embedded or not
+target_link_libraries(helio-demo PRIVATE helio_demo_core helio_embedded heliograph MPI::MPI_CXX)

@@ -3,8 +3,7 @@
 # strategies/ holds the compositing strategies (one file each, strategies/strategy.hpp).
 helio_library_sources(HELIO_COMPOSITOR_SOURCES ${CMAKE_CURRENT_SOURCE_DIR})
 add_library(helio_compositor STATIC ${HELIO_COMPOSITOR_SOURCES})
-target_include_directories(helio_compositor PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/heliograph>)
+helio_include_root(helio_compositor compositor)
 target_link_libraries(helio_compositor
   PUBLIC helio_proto MPI::MPI_CXX cppzmq Threads::Threads
   PRIVATE helio_io PNG::PNG ZLIB::ZLIB Freetype::Freetype)

@@ -6,7 +6,7 @@
 #include <filesystem>
 
 #include "compositor/curve_gate.hpp"
-#include "compositor/daemon_for_tests.hpp"
+#include "tests/support/daemon_for_tests.hpp"
 #include "tests/support/temp_dir.hpp"
 #include "proto/curve_keys.hpp"
 

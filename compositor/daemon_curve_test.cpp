@@ -9,7 +9,7 @@
 #include "compositor/curve_gate.hpp"
 #include "compositor/curve_keygen.hpp"
 #include "proto/contact.hpp"
-#include "compositor/daemon_for_tests.hpp"
+#include "tests/support/daemon_for_tests.hpp"
 #include "proto/curve_keys.hpp"
 #include "proto/pixel_codec.hpp"
 

@@ -4,7 +4,7 @@
 
 #include <filesystem>
 
-#include "compositor/daemon_for_tests.hpp"
+#include "tests/support/daemon_for_tests.hpp"
 #include "proto/pixel_codec.hpp"
 
 namespace helio {

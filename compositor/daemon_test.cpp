@@ -10,7 +10,7 @@
 #include <sstream>
 #include <thread>
 
-#include "compositor/daemon_for_tests.hpp"
+#include "tests/support/daemon_for_tests.hpp"
 #include "compositor/png_reader.hpp"
 #include "proto/tap_header.hpp"
 #include "proto/pixel_codec.hpp"

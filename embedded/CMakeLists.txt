@@ -1,6 +1,5 @@
 # The embedded mode's glue: the compositor running as a thread of simulation rank 0. It is the
 # one library that links both sim_side and compositor (ARCHITECTURE.md).
 add_library(helio_embedded STATIC embedded_compositor.cpp)
-target_include_directories(helio_embedded PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/heliograph>)
+helio_include_root(helio_embedded embedded)
 target_link_libraries(helio_embedded PUBLIC heliograph helio_compositor PRIVATE cppzmq Threads::Threads)

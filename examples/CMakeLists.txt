@@ -1,15 +1,12 @@
-# helio-demo: an MPI mini-simulation that feeds heliograph analytic, time-evolving fields (or a
-# replayed .npy array) through the same Renderer calls a real code makes. Its pieces live in the
-# library helio_demo_core so that the unit tests (examples/*_test.cpp -> demo_tests) and the MPI
-# test (tests/mpi/demo_mpi.cpp) drive exactly the code the executable runs.
+# helio-demo (its main is cmd/helio_demo.cpp): an MPI mini-simulation that feeds heliograph
+# analytic, time-evolving fields (or a replayed .npy array) through the same Renderer calls a
+# real code makes. Its pieces live in the library helio_demo_core so that the unit tests
+# (examples/*_test.cpp -> demo_tests) and the MPI test (tests/mpi/demo_mpi.cpp) drive exactly
+# the code the executable runs.
 helio_library_sources(HELIO_DEMO_SOURCES ${CMAKE_CURRENT_SOURCE_DIR})
-list(FILTER HELIO_DEMO_SOURCES EXCLUDE REGEX "/helio_demo\\.cpp$")
 add_library(helio_demo_core STATIC ${HELIO_DEMO_SOURCES})
-target_include_directories(helio_demo_core PUBLIC ${PROJECT_SOURCE_DIR})
+helio_include_root(helio_demo_core examples)
 target_link_libraries(helio_demo_core PUBLIC heliograph MPI::MPI_CXX PRIVATE toml11::toml11)
-
-add_executable(helio-demo ${CMAKE_CURRENT_SOURCE_DIR}/helio_demo.cpp)
-target_link_libraries(helio-demo PRIVATE helio_demo_core helio_embedded heliograph MPI::MPI_CXX)
 
 helio_unit_tests(demo_tests ${CMAKE_CURRENT_SOURCE_DIR} helio_demo_core)
 

@@ -4,8 +4,7 @@
 # not link: MPI, FreeType).
 helio_library_sources(HELIO_COMMON_SOURCES ${CMAKE_CURRENT_SOURCE_DIR})
 add_library(helio_io STATIC ${HELIO_COMMON_SOURCES})
-target_include_directories(helio_io PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/heliograph>)
+helio_include_root(helio_io io)
 # atomic_file's tests also write real PNGs through the compositor's writer (a libpng failure
 # midway must keep the old file), hence helio_compositor here.
 helio_unit_tests(io_tests ${CMAKE_CURRENT_SOURCE_DIR} helio_io helio_compositor PNG::PNG)

@@ -4,8 +4,7 @@ file(GLOB HELIO_KERNEL_FILES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cl 
 set(decls "")
 set(entries "")
 add_library(helio_kernels STATIC ${CMAKE_CURRENT_BINARY_DIR}/kernel_registry.cpp)
-target_include_directories(helio_kernels PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/heliograph>)
+helio_include_root(helio_kernels kernels)
 foreach(f ${HELIO_KERNEL_FILES})
   get_filename_component(n ${f} NAME_WE)
   get_filename_component(ext ${f} LAST_EXT)

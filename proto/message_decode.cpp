@@ -19,7 +19,7 @@ DecodeError err(DecodeErrorKind kind, std::string message) { return {kind, std::
 
 // Minimum encoded sizes of repeated elements: a count is refused when that many elements
 // could not fit in the bytes left, so no allocation exceeds a small multiple of the message.
-constexpr std::size_t kSceneMinBytes = 8 + 8 + 1 + 4 * 4 + 4;
+constexpr std::size_t kSceneMinBytes = 8 + 8 + 1 + 4 * 4;  // min, max, log, four strings
 constexpr std::size_t kRgbaBytes = 16, kPointBytes = 8;
 constexpr std::size_t kItemMinBytes = 1 + 16 + 1 + 4;  // an empty gradient is the smallest
 

@@ -2,8 +2,7 @@
 helio_library_sources(HELIO_SIM_SOURCES ${CMAKE_CURRENT_SOURCE_DIR})
 add_library(heliograph STATIC ${HELIO_SIM_SOURCES})
 add_library(heliograph::heliograph ALIAS heliograph)
-target_include_directories(heliograph PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/heliograph>)
+helio_include_root(heliograph sim_side)
 target_link_libraries(heliograph
   PUBLIC helio_proto MPI::MPI_CXX
   PRIVATE helio_kernels OpenCL::OpenCL toml11::toml11 cppzmq Threads::Threads)

@@ -4,7 +4,7 @@
 # not the compositor library. Not installed: helio-tap (cmd/helio_tap.cpp) is its one user.
 helio_library_sources(HELIO_TAP_SOURCES ${CMAKE_CURRENT_SOURCE_DIR})
 add_library(helio_tap STATIC ${HELIO_TAP_SOURCES})
-target_include_directories(helio_tap PUBLIC ${PROJECT_SOURCE_DIR})
+helio_include_root(helio_tap tap)
 target_link_libraries(helio_tap PUBLIC helio_proto helio_io Threads::Threads PRIVATE PkgConfig::HTTPLIB)
 helio_embed(helio_tap helio_tap_page_html ${CMAKE_CURRENT_SOURCE_DIR}/tap_page.html)
 helio_embed(helio_tap helio_tap_page_js ${CMAKE_CURRENT_SOURCE_DIR}/tap_page.js)

@@ -9,7 +9,7 @@
 #include <filesystem>
 
 #include "compositor/curve_keygen.hpp"
-#include "compositor/daemon_for_tests.hpp"
+#include "tests/support/daemon_for_tests.hpp"
 #include "proto/pixel_codec.hpp"
 #include "sim_side/transport/zmq_sink.hpp"
 

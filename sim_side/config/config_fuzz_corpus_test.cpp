@@ -29,7 +29,7 @@ std::size_t replay(const fs::path& dir, const std::string& extension = "") {
 }
 
 TEST(ConfigFuzzCorpus, ReplaysThroughTheInvariants) {
-  EXPECT_GE(replay(fs::path(HELIO_SOURCE_DIR) / "sim_side" / "fuzz" / "corpus"), 5u);
+  EXPECT_GE(replay(fs::path(HELIO_SOURCE_DIR) / "sim_side" / "config" / "fuzz" / "corpus"), 5u);
   EXPECT_GE(replay(fs::path(HELIO_SOURCE_DIR) / "examples", ".toml"), 5u);
 }
 

@@ -22,7 +22,7 @@
 #include <zmq.hpp>
 
 #include "compositor/contact_file.hpp"
-#include "compositor/daemon_for_tests.hpp"
+#include "tests/support/daemon_for_tests.hpp"
 #include "compositor/png_reader.hpp"
 #include "tests/support/temp_dir.hpp"
 #include "proto/curve_keys.hpp"
