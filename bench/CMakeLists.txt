@@ -15,12 +15,13 @@ endif()
 # bench-peers: heliograph's side of the comparison with VTK and yt (bench/suite_peers.sh),
 # judged by the double-precision reference renderer of tests/reference/.
 add_executable(bench-peers peers/bench_peers.cpp peers/peer_scene.cpp peers/npy_file.cpp
-  ${PROJECT_SOURCE_DIR}/tests/reference/volume_reference.cpp)
+  ${PROJECT_SOURCE_DIR}/tests/reference/volume_reference.cpp ${PROJECT_SOURCE_DIR}/tests/reference/march_reference.cpp)
 target_link_libraries(bench-peers PRIVATE heliograph helio_compositor)
 
 # bench-accuracy: several files, and the volume reference renderer from tests/reference.
 file(GLOB HELIO_BENCH_ACCURACY_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench_accuracy/*.cpp)
-add_executable(bench-accuracy ${HELIO_BENCH_ACCURACY_SOURCES} ${PROJECT_SOURCE_DIR}/tests/reference/volume_reference.cpp)
+add_executable(bench-accuracy ${HELIO_BENCH_ACCURACY_SOURCES} ${PROJECT_SOURCE_DIR}/tests/reference/volume_reference.cpp
+  ${PROJECT_SOURCE_DIR}/tests/reference/march_reference.cpp)
 target_include_directories(bench-accuracy PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(bench-accuracy PRIVATE heliograph helio_compositor)
 

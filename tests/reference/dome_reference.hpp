@@ -11,16 +11,12 @@
 // ds = step_size, else R / samples, else region diagonal / samples; opacity relative
 // to ds0 = domain diagonal / 400; front-to-back "over", stopping once alpha >= early_term_alpha;
 // non-finite corners make a sample transparent; pixels outside the disk are background.
-#include <array>
 #include <cstdint>
 #include <functional>
-#include <span>
 #include <vector>
 
-#include "sim_side/geometry/box.hpp"
-#include "sim_side/render/colormap.hpp"
-#include "sim_side/config/config.hpp"
 #include "sim_side/geometry/vec3.hpp"
+#include "tests/reference/march_reference.hpp"
 
 namespace helio::reference {
 
@@ -32,21 +28,9 @@ struct DomeRefCamera {
   int size = 1;              // square image
 };
 
-struct DomeRefScene {
-  std::span<const float> values;  // the global field, cell-centred, x1 fastest
-  std::array<std::int64_t, 3> cells{1, 1, 1};
+struct DomeRefScene : MarchRefScene {
   // When set, sampled instead of the grid (world point -> value): the continuous field.
   std::function<double(const Vec3&)> analytic;
-  Box domain;  // world box of the grid
-  Box region;  // render region (inside the domain)
-  int samples = 400;
-  double step_size = 0.0;
-  double early_term_alpha = 0.99;
-  const Colormap* colormap = nullptr;
-  std::vector<AlphaPoint> ramp;
-  double min = 0.0, max = 1.0;
-  bool log = false;
-  std::array<double, 3> background{0, 0, 0};
 };
 
 // Pixels a float renderer may legitimately resolve the other way.
@@ -56,11 +40,9 @@ enum DomeAmbiguity : std::uint8_t {
   kDomeEarlyTerm = 4,  // alpha within rounding of early_term_alpha where the march stops
 };
 
-struct DomeRefImage {
+// rgba, rgb8 and ambiguous (DomeAmbiguity bits) from MarchRefPixels.
+struct DomeRefImage : MarchRefPixels {
   int size = 0;
-  std::vector<double> rgba;             // premultiplied, before the background; 4 per pixel
-  std::vector<std::uint8_t> rgb8;       // over the background, rounded to 8 bits; 3 per pixel
-  std::vector<std::uint8_t> ambiguous;  // DomeAmbiguity bits per pixel
   std::vector<std::uint8_t> in_disk;    // 1 where the pixel centre lies in the disk
 };
 

@@ -10,12 +10,6 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-std::uint8_t to8(double v) {
-  if (!(v > 0.0)) return 0;
-  if (v >= 1.0) return 255;
-  return static_cast<std::uint8_t>(std::floor(v * 255.0 + 0.5));
-}
-
 // Closest approach of the half-line o + t d to the segment [a, b]: squared distance is convex
 // in the segment parameter; solve the 2x2 system, clamp, and fall back to the ends.
 double approach(const Vec3& o, const Vec3& d, const Vec3& a, const Vec3& b, double& t_out) {
@@ -37,28 +31,6 @@ double approach(const Vec3& o, const Vec3& d, const Vec3& a, const Vec3& b, doub
   return best;
 }
 
-double trilinear(const TubeRefScene& sc, const Vec3& code) {
-  double out = 0.0;
-  std::int64_t i0[3];
-  double f[3];
-  for (int a = 0; a < 3; ++a) {
-    const double g = code[a] - 0.5, fl = std::floor(g);
-    f[a] = g - fl;
-    i0[a] = static_cast<std::int64_t>(fl);
-  }
-  for (int c = 0; c < 8; ++c) {
-    double w = 1.0;
-    std::int64_t idx[3];
-    for (int a = 0; a < 3; ++a) {
-      const bool up = (c >> a) & 1;
-      w *= up ? f[a] : 1.0 - f[a];
-      idx[a] = std::clamp<std::int64_t>(i0[a] + (up ? 1 : 0), 0, sc.cells[a] - 1);
-    }
-    out += w * sc.strength[static_cast<std::size_t>(idx[0] + sc.cells[0] * (idx[1] + sc.cells[1] * idx[2]))];
-  }
-  return out;
-}
-
 }  // namespace
 
 TubeRefImage render_tube_reference(const VolumeRefCamera& cam, const TubeRefScene& sc) {
@@ -71,37 +43,17 @@ TubeRefImage render_tube_reference(const VolumeRefCamera& cam, const TubeRefScen
   im.ambiguous.assign(n, 0);
   im.depth.assign(n, kInf);
   const double tan_half = std::tan(cam.fov_deg * std::numbers::pi / 360.0);
-  const double aspect = static_cast<double>(cam.width) / cam.height;
   const double px_world = cam.perspective ? 2.0 * tan_half / cam.height : cam.ortho_height / cam.height;
   for (int j = 0; j < cam.height; ++j)
     for (int i = 0; i < cam.width; ++i) {
-      const double px = i + 0.5, py = j + 0.5;
-      Vec3 o, d;
-      if (cam.perspective) {
-        const double x = (2.0 * px / cam.width - 1.0) * tan_half * aspect, y = (1.0 - 2.0 * py / cam.height) * tan_half;
-        d = normalized(cam.forward + x * cam.right + y * cam.up);
-        o = cam.eye;
-      } else {
-        const double u = (px / cam.width - 0.5) * cam.ortho_height * aspect;
-        const double v = (0.5 - py / cam.height) * cam.ortho_height;
-        o = cam.eye + u * cam.right + v * cam.up;
-        d = cam.forward;
-      }
+      const RefRay ray = camera_ray(cam, tan_half, i, j);
+      const Vec3 &o = ray.o, &d = ray.d;
       // Samples exist for t in [t0, t1) of the region (t >= 0).
-      double t0 = 0.0, t1 = kInf;
-      bool in = true;
-      for (int a = 0; a < 3 && in; ++a) {
-        if (d[a] == 0.0) {
-          in = o[a] >= sc.region.lo[a] && o[a] < sc.region.hi[a];
-          continue;
-        }
-        const double u = (sc.region.lo[a] - o[a]) / d[a], v = (sc.region.hi[a] - o[a]) / d[a];
-        t0 = std::max(t0, std::min(u, v));
-        t1 = std::min(t1, std::max(u, v));
-      }
+      double t0, t1;
+      const bool in = clip(ray, sc.region, t0, t1);
       const std::size_t at = static_cast<std::size_t>(j) * cam.width + i;
       double rgb[3] = {sc.background[0], sc.background[1], sc.background[2]};
-      if (in && t1 > t0) {
+      if (in) {
         const double k_lo = std::ceil(t0 / sc.ds), k_hi = std::ceil(t1 / sc.ds);  // samples k_lo .. k_hi - 1
         double best = kInf, best_q = 0.0, best_k = 0.0;
         bool tie = false;
@@ -131,10 +83,9 @@ TubeRefImage render_tube_reference(const VolumeRefCamera& cam, const TubeRefScen
         if (best < kInf) {
           double col[3] = {sc.mono[0], sc.mono[1], sc.mono[2]};
           if (sc.colormap) {
-            const Vec3 x = o + (best_k * sc.ds) * d;
-            Vec3 code;
-            for (int a = 0; a < 3; ++a) code[a] = (x[a] - sc.domain.lo[a]) / (sc.domain.hi[a] - sc.domain.lo[a]) * sc.cells[a];
-            const Rgb c = evaluate(*sc.colormap, normalize(sc.norm, trilinear(sc, code)));
+            double s;  // |B| is finite: the sum is used as it is
+            trilinear(sc.strength, sc.cells, code_point(sc.domain, sc.cells, o + (best_k * sc.ds) * d), s);
+            const Rgb c = evaluate(*sc.colormap, normalize(sc.norm, s));
             col[0] = c.r, col[1] = c.g, col[2] = c.b;
           }
           const double shade = 0.45 + 0.55 * std::sqrt(std::max(0.0, 1.0 - best_q * best_q));

@@ -4,36 +4,15 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
-#include <thread>
-
-#include "sim_side/render/transfer_function.hpp"
 
 namespace helio::reference {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-struct Line {
-  Vec3 o, d;  // d unit
-};
+using Line = RefRay;
 
 Vec3 at(const Line& r, double t) { return r.o + t * r.d; }
-
-// Entry and exit of the ray in the closed box, t >= 0.
-bool clip(const Line& r, const Box& b, double& t0, double& t1) {
-  t0 = 0.0;
-  t1 = kInf;
-  for (int a = 0; a < 3; ++a) {
-    if (r.d[a] == 0.0) {
-      if (r.o[a] < b.lo[a] || r.o[a] >= b.hi[a]) return false;
-      continue;
-    }
-    const double u = (b.lo[a] - r.o[a]) / r.d[a], v = (b.hi[a] - r.o[a]) / r.d[a];
-    t0 = std::max(t0, std::min(u, v));
-    t1 = std::min(t1, std::max(u, v));
-  }
-  return t1 > t0;
-}
 
 // Distance from the half-line to the point q, with the ray parameter of the nearest point.
 double point_distance(const Line& r, const Vec3& q, double& t) {
@@ -73,47 +52,9 @@ struct Renderer {
   double ds = 0, r_step = 0, tan_half = 0, spine_k = 0, tol = 0;
   Vec3 spine_rgb{1, 1, 1};
 
-  Line ray(int i, int j) const {
-    const double px = i + 0.5, py = j + 0.5;
-    const double aspect = static_cast<double>(cam.width) / cam.height;
-    if (cam.perspective) {
-      const double x = (2.0 * px / cam.width - 1.0) * tan_half * aspect;
-      const double y = (1.0 - 2.0 * py / cam.height) * tan_half;
-      return {cam.eye, normalized(cam.forward + x * cam.right + y * cam.up)};
-    }
-    const double u = (px / cam.width - 0.5) * cam.ortho_height * aspect;
-    const double v = (0.5 - py / cam.height) * cam.ortho_height;
-    return {cam.eye + u * cam.right + v * cam.up, cam.forward};
-  }
-
-  double cell(std::int64_t i, std::int64_t j, std::int64_t k) const {
-    const auto& n = sc.cells;
-    i = std::clamp<std::int64_t>(i, 0, n[0] - 1);
-    j = std::clamp<std::int64_t>(j, 0, n[1] - 1);
-    k = std::clamp<std::int64_t>(k, 0, n[2] - 1);
-    return sc.values[static_cast<std::size_t>(i + n[0] * (j + n[1] * k))];
-  }
-
   // Trilinear at world point p; false when a corner is not finite.
   bool sample(const Vec3& p, double& v) const {
-    std::array<std::int64_t, 3> i0{};
-    std::array<double, 3> f{};
-    for (int a = 0; a < 3; ++a) {
-      const double x = (p[a] - sc.domain.lo[a]) / (sc.domain.hi[a] - sc.domain.lo[a]) * sc.cells[a] - 0.5;
-      const double fl = std::floor(x);
-      i0[a] = static_cast<std::int64_t>(fl);
-      f[a] = x - fl;
-    }
-    double acc = 0.0;
-    for (int c = 0; c < 8; ++c) {
-      const int dx = c & 1, dy = (c >> 1) & 1, dz = (c >> 2) & 1;
-      const double val = cell(i0[0] + dx, i0[1] + dy, i0[2] + dz);
-      if (!std::isfinite(val)) return false;
-      const double w = (dx ? f[0] : 1 - f[0]) * (dy ? f[1] : 1 - f[1]) * (dz ? f[2] : 1 - f[2]);
-      acc += w * val;
-    }
-    v = acc;
-    return true;
+    return trilinear(sc.values, sc.cells, code_point(sc.domain, sc.cells, p), v);
   }
 
   // Nearest spine hit along the ray: depth, or +inf; sets kSpineEdge on near-misses.
@@ -141,16 +82,14 @@ struct Renderer {
   bool near(double a, double b) const { return std::abs(a - b) <= tol; }
 
   void pixel(int i, int j, VolumeRefImage& img, std::int64_t& taken) const {
-    const Line r = ray(i, j);
+    const Line r = camera_ray(cam, tan_half, i, j);
     std::uint8_t flags = 0;
     const double t_spine = sc.spine ? spine_hit(r, flags) : kInf;
     double C[3] = {0, 0, 0}, A = 0;
     double t0, t1;
     if (clip(r, sc.region, t0, t1)) {
       const double stop = std::min(t1, t_spine);
-      auto k = static_cast<std::int64_t>(std::ceil(t0 / ds));
-      while (k > 0 && static_cast<double>(k - 1) * ds >= t0) --k;
-      while (static_cast<double>(k) * ds < t0) ++k;
+      std::int64_t k = first_lattice_index(t0, ds);
       // A float renderer may put the lattice points next to a boundary on the other side.
       // (t0 = 0 is exact: the ray starts inside and k = 0 sits on its origin.)
       if (t0 > 0.0 && (near(static_cast<double>(k) * ds, t0) || near(static_cast<double>(k - 1) * ds, t0)))
@@ -161,14 +100,7 @@ struct Renderer {
         double v;
         ++taken;
         if (!sample(at(r, t), v)) continue;
-        const double tn = normalize(norm, v);
-        const Rgb c = evaluate(*sc.colormap, tn);
-        const double a = corrected_alpha(ramp_alpha(sc.ramp, tn), r_step);
-        const double w = (1.0 - A) * a;
-        C[0] += w * c.r;
-        C[1] += w * c.g;
-        C[2] += w * c.b;
-        A += w;
+        const double w = add_sample(sc, norm, r_step, v, C, A);
         if (w > 0.0 && A >= sc.early_term_alpha) {
           terminated = true;
           if (A - sc.early_term_alpha < 1e-5) flags |= kEarlyTermTie;
@@ -188,23 +120,29 @@ struct Renderer {
       for (int c = 0; c < 3; ++c) C[c] += w * spine_rgb[static_cast<std::size_t>(c)];
       A += w;
     }
-    const std::size_t p = static_cast<std::size_t>(j) * cam.width + i;
-    for (int c = 0; c < 3; ++c) {
-      img.rgba[4 * p + c] = C[c];
-      const double v = std::clamp(C[c] + (1.0 - A) * sc.background[static_cast<std::size_t>(c)], 0.0, 1.0);
-      img.rgb8[3 * p + c] = static_cast<std::uint8_t>(std::floor(v * 255.0 + 0.5));
-    }
-    img.rgba[4 * p + 3] = A;
-    img.ambiguous[p] = flags;
+    store_pixel(img, static_cast<std::size_t>(j) * cam.width + i, C, A, sc.background, flags);
   }
 };
 
 }  // namespace
 
+RefRay camera_ray(const VolumeRefCamera& cam, double tan_half, int i, int j) {
+  const double px = i + 0.5, py = j + 0.5;
+  const double aspect = static_cast<double>(cam.width) / cam.height;
+  if (cam.perspective) {
+    const double x = (2.0 * px / cam.width - 1.0) * tan_half * aspect;
+    const double y = (1.0 - 2.0 * py / cam.height) * tan_half;
+    return {cam.eye, normalized(cam.forward + x * cam.right + y * cam.up)};
+  }
+  const double u = (px / cam.width - 0.5) * cam.ortho_height * aspect;
+  const double v = (0.5 - py / cam.height) * cam.ortho_height;
+  return {cam.eye + u * cam.right + v * cam.up, cam.forward};
+}
+
 VolumeRefImage render_volume_reference(const VolumeRefCamera& camera, const VolumeRefScene& scene) {
   Renderer R{camera, scene, make_normalization(scene.min, scene.max, scene.log)};
   R.ds = scene.step_size > 0 ? scene.step_size : norm(scene.region.hi - scene.region.lo) / scene.samples;
-  R.r_step = R.ds / (norm(scene.domain.hi - scene.domain.lo) / 400.0);
+  R.r_step = opacity_exponent(scene, R.ds);
   R.tan_half = std::tan(camera.fov_deg * std::numbers::pi / 360.0);
   // Radius: half the spine width in pixels, a pixel being one image row at the hit depth.
   R.spine_k = camera.perspective ? 0.5 * scene.spine_width * 2.0 * R.tan_half / camera.height
@@ -219,19 +157,12 @@ VolumeRefImage render_volume_reference(const VolumeRefCamera& camera, const Volu
   VolumeRefImage img;
   img.width = camera.width;
   img.height = camera.height;
-  const auto n = static_cast<std::size_t>(camera.width) * camera.height;
-  img.rgba.assign(4 * n, 0.0);
-  img.rgb8.assign(3 * n, 0);
-  img.ambiguous.assign(n, 0);
-  const int threads = static_cast<int>(std::clamp(std::thread::hardware_concurrency(), 1u, 2u));
+  img.assign(static_cast<std::size_t>(camera.width) * camera.height);
+  const int threads = row_workers();
   std::vector<std::int64_t> taken(static_cast<std::size_t>(threads), 0);
-  std::vector<std::thread> pool;
-  for (int w = 0; w < threads; ++w)
-    pool.emplace_back([&, w] {
-      for (int j = w; j < camera.height; j += threads)
-        for (int i = 0; i < camera.width; ++i) R.pixel(i, j, img, taken[static_cast<std::size_t>(w)]);
-    });
-  for (auto& th : pool) th.join();
+  for_each_row(camera.height, threads, [&](int w, int j) {
+    for (int i = 0; i < camera.width; ++i) R.pixel(i, j, img, taken[static_cast<std::size_t>(w)]);
+  });
   for (auto t : taken) img.samples_taken += t;
   return img;
 }

@@ -11,13 +11,10 @@
 // the nearest spine hit ends the ray with the opaque spine colour.
 #include <array>
 #include <cstdint>
-#include <span>
 #include <vector>
 
-#include "sim_side/geometry/box.hpp"
-#include "sim_side/render/colormap.hpp"
-#include "sim_side/config/config.hpp"
 #include "sim_side/geometry/vec3.hpp"
+#include "tests/reference/march_reference.hpp"
 
 namespace helio::reference {
 
@@ -30,21 +27,12 @@ struct VolumeRefCamera {
   int width = 1, height = 1;
 };
 
-struct VolumeRefScene {
-  std::span<const float> values;           // the global field, cell-centred, x1 fastest
-  std::array<std::int64_t, 3> cells{1, 1, 1};
-  Box domain;                              // world box of the grid
-  Box region;                              // render region (inside the domain)
-  int samples = 400;
-  double step_size = 0.0;
-  double early_term_alpha = 0.99;
-  const Colormap* colormap = nullptr;
-  std::vector<AlphaPoint> ramp;
-  double min = 0.0, max = 1.0;
-  bool log = false;
+// The ray through the centre of pixel (i, j); tan_half = tan(fov_deg / 2), which perspective uses.
+RefRay camera_ray(const VolumeRefCamera& cam, double tan_half, int i, int j);
+
+struct VolumeRefScene : MarchRefScene {
   bool spine = false;
   double spine_width = 2.0;
-  std::array<double, 3> background{0, 0, 0};
 };
 
 // Per-pixel flags for ties a float renderer may legitimately break the other way.
@@ -55,11 +43,9 @@ enum AmbiguityFlag : std::uint8_t {
   kEarlyTermTie = 8,   // accumulated alpha within rounding of early_term_alpha at the stop
 };
 
-struct VolumeRefImage {
+// rgba, rgb8 and ambiguous (AmbiguityFlag bits) from MarchRefPixels.
+struct VolumeRefImage : MarchRefPixels {
   int width = 0, height = 0;
-  std::vector<double> rgba;           // premultiplied, before the background; 4 per pixel
-  std::vector<std::uint8_t> rgb8;     // over the background, rounded to 8 bits; 3 per pixel
-  std::vector<std::uint8_t> ambiguous;  // AmbiguityFlag bits per pixel
   std::int64_t samples_taken = 0;     // lattice samples composited (transparent ones included)
 };
 
