@@ -19,43 +19,11 @@ namespace helio::test {
 namespace {
 
 
-struct RefDiffDome {
-  int max_lsb = 0, max_lsb_flagged = 0;
-  std::int64_t at_1 = 0, flagged = 0;
-  std::string summary() const {
-    char b[160];
-    std::snprintf(b, sizeof b, "max %d LSB (%lld px at 1); %lld tie px (max %d LSB)", max_lsb,
-                  static_cast<long long>(at_1), static_cast<long long>(flagged), max_lsb_flagged);
-    return b;
-  }
-};
-
-RefDiffDome compare_dome(const Rgb8Image& k, const reference::DomeRefImage& r) {
-  RefDiffDome d;
-  EXPECT_EQ(k.width, r.size);
-  if (k.pixels.size() != r.rgb8.size()) {
-    d.max_lsb = 255;
-    return d;
-  }
-  for (std::size_t p = 0; p < r.ambiguous.size(); ++p) {
-    int worst = 0;
-    for (int c = 0; c < 3; ++c) worst = std::max(worst, std::abs(int(k.pixels[3 * p + c]) - int(r.rgb8[3 * p + c])));
-    if (r.ambiguous[p]) {
-      ++d.flagged;
-      d.max_lsb_flagged = std::max(d.max_lsb_flagged, worst);
-      continue;
-    }
-    d.max_lsb = std::max(d.max_lsb, worst);
-    d.at_1 += worst == 1;
-  }
-  return d;
-}
-
 void expect_matches_reference(const DomeScene& sc, const char* name) {
   const DomeImage k = render_dome(sc, {sc.field.box});
   ASSERT_TRUE(k.error.empty()) << k.error;
   const reference::DomeRefImage r = render_dome_reference(sc);
-  const RefDiffDome d = compare_dome(k.frame, r);
+  const RefDiff d = compare_dome(k.frame, r);
   std::printf("[dome vs reference] %-36s %s\n", name, d.summary().c_str());
   EXPECT_LE(d.max_lsb, 1) << name << ": " << d.summary();
   EXPECT_LE(d.flagged, sc.size * sc.size / 100) << name;
@@ -174,7 +142,7 @@ TEST(DomeAccuracy, GaussianShellIsOneColourMatchingTheAnalyticRay) {
 
     // The reference on the same grid, and on the analytic field itself.
     const reference::DomeRefImage r = render_dome_reference(sc);
-    const RefDiffDome d = compare_dome(k.frame, r);
+    const RefDiff d = compare_dome(k.frame, r);
     std::printf("[dome shell vs reference] fov %.0f: %s\n", fov, d.summary().c_str());
     EXPECT_LE(d.max_lsb, 1) << d.summary();
   }

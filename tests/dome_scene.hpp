@@ -19,20 +19,17 @@
 #include "sim_side/render/colormap.hpp"
 #include "sim_side/geometry/dome_camera.hpp"
 #include "sim_side/render/dome_renderer.hpp"
-#include "sim_side/geometry/metric.hpp"
-#include "sim_side/geometry/region.hpp"
 #include "sim_side/render/transfer_function.hpp"
-#include "sim_side/geometry/visibility_order.hpp"
 #include "tests/reference/dome_reference.hpp"
 #include "tests/render_harness.hpp"
+#include "tests/support/march_settings.hpp"
+#include "tests/support/ref_diff.hpp"
+#include "tests/support/scene_grid.hpp"
 #include "tests/volume_scene.hpp"
 
 namespace helio::test {
 
-struct DomeScene {
-  GlobalField field;
-  std::array<double, 3> lo{-1, -1, -1}, hi{1, 1, 1};
-  ExtentConfig extent;
+struct DomeScene : SceneGrid {
   CameraConfig camera = [] {
     CameraConfig c;
     c.mode = CameraMode::dome;
@@ -47,20 +44,6 @@ struct DomeScene {
   std::vector<AlphaPoint> ramp{{0.0, 0.0}, {0.45, 0.0}, {1.0, 0.05}};
   double min = -1.0, max = 1.0;
 
-  MetricGeometry grid() const {
-    GridConfig g;
-    g.resolution = {field.box.n[0], field.box.n[1], field.box.n[2]};
-    g.extent = {{lo[0], hi[0]}, {lo[1], hi[1]}, {lo[2], hi[2]}};
-    MetricBuild b = make_metric_geometry(g);
-    EXPECT_FALSE(b.error.has_value());
-    return b.geometry;
-  }
-  Box domain() const { return domain_box(grid()); }
-  Box region() const {
-    RegionResult r = resolve_region(extent, domain(), 3);
-    EXPECT_FALSE(r.error.has_value());
-    return r.box;
-  }
   DomeCamera resolved_camera() const {
     DomeCameraBuild b = make_dome_camera(camera, domain(), size, size);
     EXPECT_FALSE(b.error.has_value()) << (b.error ? b.error->message : "");
@@ -69,11 +52,7 @@ struct DomeScene {
   DomeView view() const {
     DomeView v;
     v.camera = resolved_camera();
-    v.region = region();
-    v.domain = domain();
-    v.samples = samples;
-    v.step_size = step_size;
-    v.early_term_alpha = early_term_alpha;
+    set_march_view(v, *this);
     return v;
   }
   std::array<float, 3> bg() const {
@@ -114,24 +93,13 @@ inline Rgb8Image abuffer_composite(const std::vector<proto::Tile>& tiles, int si
 // the eye, as an ordered session would.
 inline Rgb8Image ordered_composite(const DomeScene& sc, const std::vector<proto::Tile>& tiles,
                                    const std::vector<CellBox>& boxes) {
-  const MetricGeometry g = sc.grid();
-  std::vector<Box> world;
-  for (const CellBox& b : boxes) {
-    Box w;
-    for (int a = 0; a < 3; ++a) {
-      w.lo[a] = physical_from_code(g, a, static_cast<double>(b.lo[a]));
-      w.hi[a] = physical_from_code(g, a, static_cast<double>(b.lo[a] + b.n[a]));
-    }
-    world.push_back(w);
-  }
-  const VisibilityOrder order = visibility_order(world, Eye::perspective(sc.resolved_camera().eye));
-  EXPECT_TRUE(order.error.empty()) << order.error;
+  const std::vector<std::uint32_t> order = block_order(sc.grid(), boxes, Eye::perspective(sc.resolved_camera().eye));
   std::vector<proto::Tile> colour;
   for (std::size_t i = 0; i < tiles.size(); ++i) {
     proto::Tile t = tiles[i];
     const bool wide = tiles[i].encoding == proto::PixelEncoding::abuffer16f;
     t.encoding = wide ? proto::PixelEncoding::rgba16f : proto::PixelEncoding::rgba8;
-    t.order_position = order.position[i];
+    t.order_position = order[i];
     const std::size_t bpp = proto::bytes_per_pixel(tiles[i].encoding), colour_bytes = bpp - 4;
     std::vector<std::uint8_t> px;
     for (std::size_t p = 0; p + bpp <= tiles[i].pixels.size(); p += bpp)
@@ -162,19 +130,14 @@ inline reference::DomeRefImage render_dome_reference(const DomeScene& sc) {
   rc.clip_radius = cam.clip_radius;
   rc.size = sc.size;
   reference::DomeRefScene rs;
-  rs.values = sc.field.values;
-  rs.cells = sc.field.box.n;
-  rs.domain = sc.domain();
-  rs.region = sc.region();
-  rs.samples = sc.samples;
-  rs.step_size = sc.step_size;
-  rs.early_term_alpha = sc.early_term_alpha;
-  rs.colormap = find_colormap(sc.colormap);
-  rs.ramp = sc.ramp;
-  rs.min = sc.min;
-  rs.max = sc.max;
-  rs.background = sc.background;
+  set_march_reference(rs, sc);
   return reference::render_dome_reference(rc, rs);
+}
+
+// The kernel frame against the reference, ties left out.
+inline RefDiff compare_dome(const Rgb8Image& k, const reference::DomeRefImage& r) {
+  EXPECT_EQ(k.width, r.size);
+  return ref_diff(k, r);
 }
 
 inline Rgb8Image abuffer_composite(const std::vector<proto::Tile>& tiles, int size, const std::array<float, 3>& bg,

@@ -246,17 +246,6 @@ TEST(FieldLinesTubes, HelicalFieldTubesLieOnTheAnalyticHelices) {
 }
 
 reference::TubeRefImage reference_of(const TubeFrame& f, const TubeCase& c) {
-  const Camera& cam = f.view.camera;
-  reference::VolumeRefCamera rc;
-  rc.perspective = cam.mode == CameraMode::perspective;
-  rc.eye = cam.eye;
-  rc.forward = cam.forward;
-  rc.right = cam.right;
-  rc.up = cam.up;
-  rc.ortho_height = cam.ortho_height;
-  rc.fov_deg = cam.fov_deg;
-  rc.width = cam.width;
-  rc.height = cam.height;
   reference::TubeRefScene rs;
   rs.lines = f.lines.set.lines;
   rs.strength = f.strength;
@@ -269,7 +258,7 @@ reference::TubeRefImage reference_of(const TubeFrame& f, const TubeCase& c) {
   rs.norm = f.style.norm;
   if (f.style.mono) rs.mono = {(*f.style.mono)[0], (*f.style.mono)[1], (*f.style.mono)[2]};
   rs.background = c.scene.background;
-  return reference::render_tube_reference(rc, rs);
+  return reference::render_tube_reference(ref_camera(f.view.camera), rs);
 }
 
 TEST(FieldLinesTubes, TubesMatchTheReference) {

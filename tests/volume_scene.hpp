@@ -12,14 +12,14 @@
 
 #include "sim_side/geometry/camera.hpp"
 #include "sim_side/render/colormap.hpp"
-#include "sim_side/geometry/metric.hpp"
 #include "sim_side/render/device/opencl_runtime.hpp"
-#include "sim_side/geometry/region.hpp"
 #include "sim_side/render/transfer_function.hpp"
-#include "sim_side/geometry/visibility_order.hpp"
 #include "sim_side/render/volume_renderer.hpp"
 #include "tests/reference/volume_reference.hpp"
 #include "tests/render_harness.hpp"
+#include "tests/support/march_settings.hpp"
+#include "tests/support/ref_diff.hpp"
+#include "tests/support/scene_grid.hpp"
 
 namespace helio::test {
 
@@ -29,10 +29,7 @@ inline OpenClRuntime& volume_runtime() {
   return *rt;
 }
 
-struct VolumeScene {
-  GlobalField field;
-  std::array<double, 3> lo{-1, -1, -1}, hi{1, 1, 1};  // world box of the grid
-  ExtentConfig extent;                               // render region (unset: whole domain)
+struct VolumeScene : SceneGrid {
   CameraConfig camera;
   int width = 128, height = 128;
   int samples = 400;
@@ -47,20 +44,6 @@ struct VolumeScene {
   bool log = false;
   int n_lut = 256;
 
-  MetricGeometry grid() const {
-    GridConfig g;
-    g.resolution = {field.box.n[0], field.box.n[1], field.box.n[2]};
-    g.extent = {{lo[0], hi[0]}, {lo[1], hi[1]}, {lo[2], hi[2]}};
-    MetricBuild b = make_metric_geometry(g);
-    EXPECT_FALSE(b.error.has_value());
-    return b.geometry;
-  }
-  Box domain() const { return domain_box(grid()); }
-  Box region() const {
-    RegionResult r = resolve_region(extent, domain(), 3);
-    EXPECT_FALSE(r.error.has_value());
-    return r.box;
-  }
   Camera resolved_camera() const {
     CameraBuild b = make_camera(camera, region(), width, height);
     EXPECT_FALSE(b.error.has_value()) << (b.error ? b.error->message : "");
@@ -69,11 +52,7 @@ struct VolumeScene {
   VolumeView view() const {
     VolumeView v;
     v.camera = resolved_camera();
-    v.region = region();
-    v.domain = domain();
-    v.samples = samples;
-    v.step_size = step_size;
-    v.early_term_alpha = early_term_alpha;
+    set_march_view(v, *this);
     v.spine = spine;
     v.spine_width = spine_width;
     v.background = background;
@@ -113,20 +92,8 @@ struct KernelImage {
 
 inline std::vector<std::uint32_t> visibility(const VolumeScene& sc, const std::vector<CellBox>& boxes,
                                              const Camera& cam) {
-  const MetricGeometry g = sc.grid();
-  std::vector<Box> world;
-  for (const CellBox& b : boxes) {
-    Box w;
-    for (int a = 0; a < 3; ++a) {
-      w.lo[a] = physical_from_code(g, a, static_cast<double>(b.lo[a]));
-      w.hi[a] = physical_from_code(g, a, static_cast<double>(b.lo[a] + b.n[a]));
-    }
-    world.push_back(w);
-  }
   const Eye eye = cam.mode == CameraMode::perspective ? Eye::perspective(cam.eye) : Eye::orthographic(cam.forward);
-  VisibilityOrder order = visibility_order(world, eye);
-  EXPECT_TRUE(order.error.empty()) << order.error;
-  return order.position;
+  return block_order(sc.grid(), boxes, eye);
 }
 
 // The OpenCL renderer over `boxes`, composited as the daemon does.
@@ -158,8 +125,8 @@ inline KernelImage render_kernel_whole(const VolumeScene& sc, WireFormat wire = 
   return render_kernel(sc, {sc.field.box}, wire, skip_empty);
 }
 
-inline reference::VolumeRefImage render_reference(const VolumeScene& sc) {
-  const Camera cam = sc.resolved_camera();
+// The reference's camera for a resolved one (the tube reference takes it too).
+inline reference::VolumeRefCamera ref_camera(const Camera& cam) {
   reference::VolumeRefCamera rc;
   rc.perspective = cam.mode == CameraMode::perspective;
   rc.eye = cam.eye;
@@ -167,65 +134,25 @@ inline reference::VolumeRefImage render_reference(const VolumeScene& sc) {
   rc.right = cam.right;
   rc.up = cam.up;
   rc.ortho_height = cam.ortho_height;
-  rc.fov_deg = sc.camera.fov;
-  rc.width = sc.width;
-  rc.height = sc.height;
+  rc.fov_deg = cam.fov_deg;
+  rc.width = cam.width;
+  rc.height = cam.height;
+  return rc;
+}
+
+inline reference::VolumeRefImage render_reference(const VolumeScene& sc) {
   reference::VolumeRefScene rs;
-  rs.values = sc.field.values;
-  rs.cells = sc.field.box.n;
-  rs.domain = sc.domain();
-  rs.region = sc.region();
-  rs.samples = sc.samples;
-  rs.step_size = sc.step_size;
-  rs.early_term_alpha = sc.early_term_alpha;
-  rs.colormap = find_colormap(sc.colormap);
-  rs.ramp = sc.ramp;
-  rs.min = sc.min;
-  rs.max = sc.max;
+  set_march_reference(rs, sc);
   rs.log = sc.log;
   rs.spine = sc.spine;
   rs.spine_width = sc.spine_width;
-  rs.background = sc.background;
-  return reference::render_volume_reference(rc, rs);
+  return reference::render_volume_reference(ref_camera(sc.resolved_camera()), rs);
 }
 
-// Kernel frame against the reference, leaving out the pixels the reference marks as ties.
-struct RefDiff {
-  int max_lsb = 0;                // over unflagged pixels
-  std::int64_t at_1 = 0, at_2 = 0, over_2 = 0;  // unflagged pixels at 1, 2, > 2 LSB
-  std::int64_t flagged = 0;       // pixels left out
-  int max_lsb_flagged = 0;
-  std::string summary() const {
-    char buf[200];
-    std::snprintf(buf, sizeof buf, "max %d LSB (%lld px at 1, %lld at 2, %lld above); %lld tie px (max %d LSB)",
-                  max_lsb, static_cast<long long>(at_1), static_cast<long long>(at_2),
-                  static_cast<long long>(over_2), static_cast<long long>(flagged), max_lsb_flagged);
-    return buf;
-  }
-};
-
 inline RefDiff compare_to_reference(const Rgb8Image& k, const reference::VolumeRefImage& r) {
-  RefDiff d;
   EXPECT_EQ(k.width, r.width);
   EXPECT_EQ(k.height, r.height);
-  if (k.pixels.size() != r.rgb8.size()) {
-    d.max_lsb = 255;
-    return d;
-  }
-  for (std::size_t p = 0; p < r.ambiguous.size(); ++p) {
-    int worst = 0;
-    for (int c = 0; c < 3; ++c) worst = std::max(worst, std::abs(int(k.pixels[3 * p + c]) - int(r.rgb8[3 * p + c])));
-    if (r.ambiguous[p]) {
-      ++d.flagged;
-      d.max_lsb_flagged = std::max(d.max_lsb_flagged, worst);
-      continue;
-    }
-    d.max_lsb = std::max(d.max_lsb, worst);
-    d.at_1 += worst == 1;
-    d.at_2 += worst == 2;
-    d.over_2 += worst > 2;
-  }
-  return d;
+  return ref_diff(k, r);
 }
 
 }  // namespace helio::test
