@@ -20,7 +20,7 @@
 
 #include "sim_side/field/block.hpp"
 #include "sim_side/geometry/camera.hpp"
-#include "sim_side/render/colormap.hpp"
+#include "sim_side/color/colormap.hpp"
 #include "sim_side/field/halo_exchange.hpp"
 #include "sim_side/geometry/metric.hpp"
 #include "sim_side/render/device/opencl_runtime.hpp"

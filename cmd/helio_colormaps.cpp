@@ -7,7 +7,7 @@
 #include "compositor/image.hpp"
 #include "compositor/overlay_raster.hpp"
 #include "compositor/png_writer.hpp"
-#include "sim_side/render/colormap.hpp"
+#include "sim_side/color/colormap.hpp"
 
 int main(int argc, char** argv) {
   if (argc > 2 || (argc == 2 && (std::string(argv[1]) == "-h" || std::string(argv[1]) == "--help"))) {

@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Writes sim_side/render/colormap_tables.cpp from the published tables in data/colormaps/*.csv.
+"""Writes sim_side/color/colormap_tables.cpp from the published tables in data/colormaps/*.csv.
 
 The tables are kept whole (every published entry, as float), so the renderer's maps match
 their sources to float rounding. Run it again after changing a CSV; `--check` only compares
@@ -12,14 +12,22 @@ import os
 import sys
 import textwrap
 
-# The order of the reference: the six built-ins, then the CMasher maps.
-MAPS = [
+# Every data/colormaps/*.csv is a map. They are listed in the spec's order (its six built-ins,
+# then its CMasher maps); a map the spec does not name follows them, by name.
+SPEC_ORDER = [
     "viridis", "inferno", "plasma", "cool2warm", "gray", "RdBu_r",
     "dusk", "cosmic", "freeze", "apple", "gothic", "sunburst", "voltage", "ocean",
     "fusion", "prinsenvlag",
 ]
 
-OUTPUT = os.path.join("sim_side", "render", "colormap_tables.cpp")
+
+def map_stems(root):
+    folder = os.path.join(root, "data", "colormaps")
+    stems = [f[:-4] for f in os.listdir(folder) if f.endswith(".csv")]
+    rank = {name: i for i, name in enumerate(SPEC_ORDER)}
+    return sorted(stems, key=lambda s: (rank.get(s, len(SPEC_ORDER)), s))
+
+OUTPUT = os.path.join("sim_side", "color", "colormap_tables.cpp")
 
 
 class TableError(Exception):
@@ -96,7 +104,7 @@ def identifier(name):
 
 def generate(root):
     tables = []
-    for stem in MAPS:
+    for stem in map_stems(root):
         path = os.path.join(root, "data", "colormaps", stem + ".csv")
         label, source, license_, rows = read_table(path)
         cmasher = label.startswith("cmr.")
@@ -113,7 +121,7 @@ def generate(root):
         out.append(f"//   {stem} ({len(rows)} entries)")
         out.extend(comment("source:", source))
         out.extend(comment("license:", license_))
-    out.append('#include "sim_side/render/colormap.hpp"')
+    out.append('#include "sim_side/color/colormap.hpp"')
     out.append("")
     out.append("namespace helio {")
     out.append("namespace {")
@@ -169,7 +177,7 @@ def main():
         return 0
     with open(target, "w", encoding="ascii") as f:
         f.write(text)
-    print(f"wrote {OUTPUT} ({len(MAPS)} maps)")
+    print(f"wrote {OUTPUT} ({len(map_stems(args.root))} maps)")
     return 0
 
 

@@ -25,7 +25,7 @@
 #include "sim_side/geometry/metric.hpp"
 #include "sim_side/overlay/canvas_layout.hpp"
 #include "sim_side/overlay/frame_overlay.hpp"
-#include "sim_side/render/colormap.hpp"
+#include "sim_side/color/colormap.hpp"
 #include "sim_side/render/device/opencl_runtime.hpp"
 #include "sim_side/render/scene_renderer.hpp"
 #include "sim_side/render/tile_builder.hpp"

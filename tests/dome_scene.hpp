@@ -16,7 +16,7 @@
 #include "proto/pixel_codec.hpp"
 #include "proto/routing.hpp"
 #include "proto/tile_crop.hpp"
-#include "sim_side/render/colormap.hpp"
+#include "sim_side/color/colormap.hpp"
 #include "sim_side/geometry/dome_camera.hpp"
 #include "sim_side/render/dome_renderer.hpp"
 #include "sim_side/render/transfer_function.hpp"

@@ -18,7 +18,7 @@
 #include "sim_side/frame/frame_order.hpp"
 #include "sim_side/frame/frame_setup.hpp"
 #include "sim_side/overlay/frame_overlay.hpp"
-#include "sim_side/render/colormap.hpp"
+#include "sim_side/color/colormap.hpp"
 #include "sim_side/render/device/opencl_runtime.hpp"
 #include "sim_side/render/scene_renderer.hpp"
 #include "sim_side/render/transfer_function.hpp"

@@ -6,7 +6,7 @@
 #include <string>
 
 #include "compositor/png_reader.hpp"
-#include "sim_side/render/colormap.hpp"
+#include "sim_side/color/colormap.hpp"
 
 namespace helio {
 namespace {

@@ -18,7 +18,7 @@
 #include "sim_side/geometry/region.hpp"
 #include "sim_side/overlay/frame_overlay.hpp"
 #include "sim_side/overlay/preview.hpp"
-#include "sim_side/render/colormap.hpp"
+#include "sim_side/color/colormap.hpp"
 #include "sim_side/render/device/opencl_runtime.hpp"
 #include "sim_side/render/scene_renderer.hpp"
 #include "sim_side/render/transfer_function.hpp"

@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "sim_side/geometry/camera.hpp"
-#include "sim_side/render/colormap.hpp"
+#include "sim_side/color/colormap.hpp"
 #include "sim_side/render/device/opencl_runtime.hpp"
 #include "sim_side/render/transfer_function.hpp"
 #include "sim_side/render/volume_renderer.hpp"

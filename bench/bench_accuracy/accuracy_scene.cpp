@@ -9,7 +9,7 @@
 #include "compositor/ordered_reduce.hpp"
 #include "compositor/tile_decode.hpp"
 #include "sim_side/geometry/camera.hpp"
-#include "sim_side/render/colormap.hpp"
+#include "sim_side/color/colormap.hpp"
 #include "sim_side/geometry/region.hpp"
 #include "sim_side/render/transfer_function.hpp"
 #include "sim_side/geometry/visibility_order.hpp"

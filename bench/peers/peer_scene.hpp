@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "sim_side/render/colormap.hpp"
+#include "sim_side/color/colormap.hpp"
 #include "sim_side/config/config.hpp"
 
 namespace helio::bench {

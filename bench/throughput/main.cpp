@@ -26,7 +26,7 @@
 #include "bench/throughput/plain_loops.hpp"
 #include "sim_side/field/block.hpp"
 #include "sim_side/geometry/camera.hpp"
-#include "sim_side/render/colormap.hpp"
+#include "sim_side/color/colormap.hpp"
 #include "sim_side/config/config.hpp"
 #include "sim_side/field/halo_exchange.hpp"
 #include "sim_side/geometry/metric.hpp"

@@ -15,6 +15,12 @@
 namespace helio {
 
 enum class Metric { minkowski, spherical, qspherical, kerr_schild, qkerr_schild, kerr_schild_0 };
+// The metrics as written in [grid.metric], in enumerator order: the one list of their names.
+inline constexpr std::array<const char*, 6> kMetricNames = {"minkowski",   "spherical",    "qspherical",
+                                                            "kerr_schild", "qkerr_schild", "kerr_schild_0"};
+inline const char* metric_name(Metric m) { return kMetricNames[static_cast<std::size_t>(m)]; }
+// Every metric but minkowski has axes r, theta (, phi).
+inline bool is_spherical_type(Metric m) { return m != Metric::minkowski; }
 enum class CameraMode { orthographic, perspective, dome };
 enum class DomeProjection { equidistant, gnomonic, stereographic, orthographic };
 enum class CompositorMode { external, embedded };

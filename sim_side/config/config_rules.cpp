@@ -9,8 +9,6 @@
 namespace helio {
 namespace {
 
-bool spherical_type(Metric m) { return m != Metric::minkowski; }
-
 std::string num(double v) { return schema::toml_float(v); }
 
 struct Sink {
@@ -79,7 +77,7 @@ void resolve_simulation(SimulationConfig& sim, const KeyLines& lines,
   if (g.extent.empty()) return;
   // Spherical grids may give the radial range only: the polar (and azimuthal) range is the
   // whole sphere.
-  if (spherical_type(g.metric) && g.extent.size() == 1 && g.dim() >= 2) {
+  if (is_spherical_type(g.metric) && g.extent.size() == 1 && g.dim() >= 2) {
     g.extent.push_back({0.0, std::numbers::pi});
     if (g.dim() == 3) g.extent.push_back({0.0, 2.0 * std::numbers::pi});
   }
@@ -90,7 +88,7 @@ void resolve_simulation(SimulationConfig& sim, const KeyLines& lines,
     sink.error("grid.extent", line,
                "has " + std::to_string(g.extent.size()) + " [lo, hi] pairs but grid.resolution " +
                    "has " + std::to_string(g.dim()) + " axes" +
-                   (spherical_type(g.metric) ? " (a spherical grid may also give r alone)" : ""));
+                   (is_spherical_type(g.metric) ? " (a spherical grid may also give r alone)" : ""));
 }
 
 void resolve_render(Config& config, const KeyLines& lines, std::vector<Diagnostic>& diagnostics) {
@@ -149,7 +147,7 @@ void resolve_render(Config& config, const KeyLines& lines, std::vector<Diagnosti
                "has " + std::to_string(velocity.size()) + " components but the grid is " +
                    std::to_string(dim) + "D");
 
-  if (r.enable && (dim == 1 || (dim == 3 && spherical_type(sim.grid.metric))))
+  if (r.enable && (dim == 1 || (dim == 3 && is_spherical_type(sim.grid.metric))))
     sink.warning("render.enable", lines.at("render.enable"),
                  "nothing is rendered for a " + std::to_string(dim) + "D " +
                      (dim == 1 ? "grid" : "non-Cartesian grid") +

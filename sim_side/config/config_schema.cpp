@@ -9,6 +9,7 @@
 
 #include "proto/messages.hpp"
 #include "proto/tile.hpp"
+#include "sim_side/color/colormap.hpp"
 
 namespace helio::schema {
 namespace {
@@ -25,16 +26,18 @@ Range open_closed(double lo, double hi) { return Range{lo, hi, true, false}; }
 Range closed_open(double lo, double hi) { return Range{lo, hi, false, true}; }
 Range open(double lo, double hi) { return Range{lo, hi, true, true}; }
 
-const std::vector<std::string_view> kBuiltinColormaps = {"viridis", "inferno", "plasma",
-                                                         "cool2warm", "gray", "RdBu_r"};
-const std::vector<std::string_view> kCmasherColormaps = {
-    "dusk", "cosmic", "freeze", "apple", "gothic", "sunburst", "voltage", "ocean", "fusion",
-    "prinsenvlag"};
-
+// The colormaps, from the generated tables (data/colormaps/*.csv is their one source).
 std::vector<std::string_view> all_colormaps() {
-  std::vector<std::string_view> all = kBuiltinColormaps;
-  all.insert(all.end(), kCmasherColormaps.begin(), kCmasherColormaps.end());
+  std::vector<std::string_view> all;
+  for (const Colormap& m : builtin_colormaps()) all.push_back(m.name);
   return all;
+}
+
+std::vector<std::string_view> cmasher_colormaps() {
+  std::vector<std::string_view> out;
+  for (const Colormap& m : builtin_colormaps())
+    if (m.cmasher) out.push_back(m.name);
+  return out;
 }
 
 bool contains(const std::vector<std::string_view>& list, std::string_view s) {
@@ -55,12 +58,14 @@ std::string check_colormap(std::string& value) {
   std::string_view name = value;
   const bool prefixed = name.substr(0, 4) == "cmr.";
   if (prefixed) name.remove_prefix(4);
-  if (prefixed ? contains(kCmasherColormaps, name) : contains(all_colormaps(), name)) {
+  if (prefixed ? contains(cmasher_colormaps(), name) : contains(all_colormaps(), name)) {
     value = std::string(name);
     return {};
   }
-  std::string msg = "unknown colormap \"" + value + "\"; valid: " + join(all_colormaps(), ", ") +
-                    " (the CMasher maps dusk ... prinsenvlag also with a \"cmr.\" prefix)";
+  std::string msg = "unknown colormap \"" + value + "\"; valid: " + join(all_colormaps(), ", ");
+  if (const auto cm = cmasher_colormaps(); !cm.empty())
+    msg += " (the CMasher maps " + std::string(cm.front()) + " ... " + std::string(cm.back()) +
+           " also with a \"cmr.\" prefix)";
   return msg;
 }
 
@@ -135,8 +140,7 @@ std::vector<Key> make_keys() {
       {.table = "grid.metric", .name = "metric", .ref = HELIO_CFG(simulation.grid.metric),
        .meaning = "coordinate system; with the dimension it selects volume, flat slice or "
                   "meridional slice rendering",
-       .choices = {"minkowski", "spherical", "qspherical", "kerr_schild", "qkerr_schild",
-                   "kerr_schild_0"}},
+       .choices = {kMetricNames.begin(), kMetricNames.end()}},
       {.table = "grid.metric", .name = "qsph_r0", .ref = HELIO_CFG(simulation.grid.qsph_r0),
        .meaning = "quasi-spherical radial offset r0"},
       {.table = "grid.metric", .name = "qsph_h", .ref = HELIO_CFG(simulation.grid.qsph_h),

@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-#include "sim_side/render/colormap.hpp"
+#include "sim_side/color/colormap.hpp"
 
 namespace helio {
 

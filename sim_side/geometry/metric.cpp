@@ -98,23 +98,11 @@ std::string num(double v) {
 
 }  // namespace
 
-bool is_spherical_type(Metric m) { return m != Metric::minkowski; }
 bool is_quasi(Metric m) { return m == Metric::qspherical || m == Metric::qkerr_schild; }
 bool is_kerr_schild_type(Metric m) {
   return m == Metric::kerr_schild || m == Metric::qkerr_schild || m == Metric::kerr_schild_0;
 }
 
-const char* metric_name(Metric m) {
-  switch (m) {
-    case Metric::minkowski: return "minkowski";
-    case Metric::spherical: return "spherical";
-    case Metric::qspherical: return "qspherical";
-    case Metric::kerr_schild: return "kerr_schild";
-    case Metric::qkerr_schild: return "qkerr_schild";
-    case Metric::kerr_schild_0: return "kerr_schild_0";
-  }
-  return "unknown";
-}
 
 double quasi_theta(double eta, double h) {
   // Evaluated on the polar half and reflected, so Theta(pi - eta) = pi - Theta(eta) exactly.

@@ -32,10 +32,9 @@
 
 namespace helio {
 
-bool is_spherical_type(Metric m);  // every metric but minkowski: axes r, theta (, phi)
+// is_spherical_type and metric_name: config.hpp, beside the enum.
 bool is_quasi(Metric m);           // qspherical, qkerr_schild: log r and quasi theta
 bool is_kerr_schild_type(Metric m);  // the GR metrics: kerr_schild, qkerr_schild, kerr_schild_0
-const char* metric_name(Metric m);   // as written in [grid.metric]
 
 // Theta(eta) and its derivative, for h in [-1/2, 1].
 double quasi_theta(double eta, double h);

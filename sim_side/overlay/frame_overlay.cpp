@@ -4,7 +4,7 @@
 #include "sim_side/overlay/colorbar.hpp"
 #include "sim_side/overlay/frame_axes.hpp"
 #include "sim_side/overlay/time_label.hpp"
-#include "sim_side/render/colormap.hpp"
+#include "sim_side/color/colormap.hpp"
 #include "sim_side/render/transfer_function.hpp"
 
 namespace helio {

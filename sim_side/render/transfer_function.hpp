@@ -15,7 +15,7 @@
 #include <span>
 #include <vector>
 
-#include "sim_side/render/colormap.hpp"
+#include "sim_side/color/colormap.hpp"
 #include "sim_side/config/config.hpp"
 
 namespace helio {

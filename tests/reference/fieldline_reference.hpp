@@ -8,7 +8,7 @@
 #include <array>
 #include <span>
 
-#include "sim_side/render/colormap.hpp"
+#include "sim_side/color/colormap.hpp"
 #include "sim_side/geometry/metric.hpp"
 #include "sim_side/fieldlines/slice_lines.hpp"
 #include "sim_side/geometry/slice_view.hpp"

@@ -13,7 +13,7 @@
 #include "sim_side/config/config.hpp"
 #include "sim_side/geometry/box.hpp"
 #include "sim_side/geometry/vec3.hpp"
-#include "sim_side/render/colormap.hpp"
+#include "sim_side/color/colormap.hpp"
 #include "sim_side/render/transfer_function.hpp"
 
 namespace helio::reference {

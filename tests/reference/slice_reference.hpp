@@ -10,7 +10,7 @@
 #include <span>
 #include <vector>
 
-#include "sim_side/render/colormap.hpp"
+#include "sim_side/color/colormap.hpp"
 #include "sim_side/geometry/metric.hpp"
 #include "sim_side/geometry/slice_view.hpp"
 #include "sim_side/render/transfer_function.hpp"

@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "sim_side/geometry/box.hpp"
-#include "sim_side/render/colormap.hpp"
+#include "sim_side/color/colormap.hpp"
 #include "sim_side/fieldlines/fieldline_tracer.hpp"
 #include "sim_side/render/transfer_function.hpp"
 #include "tests/reference/volume_reference.hpp"

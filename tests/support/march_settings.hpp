@@ -2,7 +2,7 @@
 // The march settings a 3D test scene hands on, alike for the volume and the dome: to the view
 // the OpenCL renderer takes, and to the double reference (tests/reference/march_reference.hpp).
 // The scenes differ in their defaults and cameras only, so these are templates over the scene.
-#include "sim_side/render/colormap.hpp"
+#include "sim_side/color/colormap.hpp"
 #include "tests/reference/march_reference.hpp"
 
 namespace helio::test {

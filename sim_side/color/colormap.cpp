@@ -1,4 +1,4 @@
-#include "sim_side/render/colormap.hpp"
+#include "sim_side/color/colormap.hpp"
 
 #include <algorithm>
 #include <cstddef>

@@ -73,7 +73,7 @@
 //     source:  github 1313e/CMasher commit e12c5a67ebbd (v1.9.2+),
 //              src/cmasher/colormaps/prinsenvlag/prinsenvlag_norm.txt
 //     license: BSD-3-Clause, Copyright (c) 2019-2021, Ellert van der Velden (LICENSE-CMasher.txt)
-#include "sim_side/render/colormap.hpp"
+#include "sim_side/color/colormap.hpp"
 
 namespace helio {
 namespace {

@@ -1,4 +1,4 @@
-#include "sim_side/render/colormap.hpp"
+#include "sim_side/color/colormap.hpp"
 
 #include <gtest/gtest.h>
 
@@ -100,7 +100,7 @@ TEST(Colormap, EveryMapMatchesItsFullPublishedTable) {
 }
 
 TEST(Colormap, RdBuReversedMatchesTheElevenColorBrewerAnchors) {
-  CsvTable anchors = read_csv("RdBu_anchors");
+  CsvTable anchors = read_csv("checks/RdBu_anchors");
   ASSERT_EQ(anchors.rows.size(), 11u);
   std::reverse(anchors.rows.begin(), anchors.rows.end());  // ColorBrewer order is red first
   const Colormap* map = find_colormap("RdBu_r");
