@@ -1,7 +1,9 @@
 #ifndef HELIO_KERNELS_ABI_TYPES_H
 #define HELIO_KERNELS_ABI_TYPES_H
-// The scalar types of the kernel argument structs (*_params.h), the same 4 bytes in OpenCL C
-// and in C++. In C++ the structs live in helio::kernel_abi.
+// The kernel argument structs (*_params.h) are shared by the OpenCL C kernels and the C++
+// host: one definition each, so neither side mirrors the other by hand. They hold only the
+// 4-byte scalars below, so both compilers lay them out without padding. In C++ the structs
+// live in helio::kernel_abi.
 #ifdef __OPENCL_VERSION__
 typedef float helio_f32;
 typedef int helio_i32;

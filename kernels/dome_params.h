@@ -1,8 +1,5 @@
 #ifndef HELIO_KERNELS_DOME_PARAMS_H
 #define HELIO_KERNELS_DOME_PARAMS_H
-// Shared by the OpenCL C kernels and the C++ host: one definition of a kernel argument
-// struct, so neither side mirrors the other by hand. Only 4-byte members, so both compilers
-// lay it out without padding.
 // The frame and block parameters of the dome march (dome.cl; host: sim_side/render/dome_renderer.cpp).
 #include "abi_types.h"
 

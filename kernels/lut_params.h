@@ -1,8 +1,5 @@
 #ifndef HELIO_KERNELS_LUT_PARAMS_H
 #define HELIO_KERNELS_LUT_PARAMS_H
-// Shared by the OpenCL C kernels and the C++ host: one definition of a kernel argument
-// struct, so neither side mirrors the other by hand. Only 4-byte members, so both compilers
-// lay it out without padding.
 // How a value becomes a LUT position (lut.cl; the host fills it from a ValueNormalization).
 #include "abi_types.h"
 

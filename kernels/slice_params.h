@@ -1,8 +1,5 @@
 #ifndef HELIO_KERNELS_SLICE_PARAMS_H
 #define HELIO_KERNELS_SLICE_PARAMS_H
-// Shared by the OpenCL C kernels and the C++ host: one definition of a kernel argument
-// struct, so neither side mirrors the other by hand. Only 4-byte members, so both compilers
-// lay it out without padding.
 // The pixel -> code map of a 2D frame and a block's cells (slice_map.cl; host: sim_side/render/slice_renderer.cpp).
 #include "abi_types.h"
 

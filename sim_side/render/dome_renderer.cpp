@@ -7,6 +7,7 @@
 #include "kernels/dome_params.h"
 #include "sim_side/geometry/dome_footprint.hpp"
 #include "sim_side/render/device/kernel_args.hpp"
+#include "sim_side/render/march_frame.hpp"
 #include "sim_side/render/tile_builder.hpp"
 
 namespace helio {
@@ -30,22 +31,17 @@ DomeFrame DomeRenderer::render(const DomeView& view, const MetricGeometry& grid,
     return frame;
   }
   const double ds = dome_step(view);
-  const double ds0 = reference_step(box_diagonal(view.domain));
-  const std::vector<Rgba> lut =
-      correct_opacity(std::vector<Rgba>(reference_lut.begin(), reference_lut.end()), ds / ds0);
+  const std::vector<Rgba> lut = frame_lut(reference_lut, ds, view.domain);
 
   kernel_abi::DomeParams p{};
-  const Vec3 centre = box_center(view.region);
-  put3(p.eye, cam.eye - centre);
+  const MarchRegion region = march_region(grid, view.region);
+  put3(p.eye, cam.eye - region.centre);
   put3(p.zenith, cam.zenith);
   put3(p.right, cam.right);
   put3(p.up, cam.up);
-  std::array<double, 3> region_lo_code{}, region_hi_code{};
   for (int a = 0; a < 3; ++a) {
-    p.inv_h[a] = static_cast<cl_float>(grid.cells[a] / (grid.hi[a] - grid.lo[a]));
-    p.centre_code[a] = static_cast<cl_float>(code_from_physical(grid, a, centre[a]));
-    region_lo_code[a] = std::max(0.0, code_from_physical(grid, a, view.region.lo[a]));
-    region_hi_code[a] = std::min(grid.cells[a], code_from_physical(grid, a, view.region.hi[a]));
+    p.inv_h[a] = region.inv_h[a];
+    p.centre_code[a] = region.centre_code[a];
   }
   p.half_fov = static_cast<cl_float>(cam.half_fov);
   p.t_clip = cam.clip_radius > 0.0 ? static_cast<cl_float>(cam.clip_radius) : std::numeric_limits<cl_float>::infinity();
@@ -65,32 +61,21 @@ DomeFrame DomeRenderer::render(const DomeView& view, const MetricGeometry& grid,
     empty.canvas_width = static_cast<std::uint32_t>(cam.width);
     empty.canvas_height = static_cast<std::uint32_t>(cam.height);
     empty.encoding = fragment_encoding(wire);
-    const auto extent = block.extent();
-    if (block.dim != 3 || block.data.size() != static_cast<std::size_t>(extent[0] * extent[1] * extent[2]) ||
-        block.data.size() > static_cast<std::size_t>(std::numeric_limits<cl_int>::max())) {
-      frame.error = "dome renderer: block " + std::to_string(bi) +
-                    " is not a 3D block with its ghost layer (or holds 2^31 values or more)";
+    frame.error = block_shape_error(block, bi, "dome renderer");
+    if (!frame.error.empty()) {
       frame.tiles.clear();
       return frame;
     }
     frame.non_finite_cells += count_non_finite(block);
 
-    // Block box ∩ region in code coordinates, as floats every block derives the same way.
-    bool inside = true;
-    Box march_world;
+    const BlockSpan span = block_span(grid, region, block.box);
     for (int a = 0; a < 3; ++a) {
-      const float blo = static_cast<float>(block.box.lo[a]);
-      const float bhi = static_cast<float>(block.box.lo[a] + block.box.n[a]);
-      p.march_lo[a] = std::max(blo, static_cast<cl_float>(region_lo_code[a]));
-      p.march_hi[a] = std::min(bhi, static_cast<cl_float>(region_hi_code[a]));
-      inside = inside && p.march_lo[a] < p.march_hi[a];
-      march_world.lo[a] = physical_from_code(grid, a, std::max<double>(block.box.lo[a], region_lo_code[a]));
-      march_world.hi[a] =
-          physical_from_code(grid, a, std::min<double>(block.box.lo[a] + block.box.n[a], region_hi_code[a]));
+      p.march_lo[a] = span.lo[a];
+      p.march_hi[a] = span.hi[a];
       p.block_lo[a] = static_cast<cl_int>(block.box.lo[a]);
       p.block_n[a] = static_cast<cl_int>(block.box.n[a]);
     }
-    const proto::PixelBox fp = inside ? dome_footprint(cam, march_world) : proto::PixelBox{};
+    const proto::PixelBox fp = span.inside ? dome_footprint(cam, span.world) : proto::PixelBox{};
     if (fp.empty()) {
       frame.tiles.push_back(std::move(empty));
       continue;
