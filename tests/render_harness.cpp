@@ -69,6 +69,9 @@ void dump_frame(const Rgb8Image& frame) {
   if (!info) return;
   static int counter = 0;  // one test per process under ctest, so the numbers repeat run to run
   std::string name = std::string(info->test_suite_name()) + "." + info->name() + "." + std::to_string(counter++);
+  // Under mpiexec every rank may dump, and a test runs at several sizes: keep them apart.
+  if (const char* size = std::getenv("OMPI_COMM_WORLD_SIZE"))
+    name += std::string(".np") + size + ".r" + std::getenv("OMPI_COMM_WORLD_RANK");
   for (char& c : name)
     if (c == '/') c = '_';
   std::error_code ec;

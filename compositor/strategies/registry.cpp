@@ -3,6 +3,10 @@
 
 namespace helio {
 
+// The strategies, one file each.
+Strategy ordered_tree();  // ordered_tree.cpp
+Strategy depth_merge();   // depth_merge.cpp
+
 Strategy strategy_for(proto::CompositeMode mode) {
   switch (mode) {
     case proto::CompositeMode::ordered: return ordered_tree();

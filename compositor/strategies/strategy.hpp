@@ -4,7 +4,7 @@
 // is a name and one function; the session's composite mode picks it (strategy_for).
 //
 // Adding one (binary-swap, radix-k, ...) is one new file in this folder defining its
-// Strategy, plus one line in registry.cpp; the routing of tiles to ranks it expects is a
+// Strategy, plus its line in registry.cpp; the routing of tiles to ranks it expects is a
 // case in proto/composite_routing.hpp. The building blocks the strategies put together
 // (ordered_reduce, abuffer_merge, tree_reduce) stay in compositor/, beside their tests.
 #include <cstdint>
@@ -33,10 +33,6 @@ struct Strategy {
   // the others' an empty part.
   TreeResult (*composite)(AssembledFrame& frame, const StrategyContext& context) = nullptr;
 };
-
-// The strategies, one file each.
-Strategy ordered_tree();  // ordered_tree.cpp
-Strategy depth_merge();   // depth_merge.cpp
 
 // The strategy of a composite mode (registry.cpp).
 Strategy strategy_for(proto::CompositeMode mode);

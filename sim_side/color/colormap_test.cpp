@@ -71,10 +71,13 @@ const std::vector<std::string> k_cmasher_names(k_reference_names.begin() + 6,
 
 constexpr double k_tolerance = 0.5 / 255.0;
 
+// The reference's sixteen come first, in its order; a map added as a CSV follows them.
 TEST(Colormap, NamesAreTheSixteenOfTheReference) {
-  EXPECT_EQ(colormap_names(), k_reference_names);
+  const std::vector<std::string> names = colormap_names();
+  ASSERT_GE(names.size(), k_reference_names.size());
+  EXPECT_EQ(std::vector<std::string>(names.begin(), names.begin() + 16), k_reference_names);
   std::string joined;
-  for (const std::string& n : k_reference_names) joined += (joined.empty() ? "" : ", ") + n;
+  for (const std::string& n : names) joined += (joined.empty() ? "" : ", ") + n;
   EXPECT_EQ(colormap_names_joined(), joined);
 }
 
