@@ -81,7 +81,7 @@ set(HELIO_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/heliograph)
 # (tap/ is helio-tap's alone and in no installed library.)
 foreach(dir proto io sim_side compositor kernels embedded)
   install(DIRECTORY ${dir}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/heliograph/${dir}
-          FILES_MATCHING PATTERN "*.hpp" PATTERN "*_test*" EXCLUDE PATTERN "fuzz" EXCLUDE)
+          FILES_MATCHING PATTERN "*.hpp" PATTERN "*.h" PATTERN "*_test*" EXCLUDE PATTERN "fuzz" EXCLUDE)
 endforeach()
 install(DIRECTORY kernels/ DESTINATION ${CMAKE_INSTALL_DATADIR}/heliograph/kernels FILES_MATCHING PATTERN "*.cl")
 install(TARGETS heliograph helio_proto helio_io helio_kernels helio_compositor helio_embedded EXPORT heliographTargets
