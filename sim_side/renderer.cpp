@@ -243,7 +243,8 @@ struct Renderer::Impl {
     MPI_Comm_free(&node);
     std::string err;
     try {
-      cl = open_opencl(config.render.device, node_rank);
+      cl = open_opencl(config.render.device, node_rank, config.render.device_threads);
+      if (!cl->note.empty()) log(Severity::warning, cl->note);
       scene_renderer = make_scene_renderer(kind, *cl);
     } catch (const std::exception& e) {
       err = e.what();

@@ -132,6 +132,7 @@ struct RenderConfig {
   double spine_width = 2.0;
   bool time_label = false;
   std::string device = "auto";
+  int device_threads = 0;  // compute units the device may use (a sub-device); 0: all
   // rgba16f: rgba8 tiles add up to more than 1 LSB from 4 subdomains along a ray
   // (docs/PERFORMANCE.md, "Speed against accuracy: volume").
   WireFormat wire = WireFormat::rgba16f;

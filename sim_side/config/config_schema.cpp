@@ -195,6 +195,10 @@ std::vector<Key> make_keys() {
       {.table = "render", .name = "device", .ref = HELIO_CFG(render.device),
        .meaning = "OpenCL device: auto picks a GPU when there is one, else the CPU",
        .check = check_device, .range_text = "auto | cpu | gpu | <platform>:<device>"},
+      {.table = "render", .name = "device_threads", .ref = HELIO_CFG(render.device_threads),
+       .meaning = "compute units (on a CPU device: threads) each rank's renderer may use, as an "
+                  "OpenCL sub-device, so the simulation keeps the other cores; 0: the whole device",
+       .range = closed(0, 65536)},
       {.table = "render", .name = "wire", .ref = HELIO_CFG(render.wire),
        .meaning = "pixel format of tiles sent to the compositor (rgba8: half the bytes, but "
                   "its rounding adds up past 1 LSB once a ray crosses a few subdomains)",

@@ -1035,9 +1035,10 @@ TEST(ConfigReference, EveryDocumentedKeyIsParsed) {
     EXPECT_FALSE(k.default_value.empty()) << k.key;
   }
   // The spec's keys (render 16 + extent 3 + moving_view 2 + volume 3 + camera 8 +
-  // fieldlines 15 + dome 5 + scene 10), the additions (render.device, render.wire,
-  // compositor 5) and the simulation keys read (simulation 2, grid 2, grid.metric 4, output 2).
-  EXPECT_EQ(keys, 16u + 3 + 2 + 3 + 8 + 15 + 5 + 10 + 2 + 5 + 2 + 2 + 4 + 2);
+  // fieldlines 15 + dome 5 + scene 10), the issues' additions (render.device, render.wire,
+  // render.device_threads, compositor 5) and the simulation keys read (simulation 2, grid 2,
+  // grid.metric 4, output 2).
+  EXPECT_EQ(keys, 16u + 3 + 2 + 3 + 8 + 15 + 5 + 10 + 3 + 5 + 2 + 2 + 4 + 2);
 }
 
 TEST(ConfigReference, EntriesCarryTypeDefaultAndRange) {

@@ -1,5 +1,6 @@
 #include "sim_side/render/device/opencl_runtime.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <set>
@@ -134,7 +135,35 @@ std::string list_opencl_devices() {
   return o.str();
 }
 
-std::unique_ptr<OpenClRuntime> open_opencl(const std::string& setting, int node_local_rank) {
+namespace {
+
+// A sub-device of `n` compute units when `d` has more and can be partitioned by counts;
+// otherwise `d`, with `note` saying why when the limit was not met.
+cl::Device limit_compute_units(cl::Device d, int n, std::string& note) {
+  const cl_uint units = d.getInfo<CL_DEVICE_MAX_COMPUTE_UNITS>();
+  if (n <= 0 || static_cast<cl_uint>(n) >= units) return d;
+  const auto kinds = d.getInfo<CL_DEVICE_PARTITION_PROPERTIES>();
+  if (std::find(kinds.begin(), kinds.end(), CL_DEVICE_PARTITION_BY_COUNTS) == kinds.end()) {
+    note = "render.device_threads = " + std::to_string(n) + " not applied: the device cannot be partitioned; it uses its " +
+           std::to_string(units) + " compute units";
+    return d;
+  }
+  const cl_device_partition_property props[] = {CL_DEVICE_PARTITION_BY_COUNTS, n,
+                                                CL_DEVICE_PARTITION_BY_COUNTS_LIST_END, 0};
+  std::vector<cl::Device> subs;
+  try {
+    d.createSubDevices(props, &subs);
+  } catch (const cl::Error& e) {
+    note = "render.device_threads = " + std::to_string(n) + " not applied: " + e.what() + " (error " +
+           std::to_string(e.err()) + ")";
+    return d;
+  }
+  return subs.empty() ? d : subs.front();
+}
+
+}  // namespace
+
+std::unique_ptr<OpenClRuntime> open_opencl(const std::string& setting, int node_local_rank, int compute_units) {
   std::string chosen = setting;
   if (const char* env = std::getenv("HELIO_OPENCL_DEVICE"); env && *env) chosen = env;
   DeviceRequest req;
@@ -181,7 +210,7 @@ std::unique_ptr<OpenClRuntime> open_opencl(const std::string& setting, int node_
 
   auto rt = std::make_unique<OpenClRuntime>();
   rt->platform = pick->first;
-  rt->device = pick->second;
+  rt->device = limit_compute_units(pick->second, compute_units, rt->note);
   try {
     rt->context = cl::Context(rt->device);
     rt->queue = cl::CommandQueue(rt->context, rt->device);

@@ -34,6 +34,7 @@ struct OpenClRuntime {
   // The device works in host memory (a CPU device, an integrated GPU): a buffer can wrap host
   // data in place (CL_MEM_USE_HOST_PTR) instead of holding a copy of it.
   bool host_memory = false;
+  std::string note;  // "" or why a compute-unit limit asked of open_opencl did not apply
 
   // Builds kernels/<name>.cl (embedded) with `options` once, then returns the cached program.
   // A compile failure throws OpenClError carrying the compiler log.
@@ -47,9 +48,13 @@ struct OpenClRuntime {
 };
 
 // Opens the device named by `setting` (HELIO_OPENCL_DEVICE overrides it when set). With several
-// GPUs on a node, ranks spread over them by `node_local_rank`. Throws OpenClError naming what
-// was asked for and what exists when nothing matches.
-std::unique_ptr<OpenClRuntime> open_opencl(const std::string& setting, int node_local_rank = 0);
+// GPUs on a node, ranks spread over them by `node_local_rank`. `compute_units` > 0 asks for a
+// sub-device of that many compute units (on PoCL's CPU device, worker threads), so that a
+// renderer sharing cores with the simulation takes only those; a device that cannot be
+// partitioned that way is used whole and `note` says so. Throws OpenClError naming what was
+// asked for and what exists when nothing matches.
+std::unique_ptr<OpenClRuntime> open_opencl(const std::string& setting, int node_local_rank = 0,
+                                           int compute_units = 0);
 
 // Build options that make float division correctly rounded where the device can: the ray-box
 // slab times then equal the IEEE quotient everywhere (the block partition needs only

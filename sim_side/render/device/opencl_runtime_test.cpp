@@ -52,6 +52,27 @@ TEST(OpenClRuntime, OpensCpuDeviceAndRunsAKernel) {
   EXPECT_EQ(b, (std::vector<float>{11, 22, 33, 44}));
 }
 
+// render.device_threads: a sub-device of that many compute units, which still runs kernels; a
+// limit at or above the device's size leaves it whole.
+TEST(OpenClRuntime, ComputeUnitLimitGivesASubDevice) {
+  auto whole = open_opencl("cpu");
+  const cl_uint units = whole->device.getInfo<CL_DEVICE_MAX_COMPUTE_UNITS>();
+  auto all = open_opencl("cpu", 0, static_cast<int>(units) + 4);
+  EXPECT_EQ(all->device.getInfo<CL_DEVICE_MAX_COMPUTE_UNITS>(), units);
+  EXPECT_TRUE(all->note.empty()) << all->note;
+  auto one = open_opencl("cpu", 0, 1);
+  EXPECT_EQ(one->device.getInfo<CL_DEVICE_MAX_COMPUTE_UNITS>(), 1u) << one->note;
+  if (units > 1) EXPECT_TRUE(one->note.empty()) << one->note;  // PoCL's CPU device partitions by counts
+  cl::Program p = one->build_source("twice", "__kernel void twice(__global float* a) { a[get_global_id(0)] *= 2.0f; }");
+  std::vector<float> a{1, 2, 3};
+  cl::Buffer b(one->context, CL_MEM_READ_WRITE | CL_MEM_COPY_HOST_PTR, a.size() * sizeof(float), a.data());
+  cl::Kernel k(p, "twice");
+  k.setArg(0, b);
+  one->queue.enqueueNDRangeKernel(k, cl::NullRange, cl::NDRange(a.size()));
+  one->queue.enqueueReadBuffer(b, CL_TRUE, 0, a.size() * sizeof(float), a.data());
+  EXPECT_EQ(a, (std::vector<float>{2, 4, 6}));
+}
+
 TEST(OpenClRuntime, BuildFailureCarriesTheCompilerLog) {
   auto rt = open_opencl("auto");
   try {
