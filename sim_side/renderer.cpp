@@ -19,6 +19,7 @@
 #include "sim_side/config/cadence.hpp"
 #include "sim_side/field/field_preparation.hpp"
 #include "sim_side/field/halo_exchange.hpp"
+#include "sim_side/field/timed_source.hpp"
 #include "sim_side/fieldlines/frame_fieldlines.hpp"
 #include "sim_side/frame/frame_order.hpp"
 #include "sim_side/frame/frame_setup.hpp"
@@ -284,9 +285,10 @@ struct Renderer::Impl {
 
   // --- the time-step side ---------------------------------------------------------------
 
-  void render(std::uint64_t step, double time, FieldSource& source) {
+  void render(std::uint64_t step, double time, FieldSource& simulation) {
     if (!active || finished) return;
     const auto t0 = Clock::now();
+    TimedSource source(simulation);
     const auto frame = std::make_shared<const FrameSetupResult>(resolve_frame_setup(config, time));
     std::shared_ptr<const FieldLineInputs> lines = prepare_lines(source);
     auto scene_t0 = t0;  // the lines' preparation counts towards the first scene
@@ -316,6 +318,7 @@ struct Renderer::Impl {
     }
     std::lock_guard lock(stats_mutex);
     stats.blocked_ms.push_back(ms_since(t0));
+    stats.source_ms.push_back(source.ms());
   }
 
   // The frame's coarse field (and fine strength) when some scene draws lines. Collective; on

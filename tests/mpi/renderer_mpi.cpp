@@ -9,6 +9,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <thread>
 
 #include "compositor/png_writer.hpp"
 #include "proto/messages.hpp"
@@ -31,9 +32,11 @@ double analytic(double x, double y, double z) {
 struct AnalyticSource : FieldSource {
   int asked = 0;
   bool poison = false;  // put a NaN into global cell (3, 2, 0)
+  std::chrono::milliseconds delay{0};  // the simulation's own time filling the buffer
   bool moment(const FieldRequest& r, const BlockView& out) override {
     if (r.quantity != Quantity::N) return false;
     ++asked;
+    std::this_thread::sleep_for(delay);
     for (std::int64_t k = 0; k < out.box.n[2]; ++k)
       for (std::int64_t j = 0; j < out.box.n[1]; ++j)
         for (std::int64_t i = 0; i < out.box.n[0]; ++i)
@@ -72,6 +75,7 @@ void run_case(const std::string& toml, const std::array<int, 3>& parts2, const s
   Renderer r(cfg, {boxes[static_cast<std::size_t>(world_rank())]}, MPI_COMM_WORLD, opt);
   ASSERT_TRUE(r.active());
   AnalyticSource src;
+  src.delay = std::chrono::milliseconds(20);
   int frames = 0;
   for (std::uint64_t step = 0; step < 6; ++step) {
     if (r.due(step, 0.5 * step)) {
@@ -87,6 +91,11 @@ void run_case(const std::string& toml, const std::array<int, 3>& parts2, const s
   EXPECT_EQ(st.frames_rendered, 3u);
   EXPECT_EQ(st.frames_dropped, 0u);
   EXPECT_EQ(st.blocked_ms.size(), 3u);
+  ASSERT_EQ(st.source_ms.size(), 3u);
+  for (std::size_t i = 0; i < 3; ++i) {
+    EXPECT_GE(st.source_ms[i], 20.0);  // the source's sleep is counted as its own
+    EXPECT_LE(st.source_ms[i], st.blocked_ms[i]);  // the source's time is part of what render() held
+  }
 
   // Decode what this rank sent; keep the last frame's tiles.
   std::vector<proto::Tile> last;
