@@ -34,6 +34,6 @@ __attribute__((always_inline)) inline float trilinear_at(__global const float* f
   return lerp1(lerp1(c00, c10, wy), lerp1(c01, c11, wy), wz);
 }
 
-inline float trilinear(__global const float* f, int3 lo, int3 n, float3 x) {
+__attribute__((always_inline)) inline float trilinear(__global const float* f, int3 lo, int3 n, float3 x) {
   return trilinear_at(f, lo.x, lo.y, lo.z, n.x, n.y, n.z, x.x, x.y, x.z);
 }
