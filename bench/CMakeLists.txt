@@ -31,7 +31,7 @@ target_link_libraries(bench-accuracy PRIVATE heliograph helio_compositor)
 # for this machine's own instruction set, so the library code stays as shipped.
 find_package(OpenMP COMPONENTS CXX)
 if(OpenMP_CXX_FOUND)
-  add_executable(bench-throughput throughput/main.cpp throughput/plain_loops.cpp)
+  add_executable(bench-throughput throughput/main.cpp throughput/plain_loops.cpp throughput/naive_opencl.cpp)
   target_link_libraries(bench-throughput PRIVATE heliograph helio_compositor OpenMP::OpenMP_CXX)
   target_include_directories(bench-throughput PRIVATE ${PROJECT_SOURCE_DIR})
   set_source_files_properties(throughput/plain_loops.cpp PROPERTIES COMPILE_OPTIONS "-O3;-march=native")

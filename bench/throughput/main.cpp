@@ -1,13 +1,20 @@
 // bench-throughput: the renderers' rates against the practical limit of this machine, plain
 // OpenMP loops over the same data on the same cores (plain_loops.hpp), in one run:
 //   march: samples/s of VolumeRenderer::render (upload, brick pass, march with LUT and
-//          compositing, read-back, tile) against a plain trilinear loop over the same rays and
-//          the same lattice samples, and against a plain loop that also does the LUT and
-//          compositing (what a straightforward CPU renderer of the same work reaches);
+//          compositing, read-back, tile), skipping on and off, against a plain trilinear loop
+//          over the same rays and the same lattice samples, a plain loop that also does the
+//          LUT and compositing (what a straightforward CPU renderer of the same work reaches),
+//          and the same work as a naive OpenCL kernel on heliograph's device (naive_opencl.hpp:
+//          what PoCL makes of a simple march); on a dense field and on one three-quarters
+//          transparent (the plain loops and the naive kernel skip nothing, so their work is
+//          the same on both);
 //   slice: pixels/s of render_slice against a plain bilinear + LUT loop.
 //   bench-throughput [--quick] [--frames N] [--device SPEC] [--csv PATH] [--only march|slice]
-// Best of N rounds after a warm-up round, the methods taking turns in each round. The field is smooth structure everywhere with a
-// faint transfer function, so no ray ends early and every lattice sample is taken.
+//                    [--march N:SIZE]  (one march case only: an N^3 field, a SIZE^2 image)
+// Best of N rounds after a warm-up round, the methods taking turns in each round. The dense
+// field is smooth structure everywhere with a faint transfer function, so no ray ends early
+// and every lattice sample is taken; the sparse one ("N^3 1/4") keeps that structure in the
+// quarter x, y < n/2 and is 0 (alpha 0) elsewhere.
 #include <omp.h>
 #include <numbers>
 #include <time.h>
@@ -23,6 +30,7 @@
 #include <string>
 #include <vector>
 
+#include "bench/throughput/naive_opencl.hpp"
 #include "bench/throughput/plain_loops.hpp"
 #include "sim_side/field/block.hpp"
 #include "sim_side/geometry/camera.hpp"
@@ -57,10 +65,13 @@ struct Timing {
 // Best wall and CPU time of each method over `frames` rounds after one warm-up round. The
 // methods take turns within a round, so a change in the machine's load (it is shared)
 // reaches all of them alike; CPU time, summed over the threads, moves less with the load.
+// HELIO_BENCH_METHOD=i runs method i alone (to profile one of them; the others report 0).
 std::vector<Timing> best_of(int frames, const std::vector<std::function<void()>>& methods) {
   std::vector<Timing> best(methods.size());
+  const char* only = std::getenv("HELIO_BENCH_METHOD");
   for (int round = 0; round <= frames; ++round)
     for (std::size_t m = 0; m < methods.size(); ++m) {
+      if (only && *only && std::atoi(only) != static_cast<int>(m)) continue;
       const auto t0 = Clock::now();
       const double c0 = cpu_seconds();
       methods[m]();
@@ -73,8 +84,9 @@ std::vector<Timing> best_of(int frames, const std::vector<std::function<void()>>
   return best;
 }
 
-// Smooth structure in every cell, values in [0.1, 0.9], ghosts filled.
-ScalarBlock smooth_field(std::int64_t n, int dim) {
+// Smooth structure in every cell, values in [0.1, 0.9], ghosts filled; `quarter`: only in
+// x, y < n/2, exactly 0 elsewhere.
+ScalarBlock smooth_field(std::int64_t n, int dim, bool quarter = false) {
   CellBox box;
   for (int a = 0; a < dim; ++a) box.n[a] = n;
   ScalarBlock b(box, dim);
@@ -84,8 +96,10 @@ ScalarBlock smooth_field(std::int64_t n, int dim) {
   for (std::int64_t z = 0; z < nz; ++z)
     for (std::int64_t y = 0; y < n; ++y)
       for (std::int64_t x = 0; x < n; ++x)
-        v.at(x, y, z) = static_cast<float>(0.5 + 0.4 * std::sin(3 * k * x + 0.3) * std::cos(2 * k * y + 0.5) *
-                                                     std::sin(2 * k * z + 1.0));
+        v.at(x, y, z) = quarter && (2 * x >= n || 2 * y >= n)
+                            ? 0.0f
+                            : static_cast<float>(0.5 + 0.4 * std::sin(3 * k * x + 0.3) * std::cos(2 * k * y + 0.5) *
+                                                           std::sin(2 * k * z + 1.0));
   HaloExchange halo({box}, box, dim, MPI_COMM_NULL);
   halo.fill({&b});
   return b;
@@ -108,8 +122,9 @@ struct Csv {
   std::FILE* f = nullptr;
   void row(const char* what, const std::string& data, const std::string& image, double work, const char* unit,
            const char* method, const Timing& t) {
+    if (t.wall >= 1e299) return;  // not run (HELIO_BENCH_METHOD)
     const double rate = work / t.wall / 1e6, cpu_rate = work / t.cpu / 1e6;
-    std::printf("%-6s %-8s %-8s %-36s %9.2f %9.1f %11.1f M%s/s\n", what, data.c_str(), image.c_str(), method,
+    std::printf("%-6s %-9s %-8s %-40s %9.2f %9.1f %11.1f M%s/s\n", what, data.c_str(), image.c_str(), method,
                 1e3 * t.wall, rate, cpu_rate, unit);
     if (f)
       std::fprintf(f, "%s,%s,%s,%s,%.0f,%s,%.4f,%.3f,%.4f,%.3f,%d\n", what, data.c_str(), image.c_str(), method, work,
@@ -117,8 +132,8 @@ struct Csv {
   }
 };
 
-int march(OpenClRuntime& rt, std::int64_t n, int size, int frames, Csv& csv) {
-  const ScalarBlock block = smooth_field(n, 3);
+int march(OpenClRuntime& rt, std::int64_t n, int size, bool sparse, int frames, Csv& csv) {
+  const ScalarBlock block = smooth_field(n, 3, sparse);
   GridConfig gc;
   gc.resolution = {n, n, n};
   gc.extent = {{-1.0, 1.0}, {-1.0, 1.0}, {-1.0, 1.0}};
@@ -131,8 +146,10 @@ int march(OpenClRuntime& rt, std::int64_t n, int size, int frames, Csv& csv) {
   view.samples = 400;
   view.early_term_alpha = 0.99;
   const Colormap* map = find_colormap("viridis");
-  // Faint: a ray through the whole diagonal stays far below early_term_alpha.
-  const std::vector<AlphaPoint> ramp{{0.0, 0.0}, {1.0, 0.004}};
+  // Faint: a ray through the whole diagonal stays far below early_term_alpha. Sparse: the
+  // zeros (and the LUT entries next to them) at alpha 0, every structured value above.
+  const std::vector<AlphaPoint> ramp = sparse ? std::vector<AlphaPoint>{{0.0, 0.0}, {0.05, 0.0}, {1.0, 0.004}}
+                                              : std::vector<AlphaPoint>{{0.0, 0.0}, {1.0, 0.004}};
   const std::vector<Rgba> lut = build_lut(*map, ramp, 256);
   const ValueNormalization norm = make_normalization(0.0, 1.0, false);
   const double ds = volume_step(view);
@@ -156,7 +173,7 @@ int march(OpenClRuntime& rt, std::int64_t n, int size, int frames, Csv& csv) {
       nominal += static_cast<double>(s.k_end - s.k_begin);
       rays.push_back(p);
     }
-  const std::string data = std::to_string(n) + "^3", image = std::to_string(size) + "^2";
+  const std::string data = std::to_string(n) + (sparse ? "^3 1/4" : "^3"), image = std::to_string(size) + "^2";
 
   VolumeRenderer renderer(rt);
   const ScalarBlock* ptr = &block;
@@ -175,13 +192,15 @@ int march(OpenClRuntime& rt, std::int64_t n, int size, int frames, Csv& csv) {
   // The plain loop takes the LUT without the opacity correction: the same work per sample.
   std::vector<float> lut_store;
   const bench::PlainLut pl = plain_lut(lut, norm, lut_store);
+  bench::NaiveOpenClMarch naive(rt, f, rays, pl);
   double taken = 0.0;
   const std::vector<Timing> s = best_of(
       frames, {render(true), render(false), [&] { bench::plain_trilinear(f, rays, static_cast<float>(ds), out); },
                [&] {
                  taken = bench::plain_march(f, rays, static_cast<float>(ds), pl,
                                             static_cast<float>(view.early_term_alpha), out);
-               }});
+               },
+               [&] { naive.run(static_cast<float>(ds), out); }});
   if (!error.empty()) {
     std::fprintf(stderr, "bench-throughput: volume render failed: %s\n", error.c_str());
     return 1;
@@ -190,6 +209,7 @@ int march(OpenClRuntime& rt, std::int64_t n, int size, int frames, Csv& csv) {
   csv.row("march", data, image, nominal, "samples", "heliograph (skip_empty off)", s[1]);
   csv.row("march", data, image, nominal, "samples", "plain OpenMP trilinear", s[2]);
   csv.row("march", data, image, taken, "samples", "plain OpenMP trilinear+LUT+over", s[3]);
+  csv.row("march", data, image, nominal, "samples", "naive OpenCL trilinear+LUT+over (probe)", s[4]);
   if (taken < 0.999 * nominal) std::printf("# note: rays ended early: %.0f of %.0f samples taken\n", taken, nominal);
   return 0;
 }
@@ -243,15 +263,19 @@ int main(int argc, char** argv) {
   int frames = 4;
   bool quick = false;
   std::string device = "auto", csv_path, only;
+  long march_n = 0;
+  int march_size = 0;
   for (int i = 1; i < argc; ++i) {
     const bool more = i + 1 < argc;
     if (!std::strcmp(argv[i], "--frames") && more) frames = std::max(1, std::atoi(argv[++i]));
     else if (!std::strcmp(argv[i], "--device") && more) device = argv[++i];
     else if (!std::strcmp(argv[i], "--csv") && more) csv_path = argv[++i];
     else if (!std::strcmp(argv[i], "--only") && more) only = argv[++i];
-    else if (!std::strcmp(argv[i], "--quick")) quick = true;
+    else if (!std::strcmp(argv[i], "--march") && more &&
+             std::sscanf(argv[++i], "%ld:%d", &march_n, &march_size) == 2 && march_n > 0 && march_size > 0) {
+    } else if (!std::strcmp(argv[i], "--quick")) quick = true;
     else {
-      std::fprintf(stderr, "usage: bench-throughput [--quick] [--frames N] [--device SPEC] [--csv PATH] [--only march|slice]\n");
+      std::fprintf(stderr, "usage: bench-throughput [--quick] [--frames N] [--device SPEC] [--csv PATH] [--only march|slice] [--march N:SIZE]\n");
       return 2;
     }
   }
@@ -268,13 +292,16 @@ int main(int argc, char** argv) {
   try {
     auto rt = open_opencl(device);
     std::printf("device: %s; OpenMP threads: %d\n", rt->description.c_str(), omp_get_max_threads());
-    std::printf("%-6s %-8s %-8s %-36s %9s %9s %11s (millions per s)\n", "kind", "data", "image", "method", "ms",
+    std::printf("%-6s %-9s %-8s %-40s %9s %9s %11s (millions per s)\n", "kind", "data", "image", "method", "ms",
                 "rate", "per CPU-s");
     const std::vector<std::pair<std::int64_t, int>> volumes =
-        quick ? std::vector<std::pair<std::int64_t, int>>{{128, 256}}
-              : std::vector<std::pair<std::int64_t, int>>{{128, 512}, {256, 512}};
+        march_n ? std::vector<std::pair<std::int64_t, int>>{{march_n, march_size}}
+        : quick ? std::vector<std::pair<std::int64_t, int>>{{128, 256}}
+                : std::vector<std::pair<std::int64_t, int>>{{128, 512}, {256, 512}};
+    // The sparse case first: the charts' headline takes the last case, the dense largest one.
     for (const auto& [n, size] : volumes)
-      if (only != "slice" && (rc = march(*rt, n, size, frames, csv)) != 0) break;
+      for (const bool sparse : {true, false})
+        if (rc == 0 && only != "slice") rc = march(*rt, n, size, sparse, frames, csv);
     const std::vector<std::pair<std::int64_t, int>> slices =
         quick ? std::vector<std::pair<std::int64_t, int>>{{512, 512}}
               : std::vector<std::pair<std::int64_t, int>>{{512, 1024}, {2048, 1024}};
