@@ -202,14 +202,8 @@ VolumeFrame VolumeRenderer::render(const VolumeView& view, const MetricGeometry&
       // A block with no transparent brick is marched as one span, without the brick walk:
       // the walk cost about 40% of the march on a dense field (docs/PERFORMANCE.md, "Skipping
       // on dense fields"), and skipping changes no bit, so the tile is the same either way.
-      p.skip_empty = 1;
-      {
-        const cl_uchar* flags = static_cast<const cl_uchar*>(
-            rt_->queue.enqueueMapBuffer(brick_buf, CL_TRUE, CL_MAP_READ, 0, n_bricks));
-        const bool any = std::any_of(flags, flags + n_bricks, [](cl_uchar f) { return f != 0; });
-        rt_->queue.enqueueUnmapMemObject(brick_buf, const_cast<cl_uchar*>(flags));
-        if (!any) p.skip_empty = 0;
-      }
+      const Mapped<cl_uchar> flags(rt_->queue, brick_buf, n_bricks);
+      p.skip_empty = std::any_of(flags.values().begin(), flags.values().end(), [](cl_uchar f) { return f != 0; }) ? 1 : 0;
     }
     const std::size_t out_bytes = static_cast<std::size_t>(fp.area()) * 4 * sizeof(float);
     cl::Buffer& out_buf = grow(*rt_, out_, out_bytes, CL_MEM_WRITE_ONLY);

@@ -23,10 +23,4 @@ const cl::Buffer& block_input(OpenClRuntime& rt, DeviceBuffer& kept, const std::
   return upload(rt, kept, data);
 }
 
-MappedFloats::MappedFloats(cl::CommandQueue& q, const cl::Buffer& b, std::size_t count)
-    : q_(q), b_(b), count_(count),
-      data_(static_cast<const float*>(q.enqueueMapBuffer(b, CL_TRUE, CL_MAP_READ, 0, count * sizeof(float)))) {}
-
-MappedFloats::~MappedFloats() { q_.enqueueUnmapMemObject(b_, const_cast<float*>(data_)); }
-
 }  // namespace helio

@@ -49,21 +49,25 @@ cl::Buffer upload_once(OpenClRuntime& rt, const std::vector<T>& values) {
 const cl::Buffer& block_input(OpenClRuntime& rt, DeviceBuffer& kept, const std::vector<float>& data,
                               cl::Buffer& in_place);
 
-// A buffer mapped for reading while this lives (blocking map, unmapped on every exit path):
-// on a host-memory device the kernel's own output, read without a copy.
-class MappedFloats {
+// `count` values of a buffer mapped for reading while this lives (blocking map, unmapped on
+// every exit path): on a host-memory device the kernel's own output, read without a copy.
+template <class T>
+class Mapped {
  public:
-  MappedFloats(cl::CommandQueue& q, const cl::Buffer& b, std::size_t count);
-  ~MappedFloats();
-  MappedFloats(const MappedFloats&) = delete;
-  MappedFloats& operator=(const MappedFloats&) = delete;
-  std::span<const float> values() const { return {data_, count_}; }
+  Mapped(cl::CommandQueue& q, const cl::Buffer& b, std::size_t count)
+      : q_(q), b_(b), count_(count),
+        data_(static_cast<const T*>(q.enqueueMapBuffer(b, CL_TRUE, CL_MAP_READ, 0, count * sizeof(T)))) {}
+  ~Mapped() { q_.enqueueUnmapMemObject(b_, const_cast<T*>(data_)); }
+  Mapped(const Mapped&) = delete;
+  Mapped& operator=(const Mapped&) = delete;
+  std::span<const T> values() const { return {data_, count_}; }
 
  private:
   cl::CommandQueue& q_;
   const cl::Buffer& b_;
   std::size_t count_;
-  const float* data_;
+  const T* data_;
 };
+using MappedFloats = Mapped<float>;
 
 }  // namespace helio
