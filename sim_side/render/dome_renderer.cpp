@@ -15,6 +15,7 @@ namespace helio {
 DomeRenderer::DomeRenderer(OpenClRuntime& runtime) : rt_(&runtime) {
   const cl::Program& prog = rt_->program("dome", exact_division_options(rt_->device));
   march_ = cl::Kernel(prog, "dome");
+  group_ = image_work_group(march_, rt_->device);
 }
 
 DomeFrame DomeRenderer::render(const DomeView& view, const MetricGeometry& grid,
@@ -95,8 +96,7 @@ DomeFrame DomeRenderer::render(const DomeView& view, const MetricGeometry& grid,
     march_.setArg(3, lut_buf);
     march_.setArg(4, out_buf);
     march_.setArg(5, depth_buf);
-    const std::size_t gw = (fp.width + 7) / 8 * 8, gh = (fp.height + 7) / 8 * 8;
-    rt_->queue.enqueueNDRangeKernel(march_, cl::NullRange, cl::NDRange(gw, gh), cl::NDRange(8, 8));
+    rt_->queue.enqueueNDRangeKernel(march_, cl::NullRange, group_.global(fp.width, fp.height), group_.local());
     rgba.resize(4 * n);
     depth.resize(n);
     rt_->queue.enqueueReadBuffer(out_buf, CL_TRUE, 0, n * 4 * sizeof(float), rgba.data());

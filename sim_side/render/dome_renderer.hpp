@@ -31,6 +31,7 @@
 #include "sim_side/geometry/metric.hpp"
 #include "sim_side/render/device/device_buffer.hpp"
 #include "sim_side/render/device/opencl_runtime.hpp"
+#include "sim_side/render/device/work_groups.hpp"
 #include "sim_side/render/transfer_function.hpp"
 
 namespace helio {
@@ -63,6 +64,7 @@ class DomeRenderer {
  private:
   OpenClRuntime* rt_;
   cl::Kernel march_;
+  WorkGroup2D group_;
   DeviceBuffer field_, lut_, out_, depth_;
 };
 

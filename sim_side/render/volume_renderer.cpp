@@ -52,6 +52,7 @@ VolumeRenderer::VolumeRenderer(OpenClRuntime& runtime) : rt_(&runtime) {
   const cl::Program& prog = rt_->program("raymarch", exact_division_options(rt_->device));
   march_ = cl::Kernel(prog, "raymarch");
   classify_ = cl::Kernel(prog, "classify_bricks");
+  group_ = image_work_group(march_, rt_->device);
 }
 
 std::size_t VolumeRenderer::device_bytes() const {
@@ -247,9 +248,7 @@ VolumeFrame VolumeRenderer::render(const VolumeView& view, const MetricGeometry&
     else march_.setArg(9, grow(*rt_, tube_strength_, 16, CL_MEM_READ_ONLY));
     march_.setArg(10, tube_lut_buf);
     march_.setArg(11, sizeof(tube_norm), &tube_norm);
-    // Work-groups of 8 x 8 pixels, the range rounded up (the kernel ignores the excess).
-    const std::size_t gw = (fp.width + 7) / 8 * 8, gh = (fp.height + 7) / 8 * 8;
-    rt_->queue.enqueueNDRangeKernel(march_, cl::NullRange, cl::NDRange(gw, gh), cl::NDRange(8, 8));
+    rt_->queue.enqueueNDRangeKernel(march_, cl::NullRange, group_.global(fp.width, fp.height), group_.local());
     // The tile is built from the mapped output: on a host-memory device that is the kernel's
     // own buffer, no float copy of the footprint.
     const MappedFloats out(rt_->queue, out_buf, static_cast<std::size_t>(fp.area()) * 4);

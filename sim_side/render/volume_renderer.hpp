@@ -39,6 +39,7 @@
 #include "sim_side/geometry/volume_view.hpp"
 #include "sim_side/render/device/device_buffer.hpp"
 #include "sim_side/render/device/opencl_runtime.hpp"
+#include "sim_side/render/device/work_groups.hpp"
 #include "sim_side/render/transfer_function.hpp"
 #include "sim_side/render/volume_tubes.hpp"
 
@@ -77,6 +78,7 @@ class VolumeRenderer {
   OpenClRuntime* rt_;
   cl::Kernel march_;
   cl::Kernel classify_;
+  WorkGroup2D group_;  // the march's work-group shape, from the device (work_groups.hpp)
   DeviceBuffer field_, lut_, bricks_, out_;
   DeviceBuffer tube_segs_, tube_offsets_, tube_items_, tube_strength_, tube_lut_;
 };
