@@ -27,10 +27,8 @@ DomeFrame DomeRenderer::render(const DomeView& view, const MetricGeometry& grid,
     frame.error = e->key + ": " + e->message;
     return frame;
   }
-  if (reference_lut.size() < 2) {
-    frame.error = "render.n_lut: the LUT needs at least 2 entries";
-    return frame;
-  }
+  frame.error = lut_error(reference_lut);
+  if (!frame.error.empty()) return frame;
   const double ds = dome_step(view);
   const std::vector<Rgba> lut = frame_lut(reference_lut, ds, view.domain);
 

@@ -6,6 +6,10 @@
 
 namespace helio {
 
+std::string lut_error(std::span<const Rgba> reference_lut) {
+  return reference_lut.size() < 2 ? "render.n_lut: the LUT needs at least 2 entries" : "";
+}
+
 std::vector<Rgba> frame_lut(std::span<const Rgba> reference_lut, double ds, const Box& domain) {
   const double ds0 = reference_step(box_diagonal(domain));
   return correct_opacity(std::vector<Rgba>(reference_lut.begin(), reference_lut.end()), ds / ds0);

@@ -14,6 +14,9 @@
 
 namespace helio {
 
+// "" or why the scene's LUT cannot be marched (fewer than 2 entries), naming render.n_lut.
+std::string lut_error(std::span<const Rgba> reference_lut);
+
 // The scene's LUT (opacity at the reference step of `domain`) corrected for the step ds.
 std::vector<Rgba> frame_lut(std::span<const Rgba> reference_lut, double ds, const Box& domain);
 

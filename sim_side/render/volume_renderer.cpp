@@ -82,10 +82,8 @@ VolumeFrame VolumeRenderer::render(const VolumeView& view, const MetricGeometry&
     frame.error = "volume renderer: one order position per block is required";
     return frame;
   }
-  if (reference_lut.size() < 2) {
-    frame.error = "render.n_lut: the LUT needs at least 2 entries";
-    return frame;
-  }
+  frame.error = lut_error(reference_lut);
+  if (!frame.error.empty()) return frame;
   const double ds = volume_step(view);
   const std::vector<Rgba> lut = frame_lut(reference_lut, ds, view.domain);
 
