@@ -19,6 +19,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -406,15 +407,24 @@ TEST(CompositorKilled, WithSigkillMidStreamAndRestartedNoRankHangsAndLaterFrames
     for (std::string l; std::getline(in, l);)
       if (l.find("frame cycle ") != std::string::npos) lines.push_back(l);
   }
-  std::size_t incomplete = 0, complete = 0, first_complete = lines.size();
-  for (std::size_t i = 0; i < lines.size(); ++i) {
-    if (lines[i].find(", complete") != std::string::npos) {
+  // By cycle, not by log position: a switch-over frame that misses a rank is logged only when
+  // it times out or the group shuts down, after later frames that came complete.
+  const auto cycle_of = [](const std::string& l) {
+    unsigned long long c = 0;
+    std::sscanf(l.c_str() + l.find("frame cycle ") + 12, "%llu", &c);
+    return c;
+  };
+  std::size_t incomplete = 0, complete = 0;
+  unsigned long long first_complete = ~0ull;
+  for (const std::string& l : lines)
+    if (l.find(", complete") != std::string::npos) {
       ++complete;
-      if (first_complete == lines.size()) first_complete = i;
-    } else {
-      ++incomplete;
-      EXPECT_LT(i, first_complete) << "an incomplete frame after the restart had settled:\n" << lines[i];
+      first_complete = std::min(first_complete, cycle_of(l));
     }
+  for (const std::string& l : lines) {
+    if (l.find(", complete") != std::string::npos) continue;
+    ++incomplete;
+    EXPECT_LT(cycle_of(l), first_complete) << "an incomplete frame after the restart had settled:\n" << l;
   }
   EXPECT_GE(complete, 10u);
   EXPECT_LE(incomplete, 1u) << second_log;
