@@ -26,6 +26,7 @@
 // The slab test, the lattice rule and trilinear sampling are shared with the dome kernel.
 #include "slab.cl"
 #include "trilinear.cl"
+#include "bricks.cl"
 
 // Closest approach of the ray (t >= 0) to the segment p + s e_a, s in [0, len], e_a the unit
 // vector of axis a. Returns the squared distance; *t and *s receive the parameters.
@@ -53,52 +54,6 @@ __attribute__((always_inline)) inline float ray_segment(const float o[3], const 
   *t = tt;
   *s = ss;
   return r[0] * r[0] + r[1] * r[1] + r[2] * r[2];
-}
-
-// Brick classification: a brick is transparent (1) when every sample its cells can produce
-// maps to LUT entries of alpha 0. The value range covers the trilinear footprint (the brick's
-// cells plus one on each side) and ignores non-finite cells (those samples are skipped
-// anyway). One LUT entry of margin on each side absorbs float rounding in the per-sample
-// normalization, so skipping never changes a single bit of the image.
-__kernel void classify_bricks(__global const float* field, int nx, int ny, int nz, int brick,
-                              Normalization norm, __global const float4* lut,
-                              __global uchar* transparent) {
-  int bx = get_global_id(0), by = get_global_id(1), bz = get_global_id(2);
-  int nbx = (nx + brick - 1) / brick, nby = (ny + brick - 1) / brick, nbz = (nz + brick - 1) / brick;
-  if (bx >= nbx || by >= nby || bz >= nbz) return;
-  int3 n = (int3)(nx, ny, nz);
-  int3 lo = (int3)(bx, by, bz) * brick - 1;
-  int3 hi = min((int3)(bx + 1, by + 1, bz + 1) * brick, n);  // inclusive (the +1 ghost side)
-  float vmin = INFINITY, vmax = -INFINITY;
-  for (int k = lo.z; k <= hi.z; ++k)
-    for (int j = lo.y; j <= hi.y; ++j)
-      for (int i = lo.x; i <= hi.x; ++i) {
-        float v = field[cell_index((int3)(i, j, k), n)];
-        if (isfinite(v)) {
-          vmin = fmin(vmin, v);
-          vmax = fmax(vmax, v);
-        }
-      }
-  uchar empty = 1;
-  if (vmin <= vmax) {
-    float t0 = helio_normalize(norm, vmin), t1 = helio_normalize(norm, vmax);
-    if (t0 > t1) {
-      float s = t0;
-      t0 = t1;
-      t1 = s;
-    }
-    int last = norm.n_lut - 1;
-    int i0 = clamp((int)floor(t0 * (float)last), 0, last - 1) - 1;
-    int i1 = clamp((int)floor(t1 * (float)last), 0, last - 1) + 2;
-    i0 = max(i0, 0);
-    i1 = min(i1, last);
-    for (int i = i0; i <= i1; ++i)
-      if (lut[i].w > 0.0f) {
-        empty = 0;
-        break;
-      }
-  }
-  transparent[bx + nbx * (by + nby * bz)] = empty;
 }
 
 // Sample k of the ray: straight RGBA from the LUT, zero for a non-finite value. `log_scale`
@@ -297,7 +252,8 @@ __kernel void raymarch(MarchParams p, Normalization norm, __global const float* 
       for (;;) {
         float t_out = fmin(fmin(t_next[0], t_next[1]), t_next[2]);
         int brick = b[0] + nb[0] * (b[1] + nb[1] * b[2]);
-        int visible = p.volume_on && !(p.skip_empty && bricks[brick]);
+        int flag = p.skip_empty ? bricks[brick] : 0;
+        int visible = p.volume_on && !flag;
         uint i0 = 0, i1 = 0;
         if (p.tubes_on) {
           i0 = tube_offsets[brick];
@@ -339,6 +295,47 @@ __kernel void raymarch(MarchParams p, Normalization norm, __global const float* 
           k = k_end;
         } else {
           pending = kind;
+        }
+        // Jump radius r: every brick within r of this one is transparent (the host's
+        // empty_space_radii; without tubes only), so the ray's stretch up to its exit from that
+        // cube holds transparent samples only, and joins the open transparent stretch.
+        int r = kind == 2 && !p.tubes_on ? flag - 1 : 0;
+        if (r > 0) {
+          float t_face[3];
+          float t_cube = INFINITY;
+          for (int a = 0; a < 3; ++a) {
+            t_face[a] = INFINITY;
+            if (dc[a] == 0.0f) continue;
+            int face = dc[a] > 0.0f ? min((b[a] + r + 1) << p.brick_shift, p.block_n[a]) : max((b[a] - r) << p.brick_shift, 0);
+            t_face[a] = ((float)(p.block_lo[a] + face) - oc[a]) * inv_dc[a];
+            t_cube = fmin(t_cube, t_face[a]);
+          }
+          if (!(t_cube < t_stop)) break;
+          // The brick the ray enters there: across the exit face on the axes that reach it,
+          // from the position on the others (kept inside the cube, which the ray has not
+          // left; an ulp across a face stays within a brick's one-cell footprint margin).
+          int outside = 0;
+          for (int a = 0; a < 3; ++a) {
+            int nxt;
+            if (t_face[a] == t_cube) {
+              nxt = b[a] + (dc[a] > 0.0f ? r + 1 : -r - 1);
+            } else {
+              float x = oc[a] + t_cube * dc[a];
+              nxt = clamp(((int)floor(x - (float)p.block_lo[a])) >> p.brick_shift, b[a] - r, b[a] + r);
+              nxt = clamp(nxt, 0, nb[a] - 1);
+            }
+            outside = outside || nxt < 0 || nxt >= nb[a];
+            b[a] = nxt;
+          }
+          if (outside) break;
+          for (int a = 0; a < 3; ++a) {
+            t_next[a] = INFINITY;
+            if (dc[a] == 0.0f) continue;
+            int face = dc[a] > 0.0f ? min((b[a] + 1) << p.brick_shift, p.block_n[a]) : b[a] << p.brick_shift;
+            t_next[a] = ((float)(p.block_lo[a] + face) - oc[a]) * inv_dc[a];
+          }
+          t_in = t_cube;
+          continue;
         }
         if (!(t_out < t_stop)) break;
         // Step into the neighbour across the nearest face; at the block's edge the walk ends

@@ -233,6 +233,23 @@ TEST(VolumeEdgeCases, EmptySpaceSkippingIsBitwiseIdentical) {
     c.sc.camera.position = std::array<double, 3>{-2.0, 4.0, 1.0};
     cases.push_back(c);
   }
+  for (const bool inside : {false, true}) {
+    // Two small blobs in a large empty box: transparent cubes of several bricks a side, which
+    // the march crosses in jumps (empty_space_radii), seen from outside and from within.
+    Case c{inside ? "sparse 96^3, eye inside, 4 blocks" : "sparse 96^3, eye outside, 4 blocks", {}, {{{48}, {}, {30}}}};
+    c.sc.field = make_field(CellBox{{0, 0, 0}, {96, 96, 96}}, 3, [](double x, double y, double z) {
+      const auto blob = [&](double cx, double cy, double cz) {
+        const double d2 = (x - cx) * (x - cx) + (y - cy) * (y - cy) + (z - cz) * (z - cz);
+        return d2 < 49.0 ? std::exp(-d2 / 8.0) : 0.0;
+      };
+      return blob(20, 22, 18) + blob(70, 61, 44);
+    });
+    c.sc.ramp = {{0.0, 0.0}, {0.05, 0.0}, {1.0, 0.3}};
+    c.sc.width = c.sc.height = 96;
+    c.sc.camera.mode = CameraMode::perspective;
+    c.sc.camera.position = inside ? std::array<double, 3>{0.45, 0.5, 0.55} : std::array<double, 3>{-0.6, 1.7, 1.3};
+    cases.push_back(c);
+  }
   for (const Case& c : cases) {
     const int clear = transparent_bricks(c.sc);
     EXPECT_GT(clear, 0) << c.name << ": the scene has nothing to skip";

@@ -11,6 +11,7 @@
 //   slice: pixels/s of render_slice against a plain bilinear + LUT loop.
 //   bench-throughput [--quick] [--frames N] [--device SPEC] [--csv PATH] [--only march|slice]
 //                    [--march N:SIZE]  (one march case only: an N^3 field, a SIZE^2 image)
+//                    [--field dense|sparse]  (one of the two fields only, to profile it)
 // Best of N rounds after a warm-up round, the methods taking turns in each round. The dense
 // field is smooth structure everywhere with a faint transfer function, so no ray ends early
 // and every lattice sample is taken; the sparse one ("N^3 1/4") keeps that structure in the
@@ -262,7 +263,7 @@ int slice(OpenClRuntime& rt, std::int64_t n, int size, int frames, Csv& csv) {
 int main(int argc, char** argv) {
   int frames = 4;
   bool quick = false;
-  std::string device = "auto", csv_path, only;
+  std::string device = "auto", csv_path, only, field_kind;
   long march_n = 0;
   int march_size = 0;
   for (int i = 1; i < argc; ++i) {
@@ -271,11 +272,12 @@ int main(int argc, char** argv) {
     else if (!std::strcmp(argv[i], "--device") && more) device = argv[++i];
     else if (!std::strcmp(argv[i], "--csv") && more) csv_path = argv[++i];
     else if (!std::strcmp(argv[i], "--only") && more) only = argv[++i];
+    else if (!std::strcmp(argv[i], "--field") && more) field_kind = argv[++i];
     else if (!std::strcmp(argv[i], "--march") && more &&
              std::sscanf(argv[++i], "%ld:%d", &march_n, &march_size) == 2 && march_n > 0 && march_size > 0) {
     } else if (!std::strcmp(argv[i], "--quick")) quick = true;
     else {
-      std::fprintf(stderr, "usage: bench-throughput [--quick] [--frames N] [--device SPEC] [--csv PATH] [--only march|slice] [--march N:SIZE]\n");
+      std::fprintf(stderr, "usage: bench-throughput [--quick] [--frames N] [--device SPEC] [--csv PATH] [--only march|slice] [--march N:SIZE] [--field dense|sparse]\n");
       return 2;
     }
   }
@@ -301,7 +303,8 @@ int main(int argc, char** argv) {
     // The sparse case first: the charts' headline takes the last case, the dense largest one.
     for (const auto& [n, size] : volumes)
       for (const bool sparse : {true, false})
-        if (rc == 0 && only != "slice") rc = march(*rt, n, size, sparse, frames, csv);
+        if (rc == 0 && only != "slice" && field_kind != (sparse ? "dense" : "sparse"))
+          rc = march(*rt, n, size, sparse, frames, csv);
     const std::vector<std::pair<std::int64_t, int>> slices =
         quick ? std::vector<std::pair<std::int64_t, int>>{{512, 512}}
               : std::vector<std::pair<std::int64_t, int>>{{512, 1024}, {2048, 1024}};

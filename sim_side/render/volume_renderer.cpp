@@ -7,6 +7,7 @@
 
 #include "kernels/march_params.h"
 #include "sim_side/fieldlines/fieldline_segments.hpp"
+#include "sim_side/render/brick_classification.hpp"
 #include "sim_side/render/device/kernel_args.hpp"
 #include "sim_side/render/march_frame.hpp"
 #include "sim_side/render/tile_builder.hpp"
@@ -51,7 +52,7 @@ proto::PixelBox footprint(const Camera& cam, const Box& b, int margin) {
 VolumeRenderer::VolumeRenderer(OpenClRuntime& runtime) : rt_(&runtime) {
   const cl::Program& prog = rt_->program("raymarch", exact_division_options(rt_->device));
   march_ = cl::Kernel(prog, "raymarch");
-  classify_ = cl::Kernel(prog, "classify_bricks");
+  classify_ = make_brick_classifier(prog);
   group_ = image_work_group(march_, rt_->device);
 }
 
@@ -60,7 +61,7 @@ std::size_t VolumeRenderer::device_bytes() const {
   for (const DeviceBuffer* b : {&field_, &lut_, &bricks_, &out_, &tube_segs_, &tube_offsets_, &tube_items_,
                                 &tube_strength_, &tube_lut_})
     n += b->bytes;
-  return n;
+  return n + helio::device_bytes(classify_);
 }
 
 VolumeFrame VolumeRenderer::render(const VolumeView& view, const MetricGeometry& grid,
@@ -186,23 +187,20 @@ VolumeFrame VolumeRenderer::render(const VolumeView& view, const MetricGeometry&
     if (!volume_on) {
       rt_->queue.enqueueFillBuffer(brick_buf, cl_uchar{1}, 0, n_bricks);
     } else if (view.skip_empty) {
-      classify_.setArg(0, field_buf);
-      classify_.setArg(1, static_cast<cl_int>(block.box.n[0]));
-      classify_.setArg(2, static_cast<cl_int>(block.box.n[1]));
-      classify_.setArg(3, static_cast<cl_int>(block.box.n[2]));
-      classify_.setArg(4, static_cast<cl_int>(kBrick));
-      classify_.setArg(5, sizeof(norm), &norm);
-      classify_.setArg(6, lut_buf);
-      classify_.setArg(7, brick_buf);
-      rt_->queue.enqueueNDRangeKernel(classify_, cl::NullRange,
-                                      cl::NDRange(static_cast<std::size_t>(p.brick_n[0]),
-                                                  static_cast<std::size_t>(p.brick_n[1]),
-                                                  static_cast<std::size_t>(p.brick_n[2])));
+      enqueue_brick_classification(*rt_, classify_, field_buf,
+                                   {p.block_n[0], p.block_n[1], p.block_n[2]}, kBrick, norm, lut_buf, brick_buf);
       // A block with no transparent brick is marched as one span, without the brick walk:
       // the walk cost about 40% of the march on a dense field (docs/PERFORMANCE.md, "Skipping
       // on dense fields"), and skipping changes no bit, so the tile is the same either way.
-      const Mapped<cl_uchar> flags(rt_->queue, brick_buf, n_bricks);
-      p.skip_empty = std::any_of(flags.values().begin(), flags.values().end(), [](cl_uchar f) { return f != 0; }) ? 1 : 0;
+      // Otherwise the flags become jump radii (empty_space_radii), so the walk crosses a
+      // transparent stretch a cube of bricks at a time rather than brick by brick.
+      std::vector<std::uint8_t> flags(n_bricks);
+      rt_->queue.enqueueReadBuffer(brick_buf, CL_TRUE, 0, n_bricks, flags.data());
+      p.skip_empty = std::any_of(flags.begin(), flags.end(), [](std::uint8_t f) { return f != 0; }) ? 1 : 0;
+      if (p.skip_empty && !tubes) {  // tubes: every brick is walked, to meet their buckets
+        empty_space_radii(flags, {p.brick_n[0], p.brick_n[1], p.brick_n[2]});
+        rt_->queue.enqueueWriteBuffer(brick_buf, CL_TRUE, 0, n_bricks, flags.data());
+      }
     }
     const std::size_t out_bytes = static_cast<std::size_t>(fp.area()) * 4 * sizeof(float);
     cl::Buffer& out_buf = grow(*rt_, out_, out_bytes, CL_MEM_WRITE_ONLY);

@@ -37,6 +37,7 @@
 #include "sim_side/field/block.hpp"
 #include "sim_side/geometry/metric.hpp"
 #include "sim_side/geometry/volume_view.hpp"
+#include "sim_side/render/brick_classification.hpp"
 #include "sim_side/render/device/device_buffer.hpp"
 #include "sim_side/render/device/opencl_runtime.hpp"
 #include "sim_side/render/device/work_groups.hpp"
@@ -77,7 +78,7 @@ class VolumeRenderer {
  private:
   OpenClRuntime* rt_;
   cl::Kernel march_;
-  cl::Kernel classify_;
+  BrickClassifier classify_;
   WorkGroup2D group_;  // the march's work-group shape, from the device (work_groups.hpp)
   DeviceBuffer field_, lut_, bricks_, out_;
   DeviceBuffer tube_segs_, tube_offsets_, tube_items_, tube_strength_, tube_lut_;

@@ -162,7 +162,7 @@ TEST(VolumeTiles, ABlockOutsideTheRegionSendsAHeaderOnlyTile) {
   EXPECT_TRUE(g.tiles[1].box.empty());
 }
 
-// Between frames the renderer keeps its footprint image and small tables; the block itself is
+// Between frames the renderer keeps its footprint image and brick tables; the block itself is
 // read in place where the device works in host memory, and copied to the device elsewhere. The
 // same world boxes at twice the resolution (8x the data, the same footprints) show which.
 TEST(VolumeTiles, KeepsACopyOfTheBlockOnlyOnADeviceOfItsOwn) {
@@ -189,7 +189,9 @@ TEST(VolumeTiles, KeepsACopyOfTheBlockOnlyOnADeviceOfItsOwn) {
   }
   EXPECT_GE(kept[0], 32u * 64u * 4u * sizeof(float));  // a block's footprint: half the 64^2 image
   const std::size_t growth = kept[1] - kept[0];
-  if (rt->host_memory) EXPECT_LT(growth, 1024u) << "bricks only";
+  // In host memory only the brick tables grow: the flags and the partial ranges of the brick
+  // classification, 1/32 of the block's bytes.
+  if (rt->host_memory) EXPECT_LT(growth, (block_bytes[1] - block_bytes[0]) / 8) << "brick tables only";
   else EXPECT_GE(growth, block_bytes[1] - block_bytes[0]);
 }
 

@@ -1,0 +1,94 @@
+// Brick classification: a brick is transparent (1) when every sample its cells can produce
+// maps to LUT entries of alpha 0. The value range covers the trilinear footprint (the brick's
+// cells plus one on each side, ghosts included) and ignores non-finite cells (those samples
+// are skipped anyway). One LUT entry of margin on each side absorbs float rounding in the
+// per-sample normalization, so skipping never changes a single bit of the image.
+//
+// The range is a min/max over a box, which separates by axis: first over the y and z footprint
+// of a brick column, for 16 neighbouring cells of a row per work-item as one vector (PoCL keeps
+// a per-work-item loop scalar, and a GPU reads the rows in long runs), then over x with the LUT
+// test. Every cell is read about 1.56 times (10 x 10 rows per 8 x 8 for the overlap), against
+// about 2 times, scalar and strided, for a loop over each brick's whole footprint, and the
+// partial ranges are small: two planes, minima then maxima, of n.x + 2 values per brick row
+// and layer. Requires cell_index (trilinear.cl) and helio_normalize (lut.cl).
+
+#define HELIO_RANGE_VEC 16
+
+// The footprint of brick b along an axis of n cells: local cells lo .. hi inclusive.
+inline int brick_lo(int b, int brick) { return b * brick - 1; }
+inline int brick_hi(int b, int brick, int n) { return min((b + 1) * brick, n); }
+
+// Pass 1: the range of the finite values over the y and z footprint of brick (by, bz), for the
+// columns x .. x + 15 (x over [-1, n], ghosts included; fewer at the row's end). No finite cell
+// gives (inf, -inf).
+__kernel void brick_range_yz(__global const float* field, int nx, int ny, int nz, int brick,
+                             __global float* range_yz) {
+  int x = (int)get_global_id(0) * HELIO_RANGE_VEC, by = get_global_id(1), bz = get_global_id(2);
+  int nby = (ny + brick - 1) / brick, nbz = (nz + brick - 1) / brick, sx = nx + 2;
+  if (x >= sx || by >= nby || bz >= nbz) return;
+  int3 n = (int3)(nx, ny, nz);
+  int y0 = brick_lo(by, brick), y1 = brick_hi(by, brick, ny);
+  int z0 = brick_lo(bz, brick), z1 = brick_hi(bz, brick, nz);
+  int to = x + sx * (by + nby * bz), plane = sx * nby * nbz;
+  if (x + HELIO_RANGE_VEC <= sx) {
+    float16 vmin = (float16)(INFINITY), vmax = (float16)(-INFINITY);
+    for (int z = z0; z <= z1; ++z)
+      for (int y = y0; y <= y1; ++y) {
+        float16 v = vload16(0, field + cell_index((int3)(x - 1, y, z), n));
+        int16 ok = isfinite(v);
+        vmin = fmin(vmin, select((float16)(INFINITY), v, ok));
+        vmax = fmax(vmax, select((float16)(-INFINITY), v, ok));
+      }
+    vstore16(vmin, 0, range_yz + to);
+    vstore16(vmax, 0, range_yz + plane + to);
+    return;
+  }
+  for (int i = 0; x + i < sx; ++i) {
+    float vmin = INFINITY, vmax = -INFINITY;
+    for (int z = z0; z <= z1; ++z)
+      for (int y = y0; y <= y1; ++y) {
+        float v = field[cell_index((int3)(x - 1 + i, y, z), n)];
+        if (isfinite(v)) {
+          vmin = fmin(vmin, v);
+          vmax = fmax(vmax, v);
+        }
+      }
+    range_yz[to + i] = vmin;
+    range_yz[plane + to + i] = vmax;
+  }
+}
+
+// Pass 2: range over the x footprint, then the LUT test.
+__kernel void classify_bricks(__global const float* range_yz, int nx, int ny, int nz, int brick,
+                              Normalization norm, __global const float4* lut,
+                              __global uchar* transparent) {
+  int bx = get_global_id(0), by = get_global_id(1), bz = get_global_id(2);
+  int nbx = (nx + brick - 1) / brick, nby = (ny + brick - 1) / brick, nbz = (nz + brick - 1) / brick;
+  if (bx >= nbx || by >= nby || bz >= nbz) return;
+  float vmin = INFINITY, vmax = -INFINITY;
+  int row = (nx + 2) * (by + nby * bz), plane = (nx + 2) * nby * nbz;
+  for (int x = brick_lo(bx, brick); x <= brick_hi(bx, brick, nx); ++x) {
+    vmin = fmin(vmin, range_yz[row + x + 1]);
+    vmax = fmax(vmax, range_yz[plane + row + x + 1]);
+  }
+  uchar empty = 1;
+  if (vmin <= vmax) {
+    float t0 = helio_normalize(norm, vmin), t1 = helio_normalize(norm, vmax);
+    if (t0 > t1) {
+      float s = t0;
+      t0 = t1;
+      t1 = s;
+    }
+    int last = norm.n_lut - 1;
+    int i0 = clamp((int)floor(t0 * (float)last), 0, last - 1) - 1;
+    int i1 = clamp((int)floor(t1 * (float)last), 0, last - 1) + 2;
+    i0 = max(i0, 0);
+    i1 = min(i1, last);
+    for (int i = i0; i <= i1; ++i)
+      if (lut[i].w > 0.0f) {
+        empty = 0;
+        break;
+      }
+  }
+  transparent[bx + nbx * (by + nby * bz)] = empty;
+}

@@ -1,0 +1,76 @@
+#include "sim_side/render/brick_classification.hpp"
+
+#include <algorithm>
+#include <vector>
+
+namespace helio {
+namespace {
+constexpr std::size_t kVec = 16;  // HELIO_RANGE_VEC in bricks.cl
+}  // namespace
+
+BrickClassifier make_brick_classifier(const cl::Program& program) {
+  BrickClassifier c;
+  c.range_yz = cl::Kernel(program, "brick_range_yz");
+  c.classify = cl::Kernel(program, "classify_bricks");
+  return c;
+}
+
+void enqueue_brick_classification(OpenClRuntime& rt, BrickClassifier& c, const cl::Buffer& field,
+                                  std::array<int, 3> n, int brick, const kernel_abi::Normalization& norm,
+                                  const cl::Buffer& lut, const cl::Buffer& transparent) {
+  std::array<std::size_t, 3> nb{};
+  for (int a = 0; a < 3; ++a) nb[a] = static_cast<std::size_t>((n[a] + brick - 1) / brick);
+  const std::size_t sx = static_cast<std::size_t>(n[0]) + 2;
+  constexpr std::size_t kRange = 2 * sizeof(float);  // a minimum and a maximum
+  cl::Buffer& byz = grow(rt, c.range_yz_buf, sx * nb[1] * nb[2] * kRange, CL_MEM_READ_WRITE);
+  c.range_yz.setArg(0, field);
+  for (int a = 0; a < 3; ++a) c.range_yz.setArg(1 + a, static_cast<cl_int>(n[a]));
+  c.range_yz.setArg(4, static_cast<cl_int>(brick));
+  c.range_yz.setArg(5, byz);
+  const std::size_t gx = (sx + kVec - 1) / kVec;  // work-items per row, kVec cells each
+  rt.queue.enqueueNDRangeKernel(c.range_yz, cl::NullRange, cl::NDRange(gx, nb[1], nb[2]));
+  c.classify.setArg(0, byz);
+  for (int a = 0; a < 3; ++a) c.classify.setArg(1 + a, static_cast<cl_int>(n[a]));
+  c.classify.setArg(4, static_cast<cl_int>(brick));
+  c.classify.setArg(5, sizeof(norm), &norm);
+  c.classify.setArg(6, lut);
+  c.classify.setArg(7, transparent);
+  rt.queue.enqueueNDRangeKernel(c.classify, cl::NullRange, cl::NDRange(nb[0], nb[1], nb[2]));
+}
+
+void empty_space_radii(std::span<std::uint8_t> flags, std::array<int, 3> nb) {
+  // d: chessboard distance to the nearest opaque brick (0 on one), capped; no opaque brick in
+  // the block leaves the cap, the block's edges being no obstacle (the march ends there).
+  constexpr int kCap = 255;
+  const int nx = nb[0], ny = nb[1], nz = nb[2];
+  std::vector<std::uint8_t> d(flags.size());
+  for (std::size_t i = 0; i < flags.size(); ++i) d[i] = flags[i] ? kCap : 0;
+  const auto at = [&](int x, int y, int z) { return static_cast<std::size_t>(x) + nx * (y + static_cast<std::size_t>(ny) * z); };
+  const auto pass = [&](int sign) {
+    const int x0 = sign > 0 ? 0 : nx - 1, y0 = sign > 0 ? 0 : ny - 1, z0 = sign > 0 ? 0 : nz - 1;
+    for (int z = z0; z >= 0 && z < nz; z += sign)
+      for (int y = y0; y >= 0 && y < ny; y += sign)
+        for (int x = x0; x >= 0 && x < nx; x += sign) {
+          std::uint8_t& v = d[at(x, y, z)];
+          if (v == 0) continue;
+          // The neighbours already visited in this pass: the previous layer, the previous row
+          // of this layer, the previous brick of this row.
+          int best = v;
+          for (int dz = -1; dz <= 0; ++dz)
+            for (int dy = -1; dy <= 1; ++dy)
+              for (int dx = -1; dx <= 1; ++dx) {
+                if (dz == 0 && (dy > 0 || (dy == 0 && dx >= 0))) continue;
+                const int qx = x + sign * dx, qy = y + sign * dy, qz = z + sign * dz;
+                if (qx < 0 || qx >= nx || qy < 0 || qy >= ny || qz < 0 || qz >= nz) continue;
+                best = std::min(best, d[at(qx, qy, qz)] + 1);
+              }
+          v = static_cast<std::uint8_t>(std::min(best, kCap));
+        }
+  };
+  pass(1);
+  pass(-1);
+  // Distance D >= 1 means every brick within D - 1 is transparent: 1 + r = D.
+  for (std::size_t i = 0; i < flags.size(); ++i) flags[i] = d[i];
+}
+
+}  // namespace helio

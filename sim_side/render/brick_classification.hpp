@@ -1,0 +1,40 @@
+#pragma once
+// Which bricks of a block the transfer function makes fully transparent (kernels/bricks.cl):
+// two small passes, a min/max over y and z, then over x with the LUT test. The volume renderer skips the
+// flagged bricks; the flags are conservative, so skipping changes no bit of the image.
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <span>
+
+#include "kernels/lut_params.h"
+#include "sim_side/render/device/device_buffer.hpp"
+#include "sim_side/render/device/opencl.hpp"
+#include "sim_side/render/device/opencl_runtime.hpp"
+
+namespace helio {
+
+struct BrickClassifier {
+  cl::Kernel range_yz, classify;
+  DeviceBuffer range_yz_buf;  // the partial ranges (1/32 of the block), kept between frames
+};
+
+// The kernels of `program` (the raymarch program, which includes bricks.cl).
+BrickClassifier make_brick_classifier(const cl::Program& program);
+
+// Enqueues the passes over `field` (a block of `n` active cells with one ghost layer) into
+// `transparent`, one flag per brick of `brick` cells, x fastest.
+void enqueue_brick_classification(OpenClRuntime& rt, BrickClassifier& c, const cl::Buffer& field,
+                                  std::array<int, 3> n, int brick, const kernel_abi::Normalization& norm,
+                                  const cl::Buffer& lut, const cl::Buffer& transparent);
+
+// Turns transparency flags (1 transparent, 0 not; x fastest over `nb` bricks) into jump
+// radii, in place: a transparent brick gets 1 + r, r the largest (at most 254) for which every
+// brick within r of it on each axis (a cube of 2r + 1 bricks, cut by the block's edges) is
+// transparent; the march steps over such a cube at once. An exact chessboard distance
+// transform: two raster passes over the 13 neighbours each has on one side.
+void empty_space_radii(std::span<std::uint8_t> flags, std::array<int, 3> nb);
+
+inline std::size_t device_bytes(const BrickClassifier& c) { return c.range_yz_buf.bytes; }
+
+}  // namespace helio

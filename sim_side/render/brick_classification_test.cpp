@@ -1,0 +1,168 @@
+// The separable brick classification (kernels/bricks.cl) must flag exactly the bricks that a
+// direct loop over each brick's footprint flags: same cells (ghosts included), same handling
+// of non-finite values, same LUT test. Block sizes that are not multiples of the brick or of
+// the 16-cell rows reach the partial bricks and the rows' scalar tails.
+#include "sim_side/render/brick_classification.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <limits>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "kernels/kernel_sources.hpp"
+#include "sim_side/render/device/kernel_args.hpp"
+#include "sim_side/render/transfer_function.hpp"
+
+namespace helio {
+namespace {
+
+// The brick-per-work-item loop the passes replace, kept here as the reference.
+constexpr const char* kDirect = R"CL(
+__kernel void direct(__global const float* field, int nx, int ny, int nz, int brick, Normalization norm,
+                     __global const float4* lut, __global uchar* transparent) {
+  int bx = get_global_id(0), by = get_global_id(1), bz = get_global_id(2);
+  int nbx = (nx + brick - 1) / brick, nby = (ny + brick - 1) / brick;
+  int3 n = (int3)(nx, ny, nz);
+  int3 lo = (int3)(bx, by, bz) * brick - 1;
+  int3 hi = min((int3)(bx + 1, by + 1, bz + 1) * brick, n);
+  float vmin = INFINITY, vmax = -INFINITY;
+  for (int k = lo.z; k <= hi.z; ++k)
+    for (int j = lo.y; j <= hi.y; ++j)
+      for (int i = lo.x; i <= hi.x; ++i) {
+        float v = field[cell_index((int3)(i, j, k), n)];
+        if (isfinite(v)) { vmin = fmin(vmin, v); vmax = fmax(vmax, v); }
+      }
+  uchar empty = 1;
+  if (vmin <= vmax) {
+    float t0 = helio_normalize(norm, vmin), t1 = helio_normalize(norm, vmax);
+    if (t0 > t1) { float s = t0; t0 = t1; t1 = s; }
+    int last = norm.n_lut - 1;
+    int i0 = max(clamp((int)floor(t0 * (float)last), 0, last - 1) - 1, 0);
+    int i1 = min(clamp((int)floor(t1 * (float)last), 0, last - 1) + 2, last);
+    for (int i = i0; i <= i1; ++i) if (lut[i].w > 0.0f) { empty = 0; break; }
+  }
+  transparent[bx + nbx * (by + nby * bz)] = empty;
+})CL";
+
+struct Case {
+  std::array<int, 3> n;
+  bool log;
+  bool high;  // the background above the band, else below it
+};
+
+TEST(BrickClassification, FlagsWhatADirectLoopOverEachFootprintFlags) {
+  auto rt = open_opencl("auto");
+  const cl::Program& prog = rt->program("raymarch", exact_division_options(rt->device));
+  BrickClassifier c = make_brick_classifier(prog);
+  cl::Program ref = rt->build_source("bricks_direct", kernel_program_source("raymarch") + kDirect);
+  cl::Kernel direct(ref, "direct");
+
+  const Colormap* map = find_colormap("viridis");
+  ASSERT_NE(map, nullptr);
+  // Alpha only in a band: bricks wholly below or above it are transparent.
+  const AlphaPoint ramp[] = {{0.0, 0.0}, {0.45, 0.0}, {0.5, 0.3}, {0.55, 0.0}, {1.0, 0.0}};
+  const auto lut = build_volume_lut(*map, ramp, 256, 1.0);
+  std::mt19937 rng(7);
+  const float nan = std::numeric_limits<float>::quiet_NaN(), inf = std::numeric_limits<float>::infinity();
+  std::uniform_real_distribution<float> u(0.0f, 1.0f);
+  const Case cases[] = {{{16, 16, 16}, false, false}, {{37, 21, 19}, false, true}, {{37, 21, 19}, false, false},
+                        {{9, 70, 8}, true, false},    {{1, 1, 1}, false, false},    {{48, 8, 17}, true, true}};
+  for (const Case& cs : cases) {
+    const auto [nx, ny, nz] = cs.n;
+    const std::size_t cells = static_cast<std::size_t>(nx + 2) * (ny + 2) * (nz + 2);
+    // Below or above the band everywhere but for single in-band cells, ghosts included, so one
+    // cell decides a brick; speckled with NaN, +Inf and -Inf, which, spanning the whole range,
+    // would make a brick opaque were they not left out.
+    const float background = cs.log ? (cs.high ? 5.0f : 0.02f) : (cs.high ? 0.9f : 0.0f);
+    std::vector<float> field(cells, background);
+    const float hot = cs.log ? 0.3162f : 0.5f;  // t = 0.5 either way
+    for (std::size_t i = 0; i < cells; ++i) {
+      const float r = u(rng);
+      field[i] = r < 0.0006f ? hot : r < 0.02f ? nan : r < 0.04f ? inf : r < 0.06f ? -inf : field[i];
+    }
+    const auto norm = normalization_arg(cs.log ? make_normalization(0.01, 10.0, true) : make_normalization(0.0, 1.0, false),
+                                        lut.size());
+    constexpr int kBrick = 8;
+    const std::size_t nb = static_cast<std::size_t>((nx + kBrick - 1) / kBrick) * ((ny + kBrick - 1) / kBrick) *
+                           ((nz + kBrick - 1) / kBrick);
+    cl::Buffer bf(rt->context, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, cells * 4, field.data());
+    cl::Buffer bl(rt->context, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, lut.size() * 16, const_cast<Rgba*>(lut.data()));
+    cl::Buffer got_buf(rt->context, CL_MEM_READ_WRITE, nb), want_buf(rt->context, CL_MEM_READ_WRITE, nb);
+    enqueue_brick_classification(*rt, c, bf, cs.n, kBrick, norm, bl, got_buf);
+    direct.setArg(0, bf);
+    for (int a = 0; a < 3; ++a) direct.setArg(1 + a, static_cast<cl_int>(cs.n[a]));
+    direct.setArg(4, static_cast<cl_int>(kBrick));
+    direct.setArg(5, sizeof(norm), &norm);
+    direct.setArg(6, bl);
+    direct.setArg(7, want_buf);
+    rt->queue.enqueueNDRangeKernel(direct, cl::NullRange,
+                                   cl::NDRange((nx + kBrick - 1) / kBrick, (ny + kBrick - 1) / kBrick, (nz + kBrick - 1) / kBrick));
+    std::vector<cl_uchar> got(nb), want(nb);
+    rt->queue.enqueueReadBuffer(got_buf, CL_TRUE, 0, nb, got.data());
+    rt->queue.enqueueReadBuffer(want_buf, CL_TRUE, 0, nb, want.data());
+    int clear = 0;
+    for (std::size_t b = 0; b < nb; ++b) {
+      EXPECT_EQ(got[b], want[b]) << nx << "x" << ny << "x" << nz << " brick " << b;
+      clear += want[b];
+    }
+    if (nb > 8) {
+      EXPECT_GT(clear, 0) << nx << "x" << ny << "x" << nz << ": nothing transparent, the test shows little";
+      EXPECT_LT(clear, static_cast<int>(nb)) << nx << "x" << ny << "x" << nz << ": everything transparent";
+    }
+  }
+}
+
+// The radii against their definition, counted directly: the largest r (at most 254) with every
+// brick of the cube of half-width r, cut by the block's edges, transparent.
+TEST(BrickClassification, JumpRadiiAreTheLargestTransparentCubes) {
+  std::mt19937 rng(11);
+  const std::array<int, 3> shapes[] = {{7, 5, 6}, {1, 1, 9}, {12, 3, 1}, {4, 4, 4}};
+  for (const auto& nb : shapes)
+    for (const double p_opaque : {0.0, 0.02, 0.2, 0.7}) {
+      const std::size_t n = static_cast<std::size_t>(nb[0]) * nb[1] * nb[2];
+      std::bernoulli_distribution opaque(p_opaque);
+      std::vector<std::uint8_t> flags(n);
+      for (auto& f : flags) f = opaque(rng) ? 0 : 1;
+      std::vector<std::uint8_t> radii = flags;
+      empty_space_radii(radii, nb);
+      const auto clear = [&](int x, int y, int z) {
+        if (x < 0 || y < 0 || z < 0 || x >= nb[0] || y >= nb[1] || z >= nb[2]) return true;
+        return flags[static_cast<std::size_t>(x) + nb[0] * (y + static_cast<std::size_t>(nb[1]) * z)] != 0;
+      };
+      for (int z = 0; z < nb[2]; ++z)
+        for (int y = 0; y < nb[1]; ++y)
+          for (int x = 0; x < nb[0]; ++x) {
+            const std::size_t i = static_cast<std::size_t>(x) + nb[0] * (y + static_cast<std::size_t>(nb[1]) * z);
+            int want = 0;
+            if (flags[i]) {
+              int r = 0;
+              const auto cube_clear = [&](int q) {
+                for (int dz = -q; dz <= q; ++dz)
+                  for (int dy = -q; dy <= q; ++dy)
+                    for (int dx = -q; dx <= q; ++dx)
+                      if (!clear(x + dx, y + dy, z + dz)) return false;
+                return true;
+              };
+              // A cube reaching past the block on every side is all transparent, as are the larger.
+              const int reach = std::max({nb[0], nb[1], nb[2]});
+              while (r < 254) {
+                if (r + 1 > reach) {
+                  r = 254;
+                  break;
+                }
+                if (!cube_clear(r + 1)) break;
+                ++r;
+              }
+              want = 1 + r;
+            }
+            EXPECT_EQ(int{radii[i]}, want) << nb[0] << "x" << nb[1] << "x" << nb[2] << " p " << p_opaque << " brick "
+                                           << x << "," << y << "," << z;
+          }
+    }
+}
+
+}  // namespace
+}  // namespace helio
