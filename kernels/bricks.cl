@@ -1,5 +1,5 @@
-// Brick classification: a brick is transparent (1) when every sample its cells can produce
-// maps to LUT entries of alpha 0. The value range covers the trilinear footprint (the brick's
+// Brick classification: a brick is transparent (flag HELIO_BRICK_TRANSPARENT, else 0) when
+// every sample its cells can produce maps to LUT entries of alpha 0. The value range covers the trilinear footprint (the brick's
 // cells plus one on each side, ghosts included) and ignores non-finite cells (those samples
 // are skipped anyway). One LUT entry of margin on each side absorbs float rounding in the
 // per-sample normalization, so skipping never changes a single bit of the image.
@@ -10,7 +10,7 @@
 // test. Every cell is read about 1.56 times (10 x 10 rows per 8 x 8 for the overlap), against
 // about 2 times, scalar and strided, for a loop over each brick's whole footprint, and the
 // partial ranges are small: two planes, minima then maxima, of n.x + 2 values per brick row
-// and layer. Requires cell_index (trilinear.cl) and helio_normalize (lut.cl).
+// and layer. Requires cell_index (trilinear.cl), helio_normalize (lut.cl), march_params.h.
 
 #define HELIO_RANGE_VEC 16
 
@@ -71,7 +71,7 @@ __kernel void classify_bricks(__global const float* range_yz, int nx, int ny, in
     vmin = fmin(vmin, range_yz[row + x + 1]);
     vmax = fmax(vmax, range_yz[plane + row + x + 1]);
   }
-  uchar empty = 1;
+  uchar empty = HELIO_BRICK_TRANSPARENT;
   if (vmin <= vmax) {
     float t0 = helio_normalize(norm, vmin), t1 = helio_normalize(norm, vmax);
     if (t0 > t1) {

@@ -5,6 +5,12 @@
 
 HELIO_ABI_BEGIN
 
+// A brick's byte in the flags the march reads (bricks.cl writes the kind; the host adds the
+// radius, brick_classification.hpp): every brick within the radius of it, on each axis, is
+// of its kind, so the march may cross that cube of bricks in one step.
+#define HELIO_BRICK_TRANSPARENT 0x80
+#define HELIO_BRICK_RADIUS 0x7f
+
 typedef struct {
   helio_f32 eye[3], right[3], up[3], fwd[3];  // camera, local world frame
   helio_f32 inv_h[3];        // 1 / cell size per axis (world -> code)

@@ -253,7 +253,7 @@ __kernel void raymarch(MarchParams p, Normalization norm, __global const float* 
         float t_out = fmin(fmin(t_next[0], t_next[1]), t_next[2]);
         int brick = b[0] + nb[0] * (b[1] + nb[1] * b[2]);
         int flag = p.skip_empty ? bricks[brick] : 0;
-        int visible = p.volume_on && !flag;
+        int visible = p.volume_on && !(flag & HELIO_BRICK_TRANSPARENT);
         uint i0 = 0, i1 = 0;
         if (p.tubes_on) {
           i0 = tube_offsets[brick];
@@ -296,10 +296,10 @@ __kernel void raymarch(MarchParams p, Normalization norm, __global const float* 
         } else {
           pending = kind;
         }
-        // Jump radius r: every brick within r of this one is transparent (the host's
-        // empty_space_radii; without tubes only), so the ray's stretch up to its exit from that
-        // cube holds transparent samples only, and joins the open transparent stretch.
-        int r = kind == 2 && !p.tubes_on ? flag - 1 : 0;
+        // Jump radius r: every brick within r of this one is of its kind (the host's
+        // brick_jump_radii; without tubes only), so the ray's stretch up to its exit from that
+        // cube joins the open stretch of that kind.
+        int r = p.tubes_on ? 0 : flag & HELIO_BRICK_RADIUS;
         if (r > 0) {
           float t_face[3];
           float t_cube = INFINITY;

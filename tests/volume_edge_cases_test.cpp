@@ -235,7 +235,7 @@ TEST(VolumeEdgeCases, EmptySpaceSkippingIsBitwiseIdentical) {
   }
   for (const bool inside : {false, true}) {
     // Two small blobs in a large empty box: transparent cubes of several bricks a side, which
-    // the march crosses in jumps (empty_space_radii), seen from outside and from within.
+    // the march crosses in jumps (brick_jump_radii), seen from outside and from within.
     Case c{inside ? "sparse 96^3, eye inside, 4 blocks" : "sparse 96^3, eye outside, 4 blocks", {}, {{{48}, {}, {30}}}};
     c.sc.field = make_field(CellBox{{0, 0, 0}, {96, 96, 96}}, 3, [](double x, double y, double z) {
       const auto blob = [&](double cx, double cy, double cz) {

@@ -42,14 +42,32 @@ BlockView ScalarBlock::active() {
   return v;
 }
 
-std::int64_t count_non_finite(const ScalarBlock& b) {
-  std::int64_t n = 0;
-  for (std::int64_t k = b.box.lo[2]; k < b.box.lo[2] + b.box.n[2]; ++k)
-    for (std::int64_t j = b.box.lo[1]; j < b.box.lo[1] + b.box.n[1]; ++j) {
-      const float* row = b.data.data() + b.index({b.box.lo[0], j, k});
-      for (std::int64_t i = 0; i < b.box.n[0]; ++i) n += std::isfinite(row[i]) ? 0 : 1;
+BlockScan scan_block(const ScalarBlock& b) {
+  BlockScan s;
+  const auto e = b.extent();
+  const std::int64_t g[3] = {b.ghost(0), b.ghost(1), b.ghost(2)};
+  for (std::int64_t k = 0; k < e[2]; ++k)
+    for (std::int64_t j = 0; j < e[1]; ++j) {
+      const float* row = b.data.data() + static_cast<std::size_t>(e[0] * (j + e[1] * k));
+      // Branch-free, so the compiler keeps the row in vectors.
+      float lo = s.lo, hi = s.hi;
+      std::int64_t bad = 0;
+      for (std::int64_t i = 0; i < e[0]; ++i) {
+        const float v = row[i];
+        const bool ok = std::isfinite(v);
+        lo = ok && v < lo ? v : lo;
+        hi = ok && v > hi ? v : hi;
+        bad += ok ? 0 : 1;
+      }
+      s.lo = lo;
+      s.hi = hi;
+      const bool active_row = j >= g[1] && j < e[1] - g[1] && k >= g[2] && k < e[2] - g[2];
+      if (!active_row || bad == 0) continue;
+      for (std::int64_t i = 0; i < g[0]; ++i) bad -= std::isfinite(row[i]) ? 0 : 1;  // ghosts off the count
+      for (std::int64_t i = e[0] - g[0]; i < e[0]; ++i) bad -= std::isfinite(row[i]) ? 0 : 1;
+      s.non_finite += bad;
     }
-  return n;
+  return s;
 }
 
 }  // namespace helio

@@ -5,6 +5,7 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 namespace helio {
@@ -53,7 +54,13 @@ struct ScalarBlock {
   BlockView active();  // the view a FieldSource fills
 };
 
-// NaN / Inf values among the block's active cells (they are drawn transparent and counted).
-std::int64_t count_non_finite(const ScalarBlock& block);
+// One pass over a block: the NaN / Inf values among its active cells (drawn transparent and
+// counted), and the range of the finite values of all its cells, ghosts included (what a
+// sample can interpolate from); lo > hi when no cell is finite.
+struct BlockScan {
+  std::int64_t non_finite = 0;
+  float lo = std::numeric_limits<float>::infinity(), hi = -std::numeric_limits<float>::infinity();
+};
+BlockScan scan_block(const ScalarBlock& block);
 
 }  // namespace helio

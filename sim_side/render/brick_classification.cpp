@@ -1,6 +1,7 @@
 #include "sim_side/render/brick_classification.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <vector>
 
 namespace helio {
@@ -38,39 +39,56 @@ void enqueue_brick_classification(OpenClRuntime& rt, BrickClassifier& c, const c
   rt.queue.enqueueNDRangeKernel(c.classify, cl::NullRange, cl::NDRange(nb[0], nb[1], nb[2]));
 }
 
-void empty_space_radii(std::span<std::uint8_t> flags, std::array<int, 3> nb) {
-  // d: chessboard distance to the nearest opaque brick (0 on one), capped; no opaque brick in
-  // the block leaves the cap, the block's edges being no obstacle (the march ends there).
-  constexpr int kCap = 255;
+void brick_jump_radii(std::span<std::uint8_t> flags, std::array<int, 3> nb) {
+  // d: chessboard distance to the nearest brick of the other kind (of `kind`, 0 on one), capped;
+  // the block's edges are no obstacle (the march ends there).
+  constexpr int kCap = HELIO_BRICK_RADIUS + 1;
   const int nx = nb[0], ny = nb[1], nz = nb[2];
-  std::vector<std::uint8_t> d(flags.size());
-  for (std::size_t i = 0; i < flags.size(); ++i) d[i] = flags[i] ? kCap : 0;
   const auto at = [&](int x, int y, int z) { return static_cast<std::size_t>(x) + nx * (y + static_cast<std::size_t>(ny) * z); };
-  const auto pass = [&](int sign) {
-    const int x0 = sign > 0 ? 0 : nx - 1, y0 = sign > 0 ? 0 : ny - 1, z0 = sign > 0 ? 0 : nz - 1;
-    for (int z = z0; z >= 0 && z < nz; z += sign)
-      for (int y = y0; y >= 0 && y < ny; y += sign)
-        for (int x = x0; x >= 0 && x < nx; x += sign) {
-          std::uint8_t& v = d[at(x, y, z)];
-          if (v == 0) continue;
-          // The neighbours already visited in this pass: the previous layer, the previous row
-          // of this layer, the previous brick of this row.
-          int best = v;
-          for (int dz = -1; dz <= 0; ++dz)
-            for (int dy = -1; dy <= 1; ++dy)
-              for (int dx = -1; dx <= 1; ++dx) {
-                if (dz == 0 && (dy > 0 || (dy == 0 && dx >= 0))) continue;
-                const int qx = x + sign * dx, qy = y + sign * dy, qz = z + sign * dz;
-                if (qx < 0 || qx >= nx || qy < 0 || qy >= ny || qz < 0 || qz >= nz) continue;
-                best = std::min(best, d[at(qx, qy, qz)] + 1);
-              }
-          v = static_cast<std::uint8_t>(std::min(best, kCap));
-        }
+  std::vector<std::uint8_t> d(flags.size());
+  const auto distance_to = [&](bool transparent) {
+    for (std::size_t i = 0; i < flags.size(); ++i) d[i] = ((flags[i] & HELIO_BRICK_TRANSPARENT) != 0) == transparent ? kCap : 0;
+    for (const int sign : {1, -1}) {
+      const int x0 = sign > 0 ? 0 : nx - 1, y0 = sign > 0 ? 0 : ny - 1, z0 = sign > 0 ? 0 : nz - 1;
+      for (int z = z0; z >= 0 && z < nz; z += sign)
+        for (int y = y0; y >= 0 && y < ny; y += sign)
+          for (int x = x0; x >= 0 && x < nx; x += sign) {
+            std::uint8_t& v = d[at(x, y, z)];
+            if (v == 0) continue;
+            // The neighbours already visited in this pass: the previous layer, the previous
+            // row of this layer, the previous brick of this row.
+            int best = v;
+            for (int dz = -1; dz <= 0; ++dz)
+              for (int dy = -1; dy <= 1; ++dy)
+                for (int dx = -1; dx <= 1; ++dx) {
+                  if (dz == 0 && (dy > 0 || (dy == 0 && dx >= 0))) continue;
+                  const int qx = x + sign * dx, qy = y + sign * dy, qz = z + sign * dz;
+                  if (qx < 0 || qx >= nx || qy < 0 || qy >= ny || qz < 0 || qz >= nz) continue;
+                  best = std::min(best, d[at(qx, qy, qz)] + 1);
+                }
+            v = static_cast<std::uint8_t>(std::min(best, kCap));
+          }
+    }
   };
-  pass(1);
-  pass(-1);
-  // Distance D >= 1 means every brick within D - 1 is transparent: 1 + r = D.
-  for (std::size_t i = 0; i < flags.size(); ++i) flags[i] = d[i];
+  // Distance D >= 1 to the other kind: every brick within D - 1 is of this one.
+  for (const bool transparent : {true, false}) {
+    distance_to(transparent);
+    for (std::size_t i = 0; i < flags.size(); ++i)
+      if (((flags[i] & HELIO_BRICK_TRANSPARENT) != 0) == transparent)
+        flags[i] = static_cast<std::uint8_t>((flags[i] & HELIO_BRICK_TRANSPARENT) | (d[i] - 1));
+  }
+}
+
+bool may_hold_transparent_bricks(const BlockScan& scan, std::span<const Rgba> lut, const ValueNormalization& norm) {
+  if (scan.non_finite > 0 || !(scan.lo <= scan.hi) || lut.size() < 2) return true;
+  double t0 = normalize(norm, scan.lo), t1 = normalize(norm, scan.hi);
+  if (t0 > t1) std::swap(t0, t1);
+  const int last = static_cast<int>(lut.size()) - 1;
+  const auto entry = [&](double t) { return std::clamp(static_cast<int>(std::floor(t * last)), 0, last - 1); };
+  const int i0 = std::max(entry(t0) - 2, 0), i1 = std::min(entry(t1) + 3, last);
+  for (int i = i0; i <= i1; ++i)
+    if (!(lut[static_cast<std::size_t>(i)].a > 0.0f)) return true;
+  return false;
 }
 
 }  // namespace helio

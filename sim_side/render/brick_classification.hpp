@@ -8,9 +8,12 @@
 #include <span>
 
 #include "kernels/lut_params.h"
+#include "kernels/march_params.h"
+#include "sim_side/field/block.hpp"
 #include "sim_side/render/device/device_buffer.hpp"
 #include "sim_side/render/device/opencl.hpp"
 #include "sim_side/render/device/opencl_runtime.hpp"
+#include "sim_side/render/transfer_function.hpp"
 
 namespace helio {
 
@@ -28,12 +31,18 @@ void enqueue_brick_classification(OpenClRuntime& rt, BrickClassifier& c, const c
                                   std::array<int, 3> n, int brick, const kernel_abi::Normalization& norm,
                                   const cl::Buffer& lut, const cl::Buffer& transparent);
 
-// Turns transparency flags (1 transparent, 0 not; x fastest over `nb` bricks) into jump
-// radii, in place: a transparent brick gets 1 + r, r the largest (at most 254) for which every
-// brick within r of it on each axis (a cube of 2r + 1 bricks, cut by the block's edges) is
-// transparent; the march steps over such a cube at once. An exact chessboard distance
-// transform: two raster passes over the 13 neighbours each has on one side.
-void empty_space_radii(std::span<std::uint8_t> flags, std::array<int, 3> nb);
+// Adds jump radii to the classification's flags (HELIO_BRICK_TRANSPARENT or 0; x fastest over
+// `nb` bricks), in place: each brick gets the largest r (at most HELIO_BRICK_RADIUS) for which
+// every brick within r of it on each axis (a cube of 2r + 1 bricks, cut by the block's edges)
+// is of its kind, transparent or not; the march crosses such a cube in one step. An exact
+// chessboard distance transform: two raster passes over the 13 neighbours each has on one side.
+void brick_jump_radii(std::span<std::uint8_t> flags, std::array<int, 3> nb);
+
+// False when no brick of a block so scanned can be transparent: it has no non-finite active
+// cell (a footprint of only non-finite cells is transparent) and no LUT entry near the range
+// of its values has alpha 0. Then the block is marched whole, without classifying its bricks.
+// The LUT test takes one more entry on each side than bricks.cl's, for the host's rounding.
+bool may_hold_transparent_bricks(const BlockScan& scan, std::span<const Rgba> lut, const ValueNormalization& norm);
 
 inline std::size_t device_bytes(const BrickClassifier& c) { return c.range_yz_buf.bytes; }
 

@@ -35,7 +35,7 @@ __kernel void direct(__global const float* field, int nx, int ny, int nz, int br
         float v = field[cell_index((int3)(i, j, k), n)];
         if (isfinite(v)) { vmin = fmin(vmin, v); vmax = fmax(vmax, v); }
       }
-  uchar empty = 1;
+  uchar empty = HELIO_BRICK_TRANSPARENT;
   if (vmin <= vmax) {
     float t0 = helio_normalize(norm, vmin), t1 = helio_normalize(norm, vmax);
     if (t0 > t1) { float s = t0; t0 = t1; t1 = s; }
@@ -106,7 +106,7 @@ TEST(BrickClassification, FlagsWhatADirectLoopOverEachFootprintFlags) {
     int clear = 0;
     for (std::size_t b = 0; b < nb; ++b) {
       EXPECT_EQ(got[b], want[b]) << nx << "x" << ny << "x" << nz << " brick " << b;
-      clear += want[b];
+      clear += want[b] != 0;
     }
     if (nb > 8) {
       EXPECT_GT(clear, 0) << nx << "x" << ny << "x" << nz << ": nothing transparent, the test shows little";
@@ -115,53 +115,82 @@ TEST(BrickClassification, FlagsWhatADirectLoopOverEachFootprintFlags) {
   }
 }
 
-// The radii against their definition, counted directly: the largest r (at most 254) with every
-// brick of the cube of half-width r, cut by the block's edges, transparent.
-TEST(BrickClassification, JumpRadiiAreTheLargestTransparentCubes) {
+// The radii against their definition, counted directly: the largest r (at most 127) with every
+// brick of the cube of half-width r, cut by the block's edges, of the brick's own kind.
+TEST(BrickClassification, JumpRadiiAreTheLargestCubesOfOneKind) {
   std::mt19937 rng(11);
   const std::array<int, 3> shapes[] = {{7, 5, 6}, {1, 1, 9}, {12, 3, 1}, {4, 4, 4}};
   for (const auto& nb : shapes)
-    for (const double p_opaque : {0.0, 0.02, 0.2, 0.7}) {
+    for (const double p_transparent : {0.0, 0.3, 0.8, 0.98, 1.0}) {
       const std::size_t n = static_cast<std::size_t>(nb[0]) * nb[1] * nb[2];
-      std::bernoulli_distribution opaque(p_opaque);
+      std::bernoulli_distribution transparent(p_transparent);
       std::vector<std::uint8_t> flags(n);
-      for (auto& f : flags) f = opaque(rng) ? 0 : 1;
+      for (auto& f : flags) f = transparent(rng) ? HELIO_BRICK_TRANSPARENT : 0;
       std::vector<std::uint8_t> radii = flags;
-      empty_space_radii(radii, nb);
-      const auto clear = [&](int x, int y, int z) {
-        if (x < 0 || y < 0 || z < 0 || x >= nb[0] || y >= nb[1] || z >= nb[2]) return true;
-        return flags[static_cast<std::size_t>(x) + nb[0] * (y + static_cast<std::size_t>(nb[1]) * z)] != 0;
+      brick_jump_radii(radii, nb);
+      const auto kind = [&](int x, int y, int z) {
+        return flags[static_cast<std::size_t>(x) + nb[0] * (y + static_cast<std::size_t>(nb[1]) * z)];
       };
+      const int reach = std::max({nb[0], nb[1], nb[2]});
       for (int z = 0; z < nb[2]; ++z)
         for (int y = 0; y < nb[1]; ++y)
           for (int x = 0; x < nb[0]; ++x) {
-            const std::size_t i = static_cast<std::size_t>(x) + nb[0] * (y + static_cast<std::size_t>(nb[1]) * z);
-            int want = 0;
-            if (flags[i]) {
-              int r = 0;
-              const auto cube_clear = [&](int q) {
-                for (int dz = -q; dz <= q; ++dz)
-                  for (int dy = -q; dy <= q; ++dy)
-                    for (int dx = -q; dx <= q; ++dx)
-                      if (!clear(x + dx, y + dy, z + dz)) return false;
-                return true;
-              };
-              // A cube reaching past the block on every side is all transparent, as are the larger.
-              const int reach = std::max({nb[0], nb[1], nb[2]});
-              while (r < 254) {
-                if (r + 1 > reach) {
-                  r = 254;
-                  break;
-                }
-                if (!cube_clear(r + 1)) break;
-                ++r;
+            // Bricks past the block's edges are of either kind.
+            const auto cube_of_kind = [&](int q) {
+              for (int dz = -q; dz <= q; ++dz)
+                for (int dy = -q; dy <= q; ++dy)
+                  for (int dx = -q; dx <= q; ++dx) {
+                    const int qx = x + dx, qy = y + dy, qz = z + dz;
+                    if (qx < 0 || qy < 0 || qz < 0 || qx >= nb[0] || qy >= nb[1] || qz >= nb[2]) continue;
+                    if (kind(qx, qy, qz) != kind(x, y, z)) return false;
+                  }
+              return true;
+            };
+            int r = 0;
+            while (r < HELIO_BRICK_RADIUS) {
+              if (r + 1 > reach) {  // past the block on every side: all larger cubes alike
+                r = HELIO_BRICK_RADIUS;
+                break;
               }
-              want = 1 + r;
+              if (!cube_of_kind(r + 1)) break;
+              ++r;
             }
-            EXPECT_EQ(int{radii[i]}, want) << nb[0] << "x" << nb[1] << "x" << nb[2] << " p " << p_opaque << " brick "
-                                           << x << "," << y << "," << z;
+            const std::size_t i = static_cast<std::size_t>(x) + nb[0] * (y + static_cast<std::size_t>(nb[1]) * z);
+            EXPECT_EQ(int{radii[i]}, kind(x, y, z) | r) << nb[0] << "x" << nb[1] << "x" << nb[2] << " p " << p_transparent
+                                                        << " brick " << x << "," << y << "," << z;
           }
     }
+}
+
+// The host's shortcut may only say "nothing to classify" when no brick could be transparent.
+TEST(BrickClassification, BlocksWithNothingTransparentAreKnownFromTheirRange) {
+  const Colormap* map = find_colormap("viridis");
+  ASSERT_NE(map, nullptr);
+  // Alpha 0 on [0, 0.2] and [0.8, 1], above 0 between (entries 52 .. 203 of 256).
+  const AlphaPoint ramp[] = {{0.0, 0.0}, {0.2, 0.0}, {0.5, 0.4}, {0.8, 0.0}, {1.0, 0.0}};
+  const auto lut = build_volume_lut(*map, ramp, 256, 1.0);
+  int first = -1, last = -1;
+  for (int i = 0; i < 256; ++i)
+    if (lut[static_cast<std::size_t>(i)].a > 0.0f) last = i, first = first < 0 ? i : first;
+  ASSERT_GT(first, 10);
+  ASSERT_LT(last, 245);
+  const ValueNormalization lin = make_normalization(0.0, 1.0, false);
+  const auto scan = [](float lo, float hi, std::int64_t bad = 0) {
+    BlockScan s;
+    s.lo = lo, s.hi = hi, s.non_finite = bad;
+    return s;
+  };
+  const auto at = [](int i) { return static_cast<float>(i) / 255.0f; };
+  EXPECT_FALSE(may_hold_transparent_bricks(scan(at(first + 5), at(last - 5)), lut, lin));
+  EXPECT_TRUE(may_hold_transparent_bricks(scan(at(first + 5), at(last - 5), 1), lut, lin)) << "non-finite cells";
+  EXPECT_TRUE(may_hold_transparent_bricks(scan(at(first - 1), at(last - 5)), lut, lin)) << "a clear entry in range";
+  EXPECT_TRUE(may_hold_transparent_bricks(scan(at(first + 1), at(last - 5)), lut, lin)) << "within the margin";
+  EXPECT_TRUE(may_hold_transparent_bricks(scan(at(first + 5), at(last)), lut, lin)) << "within the margin";
+  EXPECT_TRUE(may_hold_transparent_bricks(scan(1.0f, 0.0f), lut, lin)) << "no finite cell";
+  // Log scale: values <= 0 map to 0, where alpha is 0.
+  const ValueNormalization lg = make_normalization(0.01, 100.0, true);
+  EXPECT_TRUE(may_hold_transparent_bricks(scan(-1.0f, 1.0f), lut, lg));
+  EXPECT_FALSE(may_hold_transparent_bricks(scan(0.5f, 2.0f), lut, lg));  // t 0.42 .. 0.58
 }
 
 }  // namespace

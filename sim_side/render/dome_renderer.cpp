@@ -65,7 +65,7 @@ DomeFrame DomeRenderer::render(const DomeView& view, const MetricGeometry& grid,
       frame.tiles.clear();
       return frame;
     }
-    frame.non_finite_cells += count_non_finite(block);
+    frame.non_finite_cells += scan_block(block).non_finite;
 
     const BlockSpan span = block_span(grid, region, block.box);
     for (int a = 0; a < 3; ++a) {

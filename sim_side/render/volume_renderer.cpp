@@ -159,7 +159,8 @@ VolumeFrame VolumeRenderer::render(const VolumeView& view, const MetricGeometry&
       frame.tiles.clear();
       return frame;
     }
-    if (volume_on) frame.non_finite_cells += count_non_finite(block);
+    const BlockScan scan = volume_on ? scan_block(block) : BlockScan{};
+    frame.non_finite_cells += scan.non_finite;
 
     const BlockSpan span = block_span(grid, region, block.box);
     const Box& march_world = span.world;
@@ -185,20 +186,22 @@ VolumeFrame VolumeRenderer::render(const VolumeView& view, const MetricGeometry&
     const std::size_t n_bricks = static_cast<std::size_t>(p.brick_n[0]) * p.brick_n[1] * p.brick_n[2];
     cl::Buffer& brick_buf = grow(*rt_, bricks_, n_bricks, CL_MEM_READ_WRITE);
     if (!volume_on) {
-      rt_->queue.enqueueFillBuffer(brick_buf, cl_uchar{1}, 0, n_bricks);
+      rt_->queue.enqueueFillBuffer(brick_buf, cl_uchar{HELIO_BRICK_TRANSPARENT}, 0, n_bricks);
+    } else if (view.skip_empty && !may_hold_transparent_bricks(scan, lut, normalization)) {
+      p.skip_empty = 0;  // the whole block is visible: one span per ray, nothing to classify
     } else if (view.skip_empty) {
       enqueue_brick_classification(*rt_, classify_, field_buf,
                                    {p.block_n[0], p.block_n[1], p.block_n[2]}, kBrick, norm, lut_buf, brick_buf);
       // A block with no transparent brick is marched as one span, without the brick walk:
       // the walk cost about 40% of the march on a dense field (docs/PERFORMANCE.md, "Skipping
       // on dense fields"), and skipping changes no bit, so the tile is the same either way.
-      // Otherwise the flags become jump radii (empty_space_radii), so the walk crosses a
-      // transparent stretch a cube of bricks at a time rather than brick by brick.
+      // Otherwise the flags get jump radii (brick_jump_radii), so the walk crosses a stretch
+      // of one kind a cube of bricks at a time rather than brick by brick.
       std::vector<std::uint8_t> flags(n_bricks);
       rt_->queue.enqueueReadBuffer(brick_buf, CL_TRUE, 0, n_bricks, flags.data());
       p.skip_empty = std::any_of(flags.begin(), flags.end(), [](std::uint8_t f) { return f != 0; }) ? 1 : 0;
       if (p.skip_empty && !tubes) {  // tubes: every brick is walked, to meet their buckets
-        empty_space_radii(flags, {p.brick_n[0], p.brick_n[1], p.brick_n[2]});
+        brick_jump_radii(flags, {p.brick_n[0], p.brick_n[1], p.brick_n[2]});
         rt_->queue.enqueueWriteBuffer(brick_buf, CL_TRUE, 0, n_bricks, flags.data());
       }
     }
