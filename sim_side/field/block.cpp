@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace helio {
 
@@ -42,6 +43,44 @@ BlockView ScalarBlock::active() {
   return v;
 }
 
+namespace {
+
+// Range and non-finite count of one row, into `s` (the count returned). In lanes of 16: the
+// selects of a min/max reduction stay scalar for GCC (NaN rules), the same selects per lane
+// do not.
+int scan_row(const float* row, std::int64_t n, BlockScan& s) {
+  constexpr int kLanes = 16;
+  constexpr float kMax = std::numeric_limits<float>::max();
+  float lo[kLanes], hi[kLanes];
+  int bad[kLanes];
+  for (int l = 0; l < kLanes; ++l) lo[l] = s.lo, hi[l] = s.hi, bad[l] = 0;
+  std::int64_t i = 0;
+  for (; i + kLanes <= n; i += kLanes)
+    for (int l = 0; l < kLanes; ++l) {
+      const float v = row[i + l];
+      const bool ok = std::fabs(v) <= kMax;  // false for NaN and Inf
+      lo[l] = ok & (v < lo[l]) ? v : lo[l];
+      hi[l] = ok & (v > hi[l]) ? v : hi[l];
+      bad[l] += !ok;
+    }
+  for (int l = 0; i + l < n; ++l) {
+    const float v = row[i + l];
+    const bool ok = std::fabs(v) <= kMax;
+    lo[l] = ok & (v < lo[l]) ? v : lo[l];
+    hi[l] = ok & (v > hi[l]) ? v : hi[l];
+    bad[l] += !ok;
+  }
+  int total = 0;
+  for (int l = 0; l < kLanes; ++l) {
+    s.lo = std::min(s.lo, lo[l]);
+    s.hi = std::max(s.hi, hi[l]);
+    total += bad[l];
+  }
+  return total;
+}
+
+}  // namespace
+
 BlockScan scan_block(const ScalarBlock& b) {
   BlockScan s;
   const auto e = b.extent();
@@ -49,18 +88,7 @@ BlockScan scan_block(const ScalarBlock& b) {
   for (std::int64_t k = 0; k < e[2]; ++k)
     for (std::int64_t j = 0; j < e[1]; ++j) {
       const float* row = b.data.data() + static_cast<std::size_t>(e[0] * (j + e[1] * k));
-      // Branch-free, so the compiler keeps the row in vectors.
-      float lo = s.lo, hi = s.hi;
-      std::int64_t bad = 0;
-      for (std::int64_t i = 0; i < e[0]; ++i) {
-        const float v = row[i];
-        const bool ok = std::isfinite(v);
-        lo = ok && v < lo ? v : lo;
-        hi = ok && v > hi ? v : hi;
-        bad += ok ? 0 : 1;
-      }
-      s.lo = lo;
-      s.hi = hi;
+      std::int64_t bad = scan_row(row, e[0], s);
       const bool active_row = j >= g[1] && j < e[1] - g[1] && k >= g[2] && k < e[2] - g[2];
       if (!active_row || bad == 0) continue;
       for (std::int64_t i = 0; i < g[0]; ++i) bad -= std::isfinite(row[i]) ? 0 : 1;  // ghosts off the count
