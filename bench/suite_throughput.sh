@@ -4,7 +4,8 @@
 #    the same data on the same cores -> bench/results/throughput_rates.csv
 #  - helio-demo (turbulence volume, a frame every 10 steps, the state computed on every step;
 #    2 ranks, and in the full run also 1) with rendering on and off: the time render() blocks
-#    the step against the render's own time, and the step loop's overhead
+#    the step against the render's own time, the step loop's overhead, and the CPU-seconds a
+#    frame costs (all ranks' process CPU time, on minus off, per frame)
 #    -> bench/results/throughput_demo.csv
 # Charts: docs/perf/throughput_rates.png, docs/perf/throughput_demo.png.
 set -euo pipefail
@@ -39,7 +40,7 @@ demo_toml() {  # demo_toml N true|false
   }
 }
 
-echo "run,ranks,render,grid,steps,frames,render_ms_median,blocked_ms_median,dropped,init_s,loop_s,finish_s" > "$demo_csv"
+echo "run,ranks,render,grid,steps,frames,render_ms_median,blocked_ms_median,dropped,init_s,loop_s,finish_s,cpu_s" > "$demo_csv"
 run_demo() {  # run_demo INDEX RANKS N STEPS true|false
   local log="$work/demo_$1_$2_$3_$5.log"
   if ! (cd "$work" && mpiexec --oversubscribe -n "$2" "$HELIO_BIN/helio-demo" "demo_$3_$5.toml" --steps "$4" > "$log" 2>&1); then
@@ -49,7 +50,7 @@ run_demo() {  # run_demo INDEX RANKS N STEPS true|false
   fi
   local s t
   s="$(grep -o 'frames=.*' "$log" | sed -E 's/frames=([0-9]+) render_ms_median=([0-9.]+) blocked_ms_median=([0-9.]+) dropped=([0-9]+)/\1,\2,\3,\4/')"
-  t="$(grep -o 'steps=[0-9]* init_s=.*' "$log" | sed -E 's/steps=([0-9]+) init_s=([0-9.]+) loop_s=([0-9.]+) finish_s=([0-9.]+)/\2,\3,\4/')"
+  t="$(grep -o 'steps=[0-9]* init_s=.*' "$log" | sed -E 's/steps=([0-9]+) init_s=([0-9.]+) loop_s=([0-9.]+) finish_s=([0-9.]+) cpu_s=([0-9.]+)/\2,\3,\4,\5/')"
   [ -n "$s" ] && [ -n "$t" ] || { echo "suite_throughput: no summary lines in the demo log" >&2; cat "$log" >&2; return 1; }
   echo "$1,$2,$5,$3^3,$4,$s,$t" >> "$demo_csv"
 }

@@ -1,5 +1,7 @@
 #include "examples/demo_run.hpp"
 
+#include <time.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -14,6 +16,12 @@
 
 namespace helio::demo {
 namespace {
+
+double process_cpu_s() {
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
 
 constexpr double kQueueBytes = 512.0 * 1024 * 1024;
 
@@ -84,6 +92,7 @@ DemoResult run_demo(const Config& config, const DemoOptions& options, MPI_Comm c
   Renderer r(config, {block}, comm, std::move(renderer_options));
   out.renderer_active = r.active();
   const auto t_loop = std::chrono::steady_clock::now();
+  const double cpu_loop = process_cpu_s();
   for (std::uint64_t step = 0; step <= out.steps; ++step) {
     const double t = static_cast<double>(step) * options.dt;
     if (options.compute_every_step && analytic) {
@@ -104,6 +113,7 @@ DemoResult run_demo(const Config& config, const DemoOptions& options, MPI_Comm c
   out.init_s = std::chrono::duration<double>(t_loop - t_init).count();
   out.loop_s = std::chrono::duration<double>(t_finish - t_loop).count();
   out.finish_s = std::chrono::duration<double>(t_end - t_finish).count();
+  out.cpu_s = process_cpu_s() - cpu_loop;
   out.stats = r.stats();
   return out;
 }
@@ -136,10 +146,12 @@ std::string timing_line(const DemoResult& result, MPI_Comm comm) {
   // The slowest rank sets the pace of a step.
   double mine[3] = {result.init_s, result.loop_s, result.finish_s}, most[3] = {0, 0, 0};
   MPI_Reduce(mine, most, 3, MPI_DOUBLE, MPI_MAX, 0, comm);
+  double cpu = 0.0;  // CPU time adds up over the ranks' processes
+  MPI_Reduce(&result.cpu_s, &cpu, 1, MPI_DOUBLE, MPI_SUM, 0, comm);
   if (rank != 0) return "";
   char line[256];
-  std::snprintf(line, sizeof line, "helio-demo: steps=%llu init_s=%.3f loop_s=%.3f finish_s=%.3f",
-                static_cast<unsigned long long>(result.steps), most[0], most[1], most[2]);
+  std::snprintf(line, sizeof line, "helio-demo: steps=%llu init_s=%.3f loop_s=%.3f finish_s=%.3f cpu_s=%.3f",
+                static_cast<unsigned long long>(result.steps), most[0], most[1], most[2], cpu);
   return line;
 }
 

@@ -35,6 +35,10 @@ struct DemoResult {
   // Wall time on this rank: the Renderer's construction, the step loop (state updates and
   // render() calls), and finish() (the background work still queued, the session end).
   double init_s = 0.0, loop_s = 0.0, finish_s = 0.0;
+  // CPU time of this rank's process over the loop and finish(), every thread: the steps, and
+  // the background render with the OpenCL runtime's threads (on a CPU device, the cores the
+  // render takes from the simulation; a run with rendering off gives the steps' own share).
+  double cpu_s = 0.0;
 };
 
 struct DemoHooks {
@@ -53,7 +57,7 @@ double median(std::vector<double> values);  // 0 for none
 // rank 0's stats, dropped summed over all ranks; the line on rank 0, empty elsewhere.
 std::string summary_line(const RendererStats& stats, MPI_Comm comm);
 
-// Collective: "helio-demo: steps=N init_s=A loop_s=B finish_s=C", each the largest over the
+// Collective: "helio-demo: steps=N init_s=A loop_s=B finish_s=C cpu_s=D", A-C the largest over the
 // ranks; the line on rank 0, empty elsewhere.
 std::string timing_line(const DemoResult& result, MPI_Comm comm);
 

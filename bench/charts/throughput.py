@@ -124,6 +124,27 @@ def demo_chart(rows, out):
     plt.close(fig)
 
 
+def goals(rates):
+    """Issue #15's goal 1, case by case, from CPU-time rates (the wall rates move with the load
+    of a shared machine): the march without skipping against a plain loop doing the same work,
+    and skipping against no skipping on the dense and the three-quarters transparent field."""
+    for data, image in cases(rates, "march"):
+        mine = {r["method"]: r["rate_per_cpu_s"] for r in rates if r["kind"] == "march" and (r["data"], r["image"]) == (data, image)}
+        on, off = mine.get("heliograph (default: skip_empty on)"), mine.get("heliograph (skip_empty off)")
+        full = mine.get("plain OpenMP trilinear+LUT+over")
+        if not (on and off and full):
+            continue
+        sparse = data.endswith("1/4")
+        checks = [("skipping / no skipping", on / off, 3.0 if sparse else 1.0)]
+        if not sparse:
+            checks.append(("no skipping / plain loop with LUT+over", off / full, 1.0))
+        for what, ratio, goal in checks:
+            # Rates of one binary move by a few percent from run to run here: within 3% of
+            # the goal is reported as such, not as met.
+            verdict = "met" if ratio >= goal else "within 3% (noise), not met" if ratio >= 0.97 * goal else "not met"
+            yield (f"goal: {what} ({data} -> {image})", f"{ratio:.3f}", "x", f"goal >= {goal:g}x per CPU-s: {verdict}")
+
+
 def headline(rates, demo):
     for kind, what in (("march", "ray-march samples/s"), ("slice", "slice pixels/s")):
         cs = cases(rates, kind)
@@ -143,6 +164,7 @@ def headline(rates, demo):
                      f"vs a plain loop with LUT+over {ours['rate_millions_per_s'] / full['rate_millions_per_s']:.2f}")
         yield (f"{what} / plain OpenMP loop", f"{ours['rate_millions_per_s'] / base['rate_millions_per_s']:.2f}", "x",
                note)
+    yield from goals(rates)
     cfgs = configs(demo)
     if not cfgs:
         return
@@ -156,6 +178,15 @@ def headline(rates, demo):
            f"{main_cfg[0]} ranks {main_cfg[1]}: {on['blocked_ms_median']:.1f} ms blocked per render() call, "
            f"{on['render_ms_median']:.0f} ms per scene frame in the background{extra}")
     n_on = len([r for r in demo if (int(r["ranks"]), r["grid"], int(r["steps"])) == main_cfg and r["render"] == "true"])
+    # What a frame costs the machine, not only the clock: on a CPU device the background
+    # render's threads take cores the ranks would step on.
+    for cfg in cfgs:
+        r_on, r_off = best(demo, cfg, "true"), best(demo, cfg, "false")
+        if r_on and r_off and r_on["frames"] > 0:
+            cpu_frame = (r_on["cpu_s"] - r_off["cpu_s"]) / r_on["frames"]
+            yield (f"demo CPU-s per scene frame ({cfg[0]} rank(s) {cfg[1]})", f"{cpu_frame:.3f}", "s",
+                   f"all ranks' CPU time with rendering on minus off, over {int(r_on['frames'])} scene frames; "
+                   f"wall time per scene frame {r_on['render_ms_median'] / 1000:.3f} s (median render_ms)")
     yield ("demo step overhead at a frame per 10 steps", f"{100 * (t_on - t_off) / t_off:.0f}", "%",
            f"turbulence {main_cfg[1]}, {main_cfg[2]} steps, {main_cfg[0]} ranks: {t_on:.1f} s vs {t_off:.1f} s "
            f"(loop + finish, best of {n_on}); {1000 * t_off / (main_cfg[2] + 1):.0f} ms per demo step")
@@ -167,7 +198,7 @@ def main():
         return 2
     rates = load(sys.argv[1], ("work", "ms", "rate_millions_per_s", "cpu_ms", "rate_per_cpu_s"))
     demo = load(sys.argv[2], ("run", "ranks", "steps", "frames", "render_ms_median", "blocked_ms_median", "dropped", "init_s",
-                              "loop_s", "finish_s"))
+                              "loop_s", "finish_s", "cpu_s"))
     rates_chart(rates, sys.argv[3])
     if demo:
         demo_chart(demo, sys.argv[3])
