@@ -11,8 +11,10 @@ namespace {
 float clamp_unit(float v) { return v > 0.0f ? (v < 1.0f ? v : 1.0f) : 0.0f; }  // NaN -> 0
 
 std::uint8_t round_to_code(float v) {
-  // In double, v * 255 + 0.5 is exact, so codes round at the true half-way points.
-  return static_cast<std::uint8_t>(std::floor(static_cast<double>(clamp_unit(v)) * 255.0 + 0.5));
+  // In double, v * 255 + 0.5 is exact, so codes round at the true half-way points. It is not
+  // negative, so truncation is its floor: one conversion instruction, where std::floor is a
+  // libm call on the baseline x86-64 target (a fifth of a 1024^2 slice frame).
+  return static_cast<std::uint8_t>(static_cast<int>(static_cast<double>(clamp_unit(v)) * 255.0 + 0.5));
 }
 
 void put_u16(std::uint8_t* p, std::uint16_t v) {
@@ -51,13 +53,10 @@ void dequantize_rgba16f(const std::uint8_t* in, float* rgba) {
 
 bool encode_pixels(const float* rgba, std::size_t count, PixelEncoding encoding, std::uint8_t* out) {
   if (encoding != PixelEncoding::rgba8 && encoding != PixelEncoding::rgba16f) return false;
-  const std::size_t bpp = bytes_per_pixel(encoding);
-  for (std::size_t i = 0; i < count; ++i) {
-    if (encoding == PixelEncoding::rgba8)
-      quantize_rgba8(rgba + 4 * i, out + bpp * i);
-    else
-      quantize_rgba16f(rgba + 4 * i, out + bpp * i);
-  }
+  if (encoding == PixelEncoding::rgba8)
+    for (std::size_t i = 0; i < count; ++i) quantize_rgba8(rgba + 4 * i, out + 4 * i);
+  else
+    for (std::size_t i = 0; i < count; ++i) quantize_rgba16f(rgba + 4 * i, out + 8 * i);
   return true;
 }
 

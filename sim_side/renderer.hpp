@@ -50,8 +50,7 @@ struct RendererStats {
   std::vector<double> render_ms;      // per scene frame: its capture in render() + the background work
   std::vector<double> blocked_ms;     // time each render() call held the caller
   std::vector<double> source_ms;      // the part of it spent in the FieldSource's own calls
-  std::uint64_t device_bytes = 0;     // OpenCL buffers kept between frames (volume and dome modes;
-                                      // slices allocate theirs per frame)
+  std::uint64_t device_bytes = 0;     // OpenCL buffers kept between frames
 };
 
 class Renderer {

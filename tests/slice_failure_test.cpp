@@ -63,6 +63,35 @@ TEST(SliceFailure, NonFiniteCellsAreTransparentAndCounted) {
   }
 }
 
+// Buffers kept from frame to frame (as the renderer keeps them) give the tiles and counts of
+// buffers made for one frame, and a second frame of the same shape allocates nothing.
+TEST(SliceFailure, KeptBuffersGiveTheSameTilesAndStopGrowing) {
+  const SliceCase c = square_flat();
+  Prepared p = prepare(c);
+  p.field.values[static_cast<std::size_t>(40 * 64 + 20)] = std::numeric_limits<float>::quiet_NaN();
+  const CellBox global{{0, 0, 0}, {64, 64, 1}};
+  std::vector<ScalarBlock> blocks = make_blocks(p.field, split_even(global, {2, 1, 1}));
+  const std::vector<const ScalarBlock*> ptrs{&blocks[0], &blocks[1]};
+  const std::vector<std::uint32_t> order{0, 1};
+  const SliceRenderResult fresh = render_slice(slice_runtime(), p.view, p.geometry, ptrs, p.lut, p.norm, c.render.wire, order);
+  SliceBuffers kept;
+  std::size_t bytes[2] = {0, 0};
+  for (int frame = 0; frame < 2; ++frame) {
+    const SliceRenderResult r =
+        render_slice(slice_runtime(), p.view, p.geometry, ptrs, p.lut, p.norm, c.render.wire, order, nullptr, &kept);
+    ASSERT_EQ(r.tiles.size(), fresh.tiles.size());
+    for (std::size_t i = 0; i < r.tiles.size(); ++i) {
+      EXPECT_EQ(r.tiles[i].box, fresh.tiles[i].box) << "frame " << frame << " tile " << i;
+      EXPECT_TRUE(r.tiles[i].pixels == fresh.tiles[i].pixels) << "frame " << frame << " tile " << i;
+    }
+    EXPECT_EQ(r.non_finite, fresh.non_finite) << "frame " << frame;
+    bytes[frame] = device_bytes(kept);
+  }
+  EXPECT_GT(fresh.non_finite, 0u);
+  EXPECT_GE(bytes[0], 2u * 64 * 128 * 4 * sizeof(float)) << "two footprints of half the 128^2 image";
+  EXPECT_EQ(bytes[1], bytes[0]);
+}
+
 TEST(SliceFailure, LogSceneDrawsValuesAtOrBelowZeroInTheMinimumColour) {
   SliceCase c = square_flat();
   c.field = [](double x, double) { return x < 0.5 ? -1.0 + x : 10.0 * (x - 0.5); };  // < 0, 0 and > 0

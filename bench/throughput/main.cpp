@@ -250,8 +250,9 @@ int slice(OpenClRuntime& rt, std::int64_t n, int size, int frames, Csv& csv) {
   std::vector<float> lut_store, out;
   const bench::PlainLut pl = plain_lut(lut, norm, lut_store);
   const bench::PlainField f = plain(block, 2);
+  SliceBuffers kept;  // as the renderer keeps them between frames
   const std::vector<Timing> t = best_of(
-      frames, {[&] { render_slice(rt, v.view, grid, {&ptr, 1}, lut, norm, WireFormat::rgba8, {&pos, 1}); },
+      frames, {[&] { render_slice(rt, v.view, grid, {&ptr, 1}, lut, norm, WireFormat::rgba8, {&pos, 1}, nullptr, &kept); },
                [&] { bench::plain_slice(f, size, size, c, s, pl, out); }});
   csv.row("slice", data, image, px, "px", "heliograph", t[0]);
   csv.row("slice", data, image, px, "px", "plain OpenMP bilinear+LUT", t[1]);

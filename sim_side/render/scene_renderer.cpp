@@ -74,14 +74,14 @@ class SliceScenes final : public SceneRenderer {
       if (!in.lines->style.mono) lines.strength.assign(in.strength.begin(), in.strength.end());
     }
     SliceRenderResult f = render_slice(rt_, *in.frame.slice, in.frame.geometry, in.blocks, in.lut, in.norm, in.wire,
-                                       in.order, in.lines ? &lines : nullptr);
+                                       in.order, in.lines ? &lines : nullptr, &buffers_);
     return {std::move(f.tiles), f.non_finite};
   }
-  // Slices allocate their buffers per frame.
-  std::size_t device_bytes() const override { return 0; }
+  std::size_t device_bytes() const override { return helio::device_bytes(buffers_); }
 
  private:
   OpenClRuntime& rt_;
+  SliceBuffers buffers_;  // kept from frame to frame
 };
 
 }  // namespace

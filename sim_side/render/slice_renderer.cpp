@@ -273,7 +273,8 @@ proto::PixelBox slice_footprint(const SliceView& view, const MetricGeometry& gri
 SliceRenderResult render_slice(OpenClRuntime& cl, const SliceView& view, const MetricGeometry& grid,
                                std::span<const ScalarBlock* const> blocks, std::span<const Rgba> lut,
                                const ValueNormalization& norm, WireFormat wire,
-                               std::span<const std::uint32_t> order_positions, const SliceLineOverlay* lines) {
+                               std::span<const std::uint32_t> order_positions, const SliceLineOverlay* lines,
+                               SliceBuffers* kept) {
   check_inputs(view, grid, blocks, lut, order_positions);
   if (lines && !lines->style.mono && lines->strength.size() != blocks.size())
     throw std::invalid_argument("render_slice: the line colour needs one strength block per block");
@@ -295,7 +296,13 @@ SliceRenderResult render_slice(OpenClRuntime& cl, const SliceView& view, const M
     footprints[i] = slice_footprint(view, grid, blocks[i]->box);
     any = any || !footprints[i].empty();
   }
-  std::vector<std::vector<float>> pixels(blocks.size());
+  SliceBuffers local;
+  SliceBuffers& buffers = kept ? *kept : local;
+  if (buffers.out.size() < blocks.size()) {
+    buffers.field.resize(blocks.size());
+    buffers.out.resize(blocks.size());
+    buffers.flags.resize(blocks.size());
+  }
   if (any) {
     const cl::Program& program = cl.program("slice2d");
     // The flat map on a linear scale has a kernel of its own that PoCL vectorizes; a
@@ -304,7 +311,6 @@ SliceRenderResult render_slice(OpenClRuntime& cl, const SliceView& view, const M
     cl::Kernel kernel(program, flat ? "slice2d_flat" : "slice2d");
     std::optional<cl::Kernel> line_kernel;
     cl::Buffer lut_buffer = upload_once(cl, lut_floats(lut));
-    std::vector<std::vector<cl_uchar>> flags(blocks.size());  // non-finite painted pixels
     kernel_abi::LineParams lp{};
     kernel_abi::Normalization line_norm{};
     std::optional<cl::Buffer> line_lut, psi;
@@ -328,12 +334,11 @@ SliceRenderResult render_slice(OpenClRuntime& cl, const SliceView& view, const M
       const ScalarBlock& block = *blocks[i];
       const kernel_abi::SliceBlock barg{static_cast<cl_int>(block.box.lo[0]), static_cast<cl_int>(block.box.lo[1]),
                                static_cast<cl_int>(block.box.n[0]), static_cast<cl_int>(block.box.n[1])};
-      pixels[i].resize(4 * static_cast<std::size_t>(fp.area()));
-      const std::size_t out_bytes = pixels[i].size() * sizeof(float);
-      cl::Buffer out(cl.context, CL_MEM_READ_WRITE, out_bytes);
+      const std::size_t out_bytes = 4 * sizeof(float) * static_cast<std::size_t>(fp.area());
+      cl::Buffer& out = grow(cl, buffers.out[i], out_bytes, CL_MEM_READ_WRITE);
       if (heatmap) {
-        cl::Buffer field(cl.context, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, block.data.size() * sizeof(float),
-                         const_cast<float*>(block.data.data()));
+        cl::Buffer in_place;
+        const cl::Buffer& field = block_input(cl, buffers.field[i], block.data, in_place);
         kernel.setArg(0, sizeof(params), &params);
         kernel.setArg(1, sizeof(barg), &barg);
         kernel.setArg(2, static_cast<cl_int>(fp.x0));
@@ -344,14 +349,11 @@ SliceRenderResult render_slice(OpenClRuntime& cl, const SliceView& view, const M
         kernel.setArg(7, lut_buffer);
         kernel.setArg(8, sizeof(narg), &narg);
         kernel.setArg(9, out);
-        flags[i].resize(static_cast<std::size_t>(fp.area()));
-        cl::Buffer flag_buffer(cl.context, CL_MEM_WRITE_ONLY, flags[i].size());
+        cl::Buffer& flag_buffer = grow(cl, buffers.flags[i], static_cast<std::size_t>(fp.area()), CL_MEM_READ_WRITE);
         kernel.setArg(10, flag_buffer);
         const std::size_t range_x = flat ? (fp.width + kSliceRun - 1) / kSliceRun : fp.width;
         cl.queue.enqueueNDRangeKernel(kernel, cl::NullRange, cl::NDRange(range_x, fp.height));
-        cl.queue.enqueueReadBuffer(flag_buffer, CL_FALSE, 0, flags[i].size(), flags[i].data());
-        keep.push_back(std::move(field));
-        keep.push_back(std::move(flag_buffer));
+        if (in_place()) keep.push_back(std::move(in_place));
       } else {
         cl.queue.enqueueFillBuffer(out, 0.0f, 0, out_bytes);
       }
@@ -395,12 +397,8 @@ SliceRenderResult render_slice(OpenClRuntime& cl, const SliceView& view, const M
         cl.queue.enqueueNDRangeKernel(lk, cl::NullRange, cl::NDRange(fp.width, fp.height));
         for (cl::Buffer* b : {&strength, &segs, &offs, &items}) keep.push_back(std::move(*b));
       }
-      cl.queue.enqueueReadBuffer(out, CL_FALSE, 0, out_bytes, pixels[i].data());
-      keep.push_back(std::move(out));
     }
     cl.queue.finish();
-    for (const std::vector<cl_uchar>& f : flags)
-      for (cl_uchar x : f) result.non_finite += x;
   }
   for (std::size_t i = 0; i < blocks.size(); ++i) {
     if (footprints[i].empty()) {
@@ -408,11 +406,25 @@ SliceRenderResult render_slice(OpenClRuntime& cl, const SliceView& view, const M
       result.tiles[i].canvas_height = height;
       result.tiles[i].encoding = encoding;
     } else {
-      result.tiles[i] = build_tile(pixels[i], footprints[i], width, height, encoding);
+      // Read in place where the device works in host memory (a copy elsewhere).
+      const std::size_t area = static_cast<std::size_t>(footprints[i].area());
+      if (heatmap) {
+        const Mapped<cl_uchar> flags(cl.queue, buffers.flags[i].buffer, area);  // non-finite painted pixels
+        for (cl_uchar x : flags.values()) result.non_finite += x;
+      }
+      const MappedFloats out(cl.queue, buffers.out[i].buffer, 4 * area);
+      result.tiles[i] = build_tile(out.values(), footprints[i], width, height, encoding);
     }
     result.tiles[i].order_position = order_positions[i];
   }
   return result;
+}
+
+std::size_t device_bytes(const SliceBuffers& b) {
+  std::size_t n = 0;
+  for (const auto* v : {&b.field, &b.out, &b.flags})
+    for (const DeviceBuffer& d : *v) n += d.bytes;
+  return n;
 }
 
 }  // namespace helio

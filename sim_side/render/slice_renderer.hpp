@@ -15,12 +15,21 @@
 #include "sim_side/field/block.hpp"
 #include "sim_side/config/config.hpp"
 #include "sim_side/geometry/metric.hpp"
+#include "sim_side/render/device/device_buffer.hpp"
 #include "sim_side/render/device/opencl_runtime.hpp"
 #include "sim_side/fieldlines/slice_lines.hpp"
 #include "sim_side/geometry/slice_view.hpp"
 #include "sim_side/render/transfer_function.hpp"
 
 namespace helio {
+
+// Per block of a frame: its field copy (on a device of its own memory; a host-memory device
+// reads the block in place), its footprint image and its non-finite flags. Each only grows
+// (device_buffer.hpp), so a run allocates once.
+struct SliceBuffers {
+  std::vector<DeviceBuffer> field, out, flags;
+};
+std::size_t device_bytes(const SliceBuffers& b);
 
 struct SliceRenderResult {
   std::vector<proto::Tile> tiles;  // one per block, in the order of `blocks`
@@ -37,11 +46,13 @@ struct SliceRenderResult {
 // programming error, not user input), OpenClError / cl::Error from the device.
 // `lines` (optional) draws field lines over the slice (slice_lines.hpp); with
 // lines->heatmap false the blocks only say where each block is (their data is not read).
+// `kept` (optional): the device buffers to reuse from frame to frame (else allocated for this
+// frame only).
 SliceRenderResult render_slice(OpenClRuntime& cl, const SliceView& view, const MetricGeometry& grid,
                                std::span<const ScalarBlock* const> blocks, std::span<const Rgba> lut,
                                const ValueNormalization& norm, WireFormat wire,
                                std::span<const std::uint32_t> order_positions,
-                               const SliceLineOverlay* lines = nullptr);
+                               const SliceLineOverlay* lines = nullptr, SliceBuffers* kept = nullptr);
 
 // The pixels a block can paint (canvas coordinates, possibly larger than what it paints;
 // empty when it shows nowhere in the frame). Exposed for tests.
