@@ -56,6 +56,17 @@ __attribute__((always_inline)) inline float ray_segment(const float o[3], const 
   return r[0] * r[0] + r[1] * r[1] + r[2] * r[2];
 }
 
+// Where the ray leaves, along one axis, the bricks b - r .. b + r of the block (lo, n: its
+// first cell and cell count on that axis; brick b alone for r = 0); INFINITY when it does not
+// move along the axis. One expression for every step of the
+// brick walk, so its times agree to the bit wherever they are compared.
+__attribute__((always_inline)) inline float bricks_exit(int b, int r, int shift, int lo, int n, float oc, float dc,
+                                                        float inv_dc) {
+  if (dc == 0.0f) return INFINITY;
+  int face = dc > 0.0f ? min((b + r + 1) << shift, n) : max((b - r) << shift, 0);
+  return ((float)(lo + face) - oc) * inv_dc;
+}
+
 // Sample k of the ray: straight RGBA from the LUT, zero for a non-finite value. `log_scale`
 // is a constant at each call, so the branch folds away (log10 is a call that would keep the
 // loop around it scalar).
@@ -241,12 +252,8 @@ __kernel void raymarch(MarchParams p, Normalization norm, __global const float* 
       int b[3] = {bi.x, bi.y, bi.z};
       int nb[3] = {nbr.x, nbr.y, nbr.z};
       float t_next[3];  // where the ray leaves the current brick on each axis
-      for (int a = 0; a < 3; ++a) {
-        t_next[a] = INFINITY;
-        if (dc[a] == 0.0f) continue;
-        int face = dc[a] > 0.0f ? min((b[a] + 1) << p.brick_shift, p.block_n[a]) : b[a] << p.brick_shift;
-        t_next[a] = ((float)(p.block_lo[a] + face) - oc[a]) * inv_dc[a];
-      }
+      for (int a = 0; a < 3; ++a)
+        t_next[a] = bricks_exit(b[a], 0, p.brick_shift, p.block_lo[a], p.block_n[a], oc[a], dc[a], inv_dc[a]);
       int pending = 0;  // the open stretch: 0 none, 1 visible (from sample k), 2 transparent
       float t_in = t;   // entry of the current brick
       for (;;) {
@@ -304,10 +311,7 @@ __kernel void raymarch(MarchParams p, Normalization norm, __global const float* 
           float t_face[3];
           float t_cube = INFINITY;
           for (int a = 0; a < 3; ++a) {
-            t_face[a] = INFINITY;
-            if (dc[a] == 0.0f) continue;
-            int face = dc[a] > 0.0f ? min((b[a] + r + 1) << p.brick_shift, p.block_n[a]) : max((b[a] - r) << p.brick_shift, 0);
-            t_face[a] = ((float)(p.block_lo[a] + face) - oc[a]) * inv_dc[a];
+            t_face[a] = bricks_exit(b[a], r, p.brick_shift, p.block_lo[a], p.block_n[a], oc[a], dc[a], inv_dc[a]);
             t_cube = fmin(t_cube, t_face[a]);
           }
           if (!(t_cube < t_stop)) break;
@@ -328,12 +332,8 @@ __kernel void raymarch(MarchParams p, Normalization norm, __global const float* 
             b[a] = nxt;
           }
           if (outside) break;
-          for (int a = 0; a < 3; ++a) {
-            t_next[a] = INFINITY;
-            if (dc[a] == 0.0f) continue;
-            int face = dc[a] > 0.0f ? min((b[a] + 1) << p.brick_shift, p.block_n[a]) : b[a] << p.brick_shift;
-            t_next[a] = ((float)(p.block_lo[a] + face) - oc[a]) * inv_dc[a];
-          }
+          for (int a = 0; a < 3; ++a)
+        t_next[a] = bricks_exit(b[a], 0, p.brick_shift, p.block_lo[a], p.block_n[a], oc[a], dc[a], inv_dc[a]);
           t_in = t_cube;
           continue;
         }
@@ -344,8 +344,7 @@ __kernel void raymarch(MarchParams p, Normalization norm, __global const float* 
         int nxt = b[a] + (dc[a] > 0.0f ? 1 : -1);
         if (nxt < 0 || nxt >= nb[a]) break;
         b[a] = nxt;
-        int face = dc[a] > 0.0f ? min((nxt + 1) << p.brick_shift, p.block_n[a]) : nxt << p.brick_shift;
-        t_next[a] = ((float)(p.block_lo[a] + face) - oc[a]) * inv_dc[a];
+        t_next[a] = bricks_exit(nxt, 0, p.brick_shift, p.block_lo[a], p.block_n[a], oc[a], dc[a], inv_dc[a]);
         t_in = t_out;
       }
       if (alive && pending == 1)
