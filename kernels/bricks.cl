@@ -12,8 +12,6 @@
 // partial ranges are small: two planes, minima then maxima, of n.x + 2 values per brick row
 // and layer. Requires cell_index (trilinear.cl), helio_normalize (lut.cl), march_params.h.
 
-#define HELIO_RANGE_VEC 16
-
 // The footprint of brick b along an axis of n cells: local cells lo .. hi inclusive.
 inline int brick_lo(int b, int brick) { return b * brick - 1; }
 inline int brick_hi(int b, int brick, int n) { return min((b + 1) * brick, n); }

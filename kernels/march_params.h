@@ -10,6 +10,9 @@ HELIO_ABI_BEGIN
 // of its kind, so the march may cross that cube of bricks in one step.
 #define HELIO_BRICK_TRANSPARENT 0x80
 #define HELIO_BRICK_RADIUS 0x7f
+// Cells of a row per work-item of the classification's first pass (bricks.cl, whose float16
+// vectors are this wide).
+#define HELIO_RANGE_VEC 16
 
 typedef struct {
   helio_f32 eye[3], right[3], up[3], fwd[3];  // camera, local world frame

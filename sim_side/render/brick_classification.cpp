@@ -5,9 +5,6 @@
 #include <vector>
 
 namespace helio {
-namespace {
-constexpr std::size_t kVec = 16;  // HELIO_RANGE_VEC in bricks.cl
-}  // namespace
 
 BrickClassifier make_brick_classifier(const cl::Program& program) {
   BrickClassifier c;
@@ -28,6 +25,7 @@ void enqueue_brick_classification(OpenClRuntime& rt, BrickClassifier& c, const c
   for (int a = 0; a < 3; ++a) c.range_yz.setArg(1 + a, static_cast<cl_int>(n[a]));
   c.range_yz.setArg(4, static_cast<cl_int>(brick));
   c.range_yz.setArg(5, byz);
+  constexpr std::size_t kVec = HELIO_RANGE_VEC;
   const std::size_t gx = (sx + kVec - 1) / kVec;  // work-items per row, kVec cells each
   rt.queue.enqueueNDRangeKernel(c.range_yz, cl::NullRange, cl::NDRange(gx, nb[1], nb[2]));
   c.classify.setArg(0, byz);

@@ -249,6 +249,17 @@ void check_inputs(const SliceView& view, const MetricGeometry& grid, std::span<c
   }
 }
 
+// The arguments the slice and the field-line kernels share: the frame, the block, the footprint.
+void set_frame_args(cl::Kernel& k, const kernel_abi::SliceParams& params, const kernel_abi::SliceBlock& block,
+                    const proto::PixelBox& fp) {
+  k.setArg(0, sizeof(params), &params);
+  k.setArg(1, sizeof(block), &block);
+  k.setArg(2, static_cast<cl_int>(fp.x0));
+  k.setArg(3, static_cast<cl_int>(fp.y0));
+  k.setArg(4, static_cast<cl_int>(fp.width));
+  k.setArg(5, static_cast<cl_int>(fp.height));
+}
+
 }  // namespace
 
 proto::PixelBox slice_footprint(const SliceView& view, const MetricGeometry& grid, const CellBox& box) {
@@ -339,12 +350,7 @@ SliceRenderResult render_slice(OpenClRuntime& cl, const SliceView& view, const M
       if (heatmap) {
         cl::Buffer in_place;
         const cl::Buffer& field = block_input(cl, buffers.field[i], block.data, in_place);
-        kernel.setArg(0, sizeof(params), &params);
-        kernel.setArg(1, sizeof(barg), &barg);
-        kernel.setArg(2, static_cast<cl_int>(fp.x0));
-        kernel.setArg(3, static_cast<cl_int>(fp.y0));
-        kernel.setArg(4, static_cast<cl_int>(fp.width));
-        kernel.setArg(5, static_cast<cl_int>(fp.height));
+        set_frame_args(kernel, params, barg, fp);
         kernel.setArg(6, field);
         kernel.setArg(7, lut_buffer);
         kernel.setArg(8, sizeof(narg), &narg);
@@ -379,12 +385,7 @@ SliceRenderResult render_slice(OpenClRuntime& cl, const SliceView& view, const M
         cl::Buffer offs = upload_once(cl, buckets.offsets);
         cl::Buffer items = upload_once(cl, buckets.items);
         cl::Kernel& lk = *line_kernel;
-        lk.setArg(0, sizeof(params), &params);
-        lk.setArg(1, sizeof(barg), &barg);
-        lk.setArg(2, static_cast<cl_int>(fp.x0));
-        lk.setArg(3, static_cast<cl_int>(fp.y0));
-        lk.setArg(4, static_cast<cl_int>(fp.width));
-        lk.setArg(5, static_cast<cl_int>(fp.height));
+        set_frame_args(lk, params, barg, fp);
         lk.setArg(6, sizeof(blp), &blp);
         lk.setArg(7, strength);
         lk.setArg(8, *line_lut);
