@@ -14,6 +14,7 @@
 #include <sstream>
 
 #include "sim_side/geometry/metric.hpp"
+#include "sim_side/config/toml_value.hpp"
 
 namespace helio::demo {
 namespace {
@@ -24,21 +25,6 @@ constexpr ProblemKind kProblems[] = {ProblemKind::turbulence, ProblemKind::islan
                                      ProblemKind::accretion};
 constexpr const char* kKeys[] = {"problem", "steps", "dt", "seed", "decomposition", "front_speed", "replay",
                                  "replay_vector", "compute_every_step"};
-
-int line_of(const Value& v) { return static_cast<int>(v.location().line()); }
-
-std::string type_name(const Value& v) {
-  switch (v.type()) {
-    case toml::value_t::boolean: return "bool";
-    case toml::value_t::integer: return "integer";
-    case toml::value_t::floating: return "float";
-    case toml::value_t::string: return "string";
-    case toml::value_t::array: return "array";
-    case toml::value_t::table: return "table";
-    case toml::value_t::empty: return "nothing";
-    default: return "date/time";
-  }
-}
 
 std::string lower(std::string_view s) {
   std::string out(s);
@@ -74,7 +60,7 @@ class Reader {
     if (root.contains("demo")) {
       const Value& demo = root.at("demo");
       if (!demo.is_table())
-        error("demo", line_of(demo), "expected a table, got " + type_name(demo));
+        error("demo", toml_line(demo), "expected a table, got " + toml_type_name(demo));
       else
         problem_given = read_demo(demo);
     }
@@ -119,7 +105,7 @@ class Reader {
         if (v.is_boolean()) o.compute_every_step = v.as_boolean();
         else type_error(v, key, "bool");
       } else {
-        unknown(name, key, line_of(v));
+        unknown(name, key, toml_line(v));
       }
     }
     return problem_given;
@@ -133,10 +119,10 @@ class Reader {
     if (it == std::end(kProblems)) {
       std::string valid;
       for (ProblemKind p : kProblems) valid += std::string(valid.empty() ? "" : ", ") + "\"" + problem_name(p) + "\"";
-      return error(key, line_of(v), "unknown problem \"" + s + "\"; valid: " + valid);
+      return error(key, toml_line(v), "unknown problem \"" + s + "\"; valid: " + valid);
     }
     const std::string why = problem_mismatch(*it, sim_.grid);
-    if (!why.empty()) return error(key, line_of(v), "\"" + s + "\" cannot run here: " + why);
+    if (!why.empty()) return error(key, toml_line(v), "\"" + s + "\" cannot run here: " + why);
     out_.options.problem = *it;
   }
 
@@ -146,26 +132,26 @@ class Reader {
     const auto& a = v.as_array();
     const int dim = sim_.grid.dim();
     if (dim > 0 && static_cast<int>(a.size()) != dim)
-      return error(key, line_of(v), "has " + std::to_string(a.size()) + " entries; the grid is " + std::to_string(dim) +
+      return error(key, toml_line(v), "has " + std::to_string(a.size()) + " entries; the grid is " + std::to_string(dim) +
                                         "D, so it needs " + std::to_string(dim) + " (ranks per axis)");
     std::vector<std::int64_t> parts;
     for (std::size_t i = 0; i < a.size(); ++i) {
       std::int64_t n = 0;
       if (!integer(a[i], key + "[" + std::to_string(i) + "]", 1, n)) return;
       if (dim > 0 && n > sim_.grid.resolution[i])
-        return error(key, line_of(v), std::to_string(n) + " ranks along axis " + std::to_string(i + 1) +
+        return error(key, toml_line(v), std::to_string(n) + " ranks along axis " + std::to_string(i + 1) +
                                           " but the grid has only " + std::to_string(sim_.grid.resolution[i]) + " cells there");
       parts.push_back(n);
     }
     o.decomposition = std::move(parts);
-    o.decomposition_line = line_of(v);
+    o.decomposition_line = toml_line(v);
   }
 
   void read_replay_vector(const Value& v, const std::string& key) {
     if (!v.is_array()) return type_error(v, key, "array of 3 strings (B1, B2, B3 files)");
     const auto& a = v.as_array();
     if (a.size() != 3)
-      return error(key, line_of(v), "has " + std::to_string(a.size()) + " entries; expected 3 (B1, B2, B3 files)");
+      return error(key, toml_line(v), "has " + std::to_string(a.size()) + " entries; expected 3 (B1, B2, B3 files)");
     std::vector<std::string> paths(3);
     for (std::size_t i = 0; i < 3; ++i)
       if (!string(a[i], key + "[" + std::to_string(i) + "]", paths[i])) return;
@@ -200,7 +186,7 @@ class Reader {
     }
     out = v.as_string().str;
     if (out.empty()) {
-      error(key, line_of(v), "is empty");
+      error(key, toml_line(v), "is empty");
       return false;
     }
     return true;
@@ -231,7 +217,7 @@ class Reader {
       return false;
     }
     if (!std::isfinite(x)) {
-      error(key, line_of(v), "must be finite, got " + number_text(x));
+      error(key, toml_line(v), "must be finite, got " + number_text(x));
       return false;
     }
     out = x;
@@ -256,10 +242,10 @@ class Reader {
   }
 
   void type_error(const Value& v, const std::string& key, const std::string& expected) {
-    error(key, line_of(v), "expected " + expected + ", got " + type_name(v));
+    error(key, toml_line(v), "expected " + expected + ", got " + toml_type_name(v));
   }
   void range_error(const Value& v, const std::string& key, const std::string& got, const std::string& range) {
-    error(key, line_of(v), got + " is out of range (must be " + range + ")");
+    error(key, toml_line(v), got + " is out of range (must be " + range + ")");
   }
   void error(const std::string& key, int line, std::string msg) {
     out_.diagnostics.push_back({Severity::error, key, line, std::move(msg)});

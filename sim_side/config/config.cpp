@@ -18,6 +18,7 @@
 #include "proto/utf8.hpp"
 #include "sim_side/config/config_rules.hpp"
 #include "sim_side/config/config_schema.hpp"
+#include "sim_side/config/toml_value.hpp"
 
 namespace helio {
 namespace {
@@ -26,24 +27,6 @@ using schema::Float2;
 using schema::Key;
 using schema::Target;
 using Value = toml::value;
-
-std::string type_name(const Value& v) {
-  switch (v.type()) {
-    case toml::value_t::boolean: return "bool";
-    case toml::value_t::integer: return "integer";
-    case toml::value_t::floating: return "float";
-    case toml::value_t::string: return "string";
-    case toml::value_t::array: return "array";
-    case toml::value_t::table: return "table";
-    case toml::value_t::offset_datetime:
-    case toml::value_t::local_datetime:
-    case toml::value_t::local_date:
-    case toml::value_t::local_time: return "date/time";
-    default: return "nothing";
-  }
-}
-
-int line_of(const Value& v) { return static_cast<int>(v.location().line()); }
 
 std::string number_text(double v) { return schema::toml_float(v); }
 
@@ -79,7 +62,7 @@ class Reader {
     const schema::Table* self = schema::find_table(schema_path);
     const bool checked = self && self->checked;
     const std::vector<const Key*> keys = schema::keys_of(schema_path);
-    if (!path.empty()) lines_.line[path] = line_of(table);
+    if (!path.empty()) lines_.line[path] = toml_line(table);
 
     // Not a structured binding: clang before 16 cannot capture one in the lambdas below.
     for (const auto& entry : table.as_table()) {
@@ -93,18 +76,18 @@ class Reader {
         const bool ok = std::visit(
             [&](auto ref) { return read(value, **key, full, ref(target)); }, (*key)->ref);
         if (ok)
-          lines_.line[full] = line_of(value);
+          lines_.line[full] = toml_line(value);
         else
           lines_.rejected.insert(full);
       } else if (const schema::Table* sub = schema::find_table(child)) {
         walk_child(value, *sub, full, target);
       } else if (checked) {
-        unknown_key(name, full, line_of(value), schema_path, keys);
+        unknown_key(name, full, toml_line(value), schema_path, keys);
       }
     }
     for (const Key* k : keys)
       if (k->required && !table.contains(std::string(k->name)))
-        error(path + "." + std::string(k->name), line_of(table),
+        error(path + "." + std::string(k->name), toml_line(table),
               "required key missing (" + std::string(k->meaning) + ")");
   }
 
@@ -114,18 +97,18 @@ class Reader {
     const std::string sub_path(sub.path);
     if (!sub.array) {
       if (!value.is_table())
-        return error(path, line_of(value), "expected a table, got " + type_name(value));
+        return error(path, toml_line(value), "expected a table, got " + toml_type_name(value));
       return walk(value, sub_path, path, target);
     }
     if (!value.is_array())
-      return error(path, line_of(value), "expected an array of tables ([[" + sub_path +
-                                             "]]), got " + type_name(value));
+      return error(path, toml_line(value), "expected an array of tables ([[" + sub_path +
+                                             "]]), got " + toml_type_name(value));
     const auto& elements = value.as_array();
     for (std::size_t i = 0; i < elements.size(); ++i) {
       const Value& e = elements[i];
       const std::string at = path + "[" + std::to_string(i) + "]";
       if (!e.is_table()) {
-        error(at, line_of(e), "expected a table, got " + type_name(e));
+        error(at, toml_line(e), "expected a table, got " + toml_type_name(e));
         continue;
       }
       if (sub.path == "particles.species") {
@@ -133,7 +116,7 @@ class Reader {
       } else if (sub.path == "render.scene") {
         auto& scenes = target.config->render.scenes;
         scenes.push_back(schema::default_scene());
-        scenes.back().line = line_of(e);
+        scenes.back().line = toml_line(e);
         walk(e, sub_path, at, Target{target.config, &scenes.back()});
       }
     }
@@ -165,13 +148,13 @@ class Reader {
   }
 
   bool type_error(const Value& v, const std::string& path, std::string_view expected) {
-    error(path, line_of(v), "expected " + std::string(expected) + ", got " + type_name(v));
+    error(path, toml_line(v), "expected " + std::string(expected) + ", got " + toml_type_name(v));
     return false;
   }
 
   bool in_range(double x, const Key& k, const std::string& path, const Value& v) {
     if (k.range.contains(x)) return true;
-    error(path, line_of(v), number_text(x) + " is out of range (must be " + k.range.text() + ")");
+    error(path, toml_line(v), number_text(x) + " is out of range (must be " + k.range.text() + ")");
     return false;
   }
 
@@ -185,7 +168,7 @@ class Reader {
     // TOML spells nan and inf; no key means either, and downstream they poison ranges and the
     // wire (which refuses non-finite values), so they stop here with the key named.
     if (!std::isfinite(out)) {
-      error(path, line_of(v), "must be a finite number, got " + std::string(std::isnan(out) ? "nan" : out > 0 ? "inf" : "-inf"));
+      error(path, toml_line(v), "must be a finite number, got " + std::string(std::isnan(out) ? "nan" : out > 0 ? "inf" : "-inf"));
       return false;
     }
     return in_range(out, k, path, v);
@@ -195,7 +178,7 @@ class Reader {
     if (!v.is_integer()) return type_error(v, path, "integer");
     out = v.as_integer();
     if (k.range.contains(static_cast<double>(out))) return true;
-    error(path, line_of(v),
+    error(path, toml_line(v),
           std::to_string(out) + " is out of range (must be " + k.range.text() + ")");
     return false;
   }
@@ -209,7 +192,7 @@ class Reader {
     const auto& a = v.as_array();
     if (!k.sizes.empty() &&
         std::find(k.sizes.begin(), k.sizes.end(), static_cast<int>(a.size())) == k.sizes.end()) {
-      error(path, line_of(v), "has " + std::to_string(a.size()) + " entries; expected " +
+      error(path, toml_line(v), "has " + std::to_string(a.size()) + " entries; expected " +
                                   schema::type_text(k));
       return nullptr;
     }
@@ -220,13 +203,13 @@ class Reader {
     if (!v.is_array()) return type_error(v, path, "array of 2 floats");
     const auto& a = v.as_array();
     if (a.size() != 2) {
-      error(path, line_of(v), "has " + std::to_string(a.size()) + " entries; expected 2");
+      error(path, toml_line(v), "has " + std::to_string(a.size()) + " entries; expected 2");
       return false;
     }
     for (std::size_t i = 0; i < 2; ++i)
       if (!number(a[i], k, path + "[" + std::to_string(i) + "]", out[i])) return false;
     if (k.increasing && !(out[0] < out[1])) {
-      error(path, line_of(v), "lo (" + number_text(out[0]) + ") must be less than hi (" +
+      error(path, toml_line(v), "lo (" + number_text(out[0]) + ") must be less than hi (" +
                                   number_text(out[1]) + ")");
       return false;
     }
@@ -243,7 +226,7 @@ class Reader {
     std::int64_t x = 0;
     if (!integer(v, k, path, x)) return false;
     if (x < -2147483647 || x > 2147483647) {
-      error(path, line_of(v), std::to_string(x) + " does not fit a 32-bit integer (at most 2147483647 in size)");
+      error(path, toml_line(v), std::to_string(x) + " does not fit a 32-bit integer (at most 2147483647 in size)");
       return false;
     }
     out = static_cast<int>(x);
@@ -254,7 +237,7 @@ class Reader {
     std::int64_t x = 0;
     if (!integer(v, k, path, x)) return false;
     if (x < 0) {
-      error(path, line_of(v), std::to_string(x) + " is out of range (must be >= 0)");
+      error(path, toml_line(v), std::to_string(x) + " is out of range (must be >= 0)");
       return false;
     }
     out = static_cast<std::uint64_t>(x);
@@ -274,7 +257,7 @@ class Reader {
     if (k.check) {
       const std::string why = k.check(s);
       if (!why.empty()) {
-        error(path, line_of(v), why);
+        error(path, toml_line(v), why);
         return false;
       }
     }
@@ -301,7 +284,7 @@ class Reader {
     if (!v.is_array()) return type_error(v, path, "array of 3 floats");
     const auto& a = v.as_array();
     if (a.size() != 3) {
-      error(path, line_of(v), "has " + std::to_string(a.size()) + " entries; expected 3");
+      error(path, toml_line(v), "has " + std::to_string(a.size()) + " entries; expected 3");
       return false;
     }
     schema::Float3 x{};
@@ -361,7 +344,7 @@ class Reader {
     const toml::array* a = array(v, k, path, "array of [position, alpha] pairs");
     if (!a) return false;
     if (a->empty()) {
-      error(path, line_of(v), "needs at least one [position, alpha] point");
+      error(path, toml_line(v), "needs at least one [position, alpha] point");
       return false;
     }
     std::vector<AlphaPoint> x(a->size());
@@ -371,7 +354,7 @@ class Reader {
       if (!pair((*a)[i], k, at, p)) return false;
       x[i] = AlphaPoint{p[0], p[1]};
       if (i > 0 && x[i].position < x[i - 1].position) {
-        error(at, line_of((*a)[i]), "position " + number_text(x[i].position) +
+        error(at, toml_line((*a)[i]), "position " + number_text(x[i].position) +
                                         " is below the previous " +
                                         number_text(x[i - 1].position) +
                                         " (positions must not decrease)");
@@ -389,7 +372,7 @@ class Reader {
     const std::string& s = v.as_string().str;
     const auto it = std::find(k.choices.begin(), k.choices.end(), s);
     if (it == k.choices.end()) {
-      error(path, line_of(v), "unknown value \"" + s + "\"; valid: " + schema::range_text(k));
+      error(path, toml_line(v), "unknown value \"" + s + "\"; valid: " + schema::range_text(k));
       return false;
     }
     out = static_cast<E>(it - k.choices.begin());
