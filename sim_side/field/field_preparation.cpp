@@ -50,9 +50,7 @@ bool prepare_scalar(const FieldRequest& request, FieldSource& source, const Halo
                to_string(request);
     return false;
   }
-  std::vector<ScalarBlock*> ptrs;
-  for (ScalarBlock& b : out) ptrs.push_back(&b);
-  halo.fill(ptrs);
+  halo.fill(out);
   return true;
 }
 

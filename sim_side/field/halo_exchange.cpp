@@ -108,6 +108,12 @@ bool HaloExchange::all(bool mine) const {
   return out != 0;
 }
 
+void HaloExchange::fill(std::vector<ScalarBlock>& blocks) const {
+  std::vector<ScalarBlock*> ptrs;
+  for (ScalarBlock& b : blocks) ptrs.push_back(&b);
+  fill(ptrs);
+}
+
 void HaloExchange::fill(const std::vector<ScalarBlock*>& blocks) const {
   if (blocks.size() != mine_.size()) throw std::invalid_argument("HaloExchange::fill: block count differs");
   std::map<int, int> local_of;  // global block index -> position in `blocks`

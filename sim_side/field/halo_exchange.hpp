@@ -20,6 +20,7 @@ class HaloExchange {
   // `blocks[i]` is the scalar on local[i] with its active cells filled; fills the ghosts.
   // Collective over comm.
   void fill(const std::vector<ScalarBlock*>& blocks) const;
+  void fill(std::vector<ScalarBlock>& blocks) const;  // the same, blocks held by value
 
   // True when `mine` is true on every rank (collective); lets ranks agree before a fill.
   bool all(bool mine) const;

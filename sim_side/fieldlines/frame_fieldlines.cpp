@@ -36,11 +36,7 @@ bool prepare_fieldline_inputs(const FieldLinesConfig& config, FieldSource& sourc
     return false;
   }
   out.coarse = cb.field;
-  if (with_strength) {
-    std::vector<ScalarBlock*> ptrs;
-    for (ScalarBlock& b : out.strength) ptrs.push_back(&b);
-    halo.fill(ptrs);  // collective; every rank is here (the build agreed on success)
-  }
+  if (with_strength) halo.fill(out.strength);  // collective; every rank is here (the build agreed on success)
   return true;
 }
 

@@ -23,9 +23,7 @@ bool prepare_line_strength(VectorField field, FieldSource& source, const HaloExc
                            : "the field source cannot provide the field-line components";
     return false;
   }
-  std::vector<ScalarBlock*> ptrs;
-  for (ScalarBlock& b : out) ptrs.push_back(&b);
-  halo.fill(ptrs);
+  halo.fill(out);
   return true;
 }
 
