@@ -36,6 +36,9 @@ typedef struct {
   helio_i32 tubes_on, volume_on, tube_mono;
   helio_f32 tube_radius, tube_per_t, tube_min;
   helio_f32 tube_rgb[3];  // tube_mono: the colour of every tube
+  // Pre-integrated builds (preintegrate.cl): 1 / ds0 (world units) turns a cut segment's
+  // length into its opacity exponent.
+  helio_f32 inv_ds0;
 } MarchParams;
 
 HELIO_ABI_END

@@ -16,10 +16,18 @@
 #pragma OPENCL FP_CONTRACT OFF
 
 #include "lut.cl"
+#include "preintegrate.cl"
 #include "tubes.cl"
 
 // Samples computed together before they are composited (see the march loop).
 #define HELIO_MARCH_CHUNK 16
+
+// Pre-integrated segments instead of point samples: a build of its own (the host passes
+// -DHELIO_PREINTEGRATE=1), so the point-sampled march carries none of its code (with it
+// compiled in behind a runtime flag the march lost 5%).
+#ifndef HELIO_PREINTEGRATE
+#define HELIO_PREINTEGRATE 0
+#endif
 
 #include "march_params.h"
 
@@ -121,6 +129,103 @@ __attribute__((always_inline)) inline int march_span(__global const float* field
   return alive;
 }
 
+// The LUT position of the field at ray parameter t, or -1 where the value is not finite.
+__attribute__((always_inline)) inline float march_position(__global const float* field, int3 blo, int3 bn,
+                                                           const float oc[3], const float dc[3], Normalization norm,
+                                                           int log_scale, float t) {
+  float v = trilinear_at(field, blo.x, blo.y, blo.z, bn.x, bn.y, bn.z, oc[0] + t * dc[0], oc[1] + t * dc[1],
+                         oc[2] + t * dc[2]);
+  float x = log_scale ? helio_normalize(norm, v) : helio_normalize_f(norm, v);
+  return isfinite(v) ? x : -1.0f;
+}
+
+// Pre-integrated: composites the segments b = b_from .. b_to of the block's stretch
+// [t_lo, t_hi), segment b running from max(t_(b-1), t_lo) to min(t_b, t_hi), so the lattice
+// samples split the stretch and its two ends are cut at the block's faces (a neighbour
+// integrates the rest; the face value is the same float in both). A segment is a function of
+// b alone, whichever span asks for it, so skipping changes no bit; *b_next keeps a segment
+// asked for by two neighbouring spans from being composited twice. A segment with a
+// non-finite end composites nothing. Returns 0 once the ray has ended early. The values are
+// computed in chunks, as march_span does, then the segments composited in ray order.
+__attribute__((always_inline)) inline int march_segments(__global const float* field, int3 blo, int3 bn,
+                                                         const float oc[3], const float dc[3], float ds, float t_lo,
+                                                         float t_hi, __global const float4* table,
+                                                         __global const float4* ref_lut, Normalization norm,
+                                                         float inv_ds0, float early_term, int b_from, int b_to,
+                                                         int* b_next, float3* C_io, float* A_io) {
+  b_from = max(b_from, *b_next);
+  if (b_from > b_to) return 1;
+  *b_next = b_to + 1;
+  int n = norm.n_lut;
+  float3 C = *C_io;
+  float A = *A_io;
+  float t_front = (float)(b_from - 1) * ds;
+  int front_cut = !(t_front >= t_lo);
+  t_front = front_cut ? t_lo : t_front;
+  float x_front = march_position(field, blo, bn, oc, dc, norm, norm.log_scale, t_front);
+  int alive = 1;
+  __global const float* tf = (__global const float*)table;
+  for (int c0 = b_from; alive && c0 <= b_to; c0 += HELIO_MARCH_CHUNK) {
+    int m = min(HELIO_MARCH_CHUNK, b_to - c0 + 1);
+    float xs[HELIO_MARCH_CHUNK + 1];  // xs[j], xs[j + 1]: the ends of segment c0 + j
+    xs[0] = x_front;
+    if (norm.log_scale)
+      for (int j = 0; j < m; ++j)
+        xs[j + 1] = march_position(field, blo, bn, oc, dc, norm, 1, fmin((float)(c0 + j) * ds, t_hi));
+    else
+      for (int j = 0; j < m; ++j)
+        xs[j + 1] = march_position(field, blo, bn, oc, dc, norm, 0, fmin((float)(c0 + j) * ds, t_hi));
+    // The table for every segment of the chunk, independent of each other (a loop the
+    // compiler vectorizes); a non-finite end gives 0, a cut segment is redone below.
+    float sr[HELIO_MARCH_CHUNK], sg[HELIO_MARCH_CHUNK], sb[HELIO_MARCH_CHUNK], sa[HELIO_MARCH_CHUNK];
+    for (int j = 0; j < m; ++j) {
+      pi_table_rgba(tf, n, xs[j], xs[j + 1], &sr[j], &sg[j], &sb[j], &sa[j]);
+      if (!(xs[j] >= 0.0f && xs[j + 1] >= 0.0f)) sr[j] = sg[j] = sb[j] = sa[j] = 0.0f;
+    }
+    for (int j = 0; j < m; ++j) {
+      // Only the call's first segment can start at the face, only the block's last end at it.
+      int b = c0 + j;
+      float t_back = (float)b * ds;
+      int back_cut = !(t_back < t_hi);
+      if ((front_cut && b == b_from) || back_cut) {
+        float4 s = (float4)(0.0f);
+        if (xs[j] >= 0.0f && xs[j + 1] >= 0.0f)
+          s = pi_cut_segment(ref_lut, n, xs[j], xs[j + 1],
+                             (fmin(t_back, t_hi) - (b == b_from ? t_front : (float)(b - 1) * ds)) * inv_ds0);
+        sr[j] = s.x;
+        sg[j] = s.y;
+        sb[j] = s.z;
+        sa[j] = s.w;
+      }
+      float w = (1.0f - A) * sa[j];
+      C += (1.0f - A) * (float3)(sr[j], sg[j], sb[j]);
+      A += w;
+      if (w > 0.0f && A >= early_term) {
+        alive = 0;
+        break;
+      }
+    }
+    x_front = xs[m];
+  }
+  *C_io = C;
+  *A_io = A;
+  return alive;
+}
+
+// Samples k_from .. k_to - 1 of the stretch, or with pre-integration its segments k_from ..
+// k_to (those already composited excepted): the walk below asks for either in the same terms.
+__attribute__((always_inline)) inline int march_part(__global const float* field, int3 blo, int3 bn,
+                                                     const float oc[3], const float dc[3], float ds, float t_lo,
+                                                     float t_hi, __global const float4* lut,
+                                                     __global const float4* table, __global const float4* ref_lut,
+                                                     Normalization norm, float inv_ds0, float early_term, int k_from,
+                                                     int k_to, int* b_next, float3* C, float* A) {
+  if (HELIO_PREINTEGRATE)
+    return march_segments(field, blo, bn, oc, dc, ds, t_lo, t_hi, table, ref_lut, norm, inv_ds0, early_term, k_from, k_to,
+                          b_next, C, A);
+  return march_span(field, blo, bn, oc, dc, ds, lut, norm, early_term, k_from, k_to, C, A);
+}
+
 __kernel void raymarch(MarchParams p, Normalization norm, __global const float* field,
                        __global const float4* lut, __global const uchar* bricks,
                        __global float4* out,
@@ -128,7 +233,9 @@ __kernel void raymarch(MarchParams p, Normalization norm, __global const float* 
                        __global const uint* tube_offsets,  // per brick + 1
                        __global const uint* tube_items,
                        __global const float* tube_strength,  // |field|, the block with ghosts
-                       __global const float4* tube_lut, Normalization tube_norm) {
+                       __global const float4* tube_lut, Normalization tube_norm,
+                       __global const float4* pi_table,  // pre-integration (preintegration.hpp)
+                       __global const float4* pi_lut) {  // its LUT at the reference step
   int gx = get_global_id(0), gy = get_global_id(1);
   if (gx >= p.fw || gy >= p.fh) return;
   float px = (float)(p.fx0 + gx) + 0.5f;
@@ -231,6 +338,10 @@ __kernel void raymarch(MarchParams p, Normalization norm, __global const float* 
     int k = first_sample(b0, ds);
     float t = (float)k * ds;
     int alive = 1;
+    int b_next = k;  // pre-integration: the first segment not composited yet
+#define MARCH(k_from, k_to)                                                                                       \
+  march_part(field, blo, bn, oc, dc, ds, b0, t_stop, lut, pi_table, pi_lut, norm, p.inv_ds0,      \
+             p.early_term, k_from, k_to, &b_next, &C, &A)
     // The samples composited are the lattice samples with t < t_stop outside transparent
     // bricks, in ray order, so skipping changes no bit. Without skipping or tubes that is one
     // span. Otherwise the ray walks the bricks in order (a 3D DDA: each brick's exit is its
@@ -243,7 +354,7 @@ __kernel void raymarch(MarchParams p, Normalization norm, __global const float* 
     // out only where the kind changes. A brick with tubes ends the stretch before it: its
     // samples up to the first tube hit, then the tube, which ends the ray.
     if (!(p.skip_empty || p.tubes_on)) {
-      march_span(field, blo, bn, oc, dc, ds, lut, norm, p.early_term, k, max(first_sample(t_stop, ds), k), &C, &A);
+      MARCH(k, max(first_sample(t_stop, ds), k));
     } else {
       // The brick of the first sample. (An arithmetic shift floors, so a point a rounding
       // error below the block lands on brick -1 and is clamped to 0.)
@@ -270,7 +381,7 @@ __kernel void raymarch(MarchParams p, Normalization norm, __global const float* 
         if (pending && pending != kind) {
           // Close the stretch at this brick's entry.
           int k_end = max(first_sample(fmin(t_in, t_stop), ds), k);
-          if (pending == 1) alive = march_span(field, blo, bn, oc, dc, ds, lut, norm, p.early_term, k, k_end, &C, &A);
+          if (pending == 1) alive = MARCH(k, k_end);
           pending = 0;
           if (!alive) break;
           k = k_end;
@@ -281,8 +392,7 @@ __kernel void raymarch(MarchParams p, Normalization norm, __global const float* 
           int tube_k = helio_tube_hit(o, d, tube_segs, tube_items, i0, i1, ds, k, k_end, p.tube_radius,
                                       p.tube_per_t, p.tube_min, &tube_q);
           if (visible)
-            alive = march_span(field, blo, bn, oc, dc, ds, lut, norm, p.early_term, k, tube_k >= 0 ? tube_k : k_end,
-                               &C, &A);
+            alive = MARCH(k, tube_k >= 0 ? tube_k : k_end);
           if (!alive) break;
           if (tube_k >= 0) {
             // The tube: opaque, coloured by |field| at its sample (inside the block, so every
@@ -348,8 +458,9 @@ __kernel void raymarch(MarchParams p, Normalization norm, __global const float* 
         t_in = t_out;
       }
       if (alive && pending == 1)
-        march_span(field, blo, bn, oc, dc, ds, lut, norm, p.early_term, k, max(first_sample(t_stop, ds), k), &C, &A);
+        MARCH(k, max(first_sample(t_stop, ds), k));
     }
+#undef MARCH
   }
   if (owns_spine) {
     float w = 1.0f - A;

@@ -35,6 +35,7 @@ struct VolumeScene : SceneGrid {
   int samples = 400;
   double step_size = 0.0;
   double early_term_alpha = 0.99;
+  bool preintegrate = false;
   bool spine = false;
   double spine_width = 2.0;
   std::array<double, 3> background{0, 0, 0};
@@ -53,6 +54,7 @@ struct VolumeScene : SceneGrid {
     VolumeView v;
     v.camera = resolved_camera();
     set_march_view(v, *this);
+    v.preintegrate = preintegrate;
     v.spine = spine;
     v.spine_width = spine_width;
     v.background = background;
@@ -144,6 +146,7 @@ inline reference::VolumeRefImage render_reference(const VolumeScene& sc) {
   reference::VolumeRefScene rs;
   set_march_reference(rs, sc);
   rs.log = sc.log;
+  rs.preintegrate = sc.preintegrate;
   rs.spine = sc.spine;
   rs.spine_width = sc.spine_width;
   return reference::render_volume_reference(ref_camera(sc.resolved_camera()), rs);

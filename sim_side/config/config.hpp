@@ -64,6 +64,7 @@ struct VolumeConfig {
   int samples = 400;
   double step_size = 0.0;  // 0 = derived from samples
   double early_term_alpha = 0.99;
+  bool preintegrate = false;
   bool operator==(const VolumeConfig&) const = default;
 };
 

@@ -109,6 +109,7 @@ field = "N"
   EXPECT_EQ(r.volume.samples, 400);
   EXPECT_EQ(r.volume.step_size, 0.0);
   EXPECT_EQ(r.volume.early_term_alpha, 0.99);
+  EXPECT_FALSE(r.volume.preintegrate);
 
   EXPECT_EQ(r.camera.mode, CameraMode::orthographic);
   EXPECT_FALSE(r.camera.position.has_value());
@@ -235,6 +236,7 @@ start_time = 200
 samples = 800
 step_size = 0.05
 early_term_alpha = 1
+preintegrate = true
 [render.camera]
 mode = "perspective"
 position = [10, 10, 10]
@@ -299,6 +301,7 @@ field = "N"
   EXPECT_EQ(r.volume.samples, 800);
   EXPECT_EQ(r.volume.step_size, 0.05);
   EXPECT_EQ(r.volume.early_term_alpha, 1.0);
+  EXPECT_TRUE(r.volume.preintegrate);
   EXPECT_EQ(r.camera.mode, CameraMode::perspective);
   EXPECT_EQ(r.camera.position, (std::array<double, 3>{10, 10, 10}));
   EXPECT_EQ(r.camera.look_at, (std::array<double, 3>{0, 0, 0}));
@@ -1036,9 +1039,9 @@ TEST(ConfigReference, EveryDocumentedKeyIsParsed) {
   }
   // The spec's keys (render 16 + extent 3 + moving_view 2 + volume 3 + camera 8 +
   // fieldlines 15 + dome 5 + scene 10), the issues' additions (render.device, render.wire,
-  // render.device_threads, compositor 5) and the simulation keys read (simulation 2, grid 2,
-  // grid.metric 4, output 2).
-  EXPECT_EQ(keys, 16u + 3 + 2 + 3 + 8 + 15 + 5 + 10 + 3 + 5 + 2 + 2 + 4 + 2);
+  // render.device_threads, render.volume.preintegrate, compositor 5) and the simulation keys
+  // read (simulation 2, grid 2, grid.metric 4, output 2).
+  EXPECT_EQ(keys, 16u + 3 + 2 + 3 + 8 + 15 + 5 + 10 + 4 + 5 + 2 + 2 + 4 + 2);
 }
 
 TEST(ConfigReference, EntriesCarryTypeDefaultAndRange) {

@@ -17,6 +17,7 @@ VolumeView make_volume_view(const RenderConfig& render, const Camera& camera, co
   v.samples = render.volume.samples;
   v.step_size = render.volume.step_size;
   v.early_term_alpha = render.volume.early_term_alpha;
+  v.preintegrate = render.volume.preintegrate;
   v.spine = render.axes;
   v.spine_width = render.spine_width;
   v.background = render.background;

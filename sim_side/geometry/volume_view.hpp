@@ -19,6 +19,7 @@ struct VolumeView {
   int samples = 400;
   double step_size = 0.0;
   double early_term_alpha = 0.99;
+  bool preintegrate = false;  // segments from a pre-integrated table (volume_renderer.hpp)
   bool spine = false;
   double spine_width = 2.0;  // pixels
   std::array<double, 3> background{0.0, 0.0, 0.0};

@@ -51,15 +51,23 @@ proto::PixelBox footprint(const Camera& cam, const Box& b, int margin) {
 
 VolumeRenderer::VolumeRenderer(OpenClRuntime& runtime) : rt_(&runtime) {
   const cl::Program& prog = rt_->program("raymarch", exact_division_options(rt_->device));
-  march_ = cl::Kernel(prog, "raymarch");
+  point_march_ = cl::Kernel(prog, "raymarch");
   classify_ = make_brick_classifier(prog);
-  group_ = image_work_group(march_, rt_->device);
+  group_ = image_work_group(point_march_, rt_->device);
+}
+
+cl::Kernel& VolumeRenderer::march_kernel(bool preintegrate) {
+  if (!preintegrate) return point_march_;
+  if (!pi_march_)  // built on first use: a run without pre-integration never compiles it
+    pi_march_ = cl::Kernel(rt_->program("raymarch", exact_division_options(rt_->device) + " -DHELIO_PREINTEGRATE=1"),
+                           "raymarch");
+  return *pi_march_;
 }
 
 std::size_t VolumeRenderer::device_bytes() const {
   std::size_t n = 0;
   for (const DeviceBuffer* b : {&field_, &lut_, &bricks_, &out_, &tube_segs_, &tube_offsets_, &tube_items_,
-                                &tube_strength_, &tube_lut_})
+                                &tube_strength_, &tube_lut_, &pi_table_, &pi_lut_})
     n += b->bytes;
   return n + helio::device_bytes(classify_);
 }
@@ -86,7 +94,11 @@ VolumeFrame VolumeRenderer::render(const VolumeView& view, const MetricGeometry&
   frame.error = lut_error(reference_lut);
   if (!frame.error.empty()) return frame;
   const double ds = volume_step(view);
-  const std::vector<Rgba> lut = frame_lut(reference_lut, ds, view.domain);
+  // Pre-integration tabulates at most k_max_preintegrated_entries: the brick classification
+  // then tests the same, resampled LUT, so skipping still changes no bit.
+  const std::vector<Rgba> lut =
+      frame_lut(view.preintegrate ? preintegration_lut(reference_lut) : std::vector<Rgba>(reference_lut.begin(), reference_lut.end()),
+                ds, view.domain);
 
   // Frame-wide parameters, shared by every block bit for bit.
   kernel_abi::MarchParams p{};
@@ -145,6 +157,29 @@ VolumeFrame VolumeRenderer::render(const VolumeView& view, const MetricGeometry&
 
   const kernel_abi::Normalization norm = normalization_arg(normalization, lut.size());
   const cl::Buffer& lut_buf = upload(*rt_, lut_, lut);
+  if (view.preintegrate) {
+    const double ds0 = reference_step(box_diagonal(view.domain));
+    const double r = ds / ds0;
+    const std::vector<Rgba> pi_lut = preintegration_lut(reference_lut);
+    auto hit = std::find_if(pi_tables_.begin(), pi_tables_.end(),
+                            [&](const PreintegratedTf& t) { return t.ds_over_ds0 == r && t.lut == pi_lut; });
+    if (hit == pi_tables_.end()) {
+      constexpr std::size_t kKept = 8;
+      if (pi_tables_.size() == kKept) pi_tables_.erase(pi_tables_.begin());
+      pi_on_device_ = nullptr;  // the vector moves its elements
+      pi_tables_.push_back(build_preintegrated_tf(reference_lut, r));
+      hit = pi_tables_.end() - 1;
+    }
+    if (pi_on_device_ != &*hit) {
+      upload(*rt_, pi_table_, hit->table);
+      upload(*rt_, pi_lut_, hit->lut);
+      pi_on_device_ = &*hit;
+    }
+    p.inv_ds0 = static_cast<cl_float>(1.0 / ds0);
+  }
+  cl::Kernel& march = march_kernel(view.preintegrate);
+  const cl::Buffer& pi_table_buf = view.preintegrate ? pi_table_.buffer : lut_buf;
+  const cl::Buffer& pi_lut_buf = view.preintegrate ? pi_lut_.buffer : lut_buf;
 
   const proto::PixelEncoding encoding = wire_encoding(wire);
   for (std::size_t bi = 0; bi < blocks.size(); ++bi) {
@@ -207,12 +242,12 @@ VolumeFrame VolumeRenderer::render(const VolumeView& view, const MetricGeometry&
     }
     const std::size_t out_bytes = static_cast<std::size_t>(fp.area()) * 4 * sizeof(float);
     cl::Buffer& out_buf = grow(*rt_, out_, out_bytes, CL_MEM_WRITE_ONLY);
-    march_.setArg(0, sizeof(p), &p);
-    march_.setArg(1, sizeof(norm), &norm);
-    march_.setArg(2, field_buf);
-    march_.setArg(3, lut_buf);
-    march_.setArg(4, brick_buf);
-    march_.setArg(5, out_buf);
+    march.setArg(0, sizeof(p), &p);
+    march.setArg(1, sizeof(norm), &norm);
+    march.setArg(2, field_buf);
+    march.setArg(3, lut_buf);
+    march.setArg(4, brick_buf);
+    march.setArg(5, out_buf);
     // The block's tube buckets: one per brick, in the local world frame.
     SegmentBuckets buckets;
     if (tubes) {
@@ -238,16 +273,18 @@ VolumeFrame VolumeRenderer::render(const VolumeView& view, const MetricGeometry&
       buckets = bucket_segments(tube_segments, g, {m, m, m});
     }
     p.tubes_on = !buckets.empty() ? 1 : 0;
-    march_.setArg(0, sizeof(p), &p);
-    march_.setArg(6, upload(*rt_, tube_segs_, buckets.segments));
-    march_.setArg(7, upload(*rt_, tube_offsets_, buckets.offsets));
-    march_.setArg(8, upload(*rt_, tube_items_, buckets.items));
+    march.setArg(0, sizeof(p), &p);
+    march.setArg(6, upload(*rt_, tube_segs_, buckets.segments));
+    march.setArg(7, upload(*rt_, tube_offsets_, buckets.offsets));
+    march.setArg(8, upload(*rt_, tube_items_, buckets.items));
     cl::Buffer strength_in_place;
-    if (p.tubes_on && !p.tube_mono) march_.setArg(9, block_input(*rt_, tube_strength_, tubes->strength[bi]->data, strength_in_place));
-    else march_.setArg(9, grow(*rt_, tube_strength_, 16, CL_MEM_READ_ONLY));
-    march_.setArg(10, tube_lut_buf);
-    march_.setArg(11, sizeof(tube_norm), &tube_norm);
-    rt_->queue.enqueueNDRangeKernel(march_, cl::NullRange, group_.global(fp.width, fp.height), group_.local());
+    if (p.tubes_on && !p.tube_mono) march.setArg(9, block_input(*rt_, tube_strength_, tubes->strength[bi]->data, strength_in_place));
+    else march.setArg(9, grow(*rt_, tube_strength_, 16, CL_MEM_READ_ONLY));
+    march.setArg(10, tube_lut_buf);
+    march.setArg(11, sizeof(tube_norm), &tube_norm);
+    march.setArg(12, pi_table_buf);
+    march.setArg(13, pi_lut_buf);
+    rt_->queue.enqueueNDRangeKernel(march, cl::NullRange, group_.global(fp.width, fp.height), group_.local());
     // The tile is built from the mapped output: on a host-memory device that is the kernel's
     // own buffer, no float copy of the footprint.
     const MappedFloats out(rt_->queue, out_buf, static_cast<std::size_t>(fp.area()) * 4);

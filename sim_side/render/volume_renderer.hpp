@@ -22,12 +22,18 @@
 //    holds t_spine; the first block along the ray also takes hits in front of the region and
 //    the last one hits behind it; a ray missing the region goes to the block holding the
 //    edge point nearest to it), so the composite shows each tube once.
+//  - pre-integration (optional, [render.volume] preintegrate): each step between two samples
+//    is composited as a segment along which the value runs linearly, from a (front, back)
+//    table (preintegration.hpp), instead of one LUT lookup per sample; a step cut by the
+//    block's faces or the region's ends is integrated at its own length, so the blocks
+//    still split each ray's integral between them.
 //  - empty-space skipping (optional): bricks of 8^3 cells whose value range can only give
 //    alpha 0 are jumped over, landing back on the lattice; the image is bit-identical.
 // The output is one proto::Tile per block: premultiplied pixels over the footprint (projected
 // box ∩ region, 1 px margin, wider with the spine) tightened to its non-transparent pixels.
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -41,6 +47,7 @@
 #include "sim_side/render/device/device_buffer.hpp"
 #include "sim_side/render/device/opencl_runtime.hpp"
 #include "sim_side/render/device/work_groups.hpp"
+#include "sim_side/render/preintegration.hpp"
 #include "sim_side/render/transfer_function.hpp"
 #include "sim_side/render/volume_tubes.hpp"
 
@@ -76,12 +83,22 @@ class VolumeRenderer {
   std::size_t device_bytes() const;
 
  private:
+  // The point-sampled march, or the pre-integrated build of it.
+  cl::Kernel& march_kernel(bool preintegrate);
+
   OpenClRuntime* rt_;
-  cl::Kernel march_;
+  cl::Kernel point_march_;
+  std::optional<cl::Kernel> pi_march_;
   BrickClassifier classify_;
   WorkGroup2D group_;  // the march's work-group shape, from the device (work_groups.hpp)
   DeviceBuffer field_, lut_, bricks_, out_;
   DeviceBuffer tube_segs_, tube_offsets_, tube_items_, tube_strength_, tube_lut_;
+  // Pre-integration: the tables of the last few transfer functions and steps (the scenes of a
+  // run take turns on one renderer; a table costs tens of ms to build), and which of them the
+  // device buffers hold.
+  std::vector<PreintegratedTf> pi_tables_;
+  const PreintegratedTf* pi_on_device_ = nullptr;
+  DeviceBuffer pi_table_, pi_lut_;
 };
 
 }  // namespace helio

@@ -9,6 +9,11 @@
 // samples, opacity relative to ds0 = domain diagonal / 400, front-to-back "over", early
 // termination once alpha >= early_term_alpha (checked after visible samples only), non-finite corners make a sample transparent,
 // the nearest spine hit ends the ray with the opaque spine colour.
+// With `preintegrate` it composites segments instead of samples: the lattice points split
+// [t_enter, t_exit) into segments along which the value runs linearly between its two ends,
+// each integrated in double from the exact transfer function (extinction ln(1 - alpha) per
+// ds0, a midpoint rule fine enough to be converged), a segment with a non-finite end giving
+// nothing; the same contract as sim_side/render/preintegration.hpp, with no table and no LUT.
 #include <array>
 #include <cstdint>
 #include <vector>
@@ -31,6 +36,7 @@ struct VolumeRefCamera {
 RefRay camera_ray(const VolumeRefCamera& cam, double tan_half, int i, int j);
 
 struct VolumeRefScene : MarchRefScene {
+  bool preintegrate = false;
   bool spine = false;
   double spine_width = 2.0;
 };

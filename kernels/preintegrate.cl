@@ -1,0 +1,71 @@
+// The pre-integrated march's two segment rules (sim_side/render/preintegration.hpp is the
+// definition and builds the table): a full step from the (front, back) table, bilinear
+// between its nodes; a step cut by a block face or the region's end integrated here, by the
+// table's own rule, at its length. Include after lut_params.h.
+
+// Premultiplied colour and alpha of a full step from LUT position xf to xb (in [0, 1]),
+// bilinear between the table's nodes (front fastest), channel by channel from the table read
+// as floats: scalar arithmetic a loop over segments can vectorize.
+__attribute__((always_inline)) inline void pi_table_rgba(__global const float* table, int n, float xf, float xb,
+                                                         float* r, float* g, float* b, float* a) {
+  float x = xf * (float)(n - 1), y = xb * (float)(n - 1);
+  int i = max(min((int)floor(x), n - 2), 0), k = max(min((int)floor(y), n - 2), 0);
+  float fx = x - (float)i, fy = y - (float)k;
+  __global const float* lo = table + 4 * (i + n * k);
+  __global const float* hi = lo + 4 * n;
+  float l0 = lo[0] + (lo[4] - lo[0]) * fx, h0 = hi[0] + (hi[4] - hi[0]) * fx;
+  float l1 = lo[1] + (lo[5] - lo[1]) * fx, h1 = hi[1] + (hi[5] - hi[1]) * fx;
+  float l2 = lo[2] + (lo[6] - lo[2]) * fx, h2 = hi[2] + (hi[6] - hi[2]) * fx;
+  float l3 = lo[3] + (lo[7] - lo[3]) * fx, h3 = hi[3] + (hi[7] - hi[3]) * fx;
+  *r = l0 + (h0 - l0) * fy;
+  *g = l1 + (h1 - l1) * fy;
+  *b = l2 + (h2 - l2) * fy;
+  *a = l3 + (h3 - l3) * fy;
+}
+
+// The mean of ln(1 - alpha) along a piece where alpha runs linearly from a0 to a1
+// (preintegration_mean_log_transmittance on the host).
+inline float pi_mean_log_transmittance(float a0, float a1) {
+  float d = a1 - a0;
+  if (fabs(d) < 1e-3f) {
+    float m = 1.0f - 0.5f * (a0 + a1);
+    return m > 0.0f ? log(m) - d * d / (24.0f * m * m) : -INFINITY;
+  }
+  float g0 = a0 < 1.0f ? (1.0f - a0) * log1p(-a0) : 0.0f;
+  float g1 = a1 < 1.0f ? (1.0f - a1) * log1p(-a1) : 0.0f;
+  return (g0 - g1) / d - 1.0f;
+}
+
+inline float4 pi_lut_at(__global const float4* lut, int n, float x) {
+  int i = max(min((int)floor(x), n - 2), 0);
+  float4 e = lut[i] + (lut[i + 1] - lut[i]) * (x - (float)i);
+  e.w = clamp(e.w, 0.0f, 1.0f);
+  return e;
+}
+
+// The same for a segment of r = length / ds0, piece by piece between the LUT entries it
+// crosses, from the LUT at the reference step (straight colour, alpha at ds0).
+inline float4 pi_cut_segment(__global const float4* ref_lut, int n, float xf, float xb, float r) {
+  if (!(r > 0.0f)) return (float4)(0.0f);
+  float x0 = xf * (float)(n - 1), x1 = xb * (float)(n - 1);
+  float span = fabs(x1 - x0);
+  int up = x1 >= x0;
+  float x = x0, transmit = 1.0f;
+  float3 C = (float3)(0.0f);
+  float4 e0 = pi_lut_at(ref_lut, n, x);
+  for (;;) {
+    float node = up ? floor(x) + 1.0f : ceil(x) - 1.0f;
+    int last = up ? node >= x1 : node <= x1;
+    float xe = last ? x1 : node;
+    float4 e1 = pi_lut_at(ref_lut, n, xe);
+    float l = pi_mean_log_transmittance(e0.w, e1.w);
+    float rp = r * (span > 0.0f ? fabs(xe - x) / span : 1.0f);
+    float a = isinf(l) ? 1.0f : -expm1(l * rp);
+    C += (transmit * a) * (0.5f * (e0.xyz + e1.xyz));
+    transmit *= 1.0f - a;
+    if (last) break;
+    x = xe;
+    e0 = e1;
+  }
+  return (float4)(C, 1.0f - transmit);
+}
