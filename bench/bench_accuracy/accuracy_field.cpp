@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <numbers>
 #include <cmath>
+#include <random>
 #include <thread>
 
 namespace helio::bench {
@@ -48,6 +49,36 @@ AnalyticField structured_field(std::int64_t n) {
     const double ripple = 1.0 + 0.2 * std::sin(kTwoPi * 12 * u) * std::sin(kTwoPi * 10 * v + 1.0) *
                                     std::sin(kTwoPi * 11 * w + 2.0);
     return (blobs + shell) * ripple;
+  });
+  return g;
+}
+
+AnalyticField turbulent_field(std::int64_t n) {
+  AnalyticField g;
+  g.name = "turbulent" + std::to_string(n);
+  g.cells = {n, n, n};
+  g.world = {{-1, -1, -1}, {1, 1, 1}};
+  struct Mode {
+    double kx, ky, kz, amp, phase;
+  };
+  std::vector<Mode> modes;
+  std::mt19937 rng(7);
+  std::uniform_int_distribution<int> wave(-8, 8);
+  std::uniform_real_distribution<double> phase(0.0, kTwoPi);
+  double norm2 = 0;
+  while (modes.size() < 48) {
+    const int a = wave(rng), b = wave(rng), c = wave(rng);
+    const double k = std::sqrt(static_cast<double>(a * a + b * b + c * c));
+    if (k < 1.0) continue;
+    const double amp = std::pow(k, -11.0 / 6.0);
+    modes.push_back({kTwoPi * a, kTwoPi * b, kTwoPi * c, amp, phase(rng)});
+    norm2 += 0.5 * amp * amp;
+  }
+  const double scale = 0.18 / std::sqrt(norm2);  // rms 0.18 about 0.5
+  fill(g, [&](double u, double v, double w) {
+    double s = 0.5;
+    for (const Mode& m : modes) s += scale * m.amp * std::cos(m.kx * u + m.ky * v + m.kz * w + m.phase);
+    return s;
   });
   return g;
 }

@@ -31,6 +31,10 @@ struct AnalyticField {
 // the shell (about 5 cells thick at 256^3) needs fine sampling to converge.
 AnalyticField structured_field(std::int64_t n);
 
+// Turbulence of sorts: 48 seeded random Fourier modes, |n| <= 8 per axis, amplitudes falling
+// as |k|^(-11/6) (a k^(-5/3) spectrum), values about 0.5 +- 0.5: dense, structure at every scale.
+AnalyticField turbulent_field(std::int64_t n);
+
 // A pattern in (x, y) repeated along z: every slab of the box along z renders to the same
 // tile, which is what lets the wire benchmark stand in for thousands of subdomains with one.
 // `cells` is n x n x 1; the renderer's grid may give it any number of cells along z.

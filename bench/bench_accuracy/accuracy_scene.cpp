@@ -54,6 +54,10 @@ FloatTile decoded(const proto::Tile& t) {
 TransferFunction faint_tf() { return {"faint", "viridis", {{0.0, 0.0}, {0.1, 0.0}, {1.0, 0.004}}}; }
 TransferFunction medium_tf() { return {"medium", "viridis", {{0.0, 0.0}, {0.1, 0.0}, {1.0, 0.04}}}; }
 TransferFunction dense_tf() { return {"dense", "viridis", {{0.0, 0.0}, {0.1, 0.0}, {0.5, 0.15}, {1.0, 0.4}}}; }
+TransferFunction steep_tf() {
+  // Corners on LUT entries (k / 255): the 256-entry LUT holds the ramp exactly.
+  return {"steep", "inferno", {{0.0, 0.0}, {77 / 255.0, 0.004}, {153 / 255.0, 0.004}, {161 / 255.0, 0.5}, {169 / 255.0, 0.004}, {1.0, 0.05}}};
+}
 
 MetricGeometry AccuracyScene::grid() const {
   GridConfig g;
@@ -74,6 +78,7 @@ VolumeView AccuracyScene::view() const {
   v.step_size = step_size;
   v.early_term_alpha = early_term_alpha;
   v.skip_empty = skip_empty;
+  v.preintegrate = preintegrate;
   return v;
 }
 
@@ -160,7 +165,8 @@ Rgb8Image finish(FloatTile composite, int size, double* mean_alpha) {
   return to_rgb8(apply_background(composite, s, s, {0.0f, 0.0f, 0.0f}));
 }
 
-const ReferenceCache::Entry& ReferenceCache::get(const AccuracyScene& sc, int samples, int stride) {
+const ReferenceCache::Entry& ReferenceCache::get(const AccuracyScene& sc, int samples, int stride,
+                                                 bool preintegrated) {
   const VolumeView view = sc.view();
   const Camera& cam = view.camera;
   char key[512];
@@ -170,7 +176,7 @@ const ReferenceCache::Entry& ReferenceCache::get(const AccuracyScene& sc, int sa
                 cam.eye[1], cam.eye[2], sc.size, samples, sc.step_size, stride);
   std::string ramp_key;
   for (const AlphaPoint& p : sc.tf.ramp) ramp_key += std::to_string(p.position) + ":" + std::to_string(p.alpha) + ",";
-  const std::string k = std::string(key) + "|" + ramp_key;
+  const std::string k = std::string(key) + "|" + ramp_key + (preintegrated ? "|pi" : "");
   if (auto it = cache_.find(k); it != cache_.end()) return it->second;
 
   // Reference pixel i' sits on image pixel stride * i' + stride / 2: the same ortho_height on a
@@ -187,6 +193,7 @@ const ReferenceCache::Entry& ReferenceCache::get(const AccuracyScene& sc, int sa
   rc.eye = cam.eye + (shift_px / sc.size * cam.ortho_height) * cam.right - (shift_px / sc.size * cam.ortho_height) * cam.up;
   rc.width = rc.height = sc.size / stride;
   reference::VolumeRefScene rs;
+  rs.preintegrate = preintegrated;
   rs.values = sc.field->values;
   rs.cells = sc.field->cells;
   rs.domain = view.domain;

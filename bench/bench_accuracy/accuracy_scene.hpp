@@ -28,6 +28,9 @@ struct TransferFunction {
 TransferFunction faint_tf();
 TransferFunction medium_tf();
 TransferFunction dense_tf();
+// A narrow band of high opacity over a faint floor (an iso-surface of sorts): what a
+// point-sampled march steps over between samples on a dense field.
+TransferFunction steep_tf();
 
 struct AccuracyScene {
   const AnalyticField* field = nullptr;
@@ -41,6 +44,7 @@ struct AccuracyScene {
   int n_lut = 4096;
   WireFormat wire = WireFormat::rgba8;  // one block: the same single rounding as the PNG
   bool skip_empty = true;
+  bool preintegrate = false;
 
   MetricGeometry grid() const;
   VolumeView view() const;
@@ -95,8 +99,9 @@ class ReferenceCache {
   };
   // The reference of `scene` at `samples` lattice steps per diagonal (or the scene's
   // step_size when set), without early termination (it stops once 1e-6 of the light is left),
-  // every `stride`-th pixel along each axis.
-  const Entry& get(const AccuracyScene& scene, int samples, int stride);
+  // every `stride`-th pixel along each axis; `preintegrated`: segments integrated between the
+  // lattice points (at a fine step: the continuous integral, the box's faces cut exactly).
+  const Entry& get(const AccuracyScene& scene, int samples, int stride, bool preintegrated = false);
 
  private:
   std::map<std::string, Entry> cache_;

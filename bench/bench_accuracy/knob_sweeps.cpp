@@ -73,6 +73,31 @@ void sweep_samples(SweepContext& cx) {
   }
 }
 
+// Point samples against pre-integrated segments on a dense turbulent field with a steep band,
+// both against the pre-integrated double reference at dense_samples (the continuous
+// integral): the error each reaches and what its frame costs, at every samples value.
+void sweep_preintegrate(SweepContext& cx) {
+  SweepCsv csv(cx.out_dir + "/accuracy_preintegrate.csv");
+  AccuracyScene sc;
+  sc.field = cx.turbulent;
+  sc.tf = steep_tf();
+  sc.size = cx.plan.preintegrate_size;
+  sc.n_lut = 256;  // the table's size (a longer LUT is resampled to it)
+  warm_up(cx, sc);
+  const ReferenceCache::Entry& truth = cx.refs.get(sc, cx.plan.dense_samples, cx.plan.stride(sc.size), true);
+  for (int n : cx.plan.preintegrate_samples)
+    for (const bool pi : {false, true}) {
+      AccuracyScene p = sc;
+      p.samples = n;
+      p.preintegrate = pi;
+      SweepRow row;
+      row.sweep = "preintegrate";
+      row.series = pi ? "preintegrated" : "point";
+      row.value = n;
+      measure(cx, csv, p, row, {{"integral", &truth}}, 2);
+    }
+}
+
 namespace {
 
 // One line of a knob chart: the scene at every value of the knob, against the reference on

@@ -1,6 +1,6 @@
 // bench-accuracy: speed against accuracy of the volume renderer, one CSV per knob.
 //
-//   bench-accuracy [--quick] [--out DIR] [--only samples,n_lut,early_term,wire] [--device SPEC]
+//   bench-accuracy [--quick] [--out DIR] [--only samples,n_lut,early_term,wire,preintegrate] [--device SPEC]
 //
 // Writes DIR/accuracy_<sweep>.csv (default DIR: bench/results): per knob value, the frame's
 // milliseconds and its 8-bit error (RMSE and max, in LSB) against the double-precision
@@ -26,6 +26,8 @@ SweepPlan quick_plan() {
   p.field_n = 128;
   p.sample_sizes = {256};
   p.samples = {50, 200, 800};
+  p.preintegrate_samples = {50, 100, 200, 400, 800};
+  p.preintegrate_size = 256;
   p.knob_size = 256;
   p.n_luts = {16, 256, 4096};
   p.early_terms = {0.9, 0.99, 1.0};
@@ -40,7 +42,7 @@ SweepPlan quick_plan() {
 
 int usage() {
   std::fprintf(stderr,
-               "usage: bench-accuracy [--quick] [--out DIR] [--only samples,n_lut,early_term,wire] [--device SPEC]\n");
+               "usage: bench-accuracy [--quick] [--out DIR] [--only samples,n_lut,early_term,wire,preintegrate] [--device SPEC]\n");
   return 2;
 }
 
@@ -50,7 +52,7 @@ int main(int argc, char** argv) {
   bool quick = false;
   std::string out = "bench/results", device = "auto";
   std::set<std::string> only;
-  const std::set<std::string> known{"samples", "n_lut", "early_term", "wire"};
+  const std::set<std::string> known{"samples", "n_lut", "early_term", "wire", "preintegrate"};
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--quick")) {
       quick = true;
@@ -83,11 +85,13 @@ int main(int argc, char** argv) {
                  std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
     KernelRunner runner(*rt);
     ReferenceCache refs;
-    SweepContext cx{plan, runner, refs, field, out};
+    const AnalyticField turbulent = only.count("preintegrate") ? turbulent_field(plan.field_n) : AnalyticField{};
+    SweepContext cx{plan, runner, refs, field, out, &turbulent};
     if (only.count("samples")) sweep_samples(cx);
     if (only.count("n_lut")) sweep_lut(cx);
     if (only.count("early_term")) sweep_early_term(cx);
     if (only.count("wire")) sweep_wire(cx);
+    if (only.count("preintegrate")) sweep_preintegrate(cx);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "bench-accuracy: %s\n", e.what());
     return 1;

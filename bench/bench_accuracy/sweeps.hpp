@@ -15,6 +15,8 @@ struct SweepPlan {
   std::int64_t field_n = 256;            // the structured field: field_n^3 cells
   std::vector<int> sample_sizes{512, 1024};
   std::vector<int> samples{50, 100, 200, 400, 800, 1600, 3200};
+  std::vector<int> preintegrate_samples{50, 100, 200, 400, 800, 1600};  // on the turbulent field
+  int preintegrate_size = 512;
   int dense_samples = 4096;              // the dense reference
   int knob_size = 512;                   // image of the n_lut, early_term and real wire sweeps
   std::vector<int> n_luts{16, 32, 64, 128, 256, 512, 1024, 2048, 4096};
@@ -36,11 +38,13 @@ struct SweepContext {
   ReferenceCache& refs;
   const AnalyticField& field;  // the structured field
   std::string out_dir;         // accuracy_<sweep>.csv go here
+  const AnalyticField* turbulent = nullptr;  // the pre-integration sweep's field
 };
 
 void sweep_samples(SweepContext& cx);
 void sweep_lut(SweepContext& cx);
 void sweep_early_term(SweepContext& cx);
 void sweep_wire(SweepContext& cx);
+void sweep_preintegrate(SweepContext& cx);
 
 }  // namespace helio::bench

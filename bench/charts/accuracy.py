@@ -1,6 +1,6 @@
 """Charts and headline figures of the accuracy suite (bench/suite_accuracy.sh).
 
-  accuracy.py --results DIR --charts DIR   draws DIR/accuracy_{samples,lut,early_term,wire}.png
+  accuracy.py --results DIR --charts DIR   draws DIR/accuracy_{samples,lut,early_term,wire,preintegrate}.png
   accuracy.py --results DIR --headlines    prints one headline per line: figure|value|unit|note
 
 Reads the CSVs bench-accuracy wrote (bench/results/accuracy_*.csv). Needs matplotlib
@@ -153,6 +153,38 @@ def chart_samples(plt, rows, out):
     plt.close(fig)
 
 
+def chart_preintegrate(plt, rows, out):
+    colors = {"point": ("tab:orange", "s", "point samples (LUT per sample)"),
+              "preintegrated": ("tab:blue", "o", "pre-integrated segments (preintegrate = true)")}
+    fig, (a, b) = plt.subplots(1, 2, figsize=(13, 5.6))
+    for series, (color, marker, name) in colors.items():
+        pts = sorted(pick(rows, series=series), key=lambda r: r["value"])
+        if not pts:
+            continue
+        xs = [r["ms"] for r in pts]
+        lab = [fmt_knob(r["value"]) for r in pts]
+        a.plot(xs, [max(r["rmse_lsb"], 1e-3) for r in pts], marker=marker, color=color, label=name)
+        b.plot(xs, [r["max_lsb"] for r in pts], marker=marker, color=color, label=name)
+        label_points(a, xs, [max(r["rmse_lsb"], 1e-3) for r in pts], lab, color)
+        label_points(b, xs, [r["max_lsb"] for r in pts], lab, color)
+    for ax in (a, b):
+        ms_axis(ax)
+        ax.legend(loc="upper right")
+    a.axhline(0.5, color="tab:green", lw=0.8, ls="--")
+    b.axhline(2, color="tab:green", lw=0.8, ls="--")
+    error_axes(a, b, "ms per frame (renderer: upload, bricks, march, read-back)")
+    r0 = rows[0]
+    note = stride_note(rows)
+    fig.suptitle(f"point samples against pre-integrated segments, {r0['field']} field, steep band, {r0['image']}², "
+                 f"n_lut {r0['n_lut']}, one block (points labelled with samples)
+against the pre-integrated double "
+                 f"reference at {r0['ref_samples']} samples (the continuous integral); dashed: the goal, RMSE 0.5 "
+                 "and max 2 LSB" + (f"; {note}" if note else ""), fontsize=10)
+    fig.tight_layout()
+    fig.savefig(out, dpi=110)
+    plt.close(fig)
+
+
 def chart_wire(plt, rows, out):
     fig, (a, b, c) = plt.subplots(1, 3, figsize=(16, 5.4), gridspec_kw={"width_ratios": [1, 1, 0.8]})
     colors = {"faint rgba8": "tab:red", "faint rgba16f": "tab:blue", "dense rgba8": "tab:orange",
@@ -230,6 +262,9 @@ def charts(results, out_dir):
     w = load(results, "wire")
     if w:
         chart_wire(plt, w, os.path.join(out_dir, "accuracy_wire.png"))
+    pi = load(results, "preintegrate")
+    if pi:
+        chart_preintegrate(plt, pi, os.path.join(out_dir, "accuracy_preintegrate.png"))
 
 
 # --- headline figures ---------------------------------------------------------------------
@@ -305,6 +340,28 @@ def headlines(results):
         if checks:
             out.append(("emulated vs real split (wire benchmark)", f"{max(r['max_lsb'] for r in checks)}", "LSB max",
                         f"at {' and '.join(sorted({str(r['subdomains']) for r in checks}))} slabs; both wires and opacities"))
+    pi = load(results, "preintegrate")
+    if pi:
+        size = pi[0]["image"]
+        point = {r["value"]: r for r in pick(pi, series="point")}
+        seg = {r["value"]: r for r in pick(pi, series="preintegrated")}
+        if 400.0 in point and 400.0 in seg:
+            p4, s4 = point[400.0], seg[400.0]
+            met = "met" if s4["rmse_lsb"] <= 0.5 and s4["max_lsb"] <= 2 else "not met"
+            out.append((f"goal: pre-integrated error at 400 samples (turbulent, steep band, {size}^2)",
+                        f"{s4['rmse_lsb']:.3f}", "LSB RMSE",
+                        f"max {s4['max_lsb']} LSB (point samples: RMSE {p4['rmse_lsb']:.3f}, max {p4['max_lsb']}); "
+                        f"goal RMSE <= 0.5 and max <= 2: {met}"))
+            # The fewest pre-integrated samples at or below point-400's RMSE and max, and its time.
+            ok = [r for v, r in sorted(seg.items()) if r["rmse_lsb"] <= p4["rmse_lsb"] and r["max_lsb"] <= p4["max_lsb"]]
+            if ok:
+                r = ok[0]
+                ratio = r["ms"] / p4["ms"]
+                out.append((f"goal: time of point-400's error, pre-integrated / point ({size}^2)", f"{ratio:.2f}", "x",
+                            f"{r['value']:g} pre-integrated samples, {r['ms']:.0f} vs {p4['ms']:.0f} ms; "
+                            f"goal <= 0.5: {'met' if ratio <= 0.5 else 'not met'}"))
+            out.append((f"pre-integrated / point, ms at 400 samples ({size}^2)", f"{s4['ms'] / p4['ms']:.2f}", "x",
+                        f"{s4['ms']:.0f} vs {p4['ms']:.0f} ms per frame"))
     for fig, value, unit, note in out:
         print(f"{fig}|{value}|{unit}|{note}")
 
