@@ -3,6 +3,11 @@
 // between its nodes; a step cut by a block face or the region's end integrated here, by the
 // table's own rule, at its length. Include after lut_params.h.
 
+// A cut step whose full step's table alpha is at most this is scaled from the table entry:
+// the colour's error is of second order in the alpha, well under an LSB; a thicker one is
+// integrated piece by piece (pi_cut_segment).
+#define HELIO_PI_THIN 0.05f
+
 // Premultiplied colour and alpha of a full step from LUT position xf to xb (in [0, 1]),
 // bilinear between the table's nodes (front fastest), channel by channel from the table read
 // as floats: scalar arithmetic a loop over segments can vectorize.
@@ -44,8 +49,10 @@ inline float4 pi_lut_at(__global const float4* lut, int n, float x) {
 }
 
 // The same for a segment of r = length / ds0, piece by piece between the LUT entries it
-// crosses, from the LUT at the reference step (straight colour, alpha at ds0).
-inline float4 pi_cut_segment(__global const float4* ref_lut, int n, float xf, float xb, float r) {
+// crosses, from the LUT at the reference step (straight colour, alpha at ds0) and, for the
+// pieces that are whole intervals, their mean ln(1 - alpha) (interval_log): one exp each.
+inline float4 pi_cut_segment(__global const float4* ref_lut, __global const float* interval_log, int n, float xf,
+                             float xb, float r) {
   if (!(r > 0.0f)) return (float4)(0.0f);
   float x0 = xf * (float)(n - 1), x1 = xb * (float)(n - 1);
   float span = fabs(x1 - x0);
@@ -58,7 +65,9 @@ inline float4 pi_cut_segment(__global const float4* ref_lut, int n, float xf, fl
     int last = up ? node >= x1 : node <= x1;
     float xe = last ? x1 : node;
     float4 e1 = pi_lut_at(ref_lut, n, xe);
-    float l = pi_mean_log_transmittance(e0.w, e1.w);
+    // Between two entries: the interval's own mean (x is an entry once past the first piece).
+    int whole = !last && x == floor(x);
+    float l = whole ? interval_log[up ? (int)x : (int)x - 1] : pi_mean_log_transmittance(e0.w, e1.w);
     float rp = r * (span > 0.0f ? fabs(xe - x) / span : 1.0f);
     float a = isinf(l) ? 1.0f : -expm1(l * rp);
     C += (transmit * a) * (0.5f * (e0.xyz + e1.xyz));

@@ -150,7 +150,8 @@ __attribute__((always_inline)) inline float march_position(__global const float*
 __attribute__((always_inline)) inline int march_segments(__global const float* field, int3 blo, int3 bn,
                                                          const float oc[3], const float dc[3], float ds, float t_lo,
                                                          float t_hi, __global const float4* table,
-                                                         __global const float4* ref_lut, Normalization norm,
+                                                         __global const float4* ref_lut,
+                                                         __global const float* interval_log, Normalization norm,
                                                          float inv_ds0, float early_term, int b_from, int b_to,
                                                          int* b_next, float3* C_io, float* A_io) {
   b_from = max(b_from, *b_next);
@@ -165,6 +166,7 @@ __attribute__((always_inline)) inline int march_segments(__global const float* f
   float x_front = march_position(field, blo, bn, oc, dc, norm, norm.log_scale, t_front);
   int alive = 1;
   __global const float* tf = (__global const float*)table;
+  float inv_r_step = 1.0f / (ds * inv_ds0);  // 1 / (the table's step in units of ds0)
   for (int c0 = b_from; alive && c0 <= b_to; c0 += HELIO_MARCH_CHUNK) {
     int m = min(HELIO_MARCH_CHUNK, b_to - c0 + 1);
     float xs[HELIO_MARCH_CHUNK + 1];  // xs[j], xs[j + 1]: the ends of segment c0 + j
@@ -187,11 +189,18 @@ __attribute__((always_inline)) inline int march_segments(__global const float* f
       int b = c0 + j;
       float t_back = (float)b * ds;
       int back_cut = !(t_back < t_hi);
-      if ((front_cut && b == b_from) || back_cut) {
-        float4 s = (float4)(0.0f);
-        if (xs[j] >= 0.0f && xs[j + 1] >= 0.0f)
-          s = pi_cut_segment(ref_lut, n, xs[j], xs[j + 1],
-                             (fmin(t_back, t_hi) - (b == b_from ? t_front : (float)(b - 1) * ds)) * inv_ds0);
+      if (((front_cut && b == b_from) || back_cut) && sa[j] > 0.0f) {
+        float r = (fmin(t_back, t_hi) - (b == b_from ? t_front : (float)(b - 1) * ds)) * inv_ds0;
+        float4 s;
+        if (sa[j] <= HELIO_PI_THIN) {
+          // Optically thin: the full step's table entry at the cut's share of its depth
+          // (exact in alpha, to second order in colour).
+          float a = -expm1(r * inv_r_step * log1p(-sa[j]));
+          float k = a / sa[j];
+          s = (float4)(sr[j] * k, sg[j] * k, sb[j] * k, a);
+        } else {
+          s = pi_cut_segment(ref_lut, interval_log, n, xs[j], xs[j + 1], r);
+        }
         sr[j] = s.x;
         sg[j] = s.y;
         sb[j] = s.z;
@@ -218,10 +227,11 @@ __attribute__((always_inline)) inline int march_part(__global const float* field
                                                      const float oc[3], const float dc[3], float ds, float t_lo,
                                                      float t_hi, __global const float4* lut,
                                                      __global const float4* table, __global const float4* ref_lut,
+                                                     __global const float* interval_log,
                                                      Normalization norm, float inv_ds0, float early_term, int k_from,
                                                      int k_to, int* b_next, float3* C, float* A) {
   if (HELIO_PREINTEGRATE)
-    return march_segments(field, blo, bn, oc, dc, ds, t_lo, t_hi, table, ref_lut, norm, inv_ds0, early_term, k_from, k_to,
+    return march_segments(field, blo, bn, oc, dc, ds, t_lo, t_hi, table, ref_lut, interval_log, norm, inv_ds0, early_term, k_from, k_to,
                           b_next, C, A);
   return march_span(field, blo, bn, oc, dc, ds, lut, norm, early_term, k_from, k_to, C, A);
 }
@@ -235,7 +245,8 @@ __kernel void raymarch(MarchParams p, Normalization norm, __global const float* 
                        __global const float* tube_strength,  // |field|, the block with ghosts
                        __global const float4* tube_lut, Normalization tube_norm,
                        __global const float4* pi_table,  // pre-integration (preintegration.hpp)
-                       __global const float4* pi_lut) {  // its LUT at the reference step
+                       __global const float4* pi_lut,  // its LUT at the reference step
+                       __global const float* pi_interval_log) {
   int gx = get_global_id(0), gy = get_global_id(1);
   if (gx >= p.fw || gy >= p.fh) return;
   float px = (float)(p.fx0 + gx) + 0.5f;
@@ -340,7 +351,7 @@ __kernel void raymarch(MarchParams p, Normalization norm, __global const float* 
     int alive = 1;
     int b_next = k;  // pre-integration: the first segment not composited yet
 #define MARCH(k_from, k_to)                                                                                       \
-  march_part(field, blo, bn, oc, dc, ds, b0, t_stop, lut, pi_table, pi_lut, norm, p.inv_ds0,      \
+  march_part(field, blo, bn, oc, dc, ds, b0, t_stop, lut, pi_table, pi_lut, pi_interval_log, norm, p.inv_ds0,      \
              p.early_term, k_from, k_to, &b_next, &C, &A)
     // The samples composited are the lattice samples with t < t_stop outside transparent
     // bricks, in ray order, so skipping changes no bit. Without skipping or tubes that is one

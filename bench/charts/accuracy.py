@@ -176,8 +176,7 @@ def chart_preintegrate(plt, rows, out):
     r0 = rows[0]
     note = stride_note(rows)
     fig.suptitle(f"point samples against pre-integrated segments, {r0['field']} field, steep band, {r0['image']}², "
-                 f"n_lut {r0['n_lut']}, one block (points labelled with samples)
-against the pre-integrated double "
+                 f"n_lut {r0['n_lut']}, one block (points labelled with samples)\nagainst the pre-integrated double "
                  f"reference at {r0['ref_samples']} samples (the continuous integral); dashed: the goal, RMSE 0.5 "
                  "and max 2 LSB" + (f"; {note}" if note else ""), fontsize=10)
     fig.tight_layout()

@@ -82,7 +82,22 @@ PreintegratedTf build_preintegrated_tf(std::span<const Rgba> reference_lut, doub
   const int n = static_cast<int>(tf.lut.size());
   tf.n = n;
   tf.table.assign(4 * static_cast<std::size_t>(n) * n, 0.0f);
-  if (n < 2 || !(ds_over_ds0 > 0.0)) return tf;
+  if (n < 2) return tf;
+  const int m = n - 1;
+  std::vector<double> mean_log(static_cast<std::size_t>(m)), mid(3 * static_cast<std::size_t>(m)),
+      alpha(static_cast<std::size_t>(m));
+  tf.interval_log.resize(static_cast<std::size_t>(m));
+  for (int k = 0; k < m; ++k) {
+    const Rgba& p = tf.lut[static_cast<std::size_t>(k)];
+    const Rgba& q = tf.lut[static_cast<std::size_t>(k) + 1];
+    mean_log[static_cast<std::size_t>(k)] = preintegration_mean_log_transmittance(
+        std::clamp<double>(p.a, 0.0, 1.0), std::clamp<double>(q.a, 0.0, 1.0));
+    tf.interval_log[static_cast<std::size_t>(k)] = static_cast<float>(mean_log[static_cast<std::size_t>(k)]);
+    mid[3 * static_cast<std::size_t>(k)] = 0.5 * (static_cast<double>(p.r) + q.r);
+    mid[3 * static_cast<std::size_t>(k) + 1] = 0.5 * (static_cast<double>(p.g) + q.g);
+    mid[3 * static_cast<std::size_t>(k) + 2] = 0.5 * (static_cast<double>(p.b) + q.b);
+  }
+  if (!(ds_over_ds0 > 0.0)) return tf;
   auto put = [&](int front, int back, const SegmentRgba& s) {
     float* t = &tf.table[4 * (static_cast<std::size_t>(front) + static_cast<std::size_t>(n) * back)];
     t[0] = static_cast<float>(s.r);
@@ -94,18 +109,6 @@ PreintegratedTf build_preintegrated_tf(std::span<const Rgba> reference_lut, doub
   // Between nodes d apart the pieces are whole LUT intervals, each r / d long: the interval's
   // mean log-transmittance and mid colour once, its opacity once per d (integrate_segment's
   // arithmetic, in another order).
-  const int m = n - 1;
-  std::vector<double> mean_log(static_cast<std::size_t>(m)), mid(3 * static_cast<std::size_t>(m)),
-      alpha(static_cast<std::size_t>(m));
-  for (int k = 0; k < m; ++k) {
-    const Rgba& p = tf.lut[static_cast<std::size_t>(k)];
-    const Rgba& q = tf.lut[static_cast<std::size_t>(k) + 1];
-    mean_log[static_cast<std::size_t>(k)] = preintegration_mean_log_transmittance(
-        std::clamp<double>(p.a, 0.0, 1.0), std::clamp<double>(q.a, 0.0, 1.0));
-    mid[3 * static_cast<std::size_t>(k)] = 0.5 * (static_cast<double>(p.r) + q.r);
-    mid[3 * static_cast<std::size_t>(k) + 1] = 0.5 * (static_cast<double>(p.g) + q.g);
-    mid[3 * static_cast<std::size_t>(k) + 2] = 0.5 * (static_cast<double>(p.b) + q.b);
-  }
   for (int d = 1; d < n; ++d) {
     const double r_piece = ds_over_ds0 / d;
     for (int k = 0; k < m; ++k) {

@@ -29,6 +29,9 @@ constexpr int k_max_preintegrated_entries = 256;
 struct PreintegratedTf {
   int n = 0;                 // LUT entries, = table nodes per axis
   std::vector<Rgba> lut;     // the LUT it was made from (straight colour, alpha at ds0)
+  // Per LUT interval (n - 1): the mean of ln(1 - alpha) over it, -inf where opaque throughout;
+  // the kernel's cut segments take their whole-interval pieces from it.
+  std::vector<float> interval_log;
   // Per (front, back) node pair, front fastest: premultiplied r, g, b and alpha of one step.
   std::vector<float> table;
   double ds_over_ds0 = 0.0;

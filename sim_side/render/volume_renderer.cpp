@@ -67,7 +67,8 @@ cl::Kernel& VolumeRenderer::march_kernel(bool preintegrate) {
 std::size_t VolumeRenderer::device_bytes() const {
   std::size_t n = 0;
   for (const DeviceBuffer* b : {&field_, &lut_, &bricks_, &out_, &tube_segs_, &tube_offsets_, &tube_items_,
-                                &tube_strength_, &tube_lut_, &pi_table_, &pi_lut_})
+                                &tube_strength_, &tube_lut_, &pi_table_, &pi_lut_,
+                                &pi_interval_log_})
     n += b->bytes;
   return n + helio::device_bytes(classify_);
 }
@@ -173,6 +174,7 @@ VolumeFrame VolumeRenderer::render(const VolumeView& view, const MetricGeometry&
     if (pi_on_device_ != &*hit) {
       upload(*rt_, pi_table_, hit->table);
       upload(*rt_, pi_lut_, hit->lut);
+      upload(*rt_, pi_interval_log_, hit->interval_log);
       pi_on_device_ = &*hit;
     }
     p.inv_ds0 = static_cast<cl_float>(1.0 / ds0);
@@ -180,6 +182,7 @@ VolumeFrame VolumeRenderer::render(const VolumeView& view, const MetricGeometry&
   cl::Kernel& march = march_kernel(view.preintegrate);
   const cl::Buffer& pi_table_buf = view.preintegrate ? pi_table_.buffer : lut_buf;
   const cl::Buffer& pi_lut_buf = view.preintegrate ? pi_lut_.buffer : lut_buf;
+  const cl::Buffer& pi_interval_log_buf = view.preintegrate ? pi_interval_log_.buffer : lut_buf;
 
   const proto::PixelEncoding encoding = wire_encoding(wire);
   for (std::size_t bi = 0; bi < blocks.size(); ++bi) {
@@ -284,6 +287,7 @@ VolumeFrame VolumeRenderer::render(const VolumeView& view, const MetricGeometry&
     march.setArg(11, sizeof(tube_norm), &tube_norm);
     march.setArg(12, pi_table_buf);
     march.setArg(13, pi_lut_buf);
+    march.setArg(14, pi_interval_log_buf);
     rt_->queue.enqueueNDRangeKernel(march, cl::NullRange, group_.global(fp.width, fp.height), group_.local());
     // The tile is built from the mapped output: on a host-memory device that is the kernel's
     // own buffer, no float copy of the footprint.

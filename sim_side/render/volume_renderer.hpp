@@ -98,7 +98,7 @@ class VolumeRenderer {
   // device buffers hold.
   std::vector<PreintegratedTf> pi_tables_;
   const PreintegratedTf* pi_on_device_ = nullptr;
-  DeviceBuffer pi_table_, pi_lut_;
+  DeviceBuffer pi_table_, pi_lut_, pi_interval_log_;
 };
 
 }  // namespace helio
