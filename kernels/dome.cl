@@ -16,13 +16,23 @@
 #pragma OPENCL FP_CONTRACT OFF
 
 #include "lut.cl"
+#include "preintegrate.cl"
 #include "slab.cl"
 #include "trilinear.cl"
 
 #include "dome_params.h"
 
+// Pre-integrated segments instead of point samples: a build of its own, as in raymarch.cl.
+#ifndef HELIO_PREINTEGRATE
+#define HELIO_PREINTEGRATE 0
+#endif
+#define HELIO_MARCH_CHUNK 16
+#include "segments.cl"
+
 __kernel void dome(DomeParams p, Normalization norm, __global const float* field,
-                   __global const float4* lut, __global float4* out, __global float* depth) {
+                   __global const float4* lut, __global float4* out, __global float* depth,
+                   __global const float4* pi_table, __global const float4* pi_lut,
+                   __global const float* pi_interval_log) {
   int gx = get_global_id(0), gy = get_global_id(1);
   if (gx >= p.fw || gy >= p.fh) return;
   float px = (float)(p.fx0 + gx) + 0.5f;
@@ -53,6 +63,14 @@ __kernel void dome(DomeParams p, Normalization norm, __global const float* field
       float ds = p.ds;
       int k = first_sample(b0, ds);
       float t = (float)k * ds;
+      if (HELIO_PREINTEGRATE) {
+        // Segments over [b0, min(b1, clip radius)): the clip cuts the last step as a face does.
+        float t_hi = fmin(t_stop, p.t_clip);
+        int b_next = k;
+        march_segments(field, blo, bn, oc, dc, ds, b0, t_hi, pi_table, pi_lut, pi_interval_log, norm, p.inv_ds0,
+                       p.early_term, k, max(first_sample(t_hi, ds), k), &b_next, &C, &A);
+        t = t_stop;  // done: the point loop below does not run
+      }
       while (t < t_stop && k < p.k_clip) {
         float3 x = (float3)(oc[0] + t * dc[0], oc[1] + t * dc[1], oc[2] + t * dc[2]);
         float s = trilinear(field, blo, bn, x);

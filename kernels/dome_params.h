@@ -18,6 +18,7 @@ typedef struct {
   helio_i32 width, height;     // image (square)
   helio_i32 fx0, fy0, fw, fh;  // footprint: first pixel and size
   helio_i32 block_lo[3], block_n[3];  // the block's active cells (global index, count)
+  helio_f32 inv_ds0;           // pre-integrated builds: 1 / ds0, world units
 } DomeParams;
 
 HELIO_ABI_END

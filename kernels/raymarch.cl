@@ -35,6 +35,7 @@
 #include "slab.cl"
 #include "trilinear.cl"
 #include "bricks.cl"
+#include "segments.cl"
 
 // Closest approach of the ray (t >= 0) to the segment p + s e_a, s in [0, len], e_a the unit
 // vector of axis a. Returns the squared distance; *t and *s receive the parameters.
@@ -123,98 +124,6 @@ __attribute__((always_inline)) inline int march_span(__global const float* field
         break;
       }
     }
-  }
-  *C_io = C;
-  *A_io = A;
-  return alive;
-}
-
-// The LUT position of the field at ray parameter t, or -1 where the value is not finite.
-__attribute__((always_inline)) inline float march_position(__global const float* field, int3 blo, int3 bn,
-                                                           const float oc[3], const float dc[3], Normalization norm,
-                                                           int log_scale, float t) {
-  float v = trilinear_at(field, blo.x, blo.y, blo.z, bn.x, bn.y, bn.z, oc[0] + t * dc[0], oc[1] + t * dc[1],
-                         oc[2] + t * dc[2]);
-  float x = log_scale ? helio_normalize(norm, v) : helio_normalize_f(norm, v);
-  return isfinite(v) ? x : -1.0f;
-}
-
-// Pre-integrated: composites the segments b = b_from .. b_to of the block's stretch
-// [t_lo, t_hi), segment b running from max(t_(b-1), t_lo) to min(t_b, t_hi), so the lattice
-// samples split the stretch and its two ends are cut at the block's faces (a neighbour
-// integrates the rest; the face value is the same float in both). A segment is a function of
-// b alone, whichever span asks for it, so skipping changes no bit; *b_next keeps a segment
-// asked for by two neighbouring spans from being composited twice. A segment with a
-// non-finite end composites nothing. Returns 0 once the ray has ended early. The values are
-// computed in chunks, as march_span does, then the segments composited in ray order.
-__attribute__((always_inline)) inline int march_segments(__global const float* field, int3 blo, int3 bn,
-                                                         const float oc[3], const float dc[3], float ds, float t_lo,
-                                                         float t_hi, __global const float4* table,
-                                                         __global const float4* ref_lut,
-                                                         __global const float* interval_log, Normalization norm,
-                                                         float inv_ds0, float early_term, int b_from, int b_to,
-                                                         int* b_next, float3* C_io, float* A_io) {
-  b_from = max(b_from, *b_next);
-  if (b_from > b_to) return 1;
-  *b_next = b_to + 1;
-  int n = norm.n_lut;
-  float3 C = *C_io;
-  float A = *A_io;
-  float t_front = (float)(b_from - 1) * ds;
-  int front_cut = !(t_front >= t_lo);
-  t_front = front_cut ? t_lo : t_front;
-  float x_front = march_position(field, blo, bn, oc, dc, norm, norm.log_scale, t_front);
-  int alive = 1;
-  __global const float* tf = (__global const float*)table;
-  float inv_r_step = 1.0f / (ds * inv_ds0);  // 1 / (the table's step in units of ds0)
-  for (int c0 = b_from; alive && c0 <= b_to; c0 += HELIO_MARCH_CHUNK) {
-    int m = min(HELIO_MARCH_CHUNK, b_to - c0 + 1);
-    float xs[HELIO_MARCH_CHUNK + 1];  // xs[j], xs[j + 1]: the ends of segment c0 + j
-    xs[0] = x_front;
-    if (norm.log_scale)
-      for (int j = 0; j < m; ++j)
-        xs[j + 1] = march_position(field, blo, bn, oc, dc, norm, 1, fmin((float)(c0 + j) * ds, t_hi));
-    else
-      for (int j = 0; j < m; ++j)
-        xs[j + 1] = march_position(field, blo, bn, oc, dc, norm, 0, fmin((float)(c0 + j) * ds, t_hi));
-    // The table for every segment of the chunk, independent of each other (a loop the
-    // compiler vectorizes); a non-finite end gives 0, a cut segment is redone below.
-    float sr[HELIO_MARCH_CHUNK], sg[HELIO_MARCH_CHUNK], sb[HELIO_MARCH_CHUNK], sa[HELIO_MARCH_CHUNK];
-    for (int j = 0; j < m; ++j) {
-      pi_table_rgba(tf, n, xs[j], xs[j + 1], &sr[j], &sg[j], &sb[j], &sa[j]);
-      if (!(xs[j] >= 0.0f && xs[j + 1] >= 0.0f)) sr[j] = sg[j] = sb[j] = sa[j] = 0.0f;
-    }
-    for (int j = 0; j < m; ++j) {
-      // Only the call's first segment can start at the face, only the block's last end at it.
-      int b = c0 + j;
-      float t_back = (float)b * ds;
-      int back_cut = !(t_back < t_hi);
-      if (((front_cut && b == b_from) || back_cut) && sa[j] > 0.0f) {
-        float r = (fmin(t_back, t_hi) - (b == b_from ? t_front : (float)(b - 1) * ds)) * inv_ds0;
-        float4 s;
-        if (sa[j] <= HELIO_PI_THIN) {
-          // Optically thin: the full step's table entry at the cut's share of its depth
-          // (exact in alpha, to second order in colour).
-          float a = -expm1(r * inv_r_step * log1p(-sa[j]));
-          float k = a / sa[j];
-          s = (float4)(sr[j] * k, sg[j] * k, sb[j] * k, a);
-        } else {
-          s = pi_cut_segment(ref_lut, interval_log, n, xs[j], xs[j + 1], r);
-        }
-        sr[j] = s.x;
-        sg[j] = s.y;
-        sb[j] = s.z;
-        sa[j] = s.w;
-      }
-      float w = (1.0f - A) * sa[j];
-      C += (1.0f - A) * (float3)(sr[j], sg[j], sb[j]);
-      A += w;
-      if (w > 0.0f && A >= early_term) {
-        alive = 0;
-        break;
-      }
-    }
-    x_front = xs[m];
   }
   *C_io = C;
   *A_io = A;

@@ -39,6 +39,7 @@ struct DomeScene : SceneGrid {
   int samples = 200;
   double step_size = 0.0;
   double early_term_alpha = 1.0;
+  bool preintegrate = false;
   std::array<double, 3> background{0.05, 0.05, 0.1};
   std::string colormap = "plasma";
   std::vector<AlphaPoint> ramp{{0.0, 0.0}, {0.45, 0.0}, {1.0, 0.05}};

@@ -1,7 +1,7 @@
-// Pre-integrated volume march ([render.volume] preintegrate): the kernel against the double
-// reference that integrates every segment from the exact transfer function; splits against
-// the single block; skipping against none; and what it is for: a steep transfer function
-// drawn from few samples, against a converged point-sampled reference.
+// Pre-integrated marches ([render.volume] preintegrate): the kernels (volume and dome) against
+// the double references that integrate every segment from the exact transfer function;
+// splits against the single block; skipping against none; and what it is for: a steep
+// transfer function drawn from few samples, against the converged integral.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <limits>
 
+#include "tests/dome_scene.hpp"
 #include "tests/volume_scene.hpp"
 
 namespace helio::test {
@@ -218,6 +219,48 @@ TEST(Preintegrated, ASteepRampNeedsFewerSamples) {
   EXPECT_LT(pi_at[1].rmse, 0.5);
   EXPECT_LT(pi_at[0].rmse, point_at[1].rmse) << "100 pre-integrated samples beat 400 point samples";
   EXPECT_GT(point_at[1].max_lsb, 2) << "the scene must be one that point sampling gets wrong";
+}
+
+// The dome takes the same segments over [entry, min(exit, clip radius)), and its blocks'
+// fragments still merge by depth to the single block's image. Blocks meet at the field's own
+// value at their shared face, where one block interpolates linearly between the samples on
+// either side, so the split differs from one block by what that linear model misses inside
+// a step: nothing visible on the volume's views, and on this steep band seen all round
+// (360 degrees, 200 steps over the diagonal, 0.35 cells a step) 1 pixel of 16384 at 2 LSB;
+// at 120 steps (0.58 cells) 3 pixels at 2-7 LSB. The bound: 2 LSB, on 1 pixel in 2000.
+TEST(Preintegrated, DomeMatchesItsReferenceAndSplits) {
+  for (const bool clip : {true, false}) {
+    DomeScene sc;
+    sc.field = fourier_field(40);
+    sc.preintegrate = true;
+    sc.samples = clip ? 120 : 200;
+    sc.colormap = "inferno";
+    sc.ramp = {{0.0, 0.0}, {140 / 255.0, 0.0}, {148 / 255.0, 0.3}, {158 / 255.0, 0.0}, {1.0, 0.05}};
+    if (!clip) {
+      sc.camera.dome_fov = 360.0;
+      sc.camera.dome_radius = 0.0;
+      sc.camera.position = std::array<double, 3>{-0.3, 0.2, 0.35};
+    }
+    const DomeImage whole = render_dome(sc, {sc.field.box}, 1, WireFormat::rgba16f);
+    ASSERT_TRUE(whole.error.empty()) << whole.error;
+    const RefDiff d = compare_dome(whole.frame, render_dome_reference(sc));
+    std::printf("[preintegrated dome vs reference] %s: %s\n", clip ? "fov 180, clip" : "fov 360, no clip",
+                d.summary().c_str());
+    EXPECT_LE(d.max_lsb, 2) << d.summary();
+    EXPECT_LE(d.at_2 + d.over_2, sc.size * sc.size / 200) << d.summary();
+    EXPECT_LE(d.flagged, sc.size * sc.size / 100);
+    const DomeImage split = render_dome(sc, split_at(sc.field.box, {{{11, 30}, {16, 33}, {7, 29}}}), 1,
+                                        WireFormat::rgba16f);
+    ASSERT_TRUE(split.error.empty()) << split.error;
+    const ImageDiff s = compare(whole.frame, split.frame);
+    std::printf("[preintegrated dome seamless] 27 blocks: %s\n", s.summary().c_str());
+    EXPECT_LE(s.max_lsb, clip ? 1 : 2) << s.summary();
+    EXPECT_LE(s.pixels_over_1, sc.size * sc.size / 2000) << s.summary();
+    // And it is not the point-sampled image: the band is resolved between the samples.
+    sc.preintegrate = false;
+    const ImageDiff vs_point = compare(whole.frame, render_dome(sc, {sc.field.box}, 1, WireFormat::rgba16f).frame);
+    EXPECT_GT(vs_point.max_lsb, 2) << vs_point.summary();
+  }
 }
 
 }  // namespace

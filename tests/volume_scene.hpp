@@ -54,7 +54,6 @@ struct VolumeScene : SceneGrid {
     VolumeView v;
     v.camera = resolved_camera();
     set_march_view(v, *this);
-    v.preintegrate = preintegrate;
     v.spine = spine;
     v.spine_width = spine_width;
     v.background = background;
@@ -146,7 +145,6 @@ inline reference::VolumeRefImage render_reference(const VolumeScene& sc) {
   reference::VolumeRefScene rs;
   set_march_reference(rs, sc);
   rs.log = sc.log;
-  rs.preintegrate = sc.preintegrate;
   rs.spine = sc.spine;
   rs.spine_width = sc.spine_width;
   return reference::render_volume_reference(ref_camera(sc.resolved_camera()), rs);

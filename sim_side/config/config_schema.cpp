@@ -235,7 +235,7 @@ std::vector<Key> make_keys() {
        .meaning = "a ray stops once this opaque (speed only)", .range = closed(0, 1)},
       {.table = "render.volume", .name = "preintegrate", .ref = HELIO_CFG(render.volume.preintegrate),
        .meaning = "composite each step as a segment from a pre-integrated transfer function table (3D "
-                  "volume camera): steep transfer functions need fewer samples"},
+                  "cameras): steep transfer functions need fewer samples"},
 
       // [render.camera]
       {.table = "render.camera", .name = "mode", .ref = HELIO_CFG(render.camera.mode),

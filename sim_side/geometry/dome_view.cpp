@@ -42,6 +42,7 @@ DomeView make_dome_view(const RenderConfig& render, const DomeCamera& camera, co
   v.samples = render.volume.samples;
   v.step_size = render.volume.step_size;
   v.early_term_alpha = render.volume.early_term_alpha;
+  v.preintegrate = render.volume.preintegrate;
   return v;
 }
 

@@ -18,6 +18,7 @@ struct DomeView {
   int samples = 400;
   double step_size = 0.0;
   double early_term_alpha = 0.99;
+  bool preintegrate = false;  // segments from a pre-integrated table (dome_renderer.hpp)
 };
 
 DomeView make_dome_view(const RenderConfig& render, const DomeCamera& camera, const Box& region, const Box& domain);

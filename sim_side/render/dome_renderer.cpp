@@ -12,10 +12,8 @@
 
 namespace helio {
 
-DomeRenderer::DomeRenderer(OpenClRuntime& runtime) : rt_(&runtime) {
-  const cl::Program& prog = rt_->program("dome", exact_division_options(rt_->device));
-  march_ = cl::Kernel(prog, "dome");
-  group_ = image_work_group(march_, rt_->device);
+DomeRenderer::DomeRenderer(OpenClRuntime& runtime) : rt_(&runtime), march_(runtime, "dome", "dome") {
+  group_ = image_work_group(march_.point(), rt_->device);
 }
 
 DomeFrame DomeRenderer::render(const DomeView& view, const MetricGeometry& grid,
@@ -30,7 +28,12 @@ DomeFrame DomeRenderer::render(const DomeView& view, const MetricGeometry& grid,
   frame.error = lut_error(reference_lut);
   if (!frame.error.empty()) return frame;
   const double ds = dome_step(view);
-  const std::vector<Rgba> lut = frame_lut(reference_lut, ds, view.domain);
+  // Pre-integration tabulates at most k_max_preintegrated_entries (the kernel indexes its
+  // table and LUT alike).
+  const std::vector<Rgba> lut =
+      frame_lut(view.preintegrate ? preintegration_lut(reference_lut)
+                                  : std::vector<Rgba>(reference_lut.begin(), reference_lut.end()),
+                ds, view.domain);
 
   kernel_abi::DomeParams p{};
   const MarchRegion region = march_region(grid, view.region);
@@ -52,6 +55,13 @@ DomeFrame DomeRenderer::render(const DomeView& view, const MetricGeometry& grid,
 
   const kernel_abi::Normalization norm = normalization_arg(normalization, lut.size());
   const cl::Buffer& lut_buf = upload(*rt_, lut_, lut);
+  PreintegrationArgs pi;
+  if (view.preintegrate) {
+    const double ds0 = reference_step(box_diagonal(view.domain));
+    pi = preintegration_.bind(*rt_, reference_lut, ds / ds0);
+    p.inv_ds0 = static_cast<cl_float>(1.0 / ds0);
+  }
+  cl::Kernel& march = march_.get(view.preintegrate);
 
   std::vector<float> rgba, depth;
   for (std::size_t bi = 0; bi < blocks.size(); ++bi) {
@@ -88,13 +98,16 @@ DomeFrame DomeRenderer::render(const DomeView& view, const MetricGeometry& grid,
     const std::size_t n = static_cast<std::size_t>(fp.area());
     cl::Buffer& out_buf = grow(*rt_, out_, n * 4 * sizeof(float), CL_MEM_WRITE_ONLY);
     cl::Buffer& depth_buf = grow(*rt_, depth_, n * sizeof(float), CL_MEM_WRITE_ONLY);
-    march_.setArg(0, sizeof(p), &p);
-    march_.setArg(1, sizeof(norm), &norm);
-    march_.setArg(2, field_buf);
-    march_.setArg(3, lut_buf);
-    march_.setArg(4, out_buf);
-    march_.setArg(5, depth_buf);
-    rt_->queue.enqueueNDRangeKernel(march_, cl::NullRange, group_.global(fp.width, fp.height), group_.local());
+    march.setArg(0, sizeof(p), &p);
+    march.setArg(1, sizeof(norm), &norm);
+    march.setArg(2, field_buf);
+    march.setArg(3, lut_buf);
+    march.setArg(4, out_buf);
+    march.setArg(5, depth_buf);
+    march.setArg(6, pi.table ? *pi.table : lut_buf);
+    march.setArg(7, pi.lut ? *pi.lut : lut_buf);
+    march.setArg(8, pi.interval_log ? *pi.interval_log : lut_buf);
+    rt_->queue.enqueueNDRangeKernel(march, cl::NullRange, group_.global(fp.width, fp.height), group_.local());
     rgba.resize(4 * n);
     depth.resize(n);
     rt_->queue.enqueueReadBuffer(out_buf, CL_TRUE, 0, n * 4 * sizeof(float), rgba.data());

@@ -13,6 +13,9 @@
 //    relative to ds0 = domain diagonal / 400), premultiplied front-to-back "over"; a sample
 //    touching a non-finite cell is transparent; the march stops once the block's own alpha
 //    reaches early_term_alpha;
+//  - pre-integration (optional, [render.volume] preintegrate): segments between the samples
+//    from a (front, back) table instead of one LUT lookup per sample, as in the volume
+//    march (volume_renderer.hpp), over [t_enter, min(t_exit, clip radius));
 //  - the fragment: the block's premultiplied RGBA and its entry depth t_enter.
 // One proto::Tile per block in a fragment encoding (abuffer or abuffer16f), cropped to the footprint's pixels that
 // are not transparent. Blocks never overlap, so along a ray their intervals are disjoint and
@@ -32,6 +35,7 @@
 #include "sim_side/render/device/device_buffer.hpp"
 #include "sim_side/render/device/opencl_runtime.hpp"
 #include "sim_side/render/device/work_groups.hpp"
+#include "sim_side/render/preintegration_cache.hpp"
 #include "sim_side/render/transfer_function.hpp"
 
 namespace helio {
@@ -59,13 +63,16 @@ class DomeRenderer {
                    WireFormat wire = WireFormat::rgba8);
 
   // Bytes of the OpenCL buffers kept for the next frame (each grown to the largest size used).
-  std::size_t device_bytes() const { return field_.bytes + lut_.bytes + out_.bytes + depth_.bytes; }
+  std::size_t device_bytes() const {
+    return field_.bytes + lut_.bytes + out_.bytes + depth_.bytes + preintegration_.device_bytes();
+  }
 
  private:
   OpenClRuntime* rt_;
-  cl::Kernel march_;
+  MarchBuilds march_;  // point-sampled and pre-integrated
   WorkGroup2D group_;
   DeviceBuffer field_, lut_, out_, depth_;
+  PreintegrationCache preintegration_;
 };
 
 }  // namespace helio

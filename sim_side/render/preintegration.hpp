@@ -15,7 +15,8 @@
 //     mean of its ends. The pieces are composited front to back: premultiplied colour, alpha;
 //   - a full step uses the table below, bilinear between its nodes; a step cut by a block
 //     face or the end of the region is integrated by the kernel by the same rule at its own
-//     length, so the two parts of a step cut by a face add up to the whole step.
+//     length, from the field's value at the face (the same float in both blocks): the two
+//     parts add up to the whole step but for what the linear model misses inside it.
 #include <span>
 #include <vector>
 

@@ -49,28 +49,17 @@ proto::PixelBox footprint(const Camera& cam, const Box& b, int margin) {
 
 }  // namespace
 
-VolumeRenderer::VolumeRenderer(OpenClRuntime& runtime) : rt_(&runtime) {
-  const cl::Program& prog = rt_->program("raymarch", exact_division_options(rt_->device));
-  point_march_ = cl::Kernel(prog, "raymarch");
-  classify_ = make_brick_classifier(prog);
-  group_ = image_work_group(point_march_, rt_->device);
-}
-
-cl::Kernel& VolumeRenderer::march_kernel(bool preintegrate) {
-  if (!preintegrate) return point_march_;
-  if (!pi_march_)  // built on first use: a run without pre-integration never compiles it
-    pi_march_ = cl::Kernel(rt_->program("raymarch", exact_division_options(rt_->device) + " -DHELIO_PREINTEGRATE=1"),
-                           "raymarch");
-  return *pi_march_;
+VolumeRenderer::VolumeRenderer(OpenClRuntime& runtime) : rt_(&runtime), march_(runtime, "raymarch", "raymarch") {
+  classify_ = make_brick_classifier(rt_->program("raymarch", exact_division_options(rt_->device)));
+  group_ = image_work_group(march_.point(), rt_->device);
 }
 
 std::size_t VolumeRenderer::device_bytes() const {
   std::size_t n = 0;
   for (const DeviceBuffer* b : {&field_, &lut_, &bricks_, &out_, &tube_segs_, &tube_offsets_, &tube_items_,
-                                &tube_strength_, &tube_lut_, &pi_table_, &pi_lut_,
-                                &pi_interval_log_})
+                                &tube_strength_, &tube_lut_})
     n += b->bytes;
-  return n + helio::device_bytes(classify_);
+  return n + helio::device_bytes(classify_) + preintegration_.device_bytes();
 }
 
 VolumeFrame VolumeRenderer::render(const VolumeView& view, const MetricGeometry& grid,
@@ -158,31 +147,13 @@ VolumeFrame VolumeRenderer::render(const VolumeView& view, const MetricGeometry&
 
   const kernel_abi::Normalization norm = normalization_arg(normalization, lut.size());
   const cl::Buffer& lut_buf = upload(*rt_, lut_, lut);
+  PreintegrationArgs pi;  // unused by the point-sampled build, which still binds something
   if (view.preintegrate) {
     const double ds0 = reference_step(box_diagonal(view.domain));
-    const double r = ds / ds0;
-    const std::vector<Rgba> pi_lut = preintegration_lut(reference_lut);
-    auto hit = std::find_if(pi_tables_.begin(), pi_tables_.end(),
-                            [&](const PreintegratedTf& t) { return t.ds_over_ds0 == r && t.lut == pi_lut; });
-    if (hit == pi_tables_.end()) {
-      constexpr std::size_t kKept = 8;
-      if (pi_tables_.size() == kKept) pi_tables_.erase(pi_tables_.begin());
-      pi_on_device_ = nullptr;  // the vector moves its elements
-      pi_tables_.push_back(build_preintegrated_tf(reference_lut, r));
-      hit = pi_tables_.end() - 1;
-    }
-    if (pi_on_device_ != &*hit) {
-      upload(*rt_, pi_table_, hit->table);
-      upload(*rt_, pi_lut_, hit->lut);
-      upload(*rt_, pi_interval_log_, hit->interval_log);
-      pi_on_device_ = &*hit;
-    }
+    pi = preintegration_.bind(*rt_, reference_lut, ds / ds0);
     p.inv_ds0 = static_cast<cl_float>(1.0 / ds0);
   }
-  cl::Kernel& march = march_kernel(view.preintegrate);
-  const cl::Buffer& pi_table_buf = view.preintegrate ? pi_table_.buffer : lut_buf;
-  const cl::Buffer& pi_lut_buf = view.preintegrate ? pi_lut_.buffer : lut_buf;
-  const cl::Buffer& pi_interval_log_buf = view.preintegrate ? pi_interval_log_.buffer : lut_buf;
+  cl::Kernel& march = march_.get(view.preintegrate);
 
   const proto::PixelEncoding encoding = wire_encoding(wire);
   for (std::size_t bi = 0; bi < blocks.size(); ++bi) {
@@ -285,9 +256,9 @@ VolumeFrame VolumeRenderer::render(const VolumeView& view, const MetricGeometry&
     else march.setArg(9, grow(*rt_, tube_strength_, 16, CL_MEM_READ_ONLY));
     march.setArg(10, tube_lut_buf);
     march.setArg(11, sizeof(tube_norm), &tube_norm);
-    march.setArg(12, pi_table_buf);
-    march.setArg(13, pi_lut_buf);
-    march.setArg(14, pi_interval_log_buf);
+    march.setArg(12, pi.table ? *pi.table : lut_buf);
+    march.setArg(13, pi.lut ? *pi.lut : lut_buf);
+    march.setArg(14, pi.interval_log ? *pi.interval_log : lut_buf);
     rt_->queue.enqueueNDRangeKernel(march, cl::NullRange, group_.global(fp.width, fp.height), group_.local());
     // The tile is built from the mapped output: on a host-memory device that is the kernel's
     // own buffer, no float copy of the footprint.

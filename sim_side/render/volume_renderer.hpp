@@ -33,7 +33,6 @@
 // box ∩ region, 1 px margin, wider with the spine) tightened to its non-transparent pixels.
 #include <array>
 #include <cstdint>
-#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -47,7 +46,7 @@
 #include "sim_side/render/device/device_buffer.hpp"
 #include "sim_side/render/device/opencl_runtime.hpp"
 #include "sim_side/render/device/work_groups.hpp"
-#include "sim_side/render/preintegration.hpp"
+#include "sim_side/render/preintegration_cache.hpp"
 #include "sim_side/render/transfer_function.hpp"
 #include "sim_side/render/volume_tubes.hpp"
 
@@ -83,22 +82,13 @@ class VolumeRenderer {
   std::size_t device_bytes() const;
 
  private:
-  // The point-sampled march, or the pre-integrated build of it.
-  cl::Kernel& march_kernel(bool preintegrate);
-
   OpenClRuntime* rt_;
-  cl::Kernel point_march_;
-  std::optional<cl::Kernel> pi_march_;
+  MarchBuilds march_;  // point-sampled and pre-integrated
   BrickClassifier classify_;
   WorkGroup2D group_;  // the march's work-group shape, from the device (work_groups.hpp)
   DeviceBuffer field_, lut_, bricks_, out_;
   DeviceBuffer tube_segs_, tube_offsets_, tube_items_, tube_strength_, tube_lut_;
-  // Pre-integration: the tables of the last few transfer functions and steps (the scenes of a
-  // run take turns on one renderer; a table costs tens of ms to build), and which of them the
-  // device buffers hold.
-  std::vector<PreintegratedTf> pi_tables_;
-  const PreintegratedTf* pi_on_device_ = nullptr;
-  DeviceBuffer pi_table_, pi_lut_, pi_interval_log_;
+  PreintegrationCache preintegration_;
 };
 
 }  // namespace helio

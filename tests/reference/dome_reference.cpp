@@ -44,6 +44,19 @@ struct Tracer {
         if (t0 > 0.0 && (near(static_cast<double>(k) * ds, t0) || near(static_cast<double>(k - 1) * ds, t0)))
           flags |= kDomeBoundary;
         bool terminated = false;
+        if (sc.preintegrate) {  // segments over [t0, min(t1, clip radius))
+          const double stop = cam.clip_radius > 0.0 ? std::min(t1, cam.clip_radius) : t1;
+          std::int64_t taken = 0;
+          if (stop > t0)
+            terminated = march_segments(
+                sc, ds, t0, stop,
+                [&](double t) {
+                  double v;
+                  return sample(cam.eye + t * d, v) ? normalize(norm, v) : -1.0;
+                },
+                C, A, taken, flags, kDomeEarlyTerm);
+          k = k_clip;  // the point loop below does not run, nor its boundary checks
+        }
         for (; k < k_clip && static_cast<double>(k) * ds < t1; ++k) {
           double v;
           if (!sample(cam.eye + (static_cast<double>(k) * ds) * d, v)) continue;

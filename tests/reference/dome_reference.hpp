@@ -11,6 +11,7 @@
 // ds = step_size, else R / samples, else region diagonal / samples; opacity relative
 // to ds0 = domain diagonal / 400; front-to-back "over", stopping once alpha >= early_term_alpha;
 // non-finite corners make a sample transparent; pixels outside the disk are background.
+// With `preintegrate`, segments over [t_enter, min(t_exit, R)) instead (march_reference.hpp).
 #include <cstdint>
 #include <functional>
 #include <vector>

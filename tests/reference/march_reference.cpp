@@ -86,6 +86,46 @@ double add_sample(const MarchRefScene& sc, const ValueNormalization& norm, doubl
   return w;
 }
 
+double add_segment(const MarchRefScene& sc, double tf, double tb, double L, double (&C)[3], double& A) {
+  if (tf < 0.0 || tb < 0.0 || !(L > 0.0)) return 0.0;
+  const int parts = 1 + static_cast<int>(std::ceil(2048.0 * std::abs(tb - tf)));
+  const double r_part = opacity_exponent(sc, L / parts);
+  const double a0 = A;
+  for (int m = 0; m < parts; ++m) {
+    const double t = tf + (tb - tf) * ((m + 0.5) / parts);
+    const Rgb c = evaluate(*sc.colormap, t);
+    const double w = (1.0 - A) * corrected_alpha(ramp_alpha(sc.ramp, t), r_part);
+    C[0] += w * c.r;
+    C[1] += w * c.g;
+    C[2] += w * c.b;
+    A += w;
+  }
+  return A - a0;
+}
+
+bool march_segments(const MarchRefScene& sc, double ds, double t0, double stop,
+                    const std::function<double(double)>& position, double (&C)[3], double& A, std::int64_t& taken,
+                    std::uint8_t& flags, std::uint8_t tie_flag) {
+  double t_front = t0, x_front = position(t0);
+  for (std::int64_t k = first_lattice_index(t0, ds);; ++k) {
+    const double t_lattice = static_cast<double>(k) * ds;
+    const double t_back = std::min(t_lattice, stop);
+    const double x_back = position(t_back);
+    ++taken;
+    // (Only where stopping a segment sooner loses light: not at early_term_alpha = 1.)
+    if (sc.early_term_alpha < 1.0 - 1e-3 && A < sc.early_term_alpha && sc.early_term_alpha - A < 1e-5)
+      flags |= tie_flag;
+    const double w = add_segment(sc, x_front, x_back, t_back - t_front, C, A);
+    if (w > 0.0 && A >= sc.early_term_alpha) {
+      if (A - sc.early_term_alpha < 1e-5) flags |= tie_flag;
+      return true;
+    }
+    if (!(t_lattice < stop)) return false;
+    t_front = t_back;
+    x_front = x_back;
+  }
+}
+
 std::uint8_t to8(double v) {
   if (!(v > 0.0)) return 0;
   if (v >= 1.0) return 255;

@@ -32,6 +32,7 @@ struct MarchRefScene {
   double min = 0.0, max = 1.0;
   bool log = false;
   std::array<double, 3> background{0, 0, 0};
+  bool preintegrate = false;  // segments between the lattice points (march_segments)
 };
 
 // A march's image before and after the background; each reference adds its own per-pixel data.
@@ -70,6 +71,21 @@ double opacity_exponent(const MarchRefScene& sc, double ds);
 // (colormap evaluate, ramp_alpha, corrected_alpha; no LUT). Returns the weight it added.
 double add_sample(const MarchRefScene& sc, const ValueNormalization& norm, double r_step, double v, double (&C)[3],
                   double& A);
+
+// Pre-integrated: the segment of length L along which the normalized value runs linearly from
+// tf to tb, integrated from the exact transfer function (extinction ln(1 - alpha) per ds0, a
+// midpoint rule of at most 1/2048 of the value range per part: converged far below an LSB),
+// composited into (C, A). A negative end (a non-finite value) gives nothing. The alpha added.
+double add_segment(const MarchRefScene& sc, double tf, double tb, double L, double (&C)[3], double& A);
+
+// The pre-integrated march of [t0, stop): segments between the lattice points t_k = k ds,
+// the first and last cut at t0 and stop; position(t) is the normalized value at t, or -1
+// where it is not finite. Counts the segments in `taken`; sets `tie_flag` where a float
+// march may stop a segment sooner (alpha within rounding below early_term_alpha). Returns
+// true when it ended early.
+bool march_segments(const MarchRefScene& sc, double ds, double t0, double stop,
+                    const std::function<double(double)>& position, double (&C)[3], double& A, std::int64_t& taken,
+                    std::uint8_t& flags, std::uint8_t tie_flag);
 
 // [0, 1] to 8 bits, rounded; below 0 (or NaN) is 0, 1 and above is 255.
 std::uint8_t to8(double v);

@@ -87,50 +87,6 @@ struct Renderer {
     return sample(at(r, t), v) ? normalize(norm, v) : -1.0;
   }
 
-  // The segment of length L from normalized value tf to tb, composited into (C, A); the
-  // alpha it adds. 1/2048 of the value range per part at most: converged far below an LSB
-  // for any ramp the tests draw.
-  double add_segment(double tf, double tb, double L, double (&C)[3], double& A) const {
-    if (tf < 0.0 || tb < 0.0 || !(L > 0.0)) return 0.0;
-    const int parts = 1 + static_cast<int>(std::ceil(2048.0 * std::abs(tb - tf)));
-    const double r_part = opacity_exponent(sc, L / parts);
-    const double a0 = A;
-    for (int m = 0; m < parts; ++m) {
-      const double t = tf + (tb - tf) * ((m + 0.5) / parts);
-      const Rgb c = evaluate(*sc.colormap, t);
-      const double w = (1.0 - A) * corrected_alpha(ramp_alpha(sc.ramp, t), r_part);
-      C[0] += w * c.r;
-      C[1] += w * c.g;
-      C[2] += w * c.b;
-      A += w;
-    }
-    return A - a0;
-  }
-
-  // The pre-integrated march of [t0, stop): segments between the lattice points, cut at both
-  // ends. Returns true when it ended early.
-  bool march_segments(const Line& r, double t0, double stop, double (&C)[3], double& A, std::int64_t& taken,
-                      std::uint8_t& flags) const {
-    std::int64_t k = first_lattice_index(t0, ds);
-    double t_front = t0, x_front = position(r, t0);
-    for (;; ++k) {
-      const double t_lattice = static_cast<double>(k) * ds;
-      const double t_back = std::min(t_lattice, stop);
-      const double x_back = position(r, t_back);
-      ++taken;
-      // A float march may reach early_term_alpha a segment sooner.
-      if (A < sc.early_term_alpha && sc.early_term_alpha - A < 1e-5) flags |= kEarlyTermTie;
-      const double w = add_segment(x_front, x_back, t_back - t_front, C, A);
-      if (w > 0.0 && A >= sc.early_term_alpha) {
-        if (A - sc.early_term_alpha < 1e-5) flags |= kEarlyTermTie;
-        return true;
-      }
-      if (!(t_lattice < stop)) return false;
-      t_front = t_back;
-      x_front = x_back;
-    }
-  }
-
   void pixel(int i, int j, VolumeRefImage& img, std::int64_t& taken) const {
     const Line r = camera_ray(cam, tan_half, i, j);
     std::uint8_t flags = 0;
@@ -146,7 +102,8 @@ struct Renderer {
         flags |= kClipBoundary;
       bool terminated = false;
       if (sc.preintegrate) {
-        terminated = march_segments(r, t0, stop, C, A, taken, flags);
+        terminated = march_segments(sc, ds, t0, stop, [&](double t) { return position(r, t); }, C, A, taken, flags,
+                                    kEarlyTermTie);
         k = first_lattice_index(stop, ds);
       }
       for (; !sc.preintegrate && static_cast<double>(k) * ds < stop; ++k) {

@@ -36,7 +36,6 @@ struct VolumeRefCamera {
 RefRay camera_ray(const VolumeRefCamera& cam, double tan_half, int i, int j);
 
 struct VolumeRefScene : MarchRefScene {
-  bool preintegrate = false;
   bool spine = false;
   double spine_width = 2.0;
 };

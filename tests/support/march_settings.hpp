@@ -14,6 +14,7 @@ void set_march_view(View& v, const Scene& sc) {
   v.samples = sc.samples;
   v.step_size = sc.step_size;
   v.early_term_alpha = sc.early_term_alpha;
+  v.preintegrate = sc.preintegrate;
 }
 
 // Everything but `log` (the dome scene is always linear) and the reference's own fields.
@@ -26,6 +27,7 @@ void set_march_reference(reference::MarchRefScene& rs, const Scene& sc) {
   rs.samples = sc.samples;
   rs.step_size = sc.step_size;
   rs.early_term_alpha = sc.early_term_alpha;
+  rs.preintegrate = sc.preintegrate;
   rs.colormap = find_colormap(sc.colormap);
   rs.ramp = sc.ramp;
   rs.min = sc.min;

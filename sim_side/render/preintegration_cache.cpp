@@ -1,0 +1,41 @@
+#include "sim_side/render/preintegration_cache.hpp"
+
+#include <algorithm>
+#include <string>
+
+namespace helio {
+
+PreintegrationArgs PreintegrationCache::bind(OpenClRuntime& rt, std::span<const Rgba> reference_lut,
+                                             double ds_over_ds0) {
+  const std::vector<Rgba> lut = preintegration_lut(reference_lut);
+  auto hit = std::find_if(tables_.begin(), tables_.end(),
+                          [&](const PreintegratedTf& t) { return t.ds_over_ds0 == ds_over_ds0 && t.lut == lut; });
+  if (hit == tables_.end()) {
+    constexpr std::size_t kKept = 8;
+    on_device_ = nullptr;  // the vector moves its elements
+    if (tables_.size() == kKept) tables_.erase(tables_.begin());
+    tables_.push_back(build_preintegrated_tf(reference_lut, ds_over_ds0));
+    hit = tables_.end() - 1;
+  }
+  if (on_device_ != &*hit) {
+    upload(rt, table_, hit->table);
+    upload(rt, lut_, hit->lut);
+    upload(rt, interval_log_, hit->interval_log);
+    on_device_ = &*hit;
+  }
+  return {&table_.buffer, &lut_.buffer, &interval_log_.buffer};
+}
+
+MarchBuilds::MarchBuilds(OpenClRuntime& rt, const char* program, const char* kernel)
+    : rt_(&rt), program_(program), kernel_(kernel),
+      point_(rt.program(program, exact_division_options(rt.device)), kernel) {}
+
+cl::Kernel& MarchBuilds::get(bool preintegrate) {
+  if (!preintegrate) return point_;
+  if (!preintegrated_)
+    preintegrated_ =
+        cl::Kernel(rt_->program(program_, exact_division_options(rt_->device) + " -DHELIO_PREINTEGRATE=1"), kernel_);
+  return *preintegrated_;
+}
+
+}  // namespace helio

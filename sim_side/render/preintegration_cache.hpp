@@ -1,0 +1,54 @@
+#pragma once
+// What a march renderer keeps for pre-integration (preintegration.hpp): the tables of the
+// last few transfer functions and steps (the scenes of a run take turns on one renderer, and
+// a table costs tens of ms to build), the device buffers holding the one in use, and the
+// kernel's two builds, point-sampled and pre-integrated (compiled on first use, so a run
+// without pre-integration never compiles it).
+#include <cstddef>
+#include <optional>
+#include <span>
+#include <vector>
+
+#include "sim_side/render/device/device_buffer.hpp"
+#include "sim_side/render/device/opencl_runtime.hpp"
+#include "sim_side/render/preintegration.hpp"
+
+namespace helio {
+
+// The three arguments the pre-integrated kernels take.
+struct PreintegrationArgs {
+  const cl::Buffer* table = nullptr;
+  const cl::Buffer* lut = nullptr;
+  const cl::Buffer* interval_log = nullptr;
+};
+
+class PreintegrationCache {
+ public:
+  // The table of `reference_lut` for steps of ds = ds_over_ds0 * ds0, built if new and
+  // uploaded if the device holds another.
+  PreintegrationArgs bind(OpenClRuntime& rt, std::span<const Rgba> reference_lut, double ds_over_ds0);
+  std::size_t device_bytes() const { return table_.bytes + lut_.bytes + interval_log_.bytes; }
+
+ private:
+  std::vector<PreintegratedTf> tables_;
+  const PreintegratedTf* on_device_ = nullptr;
+  DeviceBuffer table_, lut_, interval_log_;
+};
+
+// Kernel `kernel` of program `program`: the point-sampled build, or the one with
+// -DHELIO_PREINTEGRATE=1.
+class MarchBuilds {
+ public:
+  MarchBuilds(OpenClRuntime& rt, const char* program, const char* kernel);
+  cl::Kernel& get(bool preintegrate);
+  cl::Kernel& point() { return point_; }
+
+ private:
+  OpenClRuntime* rt_;
+  const char* program_;
+  const char* kernel_;
+  cl::Kernel point_;
+  std::optional<cl::Kernel> preintegrated_;
+};
+
+}  // namespace helio
