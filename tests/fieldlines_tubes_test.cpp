@@ -294,9 +294,11 @@ TEST(FieldLinesTubes, TubesMatchTheReference) {
 }
 
 TEST(FieldLinesTubes, TubesHideAndAreHiddenByTheVolume) {
+  for (const bool preintegrate : {false, true}) {
   // Camera on +z looking down; an opaque slab |z| < 0.1 over x < 0 only; line A above it
   // (z = 0.5, y = 0.4), line B below it (z = -0.5, y = -0.4), both along x.
   TubeCase c = base_case(nullptr);
+  c.scene.preintegrate = preintegrate;
   c.scene.field = make_field(CellBox{{0, 0, 0}, {48, 48, 48}}, 3, [](double x, double, double z) {
     const double wz = (z / 48.0) * 2.0 - 1.0, wx = (x / 48.0) * 2.0 - 1.0;
     return std::abs(wz) < 0.1 && wx < 0.0 ? 1.0 : 0.0;
@@ -331,13 +333,14 @@ TEST(FieldLinesTubes, TubesHideAndAreHiddenByTheVolume) {
     (wx < 0 ? a_left : a_right) += magenta(wx, 0.4);
     (wx < 0 ? b_left : b_right) += magenta(wx, -0.4);
   }
-  std::printf("[fieldlines tubes] occlusion: line in front of the slab seen at %d + %d points, line behind it "
+  std::printf("[fieldlines tubes] occlusion%s: line in front of the slab seen at %d + %d points, line behind it "
               "at %d (behind the slab) + %d (clear of it)\n",
-              a_left, a_right, b_left, b_right);
+              preintegrate ? " (pre-integrated)" : "", a_left, a_right, b_left, b_right);
   EXPECT_EQ(a_left, n_left);    // in front of the slab: drawn over it
   EXPECT_EQ(a_right, n_right);
   EXPECT_EQ(b_left, 0);         // behind the slab: hidden
   EXPECT_EQ(b_right, n_right);  // beside it: visible
+  }
 }
 
 // The volume renderer's contract (tests/volume_seamless_test.cpp): <= 1 LSB on the rgba16f
@@ -375,6 +378,10 @@ TEST(FieldLinesTubes, SeamlessOverBlocks) {
   expect_tubes_seamless(in, "tubes inside a volume");
   in.scene.camera.mode = CameraMode::perspective;
   expect_tubes_seamless(in, "tubes inside a volume, perspective");
+  // Pre-integrated, the march stops at a tube's sample as point sampling does: the segments
+  // up to it, then the tube.
+  in.scene.preintegrate = true;
+  expect_tubes_seamless(in, "tubes in a pre-integrated volume, persp");
 }
 
 }  // namespace
