@@ -140,8 +140,8 @@ __attribute__((always_inline)) inline int march_part(__global const float* field
                                                      Normalization norm, float inv_ds0, float early_term, int k_from,
                                                      int k_to, int* b_next, float3* C, float* A) {
   if (HELIO_PREINTEGRATE)
-    return march_segments(field, blo, bn, oc, dc, ds, t_lo, t_hi, table, ref_lut, interval_log, norm, inv_ds0, early_term, k_from, k_to,
-                          b_next, C, A);
+    return march_segments(field, blo, bn, oc, dc, ds, t_lo, t_hi, table, ref_lut, interval_log, norm, inv_ds0,
+                          early_term, k_from, k_to, b_next, C, A);
   return march_span(field, blo, bn, oc, dc, ds, lut, norm, early_term, k_from, k_to, C, A);
 }
 
