@@ -2,7 +2,7 @@
 // --save, keeps the latest PNG of each scene as DIR/<prefix>latest.png (replaced atomically,
 // so an image viewer polling the file never sees half an image). With --http it also serves
 // a page of the latest frames of every scene, updated live (tap_web_server.hpp).
-//   helio-tap tcp://127.0.0.1:5701 [--scene PREFIX] [--save DIR] [--count N] [--timeout S]
+//   helio-tap tcp://127.0.0.1:5701 [--scene PREFIX] [--save DIR] [--count N] [--timeout S] [--status-every S]
 //                                   [--http 127.0.0.1:8080 [--keep N] ...]   (tap_options.cpp)
 // Exit status: 0 when --count frames arrived (or, without --count, on timeout or a signal),
 // 1 when --timeout seconds passed without a frame before --count was reached, 2 on usage errors.
@@ -38,12 +38,15 @@ std::int64_t unix_ms() {
 class LinkMonitor : public zmq::monitor_t {
  public:
   helio::TapFeed* feed = nullptr;
+  bool connected = false;
   void on_event_connected(const zmq_event_t&, const char* addr) override {
+    connected = true;
     std::printf("helio-tap: connected to %s\n", addr);
     std::fflush(stdout);
     if (feed) feed->set_link(helio::TapLink::connected, unix_ms());
   }
   void on_event_disconnected(const zmq_event_t&, const char* addr) override {
+    connected = false;
     std::printf("helio-tap: disconnected from %s; waiting for the compositor to come back\n", addr);
     std::fflush(stdout);
     if (feed) feed->set_link(helio::TapLink::disconnected, unix_ms());
@@ -120,8 +123,13 @@ int main(int argc, char** argv) {
     return 2;
   }
 
+  // Said once, and again every --status-every seconds without a frame, so a tap pointed at
+  // the wrong place or at a compositor that is not up yet does not just sit there silent.
+  std::printf("helio-tap: waiting for frames from %s%s%s\n", endpoint.c_str(), scene.empty() ? "" : " of scene ",
+              scene.c_str());
+  std::fflush(stdout);
   long frames = 0;
-  auto last = std::chrono::steady_clock::now();
+  auto last = std::chrono::steady_clock::now(), said = last;
   while (!g_interrupted && (count == 0 || frames < count)) {
     while (monitor.check_event(0)) {
     }
@@ -134,7 +142,18 @@ int main(int argc, char** argv) {
       throw;
     }
     if (!(item.revents & ZMQ_POLLIN)) {
-      if (timeout > 0 && std::chrono::duration<double>(std::chrono::steady_clock::now() - last).count() > timeout) {
+      const auto now = std::chrono::steady_clock::now();
+      const double quiet = std::chrono::duration<double>(now - last).count();
+      if (opt.status_every_s > 0 && std::chrono::duration<double>(now - said).count() >= opt.status_every_s) {
+        said = now;
+        std::printf("helio-tap: still waiting: no frame for %.0f s from %s (%s; %ld frame(s) so far)\n", quiet,
+                    endpoint.c_str(),
+                    monitor.connected ? "linked: the compositor has sent nothing since"
+                                      : "no link yet: is the compositor running, with its tap on this address?",
+                    frames);
+        std::fflush(stdout);
+      }
+      if (timeout > 0 && quiet > timeout) {
         std::fprintf(stderr, "helio-tap: no frame for %g s, giving up after %ld frame(s)\n", timeout, frames);
         return count > 0 ? 1 : 0;
       }
@@ -158,7 +177,7 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "helio-tap: ignored a frame: %s\n", h.error.c_str());
       continue;
     }
-    last = std::chrono::steady_clock::now();
+    last = said = std::chrono::steady_clock::now();
     ++frames;
     const helio::proto::TapHeader& t = h.header;
     if (feed)

@@ -72,6 +72,11 @@ FrameHistory::FramePtr FrameHistory::find(std::uint64_t id) const {
   return nullptr;
 }
 
+FrameHistory::FramePtr FrameHistory::latest(const std::string& prefix) const {
+  const auto it = scenes_.find(prefix);
+  return it == scenes_.end() || it->second.empty() ? nullptr : it->second.back();
+}
+
 std::vector<std::uint64_t> FrameHistory::ids(const std::string& prefix) const {
   std::vector<std::uint64_t> out;
   if (auto it = scenes_.find(prefix); it != scenes_.end())

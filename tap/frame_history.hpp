@@ -45,6 +45,7 @@ class FrameHistory {
   FramePtr add(const std::string& prefix, proto::TapHeader header, std::vector<std::uint8_t> png, std::int64_t received_ms);
 
   FramePtr find(std::uint64_t id) const;  // null when not (or no longer) kept
+  FramePtr latest(const std::string& prefix) const;  // that scene's newest; null when none
   std::vector<std::uint64_t> ids(const std::string& prefix) const;  // that scene's, oldest first
   // Ordered by the scene index of each scene's newest frame, then by prefix.
   std::vector<Scene> scenes() const;

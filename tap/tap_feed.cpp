@@ -102,6 +102,11 @@ FrameHistory::FramePtr TapFeed::frame(std::uint64_t id) const {
   return history_.find(id);
 }
 
+FrameHistory::FramePtr TapFeed::latest_frame(const std::string& prefix) const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return history_.latest(prefix);
+}
+
 FeedStatus TapFeed::status() const {
   std::lock_guard<std::mutex> lock(mutex_);
   return status_;

@@ -76,6 +76,7 @@ class TapFeed {
   std::string state_json(std::int64_t now_ms, std::uint64_t* last_event = nullptr) const;
   FeedWait wait_events(std::uint64_t after, std::chrono::milliseconds timeout) const;
   FrameHistory::FramePtr frame(std::uint64_t id) const;
+  FrameHistory::FramePtr latest_frame(const std::string& prefix) const;  // null when none kept
   FeedStatus status() const;
   const FeedSettings& settings() const { return settings_; }
 

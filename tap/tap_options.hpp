@@ -12,6 +12,7 @@ struct TapOptions {
   std::string endpoint, scene, save;
   long count = 0;       // exit after this many frames; 0 = no limit
   double timeout = 0;   // give up after this many seconds without a frame; 0 = never
+  double status_every_s = 10;  // a "still waiting" line this often while no frame arrives; 0 = never
   // The web page (--http); bind.host is empty without it.
   HttpBind bind;
   HistoryLimits keep;   // --keep N frames per scene, --keep-mib M in all

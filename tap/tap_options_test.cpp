@@ -60,5 +60,25 @@ TEST(TapOptions, MistakesAreNamed) {
   EXPECT_TRUE(parse({"--help"}).help);
 }
 
+// An endpoint is a ZeroMQ address: without its transport ZeroMQ says only "Invalid argument".
+TEST(TapOptions, EndpointsNeedATransport) {
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"127.0.0.1:29977", "write tcp://127.0.0.1:29977"},
+      {"localhost", "tcp://HOST:PORT"},
+      {"http://127.0.0.1:5701", "unknown transport \"http\""},
+      {"tcp://", "no address"},
+  };
+  for (const auto& [endpoint, words] : cases) {
+    const TapOptions o = parse({endpoint});
+    EXPECT_FALSE(o.ok()) << endpoint;
+    EXPECT_NE(o.error.find(words), std::string::npos) << o.error;
+  }
+  for (const char* fine : {"tcp://127.0.0.1:5701", "ipc:///tmp/tap", "inproc://x"}) EXPECT_TRUE(parse({fine}).ok()) << fine;
+  EXPECT_EQ(parse({"tcp://h:1"}).status_every_s, 10);
+  EXPECT_EQ(parse({"tcp://h:1", "--status-every", "0"}).status_every_s, 0);
+  EXPECT_EQ(parse({"tcp://h:1", "--status-every", "2.5"}).status_every_s, 2.5);
+  EXPECT_FALSE(parse({"tcp://h:1", "--status-every", "-1"}).ok());
+}
+
 }  // namespace
 }  // namespace helio

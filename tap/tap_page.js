@@ -435,6 +435,12 @@ window.addEventListener('DOMContentLoaded', () => {
   });
   window.addEventListener('resize', () => { drawPlot(); fitViewer(); });
   setInterval(renderAll, 1000);  // ages, the quiet notice and the plot's time axis move on
-  connect();
+  // The frames there are now come with the page (/state.js, loaded before this script), so
+  // their images are part of its load; the event stream opens only once the page has loaded:
+  // a stream opened earlier keeps the page loading for as long as it is open, and a headless
+  // screenshot (chromium --headless --screenshot URL) would wait for ever and show nothing.
+  if (window.HELIO_STATE) applyState(window.HELIO_STATE);
   renderAll();
 });
+
+window.addEventListener('load', () => connect());

@@ -65,6 +65,12 @@ HttpReply route(const HttpRequestView& req, const TapFeed& feed, const PageAsset
     r.body = feed.state_json(now_ms);
     return r;
   }
+  if (p == "/state.js") {  // the same, as a script the page loads before its own: see tap_page.js
+    HttpReply r;
+    r.content_type = "text/javascript; charset=utf-8";
+    r.body = "window.HELIO_STATE = " + feed.state_json(now_ms) + ";\n";
+    return r;
+  }
   if (p == "/events") {
     HttpReply r;
     r.content_type = "text/event-stream";
@@ -78,6 +84,19 @@ HttpReply route(const HttpRequestView& req, const TapFeed& feed, const PageAsset
     r.content_type = "image/png";
     // A frame's URL names this tap (?i=) and the frame, so its bytes never change.
     r.headers.emplace_back("Cache-Control", "private, max-age=86400, immutable");
+    return r;
+  }
+  constexpr std::string_view latest = "/latest/", png = ".png";
+  if (p.size() > latest.size() + png.size() && p.substr(0, latest.size()) == latest &&
+      p.substr(p.size() - png.size()) == png) {
+    // The prefix as the tap's topic: scene prefixes end in "_" ("N_"), so /latest/N_.png.
+    const std::string prefix(p.substr(latest.size(), p.size() - latest.size() - png.size()));
+    HttpReply r;
+    r.frame = feed.latest_frame(prefix);
+    if (r.frame == nullptr)
+      return text(404, "no frame of scene \"" + prefix + "\" is kept (is that its file prefix, e.g. N_?)");
+    r.content_type = "image/png";
+    r.headers.emplace_back("Cache-Control", "no-store");  // the next frame replaces it
     return r;
   }
   return text(404, "no such page: " + std::string(p));

@@ -3,7 +3,9 @@
 // directly. Only GET and HEAD exist; no route writes anything or touches the file system:
 //   /               the page           /page.js, /page.css   its script and style
 //   /state.json     TapFeed's state    /events               the event stream (SSE)
+//   /state.js       the state as a script (window.HELIO_STATE), which the page loads first
 //   /frame/ID.png   a kept frame (404 once it is no longer kept)
+//   /latest/PREFIX.png  the newest kept frame of the scene with that file prefix (for scripts)
 #include <cstdint>
 #include <string>
 #include <string_view>

@@ -41,7 +41,8 @@ TEST_F(Routes, ThePageAndItsFiles) {
 }
 
 TEST_F(Routes, EveryReplyForbidsOtherOriginsAndCaching) {
-  for (const char* path : {"/", "/page.js", "/state.json", "/events", "/nope", "/frame/5.png"}) {
+  for (const char* path : {"/", "/page.js", "/state.json", "/state.js", "/events", "/nope", "/frame/5.png",
+                           "/latest/N_.png"}) {
     const HttpReply r = get(path);
     const std::string csp = header(r, "Content-Security-Policy");
     EXPECT_NE(csp.find("default-src 'none'"), std::string::npos) << path;
@@ -91,9 +92,44 @@ TEST_F(Routes, KeptFramesByIdAndNothingElse) {
   }
 }
 
+// The page's first state, as a script: the same JSON as /state.json.
+TEST_F(Routes, TheStateAsAScript) {
+  feed.add_frame("N_", proto::TapHeader{}, {0x89, 'P', 'N', 'G'}, 1);
+  const HttpReply js = get("/state.js"), json = get("/state.json");
+  EXPECT_EQ(js.status, 200);
+  EXPECT_EQ(js.content_type, "text/javascript; charset=utf-8");
+  ASSERT_EQ(js.body.rfind("window.HELIO_STATE = ", 0), 0u) << js.body;
+  EXPECT_NE(js.body.find("\"N_\""), std::string::npos);
+  EXPECT_NE(json.body.find("\"N_\""), std::string::npos);
+}
+
+// For scripts and dashboards: the newest frame of a scene by its file prefix, never cached.
+TEST_F(Routes, TheLatestFrameOfAScene) {
+  feed.add_frame("N_", proto::TapHeader{}, {0x89, 'P', 'N', 'G', 1}, 1);
+  feed.add_frame("B_", proto::TapHeader{}, {0x89, 'P', 'N', 'G', 2}, 2);
+  feed.add_frame("N_", proto::TapHeader{}, {0x89, 'P', 'N', 'G', 3}, 3);
+  HttpReply r = get("/latest/N_.png");
+  EXPECT_EQ(r.status, 200);
+  ASSERT_NE(r.frame, nullptr);
+  EXPECT_EQ(r.frame->png.back(), 3);
+  EXPECT_EQ(r.content_type, "image/png");
+  EXPECT_EQ(header(r, "Cache-Control"), "no-store");
+  r = get("/latest/B_.png");
+  ASSERT_NE(r.frame, nullptr);
+  EXPECT_EQ(r.frame->png.back(), 2);
+  r = get("/latest/Bmag_.png");
+  EXPECT_EQ(r.status, 404);
+  EXPECT_NE(r.body.find("\"Bmag_\""), std::string::npos) << r.body;
+  for (const char* bad : {"/latest/.png", "/latest/N_", "/latest/N_.pngx", "/latest/"}) {
+    r = get(bad);
+    EXPECT_EQ(r.status, 404) << bad;
+    EXPECT_EQ(r.frame, nullptr) << bad;
+  }
+}
+
 TEST_F(Routes, NoFileSystemBehindThePaths) {
   for (const char* path : {"/../../etc/passwd", "/etc/passwd", "/page.js/../../etc/passwd", "//etc/passwd",
-                           "/index.html%00", "/compositor/tap_page.js", "/favicon.ico"}) {
+                           "/index.html%00", "/compositor/tap_page.js", "/favicon.ico", "/latest/../../etc/passwd.png"}) {
     const HttpReply r = get(path);
     EXPECT_EQ(r.status, 404) << path;
     EXPECT_EQ(r.body.find("root:"), std::string::npos) << path;

@@ -412,7 +412,7 @@ def http_get(url):
         return r.read()
 
 
-def check_screenshot(shot, page, frames_by_id, base_url):
+def check_screenshot(shot, page, frames_by_id, base_url, plot=True):
     """Each scene's box in the screenshot shows its frame; the plot shows the composite line."""
     img = read_png(shot)
     for s in page["scenes"]:
@@ -429,6 +429,8 @@ def check_screenshot(shot, page, frames_by_id, base_url):
             raise Failure("scene %s's box is flat in the screenshot (deviation %.1f): no image shown" % (s["prefix"], dev))
         if diff > 12:
             raise Failure("scene %s's box does not look like its frame: mean %s vs %s" % (s["prefix"], mean, want))
+    if not plot:
+        return
     x, y, w, h = (int(round(v)) for v in page["plot"])
     blue = 0
     for yy in range(y, y + h):
@@ -532,6 +534,34 @@ def main():
         shot = browser.screenshot(os.path.join(ARTIFACTS, "grid.png"))
         print("screenshot: " + os.path.join(ARTIFACTS, "grid.png"))
         check_screenshot(shot, page, frames_by_id, base_url)
+
+        # 4b. A plain `chromium --headless --screenshot URL`, as people point it at the page:
+        # it must finish (the page's load ends although its event stream stays open) and show
+        # the frames where the driven browser shows them; and /latest/PREFIX.png serves each
+        # scene's newest frame for scripts.
+        t = time.monotonic()
+        plain = os.path.join(ARTIFACTS, "plain_screenshot.png")
+        if os.path.exists(plain):
+            os.remove(plain)
+        try:
+            subprocess.run([shutil.which("chromium"), "--headless", "--no-sandbox", "--disable-gpu",
+                            "--disable-dev-shm-usage", "--hide-scrollbars", "--force-device-scale-factor=1",
+                            "--user-data-dir=" + os.path.join(work, "plain-profile"), "--window-size=%d,%d" % WINDOW,
+                            "--screenshot=" + plain, base_url],
+                           stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, timeout=60, check=False,
+                           start_new_session=True)
+        except subprocess.TimeoutExpired:
+            raise Failure("chromium --headless --screenshot did not finish in 60 s: the page never ends loading")
+        if not os.path.exists(plain):
+            raise Failure("chromium --headless --screenshot wrote no file")
+        lap("plain headless screenshot", t)
+        print("plain screenshot: " + plain)
+        check_screenshot(open(plain, "rb").read(), page, frames_by_id, base_url, plot=False)
+        for sc in state["scenes"]:
+            newest = max(sc["frames"], key=lambda f: f["id"])
+            if http_get(base_url + "latest/" + sc["prefix"] + ".png") != http_get(base_url + newest["url"].lstrip("/")):
+                raise Failure("/latest/%s.png is not the scene's newest frame" % sc["prefix"])
+        print("/latest/<prefix>.png: the newest frame of " + ", ".join(sc["prefix"] for sc in state["scenes"]))
 
         # 5. Full size, one step back through the kept frames.
         browser.eval("document.querySelector('figure.scene').click()")

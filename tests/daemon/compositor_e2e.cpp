@@ -85,6 +85,33 @@ int max_difference(const DecodedPng& png, const Rgb8Image& ref) {
 // Complete frames: named <prefix><cycle %08d>.png under <root>/out/<simulation>/renders,
 // within 1 LSB of the in-process composite, described by their text chunks, all published on
 // the tap; garbage sent first to both ranks is rejected and logged, and does not disturb them.
+// helio-tap pointed at nothing says so: a line when it starts waiting and one every
+// --status-every seconds while no frame comes; an endpoint without its transport is refused
+// with the fix, not ZeroMQ's "Invalid argument".
+TEST(TapCli, SaysWhatItWaitsForAndNamesAMissingTransport) {
+  testing::TempDir dir;
+  const std::string endpoint = "tcp://127.0.0.1:" + std::to_string(20000 + (::getpid() % 12000));  // nobody there
+  testing::Child tap({HELIO_TAP_EXE, endpoint, "--status-every", "1", "--timeout", "3.5"}, dir.file("out"),
+                     dir.file("err"));
+  const auto rc = tap.wait_for(30s);
+  ASSERT_TRUE(rc.has_value());
+  EXPECT_EQ(*rc, 0) << "no --count: giving up on --timeout is not a failure";
+  const std::string out = slurp(dir.file("out"));
+  EXPECT_NE(out.find("waiting for frames from " + endpoint), std::string::npos) << out;
+  std::size_t still = 0;
+  for (std::size_t at = out.find("still waiting"); at != std::string::npos; at = out.find("still waiting", at + 1))
+    ++still;
+  EXPECT_GE(still, 2u) << out;
+  EXPECT_NE(out.find("no link yet"), std::string::npos) << out;
+  EXPECT_NE(slurp(dir.file("err")).find("no frame for 3.5 s"), std::string::npos);
+
+  testing::Child bare({HELIO_TAP_EXE, "127.0.0.1:29977"}, dir.file("out2"), dir.file("err2"));
+  const auto rc2 = bare.wait_for(10s);
+  ASSERT_TRUE(rc2.has_value());
+  EXPECT_EQ(*rc2, 2);
+  EXPECT_NE(slurp(dir.file("err2")).find("write tcp://127.0.0.1:29977"), std::string::npos) << slurp(dir.file("err2"));
+}
+
 TEST(CompositorE2E, FramesMatchTheInProcessCompositeAndReachTheTap) {
   Group g;
   ASSERT_TRUE(g.dir.ok());
