@@ -35,11 +35,12 @@ constexpr const char* kUsage =
     "                         --keygen wrote (the simulations get client.key, server.pub)\n"
     "  --insecure             allow non-loopback addresses without CURVE\n"
     "  --max-frames N         frames in flight per session before its oldest is written as\n"
-    "                         is (default 8)\n"
+    "                         is (default: no count; --max-fragment-mib bounds the memory)\n"
     "  --max-sessions N       open sessions; more are refused (default 16)\n"
     "  --max-fragment-mib N   decoded tiles held per rank, a quarter of it for sessions not\n"
     "                         yet begun; beyond it the biggest session's oldest frame is\n"
-    "                         written early (default 4096)\n"
+    "                         written early (default: an eighth of this machine's memory,\n"
+    "                         256 to 4096)\n"
     "  --queue N              messages ZeroMQ queues per connection (default 1000)\n"
     "  --writers N            PNG writer threads on the root (default 2)\n"
     "  --png-threads N        threads deflating one frame's strips (default 4; 1: one stream)\n"
@@ -66,6 +67,7 @@ bool parse_number(const char* s, T& out) {
 
 Parsed parse(int argc, char** argv) {
   Parsed p;
+  p.options.max_fragment_bytes = helio::default_fragment_bytes();  // --max-fragment-mib overrides it
   auto usage_error = [&](const std::string& why) {
     p.exit_code = 2;
     p.message = "helio-compositor: " + why + "\n" + kUsage;

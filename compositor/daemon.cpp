@@ -761,6 +761,14 @@ int Daemon::run() {
 
 }  // namespace
 
+std::uint64_t default_fragment_bytes() {
+  const long pages = ::sysconf(_SC_PHYS_PAGES), page = ::sysconf(_SC_PAGE_SIZE);
+  const std::uint64_t mib = std::uint64_t{1} << 20;
+  if (pages <= 0 || page <= 0) return std::uint64_t{4} << 30;
+  const std::uint64_t eighth = static_cast<std::uint64_t>(pages) * static_cast<std::uint64_t>(page) / 8;
+  return std::clamp(eighth / mib * mib, 256 * mib, std::uint64_t{4} << 30);
+}
+
 std::string check_options(const CompositorOptions& o) {
   const RankEndpoint base = endpoint_for_rank(o.listen, 0);
   if (!base.ok()) return "--listen: " + base.error;

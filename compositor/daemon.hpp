@@ -12,6 +12,8 @@
 #include <atomic>
 #include <cstddef>
 #include <cstdio>
+#include <cstdint>
+#include <limits>
 #include <mpi.h>
 #include <optional>
 #include <string>
@@ -35,11 +37,14 @@ struct CompositorOptions {
   std::optional<CurveServerKeys> curve;         // CURVE on the listening sockets (--curve-secret)
   // Limits that keep a rank's memory bounded whatever senders do; each refusal or early write
   // is logged (rate-limited) and counted, and the counts end the "stopped" line.
-  std::size_t max_frames_in_flight = 8;         // per session; beyond it its oldest is written as is
+  // Per session; beyond it its oldest is written as is. No count by default: memory is bounded
+  // by max_fragment_bytes, and a count cut frames whose slow ranks were only starting up.
+  std::size_t max_frames_in_flight = std::numeric_limits<std::size_t>::max();
   std::size_t max_sessions = 16;                // open sessions; a begin beyond them is refused
   std::uint64_t max_fragment_bytes = std::uint64_t{4} << 30;  // decoded pieces held (a quarter for
-                                                // unknown sessions); beyond it the biggest session's
-                                                // oldest frame goes first
+                                                // unknown sessions; helio-compositor's default is
+                                                // default_fragment_bytes()); beyond it the biggest
+                                                // session's oldest frame goes first
   int writer_threads = 2;
   int png_threads = PngOptions{}.threads;       // per frame being encoded (png_writer.hpp)
   std::size_t writer_queue = 4;                 // frames waiting for a writer
@@ -57,6 +62,10 @@ struct CompositorOptions {
 
 // "" or why the options cannot work (a non-loopback address neither encrypted nor allowed by
 // `insecure`, a bad endpoint, a zero limit), in words for the user.
+// helio-compositor's default for max_fragment_bytes: an eighth of the machine's memory, within
+// [256 MiB, 4 GiB] (the group shares its nodes with the simulation).
+std::uint64_t default_fragment_bytes();
+
 std::string check_options(const CompositorOptions& options);
 
 // Runs until `stop` becomes true or the root tells the group to stop, writing every frame in

@@ -89,6 +89,8 @@ struct Renderer::Impl {
   CadenceClock clock{Cadence{}};
   std::vector<ScenePlan> scenes;
   std::vector<bool> scene_failed;  // scenes skipped for good (warned once)
+  std::vector<std::uint64_t> scene_bytes;  // each scene's last queued job, bytes of field data
+  bool warned_skip = false;
   std::vector<bool> warned_non_finite;  // worker thread only
   // Field lines: built only when a planned scene draws them.
   bool lines_used = false, lines_strength = false, lines_failed = false, warned_lines_nan = false;
@@ -112,7 +114,7 @@ struct Renderer::Impl {
   std::thread worker;
 
   Impl(const Config& c, std::vector<CellBox> boxes, MPI_Comm caller, RendererOptions o)
-      : config(c), options(std::move(o)), comm(caller), queue(options.queue_frames) {
+      : config(c), options(std::move(o)), comm(caller), queue(options.queue_frames, options.queue_bytes) {
     MPI_Comm_rank(comm.comm, &rank);
     MPI_Comm_size(comm.comm, &size);
     setup(std::move(boxes));
@@ -227,6 +229,7 @@ struct Renderer::Impl {
       scenes.push_back(std::move(p));
     }
     scene_failed.assign(scenes.size(), false);
+    scene_bytes.assign(scenes.size(), 0);
     warned_non_finite.assign(scenes.size(), false);
     for (const ScenePlan& p : scenes) {
       lines_used = lines_used || p.lines_only || p.config.fieldlines;
@@ -288,6 +291,31 @@ struct Renderer::Impl {
   void render(std::uint64_t step, double time, FieldSource& simulation) {
     if (!active || finished) return;
     const auto t0 = Clock::now();
+    // A frame is queued on every rank or on none: were each rank to drop from its own full
+    // queue, the compositor would get frames some ranks never send (cut, or held until they
+    // time out). So the ranks agree first, before anything is captured; a frame none can take
+    // costs the step only this one small reduction (the halo exchange below would wait for the
+    // slowest rank anyway).
+    std::size_t due = 0;
+    std::uint64_t due_bytes = 0;
+    for (std::uint32_t s = 0; s < scenes.size(); ++s)
+      if (!scene_failed[s]) {
+        ++due;
+        due_bytes += scene_bytes[s];
+      }
+    if (due > 0 && !halo->all(queue.has_room(due, due_bytes))) {
+      std::lock_guard lock(stats_mutex);
+      stats.frames_dropped += due;
+      if (!warned_skip)
+        log_collective(Severity::warning, "frame skipped at step " + std::to_string(step) +
+                                              ": the renderer of some rank is still busy with earlier frames (every "
+                                              "rank skips it, so no frame is sent in part; counted as dropped; "
+                                              "warned once)");
+      warned_skip = true;
+      stats.blocked_ms.push_back(ms_since(t0));
+      stats.source_ms.push_back(0.0);
+      return;
+    }
     TimedSource source(simulation);
     const auto frame = std::make_shared<const FrameSetupResult>(resolve_frame_setup(config, time));
     std::shared_ptr<const FieldLineInputs> lines = prepare_lines(source);
@@ -313,7 +341,12 @@ struct Renderer::Impl {
         continue;
       }
       job.capture_ms = std::chrono::duration<double, std::milli>(Clock::now() - scene_t0).count();
-      queue.push(std::move(job));  // a full queue drops its oldest; stats() adds queue.dropped()
+      // Its field data plus 1 MiB for what else it holds (the lines' share, the tiles it
+      // becomes), so that the byte budget bounds the count of waiting jobs too.
+      std::uint64_t bytes = std::uint64_t{1} << 20;
+      for (const ScalarBlock& blk : job.blocks) bytes += blk.data.size() * sizeof(float);
+      scene_bytes[s] = bytes;  // the next frame's estimate for has_room()
+      queue.push(std::move(job), bytes);  // has_room() said yes; stats() adds queue.dropped() all the same
       scene_t0 = Clock::now();
     }
     std::lock_guard lock(stats_mutex);

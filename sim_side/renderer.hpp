@@ -38,13 +38,16 @@ struct RendererOptions {
   // fills this in). Used when [render.compositor] asks for the embedded mode, the default
   // when no endpoint is configured. Null: the embedded mode is not linked into this program.
   std::function<std::shared_ptr<MessageSink>(const Config&, MPI_Comm, std::string* error)> embedded_factory;
-  std::size_t queue_frames = 2;  // frames waiting for the background thread before drops
+  std::size_t queue_frames = 2;  // frames waiting for the background thread, always admitted
+  // More may wait while their field data stays within this: a small run rides out a slow
+  // spell of the renderer without dropping, a large one keeps to queue_frames.
+  std::uint64_t queue_bytes = std::uint64_t{64} << 20;
   std::string output_folder;     // where the compositor writes; empty: this process's cwd
 };
 
 struct RendererStats {
   std::uint64_t frames_rendered = 0;  // scene frames rendered on this rank
-  std::uint64_t frames_dropped = 0;   // dropped from the full queue or not deliverable
+  std::uint64_t frames_dropped = 0;   // skipped (some rank's queue was full: every rank skips it) or not deliverable
   std::uint64_t messages_dropped = 0; // tile / overlay messages the sink refused
   std::uint64_t non_finite = 0;       // NaN / Inf samples or cells met (drawn transparent)
   std::vector<double> render_ms;      // per scene frame: its capture in render() + the background work

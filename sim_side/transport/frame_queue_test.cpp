@@ -22,6 +22,30 @@ TEST(FrameQueue, DropsTheOldestWhenFullAndCountsIt) {
   EXPECT_FALSE(q.pop().has_value());
 }
 
+// Beyond its capacity in jobs it admits more while their bytes stay within the budget; it
+// answers has_room() by the same rule, so the renderer can ask every rank before capturing.
+TEST(FrameQueue, AdmitsMoreWithinItsByteBudget) {
+  FrameQueue<int> q(1, 100);
+  EXPECT_TRUE(q.has_room(1, 1000));  // the one job is always admitted
+  EXPECT_TRUE(q.push(1, 60));
+  EXPECT_TRUE(q.has_room(1, 40));
+  EXPECT_FALSE(q.has_room(1, 41));
+  EXPECT_TRUE(q.push(2, 40));       // 100 bytes: within
+  EXPECT_FALSE(q.has_room(1, 1));
+  EXPECT_FALSE(q.push(3, 30));      // 130 > 100: job 1 goes (60), 70 left
+  EXPECT_EQ(q.dropped(), 1u);
+  EXPECT_EQ(*q.pop(), 2);
+  q.done();
+  EXPECT_TRUE(q.has_room(2, 70));   // 30 waiting
+  EXPECT_FALSE(q.has_room(2, 71));
+  EXPECT_EQ(*q.pop(), 3);
+  q.done();
+  EXPECT_TRUE(q.has_room(1, 100));
+  FrameQueue<int> jobs_only(2);     // no budget: the capacity alone
+  EXPECT_TRUE(jobs_only.has_room(2, 1u << 30));
+  EXPECT_FALSE(jobs_only.has_room(3, 0));
+}
+
 TEST(FrameQueue, CloseDrainsWhatIsQueuedAndWaitIdleWaitsForTheWorker) {
   FrameQueue<int> q(4);
   std::vector<int> seen;

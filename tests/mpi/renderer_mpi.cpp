@@ -238,6 +238,90 @@ field = "N"
   }
 }
 
+// A sink that takes its time on one rank: that rank's renderer falls behind.
+struct SlowSink : CollectingSink {
+  SlowSink(int compositors, std::uint8_t token, bool slow) : CollectingSink(compositors, token), slow(slow) {}
+  bool send(int k, std::vector<std::uint8_t> msg) override {
+    if (slow) std::this_thread::sleep_for(std::chrono::milliseconds(15));
+    return CollectingSink::send(k, std::move(msg));
+  }
+  bool slow;
+};
+
+// Frames are queued on every rank or on none: with one rank's renderer slow and a queue of
+// one frame, frames are skipped, and every rank skips the same ones, so each frame sent is
+// sent by every rank (were each rank to drop from its own queue, the compositor would get
+// frames some ranks never send).
+TEST(RendererMpi, FramesAreSkippedByEveryRankOrByNone) {
+  LoadResult lr = load_config_string(R"(
+[grid]
+resolution = [32, 24]
+extent = [[0.0, 1.0], [0.0, 1.0]]
+[render]
+enable = true
+interval = 1
+width = 32
+height = 24
+[[render.scene]]
+field = "N"
+)", "collective_drops");
+  ASSERT_TRUE(lr.ok());
+  CellBox global;
+  global.n = {32, 24, 1};
+  const auto boxes = split_even(global, {world_size(), 1, 1});
+  auto sink = std::make_shared<SlowSink>(1, 7, world_rank() == 1);
+  RendererOptions opt;
+  opt.sink = sink;
+  opt.output_folder = "/tmp";
+  opt.queue_frames = 1;
+  opt.queue_bytes = 0;
+  std::vector<std::string> warnings;
+  opt.log = [&](Severity s, const std::string& m) {
+    if (s == Severity::warning) warnings.push_back(m);
+  };
+  Renderer r(lr.config, {boxes[static_cast<std::size_t>(world_rank())]}, MPI_COMM_WORLD, opt);
+  ASSERT_TRUE(r.active());
+  AnalyticSource src;
+  constexpr int kSteps = 40;
+  for (std::uint64_t step = 0; step < kSteps; ++step) {
+    r.render(step, 0.1 * step, src);
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  }
+  r.finish();
+  const RendererStats st = r.stats();
+  // The cycles of the tiles this rank sent, as a bit mask over the steps.
+  std::vector<int> sent(kSteps, 0);
+  for (auto& [k, bytes] : sink->sent) {
+    proto::DecodeResult d = proto::decode(bytes, sink->tok);
+    if (auto* t = std::get_if<proto::Tile>(&d)) sent[static_cast<std::size_t>(t->cycle)] = 1;
+  }
+  std::vector<int> all(static_cast<std::size_t>(kSteps * world_size()));
+  MPI_Allgather(sent.data(), kSteps, MPI_INT, all.data(), kSteps, MPI_INT, MPI_COMM_WORLD);
+  int frames = 0;
+  for (int c = 0; c < kSteps; ++c) {
+    frames += sent[static_cast<std::size_t>(c)];
+    for (int q = 0; q < world_size(); ++q)
+      EXPECT_EQ(all[static_cast<std::size_t>(q * kSteps + c)], sent[static_cast<std::size_t>(c)])
+          << "cycle " << c << ": rank " << q << " and rank " << world_rank() << " disagree";
+  }
+  std::uint64_t dropped = st.frames_dropped, max_dropped = 0, min_dropped = 0;
+  MPI_Allreduce(&dropped, &max_dropped, 1, MPI_UINT64_T, MPI_MAX, MPI_COMM_WORLD);
+  MPI_Allreduce(&dropped, &min_dropped, 1, MPI_UINT64_T, MPI_MIN, MPI_COMM_WORLD);
+  if (world_rank() == 0)
+    std::printf("[renderer %d ranks] one slow rank, queue of 1: %d of %d frames sent by every rank, %llu skipped\n",
+                world_size(), frames, kSteps, static_cast<unsigned long long>(dropped));
+  EXPECT_EQ(min_dropped, max_dropped);
+  EXPECT_EQ(static_cast<std::uint64_t>(frames) + dropped, static_cast<std::uint64_t>(kSteps));
+  if (world_size() > 1) {
+    EXPECT_GT(dropped, 0u) << "the slow rank should have made the ranks skip frames";
+    EXPECT_GT(frames, 0);
+    if (world_rank() == 0) {
+      ASSERT_FALSE(warnings.empty());
+      EXPECT_NE(warnings[0].find("frame skipped"), std::string::npos) << warnings[0];
+    }
+  }
+}
+
 TEST(RendererMpi, WithoutACompositorTheRunGoesOnAndDropsAreCounted) {
   LoadResult lr = load_config_string(R"(
 [grid]
