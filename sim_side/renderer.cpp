@@ -90,6 +90,7 @@ struct Renderer::Impl {
   std::vector<ScenePlan> scenes;
   std::vector<bool> scene_failed;  // scenes skipped for good (warned once)
   std::vector<std::uint64_t> scene_bytes;  // each scene's last queued job, bytes of field data
+  std::set<std::string> setup_warned;      // the frame set-up's warnings already logged
   bool warned_skip = false;
   std::vector<bool> warned_non_finite;  // worker thread only
   // Field lines: built only when a planned scene draws them.
@@ -318,6 +319,9 @@ struct Renderer::Impl {
     }
     TimedSource source(simulation);
     const auto frame = std::make_shared<const FrameSetupResult>(resolve_frame_setup(config, time));
+    // Keys the frame's mode ignores: said once per run, by rank 0 (every rank resolves alike).
+    for (const Diagnostic& d : frame->setup.warnings)
+      if (setup_warned.insert(d.key + ": " + d.message).second) log_collective(Severity::warning, d.key + ": " + d.message);
     std::shared_ptr<const FieldLineInputs> lines = prepare_lines(source);
     auto scene_t0 = t0;  // the lines' preparation counts towards the first scene
     for (std::uint32_t s = 0; s < scenes.size(); ++s) {

@@ -322,6 +322,45 @@ field = "N"
   }
 }
 
+// A key the frame's mode ignores is said once per run, by rank 0, not dropped nor repeated
+// per frame (before, only helio-preview printed these).
+TEST(RendererMpi, FrameSetUpWarningsAreLoggedOncePerRun) {
+  LoadResult lr = load_config_string(R"(
+[grid]
+resolution = [16, 12]
+extent = [[0.0, 1.0], [0.0, 1.0]]
+[render]
+enable = true
+interval = 1
+width = 16
+height = 12
+[render.extent]
+x3 = [0.0, 0.5]
+[[render.scene]]
+field = "N"
+)", "setup_warnings");
+  ASSERT_TRUE(lr.ok());
+  CellBox global;
+  global.n = {16, 12, 1};
+  const auto boxes = split_even(global, {world_size(), 1, 1});
+  RendererOptions opt;
+  opt.sink = std::make_shared<CollectingSink>(1, 7);
+  opt.output_folder = "/tmp";
+  opt.queue_frames = 8;
+  std::vector<std::string> warnings;
+  opt.log = [&](Severity s, const std::string& m) {
+    if (s == Severity::warning) warnings.push_back(m);
+  };
+  Renderer r(lr.config, {boxes[static_cast<std::size_t>(world_rank())]}, MPI_COMM_WORLD, opt);
+  ASSERT_TRUE(r.active());
+  AnalyticSource src;
+  for (std::uint64_t step = 0; step < 3; ++step) r.render(step, 0.1 * step, src);
+  r.finish();
+  int said = 0;
+  for (const std::string& w : warnings) said += w.find("render.extent.x3: ignored: the grid is 2D") != std::string::npos;
+  EXPECT_EQ(said, world_rank() == 0 ? 1 : 0) << (warnings.empty() ? "" : warnings.front());
+}
+
 TEST(RendererMpi, WithoutACompositorTheRunGoesOnAndDropsAreCounted) {
   LoadResult lr = load_config_string(R"(
 [grid]
