@@ -2,6 +2,7 @@
 // every value, so each key is typed, ranged and located the same way. This is the only file
 // that includes toml11.
 #include "sim_side/config/config.hpp"
+#include "sim_side/config/toml_syntax.hpp"
 
 #include <toml.hpp>
 
@@ -392,30 +393,6 @@ class Reader {
 
 // toml11's message is several lines (a title, then the source with marks and notes); keep the
 // title without toml11's function name, and the notes.
-std::string syntax_message(const std::string& what) {
-  std::istringstream in(what);
-  std::string title, line;
-  std::getline(in, title);
-  if (title.rfind("[error] ", 0) == 0) title.erase(0, 8);
-  if (title.rfind("toml::", 0) == 0) {
-    const std::size_t colon = title.find(": ");
-    title.erase(0, colon == std::string::npos ? title.size() : colon + 2);
-  }
-  std::vector<std::string> notes;
-  while (std::getline(in, line)) {
-    const std::size_t bar = line.find('|');
-    if (bar == std::string::npos) continue;
-    const std::size_t mark = line.find_first_of("^~", bar);
-    if (mark == std::string::npos) continue;
-    const std::size_t text = line.find_first_not_of("^~- ", mark);
-    if (text != std::string::npos && line.substr(text) != "here")
-      notes.push_back(line.substr(text));
-  }
-  std::string msg = title;
-  while (!msg.empty() && (msg.back() == ' ' || msg.back() == '.')) msg.pop_back();
-  for (const std::string& n : notes) msg += (msg.empty() ? "" : "; ") + n;
-  return msg.empty() ? "invalid TOML" : msg;
-}
 
 }  // namespace
 
@@ -456,8 +433,9 @@ LoadResult load_config_string(const std::string& toml_text, const std::string& s
     resolve_render(result.config, lines, result.diagnostics);
   } catch (const toml::exception& e) {
     result.config = Config{};
-    result.diagnostics.push_back({Severity::error, "", static_cast<int>(e.location().line()),
-                                  "invalid TOML: " + syntax_message(e.what())});
+    const TomlSyntaxError s = explain_toml_syntax_error(toml_text, e.what(), static_cast<int>(e.location().line()),
+                                                       static_cast<int>(e.location().column()));
+    result.diagnostics.push_back({Severity::error, s.key, s.line, "invalid TOML: " + s.message, s.column});
   } catch (const std::exception& e) {
     result.config = Config{};
     result.diagnostics.push_back(
@@ -493,6 +471,7 @@ LoadResult load_config_file(const std::string& path) {
 std::string format(const Diagnostic& d, const std::string& source_name) {
   std::string s = source_name;
   if (d.line > 0) s += ":" + std::to_string(d.line);
+  if (d.line > 0 && d.column > 0) s += ":" + std::to_string(d.column);
   s += d.severity == Severity::error     ? ": error: "
        : d.severity == Severity::warning ? ": warning: "
                                          : ": note: ";

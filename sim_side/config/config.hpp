@@ -178,6 +178,7 @@ struct Diagnostic {
   std::string key;  // full key path, e.g. "render.scene[1].colormap"
   int line = 0;     // 1-based TOML line, 0 when unknown
   std::string message;
+  int column = 0;   // 1-based, for syntax errors; 0 when unknown
 };
 
 // A diagnostic naming `key`, its line unknown (the checks after loading see values, not text).

@@ -225,10 +225,33 @@ const std::vector<BadCase>& cases() {
        "render.scene[0].field", 2, {"skipped", "Bw"}},
 
       // --- TOML syntax ------------------------------------------------------------------------
-      {"missing_value", "[render]\nenable = true\nwidth = \n", E, "", 3, {"invalid TOML"}},
-      {"duplicate_key", "[render]\nwidth = 10\nwidth = 12\n", E, "", 3, {"invalid TOML", "width"}},
-      {"unclosed_table_header", "[render\n", E, "", 1, {"invalid TOML"}},
-      {"unterminated_string", "[simulation]\nname = \"abc\n", E, "", 2, {"invalid TOML"}},
+      // In our words: the key or table involved, and what to write (toml_syntax.hpp).
+      {"missing_value", "[render]\nenable = true\nwidth = \n", E, "render.width", 3,
+       {"invalid TOML", "no value after \"=\""}},
+      {"duplicate_key", "[render]\nwidth = 10\nwidth = 12\n", E, "render.width", 3,
+       {"invalid TOML", "\"width\" is set twice: lines 2 and 3"}},
+      {"duplicate_key_in_a_scene", "[[render.scene]]\nfield = \"N\"\n[[render.scene]]\nmin = 0\nmin = 1\n", E,
+       "render.scene[1].min", 5, {"\"min\" is set twice: lines 4 and 5"}},
+      {"unclosed_table_header", "[render\n", E, "render", 1, {"invalid TOML", "missing \"]\" closing the table header [render"}},
+      {"unclosed_array_table_header", "[[render.scene]\nfield = \"N\"\n", E, "render.scene", 1,
+       {"missing \"]]\" closing the table header [[render.scene]"}},
+      {"unterminated_string", "[simulation]\nname = \"abc\n", E, "simulation.name", 2,
+       {"invalid TOML", "no closing \""}},
+      {"bool_written_yes", "[render]\nenable = yes\n", E, "render.enable", 2,
+       {"got yes", "booleans are true and false"}},
+      {"bool_capitalized", "[render]\naxes = True\n", E, "render.axes", 2, {"got True", "lower case"}},
+      {"string_without_quotes", "[[render.scene]]\nfield = \"N\"\ncolormap = viridis\n", E,
+       "render.scene[0].colormap", 3, {"got viridis", "needs quotes: \"viridis\""}},
+      {"key_without_equals", "[render]\nwidth 512\n", E, "render.width", 2, {"expected \"=\" after the key \"width\""}},
+      {"text_after_a_value", "[render]\nwidth = 5x12\n", E, "render.width", 2, {"unexpected text after the value"}},
+      {"table_declared_twice", "[render]\nenable = true\n[render]\n", E, "render", 3,
+       {"[render] is declared twice: lines 1 and 3"}},
+      {"array_not_closed", "[render]\nbackground = [0.1, 0.2\n", E, "render.background", 3,
+       {"the array opened on line 2 is not closed"}},
+      {"inline_table_not_closed", "[render]\nextent = {x1 = [0.0, 1.0]\n", E, "render.extent", 2,
+       {"\"}\" is missing"}},
+      {"table_after_array_of_tables", "[[render.scene]]\nfield = \"N\"\n[render.scene]\n", E, "render.scene", 3,
+       {"conflicts with the array of tables [[render.scene]] on line 1"}},
       // Latin-1 where UTF-8 belongs: inside a literal string it made toml11 read out of bounds
       // (the fuzzer's find, sim_side/config/fuzz/corpus/latin1_literal.toml); refused before parsing.
       {"latin1_in_literal_string", "[simulation]\nname = 'caf\xe9'\n", E, "", 2,
@@ -262,7 +285,8 @@ TEST_P(BadConfig, GivesOneMessageNamingTheKeyAndLine) {
   // Errors fail the load; a warning alone does not.
   EXPECT_EQ(r.ok(), c.severity != E) << all_diagnostics(r);
   // The line a user reads starts with the place and the key.
-  const std::string where = "run.toml:" + std::to_string(c.line) + (c.severity == E ? ": error: " : ": warning: ");
+  const std::string where = "run.toml:" + std::to_string(c.line) + (d.column > 0 ? ":" + std::to_string(d.column) : "") +
+                            (c.severity == E ? ": error: " : ": warning: ");
   EXPECT_EQ(format(d, "run.toml").rfind(where + (d.key.empty() ? "" : d.key + ": "), 0), 0u) << format(d, "run.toml");
 }
 

@@ -528,12 +528,14 @@ TEST(ConfigErrors, DeviceStrings) {
                  {"auto", "cpu", "gpu", "<platform>:<device>"});
 }
 
-TEST(ConfigErrors, SyntaxErrorHasToml11MessageAndLine) {
+TEST(ConfigErrors, SyntaxErrorSaysWhatIsWrongAndWhere) {
   const LoadResult res = load("[render]\nenable = true\nwidth = \n");
   ASSERT_EQ(res.diagnostics.size(), 1u) << dump(res);
   EXPECT_EQ(res.diagnostics[0].severity, Severity::error);
   EXPECT_EQ(res.diagnostics[0].line, 3);
-  EXPECT_NE(res.diagnostics[0].message.find("missing value"), std::string::npos)
+  EXPECT_GT(res.diagnostics[0].column, 0);
+  EXPECT_EQ(res.diagnostics[0].key, "render.width");
+  EXPECT_NE(res.diagnostics[0].message.find("no value after"), std::string::npos)
       << res.diagnostics[0].message;
   EXPECT_FALSE(res.ok());
 
@@ -577,6 +579,8 @@ TEST(ConfigFormat, CompilerStyle) {
             "a.toml: warning: render.scene[1].field: scene skipped");
   EXPECT_EQ(format({Severity::error, "", 3, "invalid TOML"}, "a.toml"),
             "a.toml:3: error: invalid TOML");
+  EXPECT_EQ(format({Severity::error, "render.width", 3, "invalid TOML: no value", 9}, "a.toml"),
+            "a.toml:3:9: error: render.width: invalid TOML: no value");
 }
 
 // ---------------------------------------------------------------------------------------------
