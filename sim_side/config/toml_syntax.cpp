@@ -139,7 +139,7 @@ TomlSyntaxError explain_toml_syntax_error(std::string_view text, const std::stri
   } else if (has(title, "missing value after")) {
     e.key = path(table, key);
     e.message = "no value after \"=\": give one, or remove the line";
-  } else if (has(title, "not a valid string") || std::count(value.begin(), value.end(), '"') % 2 == 1) {
+  } else if (has(title, "not a valid string")) {
     e.key = path(table, key);
     e.message = "the string has no closing \" on its line (a string spanning lines is written \"\"\"...\"\"\")";
   } else if (has(title, "invalid line format") || has(what, "expected newline")) {
