@@ -6,6 +6,7 @@
 #include <string_view>
 #include <vector>
 
+#include "sim_side/config/cadence.hpp"
 #include "sim_side/config/config.hpp"
 
 namespace {
@@ -45,10 +46,15 @@ int check(const std::string& file) {
   if (c.errors > 0)
     std::printf("%s: %s, %s\n", file.c_str(), plural(c.errors, "error").c_str(),
                 plural(c.warnings, "warning").c_str());
-  else
-    std::printf("%s: ok, %s; rendering %s, %s\n", file.c_str(),
-                plural(c.warnings, "warning").c_str(), r.enable ? "on" : "off",
-                plural(static_cast<int>(r.scenes.size()), "scene").c_str());
+  else {
+    // What a run will do, as the warnings above say it: on only with a cadence and a scene.
+    const bool cadence = helio::resolve_cadence(result.config, nullptr).active();
+    const std::string state = !r.enable       ? "rendering off"
+                              : !cadence      ? "rendering off (no cadence)"
+                              : r.scenes.empty() ? "rendering on, but no scene to draw"
+                                                 : "rendering on, " + plural(static_cast<int>(r.scenes.size()), "scene");
+    std::printf("%s: ok, %s; %s\n", file.c_str(), plural(c.warnings, "warning").c_str(), state.c_str());
+  }
   return c.errors > 0 ? 1 : 0;
 }
 

@@ -1116,6 +1116,27 @@ TEST(HelioConfigTool, ExitCodes) {
   EXPECT_EQ(run("frobnicate x.toml"), 2);
 }
 
+// The summary line says what a run will do, as the warnings above it do.
+TEST(HelioConfigTool, TheSummaryNeverContradictsTheWarnings) {
+  const auto summary = [](const std::string& name, const std::string& text) {
+    const std::string file = write_temp(name + ".toml", text), out = HELIO_BINARY_DIR "/test-tmp/" + name + ".out";
+    const std::string cmd = "\"" HELIO_BINARY_DIR "/bin/helio-config\" check \"" + file + "\" > \"" + out + "\"";
+    EXPECT_EQ(std::system(cmd.c_str()), 0) << name;
+    std::ifstream in(out);
+    std::string last, line;
+    while (std::getline(in, line)) last = line;
+    return last;
+  };
+  const std::string scene = "[[render.scene]]\nfield = \"N\"\n";
+  EXPECT_NE(summary("sum_on", "[render]\nenable = true\ninterval = 2\n" + scene).find("rendering on, 1 scene"),
+            std::string::npos);
+  EXPECT_NE(summary("sum_typo", "[render]\nenable = true\nintervall = 2\n" + scene).find("rendering off (no cadence)"),
+            std::string::npos);
+  EXPECT_NE(summary("sum_none", "[render]\nenable = true\ninterval = 2\n").find("rendering on, but no scene to draw"),
+            std::string::npos);
+  EXPECT_NE(summary("sum_off", "[render]\nenable = false\n").find("rendering off"), std::string::npos);
+}
+
 TEST(HelioConfigTool, CheckPrintsCompilerStyleAndShowPrintsLoadableToml) {
   const std::string bad = write_temp("config_bad2.toml", "[render]\n\nwidth = -3\n");
   const std::string out = HELIO_BINARY_DIR "/test-tmp/config_bad2.out";
