@@ -28,12 +28,7 @@ DomeFrame DomeRenderer::render(const DomeView& view, const MetricGeometry& grid,
   frame.error = lut_error(reference_lut);
   if (!frame.error.empty()) return frame;
   const double ds = dome_step(view);
-  // Pre-integration tabulates at most k_max_preintegrated_entries (the kernel indexes its
-  // table and LUT alike).
-  const std::vector<Rgba> lut =
-      frame_lut(view.preintegrate ? preintegration_lut(reference_lut)
-                                  : std::vector<Rgba>(reference_lut.begin(), reference_lut.end()),
-                ds, view.domain);
+  const std::vector<Rgba> lut = frame_lut(reference_lut, ds, view.domain, view.preintegrate);
 
   kernel_abi::DomeParams p{};
   const MarchRegion region = march_region(grid, view.region);
@@ -55,12 +50,9 @@ DomeFrame DomeRenderer::render(const DomeView& view, const MetricGeometry& grid,
 
   const kernel_abi::Normalization norm = normalization_arg(normalization, lut.size());
   const cl::Buffer& lut_buf = upload(*rt_, lut_, lut);
-  PreintegrationArgs pi;
-  if (view.preintegrate) {
-    const double ds0 = reference_step(box_diagonal(view.domain));
-    pi = preintegration_.bind(*rt_, reference_lut, ds / ds0);
-    p.inv_ds0 = static_cast<cl_float>(1.0 / ds0);
-  }
+  const PreintegrationArgs pi =
+      view.preintegrate ? preintegration_.bind(*rt_, reference_lut, ds, view.domain) : PreintegrationArgs{};
+  p.inv_ds0 = pi.inv_ds0;
   cl::Kernel& march = march_.get(view.preintegrate);
 
   std::vector<float> rgba, depth;
@@ -104,9 +96,7 @@ DomeFrame DomeRenderer::render(const DomeView& view, const MetricGeometry& grid,
     march.setArg(3, lut_buf);
     march.setArg(4, out_buf);
     march.setArg(5, depth_buf);
-    march.setArg(6, pi.table ? *pi.table : lut_buf);
-    march.setArg(7, pi.lut ? *pi.lut : lut_buf);
-    march.setArg(8, pi.interval_log ? *pi.interval_log : lut_buf);
+    pi.set_args(march, 6, lut_buf);
     rt_->queue.enqueueNDRangeKernel(march, cl::NullRange, group_.global(fp.width, fp.height), group_.local());
     rgba.resize(4 * n);
     depth.resize(n);

@@ -1,5 +1,7 @@
 #include "sim_side/render/march_frame.hpp"
 
+#include "sim_side/render/preintegration.hpp"
+
 #include <algorithm>
 #include <cstdint>
 #include <limits>
@@ -10,9 +12,11 @@ std::string lut_error(std::span<const Rgba> reference_lut) {
   return reference_lut.size() < 2 ? "render.n_lut: the LUT needs at least 2 entries" : "";
 }
 
-std::vector<Rgba> frame_lut(std::span<const Rgba> reference_lut, double ds, const Box& domain) {
+std::vector<Rgba> frame_lut(std::span<const Rgba> reference_lut, double ds, const Box& domain, bool preintegrate) {
   const double ds0 = reference_step(box_diagonal(domain));
-  return correct_opacity(std::vector<Rgba>(reference_lut.begin(), reference_lut.end()), ds / ds0);
+  return correct_opacity(preintegrate ? preintegration_lut(reference_lut)
+                                      : std::vector<Rgba>(reference_lut.begin(), reference_lut.end()),
+                         ds / ds0);
 }
 
 MarchRegion march_region(const MetricGeometry& grid, const Box& region) {

@@ -17,8 +17,11 @@ namespace helio {
 // "" or why the scene's LUT cannot be marched (fewer than 2 entries), naming render.n_lut.
 std::string lut_error(std::span<const Rgba> reference_lut);
 
-// The scene's LUT (opacity at the reference step of `domain`) corrected for the step ds.
-std::vector<Rgba> frame_lut(std::span<const Rgba> reference_lut, double ds, const Box& domain);
+// The scene's LUT (opacity at the reference step of `domain`) corrected for the step ds. With
+// `preintegrate` it is first resampled as pre-integration tabulates it (preintegration_lut),
+// so the kernel's normalization, its table and the brick classification index one LUT.
+std::vector<Rgba> frame_lut(std::span<const Rgba> reference_lut, double ds, const Box& domain,
+                            bool preintegrate = false);
 
 // The region of a frame in the kernels' frames: local world (relative to `centre`) and code.
 struct MarchRegion {

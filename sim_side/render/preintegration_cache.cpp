@@ -5,8 +5,16 @@
 
 namespace helio {
 
-PreintegrationArgs PreintegrationCache::bind(OpenClRuntime& rt, std::span<const Rgba> reference_lut,
-                                             double ds_over_ds0) {
+void PreintegrationArgs::set_args(cl::Kernel& kernel, cl_uint first, const cl::Buffer& unused) const {
+  kernel.setArg(first, table ? *table : unused);
+  kernel.setArg(first + 1, lut ? *lut : unused);
+  kernel.setArg(first + 2, interval_log ? *interval_log : unused);
+}
+
+PreintegrationArgs PreintegrationCache::bind(OpenClRuntime& rt, std::span<const Rgba> reference_lut, double ds,
+                                             const Box& domain) {
+  const double ds0 = reference_step(box_diagonal(domain));
+  const double ds_over_ds0 = ds / ds0;
   const std::vector<Rgba> lut = preintegration_lut(reference_lut);
   auto hit = std::find_if(tables_.begin(), tables_.end(),
                           [&](const PreintegratedTf& t) { return t.ds_over_ds0 == ds_over_ds0 && t.lut == lut; });
@@ -23,7 +31,7 @@ PreintegrationArgs PreintegrationCache::bind(OpenClRuntime& rt, std::span<const 
     upload(rt, interval_log_, hit->interval_log);
     on_device_ = &*hit;
   }
-  return {&table_.buffer, &lut_.buffer, &interval_log_.buffer};
+  return {&table_.buffer, &lut_.buffer, &interval_log_.buffer, static_cast<float>(1.0 / ds0)};
 }
 
 MarchBuilds::MarchBuilds(OpenClRuntime& rt, const char* program, const char* kernel)

@@ -11,22 +11,27 @@
 
 #include "sim_side/render/device/device_buffer.hpp"
 #include "sim_side/render/device/opencl_runtime.hpp"
+#include "sim_side/geometry/box.hpp"
 #include "sim_side/render/preintegration.hpp"
 
 namespace helio {
 
-// The three arguments the pre-integrated kernels take.
+// The three buffer arguments the pre-integrated kernels take, and 1 / ds0 for their parameters.
 struct PreintegrationArgs {
   const cl::Buffer* table = nullptr;
   const cl::Buffer* lut = nullptr;
   const cl::Buffer* interval_log = nullptr;
+  float inv_ds0 = 0.0f;
+  // Sets kernel arguments first .. first + 2; without pre-integration (null buffers) binds
+  // `unused` in their place, which the point-sampled build never reads.
+  void set_args(cl::Kernel& kernel, cl_uint first, const cl::Buffer& unused) const;
 };
 
 class PreintegrationCache {
  public:
-  // The table of `reference_lut` for steps of ds = ds_over_ds0 * ds0, built if new and
-  // uploaded if the device holds another.
-  PreintegrationArgs bind(OpenClRuntime& rt, std::span<const Rgba> reference_lut, double ds_over_ds0);
+  // The table of `reference_lut` for steps ds (ds0 from `domain`, as frame_lut takes it),
+  // built if new and uploaded if the device holds another.
+  PreintegrationArgs bind(OpenClRuntime& rt, std::span<const Rgba> reference_lut, double ds, const Box& domain);
   std::size_t device_bytes() const { return table_.bytes + lut_.bytes + interval_log_.bytes; }
 
  private:

@@ -84,11 +84,9 @@ VolumeFrame VolumeRenderer::render(const VolumeView& view, const MetricGeometry&
   frame.error = lut_error(reference_lut);
   if (!frame.error.empty()) return frame;
   const double ds = volume_step(view);
-  // Pre-integration tabulates at most k_max_preintegrated_entries: the brick classification
-  // then tests the same, resampled LUT, so skipping still changes no bit.
-  const std::vector<Rgba> lut =
-      frame_lut(view.preintegrate ? preintegration_lut(reference_lut) : std::vector<Rgba>(reference_lut.begin(), reference_lut.end()),
-                ds, view.domain);
+  // With pre-integration the brick classification tests the LUT the table was made from, so
+  // skipping still changes no bit.
+  const std::vector<Rgba> lut = frame_lut(reference_lut, ds, view.domain, view.preintegrate);
 
   // Frame-wide parameters, shared by every block bit for bit.
   kernel_abi::MarchParams p{};
@@ -147,12 +145,9 @@ VolumeFrame VolumeRenderer::render(const VolumeView& view, const MetricGeometry&
 
   const kernel_abi::Normalization norm = normalization_arg(normalization, lut.size());
   const cl::Buffer& lut_buf = upload(*rt_, lut_, lut);
-  PreintegrationArgs pi;  // unused by the point-sampled build, which still binds something
-  if (view.preintegrate) {
-    const double ds0 = reference_step(box_diagonal(view.domain));
-    pi = preintegration_.bind(*rt_, reference_lut, ds / ds0);
-    p.inv_ds0 = static_cast<cl_float>(1.0 / ds0);
-  }
+  const PreintegrationArgs pi =
+      view.preintegrate ? preintegration_.bind(*rt_, reference_lut, ds, view.domain) : PreintegrationArgs{};
+  p.inv_ds0 = pi.inv_ds0;
   cl::Kernel& march = march_.get(view.preintegrate);
 
   const proto::PixelEncoding encoding = wire_encoding(wire);
@@ -256,9 +251,7 @@ VolumeFrame VolumeRenderer::render(const VolumeView& view, const MetricGeometry&
     else march.setArg(9, grow(*rt_, tube_strength_, 16, CL_MEM_READ_ONLY));
     march.setArg(10, tube_lut_buf);
     march.setArg(11, sizeof(tube_norm), &tube_norm);
-    march.setArg(12, pi.table ? *pi.table : lut_buf);
-    march.setArg(13, pi.lut ? *pi.lut : lut_buf);
-    march.setArg(14, pi.interval_log ? *pi.interval_log : lut_buf);
+    pi.set_args(march, 12, lut_buf);
     rt_->queue.enqueueNDRangeKernel(march, cl::NullRange, group_.global(fp.width, fp.height), group_.local());
     // The tile is built from the mapped output: on a host-memory device that is the kernel's
     // own buffer, no float copy of the footprint.
