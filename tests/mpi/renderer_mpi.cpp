@@ -8,6 +8,7 @@
 #include "tests/mpi/mpi_support.hpp"
 
 #include <chrono>
+#include <functional>
 #include <cmath>
 #include <thread>
 
@@ -197,6 +198,20 @@ colormap = "inferno"
            {2, 1, 1}, {2, 1, 2}, "volume");
 }
 
+// This rank's slab of a 2D grid of nx x ny cells, the grid split along x over the ranks.
+CellBox my_slab(std::int64_t nx, std::int64_t ny) {
+  CellBox global;
+  global.n = {nx, ny, 1};
+  return split_even(global, {world_size(), 1, 1})[static_cast<std::size_t>(world_rank())];
+}
+
+// A renderer log that keeps the warnings in `into`.
+std::function<void(Severity, const std::string&)> keep_warnings(std::vector<std::string>& into) {
+  return [&into](Severity s, const std::string& m) {
+    if (s == Severity::warning) into.push_back(m);
+  };
+}
+
 TEST(RendererMpi, NonFiniteCellsAreCountedAndWarnedOncePerScene) {
   LoadResult lr = load_config_string(R"(
 [grid]
@@ -211,22 +226,18 @@ height = 48
 field = "N"
 )", "nan");
   ASSERT_TRUE(lr.ok());
-  CellBox global;
-  global.n = {32, 24, 1};
-  const auto boxes = split_even(global, {world_size(), 1, 1});
+  const CellBox mine = my_slab(32, 24);
   RendererOptions opt;
   opt.sink = std::make_shared<CollectingSink>(2, 7);
   opt.queue_frames = 8;
   std::vector<std::string> warnings;
-  opt.log = [&](Severity s, const std::string& m) {
-    if (s == Severity::warning) warnings.push_back(m);
-  };
-  Renderer r(lr.config, {boxes[static_cast<std::size_t>(world_rank())]}, MPI_COMM_WORLD, opt);
+  opt.log = keep_warnings(warnings);
+  Renderer r(lr.config, {mine}, MPI_COMM_WORLD, opt);
   AnalyticSource src;
   src.poison = true;
   for (std::uint64_t step = 0; step < 3; ++step) r.render(step, 0.1 * step, src);
   r.finish();
-  const bool owner = boxes[static_cast<std::size_t>(world_rank())].contains({3, 2, 0});
+  const bool owner = mine.contains({3, 2, 0});
   const RendererStats st = r.stats();
   EXPECT_EQ(st.frames_rendered, 3u);
   if (owner) {
@@ -266,9 +277,7 @@ height = 24
 field = "N"
 )", "collective_drops");
   ASSERT_TRUE(lr.ok());
-  CellBox global;
-  global.n = {32, 24, 1};
-  const auto boxes = split_even(global, {world_size(), 1, 1});
+  const CellBox mine = my_slab(32, 24);
   auto sink = std::make_shared<SlowSink>(1, 7, world_rank() == 1);
   RendererOptions opt;
   opt.sink = sink;
@@ -276,10 +285,8 @@ field = "N"
   opt.queue_frames = 1;
   opt.queue_bytes = 0;
   std::vector<std::string> warnings;
-  opt.log = [&](Severity s, const std::string& m) {
-    if (s == Severity::warning) warnings.push_back(m);
-  };
-  Renderer r(lr.config, {boxes[static_cast<std::size_t>(world_rank())]}, MPI_COMM_WORLD, opt);
+  opt.log = keep_warnings(warnings);
+  Renderer r(lr.config, {mine}, MPI_COMM_WORLD, opt);
   ASSERT_TRUE(r.active());
   AnalyticSource src;
   constexpr int kSteps = 40;
@@ -340,18 +347,14 @@ x3 = [0.0, 0.5]
 field = "N"
 )", "setup_warnings");
   ASSERT_TRUE(lr.ok());
-  CellBox global;
-  global.n = {16, 12, 1};
-  const auto boxes = split_even(global, {world_size(), 1, 1});
+  const CellBox mine = my_slab(16, 12);
   RendererOptions opt;
   opt.sink = std::make_shared<CollectingSink>(1, 7);
   opt.output_folder = "/tmp";
   opt.queue_frames = 8;
   std::vector<std::string> warnings;
-  opt.log = [&](Severity s, const std::string& m) {
-    if (s == Severity::warning) warnings.push_back(m);
-  };
-  Renderer r(lr.config, {boxes[static_cast<std::size_t>(world_rank())]}, MPI_COMM_WORLD, opt);
+  opt.log = keep_warnings(warnings);
+  Renderer r(lr.config, {mine}, MPI_COMM_WORLD, opt);
   ASSERT_TRUE(r.active());
   AnalyticSource src;
   for (std::uint64_t step = 0; step < 3; ++step) r.render(step, 0.1 * step, src);
@@ -377,17 +380,13 @@ endpoint = "/nonexistent/compositor.contact"
 field = "N"
 )", "nocompositor");
   ASSERT_TRUE(lr.ok());
-  CellBox global;
-  global.n = {16, 12, 1};
-  const auto boxes = split_even(global, {world_size(), 1, 1});
+  const CellBox mine = my_slab(16, 12);
   RendererOptions opt;  // no sink given: the real ZeroMQ path, with nothing at the other end
   opt.queue_frames = 128;
   std::vector<std::string> warnings;
-  opt.log = [&](Severity s, const std::string& m) {
-    if (s == Severity::warning) warnings.push_back(m);
-  };
+  opt.log = keep_warnings(warnings);
   const auto t0 = std::chrono::steady_clock::now();
-  Renderer r(lr.config, {boxes[static_cast<std::size_t>(world_rank())]}, MPI_COMM_WORLD, opt);
+  Renderer r(lr.config, {mine}, MPI_COMM_WORLD, opt);
   ASSERT_TRUE(r.active());
   AnalyticSource src;
   for (std::uint64_t step = 0; step < 100; ++step) r.render(step, 0.1 * step, src);
