@@ -26,7 +26,6 @@
 #ifndef HELIO_PREINTEGRATE
 #define HELIO_PREINTEGRATE 0
 #endif
-#define HELIO_MARCH_CHUNK 16
 #include "segments.cl"
 
 __kernel void dome(DomeParams p, Normalization norm, __global const float* field,

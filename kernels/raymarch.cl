@@ -19,9 +19,6 @@
 #include "preintegrate.cl"
 #include "tubes.cl"
 
-// Samples computed together before they are composited (see the march loop).
-#define HELIO_MARCH_CHUNK 16
-
 // Pre-integrated segments instead of point samples: a build of its own (the host passes
 // -DHELIO_PREINTEGRATE=1), so the point-sampled march carries none of its code (with it
 // compiled in behind a runtime flag the march lost 5%).

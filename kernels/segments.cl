@@ -1,6 +1,11 @@
 // The pre-integrated march of a block's stretch of a ray, segment by segment (shared by the
 // volume and dome marches; sim_side/render/preintegration.hpp is the rule). Include after
-// lut.cl, preintegrate.cl and trilinear.cl, with HELIO_MARCH_CHUNK defined.
+// lut.cl, preintegrate.cl and trilinear.cl.
+
+// Samples computed together before they are composited (march_span in raymarch.cl uses it too).
+#ifndef HELIO_MARCH_CHUNK
+#define HELIO_MARCH_CHUNK 16
+#endif
 
 // The LUT position of the field at ray parameter t, or -1 where the value is not finite.
 __attribute__((always_inline)) inline float march_position(__global const float* field, int3 blo, int3 bn,
