@@ -74,7 +74,7 @@ Figures run(const std::string& encoding, std::uint32_t n, std::uint32_t k, std::
   std::vector<std::vector<zmq::socket_t>> push(n);
   for (auto& row : push)
     for (const std::string& e : c.info.endpoints) {
-      row.emplace_back(ctx, zmq::socket_type::push);
+      row.emplace_back(ctx, zmq::socket_type::dealer);
       row.back().set(zmq::sockopt::linger, 5000);
       row.back().connect(e);
     }

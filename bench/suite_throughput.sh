@@ -49,7 +49,7 @@ run_demo() {  # run_demo INDEX RANKS N STEPS true|false
     return 1
   fi
   local s t
-  s="$(grep -o 'frames=.*' "$log" | sed -E 's/frames=([0-9]+) render_ms_median=([0-9.]+) blocked_ms_median=([0-9.]+) dropped=([0-9]+)/\1,\2,\3,\4/')"
+  s="$(grep -o 'frames=.*' "$log" | sed -E 's/frames=([0-9]+) render_ms_median=([0-9.]+) blocked_ms_median=([0-9.]+) dropped=([0-9]+).*/\1,\2,\3,\4/')"
   t="$(grep -o 'steps=[0-9]* init_s=.*' "$log" | sed -E 's/steps=([0-9]+) init_s=([0-9.]+) loop_s=([0-9.]+) finish_s=([0-9.]+) cpu_s=([0-9.]+)/\2,\3,\4,\5/')"
   [ -n "$s" ] && [ -n "$t" ] || { echo "suite_throughput: no summary lines in the demo log" >&2; cat "$log" >&2; return 1; }
   echo "$1,$2,$5,$3^3,$4,$s,$t" >> "$demo_csv"

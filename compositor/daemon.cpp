@@ -5,13 +5,16 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <deque>
 #include <filesystem>
 #include <map>
 #include <memory>
 #include <thread>
+#include <unordered_set>
 #include <variant>
 #include <vector>
 
+#include "compositor/answer_limiter.hpp"
 #include "compositor/contact_file.hpp"
 #include "compositor/daemon_log.hpp"
 #include "io/endpoints.hpp"
@@ -24,6 +27,7 @@
 #include "compositor/strategies/strategy.hpp"
 #include "compositor/tile_decode.hpp"
 #include "proto/abuffer_codec.hpp"
+#include "proto/answer.hpp"
 #include "proto/routing.hpp"
 #include "proto/token.hpp"
 
@@ -118,8 +122,11 @@ class Daemon {
   bool start();
   void turn();
   void read_socket(int limit);
-  void on_message(const zmq::message_t& m, Clock::time_point now);
-  void on_session_begin(proto::SessionBegin&& msg, Clock::time_point now);
+  void on_message(const zmq::message_t& peer, const zmq::message_t& m, Clock::time_point now);
+  void on_session_begin(const zmq::message_t& peer, proto::SessionBegin&& msg, Clock::time_point now);
+  bool answer(const zmq::message_t& peer, proto::AnswerKind kind, std::uint64_t session, Clock::time_point now);
+  void greet(const zmq::message_t& peer, std::uint64_t session, Clock::time_point now);
+  bool refused_session(const zmq::message_t& peer, std::uint64_t session, Clock::time_point now);
   void on_tile(proto::Tile&& tile, std::size_t bytes, Clock::time_point now);
   void on_overlay(proto::FrameOverlay&& msg, Clock::time_point now);
   void on_session_end(const proto::SessionEnd& msg, Clock::time_point now);
@@ -148,12 +155,16 @@ class Daemon {
   std::unique_ptr<GroupChannel> channel_;
 
   proto::SessionToken token_{};
-  std::unique_ptr<zmq::socket_t> pull_;
-  std::unique_ptr<CurveGate> gate_;  // after pull_: stopped before the socket closes
+  // ROUTER: every message comes with its connection's routing id, which an answer goes back to.
+  std::unique_ptr<zmq::socket_t> inbox_;
+  std::unique_ptr<CurveGate> gate_;  // after inbox_: stopped before the socket closes
   std::unique_ptr<LiveTap> tap_;
   std::unique_ptr<FrameWriter> writer_;
   std::unique_ptr<FrameAssembler> frames_;
   std::map<std::uint64_t, SessionRecord> sessions_;
+  AnswerLimiter answers_;
+  std::deque<std::uint64_t> refused_sessions_;  // begins refused (--max-sessions), newest last
+  std::unordered_set<std::string> greeted_;     // connections told `accepted` (bounded: see greet)
 
   bool stopping_ = false, stop_requested_ = false, leave_ = false;
   Clock::time_point drain_until_{};  // with stop_drain_s: stop once drained or at this time
@@ -174,17 +185,18 @@ bool Daemon::start() {
   }
   if (error.empty()) {
     try {
-      pull_ = std::make_unique<zmq::socket_t>(ctx_, zmq::socket_type::pull);
-      pull_->set(zmq::sockopt::maxmsgsize, static_cast<std::int64_t>(opt_.max_message_bytes));
-      pull_->set(zmq::sockopt::linger, 0);
-      pull_->set(zmq::sockopt::rcvhwm, opt_.receive_queue);
+      inbox_ = std::make_unique<zmq::socket_t>(ctx_, zmq::socket_type::router);
+      inbox_->set(zmq::sockopt::maxmsgsize, static_cast<std::int64_t>(opt_.max_message_bytes));
+      inbox_->set(zmq::sockopt::linger, 0);
+      inbox_->set(zmq::sockopt::rcvhwm, opt_.receive_queue);
+      inbox_->set(zmq::sockopt::sndhwm, 16);  // answers are small and few; a deaf peer loses them
       if (opt_.curve) {
         // The gate answers the handshakes, so it exists before anyone can connect.
         gate_ = std::make_unique<CurveGate>(ctx_, *opt_.curve, opt_.log, rank_);
-        make_curve_server(*pull_, *opt_.curve);
-        gate_->watch(*pull_);
+        make_curve_server(*inbox_, *opt_.curve);
+        gate_->watch(*inbox_);
       }
-      pull_->bind(endpoint);
+      inbox_->bind(endpoint);
       if (gate_) gate_->start();
     } catch (const zmq::error_t& e) {
       error = (opt_.curve && !gate_ ? std::string("cannot start the CURVE handshake handler: ")
@@ -252,21 +264,57 @@ void Daemon::read_socket(int limit) {
   const Clock::time_point until = Clock::now() + kBurstTime;
   for (int i = 0; i < limit; ++i) {
     if (!solo_ && limit <= kBurst && i > 0 && Clock::now() > until) return;
-    zmq::message_t m;
-    zmq::recv_result_t got;
+    zmq::message_t peer, m;
     try {
-      got = pull_->recv(m, zmq::recv_flags::dontwait);
+      if (!inbox_->recv(peer, zmq::recv_flags::dontwait)) return;
+      // ROUTER puts the routing id before every message, and the message's parts are all there.
+      if (peer.more() && !inbox_->recv(m, zmq::recv_flags::dontwait)) return;
     } catch (const zmq::error_t& e) {
       if (e.num() == EINTR) continue;
       log_.limited("recv", std::string("warning: receive failed: ") + e.what(), Clock::now());
       return;
     }
-    if (!got) return;
-    on_message(m, Clock::now());
+    on_message(peer, m, Clock::now());
   }
 }
 
-void Daemon::on_message(const zmq::message_t& m, Clock::time_point now) {
+// Answers go back on the sender's own connection; ROUTER drops one to a peer gone or not
+// reading, so answering never blocks the loop.
+bool Daemon::answer(const zmq::message_t& peer, proto::AnswerKind kind, std::uint64_t session, Clock::time_point now) {
+  if (!answers_.allow({static_cast<const char*>(peer.data()), peer.size()}, kind, now)) return false;
+  const std::vector<std::uint8_t> bytes = proto::encode_answer(kind, session);
+  try {
+    zmq::message_t id(peer.data(), peer.size());
+    if (inbox_->send(id, zmq::send_flags::sndmore | zmq::send_flags::dontwait))
+      inbox_->send(zmq::buffer(bytes), zmq::send_flags::dontwait);
+  } catch (const zmq::error_t& e) {
+    log_.limited("answer", std::string("warning: cannot answer a sender: ") + e.what(), now);
+  }
+  return true;
+}
+
+// Each connection's first accepted message is answered `accepted` once (the session's begin
+// comes from one simulation rank only): a rank that later hears a refusal on that connection
+// then knows its earlier frames got through (a compositor restarted on the same port).
+void Daemon::greet(const zmq::message_t& peer, std::uint64_t session, Clock::time_point now) {
+  std::string id(static_cast<const char*>(peer.data()), peer.size());
+  if (greeted_.count(id)) return;
+  if (greeted_.size() >= 65536) greeted_.clear();  // old connections; greeting one again is harmless
+  if (answer(peer, proto::AnswerKind::accepted, session, now)) greeted_.insert(std::move(id));
+}
+
+// A message of a session whose begin this rank refused: answered like the begin (so every
+// simulation rank hears why) and dropped, rather than held as if its begin were still coming.
+bool Daemon::refused_session(const zmq::message_t& peer, std::uint64_t session, Clock::time_point now) {
+  if (sessions_.count(session) ||
+      std::find(refused_sessions_.begin(), refused_sessions_.end(), session) == refused_sessions_.end())
+    return false;
+  ++rejected_;
+  answer(peer, proto::AnswerKind::too_many_sessions, session, now);
+  return true;
+}
+
+void Daemon::on_message(const zmq::message_t& peer, const zmq::message_t& m, Clock::time_point now) {
   ++received_;
   received_bytes_ += m.size();
   if (m.more()) {
@@ -275,7 +323,7 @@ void Daemon::on_message(const zmq::message_t& m, Clock::time_point now) {
     reject("multipart", "a multipart message (" + std::to_string(m.size()) + " bytes in its first part)");
     for (bool more = true; more;) {  // ZeroMQ delivers all parts together
       zmq::message_t part;
-      if (!pull_->recv(part, zmq::recv_flags::dontwait)) break;
+      if (!inbox_->recv(part, zmq::recv_flags::dontwait)) break;
       more = part.more();
     }
     return;
@@ -286,9 +334,18 @@ void Daemon::on_message(const zmq::message_t& m, Clock::time_point now) {
   if (const auto* e = std::get_if<proto::DecodeError>(&r)) {
     reject(proto::to_string(e->kind), "message of " + std::to_string(m.size()) + " bytes: " +
                                           proto::to_string(e->kind) + ": " + e->message);
+    // The two refusals a simulation can act on (re-read its contact file; run a matching
+    // build) are answered; the session id is the sender's own, from its header.
+    if (e->kind == proto::DecodeErrorKind::wrong_token)
+      answer(peer, proto::AnswerKind::wrong_token, proto::peek_header({data, m.size()}).header.session_id, now);
+    else if (e->kind == proto::DecodeErrorKind::foreign_version)
+      answer(peer, proto::AnswerKind::foreign_version, 0, now);
     return;
   }
-  if (auto* s = std::get_if<proto::SessionBegin>(&r)) return on_session_begin(std::move(*s), now);
+  if (auto* s = std::get_if<proto::SessionBegin>(&r)) return on_session_begin(peer, std::move(*s), now);
+  const std::uint64_t session = proto::peek_header({data, m.size()}).header.session_id;
+  if (refused_session(peer, session, now)) return;
+  greet(peer, session, now);
   if (auto* t = std::get_if<proto::Tile>(&r)) return on_tile(std::move(*t), m.size(), now);
   if (auto* o = std::get_if<proto::FrameOverlay>(&r)) return on_overlay(std::move(*o), now);
   if (auto* e = std::get_if<proto::SessionEnd>(&r)) return on_session_end(*e, now);
@@ -365,13 +422,22 @@ bool Daemon::admit_session(const std::string& which, Clock::time_point now) {
   return false;
 }
 
-void Daemon::on_session_begin(proto::SessionBegin&& msg, Clock::time_point now) {
+void Daemon::on_session_begin(const zmq::message_t& peer, proto::SessionBegin&& msg, Clock::time_point now) {
   const std::string which = "session begin " + std::to_string(msg.session_id);
   if (auto it = sessions_.find(msg.session_id); it != sessions_.end()) {
     if (!(*it->second.begin == msg)) reject("session", which + ": that session id is already in use");
-    return;  // an identical repeat is harmless
+    else answer(peer, proto::AnswerKind::accepted, msg.session_id, now);  // an identical repeat is harmless
+    return;
   }
-  if (!admit_session(which, now)) return;
+  if (!admit_session(which, now)) {
+    if (std::find(refused_sessions_.begin(), refused_sessions_.end(), msg.session_id) == refused_sessions_.end()) {
+      refused_sessions_.push_back(msg.session_id);
+      if (refused_sessions_.size() > 64) refused_sessions_.pop_front();
+    }
+    answer(peer, proto::AnswerKind::too_many_sessions, msg.session_id, now);
+    return;
+  }
+  std::erase(refused_sessions_, msg.session_id);  // a retry that found room
   const RendersFolder folder = renders_folder(opt_.output_root, msg.output_folder, msg.simulation_name);
   if (!folder.ok()) {
     reject("session", which + ": " + folder.error);
@@ -410,6 +476,8 @@ void Daemon::on_session_begin(proto::SessionBegin&& msg, Clock::time_point now) 
   const std::uint64_t id = msg.session_id;
   rec.begin = std::make_shared<const proto::SessionBegin>(std::move(msg));
   sessions_.emplace(id, std::move(rec));
+  if (answer(peer, proto::AnswerKind::accepted, id, now))
+    greeted_.insert(std::string(static_cast<const char*>(peer.data()), peer.size()));
   for (const AddOutcome& o : frames_->begin_session(id, shape, now)) on_outcome(o);
 }
 
@@ -667,7 +735,7 @@ void Daemon::housekeeping(Clock::time_point now) {
 }
 
 void Daemon::turn() {
-  zmq::pollitem_t item{pull_->handle(), 0, ZMQ_POLLIN, 0};
+  zmq::pollitem_t item{inbox_->handle(), 0, ZMQ_POLLIN, 0};
   try {
     zmq::poll(&item, 1, solo_ ? kPollSolo : kPollGroup);
   } catch (const zmq::error_t& e) {

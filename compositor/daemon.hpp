@@ -2,8 +2,8 @@
 // The compositor daemon's loop, shared by helio-compositor (one MPI job of K ranks) and the
 // embedded mode (a thread of simulation rank 0, inproc endpoints, MPI_COMM_SELF).
 //
-// Each rank binds one PULL socket and alternates, on its one thread, between reading ZeroMQ
-// (short polls) and MPI progress, so neither starves: tiles of the rank's run are collected
+// Each rank binds one ROUTER socket (a sender can be answered: proto/answer.hpp) and
+// alternates, on its one thread, between reading ZeroMQ (short polls) and MPI progress, so neither starves: tiles of the rank's run are collected
 // (frame_assembler), the root decides when a frame is reduced (complete, timed out, too many
 // in flight, session end, shutdown) and tells every rank in order (group_channel), each rank
 // reduces its run and the tree brings the frame to the root (tree_reduce), and the root's

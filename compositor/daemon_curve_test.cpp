@@ -64,12 +64,12 @@ std::vector<std::vector<std::uint8_t>> frame(std::uint64_t id, std::uint64_t cyc
           proto::encode(o, token).bytes};
 }
 
-// A PUSH socket to the daemon, as CURVE client with the given keys (empty: plain).
+// A DEALER socket to the daemon, as CURVE client with the given keys (empty: plain).
 struct Sender {
   zmq::socket_t s;
   Sender(zmq::context_t& ctx, const std::string& endpoint, const std::string& server_public,
          const proto::CurveKeyFile& mine)
-      : s(ctx, zmq::socket_type::push) {
+      : s(ctx, zmq::socket_type::dealer) {
     s.set(zmq::sockopt::linger, 0);
     if (!server_public.empty()) {
       s.set(zmq::sockopt::curve_serverkey, server_public);

@@ -130,13 +130,14 @@ double median(std::vector<double> v) {
 std::string summary_line(const RendererStats& stats, MPI_Comm comm) {
   int rank = 0;
   MPI_Comm_rank(comm, &rank);
-  unsigned long long mine = stats.frames_dropped, total = 0;
-  MPI_Reduce(&mine, &total, 1, MPI_UNSIGNED_LONG_LONG, MPI_SUM, 0, comm);
+  unsigned long long mine[2] = {stats.frames_dropped, stats.frames_rejected}, total[2] = {0, 0};
+  MPI_Reduce(mine, total, 2, MPI_UNSIGNED_LONG_LONG, MPI_SUM, 0, comm);
   if (rank != 0) return "";
   char line[256];
-  std::snprintf(line, sizeof line, "helio-demo: frames=%llu render_ms_median=%.2f blocked_ms_median=%.2f dropped=%llu",
+  std::snprintf(line, sizeof line,
+                "helio-demo: frames=%llu render_ms_median=%.2f blocked_ms_median=%.2f dropped=%llu rejected=%llu",
                 static_cast<unsigned long long>(stats.frames_rendered), median(stats.render_ms), median(stats.blocked_ms),
-                total);
+                total[0], total[1]);
   return line;
 }
 

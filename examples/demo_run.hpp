@@ -53,8 +53,9 @@ DemoResult run_demo(const Config& config, const DemoOptions& options, MPI_Comm c
 
 double median(std::vector<double> values);  // 0 for none
 
-// Collective: "helio-demo: frames=N render_ms_median=X blocked_ms_median=Y dropped=Z" from
-// rank 0's stats, dropped summed over all ranks; the line on rank 0, empty elsewhere.
+// Collective: "helio-demo: frames=N render_ms_median=X blocked_ms_median=Y dropped=Z rejected=R"
+// from rank 0's stats, dropped and rejected (by the compositor's answer; part of dropped)
+// summed over all ranks; the line on rank 0, empty elsewhere.
 std::string summary_line(const RendererStats& stats, MPI_Comm comm);
 
 // Collective: "helio-demo: steps=N init_s=A loop_s=B finish_s=C cpu_s=D", A-C the largest over the

@@ -24,7 +24,7 @@
 
 namespace helio::proto {
 
-inline constexpr std::uint16_t kProtocolVersion = 3;  // 2: span tile encodings; 3: no scene LUT
+inline constexpr std::uint16_t kProtocolVersion = 4;  // 2: span tile encodings; 3: no scene LUT; 4: answers
 inline constexpr std::size_t kHeaderSize = 56;
 inline constexpr std::size_t kTokenSize = 32;
 

@@ -112,7 +112,7 @@ struct ByteBuilder {
   }
   void header(std::uint16_t type, std::uint32_t length) {
     for (char c : {'H', 'L', 'I', 'O'}) u8(static_cast<std::uint8_t>(c));
-    le(3, 2);  // version
+    le(4, 2);  // version
     le(type, 2);
     le(length, 4);
     le(0, 4);  // CRC placeholder
@@ -136,8 +136,8 @@ TEST(Messages, SessionEndLayoutIsPinned) {
   const Bytes want = w.sealed();
   ASSERT_EQ(want.size(), 80u);
   EXPECT_EQ(encoded(samples::session_end()), want);
-  // Spelled out: magic, version 3, type 4, length 80 (0x50), all little-endian.
-  const Bytes head = {'H', 'L', 'I', 'O', 0x03, 0x00, 0x04, 0x00, 0x50, 0x00, 0x00, 0x00};
+  // Spelled out: magic, version 4, type 4, length 80 (0x50), all little-endian.
+  const Bytes head = {'H', 'L', 'I', 'O', 0x04, 0x00, 0x04, 0x00, 0x50, 0x00, 0x00, 0x00};
   EXPECT_TRUE(std::equal(head.begin(), head.end(), want.begin()));
   EXPECT_EQ(want[48], 0xEF);  // session id 0x0123456789ABCDEF, lowest byte first
   EXPECT_EQ(want[55], 0x01);
@@ -215,14 +215,14 @@ TEST(Messages, RejectsWrongMagic) {
 }
 
 TEST(Messages, ForeignVersionNamesBothVersions) {
-  for (std::uint8_t other : {2, 4}) {  // version 2 (with the scene LUT) and a future one
+  for (std::uint8_t other : {3, 5}) {  // version 3 (no answers) and a future one
     const Bytes b = edited(samples::session_end(), [&](Bytes& x) { x[4] = other; });
     const DecodeError e = error_of(b);
     EXPECT_EQ(e.kind, DecodeErrorKind::foreign_version);
     EXPECT_NE(e.message.find("version " + std::to_string(other)), std::string::npos) << e.message;
-    EXPECT_NE(e.message.find("speaks version 3"), std::string::npos) << e.message;
+    EXPECT_NE(e.message.find("speaks version 4"), std::string::npos) << e.message;
   }
-  const Bytes b = edited(samples::session_end(), [](Bytes& x) { x[4] = 4; });
+  const Bytes b = edited(samples::session_end(), [](Bytes& x) { x[4] = 5; });
   // A future version with a longer header is still recognized from its first 8 bytes.
   Bytes future(b.begin(), b.begin() + 8);
   EXPECT_EQ(error_of(future).kind, DecodeErrorKind::foreign_version);

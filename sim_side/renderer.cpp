@@ -32,6 +32,7 @@
 #include "sim_side/render/tile_builder.hpp"
 #include "sim_side/render/transfer_function.hpp"
 #include "sim_side/transport/frame_queue.hpp"
+#include "sim_side/transport/refusal.hpp"
 #include "sim_side/transport/zmq_sink.hpp"
 
 namespace helio {
@@ -74,7 +75,10 @@ struct Job {
   std::optional<SceneConfig> colorbar;           // what the colorbar shows, when not the scene
   bool no_colorbar = false;
   double capture_ms = 0;  // this scene's share of the time step: fields gathered, halos swapped
+  bool probe = false;     // no frame: the worker only reads the compositor's answers and contact file
 };
+
+constexpr std::uint32_t kNoRoom = 1;  // beside the refusal bits (transport/refusal.hpp)
 
 }  // namespace
 
@@ -92,6 +96,7 @@ struct Renderer::Impl {
   std::vector<std::uint64_t> scene_bytes;  // each scene's last queued job, bytes of field data
   std::set<std::string> setup_warned;      // the frame set-up's warnings already logged
   bool warned_skip = false;
+  bool refusal_logged = false;             // rank 0: the refusal now in force has been said
   std::vector<bool> warned_non_finite;  // worker thread only
   // Field lines: built only when a planned scene draws them.
   bool lines_used = false, lines_strength = false, lines_failed = false, warned_lines_nan = false;
@@ -110,6 +115,9 @@ struct Renderer::Impl {
   mutable std::mutex stats_mutex;
   RendererStats stats;
   std::uint64_t last_cycle = 0, frames_sent = 0, undelivered = 0;
+  std::uint64_t sent_on_connection = 0;  // worker: frames sent since the sink last (re)connected
+  std::atomic<std::uint32_t> refusal{0};  // this rank's sink's refusal bits, set by the worker
+  std::atomic<bool> accepted_heard{false};  // its sink heard `accepted` on its connection
 
   FrameQueue<Job> queue;
   std::thread worker;
@@ -304,7 +312,14 @@ struct Renderer::Impl {
         ++due;
         due_bytes += scene_bytes[s];
       }
-    if (due > 0 && !halo->all(queue.has_room(due, due_bytes))) {
+    const std::uint32_t mine = (queue.has_room(due, due_bytes) ? 0 : kNoRoom) | refusal.load();
+    const std::uint32_t agreed = due > 0 ? halo->any_bits(mine) : 0;
+    if (due > 0 && (agreed & kRefusalBits)) return refused(agreed, due, t0);
+    if (due > 0 && refusal_logged && accepted_heard.load()) {  // not before: a retry may be refused again
+      refusal_logged = false;
+      log_collective(Severity::info, "frames are sent to the compositor again: its refusal no longer holds");
+    }
+    if (agreed & kNoRoom) {
       std::lock_guard lock(stats_mutex);
       stats.frames_dropped += due;
       if (!warned_skip)
@@ -356,6 +371,24 @@ struct Renderer::Impl {
     std::lock_guard lock(stats_mutex);
     stats.blocked_ms.push_back(ms_since(t0));
     stats.source_ms.push_back(source.ms());
+  }
+
+  // Some rank's compositor refused its frames: every rank skips this one (counted as dropped
+  // and rejected), rank 0 says why once, and each worker gets a probe, which reads the answers
+  // and the contact file, so a compositor with the right token is found before the next frame.
+  void refused(std::uint32_t agreed, std::size_t due, Clock::time_point t0) {
+    if (!refusal_logged) log_collective(Severity::error, explain_refusals(agreed, sink->contact()));
+    refusal_logged = true;
+    if (queue.has_room(1, 0)) {
+      Job probe;
+      probe.probe = true;
+      queue.push(std::move(probe), 0);
+    }
+    std::lock_guard lock(stats_mutex);
+    stats.frames_dropped += due;
+    stats.frames_rejected += due;
+    stats.blocked_ms.push_back(ms_since(t0));
+    stats.source_ms.push_back(0.0);
   }
 
   // The frame's coarse field (and fine strength) when some scene draws lines. Collective; on
@@ -422,7 +455,35 @@ struct Renderer::Impl {
     return mine;
   }
 
+  // After the sink was asked (ready, listen): publishes its refusal to render()'s agreement.
+  // Frames sent on a connection that refuses before it ever accepted anything were refused
+  // too, so they move from sent to rejected when the refusal is first heard.
+  void note_refusal() {
+    const std::uint32_t bits = refusal_bit(sink->refusal());
+    if (bits && !refusal.load() && !sink->accepted()) {
+      std::lock_guard lock(stats_mutex);
+      frames_sent -= sent_on_connection;
+      stats.frames_dropped += sent_on_connection;
+      stats.frames_rejected += sent_on_connection;
+      sent_on_connection = 0;
+    }
+    refusal.store(bits);
+    accepted_heard.store(sink->accepted());
+  }
+
+  // Asks the sink (a probe job, or the end of the run) for answers and a new compositor.
+  void ask_sink() {
+    bool reconnected = false;
+    sink->ready(&reconnected);
+    if (reconnected) {
+      session_announced = false;
+      sent_on_connection = 0;
+    }
+    note_refusal();
+  }
+
   void process(Job& job) {
+    if (job.probe) return ask_sink();
     const auto t0 = Clock::now();
     const RenderConfig& r = config.render;
     const ScenePlan& plan = scenes[job.scene];
@@ -475,7 +536,16 @@ struct Renderer::Impl {
 
   void send(const Job& job, std::vector<proto::Tile>& tiles) {
     bool reconnected = false;
-    if (!sink->ready(&reconnected)) {
+    const bool ready = sink->ready(&reconnected);
+    if (reconnected) sent_on_connection = 0;
+    note_refusal();
+    if (sink->refusal()) {  // render() skips frames from now on; this one was already rendered
+      std::lock_guard lock(stats_mutex);
+      ++stats.frames_dropped;
+      ++stats.frames_rejected;
+      return;
+    }
+    if (!ready) {
       note_drop("no compositor reachable (is helio-compositor running? see render.compositor.endpoint)");
       return;
     }
@@ -535,6 +605,7 @@ struct Renderer::Impl {
     }
     std::lock_guard lock(stats_mutex);
     ++frames_sent;
+    ++sent_on_connection;
   }
 
   proto::DisplayList overlay(const Job& job) const {
@@ -553,10 +624,18 @@ struct Renderer::Impl {
     if (!active) return;
     queue.close();
     if (worker.joinable()) worker.join();
+    // The last frames may have been refused after they were sent: a rank that sent frames
+    // and heard nothing yet waits briefly for the compositor's answer.
+    if (sink) {
+      sink->listen(sent_on_connection > 0 ? std::chrono::milliseconds(1000) : std::chrono::milliseconds(0));
+      note_refusal();
+    }
     // Every rank's frames are sent before rank 0 ends the session, so the end does not
     // overtake the last tiles of a slower rank (the compositor also takes stragglers briefly).
-    MPI_Barrier(comm.comm);
-    if (rank == 0 && sink && session_announced) {
+    // The same reduction pools what the ranks heard.
+    const std::uint32_t heard = halo->any_bits(refusal.load());
+    if ((heard & kRefusalBits) && !refusal_logged) log_collective(Severity::error, explain_refusals(heard, sink->contact()));
+    if (rank == 0 && sink && session_announced && !(heard & kRefusalBits)) {
       proto::SessionEnd end;
       end.session_id = session.session_id;
       end.last_cycle = last_cycle;

@@ -48,6 +48,7 @@ struct RendererOptions {
 struct RendererStats {
   std::uint64_t frames_rendered = 0;  // scene frames rendered on this rank
   std::uint64_t frames_dropped = 0;   // skipped (some rank's queue was full: every rank skips it) or not deliverable
+  std::uint64_t frames_rejected = 0;  // of those, refused by the compositor (its answer: a stale token, ...)
   std::uint64_t messages_dropped = 0; // tile / overlay messages the sink refused
   std::uint64_t non_finite = 0;       // NaN / Inf samples or cells met (drawn transparent)
   std::vector<double> render_ms;      // per scene frame: its capture in render() + the background work

@@ -14,7 +14,7 @@ bool RankSockets::send(std::uint32_t sim_rank, std::uint32_t compositor, const s
   if (compositor >= endpoints_.size()) return false;
   auto& s = sockets_[{sim_rank % pool_, compositor}];
   if (!s) {
-    s = std::make_unique<zmq::socket_t>(context_, zmq::socket_type::push);
+    s = std::make_unique<zmq::socket_t>(context_, zmq::socket_type::dealer);
     s->set(zmq::sockopt::linger, 5000);
     s->set(zmq::sockopt::sndhwm, 0);  // no limit: the window of frames in flight bounds memory
     s->connect(endpoints_[compositor]);

@@ -1,8 +1,8 @@
 #pragma once
 // The connections of N emulated simulation ranks to a compositor group of K ranks. A real
-// simulation rank opens one PUSH socket per compositor rank but puts its tiles on one of them
+// simulation rank opens one DEALER socket per compositor rank but puts its tiles on one of them
 // (the rank that owns its place in the visibility order); here each emulated rank gets its own
-// PUSH socket to that one compositor rank, created on first use, so the compositor sees N
+// DEALER socket to that one compositor rank, created on first use, so the compositor sees N
 // separate connections carrying the same traffic. `pool` < N shares sockets between ranks
 // (rank r uses socket r mod pool of its destination) for runs where N sockets are too many.
 // Queues are unbounded: the caller's window of frames in flight bounds what waits in them.

@@ -108,6 +108,13 @@ bool HaloExchange::all(bool mine) const {
   return out != 0;
 }
 
+std::uint32_t HaloExchange::any_bits(std::uint32_t mine) const {
+  if (comm_ == MPI_COMM_NULL) return mine;
+  std::uint32_t out = 0;
+  MPI_Allreduce(&mine, &out, 1, MPI_UINT32_T, MPI_BOR, comm_);
+  return out;
+}
+
 void HaloExchange::fill(std::vector<ScalarBlock>& blocks) const {
   std::vector<ScalarBlock*> ptrs;
   for (ScalarBlock& b : blocks) ptrs.push_back(&b);

@@ -4,6 +4,7 @@
 // the global boundary. Trilinear / bilinear sampling is then continuous across block faces.
 #include <mpi.h>
 
+#include <cstdint>
 #include <vector>
 
 #include "sim_side/field/block.hpp"
@@ -24,6 +25,8 @@ class HaloExchange {
 
   // True when `mine` is true on every rank (collective); lets ranks agree before a fill.
   bool all(bool mine) const;
+  // The bitwise or of every rank's `mine` (collective): several yes/no facts in one reduction.
+  std::uint32_t any_bits(std::uint32_t mine) const;
 
   const std::vector<CellBox>& boxes() const { return all_; }         // every block, rank order
   const std::vector<int>& owners() const { return owner_; }      // rank of each block

@@ -2,9 +2,13 @@
 // Where the simulation side's encoded wire messages go: the compositor group's K ranks.
 // Implementations must never block the caller (the render thread): a message that cannot be
 // queued is dropped and reported by returning false.
+#include <chrono>
 #include <cstdint>
+#include <optional>
+#include <string>
 #include <vector>
 
+#include "proto/answer.hpp"
 #include "proto/messages.hpp"
 
 namespace helio {
@@ -19,6 +23,17 @@ class MessageSink {
   virtual int compositor_ranks() const = 0;
   virtual const proto::SessionToken& token() const = 0;
   virtual bool send(int compositor_rank, std::vector<std::uint8_t> message) = 0;
+  // Why the compositor refuses this sink's messages, as it answered (proto/answer.hpp), or
+  // nullopt. A refusal holds until ready() finds another compositor in the contact file, or
+  // (a full session table) until ready() retries: it then reports `*reconnected`.
+  virtual std::optional<proto::AnswerKind> refusal() const { return std::nullopt; }
+  // Whether the compositor answered a session begin with `accepted`.
+  virtual bool accepted() const { return false; }
+  // Reads the answers that have come, waiting up to `wait` for one while none has (the end of
+  // a run: its last frames may be refused after they were sent).
+  virtual void listen(std::chrono::milliseconds /*wait*/) {}
+  // Where the compositor was found, for messages ("" when it was given, not looked up).
+  virtual std::string contact() const { return {}; }
   // Collective over the simulation ranks, after the session's last message: a sink that owns
   // a compositor (the embedded one) lets it write what is in flight and stops it.
   virtual void close() {}

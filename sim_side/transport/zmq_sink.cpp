@@ -2,6 +2,7 @@
 
 #include <sys/stat.h>
 
+#include <algorithm>
 #include <thread>
 #include <zmq.hpp>
 
@@ -70,8 +71,10 @@ ZmqSink::~ZmqSink() {
 bool ZmqSink::connect(const std::vector<std::string>& endpoints) {
   sockets_.clear();
   delivered_.assign(endpoints.size(), false);
+  refused_.assign(endpoints.size(), std::nullopt);
+  accepted_.assign(endpoints.size(), false);
   for (const std::string& e : endpoints) {
-    auto s = std::make_unique<zmq::socket_t>(*context_, zmq::socket_type::push);
+    auto s = std::make_unique<zmq::socket_t>(*context_, zmq::socket_type::dealer);
     s->set(zmq::sockopt::linger, 2000);   // finish() may still deliver the last frames
     s->set(zmq::sockopt::sndhwm, 256);    // bounded memory when the compositor is slow
     // From a contact file the compositor may be gone: queue only on live connections, so an
@@ -96,13 +99,64 @@ bool ZmqSink::connect(const std::vector<std::string>& endpoints) {
   return true;
 }
 
+std::optional<proto::AnswerKind> ZmqSink::refusal() const {
+  for (const auto& r : refused_)
+    if (r) return r;
+  return std::nullopt;
+}
+
+void ZmqSink::read_answers() {
+  for (std::size_t c = 0; c < sockets_.size(); ++c) {
+    for (int i = 0; i < 64; ++i) {  // bounded: answers are rate-limited, a few per frame at most
+      zmq::message_t m;
+      try {
+        if (!sockets_[c]->recv(m, zmq::recv_flags::dontwait)) break;
+      } catch (const zmq::error_t&) {
+        break;
+      }
+      const std::optional<proto::Answer> a = proto::decode_answer({static_cast<const std::uint8_t*>(m.data()), m.size()});
+      if (!a) continue;  // not an answer of ours: nothing to act on
+      if (a->kind == proto::AnswerKind::accepted) {
+        accepted_[c] = true;
+        refused_[c].reset();  // a retry that found room
+      } else {
+        if (!refused_[c]) refused_at_ = std::chrono::steady_clock::now();
+        refused_[c] = a->kind;
+      }
+    }
+  }
+}
+
+bool ZmqSink::accepted() const {
+  return std::find(accepted_.begin(), accepted_.end(), true) != accepted_.end();
+}
+
+void ZmqSink::listen(std::chrono::milliseconds wait) {
+  const auto until = std::chrono::steady_clock::now() + wait;
+  for (;;) {
+    read_answers();
+    if (accepted() || refusal() || std::chrono::steady_clock::now() >= until) return;
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+}
+
 bool ZmqSink::ready(bool* reconnected) {
   if (reconnected) *reconnected = false;
-  if (fixed_) return !sockets_.empty();
+  read_answers();
+  const std::optional<proto::AnswerKind> refused = refusal();
+  if (refused == proto::AnswerKind::too_many_sessions && std::chrono::steady_clock::now() - refused_at_ >= kSessionRetry) {
+    // The table may have room now: ask again, as for a new compositor (the session is announced anew).
+    refused_.assign(sockets_.size(), std::nullopt);
+    accepted_.assign(sockets_.size(), false);
+    if (reconnected) *reconnected = true;
+    return !sockets_.empty();
+  }
+  const bool live = !sockets_.empty() && !refused;  // a refused connection is not worth keeping
+  if (fixed_) return live;
   struct stat st {};
-  if (::stat(contact_path_.c_str(), &st) != 0) return !sockets_.empty();  // keep a live connection
+  if (::stat(contact_path_.c_str(), &st) != 0) return live;  // keep a live connection
   if (!sockets_.empty() && st.st_mtim.tv_sec == seen_mtime_.tv_sec && st.st_mtim.tv_nsec == seen_mtime_.tv_nsec)
-    return true;
+    return live;
   const proto::ContactReadResult c = proto::read_contact_file(contact_path_);
   const auto token = c.ok() ? proto::token_from_hex(c.info.token_hex) : std::nullopt;
   std::string problem;
@@ -117,7 +171,7 @@ bool ZmqSink::ready(bool* reconnected) {
   if (!problem.empty()) {
     if (problem != problem_ && log_) log_(Severity::warning, problem);
     problem_ = problem;
-    return !sockets_.empty();
+    return live;
   }
   problem_.clear();
   seen_mtime_ = st.st_mtim;

@@ -1,8 +1,11 @@
 #pragma once
-// The external compositor as a MessageSink: one ZeroMQ PUSH socket per compositor rank,
+// The external compositor as a MessageSink: one ZeroMQ DEALER socket per compositor rank,
 // found through the compositor's contact file. Sends never block (a full or unconnected
 // socket drops the message), and a contact file that appears late or changes (a restarted
-// compositor, with a new token) is picked up before the next frame.
+// compositor, with a new token) is picked up before the next frame. The compositor's answers
+// (proto/answer.hpp) come back on the same sockets and are read before each frame: a refusal
+// (a stale token, a protocol version it does not speak, a full session table) stops sending
+// until the contact file names another compositor, or, for a full table, until a retry.
 //
 // CURVE: with a client key file ([render.compositor] client_key) every socket is a CURVE
 // client holding that key pair; the compositor's public key comes from server_key's file, or
@@ -20,6 +23,7 @@
 #include "proto/contact.hpp"
 #include "sim_side/config/config.hpp"
 #include "sim_side/transport/message_sink.hpp"
+#include "sim_side/transport/refusal.hpp"
 
 namespace zmq {
 class context_t;
@@ -55,6 +59,10 @@ class ZmqSink final : public MessageSink {
   int compositor_ranks() const override { return static_cast<int>(sockets_.size()); }
   const proto::SessionToken& token() const override { return token_; }
   bool send(int compositor_rank, std::vector<std::uint8_t> message) override;
+  std::optional<proto::AnswerKind> refusal() const override;
+  bool accepted() const override;
+  void listen(std::chrono::milliseconds wait) override;
+  std::string contact() const override { return contact_path_; }
 
   const std::string& last_problem() const { return problem_; }
 
@@ -71,6 +79,9 @@ class ZmqSink final : public MessageSink {
   std::unique_ptr<zmq::context_t> context_;
   std::vector<std::unique_ptr<zmq::socket_t>> sockets_;
   std::vector<bool> delivered_;  // per socket: a send went through since the connection was made
+  std::vector<std::optional<proto::AnswerKind>> refused_;  // per socket: its last refusal, if any
+  std::vector<bool> accepted_;  // per socket: answered `accepted` since the connection was made
+  std::chrono::steady_clock::time_point refused_at_{};
   proto::SessionToken token_{};
   std::timespec seen_mtime_{};
   std::string problem_;
@@ -78,6 +89,7 @@ class ZmqSink final : public MessageSink {
   std::chrono::steady_clock::time_point connected_at_{};
 
   bool connect(const std::vector<std::string>& endpoints);
+  void read_answers();
   // The CURVE keys for a compositor whose contact file says `contact_public`, or a problem.
   std::string curve_for(const std::string& contact_public, CurveClient& out) const;
 };

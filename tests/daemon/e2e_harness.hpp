@@ -1,7 +1,7 @@
 #pragma once
 // Shared by the daemon end-to-end tests (compositor_e2e.cpp, faults_e2e.cpp): a compositor
 // group started as `mpiexec -n 2 helio-compositor` in a fresh folder, the simulation side
-// played over ZeroMQ PUSH sockets, and the messages of a small two-scene session. Header only;
+// played over ZeroMQ DEALER sockets, and the messages of a small two-scene session. Header only;
 // every wait is bounded and the group is killed (its process group) when the Group goes away.
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -115,7 +115,7 @@ struct Group {
   }
 };
 
-// The simulation side of the test: N PUSH sockets per compositor rank.
+// The simulation side of the test: N DEALER sockets per compositor rank.
 struct Simulation {
   zmq::context_t ctx;
   std::vector<std::vector<zmq::socket_t>> push;  // [sim rank][compositor rank]
@@ -129,7 +129,7 @@ struct Simulation {
     for (std::uint32_t r = 0; r < kSimRanks; ++r) {
       push.emplace_back();
       for (const std::string& e : contact.endpoints) {
-        push[r].emplace_back(ctx, zmq::socket_type::push);
+        push[r].emplace_back(ctx, zmq::socket_type::dealer);
         push[r].back().set(zmq::sockopt::linger, 2000);
         if (curve) {
           push[r].back().set(zmq::sockopt::curve_serverkey, curve->second);

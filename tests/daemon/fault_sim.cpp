@@ -17,8 +17,9 @@
 // by a lucky moment (killing the process right after render() raced the render thread).
 //
 // Each rank writes its pid to OUT/rank<r>.pid on start. At the end every rank prints
-// "fault_sim rank R: rendered=A dropped=B refused=C" and rank 0 the sums as
-// "fault_sim: steps=S rendered=A dropped=B refused=C". Exit 0 unless the arguments are bad.
+// "fault_sim rank R: rendered=A dropped=B refused=C rejected=D" and rank 0 the sums as
+// "fault_sim: steps=S rendered=A dropped=B refused=C rejected=D" (refused: messages its sink
+// could not queue; rejected: frames the compositor answered with a refusal). Exit 0 unless the arguments are bad.
 #include <mpi.h>
 #include <signal.h>
 #include <unistd.h>
@@ -62,6 +63,10 @@ class DyingSink final : public MessageSink {
     }
     return inner_->send(compositor_rank, std::move(message));
   }
+  std::optional<proto::AnswerKind> refusal() const override { return inner_->refusal(); }
+  bool accepted() const override { return inner_->accepted(); }
+  void listen(std::chrono::milliseconds wait) override { inner_->listen(wait); }
+  std::string contact() const override { return inner_->contact(); }
   void close() override { inner_->close(); }
 
  private:
@@ -145,7 +150,8 @@ int main(int argc, char** argv) {
   opt.output_folder = out;
   opt.queue_frames = 4;
   opt.log = [rank](Severity s, const std::string& m) {
-    std::fprintf(stderr, "fault_sim rank %d: %s: %s\n", rank, s == Severity::info ? "info" : "warning", m.c_str());
+    std::fprintf(stderr, "fault_sim rank %d: %s: %s\n", rank,
+                 s == Severity::info ? "info" : s == Severity::error ? "error" : "warning", m.c_str());
   };
   std::shared_ptr<DyingSink> dying;
   if (rank == die_rank) {
@@ -163,12 +169,16 @@ int main(int argc, char** argv) {
       // Earlier frames have all left (each step waits for its frame, below), so the next
       // message the armed sink sees is this step's.
       if (dying && steps == die_at) dying->arm(steps);
+      const RendererStats before = r.stats();
+      const std::uint64_t dropped_before = before.frames_dropped, rendered_before = before.frames_rendered;
       r.render(static_cast<std::uint64_t>(steps), 0.01 * static_cast<double>(steps), src);
+      // A frame every rank skipped (a compositor's refusal) is counted in render() itself.
+      const bool skipped = r.stats().frames_dropped > dropped_before;
       // A step waits (bounded) until its frame is rendered and sent or dropped, as a simulation
       // slower than its renderer would: the queue never overflows, so frames drop only for want
       // of a compositor, on every rank alike, and a frame is never half-sent by back-pressure.
       const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(30);
-      while (r.stats().frames_rendered < static_cast<std::uint64_t>(steps + 1) && std::chrono::steady_clock::now() < until)
+      while (!skipped && r.stats().frames_rendered < rendered_before + 1 && std::chrono::steady_clock::now() < until)
         std::this_thread::sleep_for(std::chrono::milliseconds(2));
       int stop_now = rank == 0 && std::filesystem::exists(stop) ? 1 : 0;
       MPI_Bcast(&stop_now, 1, MPI_INT, 0, MPI_COMM_WORLD);
@@ -180,11 +190,13 @@ int main(int argc, char** argv) {
     }
     r.finish();
     const RendererStats st = r.stats();
-    unsigned long long mine[3] = {st.frames_rendered, st.frames_dropped, st.messages_dropped}, sum[3] = {};
-    std::fprintf(stderr, "fault_sim rank %d: rendered=%llu dropped=%llu refused=%llu\n", rank, mine[0], mine[1], mine[2]);
-    MPI_Reduce(mine, sum, 3, MPI_UNSIGNED_LONG_LONG, MPI_SUM, 0, MPI_COMM_WORLD);
+    unsigned long long mine[4] = {st.frames_rendered, st.frames_dropped, st.messages_dropped, st.frames_rejected}, sum[4] = {};
+    std::fprintf(stderr, "fault_sim rank %d: rendered=%llu dropped=%llu refused=%llu rejected=%llu\n", rank, mine[0],
+                 mine[1], mine[2], mine[3]);
+    MPI_Reduce(mine, sum, 4, MPI_UNSIGNED_LONG_LONG, MPI_SUM, 0, MPI_COMM_WORLD);
     if (rank == 0)
-      std::printf("fault_sim: steps=%ld rendered=%llu dropped=%llu refused=%llu\n", steps, sum[0], sum[1], sum[2]);
+      std::printf("fault_sim: steps=%ld rendered=%llu dropped=%llu refused=%llu rejected=%llu\n", steps, sum[0], sum[1],
+                  sum[2], sum[3]);
   }
   std::fflush(stdout);
   MPI_Finalize();

@@ -296,13 +296,14 @@ struct SimRun {
   std::unique_ptr<testing::Child> job;
   std::string out, stop, stdout_path, stderr_path;
 
+  // `contact`: the contact file the ranks read (default: the group's own).
   SimRun(const Group& g, const std::string& name, int ranks, int pace_ms, int max_steps,
-         const std::vector<std::string>& extra = {}) {
+         const std::vector<std::string>& extra = {}, const std::string& contact = "") {
     out = g.dir.file(name);
     stop = g.dir.file(name + ".stop");
     stdout_path = g.dir.file(name + ".out");
     stderr_path = g.dir.file(name + ".err");
-    ::setenv("HELIO_COMPOSITOR", g.dir.file("compositor.contact").c_str(), 1);
+    ::setenv("HELIO_COMPOSITOR", (contact.empty() ? g.dir.file("compositor.contact") : contact).c_str(), 1);
     std::vector<std::string> argv{MPIEXEC_EXE, "-n", std::to_string(ranks), "--oversubscribe", FAULT_SIM_EXE, out, stop,
                                   "--pace-ms", std::to_string(pace_ms), "--max-steps", std::to_string(max_steps)};
     argv.insert(argv.end(), extra.begin(), extra.end());
@@ -321,12 +322,13 @@ struct SimRun {
   pid_t rank_pid(int r) const { return static_cast<pid_t>(std::atol(slurp(out + "/rank" + std::to_string(r) + ".pid").c_str())); }
 };
 
-// "fault_sim: steps=S rendered=R dropped=D refused=F" -> {S, R, D, F}
-std::array<long, 4> sim_figures(const std::string& summary) {
-  std::array<long, 4> f{-1, -1, -1, -1};
+// "fault_sim: steps=S rendered=R dropped=D refused=F rejected=J" -> {S, R, D, F, J}
+std::array<long, 5> sim_figures(const std::string& summary) {
+  std::array<long, 5> f{-1, -1, -1, -1, -1};
   const std::size_t at = summary.find("fault_sim: steps=");
   if (at != std::string::npos)
-    std::sscanf(summary.c_str() + at, "fault_sim: steps=%ld rendered=%ld dropped=%ld refused=%ld", &f[0], &f[1], &f[2], &f[3]);
+    std::sscanf(summary.c_str() + at, "fault_sim: steps=%ld rendered=%ld dropped=%ld refused=%ld rejected=%ld", &f[0],
+                &f[1], &f[2], &f[3], &f[4]);
   return f;
 }
 
@@ -388,7 +390,7 @@ TEST(CompositorKilled, WithSigkillMidStreamAndRestartedNoRankHangsAndLaterFrames
   const std::optional<int> sim_rc = sim.job->wait_for(60s);
   ASSERT_TRUE(sim_rc.has_value()) << "a simulation rank hangs\n" << sim.log();
   EXPECT_EQ(*sim_rc, 0) << sim.log();
-  const std::array<long, 4> f = sim_figures(sim.summary());
+  const std::array<long, 5> f = sim_figures(sim.summary());
   ASSERT_GE(f[0], 0) << sim.summary() << sim.log();
   // Every rank reconnected to the new group.
   EXPECT_EQ(count(sim.log(), "connected to 2 compositor rank(s)"), 8u) << sim.log();
@@ -532,6 +534,91 @@ TEST(SimulationRankKilled, FramesInFlightAreWrittenIncompleteAndTheNextRunIsServ
     ASSERT_TRUE(png.ok()) << png.error;
     EXPECT_EQ(text_of(png.image).count("incomplete"), 0u) << e;
   }
+}
+
+// --------------------------------------------------------------------------------------------
+// Refusals the simulation hears (the compositor's answers, proto/answer.hpp).
+
+// Lines of `log` holding `what`.
+std::vector<std::string> lines_with(const std::string& log, const std::string& what) {
+  std::vector<std::string> out;
+  std::istringstream in(log);
+  for (std::string l; std::getline(in, l);)
+    if (l.find(what) != std::string::npos) out.push_back(l);
+  return out;
+}
+
+// A contact file that names the group's endpoints with another token (a stale one left by an
+// earlier compositor on the same port): the simulation is refused, says so once, counts the
+// frames, and is sending again once the file names the running group.
+TEST(Refusals, AStaleTokenIsNamedOnceCountedAndLeftWhenTheContactFileIsRight) {
+  Group g;
+  ASSERT_TRUE(g.dir.ok());
+  ASSERT_TRUE(g.start(2.0, 0));
+  const std::string stale = g.dir.file("stale.contact");
+  ContactInfo wrong = g.contact;
+  wrong.token_hex = proto::to_hex(proto::make_token());
+  ASSERT_EQ(write_contact_file(stale, wrong), "");
+  SimRun sim(g, "stale", 2, 40, 3000, {}, stale);
+  ASSERT_TRUE(wait_until([&] { return sim.log().find("refuses this simulation's frames") != std::string::npos ||
+                                      !sim.job->running(); }, 90s))
+      << sim.log() << g.log();
+  std::this_thread::sleep_for(1500ms);  // some 30 frames refused meanwhile
+  EXPECT_TRUE(sim.frames().empty()) << "no frame of a refused session is written";
+  const std::vector<std::string> errors = lines_with(sim.log(), "refuses this simulation's frames");
+  ASSERT_EQ(errors.size(), 1u) << sim.log();
+  EXPECT_NE(errors[0].find("error:"), std::string::npos) << errors[0];
+  EXPECT_NE(errors[0].find("the compositor of " + stale), std::string::npos) << errors[0];
+  EXPECT_NE(errors[0].find("session token is not its own"), std::string::npos) << errors[0];
+
+  // The file is right again (a compositor rewrote it): frames come through, complete.
+  ASSERT_EQ(write_contact_file(stale, g.contact), "");
+  ASSERT_TRUE(wait_until([&] { return count(g.log(), ", complete,") >= 5 || !sim.job->running(); }, 60s))
+      << sim.log() << g.log();
+  std::ofstream(sim.stop) << "stop\n";
+  const std::optional<int> rc = sim.job->wait_for(60s);
+  ASSERT_TRUE(rc.has_value()) << sim.log();
+  EXPECT_EQ(*rc, 0) << sim.log();
+  const std::array<long, 5> f = sim_figures(sim.summary());
+  EXPECT_GT(f[4], 10) << "frames refused are counted: " << sim.summary();
+  EXPECT_GE(f[2], f[4]) << "and are part of the dropped ones: " << sim.summary();
+  EXPECT_NE(sim.log().find("frames are sent to the compositor again"), std::string::npos) << sim.log();
+  EXPECT_EQ(lines_with(sim.log(), "refuses this simulation's frames").size(), 1u) << sim.log();
+  EXPECT_GE(sim.frames().size(), 5u);
+  for (const std::string& e : sim.frames()) EXPECT_TRUE(png_ok(sim.renders() + "/" + e)) << e;
+  std::printf("figures: %ld steps, %ld frames rejected (both ranks), %zu written after the contact file was fixed\n",
+              f[0], f[4], sim.frames().size());
+  std::printf("log: %s\n", errors[0].c_str());
+}
+
+// A group that takes one session: a second simulation is refused while the first runs, says
+// so once, and gets in (within the retry interval) after the first one ends.
+TEST(Refusals, AFullSessionTableIsNamedAndTheSessionGetsInOnceThereIsRoom) {
+  Group g;
+  ASSERT_TRUE(g.dir.ok());
+  ASSERT_TRUE(g.start(2.0, 0, {"--max-sessions", "1"}));
+  SimRun first(g, "first", 2, 40, 3000);
+  ASSERT_TRUE(wait_until([&] { return first.frames().size() >= 2 || !first.job->running(); }, 90s)) << first.log();
+  SimRun second(g, "second", 2, 40, 3000);
+  ASSERT_TRUE(wait_until([&] { return second.log().find("refuses this simulation's frames") != std::string::npos ||
+                                      !second.job->running(); }, 90s))
+      << second.log() << g.log();
+  EXPECT_TRUE(second.frames().empty());
+  std::ofstream(first.stop) << "stop\n";
+  ASSERT_TRUE(first.job->wait_for(60s).has_value()) << first.log();
+  ASSERT_TRUE(wait_until([&] { return second.frames().size() >= 3 || !second.job->running(); }, 60s))
+      << second.log() << g.log();
+  std::ofstream(second.stop) << "stop\n";
+  const std::optional<int> rc = second.job->wait_for(60s);
+  ASSERT_TRUE(rc.has_value()) << second.log();
+  EXPECT_EQ(*rc, 0) << second.log();
+  const std::vector<std::string> errors = lines_with(second.log(), "refuses this simulation's frames");
+  ASSERT_EQ(errors.size(), 1u) << second.log();
+  EXPECT_NE(errors[0].find("session table is full (helio-compositor --max-sessions)"), std::string::npos) << errors[0];
+  const std::array<long, 5> f = sim_figures(second.summary());
+  EXPECT_GT(f[4], 0) << second.summary();
+  std::printf("figures: the second simulation: %ld steps, %ld frames rejected, %zu written once the first ended\n", f[0],
+              f[4], second.frames().size());
 }
 
 }  // namespace

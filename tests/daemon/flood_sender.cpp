@@ -47,7 +47,7 @@ int main(int argc, char** argv) {
     zmq::context_t ctx;
     std::vector<zmq::socket_t> push;
     for (const std::string& e : c.info.endpoints) {
-      push.emplace_back(ctx, zmq::socket_type::push);
+      push.emplace_back(ctx, zmq::socket_type::dealer);
       push.back().set(zmq::sockopt::linger, 0);
       push.back().set(zmq::sockopt::sndhwm, 1000);
       push.back().connect(e);

@@ -2,12 +2,13 @@
 // Test-only helper (header, so no library picks it up): a compositor daemon running on a
 // thread of the test as the embedded mode runs it (one rank, MPI_COMM_SELF, so no MPI), its
 // log in a file, its output under a fresh folder, stopped and joined when the object goes.
-// By default it listens on an inproc endpoint and a PUSH socket is connected to it; with
+// By default it listens on an inproc endpoint and a DEALER socket is connected to it; with
 // `listen_tcp` it binds a random free port on 127.0.0.1 and senders connect themselves.
 #include <atomic>
 #include <chrono>
 #include <cstdio>
 #include <fstream>
+#include <optional>
 #include <random>
 #include <sstream>
 #include <string>
@@ -17,6 +18,7 @@
 
 #include "compositor/daemon.hpp"
 #include "tests/support/temp_dir.hpp"
+#include "proto/answer.hpp"
 #include "proto/messages.hpp"
 #include "proto/token.hpp"
 
@@ -42,7 +44,7 @@ bool wait_until(Pred pred, std::chrono::steady_clock::duration limit) {
 class DaemonThread {
  public:
   struct Tcp {};
-  explicit DaemonThread(const std::string& name, CompositorOptions o = {}) : push_(ctx_, zmq::socket_type::push) {
+  explicit DaemonThread(const std::string& name, CompositorOptions o = {}) : push_(ctx_, zmq::socket_type::dealer) {
     setup(o);
     options_.listen = "inproc://" + name;
     push_.set(zmq::sockopt::linger, 0);
@@ -50,7 +52,7 @@ class DaemonThread {
     launch();
   }
   // Binds tcp://127.0.0.1:<random port>, retrying a taken one; see endpoint().
-  DaemonThread(Tcp, CompositorOptions o = {}) : push_(ctx_, zmq::socket_type::push) {
+  DaemonThread(Tcp, CompositorOptions o = {}) : push_(ctx_, zmq::socket_type::dealer) {
     setup(o);
     std::mt19937 rng(std::random_device{}());
     for (int attempt = 0; attempt < 8; ++attempt) {
@@ -83,6 +85,24 @@ class DaemonThread {
     push_.send(zmq::buffer(e.bytes), zmq::send_flags::none);
   }
   void send_raw(const std::vector<std::uint8_t>& bytes) { push_.send(zmq::buffer(bytes), zmq::send_flags::none); }
+  // The next answer (proto/answer.hpp) the daemon sent back on the test's own connection, or
+  // nullopt when none comes within `wait`.
+  std::optional<proto::Answer> answer(std::chrono::milliseconds wait = std::chrono::milliseconds(3000)) {
+    return next_answer(push_, wait);
+  }
+  // Another sender: a connection of its own, so the daemon's answers to it are its own.
+  zmq::socket_t sender() {
+    zmq::socket_t s(ctx_, zmq::socket_type::dealer);
+    s.set(zmq::sockopt::linger, 0);
+    s.connect(options_.listen);
+    return s;
+  }
+  static std::optional<proto::Answer> next_answer(zmq::socket_t& s, std::chrono::milliseconds wait) {
+    s.set(zmq::sockopt::rcvtimeo, static_cast<int>(wait.count()));
+    zmq::message_t m;
+    if (!s.recv(m)) return std::nullopt;
+    return proto::decode_answer({static_cast<const std::uint8_t*>(m.data()), m.size()});
+  }
   std::string log() const { return slurp(log_path_); }
   const std::string& endpoint() const { return options_.listen; }
   const std::string& contact_path() const { return options_.contact_path; }
