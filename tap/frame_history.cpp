@@ -30,7 +30,15 @@ FrameHistory::FramePtr FrameHistory::add(const std::string& prefix, proto::TapHe
     }
     it = scenes_.emplace(prefix, std::vector<FramePtr>{}).first;
   }
-  it->second.push_back(frame);
+  // Oldest first by cycle within a session: the group's writers finish frames out of order,
+  // and a late frame must not pass for the scene's newest. A new session (a restarted run,
+  // whose cycles start again) goes after everything kept.
+  auto& list = it->second;
+  auto at = list.end();
+  while (at != list.begin() && (*(at - 1))->header.session == frame->header.session &&
+         (*(at - 1))->header.cycle > frame->header.cycle)
+    --at;
+  list.insert(at, frame);
   bytes_ += frame->png.size();
   ++frames_;
   if (it->second.size() > limits_.frames_per_scene) {

@@ -35,7 +35,7 @@ class FrameHistory {
   using FramePtr = std::shared_ptr<const KeptFrame>;  // shared: a reply may outlive eviction
   struct Scene {
     std::string prefix;
-    std::vector<FramePtr> frames;  // oldest first
+    std::vector<FramePtr> frames;  // oldest first: by cycle within a session, sessions in arrival order
   };
 
   explicit FrameHistory(const HistoryLimits& limits) : limits_(limits) {}

@@ -45,6 +45,24 @@ TEST(FrameHistory, KeepsTheLastFramesOfEachScene) {
   EXPECT_TRUE(h.ids("X_").empty());
 }
 
+// The group's writers finish frames out of order (cycle 7 before 6, as the live page's test
+// saw): the newest is the highest cycle of the session, not the last to arrive; a new
+// session's frames (a restarted run, cycles from 0 again) are newer than all of the old one's.
+TEST(FrameHistory, ALateFrameDoesNotPassForTheNewest) {
+  FrameHistory h(HistoryLimits{});
+  auto at = [](std::uint64_t session, std::uint64_t cycle) {
+    proto::TapHeader x = header(0, cycle);
+    x.session = session;
+    return x;
+  };
+  for (std::uint64_t c : {5, 7, 6}) h.add("Jz_", at(1, c), png(4), 0);
+  EXPECT_EQ(cycles(h, "Jz_"), (std::vector<std::uint64_t>{5, 6, 7}));
+  EXPECT_EQ(h.latest("Jz_")->header.cycle, 7u);
+  h.add("Jz_", at(2, 0), png(4), 0);
+  EXPECT_EQ(cycles(h, "Jz_"), (std::vector<std::uint64_t>{5, 6, 7, 0}));
+  EXPECT_EQ(h.latest("Jz_")->header.session, 2u);
+}
+
 TEST(FrameHistory, ByteBoundDropsTheOldestFramesOfAnyScene) {
   HistoryLimits l;
   l.frames_per_scene = 100;

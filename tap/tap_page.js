@@ -379,7 +379,10 @@ function applyFrame(e) {
   const isNew = !live.scenes.has(f.prefix);
   const scene = sceneFor(f.prefix);
   if (scene.frames.some((k) => k.url === f.url)) return;  // already in the state this stream began with
-  scene.frames.push(f);
+  // In cycle order within a session, as the tap keeps them: writers finish out of order.
+  let at = scene.frames.length;
+  while (at > 0 && scene.frames[at - 1].session === f.session && scene.frames[at - 1].cycle > f.cycle) --at;
+  scene.frames.splice(at, 0, f);
   const kept = new Set(e.kept);
   scene.frames = scene.frames.filter((k) => kept.has(k.id));
   if (isNew) placeCards();
