@@ -8,6 +8,7 @@
 
 #include "sim_side/config/cadence.hpp"
 #include "sim_side/config/config.hpp"
+#include "sim_side/frame/startup_check.hpp"
 
 namespace {
 
@@ -25,9 +26,9 @@ struct Counts {
   int errors = 0, warnings = 0;
 };
 
-Counts print_diagnostics(const helio::LoadResult& result, const std::string& file, FILE* out) {
+Counts print_diagnostics(const std::vector<helio::Diagnostic>& diagnostics, const std::string& file, FILE* out) {
   Counts c;
-  for (const helio::Diagnostic& d : result.diagnostics) {
+  for (const helio::Diagnostic& d : diagnostics) {
     std::fprintf(out, "%s\n", helio::format(d, file).c_str());
     if (d.severity == helio::Severity::error) ++c.errors;
     if (d.severity == helio::Severity::warning) ++c.warnings;
@@ -39,9 +40,26 @@ std::string plural(int n, const char* word) {
   return std::to_string(n) + " " + word + (n == 1 ? "" : "s");
 }
 
+// The loader's diagnostics and what the renderer would refuse or skip at its start, in file
+// order. Whatever would make a run draw less than the file asks for is an error here, even
+// where the run itself only warns (a scene skipped by the spec's rule).
+std::vector<helio::Diagnostic> check_diagnostics(const helio::LoadResult& result) {
+  std::vector<helio::Diagnostic> all;
+  for (const helio::Diagnostic& d : result.diagnostics)
+    if (d.impact == helio::RenderImpact::none || !result.ok()) all.push_back(d);
+  if (result.ok())
+    for (const helio::Diagnostic& d : helio::startup_problems(result.config)) all.push_back(d);
+  for (helio::Diagnostic& d : all)
+    if (d.impact != helio::RenderImpact::none) d.severity = helio::Severity::error;
+  std::stable_sort(all.begin(), all.end(), [](const helio::Diagnostic& a, const helio::Diagnostic& b) {
+    return (a.line > 0 ? a.line : 1 << 30) < (b.line > 0 ? b.line : 1 << 30);
+  });
+  return all;
+}
+
 int check(const std::string& file) {
   const helio::LoadResult result = helio::load_config_file(file);
-  const Counts c = print_diagnostics(result, file, stdout);
+  const Counts c = print_diagnostics(check_diagnostics(result), file, stdout);
   const helio::RenderConfig& r = result.config.render;
   if (c.errors > 0)
     std::printf("%s: %s, %s\n", file.c_str(), plural(c.errors, "error").c_str(),
@@ -60,7 +78,7 @@ int check(const std::string& file) {
 
 int show(const std::string& file) {
   const helio::LoadResult result = helio::load_config_file(file);
-  print_diagnostics(result, file, stderr);
+  print_diagnostics(result.diagnostics, file, stderr);
   if (!result.ok()) return 1;
   std::fputs(helio::to_toml(result.config).c_str(), stdout);
   return 0;

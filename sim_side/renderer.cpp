@@ -23,6 +23,7 @@
 #include "sim_side/fieldlines/frame_fieldlines.hpp"
 #include "sim_side/frame/frame_order.hpp"
 #include "sim_side/frame/frame_setup.hpp"
+#include "sim_side/frame/startup_check.hpp"
 #include "sim_side/geometry/metric.hpp"
 #include "sim_side/overlay/canvas_layout.hpp"
 #include "sim_side/overlay/frame_overlay.hpp"
@@ -145,6 +146,15 @@ struct Renderer::Impl {
   void setup(std::vector<CellBox> boxes) {
     const RenderConfig& r = config.render;
     if (!r.enable) return;
+    // What keeps this run from drawing what its table asks for, said once by rank 0; on a
+    // mistake the checker fails, rendering does not start (the simulation goes on).
+    const std::vector<Diagnostic> problems = startup_problems(config);
+    for (const Diagnostic& d : problems) log_collective(d.severity, d.key + ": " + d.message);
+    if (refuses_to_start(problems)) {
+      log_collective(Severity::error, "rendering is not started: the [render] table has the error(s) above "
+                                      "(helio-config check FILE lists them with their lines); the simulation goes on");
+      return;
+    }
     kind = frame_kind(config);
     if (kind.mode == RenderMode::none) {
       log(Severity::info, "rendering is off for this grid: " + kind.inactive);

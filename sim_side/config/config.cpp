@@ -52,6 +52,11 @@ std::string lower(std::string_view s) {
   return out;
 }
 
+bool is_array_of_tables(const Value& v) {
+  return v.is_array() && !v.as_array().empty() &&
+         std::all_of(v.as_array().begin(), v.as_array().end(), [](const Value& e) { return e.is_table(); });
+}
+
 // Reads a parsed TOML document into a Config, one schema table at a time.
 class Reader {
  public:
@@ -83,7 +88,7 @@ class Reader {
       } else if (const schema::Table* sub = schema::find_table(child)) {
         walk_child(value, *sub, full, target);
       } else if (checked) {
-        unknown_key(name, full, toml_line(value), schema_path, keys);
+        unknown_key(name, full, toml_line(value), value.is_table() || is_array_of_tables(value), schema_path, keys);
       }
     }
     for (const Key* k : keys)
@@ -118,12 +123,13 @@ class Reader {
         auto& scenes = target.config->render.scenes;
         scenes.push_back(schema::default_scene());
         scenes.back().line = toml_line(e);
+        scenes.back().index = static_cast<int>(i);
         walk(e, sub_path, at, Target{target.config, &scenes.back()});
       }
     }
   }
 
-  void unknown_key(const std::string& name, const std::string& path, int line,
+  void unknown_key(const std::string& name, const std::string& path, int line, bool is_table,
                    const std::string& schema_path, const std::vector<const Key*>& keys) {
     std::vector<std::string> candidates;
     for (const Key* k : keys) candidates.emplace_back(k->name);
@@ -138,7 +144,10 @@ class Reader {
       const std::size_t d = edit_distance(lower(name), lower(c));
       if (d < best_d) best_d = d, best = c;
     }
-    std::string msg = "unknown key, ignored";
+    // Under [render] the run refuses to start on it (frame/startup_check.hpp); elsewhere it is
+    // another program's key, ignored.
+    const bool ours = path.rfind("render.", 0) == 0;
+    std::string msg = std::string(is_table ? "unknown table" : "unknown key") + (ours ? "" : ", ignored");
     if (!best.empty() && best_d <= std::max<std::size_t>(2, name.size() / 3)) {
       msg += "; did you mean `" + best + "`?";
     } else {
@@ -146,6 +155,8 @@ class Reader {
       for (std::size_t i = 0; i < candidates.size(); ++i) msg += (i ? ", " : " ") + candidates[i];
     }
     warning(path, line, msg);
+    // A key of ours misspelt: what it meant is not done, so the run would not draw as asked.
+    if (ours) diagnostics_.back().impact = RenderImpact::refuses;
   }
 
   bool type_error(const Value& v, const std::string& path, std::string_view expected) {
@@ -391,6 +402,37 @@ class Reader {
   KeyLines& lines_;
 };
 
+// Entity's own renderer branch spells the table [output.render] and its scenes
+// [[output.render.scenes]]: they are read as [render] and [[render.scene]], with one line
+// saying so. Both spellings in one file would be two tables for one thing: refused.
+void read_entity_spelling(Value& root, std::vector<Diagnostic>& diagnostics) {
+  if (!root.is_table() || !root.contains("output")) return;
+  Value& output = root.as_table().at("output");
+  if (!output.is_table() || !output.contains("render")) return;
+  Value render = output.as_table().at("render");
+  output.as_table().erase("render");
+  const int line = toml_line(render);
+  if (root.contains("render")) {
+    diagnostics.push_back({Severity::error, "output.render", line,
+                           "[output.render] (Entity's spelling) and [render] are both given: keep one; heliograph "
+                           "reads them as the same table"});
+    return;
+  }
+  if (render.is_table() && render.contains("scenes")) {
+    if (render.contains("scene")) {
+      diagnostics.push_back({Severity::error, "output.render.scenes", toml_line(render.as_table().at("scenes")),
+                             "[[output.render.scenes]] and [[output.render.scene]] are both given: keep one"});
+      return;
+    }
+    render.as_table()["scene"] = render.as_table().at("scenes");
+    render.as_table().erase("scenes");
+  }
+  root.as_table()["render"] = std::move(render);
+  diagnostics.push_back({Severity::info, "output.render", line,
+                         "read as [render], and [[output.render.scenes]] as [[render.scene]] (Entity's spelling); "
+                         "later messages name the keys as render.*"});
+}
+
 // toml11's message is several lines (a title, then the source with marks and notes); keep the
 // title without toml11's function name, and the notes.
 
@@ -426,11 +468,14 @@ LoadResult load_config_string(const std::string& toml_text, const std::string& s
   }
   try {
     std::istringstream in(toml_text);
-    const Value root = toml::parse(in, source_name);
+    Value root = toml::parse(in, source_name);
+    read_entity_spelling(root, result.diagnostics);
     KeyLines lines;
     Reader(result.diagnostics, lines).walk(root, "", "", Target{&result.config, nullptr});
     resolve_simulation(result.config.simulation, lines, result.diagnostics);
     resolve_render(result.config, lines, result.diagnostics);
+    for (const Diagnostic& d : result.diagnostics)
+      if (d.impact != RenderImpact::none) result.config.render.findings.list.push_back(d);
   } catch (const toml::exception& e) {
     result.config = Config{};
     const TomlSyntaxError s = explain_toml_syntax_error(toml_text, e.what(), static_cast<int>(e.location().line()),

@@ -33,6 +33,33 @@ struct AlphaPoint {
   bool operator==(const AlphaPoint&) const = default;
 };
 
+enum class Severity { info, warning, error };
+
+// What a finding under [render] does to a run (frame/startup_check.hpp): helio-config check
+// fails every finding that has an impact, and the renderer refuses to start on `refuses`;
+// on `skips` it warns and goes on, as the spec rules (a scene with an unknown species id is
+// skipped, a grid that cannot be rendered draws nothing).
+enum class RenderImpact { none, refuses, skips };
+
+struct Diagnostic {
+  Severity severity = Severity::error;
+  std::string key;  // full key path, e.g. "render.scene[1].colormap"
+  int line = 0;     // 1-based TOML line, 0 when unknown
+  std::string message;
+  int column = 0;   // 1-based, for syntax errors; 0 when unknown
+  RenderImpact impact = RenderImpact::none;
+  bool operator==(const Diagnostic&) const = default;
+};
+
+// The loader's findings that keep a run from drawing what its [render] table asks for (an
+// unknown key, a scene skipped, no cadence), carried with the configuration so the renderer
+// can refuse to start on them wherever the file was read. Not part of the configuration's
+// value: two configurations that read alike compare equal whatever their files' mistakes.
+struct RenderFindings {
+  std::vector<Diagnostic> list;
+  bool operator==(const RenderFindings&) const { return true; }
+};
+
 struct SceneConfig {
   std::string field;     // as written
   FieldRequest request;  // parsed
@@ -46,6 +73,7 @@ struct SceneConfig {
   std::vector<double> colorbar_ticks;  // empty = automatic
   bool fieldlines = false;
   int line = 0;  // TOML line of the [[render.scene]] table, for later messages
+  int index = -1;  // its place among the file's [[render.scene]] tables, for later messages
   bool operator==(const SceneConfig&) const = default;
 };
 
@@ -145,6 +173,7 @@ struct RenderConfig {
   DomeConfig dome;
   CompositorConfig compositor;
   std::vector<SceneConfig> scenes;
+  RenderFindings findings;
 
   bool fieldlines_needed() const;  // enable, or any scene asks for them
   bool operator==(const RenderConfig&) const = default;
@@ -171,15 +200,6 @@ struct SimulationConfig {
   bool operator==(const SimulationConfig&) const = default;
 };
 
-enum class Severity { info, warning, error };
-
-struct Diagnostic {
-  Severity severity = Severity::error;
-  std::string key;  // full key path, e.g. "render.scene[1].colormap"
-  int line = 0;     // 1-based TOML line, 0 when unknown
-  std::string message;
-  int column = 0;   // 1-based, for syntax errors; 0 when unknown
-};
 
 // A diagnostic naming `key`, its line unknown (the checks after loading see values, not text).
 inline Diagnostic make_diagnostic(Severity severity, std::string key, std::string message) {

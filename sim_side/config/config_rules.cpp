@@ -19,6 +19,11 @@ struct Sink {
   void warning(std::string key, int line, std::string msg) {
     out.push_back({Severity::warning, std::move(key), line, std::move(msg)});
   }
+  // A warning the run cannot ignore: see RenderImpact.
+  void finding(std::string key, int line, std::string msg, RenderImpact impact) {
+    warning(std::move(key), line, std::move(msg));
+    out.back().impact = impact;
+  }
 };
 
 // Returns false (with a warning) when the scene cannot be rendered in this run.
@@ -30,7 +35,7 @@ bool resolve_scene(SceneConfig& s, const std::string& path, const SimulationConf
   const int field_line = lines.at(field, s.line);
   const FieldParse parsed = parse_field(s.field, sim.engine);
   if (!parsed.request) {
-    sink.warning(field, field_line, "scene skipped: " + parsed.error);
+    sink.finding(field, field_line, "cannot be drawn: " + parsed.error, RenderImpact::refuses);
     return false;
   }
   s.request = *parsed.request;
@@ -38,9 +43,10 @@ bool resolve_scene(SceneConfig& s, const std::string& path, const SimulationConf
   if (sim.n_species > 0)
     for (int id : s.request.species)
       if (id > sim.n_species) {
-        sink.warning(field, field_line,
+        sink.finding(field, field_line,
                      "scene skipped: species " + std::to_string(id) + " does not exist (the file "
-                     "declares " + std::to_string(sim.n_species) + " [[particles.species]])");
+                     "declares " + std::to_string(sim.n_species) + " [[particles.species]])",
+                     RenderImpact::skips);
         return false;
       }
   if (!lines.given(path + ".prefix")) s.prefix = s.field + "_";
@@ -106,8 +112,8 @@ void resolve_render(Config& config, const KeyLines& lines, std::vector<Diagnosti
                "one scene too many: a run renders at most " + std::to_string(proto::kMaxScenes) + " scenes (" +
                    std::to_string(r.scenes.size()) + " given)");
   if (r.enable && r.scenes.empty())
-    sink.warning("render.enable", lines.at("render.enable"),
-                 "is true but the file has no [[render.scene]]: nothing will be rendered");
+    sink.finding("render.enable", lines.at("render.enable"),
+                 "is true but the file has no [[render.scene]]: nothing will be rendered", RenderImpact::refuses);
   // Either cadence, not both: the step interval wins, so the time interval would be ignored.
   if (r.interval > 0 && r.interval_time > 0)
     sink.warning("render.interval_time", lines.at("render.interval_time"),
@@ -148,15 +154,15 @@ void resolve_render(Config& config, const KeyLines& lines, std::vector<Diagnosti
                    std::to_string(dim) + "D");
 
   if (r.enable && (dim == 1 || (dim == 3 && is_spherical_type(sim.grid.metric))))
-    sink.warning("render.enable", lines.at("render.enable"),
+    sink.finding("render.enable", lines.at("render.enable"),
                  "nothing is rendered for a " + std::to_string(dim) + "D " +
-                     (dim == 1 ? "grid" : "non-Cartesian grid") +
-                     " (volumes need 3D Minkowski, slices 2D)");
+                     (dim == 1 ? "grid" : "non-Cartesian grid") + " (volumes need 3D Minkowski, slices 2D)",
+                 RenderImpact::skips);
 
   std::string cadence_warning;
   resolve_cadence(config, &cadence_warning);
   if (!cadence_warning.empty())
-    sink.warning("render.interval", lines.at("render.enable"), cadence_warning);
+    sink.finding("render.interval", lines.at("render.enable"), cadence_warning, RenderImpact::refuses);
 }
 
 }  // namespace helio

@@ -830,10 +830,10 @@ field = "Vt"
 field = "Txy"
 )");
   EXPECT_TRUE(res.ok()) << dump(res);
-  expect_warning(res, "render.scene[0].field", 2, {"skipped", "Density"});
-  expect_warning(res, "render.scene[1].field", 4, {"skipped", "component", "Bmag"});
-  expect_warning(res, "render.scene[2].field", 6, {"skipped", "species"});
-  expect_warning(res, "render.scene[3].field", 8, {"skipped", "grpic"});
+  expect_warning(res, "render.scene[0].field", 2, {"cannot be drawn", "Density"});
+  expect_warning(res, "render.scene[1].field", 4, {"cannot be drawn", "component", "Bmag"});
+  expect_warning(res, "render.scene[2].field", 6, {"cannot be drawn", "species"});
+  expect_warning(res, "render.scene[3].field", 8, {"cannot be drawn", "grpic"});
   ASSERT_EQ(res.config.render.scenes.size(), 1u);
   EXPECT_EQ(res.config.render.scenes[0].field, "Txy");
   EXPECT_EQ(res.config.render.scenes[0].request.index, (std::array<int, 2>{1, 2}));
@@ -1099,11 +1099,16 @@ TEST(HelioConfigTool, ExitCodes) {
   ASSERT_TRUE(std::filesystem::exists(HELIO_BINARY_DIR "/bin/helio-config"))
       << "build the helio-config target";
   const std::string good = write_temp("config_good.toml",
+                                      "[render]\nenable = true\ninterval = 5\ninterval_time = 2.0\n"
+                                      "[[render.scene]]\nfield = \"Bmag\"\n");
+  const std::string typo = write_temp("config_typo.toml",
                                       "[render]\nenable = true\ninterval = 5\nwidht = 3\n"
                                       "[[render.scene]]\nfield = \"Bmag\"\n");
   const std::string bad = write_temp("config_bad.toml", "[render]\nwidth = -3\n");
   const std::string broken = write_temp("config_broken.toml", "[render\n");
-  EXPECT_EQ(run("check \"" + good + "\""), 0);  // a warning does not fail
+  EXPECT_EQ(run("check \"" + good + "\""), 0);  // a warning does not fail ...
+  EXPECT_EQ(run("check \"" + typo + "\""), 1);  // ... a key of ours misspelt does: the run would not start
+  EXPECT_EQ(run("show \"" + typo + "\""), 0);   // though the file loads
   EXPECT_EQ(run("check \"" + bad + "\""), 1);
   EXPECT_EQ(run("check \"" + broken + "\""), 1);
   EXPECT_EQ(run("check /nonexistent/x.toml"), 1);
@@ -1116,25 +1121,27 @@ TEST(HelioConfigTool, ExitCodes) {
   EXPECT_EQ(run("frobnicate x.toml"), 2);
 }
 
-// The summary line says what a run will do, as the warnings above it do.
+// The summary line says what a run will do, as the lines above it do: a file that would draw
+// nothing fails, and its summary counts errors instead of saying ok.
 TEST(HelioConfigTool, TheSummaryNeverContradictsTheWarnings) {
-  const auto summary = [](const std::string& name, const std::string& text) {
+  const auto summary = [](const std::string& name, const std::string& text, int want_rc) {
     const std::string file = write_temp(name + ".toml", text), out = HELIO_BINARY_DIR "/test-tmp/" + name + ".out";
     const std::string cmd = "\"" HELIO_BINARY_DIR "/bin/helio-config\" check \"" + file + "\" > \"" + out + "\"";
-    EXPECT_EQ(std::system(cmd.c_str()), 0) << name;
+    const int status = std::system(cmd.c_str());
+    EXPECT_EQ(WIFEXITED(status) ? WEXITSTATUS(status) : -1, want_rc) << name;
     std::ifstream in(out);
     std::string last, line;
     while (std::getline(in, line)) last = line;
     return last;
   };
   const std::string scene = "[[render.scene]]\nfield = \"N\"\n";
-  EXPECT_NE(summary("sum_on", "[render]\nenable = true\ninterval = 2\n" + scene).find("rendering on, 1 scene"),
+  EXPECT_NE(summary("sum_on", "[render]\nenable = true\ninterval = 2\n" + scene, 0).find("ok, 0 warnings; rendering on, 1 scene"),
             std::string::npos);
-  EXPECT_NE(summary("sum_typo", "[render]\nenable = true\nintervall = 2\n" + scene).find("rendering off (no cadence)"),
-            std::string::npos);
-  EXPECT_NE(summary("sum_none", "[render]\nenable = true\ninterval = 2\n").find("rendering on, but no scene to draw"),
-            std::string::npos);
-  EXPECT_NE(summary("sum_off", "[render]\nenable = false\n").find("rendering off"), std::string::npos);
+  const std::string typo = summary("sum_typo", "[render]\nenable = true\nintervall = 2\n" + scene, 1);
+  EXPECT_NE(typo.find("2 errors"), std::string::npos) << typo;  // no cadence, and the key that meant one
+  EXPECT_EQ(typo.find("ok"), std::string::npos) << typo;
+  EXPECT_NE(summary("sum_none", "[render]\nenable = true\ninterval = 2\n", 1).find("1 error"), std::string::npos);
+  EXPECT_NE(summary("sum_off", "[render]\nenable = false\n", 0).find("rendering off"), std::string::npos);
 }
 
 TEST(HelioConfigTool, CheckPrintsCompilerStyleAndShowPrintsLoadableToml) {

@@ -364,6 +364,61 @@ field = "N"
   EXPECT_EQ(said, world_rank() == 0 ? 1 : 0) << (warnings.empty() ? "" : warnings.front());
 }
 
+// What helio-config check fails, the renderer refuses at its start, with the checker's lines
+// (rank 0 says them once); the simulation's calls go on as no-ops. The spec's own rule (an
+// unknown species skips its scene) only warns, and the other scenes render.
+TEST(RendererMpi, ATableTheCheckerFailsIsNotStartedAndTheSpecsSkipOnlyWarns) {
+  const std::string base = R"(
+[grid]
+resolution = [16, 12]
+extent = [[0.0, 1.0], [0.0, 1.0]]
+[[particles.species]]
+label = "e-"
+[render]
+enable = true
+interval = 1
+width = 16
+height = 12
+[[render.scene]]
+field = "N"
+)";
+  const CellBox mine = my_slab(16, 12);
+  struct Said {
+    std::vector<std::pair<Severity, std::string>> lines;
+    int count(Severity s, const std::string& what) const {
+      int n = 0;
+      for (const auto& [sev, m] : lines) n += sev == s && m.find(what) != std::string::npos;
+      return n;
+    }
+  };
+  const auto run = [&](const std::string& tail, Said& said) {
+    LoadResult lr = load_config_string(base + tail, "refused");
+    EXPECT_TRUE(lr.ok());
+    RendererOptions opt;
+    opt.sink = std::make_shared<CollectingSink>(1, 7);
+    opt.output_folder = "/tmp";
+    opt.log = [&said](Severity s, const std::string& m) { said.lines.emplace_back(s, m); };
+    Renderer r(lr.config, {mine}, MPI_COMM_WORLD, opt);
+    AnalyticSource src;
+    for (std::uint64_t step = 0; step < 2; ++step) r.render(step, 0.1 * step, src);
+    r.finish();
+    return r.active() ? r.stats().frames_rendered : std::uint64_t{0};
+  };
+  const int me = world_rank() == 0 ? 1 : 0;
+  Said typo;
+  EXPECT_EQ(run("[render.volume]\nsampels = 10\n[render.camra]\nmode = \"dome\"\n", typo), 0u);
+  EXPECT_EQ(typo.count(Severity::error, "render.camra: unknown table; did you mean `camera`?"), me);
+  EXPECT_EQ(typo.count(Severity::error, "render.volume.sampels: unknown key; did you mean `samples`?"), me);
+  EXPECT_EQ(typo.count(Severity::error, "rendering is not started"), me);
+  Said twice;
+  run("[[render.scene]]\nfield = \"N\"\n", twice);
+  EXPECT_EQ(twice.count(Severity::error, "render.scene[1].prefix: writes the same files as render.scene[0]"), me);
+  Said species;
+  EXPECT_EQ(run("[[render.scene]]\nfield = \"N_2\"\n", species), 2u) << "the other scene renders";
+  EXPECT_EQ(species.count(Severity::warning, "render.scene[1].field: scene skipped: species 2 does not exist"), me);
+  EXPECT_EQ(species.count(Severity::error, "rendering is not started"), 0);
+}
+
 TEST(RendererMpi, WithoutACompositorTheRunGoesOnAndDropsAreCounted) {
   LoadResult lr = load_config_string(R"(
 [grid]
