@@ -100,7 +100,8 @@ add_dependencies(pipeline_driver helio-compositor helio-tap)
 add_test(NAME pipeline_e2e COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/pipeline_e2e.sh ${CMAKE_BINARY_DIR}/bin)
 set_tests_properties(pipeline_e2e PROPERTIES TIMEOUT 300 PROCESSORS 2)
 # 8 simulation ranks and a 2-rank group on 2 cores: every frame complete, as in the embedded mode.
-add_test(NAME skew_e2e COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/skew_e2e.sh ${CMAKE_BINARY_DIR}/bin 3)
+add_test(NAME skew_e2e COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/skew_e2e.sh ${CMAKE_BINARY_DIR}/bin 3
+         $<TARGET_FILE:flood_sender>)
 set_tests_properties(skew_e2e PROPERTIES TIMEOUT 300 PROCESSORS 2)
 
 # Soak: 8 simulation ranks render many small frames into a 2-rank compositor group while

@@ -3,11 +3,15 @@
 # an external 2-rank compositor group on the machine's 2 cores, a tiny image, a frame every
 # step and every default, each repetition writes every frame of the run, complete, and each
 # the same bytes as the embedded mode's. (Before the ranks agreed on drops, 3 to 5 of these 14
-# frames came out INCOMPLETE: each rank dropped from its own queue.) Everything it starts, it
-# stops (trap).
+# frames came out INCOMPLETE: each rank dropped from its own queue.) With a third argument
+# (flood_sender's path), one more repetition runs under the flood test's hostile traffic: a
+# sender with the token sending, for the whole run, tiles of sessions that never begin, of
+# bogus sessions whose frames never complete, under a wrong token and far too large. Everything
+# it starts, it stops (trap).
 set -euo pipefail
 bin="$1"
 reps="${2:-3}"
+flooder="${3:-}"
 source "$(dirname "${BASH_SOURCE[0]}")/e2e_lib.sh"  # $work, cleanup, start_compositor
 cd "$work"
 cat > skew.toml <<'TOML'
@@ -56,14 +60,29 @@ mkdir emb
 want=$(ls emb/skew/renders | wc -l)
 [ "$want" -ge 14 ] || { echo "skew_e2e: the embedded run wrote $want frames, expected 14"; exit 1; }
 
-for rep in $(seq "$reps"); do
+runs=$reps
+[ -n "$flooder" ] && runs=$((reps + 1))
+for rep in $(seq "$runs"); do
   rm -rf skew
   start_compositor "$bin" 2 "$work/compositor.log" || exit 1
+  flood=""
+  if [ "$rep" -gt "$reps" ]; then  # the flood outlasts the demo; it is stopped with the group
+    "$flooder" "$work/compositor.contact" "$work/flood.report" 120 > flood.log 2>&1 &
+    flood=$!
+    pids+=("$flood")
+    sleep 1
+  fi
   HELIO_COMPOSITOR="$work/compositor.contact" mpiexec -n 8 --oversubscribe "$bin/helio-demo" skew.toml > demo.log 2>&1 ||
     { echo "skew_e2e: run $rep: the demo failed"; tail -20 demo.log; exit 1; }
+  if [ -n "$flood" ]; then
+    kill -TERM "$flood" 2>/dev/null || true
+    wait "$flood" 2>/dev/null || true
+  fi
   stop_compositor skew_e2e compositor.log || exit 1
-  complete=$(grep -c "complete, received" compositor.log || true)
-  if grep -q "INCOMPLETE" compositor.log || [ "$complete" -ne "$want" ]; then
+  # The run's own frames (the flooder's bogus sessions write theirs, incomplete, elsewhere).
+  grep "frame cycle" compositor.log | grep -F -- "/skew/renders/" > frames.log || true
+  complete=$(grep -c "complete, received" frames.log || true)
+  if grep -q "INCOMPLETE" frames.log || [ "$complete" -ne "$want" ]; then
     echo "skew_e2e: run $rep: $complete complete frame(s) of $want; the compositor's log:"
     grep -E "frame cycle|stopped" compositor.log | head -40
     grep -E "dropped|skipped" demo.log | head -5
@@ -72,6 +91,8 @@ for rep in $(seq "$reps"); do
   for f in emb/skew/renders/*.png; do
     cmp -s "$f" "skew/renders/$(basename "$f")" || { echo "skew_e2e: run $rep: $(basename "$f") differs from the embedded mode's"; exit 1; }
   done
-  echo "run $rep: $complete of $want frames complete and identical to the embedded mode; $(grep -o 'dropped=[0-9]*' demo.log | head -1)"
+  under=""
+  [ -n "$flood" ] && under=" under the flood ($(grep -o '[0-9]* message(s) received' compositor.log | tail -1), $(grep -o '[0-9]* rejected' compositor.log | tail -1))"
+  echo "run $rep$under: $complete of $want frames complete and identical to the embedded mode; $(grep -o 'dropped=[0-9]*' demo.log | head -1)"
 done
 echo "skew_e2e: ok"
