@@ -10,7 +10,7 @@
 #include <map>
 #include <memory>
 #include <thread>
-#include <unordered_set>
+#include <unordered_map>
 #include <variant>
 #include <vector>
 
@@ -118,14 +118,22 @@ class Daemon {
   int run();
 
  private:
+  // Per connection that has delivered a message with the token: how many (answered as
+  // progress), whether it was told `accepted`, and when it was last heard (bounded: see delivered).
+  struct Peer {
+    std::uint64_t delivered = 0;
+    bool greeted = false;
+    Clock::time_point seen{};
+  };
   bool root() const { return rank_ == 0; }
   bool start();
   void turn();
   void read_socket(int limit);
   void on_message(const zmq::message_t& peer, const zmq::message_t& m, Clock::time_point now);
-  void on_session_begin(const zmq::message_t& peer, proto::SessionBegin&& msg, Clock::time_point now);
+  void on_session_begin(const zmq::message_t& peer, Peer& from, proto::SessionBegin&& msg, Clock::time_point now);
   bool answer(const zmq::message_t& peer, proto::AnswerKind kind, std::uint64_t session, Clock::time_point now);
-  void greet(const zmq::message_t& peer, std::uint64_t session, Clock::time_point now);
+  void send_answer(const zmq::message_t& peer, proto::AnswerKind kind, std::uint64_t session, std::uint64_t received);
+  Peer& delivered(const zmq::message_t& peer, std::uint64_t session, Clock::time_point now);
   bool refused_session(const zmq::message_t& peer, std::uint64_t session, Clock::time_point now);
   void on_tile(proto::Tile&& tile, std::size_t bytes, Clock::time_point now);
   void on_overlay(proto::FrameOverlay&& msg, Clock::time_point now);
@@ -164,7 +172,7 @@ class Daemon {
   std::map<std::uint64_t, SessionRecord> sessions_;
   AnswerLimiter answers_;
   std::deque<std::uint64_t> refused_sessions_;  // begins refused (--max-sessions), newest last
-  std::unordered_set<std::string> greeted_;     // connections told `accepted` (bounded: see greet)
+  std::unordered_map<std::string, Peer> peers_;
 
   bool stopping_ = false, stop_requested_ = false, leave_ = false;
   Clock::time_point drain_until_{};  // with stop_drain_s: stop once drained or at this time
@@ -282,25 +290,37 @@ void Daemon::read_socket(int limit) {
 // reading, so answering never blocks the loop.
 bool Daemon::answer(const zmq::message_t& peer, proto::AnswerKind kind, std::uint64_t session, Clock::time_point now) {
   if (!answers_.allow({static_cast<const char*>(peer.data()), peer.size()}, kind, now)) return false;
-  const std::vector<std::uint8_t> bytes = proto::encode_answer(kind, session);
+  send_answer(peer, kind, session, 0);
+  return true;
+}
+
+void Daemon::send_answer(const zmq::message_t& peer, proto::AnswerKind kind, std::uint64_t session,
+                         std::uint64_t received) {
+  const std::vector<std::uint8_t> bytes = proto::encode_answer(kind, session, received);
   try {
     zmq::message_t id(peer.data(), peer.size());
     if (inbox_->send(id, zmq::send_flags::sndmore | zmq::send_flags::dontwait))
       inbox_->send(zmq::buffer(bytes), zmq::send_flags::dontwait);
   } catch (const zmq::error_t& e) {
-    log_.limited("answer", std::string("warning: cannot answer a sender: ") + e.what(), now);
+    log_.limited("answer", std::string("warning: cannot answer a sender: ") + e.what(), Clock::now());
   }
-  return true;
 }
 
-// Each connection's first accepted message is answered `accepted` once (the session's begin
-// comes from one simulation rank only): a rank that later hears a refusal on that connection
-// then knows its earlier frames got through (a compositor restarted on the same port).
-void Daemon::greet(const zmq::message_t& peer, std::uint64_t session, Clock::time_point now) {
-  std::string id(static_cast<const char*>(peer.data()), peer.size());
-  if (greeted_.count(id)) return;
-  if (greeted_.size() >= 65536) greeted_.clear();  // old connections; greeting one again is harmless
-  if (answer(peer, proto::AnswerKind::accepted, session, now)) greeted_.insert(std::move(id));
+// A message with the token arrived on `peer`: every kProgressEvery-th is answered with the
+// count so far, which is how a sender sees a slow or broken link.
+Daemon::Peer& Daemon::delivered(const zmq::message_t& peer, std::uint64_t session, Clock::time_point now) {
+  if (peers_.size() >= 65536) {  // connections of runs long over: forget the older half
+    std::vector<Clock::time_point> seen;
+    for (const auto& [id, p] : peers_) seen.push_back(p.seen);
+    std::nth_element(seen.begin(), seen.begin() + seen.size() / 2, seen.end());
+    const Clock::time_point cut = seen[seen.size() / 2];
+    std::erase_if(peers_, [&](const auto& e) { return e.second.seen < cut; });
+  }
+  Peer& p = peers_[std::string(static_cast<const char*>(peer.data()), peer.size())];
+  p.seen = now;
+  ++p.delivered;
+  if (p.delivered % proto::kProgressEvery == 0) send_answer(peer, proto::AnswerKind::progress, session, p.delivered);
+  return p;
 }
 
 // A message of a session whose begin this rank refused: answered like the begin (so every
@@ -342,10 +362,14 @@ void Daemon::on_message(const zmq::message_t& peer, const zmq::message_t& m, Clo
       answer(peer, proto::AnswerKind::foreign_version, 0, now);
     return;
   }
-  if (auto* s = std::get_if<proto::SessionBegin>(&r)) return on_session_begin(peer, std::move(*s), now);
   const std::uint64_t session = proto::peek_header({data, m.size()}).header.session_id;
+  Peer& from = delivered(peer, session, now);
+  if (auto* s = std::get_if<proto::SessionBegin>(&r)) return on_session_begin(peer, from, std::move(*s), now);
   if (refused_session(peer, session, now)) return;
-  greet(peer, session, now);
+  // A connection's first accepted message is answered `accepted` (the session's begin comes
+  // from one simulation rank only): a rank that later hears a refusal then knows its earlier
+  // frames got through, to a compositor since restarted on the same port.
+  if (!from.greeted) from.greeted = answer(peer, proto::AnswerKind::accepted, session, now);
   if (auto* t = std::get_if<proto::Tile>(&r)) return on_tile(std::move(*t), m.size(), now);
   if (auto* o = std::get_if<proto::FrameOverlay>(&r)) return on_overlay(std::move(*o), now);
   if (auto* e = std::get_if<proto::SessionEnd>(&r)) return on_session_end(*e, now);
@@ -422,11 +446,11 @@ bool Daemon::admit_session(const std::string& which, Clock::time_point now) {
   return false;
 }
 
-void Daemon::on_session_begin(const zmq::message_t& peer, proto::SessionBegin&& msg, Clock::time_point now) {
+void Daemon::on_session_begin(const zmq::message_t& peer, Peer& from, proto::SessionBegin&& msg, Clock::time_point now) {
   const std::string which = "session begin " + std::to_string(msg.session_id);
   if (auto it = sessions_.find(msg.session_id); it != sessions_.end()) {
     if (!(*it->second.begin == msg)) reject("session", which + ": that session id is already in use");
-    else answer(peer, proto::AnswerKind::accepted, msg.session_id, now);  // an identical repeat is harmless
+    else from.greeted |= answer(peer, proto::AnswerKind::accepted, msg.session_id, now);  // a repeat is harmless
     return;
   }
   if (!admit_session(which, now)) {
@@ -476,8 +500,7 @@ void Daemon::on_session_begin(const zmq::message_t& peer, proto::SessionBegin&& 
   const std::uint64_t id = msg.session_id;
   rec.begin = std::make_shared<const proto::SessionBegin>(std::move(msg));
   sessions_.emplace(id, std::move(rec));
-  if (answer(peer, proto::AnswerKind::accepted, id, now))
-    greeted_.insert(std::string(static_cast<const char*>(peer.data()), peer.size()));
+  from.greeted |= answer(peer, proto::AnswerKind::accepted, id, now);
   for (const AddOutcome& o : frames_->begin_session(id, shape, now)) on_outcome(o);
 }
 

@@ -119,5 +119,23 @@ TEST(DaemonAnswers, AFullSessionTableAnswersTheBeginAndTheSessionsTilesAndARetry
   EXPECT_EQ(retry->kind, AnswerKind::accepted) << d.log();
 }
 
+// Every kProgressEvery-th message a connection delivers is answered with the count, the
+// sender's measure of what is still on the way; a wrong token's messages do not count.
+TEST(DaemonAnswers, EveryEighthMessageOfAConnectionIsAnsweredWithTheCountSoFar) {
+  DaemonThread d("answers-progress");
+  d.send(begin(5));
+  ASSERT_EQ(d.answer()->kind, AnswerKind::accepted);
+  zmq::socket_t s = d.sender();
+  const proto::SessionToken stale = proto::make_token();
+  for (int i = 0; i < 20; ++i) {
+    send(s, proto::encode(tile(5, 0), d.token()).bytes);
+    send(s, proto::encode(tile(5, 0), stale).bytes);
+  }
+  std::vector<std::uint64_t> counts;
+  for (std::optional<proto::Answer> a; (a = DaemonThread::next_answer(s, 1000ms));)
+    if (a->kind == AnswerKind::progress) counts.push_back(a->received);
+  EXPECT_EQ(counts, (std::vector<std::uint64_t>{8, 16})) << d.log();
+}
+
 }  // namespace
 }  // namespace helio

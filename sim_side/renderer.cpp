@@ -79,7 +79,13 @@ struct Job {
   bool probe = false;     // no frame: the worker only reads the compositor's answers and contact file
 };
 
-constexpr std::uint32_t kNoRoom = 1;  // beside the refusal bits (transport/refusal.hpp)
+// Beside the refusal bits (transport/refusal.hpp) in render()'s one reduction:
+constexpr std::uint32_t kNoRoom = 1;   // this rank's queue is full
+constexpr std::uint32_t kBacklog = 2;  // its link has too much on the way (see kMaxBacklog)
+// Messages on the way to one compositor rank beyond which every rank skips frames: well below
+// the sink's ZeroMQ queue (256), which a frame's few messages per rank must never find full
+// (a send refused there would cut the frame), with room for the frames already queued.
+constexpr std::uint64_t kMaxBacklog = 96;
 
 }  // namespace
 
@@ -119,6 +125,9 @@ struct Renderer::Impl {
   std::uint64_t sent_on_connection = 0;  // worker: frames sent since the sink last (re)connected
   std::atomic<std::uint32_t> refusal{0};  // this rank's sink's refusal bits, set by the worker
   std::atomic<bool> accepted_heard{false};  // its sink heard `accepted` on its connection
+  std::atomic<bool> backlogged{false};      // its sink has more than kMaxBacklog messages on the way
+  bool backlog_logged = false;              // rank 0: the backlog now in force has been said
+  std::uint64_t backlog_skipped = 0;        // frames skipped in it
 
   FrameQueue<Job> queue;
   std::thread worker;
@@ -322,12 +331,20 @@ struct Renderer::Impl {
         ++due;
         due_bytes += scene_bytes[s];
       }
-    const std::uint32_t mine = (queue.has_room(due, due_bytes) ? 0 : kNoRoom) | refusal.load();
+    const std::uint32_t mine =
+        (queue.has_room(due, due_bytes) ? 0 : kNoRoom) | (backlogged.load() ? kBacklog : 0) | refusal.load();
     const std::uint32_t agreed = due > 0 ? halo->any_bits(mine) : 0;
     if (due > 0 && (agreed & kRefusalBits)) return refused(agreed, due, t0);
     if (due > 0 && refusal_logged && accepted_heard.load()) {  // not before: a retry may be refused again
       refusal_logged = false;
       log_collective(Severity::info, "frames are sent to the compositor again: its refusal no longer holds");
+    }
+    if (due > 0 && (agreed & kBacklog)) return backlog(due, step, t0);
+    if (due > 0 && backlog_logged) {
+      backlog_logged = false;
+      log_collective(Severity::info, "the link to the compositor has caught up: frames are sent again (" +
+                                         std::to_string(backlog_skipped) + " skipped on every rank meanwhile)");
+      backlog_skipped = 0;
     }
     if (agreed & kNoRoom) {
       std::lock_guard lock(stats_mutex);
@@ -389,14 +406,38 @@ struct Renderer::Impl {
   void refused(std::uint32_t agreed, std::size_t due, Clock::time_point t0) {
     if (!refusal_logged) log_collective(Severity::error, explain_refusals(agreed, sink->contact()));
     refusal_logged = true;
-    if (queue.has_room(1, 0)) {
-      Job probe;
-      probe.probe = true;
-      queue.push(std::move(probe), 0);
-    }
+    push_probe();
     std::lock_guard lock(stats_mutex);
     stats.frames_dropped += due;
     stats.frames_rejected += due;
+    stats.blocked_ms.push_back(ms_since(t0));
+    stats.source_ms.push_back(0.0);
+  }
+
+  // While every rank skips frames for a refusal or a backlog, the worker would sit idle and
+  // never hear the answers that end it: a probe job has it read them (one at a time).
+  void push_probe() {
+    if (!queue.has_room(1, 0)) return;
+    Job probe;
+    probe.probe = true;
+    queue.push(std::move(probe), 0);
+  }
+
+  // Some rank's link has more than kMaxBacklog messages on the way (a slow or broken link):
+  // every rank skips this frame rather than let a send find ZeroMQ's queue full and cut it.
+  // A probe keeps the worker reading the compositor's progress, so sending resumes when the
+  // link catches up.
+  void backlog(std::size_t due, std::uint64_t step, Clock::time_point t0) {
+    if (!backlog_logged)
+      log_collective(Severity::warning, "frames skipped from step " + std::to_string(step) +
+                                            ": the compositor has not yet received more than " +
+                                            std::to_string(kMaxBacklog) + " messages of some rank (a slow or broken "
+                                            "link?); every rank skips until it catches up, counted as dropped");
+    backlog_logged = true;
+    backlog_skipped += due;
+    push_probe();
+    std::lock_guard lock(stats_mutex);
+    stats.frames_dropped += due;
     stats.blocked_ms.push_back(ms_since(t0));
     stats.source_ms.push_back(0.0);
   }
@@ -465,10 +506,11 @@ struct Renderer::Impl {
     return mine;
   }
 
-  // After the sink was asked (ready, listen): publishes its refusal to render()'s agreement.
+  // After the sink was asked or used (ready, listen, send): publishes its refusal and backlog
+  // to render()'s agreement.
   // Frames sent on a connection that refuses before it ever accepted anything were refused
   // too, so they move from sent to rejected when the refusal is first heard.
-  void note_refusal() {
+  void note_sink() {
     const std::uint32_t bits = refusal_bit(sink->refusal());
     if (bits && !refusal.load() && !sink->accepted()) {
       std::lock_guard lock(stats_mutex);
@@ -479,6 +521,7 @@ struct Renderer::Impl {
     }
     refusal.store(bits);
     accepted_heard.store(sink->accepted());
+    backlogged.store(sink->backlog() > kMaxBacklog);
   }
 
   // Asks the sink (a probe job, or the end of the run) for answers and a new compositor.
@@ -489,7 +532,7 @@ struct Renderer::Impl {
       session_announced = false;
       sent_on_connection = 0;
     }
-    note_refusal();
+    note_sink();
   }
 
   void process(Job& job) {
@@ -548,7 +591,7 @@ struct Renderer::Impl {
     bool reconnected = false;
     const bool ready = sink->ready(&reconnected);
     if (reconnected) sent_on_connection = 0;
-    note_refusal();
+    note_sink();
     if (sink->refusal()) {  // render() skips frames from now on; this one was already rendered
       std::lock_guard lock(stats_mutex);
       ++stats.frames_dropped;
@@ -613,6 +656,7 @@ struct Renderer::Impl {
       note_drop(std::to_string(refused) + " message(s) refused by the compositor connection");
       return;
     }
+    note_sink();  // the backlog this frame added
     std::lock_guard lock(stats_mutex);
     ++frames_sent;
     ++sent_on_connection;
@@ -638,7 +682,7 @@ struct Renderer::Impl {
     // and heard nothing yet waits briefly for the compositor's answer.
     if (sink) {
       sink->listen(sent_on_connection > 0 ? std::chrono::milliseconds(1000) : std::chrono::milliseconds(0));
-      note_refusal();
+      note_sink();
     }
     // Every rank's frames are sent before rank 0 ends the session, so the end does not
     // overtake the last tiles of a slower rank (the compositor also takes stragglers briefly).

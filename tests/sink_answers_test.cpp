@@ -118,6 +118,26 @@ TEST(SinkAnswers, AFullSessionTableIsAskedAgainAfterTheRetryInterval) {
   EXPECT_FALSE(sink.refusal());
 }
 
+// What the sink has sent and the compositor has not yet said it received: up while sending,
+// down to less than kProgressEvery once the progress answers are read.
+TEST(SinkAnswers, TheBacklogIsWhatTheCompositorHasNotYetSaidItReceived) {
+  testing::DaemonThread d(testing::DaemonThread::Tcp{});
+  ASSERT_TRUE(d.running()) << d.log();
+  const std::string contact = d.dir().file("group.contact");
+  write_contact(d, contact, d.token());
+  ZmqSink sink(contact, "");
+  ASSERT_TRUE(sink.ready(nullptr));
+  ASSERT_TRUE(sink.send(0, proto::encode(begin(3), sink.token()).bytes));
+  proto::SessionEnd end;  // a small message the daemon takes whatever it holds
+  end.session_id = 99;
+  for (int i = 0; i < 40; ++i) ASSERT_TRUE(sink.send(0, proto::encode(end, sink.token()).bytes));
+  EXPECT_EQ(sink.backlog(), 41u) << "nothing heard yet";
+  EXPECT_TRUE(wait_until([&] {
+    sink.ready(nullptr);
+    return sink.backlog() < proto::kProgressEvery;
+  }, 5000ms)) << sink.backlog();
+}
+
 TEST(Refusal, TheLineNamesEachCauseTheContactFileAndWhatToDo) {
   const std::string token = explain_refusals(refusal_bit(AnswerKind::wrong_token), "run/compositor.contact");
   EXPECT_NE(token.find("the compositor of run/compositor.contact refuses"), std::string::npos) << token;

@@ -32,6 +32,9 @@ class MessageSink {
   // Reads the answers that have come, waiting up to `wait` for one while none has (the end of
   // a run: its last frames may be refused after they were sent).
   virtual void listen(std::chrono::milliseconds /*wait*/) {}
+  // Messages sent to one compositor rank that it has not yet said it received (its progress
+  // answers), the most over the ranks: a slow or broken link shows here before a send fails.
+  virtual std::uint64_t backlog() const { return 0; }
   // Where the compositor was found, for messages ("" when it was given, not looked up).
   virtual std::string contact() const { return {}; }
   // Collective over the simulation ranks, after the session's last message: a sink that owns

@@ -73,6 +73,8 @@ bool ZmqSink::connect(const std::vector<std::string>& endpoints) {
   delivered_.assign(endpoints.size(), false);
   refused_.assign(endpoints.size(), std::nullopt);
   accepted_.assign(endpoints.size(), false);
+  sent_.assign(endpoints.size(), 0);
+  received_.assign(endpoints.size(), 0);
   for (const std::string& e : endpoints) {
     auto s = std::make_unique<zmq::socket_t>(*context_, zmq::socket_type::dealer);
     s->set(zmq::sockopt::linger, 2000);   // finish() may still deliver the last frames
@@ -107,7 +109,7 @@ std::optional<proto::AnswerKind> ZmqSink::refusal() const {
 
 void ZmqSink::read_answers() {
   for (std::size_t c = 0; c < sockets_.size(); ++c) {
-    for (int i = 0; i < 64; ++i) {  // bounded: answers are rate-limited, a few per frame at most
+    for (int i = 0; i < 256; ++i) {  // bounded: a few answers per frame at most
       zmq::message_t m;
       try {
         if (!sockets_[c]->recv(m, zmq::recv_flags::dontwait)) break;
@@ -116,7 +118,9 @@ void ZmqSink::read_answers() {
       }
       const std::optional<proto::Answer> a = proto::decode_answer({static_cast<const std::uint8_t*>(m.data()), m.size()});
       if (!a) continue;  // not an answer of ours: nothing to act on
-      if (a->kind == proto::AnswerKind::accepted) {
+      if (a->kind == proto::AnswerKind::progress) {
+        received_[c] = std::max(received_[c], a->received);
+      } else if (a->kind == proto::AnswerKind::accepted) {
         accepted_[c] = true;
         refused_[c].reset();  // a retry that found room
       } else {
@@ -125,6 +129,12 @@ void ZmqSink::read_answers() {
       }
     }
   }
+}
+
+std::uint64_t ZmqSink::backlog() const {
+  std::uint64_t most = 0;
+  for (std::size_t c = 0; c < sent_.size(); ++c) most = std::max(most, sent_[c] - std::min(sent_[c], received_[c]));
+  return most;
 }
 
 bool ZmqSink::accepted() const {
@@ -199,6 +209,7 @@ bool ZmqSink::send(int compositor_rank, std::vector<std::uint8_t> message) {
     try {
       if (sockets_[c]->send(zmq::buffer(message), zmq::send_flags::dontwait)) {
         delivered_[c] = true;
+        ++sent_[c];
         return true;
       }
     } catch (const zmq::error_t&) {

@@ -61,6 +61,7 @@ class ZmqSink final : public MessageSink {
   bool send(int compositor_rank, std::vector<std::uint8_t> message) override;
   std::optional<proto::AnswerKind> refusal() const override;
   bool accepted() const override;
+  std::uint64_t backlog() const override;
   void listen(std::chrono::milliseconds wait) override;
   std::string contact() const override { return contact_path_; }
 
@@ -81,6 +82,7 @@ class ZmqSink final : public MessageSink {
   std::vector<bool> delivered_;  // per socket: a send went through since the connection was made
   std::vector<std::optional<proto::AnswerKind>> refused_;  // per socket: its last refusal, if any
   std::vector<bool> accepted_;  // per socket: answered `accepted` since the connection was made
+  std::vector<std::uint64_t> sent_, received_;  // per socket: messages sent, and reported received
   std::chrono::steady_clock::time_point refused_at_{};
   proto::SessionToken token_{};
   std::timespec seen_mtime_{};

@@ -2,6 +2,8 @@
 // cadence, the background thread and the messages it sends (decoded here), for a 2D and a
 // 3D run. The tiles of all ranks, composited, equal the renderers' one-block image.
 #include <gtest/gtest.h>
+
+#include <atomic>
 #include <mpi.h>
 
 #include "tests/mpi/collecting_sink.hpp"
@@ -258,6 +260,76 @@ struct SlowSink : CollectingSink {
   }
   bool slow;
 };
+
+// A sink whose link lags: while `lagging`, it reports more messages on the way than the
+// renderer lets a link hold.
+struct LaggingSink : CollectingSink {
+  using CollectingSink::CollectingSink;
+  std::uint64_t backlog() const override { return lagging.load() ? 1000 : 0; }
+  std::atomic<bool> lagging{false};
+};
+
+// The cycles of the tiles `sink` got, as 0/1 over `steps`, gathered from every rank; fails
+// where two ranks disagree. Returns this rank's.
+std::vector<int> sent_cycles_agree(CollectingSink& sink, int steps) {
+  std::vector<int> sent(static_cast<std::size_t>(steps), 0);
+  for (auto& [k, bytes] : sink.sent) {
+    proto::DecodeResult d = proto::decode(bytes, sink.tok);
+    if (auto* t = std::get_if<proto::Tile>(&d)) sent[static_cast<std::size_t>(t->cycle)] = 1;
+  }
+  std::vector<int> all(static_cast<std::size_t>(steps * world_size()));
+  MPI_Allgather(sent.data(), steps, MPI_INT, all.data(), steps, MPI_INT, MPI_COMM_WORLD);
+  for (int c = 0; c < steps; ++c)
+    for (int q = 0; q < world_size(); ++q)
+      EXPECT_EQ(all[static_cast<std::size_t>(q * steps + c)], sent[static_cast<std::size_t>(c)])
+          << "cycle " << c << ": rank " << q << " and rank " << world_rank() << " disagree";
+  return sent;
+}
+
+// One rank's link lags (a slow or broken link to the compositor): every rank skips the same
+// frames until it catches up, so no frame is sent in part, and sending resumes after.
+TEST(RendererMpi, ALaggingLinkOnOneRankSkipsFramesOnEveryRankAndSendingResumes) {
+  LoadResult lr = load_config_string(R"(
+[grid]
+resolution = [32, 24]
+extent = [[0.0, 1.0], [0.0, 1.0]]
+[render]
+enable = true
+interval = 1
+width = 32
+height = 24
+[[render.scene]]
+field = "N"
+)", "lagging_link");
+  ASSERT_TRUE(lr.ok());
+  auto sink = std::make_shared<LaggingSink>(1, 7);
+  RendererOptions opt;
+  opt.sink = sink;
+  opt.output_folder = "/tmp";
+  std::vector<std::string> warnings;
+  opt.log = keep_warnings(warnings);
+  Renderer r(lr.config, {my_slab(32, 24)}, MPI_COMM_WORLD, opt);
+  ASSERT_TRUE(r.active());
+  AnalyticSource src;
+  constexpr int kSteps = 40;
+  for (std::uint64_t step = 0; step < kSteps; ++step) {
+    if (world_rank() == world_size() - 1) sink->lagging = step >= 10 && step < 20;
+    r.render(step, 0.1 * step, src);
+    // Each step waits for its frame to leave, as in a simulation slower than its renderer.
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  r.finish();
+  const std::vector<int> sent = sent_cycles_agree(*sink, kSteps);
+  int before = 0, lagged = 0, after = 0;
+  for (int c = 0; c < kSteps; ++c) (c < 10 ? before : c < 21 ? lagged : after) += sent[static_cast<std::size_t>(c)];
+  EXPECT_EQ(before, 10);
+  EXPECT_LE(lagged, 2) << "the frames while the link lags are skipped (one may leave before the lag is seen)";
+  EXPECT_GE(after, 18) << "sending resumes once the link has caught up";
+  EXPECT_EQ(r.stats().frames_dropped, static_cast<std::uint64_t>(kSteps - before - lagged - after));
+  int said = 0;
+  for (const std::string& w : warnings) said += w.find("has not yet received more than 96 messages") != std::string::npos;
+  EXPECT_EQ(said, world_rank() == 0 ? 1 : 0);
+}
 
 // Frames are queued on every rank or on none: with one rank's renderer slow and a queue of
 // one frame, frames are skipped, and every rank skips the same ones, so each frame sent is
