@@ -104,6 +104,13 @@ add_test(NAME skew_e2e COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/skew_e2e.sh ${CM
          $<TARGET_FILE:flood_sender>)
 set_tests_properties(skew_e2e PROPERTIES TIMEOUT 300 PROCESSORS 2)
 
+# Two hosts (#17): simulation ranks and a compositor group in two network namespaces joined by
+# a veth pair, CURVE on, then a bandwidth cap and a 5 s partition (tests/two_hosts_e2e.sh).
+# Where namespaces cannot be made (no root) it says so and is skipped (exit 77).
+add_test(NAME two_hosts_e2e COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/two_hosts_e2e.sh ${CMAKE_BINARY_DIR}/bin
+         $<TARGET_FILE:fault_sim>)
+set_tests_properties(two_hosts_e2e PROPERTIES TIMEOUT 240 PROCESSORS 2 SKIP_RETURN_CODE 77 RUN_SERIAL TRUE)
+
 # Soak: 8 simulation ranks render many small frames into a 2-rank compositor group while
 # resident memory and descriptors are watched on both sides (tests/soak_e2e.sh drives it; the
 # bench suite bench/suite_soak.sh runs it for 2000 frames).

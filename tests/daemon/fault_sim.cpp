@@ -6,7 +6,9 @@
 // compositors, or kills one of these ranks, while it runs.
 //
 //   mpiexec -n 4 fault_sim OUT STOP [--pace-ms 40] [--max-steps 2000] [--die-rank R --die-at N]
-//                          [--frame-timeout S]
+//                          [--frame-timeout S] [--curve KEYDIR]
+//
+// --curve: connect with CURVE, the key files of `helio-compositor --keygen KEYDIR`.
 //
 // --frame-timeout: the session's own frame timeout (render.compositor.frame_timeout, 2 s
 // unless given); a group started with --frame-timeout overrides it.
@@ -122,7 +124,7 @@ int main(int argc, char** argv) {
   }
   const std::string out = argv[1], stop = argv[2];
   long pace_ms = 40, max_steps = 2000, die_rank = -1, die_at = -1;
-  std::string frame_timeout = "2.0";
+  std::string frame_timeout = "2.0", curve;
   for (int i = 3; i + 1 < argc; i += 2) {
     const std::string a = argv[i];
     if (a == "--pace-ms") pace_ms = std::atol(argv[i + 1]);
@@ -130,6 +132,7 @@ int main(int argc, char** argv) {
     else if (a == "--die-rank") die_rank = std::atol(argv[i + 1]);
     else if (a == "--die-at") die_at = std::atol(argv[i + 1]);
     else if (a == "--frame-timeout") frame_timeout = argv[i + 1];
+    else if (a == "--curve") curve = argv[i + 1];
   }
   std::filesystem::create_directories(out);
   std::ofstream(out + "/rank" + std::to_string(rank) + ".pid") << ::getpid() << "\n";
@@ -137,6 +140,10 @@ int main(int argc, char** argv) {
   std::string config = kConfig;
   config.replace(config.find("frame_timeout = 2.0"), std::string("frame_timeout = 2.0").size(),
                  "frame_timeout = " + frame_timeout);
+  if (!curve.empty())  // the key files helio-compositor --keygen CURVE wrote
+    config.replace(config.find("[render.compositor]"), std::string("[render.compositor]").size(),
+                   "[render.compositor]\nclient_key = \"" + curve + "/client.key\"\nserver_key = \"" + curve +
+                       "/server.pub\"");
   const LoadResult lr = load_config_string(config, "fault_sim");
   if (!lr.ok()) {
     if (rank == 0) std::fprintf(stderr, "fault_sim: bad built-in configuration\n");
