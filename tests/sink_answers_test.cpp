@@ -39,6 +39,13 @@ void write_contact(const testing::DaemonThread& d, const std::string& path, cons
   ASSERT_EQ(write_contact_file(path, c), "");
 }
 
+// The contact file `d` would write: its endpoint and its token.
+std::string group_contact(const testing::DaemonThread& d) {
+  const std::string path = d.dir().file("group.contact");
+  write_contact(d, path, d.token());
+  return path;
+}
+
 // Reads answers (as each frame's ready() does) until the sink is refused or `limit` passes.
 bool refused_within(ZmqSink& sink, std::chrono::milliseconds limit) {
   return wait_until([&] {
@@ -75,9 +82,7 @@ TEST(SinkAnswers, AStaleTokenStopsSendingUntilTheContactFileNamesTheRightComposi
 TEST(SinkAnswers, AForeignProtocolVersionIsHeardAsSuch) {
   testing::DaemonThread d(testing::DaemonThread::Tcp{});
   ASSERT_TRUE(d.running()) << d.log();
-  const std::string contact = d.dir().file("group.contact");
-  write_contact(d, contact, d.token());
-  ZmqSink sink(contact, "");
+  ZmqSink sink(group_contact(d), "");
   ASSERT_TRUE(sink.ready(nullptr));
   std::vector<std::uint8_t> b = proto::encode(begin(2), sink.token()).bytes;
   b[4] = static_cast<std::uint8_t>(proto::kProtocolVersion + 1);  // a build of another release
@@ -96,9 +101,7 @@ TEST(SinkAnswers, AFullSessionTableIsAskedAgainAfterTheRetryInterval) {
   first.send(zmq::buffer(proto::encode(begin(1), d.token()).bytes), zmq::send_flags::none);
   ASSERT_EQ(testing::DaemonThread::next_answer(first, 3000ms)->kind, AnswerKind::accepted);
 
-  const std::string contact = d.dir().file("group.contact");
-  write_contact(d, contact, d.token());
-  ZmqSink sink(contact, "");
+  ZmqSink sink(group_contact(d), "");
   ASSERT_TRUE(sink.ready(nullptr));
   ASSERT_TRUE(sink.send(0, proto::encode(begin(2), sink.token()).bytes));
   const auto sent_at = std::chrono::steady_clock::now();
@@ -123,9 +126,7 @@ TEST(SinkAnswers, AFullSessionTableIsAskedAgainAfterTheRetryInterval) {
 TEST(SinkAnswers, TheBacklogIsWhatTheCompositorHasNotYetSaidItReceived) {
   testing::DaemonThread d(testing::DaemonThread::Tcp{});
   ASSERT_TRUE(d.running()) << d.log();
-  const std::string contact = d.dir().file("group.contact");
-  write_contact(d, contact, d.token());
-  ZmqSink sink(contact, "");
+  ZmqSink sink(group_contact(d), "");
   ASSERT_TRUE(sink.ready(nullptr));
   ASSERT_TRUE(sink.send(0, proto::encode(begin(3), sink.token()).bytes));
   proto::SessionEnd end;  // a small message the daemon takes whatever it holds

@@ -261,6 +261,20 @@ struct SlowSink : CollectingSink {
   bool slow;
 };
 
+// One scene of a 32x24 2D grid, a frame every step.
+const char* kOneScene32x24 = R"(
+[grid]
+resolution = [32, 24]
+extent = [[0.0, 1.0], [0.0, 1.0]]
+[render]
+enable = true
+interval = 1
+width = 32
+height = 24
+[[render.scene]]
+field = "N"
+)";
+
 // A sink whose link lags: while `lagging`, it reports more messages on the way than the
 // renderer lets a link hold.
 struct LaggingSink : CollectingSink {
@@ -289,18 +303,7 @@ std::vector<int> sent_cycles_agree(CollectingSink& sink, int steps) {
 // One rank's link lags (a slow or broken link to the compositor): every rank skips the same
 // frames until it catches up, so no frame is sent in part, and sending resumes after.
 TEST(RendererMpi, ALaggingLinkOnOneRankSkipsFramesOnEveryRankAndSendingResumes) {
-  LoadResult lr = load_config_string(R"(
-[grid]
-resolution = [32, 24]
-extent = [[0.0, 1.0], [0.0, 1.0]]
-[render]
-enable = true
-interval = 1
-width = 32
-height = 24
-[[render.scene]]
-field = "N"
-)", "lagging_link");
+  LoadResult lr = load_config_string(kOneScene32x24, "lagging_link");
   ASSERT_TRUE(lr.ok());
   auto sink = std::make_shared<LaggingSink>(1, 7);
   RendererOptions opt;
@@ -336,18 +339,7 @@ field = "N"
 // sent by every rank (were each rank to drop from its own queue, the compositor would get
 // frames some ranks never send).
 TEST(RendererMpi, FramesAreSkippedByEveryRankOrByNone) {
-  LoadResult lr = load_config_string(R"(
-[grid]
-resolution = [32, 24]
-extent = [[0.0, 1.0], [0.0, 1.0]]
-[render]
-enable = true
-interval = 1
-width = 32
-height = 24
-[[render.scene]]
-field = "N"
-)", "collective_drops");
+  LoadResult lr = load_config_string(kOneScene32x24, "collective_drops");
   ASSERT_TRUE(lr.ok());
   const CellBox mine = my_slab(32, 24);
   auto sink = std::make_shared<SlowSink>(1, 7, world_rank() == 1);
@@ -368,21 +360,9 @@ field = "N"
   }
   r.finish();
   const RendererStats st = r.stats();
-  // The cycles of the tiles this rank sent, as a bit mask over the steps.
-  std::vector<int> sent(kSteps, 0);
-  for (auto& [k, bytes] : sink->sent) {
-    proto::DecodeResult d = proto::decode(bytes, sink->tok);
-    if (auto* t = std::get_if<proto::Tile>(&d)) sent[static_cast<std::size_t>(t->cycle)] = 1;
-  }
-  std::vector<int> all(static_cast<std::size_t>(kSteps * world_size()));
-  MPI_Allgather(sent.data(), kSteps, MPI_INT, all.data(), kSteps, MPI_INT, MPI_COMM_WORLD);
+  const std::vector<int> sent = sent_cycles_agree(*sink, kSteps);
   int frames = 0;
-  for (int c = 0; c < kSteps; ++c) {
-    frames += sent[static_cast<std::size_t>(c)];
-    for (int q = 0; q < world_size(); ++q)
-      EXPECT_EQ(all[static_cast<std::size_t>(q * kSteps + c)], sent[static_cast<std::size_t>(c)])
-          << "cycle " << c << ": rank " << q << " and rank " << world_rank() << " disagree";
-  }
+  for (int c = 0; c < kSteps; ++c) frames += sent[static_cast<std::size_t>(c)];
   std::uint64_t dropped = st.frames_dropped, max_dropped = 0, min_dropped = 0;
   MPI_Allreduce(&dropped, &max_dropped, 1, MPI_UINT64_T, MPI_MAX, MPI_COMM_WORLD);
   MPI_Allreduce(&dropped, &min_dropped, 1, MPI_UINT64_T, MPI_MIN, MPI_COMM_WORLD);
