@@ -348,8 +348,13 @@ void Daemon::on_message(const zmq::message_t& peer, const zmq::message_t& m, Clo
     }
     return;
   }
-  if (oversize(m)) return;
   const auto* data = static_cast<const std::uint8_t*>(m.data());
+  const proto::PeekResult head = proto::peek_header({data, m.size()});
+  // Every message with the token counts towards its connection's progress, whatever becomes
+  // of it here: the sender measures what is still on the way, not what was taken.
+  Peer* from = head.ok && proto::tokens_equal(head.header.token, token_) ? &delivered(peer, head.header.session_id, now)
+                                                                          : nullptr;
+  if (oversize(m)) return;
   proto::DecodeResult r = proto::decode({data, m.size()}, token_);
   if (const auto* e = std::get_if<proto::DecodeError>(&r)) {
     reject(proto::to_string(e->kind), "message of " + std::to_string(m.size()) + " bytes: " +
@@ -357,19 +362,19 @@ void Daemon::on_message(const zmq::message_t& peer, const zmq::message_t& m, Clo
     // The two refusals a simulation can act on (re-read its contact file; run a matching
     // build) are answered; the session id is the sender's own, from its header.
     if (e->kind == proto::DecodeErrorKind::wrong_token)
-      answer(peer, proto::AnswerKind::wrong_token, proto::peek_header({data, m.size()}).header.session_id, now);
+      answer(peer, proto::AnswerKind::wrong_token, head.header.session_id, now);
     else if (e->kind == proto::DecodeErrorKind::foreign_version)
       answer(peer, proto::AnswerKind::foreign_version, 0, now);
     return;
   }
-  const std::uint64_t session = proto::peek_header({data, m.size()}).header.session_id;
-  Peer& from = delivered(peer, session, now);
-  if (auto* s = std::get_if<proto::SessionBegin>(&r)) return on_session_begin(peer, from, std::move(*s), now);
+  // Decoded: the header was sound and carried the token, so the connection was counted.
+  const std::uint64_t session = head.header.session_id;
+  if (auto* s = std::get_if<proto::SessionBegin>(&r)) return on_session_begin(peer, *from, std::move(*s), now);
   if (refused_session(peer, session, now)) return;
   // A connection's first accepted message is answered `accepted` (the session's begin comes
   // from one simulation rank only): a rank that later hears a refusal then knows its earlier
   // frames got through, to a compositor since restarted on the same port.
-  if (!from.greeted) from.greeted = answer(peer, proto::AnswerKind::accepted, session, now);
+  if (!from->greeted) from->greeted = answer(peer, proto::AnswerKind::accepted, session, now);
   if (auto* t = std::get_if<proto::Tile>(&r)) return on_tile(std::move(*t), m.size(), now);
   if (auto* o = std::get_if<proto::FrameOverlay>(&r)) return on_overlay(std::move(*o), now);
   if (auto* e = std::get_if<proto::SessionEnd>(&r)) return on_session_end(*e, now);
