@@ -51,11 +51,14 @@ FrameHistory::FramePtr FrameHistory::add(const std::string& prefix, proto::TapHe
 }
 
 void FrameHistory::drop_oldest(const KeptFrame* keep) {
-  // `keep` is the newest frame, so it is at the front of its scene only when alone there.
+  // Each scene's first frame is its oldest cycle; of those, the one that came first goes.
+  // `keep` (the frame just added) is spared only while it is its scene's one frame: a late
+  // frame at the front of a longer list is the oldest there and may go, so the loop in add()
+  // always finds something to drop while frames_ > 1.
   auto oldest = scenes_.end();
   for (auto it = scenes_.begin(); it != scenes_.end(); ++it) {
     const FramePtr& first = it->second.front();
-    if (first.get() == keep) continue;
+    if (first.get() == keep && it->second.size() == 1) continue;
     if (oldest == scenes_.end() || first->id < oldest->second.front()->id) oldest = it;
   }
   if (oldest == scenes_.end()) return;
@@ -73,10 +76,10 @@ void FrameHistory::drop_scene(std::map<std::string, std::vector<FramePtr>>::iter
 }
 
 FrameHistory::FramePtr FrameHistory::find(std::uint64_t id) const {
-  for (const auto& [prefix, frames] : scenes_) {
-    auto f = std::lower_bound(frames.begin(), frames.end(), id, [](const FramePtr& p, std::uint64_t v) { return p->id < v; });
-    if (f != frames.end() && (*f)->id == id) return *f;
-  }
+  // Linear: a scene's frames are in cycle order, not id order, and it keeps a few.
+  for (const auto& [prefix, frames] : scenes_)
+    for (const FramePtr& f : frames)
+      if (f->id == id) return f;
   return nullptr;
 }
 

@@ -61,6 +61,26 @@ TEST(FrameHistory, ALateFrameDoesNotPassForTheNewest) {
   h.add("Jz_", at(2, 0), png(4), 0);
   EXPECT_EQ(cycles(h, "Jz_"), (std::vector<std::uint64_t>{5, 6, 7, 0}));
   EXPECT_EQ(h.latest("Jz_")->header.session, 2u);
+  for (std::uint64_t id : h.ids("Jz_")) EXPECT_NE(h.find(id), nullptr) << "every kept frame is found by its id";
+}
+
+// A late frame under the byte bound, its scene the only one: the oldest cycles go, and the
+// bound holds (it used to skip the scene whose front was the new frame, and loop for ever).
+TEST(FrameHistory, ALateFrameUnderTheByteBoundStillEvicts) {
+  HistoryLimits l;
+  l.max_bytes = 250;
+  FrameHistory h(l);
+  auto at = [](std::uint64_t cycle) {
+    proto::TapHeader x = header(0, cycle);
+    x.session = 1;
+    return x;
+  };
+  h.add("N_", at(5), png(100), 0);
+  h.add("N_", at(7), png(100), 0);
+  const auto late = h.add("N_", at(4), png(100), 0);
+  EXPECT_LE(h.bytes(), 250u);
+  EXPECT_EQ(cycles(h, "N_"), (std::vector<std::uint64_t>{5, 7})) << "the late frame is the oldest cycle";
+  EXPECT_EQ(h.find(late->id), nullptr);
 }
 
 TEST(FrameHistory, ByteBoundDropsTheOldestFramesOfAnyScene) {
