@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
-#include <deque>
 #include <filesystem>
 #include <map>
 #include <memory>
@@ -134,7 +133,6 @@ class Daemon {
   bool answer(const zmq::message_t& peer, proto::AnswerKind kind, std::uint64_t session, Clock::time_point now);
   void send_answer(const zmq::message_t& peer, proto::AnswerKind kind, std::uint64_t session, std::uint64_t received);
   Peer& delivered(const zmq::message_t& peer, std::uint64_t session, Clock::time_point now);
-  bool refused_session(const zmq::message_t& peer, std::uint64_t session, Clock::time_point now);
   void on_tile(proto::Tile&& tile, std::size_t bytes, Clock::time_point now);
   void on_overlay(proto::FrameOverlay&& msg, Clock::time_point now);
   void on_session_end(const proto::SessionEnd& msg, Clock::time_point now);
@@ -171,7 +169,6 @@ class Daemon {
   std::unique_ptr<FrameAssembler> frames_;
   std::map<std::uint64_t, SessionRecord> sessions_;
   AnswerLimiter answers_;
-  std::deque<std::uint64_t> refused_sessions_;  // begins refused (--max-sessions), newest last
   std::unordered_map<std::string, Peer> peers_;
 
   bool stopping_ = false, stop_requested_ = false, leave_ = false;
@@ -273,15 +270,21 @@ void Daemon::read_socket(int limit) {
   for (int i = 0; i < limit; ++i) {
     if (!solo_ && limit <= kBurst && i > 0 && Clock::now() > until) return;
     zmq::message_t peer, m;
-    try {
-      if (!inbox_->recv(peer, zmq::recv_flags::dontwait)) return;
-      // ROUTER puts the routing id before every message, and the message's parts are all there.
-      if (peer.more() && !inbox_->recv(m, zmq::recv_flags::dontwait)) return;
-    } catch (const zmq::error_t& e) {
-      if (e.num() == EINTR) continue;
-      log_.limited("recv", std::string("warning: receive failed: ") + e.what(), Clock::now());
-      return;
-    }
+    // ROUTER puts the routing id before every message, and the message's parts are all there;
+    // a signal between the two reads must not make the payload pass for the next routing id.
+    const auto receive = [&](zmq::message_t& into) {
+      for (;;) {
+        try {
+          return inbox_->recv(into, zmq::recv_flags::dontwait).has_value();
+        } catch (const zmq::error_t& e) {
+          if (e.num() == EINTR) continue;
+          log_.limited("recv", std::string("warning: receive failed: ") + e.what(), Clock::now());
+          return false;
+        }
+      }
+    };
+    if (!receive(peer)) return;
+    if (peer.more() && !receive(m)) return;
     on_message(peer, m, Clock::now());
   }
 }
@@ -323,17 +326,6 @@ Daemon::Peer& Daemon::delivered(const zmq::message_t& peer, std::uint64_t sessio
   return p;
 }
 
-// A message of a session whose begin this rank refused: answered like the begin (so every
-// simulation rank hears why) and dropped, rather than held as if its begin were still coming.
-bool Daemon::refused_session(const zmq::message_t& peer, std::uint64_t session, Clock::time_point now) {
-  if (sessions_.count(session) ||
-      std::find(refused_sessions_.begin(), refused_sessions_.end(), session) == refused_sessions_.end())
-    return false;
-  ++rejected_;
-  answer(peer, proto::AnswerKind::too_many_sessions, session, now);
-  return true;
-}
-
 void Daemon::on_message(const zmq::message_t& peer, const zmq::message_t& m, Clock::time_point now) {
   ++received_;
   received_bytes_ += m.size();
@@ -370,11 +362,11 @@ void Daemon::on_message(const zmq::message_t& peer, const zmq::message_t& m, Clo
   // Decoded: the header was sound and carried the token, so the connection was counted.
   const std::uint64_t session = head.header.session_id;
   if (auto* s = std::get_if<proto::SessionBegin>(&r)) return on_session_begin(peer, *from, std::move(*s), now);
-  if (refused_session(peer, session, now)) return;
-  // A connection's first accepted message is answered `accepted` (the session's begin comes
-  // from one simulation rank only): a rank that later hears a refusal then knows its earlier
-  // frames got through, to a compositor since restarted on the same port.
-  if (!from->greeted) from->greeted = answer(peer, proto::AnswerKind::accepted, session, now);
+  // A connection's first message of an open session is answered `accepted` (the session's
+  // begin comes from one simulation rank only): a rank that later hears a refusal then knows
+  // its earlier frames got through, to a compositor since restarted on the same port.
+  if (!from->greeted && sessions_.count(session))
+    from->greeted = answer(peer, proto::AnswerKind::accepted, session, now);
   if (auto* t = std::get_if<proto::Tile>(&r)) return on_tile(std::move(*t), m.size(), now);
   if (auto* o = std::get_if<proto::FrameOverlay>(&r)) return on_overlay(std::move(*o), now);
   if (auto* e = std::get_if<proto::SessionEnd>(&r)) return on_session_end(*e, now);
@@ -459,14 +451,11 @@ void Daemon::on_session_begin(const zmq::message_t& peer, Peer& from, proto::Ses
     return;
   }
   if (!admit_session(which, now)) {
-    if (std::find(refused_sessions_.begin(), refused_sessions_.end(), msg.session_id) == refused_sessions_.end()) {
-      refused_sessions_.push_back(msg.session_id);
-      if (refused_sessions_.size() > 64) refused_sessions_.pop_front();
-    }
+    // Only the begin is answered: the other ranks hear of it from rank 0 (the renderer pools
+    // refusals), and their tiles wait in the hold, in case a retry finds room before they expire.
     answer(peer, proto::AnswerKind::too_many_sessions, msg.session_id, now);
     return;
   }
-  std::erase(refused_sessions_, msg.session_id);  // a retry that found room
   const RendersFolder folder = renders_folder(opt_.output_root, msg.output_folder, msg.simulation_name);
   if (!folder.ok()) {
     reject("session", which + ": " + folder.error);

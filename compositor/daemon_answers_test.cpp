@@ -89,9 +89,9 @@ TEST(DaemonAnswers, AForeignProtocolVersionIsAnsweredWithTheCompositorsVersion) 
   EXPECT_EQ(a->session_id, 0u) << "a header of another version is not read past its first bytes";
 }
 
-// The refused session's begin and its later tiles, from any rank, are answered alike; a retry
-// once a session has ended is accepted.
-TEST(DaemonAnswers, AFullSessionTableAnswersTheBeginAndTheSessionsTilesAndARetryFindsRoom) {
+// The refused begin is answered; the session's tiles from other ranks are not (rank 0 tells
+// them), and they wait in the hold; a retry once a session has ended is accepted.
+TEST(DaemonAnswers, AFullSessionTableAnswersTheBeginAndARetryFindsRoom) {
   CompositorOptions o;
   o.max_sessions = 1;
   o.end_grace_s = 0.1;
@@ -105,9 +105,7 @@ TEST(DaemonAnswers, AFullSessionTableAnswersTheBeginAndTheSessionsTilesAndARetry
   EXPECT_EQ(refused->kind, AnswerKind::too_many_sessions);
   EXPECT_EQ(refused->session_id, 2u);
   send(its_other_rank, proto::encode(tile(2, 1), d.token()).bytes);
-  const std::optional<proto::Answer> tile_answer = DaemonThread::next_answer(its_other_rank, 3000ms);
-  ASSERT_TRUE(tile_answer) << d.log();
-  EXPECT_EQ(tile_answer->kind, AnswerKind::too_many_sessions);
+  EXPECT_FALSE(DaemonThread::next_answer(its_other_rank, 300ms)) << "neither refused nor accepted: not open";
 
   proto::SessionEnd end;
   end.session_id = 1;
