@@ -37,6 +37,12 @@ class EmbeddedSink final : public MessageSink {
   int compositor_ranks() const override { return sink_ ? sink_->compositor_ranks() : 0; }
   const proto::SessionToken& token() const override { return token_; }
   bool send(int k, std::vector<std::uint8_t> m) override { return sink_ && sink_->send(k, std::move(m)); }
+  std::optional<proto::AnswerKind> refusal() const override { return sink_ ? sink_->refusal() : std::nullopt; }
+  bool accepted() const override { return sink_ && sink_->accepted(); }
+  void listen(std::chrono::milliseconds wait) override {
+    if (sink_) sink_->listen(wait);
+  }
+  std::uint64_t backlog() const override { return sink_ ? sink_->backlog() : 0; }
   void close() override {
     if (closed_) return;
     closed_ = true;

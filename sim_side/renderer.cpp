@@ -506,8 +506,9 @@ struct Renderer::Impl {
     return mine;
   }
 
-  // After the sink was asked or used (ready, listen, send): publishes its refusal and backlog
-  // to render()'s agreement.
+  // After the sink was asked (ready, listen: the answers read): publishes its refusal and its
+  // backlog to render()'s agreement. The backlog is taken before a frame's own messages go
+  // out, so a frame that alone puts many messages on one link does not hold back the next.
   // Frames sent on a connection that refuses before it ever accepted anything were refused
   // too, so they move from sent to rejected when the refusal is first heard.
   void note_sink() {
@@ -656,7 +657,6 @@ struct Renderer::Impl {
       note_drop(std::to_string(refused) + " message(s) refused by the compositor connection");
       return;
     }
-    note_sink();  // the backlog this frame added
     std::lock_guard lock(stats_mutex);
     ++frames_sent;
     ++sent_on_connection;
@@ -689,7 +689,8 @@ struct Renderer::Impl {
     // The same reduction pools what the ranks heard.
     const std::uint32_t heard = halo->any_bits(refusal.load());
     if ((heard & kRefusalBits) && !refusal_logged) log_collective(Severity::error, explain_refusals(heard, sink->contact()));
-    if (rank == 0 && sink && session_announced && !(heard & kRefusalBits)) {
+    // Ended even when refused: a compositor rank that did take the session frees its place.
+    if (rank == 0 && sink && session_announced) {
       proto::SessionEnd end;
       end.session_id = session.session_id;
       end.last_cycle = last_cycle;

@@ -11,6 +11,7 @@
 #include "sim_side/transport/refusal.hpp"
 #include "sim_side/transport/zmq_sink.hpp"
 #include "tests/support/daemon_for_tests.hpp"
+#include "tests/support/temp_dir.hpp"
 
 namespace helio {
 namespace {
@@ -137,6 +138,54 @@ TEST(SinkAnswers, TheBacklogIsWhatTheCompositorHasNotYetSaidItReceived) {
     sink.ready(nullptr);
     return sink.backlog() < proto::kProgressEvery;
   }, 5000ms)) << sink.backlog();
+}
+
+// A connection lost, and a new one made: the compositor counts a new pipe from 0 and what the
+// old one queued is gone, so the backlog starts again from nothing (it once stayed high for
+// ever, every rank skipping every frame, after a reconnect the contact file never showed).
+TEST(SinkAnswers, ALostConnectionTakesItsBacklogWithIt) {
+  testing::TempDir dir;
+  zmq::context_t ctx;
+  auto router = std::make_unique<zmq::socket_t>(ctx, zmq::socket_type::router);
+  router->set(zmq::sockopt::linger, 0);
+  router->bind("tcp://127.0.0.1:0");
+  const std::string endpoint = router->get(zmq::sockopt::last_endpoint);
+  ContactInfo c;
+  c.endpoints = {endpoint};
+  c.token_hex = proto::to_hex(proto::make_token());
+  c.pid = 1;
+  ASSERT_EQ(write_contact_file(dir.file("c.contact"), c), "");
+  ZmqSink sink(dir.file("c.contact"), "");
+  ASSERT_TRUE(sink.ready(nullptr));
+  for (int i = 0; i < 100; ++i) ASSERT_TRUE(sink.send(0, {1, 2, 3}));  // the grace waits for the connection
+  EXPECT_EQ(sink.backlog(), 100u) << "a compositor that answers nothing";
+
+  router.reset();  // the compositor's end goes away
+  ASSERT_TRUE(wait_until([&] {
+    sink.ready(nullptr);
+    return sink.backlog() == 0;
+  }, 5000ms)) << sink.backlog();
+
+  // Back on the same port: the sink's socket reconnects by itself, a new pipe from 0.
+  router = std::make_unique<zmq::socket_t>(ctx, zmq::socket_type::router);
+  router->set(zmq::sockopt::linger, 0);
+  router->bind(endpoint);
+  std::uint64_t sent = 0;
+  ASSERT_TRUE(wait_until([&] {
+    sink.ready(nullptr);
+    if (sink.send(0, {4})) ++sent;
+    return sent >= 8;
+  }, 10000ms));
+  zmq::message_t id, m;
+  ASSERT_TRUE(router->recv(id));
+  ASSERT_TRUE(router->recv(m));
+  // Played by the test: the new pipe's progress after 8 messages, as the daemon would say it.
+  router->send(zmq::buffer(id.data(), id.size()), zmq::send_flags::sndmore);
+  router->send(zmq::buffer(proto::encode_answer(AnswerKind::progress, 0, 8)), zmq::send_flags::none);
+  EXPECT_TRUE(wait_until([&] {
+    sink.ready(nullptr);
+    return sink.backlog() == 0;
+  }, 5000ms)) << sink.backlog() << " after " << sent << " sent on the new pipe";
 }
 
 TEST(Refusal, TheLineNamesEachCauseTheContactFileAndWhatToDo) {

@@ -27,7 +27,8 @@ class MessageSink {
   // nullopt. A refusal holds until ready() finds another compositor in the contact file, or
   // (a full session table) until ready() retries: it then reports `*reconnected`.
   virtual std::optional<proto::AnswerKind> refusal() const { return std::nullopt; }
-  // Whether the compositor answered a session begin with `accepted`.
+  // Whether the compositor answered `accepted` on this connection (to a session begin, or to
+  // its first message of an open session).
   virtual bool accepted() const { return false; }
   // Reads the answers that have come, waiting up to `wait` for one while none has (the end of
   // a run: its last frames may be refused after they were sent).

@@ -3,6 +3,7 @@
 #include <sys/stat.h>
 
 #include <algorithm>
+#include <cstring>
 #include <thread>
 #include <zmq.hpp>
 
@@ -64,11 +65,13 @@ ZmqSink::ZmqSink(std::vector<std::string> endpoints, const proto::SessionToken& 
 }
 
 ZmqSink::~ZmqSink() {
+  monitors_.clear();
   sockets_.clear();  // linger (set per socket) bounds how long queued frames may still go out
   context_.reset();
 }
 
 bool ZmqSink::connect(const std::vector<std::string>& endpoints) {
+  monitors_.clear();
   sockets_.clear();
   delivered_.assign(endpoints.size(), false);
   refused_.assign(endpoints.size(), std::nullopt);
@@ -87,15 +90,26 @@ bool ZmqSink::connect(const std::vector<std::string>& endpoints) {
       s->set(zmq::sockopt::curve_publickey, curve_.public_key);
       s->set(zmq::sockopt::curve_secretkey, curve_.secret_key);
     }
+    std::unique_ptr<zmq::socket_t> monitor;
     try {
+      if (!fixed_) {  // inproc (the embedded compositor) has no connection events and never drops
+        const std::string at = "inproc://helio-sink-" + std::to_string(reinterpret_cast<std::uintptr_t>(this)) + "-" +
+                               std::to_string(++monitor_serial_);
+        if (zmq_socket_monitor(s->handle(), at.c_str(), ZMQ_EVENT_CONNECTED | ZMQ_EVENT_DISCONNECTED) != 0)
+          throw zmq::error_t();
+        monitor = std::make_unique<zmq::socket_t>(*context_, zmq::socket_type::pair);
+        monitor->connect(at);
+      }
       s->connect(e);
     } catch (const zmq::error_t& err) {
       problem_ = "cannot connect to " + e + ": " + err.what();
       if (log_) log_(Severity::warning, problem_);
+      monitors_.clear();
       sockets_.clear();
       return false;
     }
     sockets_.push_back(std::move(s));
+    monitors_.push_back(std::move(monitor));
   }
   connected_at_ = std::chrono::steady_clock::now();
   return true;
@@ -107,7 +121,28 @@ std::optional<proto::AnswerKind> ZmqSink::refusal() const {
   return std::nullopt;
 }
 
+void ZmqSink::read_connection_events() {
+  for (std::size_t c = 0; c < monitors_.size(); ++c) {
+    if (!monitors_[c]) continue;
+    for (;;) {
+      zmq::message_t event, address;
+      try {
+        if (!monitors_[c]->recv(event, zmq::recv_flags::dontwait)) break;
+        if (event.more()) (void)monitors_[c]->recv(address, zmq::recv_flags::dontwait);
+      } catch (const zmq::error_t&) {
+        break;
+      }
+      if (event.size() < sizeof(std::uint16_t)) continue;
+      std::uint16_t kind = 0;
+      std::memcpy(&kind, event.data(), sizeof kind);  // host order, as libzmq writes it
+      if (kind == ZMQ_EVENT_CONNECTED) sent_[c] = received_[c] = 0;   // the compositor counts this pipe from 0
+      if (kind == ZMQ_EVENT_DISCONNECTED) sent_[c] = received_[c];    // what it queued is gone
+    }
+  }
+}
+
 void ZmqSink::read_answers() {
+  read_connection_events();
   for (std::size_t c = 0; c < sockets_.size(); ++c) {
     for (int i = 0; i < 256; ++i) {  // bounded: a few answers per frame at most
       zmq::message_t m;

@@ -79,6 +79,9 @@ class ZmqSink final : public MessageSink {
   CurveClient curve_;
   std::unique_ptr<zmq::context_t> context_;
   std::vector<std::unique_ptr<zmq::socket_t>> sockets_;
+  // Per socket (tcp/ipc only): its connection events. A new connection is a new pipe at the
+  // compositor, whose count of what arrived starts again, and a lost one takes what it queued.
+  std::vector<std::unique_ptr<zmq::socket_t>> monitors_;
   std::vector<bool> delivered_;  // per socket: a send went through since the connection was made
   std::vector<std::optional<proto::AnswerKind>> refused_;  // per socket: its last refusal, if any
   std::vector<bool> accepted_;  // per socket: answered `accepted` since the connection was made
@@ -87,11 +90,13 @@ class ZmqSink final : public MessageSink {
   proto::SessionToken token_{};
   std::timespec seen_mtime_{};
   std::string problem_;
-  bool fixed_ = false;  // endpoints given, not read from a contact file
+  bool fixed_ = false;
+  std::uint64_t monitor_serial_ = 0;  // endpoints given, not read from a contact file
   std::chrono::steady_clock::time_point connected_at_{};
 
   bool connect(const std::vector<std::string>& endpoints);
   void read_answers();
+  void read_connection_events();
   // The CURVE keys for a compositor whose contact file says `contact_public`, or a problem.
   std::string curve_for(const std::string& contact_public, CurveClient& out) const;
 };

@@ -68,6 +68,7 @@ class DyingSink final : public MessageSink {
   std::optional<proto::AnswerKind> refusal() const override { return inner_->refusal(); }
   bool accepted() const override { return inner_->accepted(); }
   void listen(std::chrono::milliseconds wait) override { inner_->listen(wait); }
+  std::uint64_t backlog() const override { return inner_->backlog(); }
   std::string contact() const override { return inner_->contact(); }
   void close() override { inner_->close(); }
 
