@@ -16,7 +16,7 @@
 namespace helio::proto {
 
 enum class AnswerKind : std::uint8_t {
-  accepted = 1,           // the session begin was taken: frames of this session will be written
+  accepted = 1,           // the session begin was taken, or (a connection's first) a message of an open session
   wrong_token = 2,        // the header's token is not this compositor's (a stale contact file?)
   too_many_sessions = 3,  // the compositor's session table is full (--max-sessions)
   foreign_version = 4,    // the header's protocol version is not the one the compositor speaks

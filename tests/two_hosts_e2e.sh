@@ -23,20 +23,30 @@ skip() {
 }
 command -v ip > /dev/null || skip "no ip(8) here (Debian's iproute2)"
 [ "$(id -u)" -eq 0 ] || skip "network namespaces need root"
+for tool in tc bc python3; do
+  command -v "$tool" > /dev/null || { echo "two_hosts_e2e: FAILED: $tool is missing (scripts/deps.sh installs it)"; exit 1; }
+done
 
 id=$$
 sim_ns="helio_sim_$id" comp_ns="helio_comp_$id"
 sim_if="hs$id" comp_if="hc$id"
 net="10.213.$((id % 200 + 20))"
 teardown() {
-  ip netns del "$sim_ns" 2> /dev/null || true   # deleting a namespace deletes its veth end
+  # The jobs first (mpiexec and, should it leave them, its ranks, found by namespace), then
+  # the namespaces: deleting one deletes its veth end, once nothing runs in it.
+  for p in "${pids[@]}"; do kill -TERM "$p" 2> /dev/null || true; done
+  sleep 0.5
+  for ns in "$sim_ns" "$comp_ns"; do
+    ip netns pids "$ns" 2> /dev/null | xargs -r kill -9 2> /dev/null || true
+  done
+  ip netns del "$sim_ns" 2> /dev/null || true
   ip netns del "$comp_ns" 2> /dev/null || true
   e2e_cleanup
 }
 trap teardown EXIT
 ip netns add "$sim_ns" 2> netns.err || skip "cannot make a network namespace: $(cat netns.err)"
 ip netns add "$comp_ns"
-ip link add "$sim_if" type veth peer name "$comp_if"
+ip link add "$sim_if" type veth peer name "$comp_if" 2> veth.err || skip "cannot make a veth pair: $(cat veth.err)"
 ip link set "$sim_if" netns "$sim_ns"
 ip link set "$comp_if" netns "$comp_ns"
 ip -n "$sim_ns" addr add "$net.1/24" dev "$sim_if"
@@ -90,8 +100,12 @@ grep -q "connected to 2 compositor rank(s) from $work/compositor.contact (CURVE)
   fail "the simulation did not connect with CURVE"
 echo "link: 10 frames complete over $net.1 -> $net.2 (CURVE) after $(printf '%.1f' "$(echo "$(date +%s.%N) - $t0" | bc)") s"
 
-# A bandwidth cap on what the simulation sends (tbf on its end of the link).
-in_sim tc qdisc add dev "$sim_if" root tbf rate 1mbit burst 16kbit latency 500ms
+# A bandwidth cap on what the simulation sends (tbf on its end of the link), below the run's
+# rate (about 2.5 Mbit/s). Its queue holds 10 s, so the cap delays packets rather than drops
+# them: a lossy link would also add TCP's retransmission back-off, which can hold a tile
+# beyond the frame timeout (then the frame is written incomplete by design: see the note).
+in_sim tc qdisc add dev "$sim_if" root tbf rate 1mbit burst 32kbit latency 10s 2> tc.err ||
+  fail "cannot cap the link with tc tbf: $(cat tc.err)"
 before=$(complete)
 sleep 3
 capped=$(( $(complete) - before ))
@@ -117,7 +131,7 @@ kill -0 "$sim" 2> /dev/null && fail "a simulation rank hangs 60 s after STOP"
 wait "$sim" || fail "the simulation exited non-zero"
 for _ in $(seq 100); do grep -q "session .* finished" compositor.log && break; sleep 0.1; done
 root_pid=$(sed -n 's/^pid = //p' compositor.contact)
-kill -TERM "$root_pid"
+kill -TERM "$root_pid" 2> /dev/null || fail "the compositor's root rank (pid $root_pid) was gone before SIGTERM"
 for _ in $(seq 200); do kill -0 "$compositor_pid" 2> /dev/null || break; sleep 0.1; done
 kill -0 "$compositor_pid" 2> /dev/null && fail "the compositor still runs 20 s after SIGTERM"
 wait "$compositor_pid" || fail "the compositor exited non-zero"
