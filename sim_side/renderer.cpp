@@ -678,10 +678,11 @@ struct Renderer::Impl {
     if (!active) return;
     queue.close();
     if (worker.joinable()) worker.join();
-    // The last frames may have been refused after they were sent: a rank that sent frames
-    // and heard nothing yet waits briefly for the compositor's answer.
+    // The last frames may have been refused after they were sent. Rank 0's session begin is
+    // always answered, so rank 0 waits briefly for that answer if none came; the others read
+    // what came (their tiles may have preceded the begin and be answered by nothing).
     if (sink) {
-      sink->listen(sent_on_connection > 0 ? std::chrono::milliseconds(1000) : std::chrono::milliseconds(0));
+      sink->listen(rank == 0 && sent_on_connection > 0 ? std::chrono::milliseconds(1000) : std::chrono::milliseconds(0));
       note_sink();
     }
     // Every rank's frames are sent before rank 0 ends the session, so the end does not
