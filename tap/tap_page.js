@@ -14,7 +14,7 @@ const live = {
   quietAfterS: 30,
   keptBytes: 0,
   status: null,        // the tap's last status
-  reachable: false,    // the event stream is open
+  reachable: null,     // the event stream: true open, false broken, null not tried yet
   clockOffset: 0,      // the tap's clock minus this browser's, ms
   scenes: new Map(),   // prefix -> {prefix, frames (oldest first), fig, img, cap, shown, loading}
   points: [],          // timing points, oldest first
@@ -142,7 +142,9 @@ function renderStatus() {
   const s = live.status;
   let link = 'waiting';
   let text = 'Connecting to helio-tap\u2026';
-  if (!live.reachable && live.instance) {
+  // Only a stream that failed says so: before it first opens (the page has just loaded, with
+  // the state of /state.js) the tap's own status stands, as a screenshot taken then should show.
+  if (live.reachable === false && live.instance) {
     link = 'unreachable';
     text = 'helio-tap is not answering (stopped, or the tunnel closed); retrying. The frames shown are the last received.';
   } else if (s && s.link === 'waiting') {

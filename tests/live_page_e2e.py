@@ -558,7 +558,7 @@ def main():
         print("plain screenshot: " + plain)
         check_screenshot(open(plain, "rb").read(), page, frames_by_id, base_url, plot=False)
         for sc in state["scenes"]:
-            newest = max(sc["frames"], key=lambda f: f["id"])
+            newest = sc["frames"][-1]  # kept in cycle order: the last is the newest, whatever came last
             if http_get(base_url + "latest/" + sc["prefix"] + ".png") != http_get(base_url + newest["url"].lstrip("/")):
                 raise Failure("/latest/%s.png is not the scene's newest frame" % sc["prefix"])
         print("/latest/<prefix>.png: the newest frame of " + ", ".join(sc["prefix"] for sc in state["scenes"]))
