@@ -8,6 +8,7 @@ HELIO_DEBIAN_PACKAGES=(
   libpng-dev libtoml11-dev libgtest-dev libfreetype-dev fonts-dejavu-core
   libcpp-httplib-dev
   ffmpeg python3 python3-numpy python3-matplotlib
+  iproute2
 )
 
 # helio_install_packages PKG...: installs those of the Debian packages that are missing.

@@ -23,7 +23,7 @@ skip() {
 }
 command -v ip > /dev/null || skip "no ip(8) here (Debian's iproute2)"
 [ "$(id -u)" -eq 0 ] || skip "network namespaces need root"
-for tool in tc bc python3; do
+for tool in tc python3; do
   command -v "$tool" > /dev/null || { echo "two_hosts_e2e: FAILED: $tool is missing (scripts/deps.sh installs it)"; exit 1; }
 done
 
@@ -98,7 +98,8 @@ t0=$(date +%s.%N)
 wait_for 90 "10 frames over the link" at_least 10
 grep -q "connected to 2 compositor rank(s) from $work/compositor.contact (CURVE)" sim.err ||
   fail "the simulation did not connect with CURVE"
-echo "link: 10 frames complete over $net.1 -> $net.2 (CURVE) after $(printf '%.1f' "$(echo "$(date +%s.%N) - $t0" | bc)") s"
+since() { awk -v a="$1" -v b="$(date +%s.%N)" 'BEGIN { printf "%.1f", b - a }'; }
+echo "link: 10 frames complete over $net.1 -> $net.2 (CURVE) after $(since "$t0") s"
 
 # A bandwidth cap on what the simulation sends (tbf on its end of the link), below the run's
 # rate (about 2.5 Mbit/s). Its queue holds 10 s, so the cap delays packets rather than drops
@@ -123,7 +124,7 @@ during=$(( $(complete) - written_before ))
 in_sim ip link set "$sim_if" up
 up_at=$(date +%s.%N)
 wait_for 60 "frames after the partition" at_least $((written_before + during + 20))
-resumed_s=$(echo "$(date +%s.%N) - $up_at" | bc)
+resumed_s=$(since "$up_at")
 
 touch STOP
 for _ in $(seq 600); do kill -0 "$sim" 2> /dev/null || break; sleep 0.1; done
@@ -171,7 +172,7 @@ read -r sent_n dropped_n <<< "$sent"
 [ "$pngs" -eq "$sent_n" ] || fail "rank 0 sent $sent_n frames but $pngs were written"
 after=$(ls sim/faults/renders | sed -n 's/^N_0*\([0-9][0-9]*\)\.png$/\1/p' | sort -n | awk -v c="$cut_at" '$1 > c' | head -1)
 echo "partition 5 s: $during frame(s) written while the link was down; the first cycle after the cut, $after" \
-  "(the last before it $cut_at), came through; 20 more frames within $(printf '%.1f' "$resumed_s") s of the link's return"
+  "(the last before it $cut_at), came through; 20 more frames within $resumed_s s of the link's return"
 echo "simulation: $(grep -o 'fault_sim: .*' sim.out); rank 0 sent $sent_n, dropped $dropped_n"
 echo "compositor: $finished; $pngs PNGs"
 echo "two_hosts_e2e: ok (namespaces $sim_ns / $comp_ns, veth $net.1 <-> $net.2)"
