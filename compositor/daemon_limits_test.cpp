@@ -93,8 +93,10 @@ TEST(DaemonLimits, SessionsBeyondTheLimitAreRefused) {
     d.send(tile(id, 1, 0, 8, 8, 8));
     d.send(overlay(id, 1));
   }
-  ASSERT_TRUE(wait_until([&] { return std::filesystem::exists(frame(d, 2, 1)); }, 10s)) << d.log();
-  EXPECT_TRUE(std::filesystem::exists(frame(d, 1, 1)));
+  // Two writer threads: session 2's frame may land before session 1's.
+  ASSERT_TRUE(wait_until([&] { return std::filesystem::exists(frame(d, 1, 1)) && std::filesystem::exists(frame(d, 2, 1)); },
+                         10s))
+      << d.log();
   proto::SessionEnd end;
   end.session_id = 1;
   d.send(end);

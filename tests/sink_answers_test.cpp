@@ -169,7 +169,15 @@ TEST(SinkAnswers, ALostConnectionTakesItsBacklogWithIt) {
   // Back on the same port: the sink's socket reconnects by itself, a new pipe from 0.
   router = std::make_unique<zmq::socket_t>(ctx, zmq::socket_type::router);
   router->set(zmq::sockopt::linger, 0);
-  router->bind(endpoint);
+  // ZeroMQ closes the old listener on its I/O thread: the port may take a moment to be free.
+  ASSERT_TRUE(wait_until([&] {
+    try {
+      router->bind(endpoint);
+      return true;
+    } catch (const zmq::error_t&) {
+      return false;
+    }
+  }, 5000ms)) << endpoint;
   std::uint64_t sent = 0;
   ASSERT_TRUE(wait_until([&] {
     sink.ready(nullptr);
