@@ -21,7 +21,8 @@ bench_find_python() {
 # bench_summary SUITE FIGURE VALUE UNIT [NOTE]: one headline figure for the summary table.
 bench_summary() {
   local note="${5:-}"
-  printf '%s,%s,%s,%s,"%s"\n' "$1" "$2" "$3" "$4" "${note//\"/\'}" >> "$HELIO_RESULTS/summary.csv"
+  local figure="$2"  # quoted like the note: a figure's name may hold commas ("(turbulent, steep band, 512^2)")
+  printf '%s,"%s",%s,%s,"%s"\n' "$1" "${figure//\"/\'}" "$3" "$4" "${note//\"/\'}" >> "$HELIO_RESULTS/summary.csv"
 }
 
 # Drops a suite's old summary rows before it runs again.
