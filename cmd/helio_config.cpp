@@ -51,9 +51,7 @@ std::vector<helio::Diagnostic> check_diagnostics(const helio::LoadResult& result
     for (const helio::Diagnostic& d : helio::startup_problems(result.config)) all.push_back(d);
   for (helio::Diagnostic& d : all)
     if (d.impact != helio::RenderImpact::none) d.severity = helio::Severity::error;
-  std::stable_sort(all.begin(), all.end(), [](const helio::Diagnostic& a, const helio::Diagnostic& b) {
-    return (a.line > 0 ? a.line : 1 << 30) < (b.line > 0 ? b.line : 1 << 30);
-  });
+  helio::sort_by_line(all);
   return all;
 }
 

@@ -486,13 +486,7 @@ LoadResult load_config_string(const std::string& toml_text, const std::string& s
     result.diagnostics.push_back(
         {Severity::error, "", 0, std::string("cannot read the configuration: ") + e.what()});
   }
-  // File order reads best; messages without a line (cross-key summaries) go last.
-  std::stable_sort(result.diagnostics.begin(), result.diagnostics.end(),
-                   [](const Diagnostic& a, const Diagnostic& b) {
-                     const int la = a.line > 0 ? a.line : 1 << 30;
-                     const int lb = b.line > 0 ? b.line : 1 << 30;
-                     return la < lb;
-                   });
+  sort_by_line(result.diagnostics);
   return result;
 }
 
@@ -511,6 +505,12 @@ LoadResult load_config_file(const std::string& path) {
   text << in.rdbuf();
   if (in.bad()) return fail("read error");
   return load_config_string(text.str(), path);
+}
+
+void sort_by_line(std::vector<Diagnostic>& diagnostics) {
+  std::stable_sort(diagnostics.begin(), diagnostics.end(), [](const Diagnostic& a, const Diagnostic& b) {
+    return (a.line > 0 ? a.line : 1 << 30) < (b.line > 0 ? b.line : 1 << 30);
+  });
 }
 
 std::string format(const Diagnostic& d, const std::string& source_name) {

@@ -230,6 +230,9 @@ LoadResult load_config_string(const std::string& toml_text, const std::string& s
 // "file.toml:12: error: render.width: ..." in the usual compiler style.
 std::string format(const Diagnostic& d, const std::string& source_name);
 
+// File order, which reads best; diagnostics without a line (cross-key summaries) go last.
+void sort_by_line(std::vector<Diagnostic>& diagnostics);
+
 // The resolved configuration as TOML, every default filled in (helio-config show).
 std::string to_toml(const Config& config);
 

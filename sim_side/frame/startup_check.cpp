@@ -49,9 +49,7 @@ std::vector<Diagnostic> startup_problems(const Config& config) {
     d.message += " (every frame would fail)";
     out.push_back(std::move(d));
   }
-  std::stable_sort(out.begin(), out.end(), [](const Diagnostic& a, const Diagnostic& b) {
-    return (a.line > 0 ? a.line : 1 << 30) < (b.line > 0 ? b.line : 1 << 30);
-  });
+  sort_by_line(out);
   return out;
 }
 
