@@ -331,33 +331,31 @@ struct Renderer::Impl {
         ++due;
         due_bytes += scene_bytes[s];
       }
-    const std::uint32_t mine =
-        (queue.has_room(due, due_bytes) ? 0 : kNoRoom) | (backlogged.load() ? kBacklog : 0) | refusal.load();
-    const std::uint32_t agreed = due > 0 ? halo->any_bits(mine) : 0;
-    if (due > 0 && (agreed & kRefusalBits)) return refused(agreed, due, t0);
-    if (due > 0 && refusal_logged && accepted_heard.load()) {  // not before: a retry may be refused again
-      refusal_logged = false;
-      log_collective(Severity::info, "frames are sent to the compositor again: its refusal no longer holds");
-    }
-    if (due > 0 && (agreed & kBacklog)) return backlog(due, step, t0);
-    if (due > 0 && backlog_logged) {
-      backlog_logged = false;
-      log_collective(Severity::info, "the link to the compositor has caught up: frames are sent again (" +
-                                         std::to_string(backlog_skipped) + " skipped on every rank meanwhile)");
-      backlog_skipped = 0;
-    }
-    if (agreed & kNoRoom) {
-      std::lock_guard lock(stats_mutex);
-      stats.frames_dropped += due;
-      if (!warned_skip)
-        log_collective(Severity::warning, "frame skipped at step " + std::to_string(step) +
-                                              ": the renderer of some rank is still busy with earlier frames (every "
-                                              "rank skips it, so no frame is sent in part; counted as dropped; "
-                                              "warned once)");
-      warned_skip = true;
-      stats.blocked_ms.push_back(ms_since(t0));
-      stats.source_ms.push_back(0.0);
-      return;
+    if (due > 0) {
+      const std::uint32_t mine =
+          (queue.has_room(due, due_bytes) ? 0 : kNoRoom) | (backlogged.load() ? kBacklog : 0) | refusal.load();
+      const std::uint32_t agreed = halo->any_bits(mine);
+      if (agreed & kRefusalBits) return refused(agreed, due, t0);
+      if (refusal_logged && accepted_heard.load()) {  // not before: a retry may be refused again
+        refusal_logged = false;
+        log_collective(Severity::info, "frames are sent to the compositor again: its refusal no longer holds");
+      }
+      if (agreed & kBacklog) return backlog(due, step, t0);
+      if (backlog_logged) {
+        backlog_logged = false;
+        log_collective(Severity::info, "the link to the compositor has caught up: frames are sent again (" +
+                                           std::to_string(backlog_skipped) + " skipped on every rank meanwhile)");
+        backlog_skipped = 0;
+      }
+      if (agreed & kNoRoom) {
+        if (!warned_skip)
+          log_collective(Severity::warning, "frame skipped at step " + std::to_string(step) +
+                                                ": the renderer of some rank is still busy with earlier frames (every "
+                                                "rank skips it, so no frame is sent in part; counted as dropped; "
+                                                "warned once)");
+        warned_skip = true;
+        return count_skipped(due, false, t0);
+      }
     }
     TimedSource source(simulation);
     const auto frame = std::make_shared<const FrameSetupResult>(resolve_frame_setup(config, time));
@@ -407,9 +405,15 @@ struct Renderer::Impl {
     if (!refusal_logged) log_collective(Severity::error, explain_refusals(agreed, sink->contact()));
     refusal_logged = true;
     push_probe();
+    count_skipped(due, true, t0);
+  }
+
+  // A frame every rank skips: its scenes count as dropped (and as rejected, for a refusal);
+  // the step paid only the agreement.
+  void count_skipped(std::size_t due, bool rejected, Clock::time_point t0) {
     std::lock_guard lock(stats_mutex);
     stats.frames_dropped += due;
-    stats.frames_rejected += due;
+    if (rejected) stats.frames_rejected += due;
     stats.blocked_ms.push_back(ms_since(t0));
     stats.source_ms.push_back(0.0);
   }
@@ -436,10 +440,7 @@ struct Renderer::Impl {
     backlog_logged = true;
     backlog_skipped += due;
     push_probe();
-    std::lock_guard lock(stats_mutex);
-    stats.frames_dropped += due;
-    stats.blocked_ms.push_back(ms_since(t0));
-    stats.source_ms.push_back(0.0);
+    count_skipped(due, false, t0);
   }
 
   // The frame's coarse field (and fine strength) when some scene draws lines. Collective; on
