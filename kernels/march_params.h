@@ -6,10 +6,12 @@
 HELIO_ABI_BEGIN
 
 // A brick's byte in the flags the march reads (bricks.cl writes the kind; the host adds the
-// radius, brick_classification.hpp): every brick within the radius of it, on each axis, is
-// of its kind, so the march may cross that cube of bricks in one step.
+// reach, brick_classification.hpp): in the plane of the ray's octant, every brick of the cube
+// of reach + 1 bricks a side that starts at this one and extends the ray's way is of its kind,
+// so the march may cross that cube in one step.
 #define HELIO_BRICK_TRANSPARENT 0x80
 #define HELIO_BRICK_RADIUS 0x7f
+#define HELIO_BRICK_OCTANTS 8
 // Cells of a row per work-item of the classification's first pass (bricks.cl, whose float16
 // vectors are this wide).
 #define HELIO_RANGE_VEC 16
@@ -39,6 +41,9 @@ typedef struct {
   // Pre-integrated builds (preintegrate.cl): 1 / ds0 (world units) turns a cut segment's
   // length into its opacity exponent.
   helio_f32 inv_ds0;
+  // Bricks per plane of reaches (one plane per octant of directions, plane o at o *
+  // brick_plane); 0 when the flags hold the kind alone (tubes, no volume): no jumps then.
+  helio_i32 brick_plane;
 } MarchParams;
 
 HELIO_ABI_END

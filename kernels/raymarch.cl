@@ -282,12 +282,14 @@ __kernel void raymarch(MarchParams p, Normalization norm, __global const float* 
       float t_next[3];  // where the ray leaves the current brick on each axis
       for (int a = 0; a < 3; ++a)
         t_next[a] = bricks_exit(b[a], 0, p.brick_shift, p.block_lo[a], p.block_n[a], oc[a], dc[a], inv_dc[a]);
+      // The reaches of the ray's octant (brick_octant_reach): negative on the axes of the set bits.
+      int plane = ((dc[0] < 0.0f ? 1 : 0) | (dc[1] < 0.0f ? 2 : 0) | (dc[2] < 0.0f ? 4 : 0)) * p.brick_plane;
       int pending = 0;  // the open stretch: 0 none, 1 visible (from sample k), 2 transparent
       float t_in = t;   // entry of the current brick
       for (;;) {
         float t_out = fmin(fmin(t_next[0], t_next[1]), t_next[2]);
         int brick = b[0] + nb[0] * (b[1] + nb[1] * b[2]);
-        int flag = p.skip_empty ? bricks[brick] : 0;
+        int flag = p.skip_empty ? bricks[plane + brick] : 0;
         int visible = p.volume_on && !(flag & HELIO_BRICK_TRANSPARENT);
         uint i0 = 0, i1 = 0;
         if (p.tubes_on) {
@@ -330,15 +332,17 @@ __kernel void raymarch(MarchParams p, Normalization norm, __global const float* 
         } else {
           pending = kind;
         }
-        // Jump radius r: every brick within r of this one is of its kind (the host's
-        // brick_jump_radii; without tubes only), so the ray's stretch up to its exit from that
-        // cube joins the open stretch of that kind.
-        int r = p.tubes_on ? 0 : flag & HELIO_BRICK_RADIUS;
-        if (r > 0) {
+        // Reach q: the cube of q + 1 bricks a side from this one the ray's way is all of its
+        // kind (without tubes only), so the ray's stretch up to its exit from that cube joins the
+        // open stretch of that kind.
+        int q = p.brick_plane ? flag & HELIO_BRICK_RADIUS : 0;
+        if (q > 0) {
           float t_face[3];
+          int far[3];  // the cube's last brick on each axis, within the block
           float t_cube = INFINITY;
           for (int a = 0; a < 3; ++a) {
-            t_face[a] = bricks_exit(b[a], r, p.brick_shift, p.block_lo[a], p.block_n[a], oc[a], dc[a], inv_dc[a]);
+            far[a] = clamp(b[a] + (dc[a] < 0.0f ? -q : q), 0, nb[a] - 1);
+            t_face[a] = bricks_exit(far[a], 0, p.brick_shift, p.block_lo[a], p.block_n[a], oc[a], dc[a], inv_dc[a]);
             t_cube = fmin(t_cube, t_face[a]);
           }
           if (!(t_cube < t_stop)) break;
@@ -349,18 +353,17 @@ __kernel void raymarch(MarchParams p, Normalization norm, __global const float* 
           for (int a = 0; a < 3; ++a) {
             int nxt;
             if (t_face[a] == t_cube) {
-              nxt = b[a] + (dc[a] > 0.0f ? r + 1 : -r - 1);
+              nxt = far[a] + (dc[a] > 0.0f ? 1 : -1);
             } else {
               float x = oc[a] + t_cube * dc[a];
-              nxt = clamp(((int)floor(x - (float)p.block_lo[a])) >> p.brick_shift, b[a] - r, b[a] + r);
-              nxt = clamp(nxt, 0, nb[a] - 1);
+              nxt = clamp(((int)floor(x - (float)p.block_lo[a])) >> p.brick_shift, min(b[a], far[a]), max(b[a], far[a]));
             }
             outside = outside || nxt < 0 || nxt >= nb[a];
             b[a] = nxt;
           }
           if (outside) break;
           for (int a = 0; a < 3; ++a)
-        t_next[a] = bricks_exit(b[a], 0, p.brick_shift, p.block_lo[a], p.block_n[a], oc[a], dc[a], inv_dc[a]);
+            t_next[a] = bricks_exit(b[a], 0, p.brick_shift, p.block_lo[a], p.block_n[a], oc[a], dc[a], inv_dc[a]);
           t_in = t_cube;
           continue;
         }

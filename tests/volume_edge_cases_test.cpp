@@ -235,7 +235,7 @@ TEST(VolumeEdgeCases, EmptySpaceSkippingIsBitwiseIdentical) {
   }
   for (const bool inside : {false, true}) {
     // Two small blobs in a large empty box: transparent cubes of several bricks a side, which
-    // the march crosses in jumps (brick_jump_radii), seen from outside and from within.
+    // the march crosses in jumps (brick_octant_reach), seen from outside and from within.
     Case c{inside ? "sparse 96^3, eye inside, 4 blocks" : "sparse 96^3, eye outside, 4 blocks", {}, {{{48}, {}, {30}}}};
     c.sc.field = make_field(CellBox{{0, 0, 0}, {96, 96, 96}}, 3, [](double x, double y, double z) {
       const auto blob = [&](double cx, double cy, double cz) {
@@ -248,6 +248,18 @@ TEST(VolumeEdgeCases, EmptySpaceSkippingIsBitwiseIdentical) {
     c.sc.width = c.sc.height = 96;
     c.sc.camera.mode = CameraMode::perspective;
     c.sc.camera.position = inside ? std::array<double, 3>{0.45, 0.5, 0.55} : std::array<double, 3>{-0.6, 1.7, 1.3};
+    cases.push_back(c);
+  }
+  {
+    // The same from straight down an axis, orthographic: every ray has two zero direction
+    // components, so it stays in one column of bricks and takes the reaches of the octant
+    // its one non-zero component picks.
+    Case c = cases.back();
+    c.name = "sparse 96^3, ortho down -z, 4 blocks";
+    c.sc.camera.mode = CameraMode::orthographic;
+    c.sc.camera.position = std::array<double, 3>{0.5, 0.5, 3.0};
+    c.sc.camera.look_at = std::array<double, 3>{0.5, 0.5, 0.5};
+    c.sc.camera.up = std::array<double, 3>{0.0, 1.0, 0.0};
     cases.push_back(c);
   }
   for (const Case& c : cases) {

@@ -37,44 +37,33 @@ void enqueue_brick_classification(OpenClRuntime& rt, BrickClassifier& c, const c
   rt.queue.enqueueNDRangeKernel(c.classify, cl::NullRange, cl::NDRange(nb[0], nb[1], nb[2]));
 }
 
-void brick_jump_radii(std::span<std::uint8_t> flags, std::array<int, 3> nb) {
-  // d: chessboard distance to the nearest brick of the other kind (of `kind`, 0 on one), capped;
-  // the block's edges are no obstacle (the march ends there).
-  constexpr int kCap = HELIO_BRICK_RADIUS + 1;
+std::vector<std::uint8_t> brick_octant_reach(std::span<const std::uint8_t> flags, std::array<int, 3> nb) {
+  constexpr int kCap = HELIO_BRICK_RADIUS + 1;  // cube sizes are capped here
   const int nx = nb[0], ny = nb[1], nz = nb[2];
+  const std::size_t n = flags.size();
   const auto at = [&](int x, int y, int z) { return static_cast<std::size_t>(x) + nx * (y + static_cast<std::size_t>(ny) * z); };
-  std::vector<std::uint8_t> d(flags.size());
-  const auto distance_to = [&](bool transparent) {
-    for (std::size_t i = 0; i < flags.size(); ++i) d[i] = ((flags[i] & HELIO_BRICK_TRANSPARENT) != 0) == transparent ? kCap : 0;
-    for (const int sign : {1, -1}) {
-      const int x0 = sign > 0 ? 0 : nx - 1, y0 = sign > 0 ? 0 : ny - 1, z0 = sign > 0 ? 0 : nz - 1;
-      for (int z = z0; z >= 0 && z < nz; z += sign)
-        for (int y = y0; y >= 0 && y < ny; y += sign)
-          for (int x = x0; x >= 0 && x < nx; x += sign) {
-            std::uint8_t& v = d[at(x, y, z)];
-            if (v == 0) continue;
-            // The neighbours already visited in this pass: the previous layer, the previous
-            // row of this layer, the previous brick of this row.
-            int best = v;
-            for (int dz = -1; dz <= 0; ++dz)
-              for (int dy = -1; dy <= 1; ++dy)
-                for (int dx = -1; dx <= 1; ++dx) {
-                  if (dz == 0 && (dy > 0 || (dy == 0 && dx >= 0))) continue;
-                  const int qx = x + sign * dx, qy = y + sign * dy, qz = z + sign * dz;
-                  if (qx < 0 || qx >= nx || qy < 0 || qy >= ny || qz < 0 || qz >= nz) continue;
-                  best = std::min(best, d[at(qx, qy, qz)] + 1);
-                }
-            v = static_cast<std::uint8_t>(std::min(best, kCap));
+  std::vector<std::uint8_t> out(n * HELIO_BRICK_OCTANTS);
+  for (int o = 0; o < HELIO_BRICK_OCTANTS; ++o) {
+    const int sx = (o & 1) ? -1 : 1, sy = (o & 2) ? -1 : 1, sz = (o & 4) ? -1 : 1;
+    std::uint8_t* plane = out.data() + static_cast<std::size_t>(o) * n;
+    // The seven neighbours ahead (b + s e, e in {0,1}^3 \ {0}) come before b in this order.
+    for (int zi = 0; zi < nz; ++zi)
+      for (int yi = 0; yi < ny; ++yi)
+        for (int xi = 0; xi < nx; ++xi) {
+          const int x = sx > 0 ? nx - 1 - xi : xi, y = sy > 0 ? ny - 1 - yi : yi, z = sz > 0 ? nz - 1 - zi : zi;
+          const std::uint8_t kind = flags[at(x, y, z)] & HELIO_BRICK_TRANSPARENT;
+          int size = kCap;
+          for (int e = 1; e < 8; ++e) {
+            const int qx = x + ((e & 1) ? sx : 0), qy = y + ((e & 2) ? sy : 0), qz = z + ((e & 4) ? sz : 0);
+            if (qx < 0 || qx >= nx || qy < 0 || qy >= ny || qz < 0 || qz >= nz) continue;  // past the edge: no limit
+            const std::uint8_t f = plane[at(qx, qy, qz)];
+            const int ahead = (f & HELIO_BRICK_TRANSPARENT) == kind ? (f & HELIO_BRICK_RADIUS) + 1 : 0;
+            size = std::min(size, ahead + 1);
           }
-    }
-  };
-  // Distance D >= 1 to the other kind: every brick within D - 1 is of this one.
-  for (const bool transparent : {true, false}) {
-    distance_to(transparent);
-    for (std::size_t i = 0; i < flags.size(); ++i)
-      if (((flags[i] & HELIO_BRICK_TRANSPARENT) != 0) == transparent)
-        flags[i] = static_cast<std::uint8_t>((flags[i] & HELIO_BRICK_TRANSPARENT) | (d[i] - 1));
+          plane[at(x, y, z)] = static_cast<std::uint8_t>(kind | (size - 1));
+        }
   }
+  return out;
 }
 
 bool may_hold_transparent_bricks(const BlockScan& scan, std::span<const Rgba> lut, const ValueNormalization& norm) {

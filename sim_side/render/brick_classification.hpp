@@ -6,6 +6,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <span>
+#include <vector>
 
 #include "kernels/lut_params.h"
 #include "kernels/march_params.h"
@@ -31,12 +32,17 @@ void enqueue_brick_classification(OpenClRuntime& rt, BrickClassifier& c, const c
                                   std::array<int, 3> n, int brick, const kernel_abi::Normalization& norm,
                                   const cl::Buffer& lut, const cl::Buffer& transparent);
 
-// Adds jump radii to the classification's flags (HELIO_BRICK_TRANSPARENT or 0; x fastest over
-// `nb` bricks), in place: each brick gets the largest r (at most HELIO_BRICK_RADIUS) for which
-// every brick within r of it on each axis (a cube of 2r + 1 bricks, cut by the block's edges)
-// is of its kind, transparent or not; the march crosses such a cube in one step. An exact
-// chessboard distance transform: two raster passes over the 13 neighbours each has on one side.
-void brick_jump_radii(std::span<std::uint8_t> flags, std::array<int, 3> nb);
+// The jump reaches the march reads (HELIO_BRICK_OCTANTS planes of the classification's size,
+// from its flags: HELIO_BRICK_TRANSPARENT or 0, x fastest over `nb` bricks). Plane o serves the
+// rays whose direction is negative on the axes of o's set bits (bit a for axis a) and
+// non-negative on the others. There each brick keeps its kind and gets the largest q (at most
+// HELIO_BRICK_RADIUS) for which the cube of q + 1 bricks a side that starts at it and extends
+// the ray's way (cut by the block's edges) is all of its kind: a ray in that brick can cross
+// the rest of that cube in one step. One cube per octant rather than one centred on the brick:
+// a ray passing an obstacle on its side is not held up by it (docs/PERFORMANCE.md, "Octant
+// jumps"). Exact: the largest-cube recurrence over the seven neighbours ahead, one raster
+// pass per octant.
+std::vector<std::uint8_t> brick_octant_reach(std::span<const std::uint8_t> flags, std::array<int, 3> nb);
 
 // False when no brick of a block so scanned can be transparent: it has no non-finite active
 // cell (a footprint of only non-finite cells is transparent) and no LUT entry near the range

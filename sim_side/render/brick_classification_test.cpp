@@ -115,9 +115,10 @@ TEST(BrickClassification, FlagsWhatADirectLoopOverEachFootprintFlags) {
   }
 }
 
-// The radii against their definition, counted directly: the largest r (at most 127) with every
-// brick of the cube of half-width r, cut by the block's edges, of the brick's own kind.
-TEST(BrickClassification, JumpRadiiAreTheLargestCubesOfOneKind) {
+// The reaches against their definition, counted directly: per octant, the largest q (at most
+// 127) with every brick of the cube of q + 1 bricks a side from the brick the octant's way, cut
+// by the block's edges, of the brick's own kind.
+TEST(BrickClassification, OctantReachesAreTheLargestCubesOfOneKind) {
   std::mt19937 rng(11);
   const std::array<int, 3> shapes[] = {{7, 5, 6}, {1, 1, 9}, {12, 3, 1}, {4, 4, 4}};
   for (const auto& nb : shapes)
@@ -126,39 +127,43 @@ TEST(BrickClassification, JumpRadiiAreTheLargestCubesOfOneKind) {
       std::bernoulli_distribution transparent(p_transparent);
       std::vector<std::uint8_t> flags(n);
       for (auto& f : flags) f = transparent(rng) ? HELIO_BRICK_TRANSPARENT : 0;
-      std::vector<std::uint8_t> radii = flags;
-      brick_jump_radii(radii, nb);
-      const auto kind = [&](int x, int y, int z) {
-        return flags[static_cast<std::size_t>(x) + nb[0] * (y + static_cast<std::size_t>(nb[1]) * z)];
+      const std::vector<std::uint8_t> reach = brick_octant_reach(flags, nb);
+      ASSERT_EQ(reach.size(), n * HELIO_BRICK_OCTANTS);
+      const auto index = [&](int x, int y, int z) {
+        return static_cast<std::size_t>(x) + nb[0] * (y + static_cast<std::size_t>(nb[1]) * z);
       };
-      const int reach = std::max({nb[0], nb[1], nb[2]});
-      for (int z = 0; z < nb[2]; ++z)
-        for (int y = 0; y < nb[1]; ++y)
-          for (int x = 0; x < nb[0]; ++x) {
-            // Bricks past the block's edges are of either kind.
-            const auto cube_of_kind = [&](int q) {
-              for (int dz = -q; dz <= q; ++dz)
-                for (int dy = -q; dy <= q; ++dy)
-                  for (int dx = -q; dx <= q; ++dx) {
-                    const int qx = x + dx, qy = y + dy, qz = z + dz;
-                    if (qx < 0 || qy < 0 || qz < 0 || qx >= nb[0] || qy >= nb[1] || qz >= nb[2]) continue;
-                    if (kind(qx, qy, qz) != kind(x, y, z)) return false;
-                  }
-              return true;
-            };
-            int r = 0;
-            while (r < HELIO_BRICK_RADIUS) {
-              if (r + 1 > reach) {  // past the block on every side: all larger cubes alike
-                r = HELIO_BRICK_RADIUS;
-                break;
+      const int span = std::max({nb[0], nb[1], nb[2]});
+      for (int o = 0; o < HELIO_BRICK_OCTANTS; ++o) {
+        const int s[3] = {(o & 1) ? -1 : 1, (o & 2) ? -1 : 1, (o & 4) ? -1 : 1};
+        for (int z = 0; z < nb[2]; ++z)
+          for (int y = 0; y < nb[1]; ++y)
+            for (int x = 0; x < nb[0]; ++x) {
+              const std::uint8_t kind = flags[index(x, y, z)];
+              // Bricks past the block's edges are of either kind.
+              const auto cube_of_kind = [&](int q) {
+                for (int dz = 0; dz <= q; ++dz)
+                  for (int dy = 0; dy <= q; ++dy)
+                    for (int dx = 0; dx <= q; ++dx) {
+                      const int qx = x + s[0] * dx, qy = y + s[1] * dy, qz = z + s[2] * dz;
+                      if (qx < 0 || qy < 0 || qz < 0 || qx >= nb[0] || qy >= nb[1] || qz >= nb[2]) continue;
+                      if (flags[index(qx, qy, qz)] != kind) return false;
+                    }
+                return true;
+              };
+              int q = 0;
+              while (q < HELIO_BRICK_RADIUS) {
+                if (q + 1 > span) {  // past the block on every axis: all larger cubes alike
+                  q = HELIO_BRICK_RADIUS;
+                  break;
+                }
+                if (!cube_of_kind(q + 1)) break;
+                ++q;
               }
-              if (!cube_of_kind(r + 1)) break;
-              ++r;
+              EXPECT_EQ(int{reach[o * n + index(x, y, z)]}, kind | q)
+                  << nb[0] << "x" << nb[1] << "x" << nb[2] << " p " << p_transparent << " octant " << o << " brick " << x
+                  << "," << y << "," << z;
             }
-            const std::size_t i = static_cast<std::size_t>(x) + nb[0] * (y + static_cast<std::size_t>(nb[1]) * z);
-            EXPECT_EQ(int{radii[i]}, kind(x, y, z) | r) << nb[0] << "x" << nb[1] << "x" << nb[2] << " p " << p_transparent
-                                                        << " brick " << x << "," << y << "," << z;
-          }
+      }
     }
 }
 

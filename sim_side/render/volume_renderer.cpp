@@ -188,7 +188,8 @@ VolumeFrame VolumeRenderer::render(const VolumeView& view, const MetricGeometry&
     cl::Buffer field_in_place;
     const cl::Buffer& field_buf = block_input(*rt_, field_, block.data, field_in_place);
     const std::size_t n_bricks = static_cast<std::size_t>(p.brick_n[0]) * p.brick_n[1] * p.brick_n[2];
-    cl::Buffer& brick_buf = grow(*rt_, bricks_, n_bricks, CL_MEM_READ_WRITE);
+    cl::Buffer& brick_buf = grow(*rt_, bricks_, n_bricks * HELIO_BRICK_OCTANTS, CL_MEM_READ_WRITE);
+    p.brick_plane = 0;
     if (!volume_on) {
       rt_->queue.enqueueFillBuffer(brick_buf, cl_uchar{HELIO_BRICK_TRANSPARENT}, 0, n_bricks);
     } else if (view.skip_empty && !may_hold_transparent_bricks(scan, lut, normalization)) {
@@ -199,14 +200,16 @@ VolumeFrame VolumeRenderer::render(const VolumeView& view, const MetricGeometry&
       // A block with no transparent brick is marched as one span, without the brick walk:
       // the walk cost about 40% of the march on a dense field (docs/PERFORMANCE.md, "Skipping
       // on dense fields"), and skipping changes no bit, so the tile is the same either way.
-      // Otherwise the flags get jump radii (brick_jump_radii), so the walk crosses a stretch
-      // of one kind a cube of bricks at a time rather than brick by brick.
+      // Otherwise the flags get jump reaches, one plane per octant of ray directions
+      // (brick_octant_reach), so the walk crosses a stretch of one kind a cube of bricks at a
+      // time rather than brick by brick.
       std::vector<std::uint8_t> flags(n_bricks);
       rt_->queue.enqueueReadBuffer(brick_buf, CL_TRUE, 0, n_bricks, flags.data());
       p.skip_empty = std::any_of(flags.begin(), flags.end(), [](std::uint8_t f) { return f != 0; }) ? 1 : 0;
       if (p.skip_empty && !tubes) {  // tubes: every brick is walked, to meet their buckets
-        brick_jump_radii(flags, {p.brick_n[0], p.brick_n[1], p.brick_n[2]});
-        rt_->queue.enqueueWriteBuffer(brick_buf, CL_TRUE, 0, n_bricks, flags.data());
+        const std::vector<std::uint8_t> reach = brick_octant_reach(flags, {p.brick_n[0], p.brick_n[1], p.brick_n[2]});
+        rt_->queue.enqueueWriteBuffer(brick_buf, CL_TRUE, 0, reach.size(), reach.data());
+        p.brick_plane = static_cast<cl_int>(n_bricks);
       }
     }
     const std::size_t out_bytes = static_cast<std::size_t>(fp.area()) * 4 * sizeof(float);
