@@ -48,7 +48,7 @@ namespace {
 // Range and non-finite count of one row, into `s` (the count returned). In lanes of 16: the
 // selects of a min/max reduction stay scalar for GCC (NaN rules), the same selects per lane
 // do not.
-int scan_row(const float* row, std::int64_t n, BlockScan& s) {
+inline int scan_row(const float* row, std::int64_t n, BlockScan& s) {
   constexpr int kLanes = 16;
   constexpr float kMax = std::numeric_limits<float>::max();
   float lo[kLanes], hi[kLanes];
@@ -81,7 +81,8 @@ int scan_row(const float* row, std::int64_t n, BlockScan& s) {
 
 }  // namespace
 
-BlockScan scan_block(const ScalarBlock& b) {
+// Built for AVX2 beside the baseline (picked at load time): the selects per lane bound it.
+__attribute__((target_clones("avx2", "default"))) BlockScan scan_block(const ScalarBlock& b) {
   BlockScan s;
   const auto e = b.extent();
   const std::int64_t g[3] = {b.ghost(0), b.ghost(1), b.ghost(2)};

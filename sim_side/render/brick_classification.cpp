@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <vector>
 
 namespace helio {
@@ -35,6 +36,89 @@ void enqueue_brick_classification(OpenClRuntime& rt, BrickClassifier& c, const c
   c.classify.setArg(6, lut);
   c.classify.setArg(7, transparent);
   rt.queue.enqueueNDRangeKernel(c.classify, cl::NullRange, cl::NDRange(nb[0], nb[1], nb[2]));
+}
+
+namespace {
+
+// Whether a brick whose footprint holds finite values in [lo, hi] (none: lo > hi) can only give
+// samples of alpha 0: the LUT entries a sample there can interpolate, with bricks.cl's margin
+// of one entry below and one above.
+bool footprint_transparent(float lo, float hi, std::span<const Rgba> lut, const ValueNormalization& norm) {
+  if (!(lo <= hi)) return true;
+  double t0 = normalize(norm, lo), t1 = normalize(norm, hi);
+  if (t0 > t1) std::swap(t0, t1);
+  const int last = static_cast<int>(lut.size()) - 1;
+  const auto entry = [&](double t) { return std::clamp(static_cast<int>(std::floor(t * last)), 0, last - 1); };
+  const int i0 = std::max(entry(t0) - 1, 0), i1 = std::min(entry(t1) + 2, last);
+  for (int i = i0; i <= i1; ++i)
+    if (lut[static_cast<std::size_t>(i)].a > 0.0f) return false;
+  return true;
+}
+
+}  // namespace
+
+// Built for AVX2 beside the baseline, picked at load time where the CPU has it: the pass is
+// bound by its compare-and-select lanes, which AVX2 doubles.
+__attribute__((target_clones("avx2", "default"))) BlockScan scan_and_classify_bricks(
+    const ScalarBlock& block, int brick, std::span<const Rgba> lut, const ValueNormalization& norm,
+    std::vector<std::uint8_t>& flags) {
+  constexpr float kInf = std::numeric_limits<float>::infinity();
+  constexpr float kMax = std::numeric_limits<float>::max();
+  const auto e = block.extent();  // n + 2 per axis: one ghost layer (a volume block is 3D)
+  const int n[3] = {static_cast<int>(block.box.n[0]), static_cast<int>(block.box.n[1]), static_cast<int>(block.box.n[2])};
+  const int nb[3] = {(n[0] + brick - 1) / brick, (n[1] + brick - 1) / brick, (n[2] + brick - 1) / brick};
+  const std::size_t row_len = static_cast<std::size_t>(e[0]);
+  // First the ranges over the y and z footprints of every brick row (by, bz), cell by cell
+  // along x: each row of the storage is read once and folded into the one to four brick rows
+  // whose footprints hold it, elementwise, which the compiler vectorizes. The accumulators of
+  // one layer of bricks stay in cache while the rows of its footprint stream through.
+  std::vector<float> acc_lo(row_len * nb[1] * nb[2], kInf), acc_hi(row_len * nb[1] * nb[2], -kInf);
+  BlockScan scan;
+  for (std::int64_t k = 0; k < e[2]; ++k)
+    for (std::int64_t j = 0; j < e[1]; ++j) {
+      const float* row = block.data.data() + row_len * static_cast<std::size_t>(j + e[1] * k);
+      if (j >= 1 && j < e[1] - 1 && k >= 1 && k < e[2] - 1) {
+        int bad = 0;
+        for (std::size_t i = 1; i + 1 < row_len; ++i) bad += std::fabs(row[i]) <= kMax ? 0 : 1;  // NaN, Inf
+        scan.non_finite += bad;
+      }
+      // Storage row j is local cell j - 1, in the footprints of bricks (j - 2) / brick .. j / brick.
+      const int y = static_cast<int>(j), z = static_cast<int>(k);
+      const int by0 = y >= 2 ? (y - 2) / brick : 0, by1 = std::min(nb[1] - 1, y / brick);
+      const int bz0 = z >= 2 ? (z - 2) / brick : 0, bz1 = std::min(nb[2] - 1, z / brick);
+      for (int bz = bz0; bz <= bz1; ++bz)
+        for (int by = by0; by <= by1; ++by) {
+          const std::size_t at = row_len * (by + static_cast<std::size_t>(nb[1]) * bz);
+          float* lo = acc_lo.data() + at;
+          float* hi = acc_hi.data() + at;
+          for (std::size_t i = 0; i < row_len; ++i) {
+            const float v = row[i];
+            const bool ok = std::fabs(v) <= kMax;
+            lo[i] = ok & (v < lo[i]) ? v : lo[i];
+            hi[i] = ok & (v > hi[i]) ? v : hi[i];
+          }
+        }
+    }
+  // Then along x, over each brick's footprint of storage cells bx * brick .. bx * brick +
+  // brick + 1 (clipped to the row), and the LUT test. Every cell lies in some brick's
+  // footprint, so the bricks' ranges also give the block's.
+  const std::size_t n_bricks = static_cast<std::size_t>(nb[0]) * nb[1] * nb[2];
+  flags.resize(n_bricks);
+  for (int bz = 0; bz < nb[2]; ++bz)
+    for (int by = 0; by < nb[1]; ++by) {
+      const std::size_t at = row_len * (by + static_cast<std::size_t>(nb[1]) * bz);
+      for (int bx = 0; bx < nb[0]; ++bx) {
+        float l = kInf, h = -kInf;
+        const std::size_t i0 = static_cast<std::size_t>(bx) * brick;
+        const std::size_t i1 = std::min(i0 + brick + 2, row_len);
+        for (std::size_t i = i0; i < i1; ++i) l = std::min(l, acc_lo[at + i]), h = std::max(h, acc_hi[at + i]);
+        scan.lo = std::min(scan.lo, l);
+        scan.hi = std::max(scan.hi, h);
+        flags[bx + nb[0] * (by + static_cast<std::size_t>(nb[1]) * bz)] =
+            footprint_transparent(l, h, lut, norm) ? HELIO_BRICK_TRANSPARENT : 0;
+      }
+    }
+  return scan;
 }
 
 std::vector<std::uint8_t> brick_octant_reach(std::span<const std::uint8_t> flags, std::array<int, 3> nb) {

@@ -32,6 +32,16 @@ void enqueue_brick_classification(OpenClRuntime& rt, BrickClassifier& c, const c
                                   std::array<int, 3> n, int brick, const kernel_abi::Normalization& norm,
                                   const cl::Buffer& lut, const cl::Buffer& transparent);
 
+// The same flags from the host, in one pass over the block that also gives its scan_block
+// result: each row of the block's storage is read once, its bricks' footprint ranges along x
+// taken with sliding minima, and merged into the bricks whose y and z footprints hold the row.
+// For devices that read the block in place from host memory, where this replaces two passes
+// over the block (scan_block, then the kernels' 1.56 reads of every cell) with one. The LUT
+// test is bricks.cl's, in double, whose margin covers the kernel's float rounding as it
+// covers the samples'. `flags` receives one byte per brick of `brick` cells, x fastest.
+BlockScan scan_and_classify_bricks(const ScalarBlock& block, int brick, std::span<const Rgba> lut,
+                                   const ValueNormalization& norm, std::vector<std::uint8_t>& flags);
+
 // The jump reaches the march reads (HELIO_BRICK_OCTANTS planes of the classification's size,
 // from its flags: HELIO_BRICK_TRANSPARENT or 0, x fastest over `nb` bricks). Plane o serves the
 // rays whose direction is negative on the axes of o's set bits (bit a for axis a) and

@@ -1,5 +1,6 @@
-// The separable brick classification (kernels/bricks.cl) must flag exactly the bricks that a
-// direct loop over each brick's footprint flags: same cells (ghosts included), same handling
+// The separable brick classification (kernels/bricks.cl) and the host's one-pass version
+// (scan_and_classify_bricks) must flag exactly the bricks that a direct loop over each
+// brick's footprint flags: same cells (ghosts included), same handling
 // of non-finite values, same LUT test. Block sizes that are not multiples of the brick or of
 // the 16-cell rows reach the partial bricks and the rows' scalar tails.
 #include "sim_side/render/brick_classification.hpp"
@@ -103,9 +104,22 @@ TEST(BrickClassification, FlagsWhatADirectLoopOverEachFootprintFlags) {
     std::vector<cl_uchar> got(nb), want(nb);
     rt->queue.enqueueReadBuffer(got_buf, CL_TRUE, 0, nb, got.data());
     rt->queue.enqueueReadBuffer(want_buf, CL_TRUE, 0, nb, want.data());
+    // The host's one-pass classification, and the scan that comes with it.
+    ScalarBlock block(CellBox{{0, 0, 0}, {nx, ny, nz}}, 3);
+    block.data = field;
+    std::vector<std::uint8_t> host;
+    const BlockScan scan = scan_and_classify_bricks(block, kBrick, lut,
+                                                    cs.log ? make_normalization(0.01, 10.0, true) : make_normalization(0.0, 1.0, false),
+                                                    host);
+    const BlockScan plain = scan_block(block);
+    EXPECT_EQ(scan.non_finite, plain.non_finite) << nx << "x" << ny << "x" << nz;
+    EXPECT_EQ(scan.lo, plain.lo) << nx << "x" << ny << "x" << nz;
+    EXPECT_EQ(scan.hi, plain.hi) << nx << "x" << ny << "x" << nz;
+    ASSERT_EQ(host.size(), nb);
     int clear = 0;
     for (std::size_t b = 0; b < nb; ++b) {
       EXPECT_EQ(got[b], want[b]) << nx << "x" << ny << "x" << nz << " brick " << b;
+      EXPECT_EQ(host[b], want[b]) << nx << "x" << ny << "x" << nz << " brick " << b << " (host)";
       clear += want[b] != 0;
     }
     if (nb > 8) {

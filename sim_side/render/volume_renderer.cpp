@@ -163,7 +163,13 @@ VolumeFrame VolumeRenderer::render(const VolumeView& view, const MetricGeometry&
       frame.tiles.clear();
       return frame;
     }
-    const BlockScan scan = volume_on ? scan_block(block) : BlockScan{};
+    // On a host-memory device the brick flags come from the host, in the pass that scans the
+    // block; otherwise the block is scanned here and classified by the device below.
+    const bool classify_here = volume_on && view.skip_empty && rt_->host_memory;
+    std::vector<std::uint8_t> flags;
+    const BlockScan scan = !volume_on  ? BlockScan{}
+                           : classify_here ? scan_and_classify_bricks(block, kBrick, lut, normalization, flags)
+                                           : scan_block(block);
     frame.non_finite_cells += scan.non_finite;
 
     const BlockSpan span = block_span(grid, region, block.box);
@@ -192,24 +198,28 @@ VolumeFrame VolumeRenderer::render(const VolumeView& view, const MetricGeometry&
     p.brick_plane = 0;
     if (!volume_on) {
       rt_->queue.enqueueFillBuffer(brick_buf, cl_uchar{HELIO_BRICK_TRANSPARENT}, 0, n_bricks);
-    } else if (view.skip_empty && !may_hold_transparent_bricks(scan, lut, normalization)) {
+    } else if (view.skip_empty && !classify_here && !may_hold_transparent_bricks(scan, lut, normalization)) {
       p.skip_empty = 0;  // the whole block is visible: one span per ray, nothing to classify
     } else if (view.skip_empty) {
-      enqueue_brick_classification(*rt_, classify_, field_buf,
-                                   {p.block_n[0], p.block_n[1], p.block_n[2]}, kBrick, norm, lut_buf, brick_buf);
+      if (!classify_here) {
+        enqueue_brick_classification(*rt_, classify_, field_buf, {p.block_n[0], p.block_n[1], p.block_n[2]}, kBrick,
+                                     norm, lut_buf, brick_buf);
+        flags.resize(n_bricks);
+        rt_->queue.enqueueReadBuffer(brick_buf, CL_TRUE, 0, n_bricks, flags.data());
+      }
       // A block with no transparent brick is marched as one span, without the brick walk:
       // the walk cost about 40% of the march on a dense field (docs/PERFORMANCE.md, "Skipping
       // on dense fields"), and skipping changes no bit, so the tile is the same either way.
       // Otherwise the flags get jump reaches, one plane per octant of ray directions
       // (brick_octant_reach), so the walk crosses a stretch of one kind a cube of bricks at a
       // time rather than brick by brick.
-      std::vector<std::uint8_t> flags(n_bricks);
-      rt_->queue.enqueueReadBuffer(brick_buf, CL_TRUE, 0, n_bricks, flags.data());
       p.skip_empty = std::any_of(flags.begin(), flags.end(), [](std::uint8_t f) { return f != 0; }) ? 1 : 0;
       if (p.skip_empty && !tubes) {  // tubes: every brick is walked, to meet their buckets
         const std::vector<std::uint8_t> reach = brick_octant_reach(flags, {p.brick_n[0], p.brick_n[1], p.brick_n[2]});
         rt_->queue.enqueueWriteBuffer(brick_buf, CL_TRUE, 0, reach.size(), reach.data());
         p.brick_plane = static_cast<cl_int>(n_bricks);
+      } else if (p.skip_empty && classify_here) {
+        rt_->queue.enqueueWriteBuffer(brick_buf, CL_TRUE, 0, n_bricks, flags.data());
       }
     }
     const std::size_t out_bytes = static_cast<std::size_t>(fp.area()) * 4 * sizeof(float);
