@@ -73,13 +73,22 @@ __attribute__((target_clones("avx2", "default"))) BlockScan scan_and_classify_br
   // whose footprints hold it, elementwise, which the compiler vectorizes. The accumulators of
   // one layer of bricks stay in cache while the rows of its footprint stream through.
   std::vector<float> acc_lo(row_len * nb[1] * nb[2], kInf), acc_hi(row_len * nb[1] * nb[2], -kInf);
+  std::vector<float> row_lo(row_len), row_hi(row_len);  // the row's finite values, +inf / -inf elsewhere
   BlockScan scan;
   for (std::int64_t k = 0; k < e[2]; ++k)
     for (std::int64_t j = 0; j < e[1]; ++j) {
       const float* row = block.data.data() + row_len * static_cast<std::size_t>(j + e[1] * k);
-      if (j >= 1 && j < e[1] - 1 && k >= 1 && k < e[2] - 1) {
-        int bad = 0;
-        for (std::size_t i = 1; i + 1 < row_len; ++i) bad += std::fabs(row[i]) <= kMax ? 0 : 1;  // NaN, Inf
+      int bad = 0;
+      for (std::size_t i = 0; i < row_len; ++i) {
+        const float v = row[i];
+        const bool ok = std::fabs(v) <= kMax;  // false for NaN and Inf
+        row_lo[i] = ok ? v : kInf;
+        row_hi[i] = ok ? v : -kInf;
+        bad += ok ? 0 : 1;
+      }
+      if (bad > 0 && j >= 1 && j < e[1] - 1 && k >= 1 && k < e[2] - 1) {  // active cells only
+        bad -= std::fabs(row[0]) <= kMax ? 0 : 1;
+        bad -= std::fabs(row[row_len - 1]) <= kMax ? 0 : 1;
         scan.non_finite += bad;
       }
       // Storage row j is local cell j - 1, in the footprints of bricks (j - 2) / brick .. j / brick.
@@ -92,10 +101,8 @@ __attribute__((target_clones("avx2", "default"))) BlockScan scan_and_classify_br
           float* lo = acc_lo.data() + at;
           float* hi = acc_hi.data() + at;
           for (std::size_t i = 0; i < row_len; ++i) {
-            const float v = row[i];
-            const bool ok = std::fabs(v) <= kMax;
-            lo[i] = ok & (v < lo[i]) ? v : lo[i];
-            hi[i] = ok & (v > hi[i]) ? v : hi[i];
+            lo[i] = std::min(lo[i], row_lo[i]);
+            hi[i] = std::max(hi[i], row_hi[i]);
           }
         }
     }
@@ -121,13 +128,15 @@ __attribute__((target_clones("avx2", "default"))) BlockScan scan_and_classify_br
   return scan;
 }
 
-std::vector<std::uint8_t> brick_octant_reach(std::span<const std::uint8_t> flags, std::array<int, 3> nb) {
+std::vector<std::uint8_t> brick_octant_reach(std::span<const std::uint8_t> flags, std::array<int, 3> nb,
+                                             std::uint8_t octants) {
   constexpr int kCap = HELIO_BRICK_RADIUS + 1;  // cube sizes are capped here
   const int nx = nb[0], ny = nb[1], nz = nb[2];
   const std::size_t n = flags.size();
   const auto at = [&](int x, int y, int z) { return static_cast<std::size_t>(x) + nx * (y + static_cast<std::size_t>(ny) * z); };
   std::vector<std::uint8_t> out(n * HELIO_BRICK_OCTANTS);
   for (int o = 0; o < HELIO_BRICK_OCTANTS; ++o) {
+    if (!(octants & (1u << o))) continue;
     const int sx = (o & 1) ? -1 : 1, sy = (o & 2) ? -1 : 1, sz = (o & 4) ? -1 : 1;
     std::uint8_t* plane = out.data() + static_cast<std::size_t>(o) * n;
     // The seven neighbours ahead (b + s e, e in {0,1}^3 \ {0}) come before b in this order.
@@ -148,6 +157,34 @@ std::vector<std::uint8_t> brick_octant_reach(std::span<const std::uint8_t> flags
         }
   }
   return out;
+}
+
+std::uint8_t ray_octants(const kernel_abi::MarchParams& p) {
+  // Per axis: bit 0 when some ray's component is >= 0 (the kernel's "not negative"), bit 1
+  // when some is < 0.
+  int seen[3] = {0, 0, 0};
+  if (!p.perspective) {
+    for (int a = 0; a < 3; ++a) seen[a] = p.fwd[a] < 0.0f ? 2 : 1;
+  } else {
+    for (int c = 0; c < 4; ++c) {
+      const double px = p.fx0 + ((c & 1) ? p.fw - 1 : 0) + 0.5, py = p.fy0 + ((c & 2) ? p.fh - 1 : 0) + 0.5;
+      const double x = (2.0 * px / p.width - 1.0) * p.tan_half_fov * p.aspect;
+      const double y = (1.0 - 2.0 * py / p.height) * p.tan_half_fov;
+      for (int a = 0; a < 3; ++a) {
+        const double d = p.fwd[a] + x * p.right[a] + y * p.up[a];
+        const double slack = 1e-5 * (std::fabs(p.fwd[a]) + std::fabs(x * p.right[a]) + std::fabs(y * p.up[a]));
+        if (d >= -slack) seen[a] |= 1;
+        if (d < slack) seen[a] |= 2;
+      }
+    }
+  }
+  std::uint8_t mask = 0;
+  for (int o = 0; o < HELIO_BRICK_OCTANTS; ++o) {
+    bool taken = true;
+    for (int a = 0; a < 3; ++a) taken = taken && (seen[a] & ((o >> a) & 1 ? 2 : 1));
+    if (taken) mask = static_cast<std::uint8_t>(mask | (1u << o));
+  }
+  return mask;
 }
 
 bool may_hold_transparent_bricks(const BlockScan& scan, std::span<const Rgba> lut, const ValueNormalization& norm) {

@@ -52,7 +52,16 @@ BlockScan scan_and_classify_bricks(const ScalarBlock& block, int brick, std::spa
 // a ray passing an obstacle on its side is not held up by it (docs/PERFORMANCE.md, "Octant
 // jumps"). Exact: the largest-cube recurrence over the seven neighbours ahead, one raster
 // pass per octant.
-std::vector<std::uint8_t> brick_octant_reach(std::span<const std::uint8_t> flags, std::array<int, 3> nb);
+// Only the planes of the octants set in `octants` (bit o for plane o) are filled; the others
+// are left zero, for a camera whose rays never take them (ray_octants).
+std::vector<std::uint8_t> brick_octant_reach(std::span<const std::uint8_t> flags, std::array<int, 3> nb,
+                                             std::uint8_t octants = 0xff);
+
+// The octants (bit o as above) that the rays of the march's footprint can take: from the
+// signs of their directions at the footprint's corners (a direction is affine in the pixel
+// position before it is normalized), both signs of an axis where a corner comes within
+// rounding of zero. An orthographic camera's rays all take one.
+std::uint8_t ray_octants(const kernel_abi::MarchParams& p);
 
 // False when no brick of a block so scanned can be transparent: it has no non-finite active
 // cell (a footprint of only non-finite cells is transparent) and no LUT entry near the range

@@ -8,6 +8,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <bit>
+#include <cmath>
 #include <limits>
 #include <random>
 #include <string>
@@ -179,6 +181,59 @@ TEST(BrickClassification, OctantReachesAreTheLargestCubesOfOneKind) {
             }
       }
     }
+}
+
+// Every ray of a footprint takes an octant in ray_octants' mask: the kernel's directions,
+// evaluated here as raymarch.cl does in float, for random perspective cameras (eyes inside
+// and outside, footprints cut anywhere) and orthographic ones, some straight down an axis.
+TEST(BrickClassification, RayOctantsHoldEveryRayOfTheFootprint) {
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<float> u(-1.0f, 1.0f);
+  int partial = 0;
+  for (int trial = 0; trial < 200; ++trial) {
+    kernel_abi::MarchParams p{};
+    p.perspective = trial % 4 != 0;
+    float f[3] = {u(rng), u(rng), u(rng)};
+    if (trial % 8 == 4) f[0] = f[1] = 0.0f, f[2] = -1.0f;  // down an axis
+    const float fl = std::sqrt(f[0] * f[0] + f[1] * f[1] + f[2] * f[2]);
+    for (float& c : f) c /= fl;
+    // right and up: any orthonormal pair across f
+    float r[3] = {f[1], -f[0], 0.0f};
+    if (std::fabs(f[2]) > 0.9f) r[0] = 0.0f, r[1] = f[2], r[2] = -f[1];
+    const float rl = std::sqrt(r[0] * r[0] + r[1] * r[1] + r[2] * r[2]);
+    for (float& c : r) c /= rl;
+    const float up[3] = {r[1] * f[2] - r[2] * f[1], r[2] * f[0] - r[0] * f[2], r[0] * f[1] - r[1] * f[0]};
+    for (int a = 0; a < 3; ++a) p.fwd[a] = f[a], p.right[a] = r[a], p.up[a] = up[a];
+    p.width = 64 + trial % 37;
+    p.height = 48 + trial % 23;
+    p.tan_half_fov = 0.1f + 1.5f * (u(rng) + 1.0f);  // up to a wide 145 degrees
+    p.aspect = static_cast<float>(p.width) / static_cast<float>(p.height);
+    p.fx0 = trial % 5;
+    p.fy0 = trial % 7;
+    p.fw = p.width - p.fx0 - trial % 3;
+    p.fh = p.height - p.fy0 - trial % 4;
+    const std::uint8_t mask = ray_octants(p);
+    partial += mask != 0xff;
+    for (int gy = 0; gy < p.fh; ++gy)
+      for (int gx = 0; gx < p.fw; ++gx) {
+        float d[3];
+        if (p.perspective) {
+          const float px = static_cast<float>(p.fx0 + gx) + 0.5f, py = static_cast<float>(p.fy0 + gy) + 0.5f;
+          const float x = (2.0f * px / static_cast<float>(p.width) - 1.0f) * p.tan_half_fov * p.aspect;
+          const float y = (1.0f - 2.0f * py / static_cast<float>(p.height)) * p.tan_half_fov;
+          for (int a = 0; a < 3; ++a) d[a] = p.fwd[a] + x * p.right[a] + y * p.up[a];
+        } else {
+          for (int a = 0; a < 3; ++a) d[a] = p.fwd[a];
+        }
+        const int o = (d[0] < 0.0f ? 1 : 0) | (d[1] < 0.0f ? 2 : 0) | (d[2] < 0.0f ? 4 : 0);
+        ASSERT_TRUE(mask & (1u << o)) << "trial " << trial << " pixel " << gx << "," << gy << " octant " << o
+                                      << " mask " << int{mask};
+      }
+    if (!p.perspective) {
+      EXPECT_EQ(std::popcount(mask), 1) << "trial " << trial;
+    }
+  }
+  EXPECT_GT(partial, 100) << "the masks should mostly leave octants out";
 }
 
 // The host's shortcut may only say "nothing to classify" when no brick could be transparent.

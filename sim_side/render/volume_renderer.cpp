@@ -165,11 +165,21 @@ VolumeFrame VolumeRenderer::render(const VolumeView& view, const MetricGeometry&
     }
     // On a host-memory device the brick flags come from the host, in the pass that scans the
     // block; otherwise the block is scanned here and classified by the device below.
-    const bool classify_here = volume_on && view.skip_empty && rt_->host_memory;
+    bool classify_here = volume_on && view.skip_empty && rt_->host_memory;
+    if (all_visible_.size() < blocks.size()) all_visible_.resize(blocks.size(), 0);
     std::vector<std::uint8_t> flags;
-    const BlockScan scan = !volume_on  ? BlockScan{}
-                           : classify_here ? scan_and_classify_bricks(block, kBrick, lut, normalization, flags)
-                                           : scan_block(block);
+    BlockScan scan;
+    if (classify_here && all_visible_[bi]) {
+      scan = scan_block(block);
+      classify_here = may_hold_transparent_bricks(scan, lut, normalization);
+      if (classify_here) scan = scan_and_classify_bricks(block, kBrick, lut, normalization, flags);
+    } else if (classify_here) {
+      scan = scan_and_classify_bricks(block, kBrick, lut, normalization, flags);
+    } else if (volume_on) {
+      scan = scan_block(block);
+    }
+    if (classify_here)
+      all_visible_[bi] = std::none_of(flags.begin(), flags.end(), [](std::uint8_t f) { return f != 0; }) ? 1 : 0;
     frame.non_finite_cells += scan.non_finite;
 
     const BlockSpan span = block_span(grid, region, block.box);
@@ -215,7 +225,8 @@ VolumeFrame VolumeRenderer::render(const VolumeView& view, const MetricGeometry&
       // time rather than brick by brick.
       p.skip_empty = std::any_of(flags.begin(), flags.end(), [](std::uint8_t f) { return f != 0; }) ? 1 : 0;
       if (p.skip_empty && !tubes) {  // tubes: every brick is walked, to meet their buckets
-        const std::vector<std::uint8_t> reach = brick_octant_reach(flags, {p.brick_n[0], p.brick_n[1], p.brick_n[2]});
+        const std::vector<std::uint8_t> reach =
+            brick_octant_reach(flags, {p.brick_n[0], p.brick_n[1], p.brick_n[2]}, ray_octants(p));
         rt_->queue.enqueueWriteBuffer(brick_buf, CL_TRUE, 0, reach.size(), reach.data());
         p.brick_plane = static_cast<cl_int>(n_bricks);
       } else if (p.skip_empty && classify_here) {

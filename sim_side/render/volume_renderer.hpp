@@ -89,6 +89,11 @@ class VolumeRenderer {
   DeviceBuffer field_, lut_, bricks_, out_;
   DeviceBuffer tube_segs_, tube_offsets_, tube_items_, tube_strength_, tube_lut_;
   PreintegrationCache preintegration_;
+  // Per block: its last host classification found no transparent brick. Then the next frame
+  // scans first and classifies only if the range says it could skip something, so a dense
+  // field pays scan_block alone, as without skipping. (A hint for speed; the flags, and so
+  // the image, do not depend on it.)
+  std::vector<std::uint8_t> all_visible_;
 };
 
 }  // namespace helio
