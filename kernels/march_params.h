@@ -12,6 +12,8 @@ HELIO_ABI_BEGIN
 #define HELIO_BRICK_TRANSPARENT 0x80
 #define HELIO_BRICK_RADIUS 0x7f
 #define HELIO_BRICK_OCTANTS 8
+// Pixels per side of a depth tile (sim_side/render/depth_tiles.hpp).
+#define HELIO_DEPTH_TILE 8
 // Cells of a row per work-item of the classification's first pass (bricks.cl, whose float16
 // vectors are this wide).
 #define HELIO_RANGE_VEC 16
@@ -44,6 +46,9 @@ typedef struct {
   // Bricks per plane of reaches (one plane per octant of directions, plane o at o *
   // brick_plane); 0 when the flags hold the kind alone (tubes, no volume): no jumps then.
   helio_i32 brick_plane;
+  // Depth tiles across the footprint (depth_tiles.hpp); 0: none, every ray walks its whole
+  // block interval.
+  helio_i32 depth_tiles_x;
 } MarchParams;
 
 HELIO_ABI_END

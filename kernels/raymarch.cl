@@ -152,7 +152,8 @@ __kernel void raymarch(MarchParams p, Normalization norm, __global const float* 
                        __global const float4* tube_lut, Normalization tube_norm,
                        __global const float4* pi_table,  // pre-integration (preintegration.hpp)
                        __global const float4* pi_lut,  // its LUT at the reference step
-                       __global const float* pi_interval_log) {
+                       __global const float* pi_interval_log,
+                       __global const float2* depth_tiles) {  // depth_tiles.hpp
   int gx = get_global_id(0), gy = get_global_id(1);
   if (gx >= p.fw || gy >= p.fh) return;
   float px = (float)(p.fx0 + gx) + 0.5f;
@@ -249,10 +250,19 @@ __kernel void raymarch(MarchParams p, Normalization norm, __global const float* 
     int3 bn = (int3)(p.block_n[0], p.block_n[1], p.block_n[2]);
     int3 nbr = (int3)(p.brick_n[0], p.brick_n[1], p.brick_n[2]);
     float t_stop = fmin(b1, t_spine);
+    // The stretch of the ray where its tile sees visible bricks (depth_tiles.hpp): the brick
+    // walk starts and ends there, and a ray whose tile sees none is not walked.
+    float t_begin = b0, t_end = t_stop;
+    if (p.depth_tiles_x > 0) {
+      float2 tb = depth_tiles[gx / HELIO_DEPTH_TILE + p.depth_tiles_x * (gy / HELIO_DEPTH_TILE)];
+      t_begin = fmax(b0, tb.x);
+      t_end = fmin(t_stop, tb.y);
+      if (!(t_begin < t_end)) t_begin = t_end = b0;  // nothing to walk (and no infinite t_begin)
+    }
     float ds = p.ds;
     float inv_dc[3];
     for (int a = 0; a < 3; ++a) inv_dc[a] = 1.0f / dc[a];
-    int k = first_sample(b0, ds);
+    int k = first_sample(t_begin, ds);
     float t = (float)k * ds;
     int alive = 1;
     int b_next = k;  // pre-integration: the first segment not composited yet
@@ -272,7 +282,7 @@ __kernel void raymarch(MarchParams p, Normalization norm, __global const float* 
     // samples up to the first tube hit, then the tube, which ends the ray.
     if (!(p.skip_empty || p.tubes_on)) {
       MARCH(k, max(first_sample(t_stop, ds), k));
-    } else {
+    } else if (t_begin < t_end) {
       // The brick of the first sample. (An arithmetic shift floors, so a point a rounding
       // error below the block lands on brick -1 and is clamped to 0.)
       float3 x = (float3)(oc[0] + t * dc[0], oc[1] + t * dc[1], oc[2] + t * dc[2]);
@@ -299,14 +309,14 @@ __kernel void raymarch(MarchParams p, Normalization norm, __global const float* 
         int kind = i0 < i1 ? 3 : (visible ? 1 : 2);
         if (pending && pending != kind) {
           // Close the stretch at this brick's entry.
-          int k_end = max(first_sample(fmin(t_in, t_stop), ds), k);
+          int k_end = max(first_sample(fmin(t_in, t_end), ds), k);
           if (pending == 1) alive = MARCH(k, k_end);
           pending = 0;
           if (!alive) break;
           k = k_end;
         }
         if (kind == 3) {
-          int k_end = max(first_sample(fmin(t_out, t_stop), ds), k);
+          int k_end = max(first_sample(fmin(t_out, t_end), ds), k);
           float tube_q = 0.0f;
           int tube_k = helio_tube_hit(o, d, tube_segs, tube_items, i0, i1, ds, k, k_end, p.tube_radius,
                                       p.tube_per_t, p.tube_min, &tube_q);
@@ -345,7 +355,7 @@ __kernel void raymarch(MarchParams p, Normalization norm, __global const float* 
             t_face[a] = bricks_exit(far[a], 0, p.brick_shift, p.block_lo[a], p.block_n[a], oc[a], dc[a], inv_dc[a]);
             t_cube = fmin(t_cube, t_face[a]);
           }
-          if (!(t_cube < t_stop)) break;
+          if (!(t_cube < t_end)) break;
           // The brick the ray enters there: across the exit face on the axes that reach it,
           // from the position on the others (kept inside the cube, which the ray has not
           // left; an ulp across a face stays within a brick's one-cell footprint margin).
@@ -367,9 +377,9 @@ __kernel void raymarch(MarchParams p, Normalization norm, __global const float* 
           t_in = t_cube;
           continue;
         }
-        if (!(t_out < t_stop)) break;
+        if (!(t_out < t_end)) break;
         // Step into the neighbour across the nearest face; at the block's edge the walk ends
-        // (t_stop lies at or within rounding of that face).
+        // (t_end lies at or within rounding of that face).
         int a = t_next[0] == t_out ? 0 : (t_next[1] == t_out ? 1 : 2);
         int nxt = b[a] + (dc[a] > 0.0f ? 1 : -1);
         if (nxt < 0 || nxt >= nb[a]) break;
@@ -378,7 +388,7 @@ __kernel void raymarch(MarchParams p, Normalization norm, __global const float* 
         t_in = t_out;
       }
       if (alive && pending == 1)
-        MARCH(k, max(first_sample(t_stop, ds), k));
+        MARCH(k, max(first_sample(t_end, ds), k));
     }
 #undef MARCH
   }

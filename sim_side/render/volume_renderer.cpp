@@ -8,6 +8,7 @@
 #include "kernels/march_params.h"
 #include "sim_side/fieldlines/fieldline_segments.hpp"
 #include "sim_side/render/brick_classification.hpp"
+#include "sim_side/render/depth_tiles.hpp"
 #include "sim_side/render/device/kernel_args.hpp"
 #include "sim_side/render/march_frame.hpp"
 #include "sim_side/render/tile_builder.hpp"
@@ -56,8 +57,8 @@ VolumeRenderer::VolumeRenderer(OpenClRuntime& runtime) : rt_(&runtime), march_(r
 
 std::size_t VolumeRenderer::device_bytes() const {
   std::size_t n = 0;
-  for (const DeviceBuffer* b : {&field_, &lut_, &bricks_, &out_, &tube_segs_, &tube_offsets_, &tube_items_,
-                                &tube_strength_, &tube_lut_})
+  for (const DeviceBuffer* b : {&field_, &lut_, &bricks_, &out_, &depth_tiles_, &tube_segs_, &tube_offsets_,
+                                &tube_items_, &tube_strength_, &tube_lut_})
     n += b->bytes;
   return n + helio::device_bytes(classify_) + preintegration_.device_bytes();
 }
@@ -206,6 +207,7 @@ VolumeFrame VolumeRenderer::render(const VolumeView& view, const MetricGeometry&
     const std::size_t n_bricks = static_cast<std::size_t>(p.brick_n[0]) * p.brick_n[1] * p.brick_n[2];
     cl::Buffer& brick_buf = grow(*rt_, bricks_, n_bricks * HELIO_BRICK_OCTANTS, CL_MEM_READ_WRITE);
     p.brick_plane = 0;
+    p.depth_tiles_x = 0;
     if (!volume_on) {
       rt_->queue.enqueueFillBuffer(brick_buf, cl_uchar{HELIO_BRICK_TRANSPARENT}, 0, n_bricks);
     } else if (view.skip_empty && !classify_here && !may_hold_transparent_bricks(scan, lut, normalization)) {
@@ -229,6 +231,13 @@ VolumeFrame VolumeRenderer::render(const VolumeView& view, const MetricGeometry&
             brick_octant_reach(flags, {p.brick_n[0], p.brick_n[1], p.brick_n[2]}, ray_octants(p));
         rt_->queue.enqueueWriteBuffer(brick_buf, CL_TRUE, 0, reach.size(), reach.data());
         p.brick_plane = static_cast<cl_int>(n_bricks);
+        // Pre-integrated segments are cut at the block's faces, so their rays keep the block's
+        // whole interval.
+        if (!view.preintegrate) {
+          const DepthTiles tiles = depth_tiles(p, flags);
+          upload(*rt_, depth_tiles_, tiles.bounds);
+          p.depth_tiles_x = tiles.nx;
+        }
       } else if (p.skip_empty && classify_here) {
         rt_->queue.enqueueWriteBuffer(brick_buf, CL_TRUE, 0, n_bricks, flags.data());
       }
@@ -276,6 +285,7 @@ VolumeFrame VolumeRenderer::render(const VolumeView& view, const MetricGeometry&
     march.setArg(10, tube_lut_buf);
     march.setArg(11, sizeof(tube_norm), &tube_norm);
     pi.set_args(march, 12, lut_buf);
+    march.setArg(15, p.depth_tiles_x > 0 ? depth_tiles_.buffer : lut_buf);  // unread without tiles
     rt_->queue.enqueueNDRangeKernel(march, cl::NullRange, group_.global(fp.width, fp.height), group_.local());
     // The tile is built from the mapped output: on a host-memory device that is the kernel's
     // own buffer, no float copy of the footprint.

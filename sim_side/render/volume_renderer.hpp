@@ -86,7 +86,7 @@ class VolumeRenderer {
   MarchBuilds march_;  // point-sampled and pre-integrated
   BrickClassifier classify_;
   WorkGroup2D group_;  // the march's work-group shape, from the device (work_groups.hpp)
-  DeviceBuffer field_, lut_, bricks_, out_;
+  DeviceBuffer field_, lut_, bricks_, out_, depth_tiles_;
   DeviceBuffer tube_segs_, tube_offsets_, tube_items_, tube_strength_, tube_lut_;
   PreintegrationCache preintegration_;
   // Per block: its last host classification found no transparent brick. Then the next frame
