@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <thread>
 #include <vector>
 
 namespace helio {
@@ -57,25 +58,34 @@ bool footprint_transparent(float lo, float hi, std::span<const Rgba> lut, const 
 
 }  // namespace
 
+namespace {
+
+// The bricks of layers bz0 .. bz1 - 1 (their flags into `flags`), and the scan of the storage
+// rows k0 .. k1 - 1 (each row counted by one slab), the block's range from these bricks.
 // Built for AVX2 beside the baseline, picked at load time where the CPU has it: the pass is
 // bound by its compare-and-select lanes, which AVX2 doubles.
-__attribute__((target_clones("avx2", "default"))) BlockScan scan_and_classify_bricks(
-    const ScalarBlock& block, int brick, std::span<const Rgba> lut, const ValueNormalization& norm,
-    std::vector<std::uint8_t>& flags) {
+__attribute__((target_clones("avx2", "default"))) BlockScan classify_slab(
+    const ScalarBlock& block, int brick, std::span<const Rgba> lut, const ValueNormalization& norm, int bz0, int bz1,
+    std::int64_t k0, std::int64_t k1, std::uint8_t* flags) {
   constexpr float kInf = std::numeric_limits<float>::infinity();
   constexpr float kMax = std::numeric_limits<float>::max();
   const auto e = block.extent();  // n + 2 per axis: one ghost layer (a volume block is 3D)
   const int n[3] = {static_cast<int>(block.box.n[0]), static_cast<int>(block.box.n[1]), static_cast<int>(block.box.n[2])};
   const int nb[3] = {(n[0] + brick - 1) / brick, (n[1] + brick - 1) / brick, (n[2] + brick - 1) / brick};
   const std::size_t row_len = static_cast<std::size_t>(e[0]);
+  const int layers = bz1 - bz0;
   // First the ranges over the y and z footprints of every brick row (by, bz), cell by cell
   // along x: each row of the storage is read once and folded into the one to four brick rows
   // whose footprints hold it, elementwise, which the compiler vectorizes. The accumulators of
   // one layer of bricks stay in cache while the rows of its footprint stream through.
-  std::vector<float> acc_lo(row_len * nb[1] * nb[2], kInf), acc_hi(row_len * nb[1] * nb[2], -kInf);
+  std::vector<float> acc_lo(row_len * nb[1] * layers, kInf), acc_hi(row_len * nb[1] * layers, -kInf);
   std::vector<float> row_lo(row_len), row_hi(row_len);  // the row's finite values, +inf / -inf elsewhere
   BlockScan scan;
-  for (std::int64_t k = 0; k < e[2]; ++k)
+  // The storage rows in the footprints of the slab's layers: local cells bz0 * brick - 1 ..
+  // bz1 * brick (clipped), storage rows one more.
+  const std::int64_t r0 = static_cast<std::int64_t>(bz0) * brick;
+  const std::int64_t r1 = std::min<std::int64_t>(static_cast<std::int64_t>(bz1) * brick + 2, e[2]);
+  for (std::int64_t k = r0; k < r1; ++k)
     for (std::int64_t j = 0; j < e[1]; ++j) {
       const float* row = block.data.data() + row_len * static_cast<std::size_t>(j + e[1] * k);
       int bad = 0;
@@ -86,7 +96,7 @@ __attribute__((target_clones("avx2", "default"))) BlockScan scan_and_classify_br
         row_hi[i] = ok ? v : -kInf;
         bad += ok ? 0 : 1;
       }
-      if (bad > 0 && j >= 1 && j < e[1] - 1 && k >= 1 && k < e[2] - 1) {  // active cells only
+      if (bad > 0 && k >= k0 && k < k1 && j >= 1 && j < e[1] - 1 && k >= 1 && k < e[2] - 1) {  // active cells only
         bad -= std::fabs(row[0]) <= kMax ? 0 : 1;
         bad -= std::fabs(row[row_len - 1]) <= kMax ? 0 : 1;
         scan.non_finite += bad;
@@ -94,10 +104,10 @@ __attribute__((target_clones("avx2", "default"))) BlockScan scan_and_classify_br
       // Storage row j is local cell j - 1, in the footprints of bricks (j - 2) / brick .. j / brick.
       const int y = static_cast<int>(j), z = static_cast<int>(k);
       const int by0 = y >= 2 ? (y - 2) / brick : 0, by1 = std::min(nb[1] - 1, y / brick);
-      const int bz0 = z >= 2 ? (z - 2) / brick : 0, bz1 = std::min(nb[2] - 1, z / brick);
-      for (int bz = bz0; bz <= bz1; ++bz)
+      const int lz0 = std::max(z >= 2 ? (z - 2) / brick : 0, bz0), lz1 = std::min(bz1 - 1, z / brick);
+      for (int bz = lz0; bz <= lz1; ++bz)
         for (int by = by0; by <= by1; ++by) {
-          const std::size_t at = row_len * (by + static_cast<std::size_t>(nb[1]) * bz);
+          const std::size_t at = row_len * (by + static_cast<std::size_t>(nb[1]) * (bz - bz0));
           float* lo = acc_lo.data() + at;
           float* hi = acc_hi.data() + at;
           for (std::size_t i = 0; i < row_len; ++i) {
@@ -109,11 +119,9 @@ __attribute__((target_clones("avx2", "default"))) BlockScan scan_and_classify_br
   // Then along x, over each brick's footprint of storage cells bx * brick .. bx * brick +
   // brick + 1 (clipped to the row), and the LUT test. Every cell lies in some brick's
   // footprint, so the bricks' ranges also give the block's.
-  const std::size_t n_bricks = static_cast<std::size_t>(nb[0]) * nb[1] * nb[2];
-  flags.resize(n_bricks);
-  for (int bz = 0; bz < nb[2]; ++bz)
+  for (int bz = bz0; bz < bz1; ++bz)
     for (int by = 0; by < nb[1]; ++by) {
-      const std::size_t at = row_len * (by + static_cast<std::size_t>(nb[1]) * bz);
+      const std::size_t at = row_len * (by + static_cast<std::size_t>(nb[1]) * (bz - bz0));
       for (int bx = 0; bx < nb[0]; ++bx) {
         float l = kInf, h = -kInf;
         const std::size_t i0 = static_cast<std::size_t>(bx) * brick;
@@ -125,6 +133,39 @@ __attribute__((target_clones("avx2", "default"))) BlockScan scan_and_classify_br
             footprint_transparent(l, h, lut, norm) ? HELIO_BRICK_TRANSPARENT : 0;
       }
     }
+  return scan;
+}
+
+}  // namespace
+
+BlockScan scan_and_classify_bricks(const ScalarBlock& block, int brick, std::span<const Rgba> lut,
+                                   const ValueNormalization& norm, std::vector<std::uint8_t>& flags, int threads) {
+  const auto e = block.extent();
+  const int nb[3] = {static_cast<int>((block.box.n[0] + brick - 1) / brick),
+                     static_cast<int>((block.box.n[1] + brick - 1) / brick),
+                     static_cast<int>((block.box.n[2] + brick - 1) / brick)};
+  flags.resize(static_cast<std::size_t>(nb[0]) * nb[1] * nb[2]);
+  // Slabs of whole brick layers; slab s counts the storage rows from its first layer's first
+  // row up to the next slab's (the last to the end).
+  const int slabs = std::clamp(threads, 1, nb[2]);
+  std::vector<BlockScan> part(static_cast<std::size_t>(slabs));
+  const auto run = [&](int s) {
+    const int bz0 = nb[2] * s / slabs, bz1 = nb[2] * (s + 1) / slabs;
+    const std::int64_t k0 = s == 0 ? 0 : static_cast<std::int64_t>(bz0) * brick;
+    const std::int64_t k1 = s == slabs - 1 ? e[2] : static_cast<std::int64_t>(bz1) * brick;
+    part[static_cast<std::size_t>(s)] = classify_slab(block, brick, lut, norm, bz0, bz1, k0, k1, flags.data());
+  };
+  {
+    std::vector<std::jthread> helpers;
+    for (int s = 1; s < slabs; ++s) helpers.emplace_back(run, s);
+    run(0);
+  }  // joined here
+  BlockScan scan;
+  for (const BlockScan& p : part) {
+    scan.non_finite += p.non_finite;
+    scan.lo = std::min(scan.lo, p.lo);
+    scan.hi = std::max(scan.hi, p.hi);
+  }
   return scan;
 }
 

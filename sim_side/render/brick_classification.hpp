@@ -39,8 +39,10 @@ void enqueue_brick_classification(OpenClRuntime& rt, BrickClassifier& c, const c
 // over the block (scan_block, then the kernels' 1.56 reads of every cell) with one. The LUT
 // test is bricks.cl's, in double, whose margin covers the kernel's float rounding as it
 // covers the samples'. `flags` receives one byte per brick of `brick` cells, x fastest.
+// `threads` > 1 splits the block into as many slabs of brick layers, one per thread (a slab
+// reads the two rows its footprint shares with the next one again).
 BlockScan scan_and_classify_bricks(const ScalarBlock& block, int brick, std::span<const Rgba> lut,
-                                   const ValueNormalization& norm, std::vector<std::uint8_t>& flags);
+                                   const ValueNormalization& norm, std::vector<std::uint8_t>& flags, int threads = 1);
 
 // The jump reaches the march reads (HELIO_BRICK_OCTANTS planes of the classification's size,
 // from its flags: HELIO_BRICK_TRANSPARENT or 0, x fastest over `nb` bricks). Plane o serves the

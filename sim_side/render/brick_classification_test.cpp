@@ -114,6 +114,15 @@ TEST(BrickClassification, FlagsWhatADirectLoopOverEachFootprintFlags) {
                                                     cs.log ? make_normalization(0.01, 10.0, true) : make_normalization(0.0, 1.0, false),
                                                     host);
     const BlockScan plain = scan_block(block);
+    // In slabs on threads: the same flags and scan.
+    std::vector<std::uint8_t> threaded;
+    const BlockScan scan3 = scan_and_classify_bricks(block, kBrick, lut,
+                                                     cs.log ? make_normalization(0.01, 10.0, true) : make_normalization(0.0, 1.0, false),
+                                                     threaded, 3);
+    EXPECT_EQ(threaded, host) << nx << "x" << ny << "x" << nz;
+    EXPECT_EQ(scan3.non_finite, plain.non_finite) << nx << "x" << ny << "x" << nz;
+    EXPECT_EQ(scan3.lo, plain.lo) << nx << "x" << ny << "x" << nz;
+    EXPECT_EQ(scan3.hi, plain.hi) << nx << "x" << ny << "x" << nz;
     EXPECT_EQ(scan.non_finite, plain.non_finite) << nx << "x" << ny << "x" << nz;
     EXPECT_EQ(scan.lo, plain.lo) << nx << "x" << ny << "x" << nz;
     EXPECT_EQ(scan.hi, plain.hi) << nx << "x" << ny << "x" << nz;

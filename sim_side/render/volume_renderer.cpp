@@ -53,6 +53,9 @@ proto::PixelBox footprint(const Camera& cam, const Box& b, int margin) {
 VolumeRenderer::VolumeRenderer(OpenClRuntime& runtime) : rt_(&runtime), march_(runtime, "raymarch", "raymarch") {
   classify_ = make_brick_classifier(rt_->program("raymarch", exact_division_options(rt_->device)));
   group_ = image_work_group(march_.point(), rt_->device);
+  // The host classification runs while the device waits for its flags, so on a CPU device it
+  // may take the device's threads (its compute units: render.device_threads when set).
+  host_threads_ = static_cast<int>(std::clamp<cl_uint>(rt_->device.getInfo<CL_DEVICE_MAX_COMPUTE_UNITS>(), 1, 16));
 }
 
 std::size_t VolumeRenderer::device_bytes() const {
@@ -173,9 +176,9 @@ VolumeFrame VolumeRenderer::render(const VolumeView& view, const MetricGeometry&
     if (classify_here && all_visible_[bi]) {
       scan = scan_block(block);
       classify_here = may_hold_transparent_bricks(scan, lut, normalization);
-      if (classify_here) scan = scan_and_classify_bricks(block, kBrick, lut, normalization, flags);
+      if (classify_here) scan = scan_and_classify_bricks(block, kBrick, lut, normalization, flags, host_threads_);
     } else if (classify_here) {
-      scan = scan_and_classify_bricks(block, kBrick, lut, normalization, flags);
+      scan = scan_and_classify_bricks(block, kBrick, lut, normalization, flags, host_threads_);
     } else if (volume_on) {
       scan = scan_block(block);
     }

@@ -94,6 +94,7 @@ class VolumeRenderer {
   // field pays scan_block alone, as without skipping. (A hint for speed; the flags, and so
   // the image, do not depend on it.)
   std::vector<std::uint8_t> all_visible_;
+  int host_threads_ = 1;  // threads of the host classification (the device's compute units)
 };
 
 }  // namespace helio
