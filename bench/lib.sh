@@ -25,6 +25,17 @@ bench_summary() {
   printf '%s,"%s",%s,%s,"%s"\n' "$1" "${figure//\"/\'}" "$3" "$4" "${note//\"/\'}" >> "$HELIO_RESULTS/summary.csv"
 }
 
+# bench_run_stamp SUITE COMMIT [QUICK]: when and at which commit SUITE's summary rows were
+# measured (bench/results/summary_runs.csv, one row per suite), so a rerun of some suites
+# leaves the others' dates standing in PERFORMANCE.md.
+bench_run_stamp() {
+  local f="$HELIO_RESULTS/summary_runs.csv" kind="bench/run.sh"
+  [ "${3:-0}" = 1 ] && kind="bench/run.sh --quick"
+  [ -f "$f" ] || echo "suite,date,commit,how" > "$f"
+  awk -F, -v s="$1" 'NR == 1 || $1 != s' "$f" > "$f.tmp" && mv "$f.tmp" "$f"
+  printf '%s,%s,%s,%s\n' "$1" "$(date -u '+%Y-%m-%d %H:%M UTC')" "$2" "$kind" >> "$f"
+}
+
 # Drops a suite's old summary rows before it runs again.
 bench_summary_clear() {
   local f="$HELIO_RESULTS/summary.csv"

@@ -44,6 +44,8 @@ summary="$HELIO_RESULTS/summary.csv"
 [ -f "$summary" ] || echo "suite,figure,value,unit,note" > "$summary"
 start=$(date +%s)
 failed=()
+commit="$(git -C "$root" rev-parse --short HEAD 2>/dev/null || echo unknown)"
+git -C "$root" diff --quiet HEAD -- . ':!bench/results' ':!docs' 2>/dev/null || commit="$commit + uncommitted changes"
 for s in "${suites[@]}"; do
   f="$root/bench/suite_$s.sh"
   [ -f "$f" ] || { echo "bench/run.sh: no suite \"$s\" (bench/suite_$s.sh)" >&2; exit 2; }
@@ -52,12 +54,12 @@ for s in "${suites[@]}"; do
   echo "bench: suite $s ..."
   if (cd "$root" && HELIO_SUITE="$s" bash "$f"); then
     echo "bench: suite $s done in $(( $(date +%s) - t0 )) s"
+    bench_run_stamp "$s" "$commit" "$quick"
   else
     echo "bench: suite $s FAILED after $(( $(date +%s) - t0 )) s" >&2
     failed+=("$s")
   fi
 done
-"$HELIO_PY" "$root/bench/summary.py" "$summary" "$root/docs/PERFORMANCE.md" \
-  --quick "$quick" --commit "$(git -C "$root" rev-parse --short HEAD 2>/dev/null || echo unknown)"
+"$HELIO_PY" "$root/bench/summary.py" "$summary" "$root/docs/PERFORMANCE.md" --runs "$HELIO_RESULTS/summary_runs.csv"
 echo "bench: all suites in $(( $(date +%s) - start )) s"
 [ ${#failed[@]} -eq 0 ] || { echo "bench: failed suites: ${failed[*]}" >&2; exit 1; }

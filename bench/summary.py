@@ -1,9 +1,9 @@
 """Prints bench/results/summary.csv as a table and writes it into docs/PERFORMANCE.md
-between the <!-- summary:begin --> and <!-- summary:end --> markers, with the machine, the
-date and the commit the figures came from."""
+between the <!-- summary:begin --> and <!-- summary:end --> markers, with the machine and,
+suite by suite (bench/results/summary_runs.csv, which bench/run.sh keeps), the date and the
+commit its figures came from."""
 import argparse
 import csv
-import datetime
 import os
 import platform
 import re
@@ -27,9 +27,12 @@ def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("summary")
     ap.add_argument("doc")
-    ap.add_argument("--quick", default="0")
-    ap.add_argument("--commit", default="unknown")
+    ap.add_argument("--runs", default="")
     a = ap.parse_args()
+    runs = []
+    if a.runs and os.path.exists(a.runs):
+        with open(a.runs, newline="") as f:
+            runs = list(csv.DictReader(f))
     with open(a.summary, newline="") as f:
         rows = list(csv.DictReader(f))
     head = ["suite", "figure", "value", "unit", "note"]
@@ -37,9 +40,13 @@ def main():
     print("  ".join(h.ljust(w) for h, w in zip(head, widths)))
     for r in rows:
         print("  ".join(r[h].ljust(w) for h, w in zip(head, widths)))
-    stamp = datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%d %H:%M UTC")
-    kind = "bench/run.sh --quick" if a.quick == "1" else "bench/run.sh"
-    md = [f"Measured by `{kind}` on {machine()}, {stamp}, commit `{a.commit}`.", "",
+    suites = sorted({r["suite"] for r in rows})
+    when = {r["suite"]: r for r in runs}
+    parts = []
+    for s in suites:
+        r = when.get(s)
+        parts.append(f"{s} {r['date']}, commit `{r['commit']}` (`{r['how']}`)" if r else f"{s} (date not recorded)")
+    md = [f"Measured on {machine()}; " + "; ".join(parts) + ".", "",
           "| suite | figure | value | unit | note |", "|---|---|---:|---|---|"]
     md += [f"| {r['suite']} | {r['figure']} | {r['value']} | {r['unit']} | {r['note']} |" for r in rows]
     try:

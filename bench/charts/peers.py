@@ -124,10 +124,28 @@ def headlines(images, times):
     lines = [
         ("time VTK / heliograph (256^3 field; >1: heliograph faster)", f"{vtk / ours:.2f}", "x",
          f"warm: VTK {vtk:.0f} ms, heliograph {ours:.0f} ms (of it {fixed:.0f} ms per frame whatever the image: "
-         f"field upload and brick classification); VTK {new('vtk', '400')}"),
+         f"the block's scan and brick classification); VTK {new('vtk', '400')}"),
         ("time yt / heliograph (256^3 field; >1: heliograph faster)", f"{yt / ours:.2f}", "x",
          f"warm: yt {yt:.0f} ms at 1 sample per cell; yt {new('yt', '1')}"),
     ]
+    # Issue #15's goals. heliograph's time is always the in-situ one (the block scanned and
+    # classified every frame); VTK's warm time reuses its tables.
+    def verdict(value, goal, at_least=True):
+        met = value >= goal if at_least else value <= goal
+        return "met" if met else "not met"
+    err = {t: float(one(images, field="blobs", tool=t, setting=COMPARABLE[t])["rmse_lsb"]) for t in ("heliograph", "vtk")}
+    lower = "lower" if err["heliograph"] < err["vtk"] else "not lower"
+    lines.append(("goal: VTK warm / heliograph (256^3 field)", f"{vtk / ours:.2f}", "x",
+                  f"goal >= 2x at lower error: {verdict(vtk / ours, 2.0)}; RMSE {err['heliograph']:.3f} vs "
+                  f"{err['vtk']:.3f} LSB ({lower})"))
+    got = pick(times, field="blobs", tool="vtk-newdata", setting="400")
+    if got:
+        t = float(got[0]["ms"])
+        lines.append(("goal: VTK with new data every frame / heliograph (256^3 field)", f"{t / ours:.2f}", "x",
+                      f"goal >= 3x at lower error: {verdict(t / ours, 3.0)}; VTK {t:.0f} ms, heliograph {ours:.0f} ms"))
+    lines.append(("goal: fixed per-frame cost / a frame (256^3 block)", f"{fixed / ours:.3f}", "ratio",
+                  f"goal <= 0.10 at 512^2 (the full run's image; --quick: 128^2): "
+                  f"{verdict(fixed / ours, 0.10, at_least=False)}; {fixed:.1f} of {ours:.1f} ms (the same frame at 8^2)"))
     # Figure names carry no commas: bench_summary writes them unquoted.
     for tool, what in (("heliograph", "heliograph at 400 samples"), ("vtk", "VTK at sample distance diag/400"),
                        ("yt", "yt at 1 sample per cell")):
