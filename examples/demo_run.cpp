@@ -115,6 +115,17 @@ DemoResult run_demo(const Config& config, const DemoOptions& options, MPI_Comm c
   out.finish_s = std::chrono::duration<double>(t_end - t_finish).count();
   out.cpu_s = process_cpu_s() - cpu_loop;
   out.stats = r.stats();
+  {
+    const std::size_t cells = static_cast<std::size_t>(block.cells());
+    std::vector<float> from(cells, 1.0f), to(cells, 0.0f);  // both touched before timing
+    out.copy_ms = 1e300;
+    for (int i = 0; i < 5; ++i) {
+      const auto c0 = std::chrono::steady_clock::now();
+      std::copy(from.begin(), from.end(), to.begin());
+      out.copy_ms = std::min(out.copy_ms, std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - c0).count());
+      from[i] = to[cells - 1 - static_cast<std::size_t>(i) % cells];  // keep the copies observable
+    }
+  }
   return out;
 }
 
@@ -135,9 +146,10 @@ std::string summary_line(const RendererStats& stats, MPI_Comm comm) {
   if (rank != 0) return "";
   char line[256];
   std::snprintf(line, sizeof line,
-                "helio-demo: frames=%llu render_ms_median=%.2f blocked_ms_median=%.2f dropped=%llu rejected=%llu",
+                "helio-demo: frames=%llu render_ms_median=%.2f blocked_ms_median=%.2f dropped=%llu rejected=%llu "
+                "source_ms_median=%.2f blocked_cpu_ms_median=%.3f source_cpu_ms_median=%.3f",
                 static_cast<unsigned long long>(stats.frames_rendered), median(stats.render_ms), median(stats.blocked_ms),
-                total[0], total[1]);
+                total[0], total[1], median(stats.source_ms), median(stats.blocked_cpu_ms), median(stats.source_cpu_ms));
   return line;
 }
 
@@ -151,8 +163,8 @@ std::string timing_line(const DemoResult& result, MPI_Comm comm) {
   MPI_Reduce(&result.cpu_s, &cpu, 1, MPI_DOUBLE, MPI_SUM, 0, comm);
   if (rank != 0) return "";
   char line[256];
-  std::snprintf(line, sizeof line, "helio-demo: steps=%llu init_s=%.3f loop_s=%.3f finish_s=%.3f cpu_s=%.3f",
-                static_cast<unsigned long long>(result.steps), most[0], most[1], most[2], cpu);
+  std::snprintf(line, sizeof line, "helio-demo: steps=%llu init_s=%.3f loop_s=%.3f finish_s=%.3f cpu_s=%.3f copy_ms=%.3f",
+                static_cast<unsigned long long>(result.steps), most[0], most[1], most[2], cpu, result.copy_ms);
   return line;
 }
 

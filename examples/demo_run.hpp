@@ -39,6 +39,9 @@ struct DemoResult {
   // the background render with the OpenCL runtime's threads (on a CPU device, the cores the
   // render takes from the simulation; a run with rendering off gives the steps' own share).
   double cpu_s = 0.0;
+  // One copy of this rank's block as float32 (its active cells), best of 5 after the run:
+  // the yardstick for what render() holds the step beyond the source's own time.
+  double copy_ms = 0.0;
 };
 
 struct DemoHooks {

@@ -319,6 +319,7 @@ struct Renderer::Impl {
   void render(std::uint64_t step, double time, FieldSource& simulation) {
     if (!active || finished) return;
     const auto t0 = Clock::now();
+    const double cpu0 = thread_cpu_ms();
     // A frame is queued on every rank or on none: were each rank to drop from its own full
     // queue, the compositor would get frames some ranks never send (cut, or held until they
     // time out). So the ranks agree first, before anything is captured; a frame none can take
@@ -335,12 +336,12 @@ struct Renderer::Impl {
       const std::uint32_t mine =
           (queue.has_room(due, due_bytes) ? 0 : kNoRoom) | (backlogged.load() ? kBacklog : 0) | refusal.load();
       const std::uint32_t agreed = halo->any_bits(mine);
-      if (agreed & kRefusalBits) return refused(agreed, due, t0);
+      if (agreed & kRefusalBits) return refused(agreed, due, t0, cpu0);
       if (refusal_logged && accepted_heard.load()) {  // not before: a retry may be refused again
         refusal_logged = false;
         log_collective(Severity::info, "frames are sent to the compositor again: its refusal no longer holds");
       }
-      if (agreed & kBacklog) return backlog(due, step, t0);
+      if (agreed & kBacklog) return backlog(due, step, t0, cpu0);
       if (backlog_logged) {
         backlog_logged = false;
         log_collective(Severity::info, "the link to the compositor has caught up: frames are sent again (" +
@@ -354,7 +355,7 @@ struct Renderer::Impl {
                                                 "rank skips it, so no frame is sent in part; counted as dropped; "
                                                 "warned once)");
         warned_skip = true;
-        return count_skipped(due, false, t0);
+        return count_skipped(due, false, t0, cpu0);
       }
     }
     TimedSource source(simulation);
@@ -396,26 +397,30 @@ struct Renderer::Impl {
     std::lock_guard lock(stats_mutex);
     stats.blocked_ms.push_back(ms_since(t0));
     stats.source_ms.push_back(source.ms());
+    stats.blocked_cpu_ms.push_back(thread_cpu_ms() - cpu0);
+    stats.source_cpu_ms.push_back(source.cpu_ms());
   }
 
   // Some rank's compositor refused its frames: every rank skips this one (counted as dropped
   // and rejected), rank 0 says why once, and each worker gets a probe, which reads the answers
   // and the contact file, so a compositor with the right token is found before the next frame.
-  void refused(std::uint32_t agreed, std::size_t due, Clock::time_point t0) {
+  void refused(std::uint32_t agreed, std::size_t due, Clock::time_point t0, double cpu0) {
     if (!refusal_logged) log_collective(Severity::error, explain_refusals(agreed, sink->contact()));
     refusal_logged = true;
     push_probe();
-    count_skipped(due, true, t0);
+    count_skipped(due, true, t0, cpu0);
   }
 
   // A frame every rank skips: its scenes count as dropped (and as rejected, for a refusal);
   // the step paid only the agreement.
-  void count_skipped(std::size_t due, bool rejected, Clock::time_point t0) {
+  void count_skipped(std::size_t due, bool rejected, Clock::time_point t0, double cpu0) {
     std::lock_guard lock(stats_mutex);
     stats.frames_dropped += due;
     if (rejected) stats.frames_rejected += due;
     stats.blocked_ms.push_back(ms_since(t0));
     stats.source_ms.push_back(0.0);
+    stats.blocked_cpu_ms.push_back(thread_cpu_ms() - cpu0);
+    stats.source_cpu_ms.push_back(0.0);
   }
 
   // While every rank skips frames for a refusal or a backlog, the worker would sit idle and
@@ -431,7 +436,7 @@ struct Renderer::Impl {
   // every rank skips this frame rather than let a send find ZeroMQ's queue full and cut it.
   // A probe keeps the worker reading the compositor's progress, so sending resumes when the
   // link catches up.
-  void backlog(std::size_t due, std::uint64_t step, Clock::time_point t0) {
+  void backlog(std::size_t due, std::uint64_t step, Clock::time_point t0, double cpu0) {
     if (!backlog_logged)
       log_collective(Severity::warning, "frames skipped from step " + std::to_string(step) +
                                             ": the compositor has not yet received more than " +
@@ -440,7 +445,7 @@ struct Renderer::Impl {
     backlog_logged = true;
     backlog_skipped += due;
     push_probe();
-    count_skipped(due, false, t0);
+    count_skipped(due, false, t0, cpu0);
   }
 
   // The frame's coarse field (and fine strength) when some scene draws lines. Collective; on

@@ -54,6 +54,9 @@ struct RendererStats {
   std::vector<double> render_ms;      // per scene frame: its capture in render() + the background work
   std::vector<double> blocked_ms;     // time each render() call held the caller
   std::vector<double> source_ms;      // the part of it spent in the FieldSource's own calls
+  // The same two as CPU time of the calling thread: what render() had it compute, without
+  // the time it waited (for the other ranks, or for cores the background render holds).
+  std::vector<double> blocked_cpu_ms, source_cpu_ms;
   std::uint64_t device_bytes = 0;     // OpenCL buffers kept between frames
 };
 

@@ -95,9 +95,16 @@ void run_case(const std::string& toml, const std::array<int, 3>& parts2, const s
   EXPECT_EQ(st.frames_dropped, 0u);
   EXPECT_EQ(st.blocked_ms.size(), 3u);
   ASSERT_EQ(st.source_ms.size(), 3u);
+  ASSERT_EQ(st.blocked_cpu_ms.size(), 3u);
+  ASSERT_EQ(st.source_cpu_ms.size(), 3u);
   for (std::size_t i = 0; i < 3; ++i) {
     EXPECT_GE(st.source_ms[i], 20.0);  // the source's sleep is counted as its own
     EXPECT_LE(st.source_ms[i], st.blocked_ms[i]);  // the source's time is part of what render() held
+    // A sleep is wall time, not CPU time; a thread's CPU time cannot pass its wall time (a
+    // clock tick of slack).
+    EXPECT_LT(st.source_cpu_ms[i], 10.0);
+    EXPECT_LE(st.source_cpu_ms[i], st.blocked_cpu_ms[i] + 0.1);
+    EXPECT_LE(st.blocked_cpu_ms[i], st.blocked_ms[i] + 1.0);
   }
 
   // Decode what this rank sent; keep the last frame's tiles.
