@@ -120,6 +120,10 @@ struct Renderer::Impl {
   bool finished = false;
 
   mutable std::mutex stats_mutex;
+  // Block buffers of frames already rendered, for the next render() call to fill rather than
+  // allocate and zero anew (prepare_scalar); at most one call's worth is kept.
+  std::mutex spare_mutex;
+  std::vector<std::vector<float>> spare;
   RendererStats stats;
   std::uint64_t last_cycle = 0, frames_sent = 0, undelivered = 0;
   std::uint64_t sent_on_connection = 0;  // worker: frames sent since the sink last (re)connected
@@ -364,6 +368,7 @@ struct Renderer::Impl {
     for (const Diagnostic& d : frame->setup.warnings)
       if (setup_warned.insert(d.key + ": " + d.message).second) log_collective(Severity::warning, d.key + ": " + d.message);
     std::shared_ptr<const FieldLineInputs> lines = prepare_lines(source);
+    std::vector<std::vector<float>> spare_now = take_spare();
     auto scene_t0 = t0;  // the lines' preparation counts towards the first scene
     for (std::uint32_t s = 0; s < scenes.size(); ++s) {
       if (scene_failed[s]) continue;
@@ -380,7 +385,8 @@ struct Renderer::Impl {
           log(Severity::warning, "scene \"" + scenes[s].config.field + "\" skipped: no field lines");
           continue;
         }
-      } else if (!prepare_scalar(scenes[s].config.request, source, *halo, geometry.dim, job.blocks, &err)) {
+      } else if (!prepare_scalar(scenes[s].config.request, source, *halo, geometry.dim, job.blocks, &err,
+                                 &spare_now)) {
         scene_failed[s] = true;
         log_collective(Severity::warning, "scene \"" + scenes[s].config.field + "\" skipped: " + err);
         continue;
@@ -394,6 +400,7 @@ struct Renderer::Impl {
       queue.push(std::move(job), bytes);  // has_room() said yes; stats() adds queue.dropped() all the same
       scene_t0 = Clock::now();
     }
+    give_spare(std::move(spare_now));  // what this frame did not use
     std::lock_guard lock(stats_mutex);
     stats.blocked_ms.push_back(ms_since(t0));
     stats.source_ms.push_back(source.ms());
@@ -488,6 +495,23 @@ struct Renderer::Impl {
     return out;
   }
 
+  std::vector<std::vector<float>> take_spare() {
+    std::lock_guard lock(spare_mutex);
+    return std::exchange(spare, {});
+  }
+  // Keeps up to one render() call's worth: every scene's blocks and a magnitude's scratch.
+  void give_spare(std::vector<std::vector<float>>&& buffers) {
+    const std::size_t most = (scenes.size() + 1) * halo->local_indices().size();
+    std::lock_guard lock(spare_mutex);
+    for (std::vector<float>& b : buffers)
+      if (spare.size() < most && !b.empty()) spare.push_back(std::move(b));
+  }
+  void give_spare(std::vector<ScalarBlock>& blocks) {
+    std::vector<std::vector<float>> buffers;
+    for (ScalarBlock& b : blocks) buffers.push_back(std::move(b.data));
+    give_spare(std::move(buffers));
+  }
+
   // --- the background side ----------------------------------------------------------------
 
   void run_worker() {
@@ -499,6 +523,7 @@ struct Renderer::Impl {
         std::lock_guard lock(stats_mutex);
         ++stats.frames_dropped;
       }
+      give_spare(job->blocks);
       queue.done();
     }
   }

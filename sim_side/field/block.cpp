@@ -22,6 +22,12 @@ ScalarBlock::ScalarBlock(const CellBox& b, int dimension) : box(b), dim(dimensio
   data.assign(static_cast<std::size_t>(e[0] * e[1] * e[2]), 0.0f);
 }
 
+ScalarBlock::ScalarBlock(const CellBox& b, int dimension, std::vector<float>&& storage)
+    : box(b), dim(dimension), data(std::move(storage)) {
+  const auto e = extent();
+  data.resize(static_cast<std::size_t>(e[0] * e[1] * e[2]));
+}
+
 std::array<std::int64_t, 3> ScalarBlock::extent() const {
   return {box.n[0] + 2 * ghost(0), box.n[1] + 2 * ghost(1), box.n[2] + 2 * ghost(2)};
 }

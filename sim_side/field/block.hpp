@@ -44,7 +44,10 @@ struct ScalarBlock {
   std::vector<float> data;  // (n0 + 2g0) * (n1 + 2g1) * (n2 + 2g2), x1 fastest
 
   ScalarBlock() = default;
-  ScalarBlock(const CellBox& b, int dimension);
+  ScalarBlock(const CellBox& b, int dimension);  // zero-filled
+  // On `storage` (a spare buffer, resized): its values are left as they were, for a caller
+  // that writes every cell (the active cells from the source, the ghosts by the halo).
+  ScalarBlock(const CellBox& b, int dimension, std::vector<float>&& storage);
   std::array<std::int64_t, 3> extent() const;  // stored size per axis, ghosts included
   int ghost(int axis) const { return axis < dim ? 1 : 0; }
   // Storage index of global cell c (ghost cells allowed: one outside the box).

@@ -18,18 +18,33 @@ bool fetch(const FieldRequest& r, int component, FieldSource& src, ScalarBlock& 
   return src.moment(one, blk.active());
 }
 
-// Adds the square of every active cell of `c` into `acc`.
-void accumulate_square(const ScalarBlock& c, ScalarBlock& acc) {
-  for (std::size_t i = 0; i < acc.data.size(); ++i) acc.data[i] += c.data[i] * c.data[i];
+// Over the active cells of `acc` (its ghosts come from the halo): acc = op(acc, c) cell by cell.
+template <class Op>
+void combine_active(ScalarBlock& acc, const ScalarBlock& c, Op op) {
+  const auto e = acc.extent();
+  const std::int64_t g[3] = {acc.ghost(0), acc.ghost(1), acc.ghost(2)};
+  for (std::int64_t k = g[2]; k < e[2] - g[2]; ++k)
+    for (std::int64_t j = g[1]; j < e[1] - g[1]; ++j) {
+      const std::size_t row = static_cast<std::size_t>(e[0] * (j + e[1] * k));
+      float* a = acc.data.data() + row;
+      const float* b = c.data.data() + row;
+      for (std::int64_t i = g[0]; i < e[0] - g[0]; ++i) a[i] = op(a[i], b[i]);
+    }
 }
 
 }  // namespace
 
 bool prepare_scalar(const FieldRequest& request, FieldSource& source, const HaloExchange& halo, int dim,
-                    std::vector<ScalarBlock>& out, std::string* error) {
+                    std::vector<ScalarBlock>& out, std::string* error, std::vector<std::vector<float>>* spare) {
   const auto& boxes = halo.boxes();
+  const auto take = [&](const CellBox& box) {
+    if (!spare || spare->empty()) return ScalarBlock(box, dim);
+    std::vector<float> storage = std::move(spare->back());
+    spare->pop_back();
+    return ScalarBlock(box, dim, std::move(storage));
+  };
   out.clear();
-  for (int idx : halo.local_indices()) out.emplace_back(boxes[idx], dim);
+  for (int idx : halo.local_indices()) out.push_back(take(boxes[idx]));
   const bool magnitude = request.quantity == Quantity::Vmag || (request.is_vector() && request.magnitude);
   bool ok = true;
   for (ScalarBlock& blk : out) {
@@ -37,12 +52,16 @@ bool prepare_scalar(const FieldRequest& request, FieldSource& source, const Halo
       ok = ok && fetch(request, request.index[0], source, blk);
       continue;
     }
-    ScalarBlock part(blk.box, dim);
-    for (int c = 1; c <= 3 && ok; ++c) {
-      ok = fetch(request, c, source, part);
-      accumulate_square(part, blk);
-    }
-    for (float& v : blk.data) v = std::sqrt(v);
+    // |v| over the active cells, the components summed as they come: c1 into the block,
+    // c2 and c3 through one scratch block, the root taken with the last.
+    ok = ok && fetch(request, 1, source, blk);
+    if (!ok) continue;
+    ScalarBlock part = take(blk.box);
+    ok = fetch(request, 2, source, part);
+    if (ok) combine_active(blk, part, [](float a, float b) { return a * a + b * b; });
+    ok = ok && fetch(request, 3, source, part);
+    if (ok) combine_active(blk, part, [](float a, float b) { return std::sqrt(a + b * b); });
+    if (spare) spare->push_back(std::move(part.data));
   }
   if (!halo.all(ok)) {
     if (error)

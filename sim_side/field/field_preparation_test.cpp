@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <set>
 
 namespace helio {
@@ -47,6 +48,44 @@ std::vector<CellBox> halves() {
   b.lo[0] = 2;
   b.n[0] = 4;
   return {a, b};
+}
+
+// Blocks built on spare buffers of earlier frames hold whatever those held; every cell must
+// still be written (active cells by the source, every ghost by the halo): spare buffers full
+// of NaN, of other sizes, give the same bits as fresh zeroed blocks, in 3D and 2D, for a
+// plain quantity and a magnitude (which takes a scratch buffer from the spares too).
+TEST(FieldPreparation, SpareBuffersGiveTheSameBlocksAsFreshOnes) {
+  for (const int dim : {3, 2}) {
+    CellBox g = grid();
+    std::vector<CellBox> parts = halves();
+    if (dim == 2) {
+      g.n[2] = 1;
+      for (CellBox& b : parts) b.n[2] = 1;
+    }
+    HaloExchange halo(parts, g, dim, MPI_COMM_NULL);
+    for (const bool magnitude : {false, true}) {
+      FieldRequest r;
+      r.quantity = Quantity::B;
+      r.magnitude = magnitude;
+      r.index = {2, -1};
+      RecordingSource src;
+      std::vector<ScalarBlock> fresh, reused;
+      std::string err;
+      ASSERT_TRUE(prepare_scalar(r, src, halo, dim, fresh, &err)) << err;
+      std::vector<std::vector<float>> spare;
+      for (std::size_t n : {7u, 500u, 90u}) spare.emplace_back(n, std::numeric_limits<float>::quiet_NaN());
+      ASSERT_TRUE(prepare_scalar(r, src, halo, dim, reused, &err, &spare)) << err;
+      ASSERT_EQ(fresh.size(), reused.size());
+      for (std::size_t b = 0; b < fresh.size(); ++b) {
+        ASSERT_EQ(fresh[b].data.size(), reused[b].data.size());
+        for (std::size_t i = 0; i < fresh[b].data.size(); ++i)
+          ASSERT_EQ(fresh[b].data[i], reused[b].data[i]) << "dim " << dim << " magnitude " << magnitude << " block " << b
+                                                         << " cell " << i;
+      }
+      // Two of the three went into the blocks; a magnitude's scratch buffer came back.
+      EXPECT_EQ(spare.size(), 1u);
+    }
+  }
 }
 
 TEST(FieldPreparation, MagnitudeAsksForThreeComponentsAndFillsGhosts) {

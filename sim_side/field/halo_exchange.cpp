@@ -41,9 +41,21 @@ void for_each_ghost_reading(const ScalarBlock& blk, const CellBox& region, const
     pre.lo[a] = lo;
     pre.n[a] = hi - lo;
   }
-  for_each_cell(intersect(pre, g), [&](const std::array<std::int64_t, 3>& c) {
-    if (!blk.box.contains(c)) f(c);
-  });
+  // Only the ghosts: a row of the box's own cells is crossed by its two end cells alone (a
+  // block's region covers its whole grown box, so visiting every cell cost a pass over it).
+  const CellBox r = intersect(pre, g);
+  const CellBox& b = blk.box;
+  for (std::int64_t k = r.lo[2]; k < r.lo[2] + r.n[2]; ++k)
+    for (std::int64_t j = r.lo[1]; j < r.lo[1] + r.n[1]; ++j) {
+      const bool inside = j >= b.lo[1] && j < b.lo[1] + b.n[1] && k >= b.lo[2] && k < b.lo[2] + b.n[2];
+      const std::int64_t i0 = r.lo[0], i1 = r.lo[0] + r.n[0];
+      if (!inside) {
+        for (std::int64_t i = i0; i < i1; ++i) f(std::array<std::int64_t, 3>{i, j, k});
+        continue;
+      }
+      for (std::int64_t i = i0; i < std::min(i1, b.lo[0]); ++i) f(std::array<std::int64_t, 3>{i, j, k});
+      for (std::int64_t i = std::max(i0, b.lo[0] + b.n[0]); i < i1; ++i) f(std::array<std::int64_t, 3>{i, j, k});
+    }
 }
 
 }  // namespace
