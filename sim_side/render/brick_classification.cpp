@@ -73,19 +73,46 @@ __attribute__((target_clones("avx2", "default"))) BlockScan classify_slab(
   const int n[3] = {static_cast<int>(block.box.n[0]), static_cast<int>(block.box.n[1]), static_cast<int>(block.box.n[2])};
   const int nb[3] = {(n[0] + brick - 1) / brick, (n[1] + brick - 1) / brick, (n[2] + brick - 1) / brick};
   const std::size_t row_len = static_cast<std::size_t>(e[0]);
-  const int layers = bz1 - bz0;
   // First the ranges over the y and z footprints of every brick row (by, bz), cell by cell
   // along x: each row of the storage is read once and folded into the one to four brick rows
-  // whose footprints hold it, elementwise, which the compiler vectorizes. The accumulators of
-  // one layer of bricks stay in cache while the rows of its footprint stream through.
-  std::vector<float> acc_lo(row_len * nb[1] * layers, kInf), acc_hi(row_len * nb[1] * layers, -kInf);
+  // whose footprints hold it, elementwise, which the compiler vectorizes. A layer's footprint
+  // overlaps only the next one's, so two layers of accumulators (slot bz % 2) are live at a
+  // time: a layer is finished along x as soon as its footprint's last row is in.
+  const std::size_t slot_len = row_len * nb[1];
+  std::vector<float> acc_lo(2 * slot_len, kInf), acc_hi(2 * slot_len, -kInf);
   std::vector<float> row_lo(row_len), row_hi(row_len);  // the row's finite values, +inf / -inf elsewhere
   BlockScan scan;
-  // The storage rows in the footprints of the slab's layers: local cells bz0 * brick - 1 ..
-  // bz1 * brick (clipped), storage rows one more.
+  // Along x, over each brick's footprint of storage cells bx * brick .. bx * brick + brick + 1
+  // (clipped to the row), and the LUT test; then the slot is cleared for layer bz + 2. Every
+  // cell lies in some brick's footprint, so the bricks' ranges also give the block's.
+  const auto finish_layer = [&](int bz) {
+    float* lo_slot = acc_lo.data() + (bz % 2) * slot_len;
+    float* hi_slot = acc_hi.data() + (bz % 2) * slot_len;
+    for (int by = 0; by < nb[1]; ++by) {
+      const float* lo = lo_slot + row_len * by;
+      const float* hi = hi_slot + row_len * by;
+      for (int bx = 0; bx < nb[0]; ++bx) {
+        float l = kInf, h = -kInf;
+        const std::size_t i0 = static_cast<std::size_t>(bx) * brick;
+        const std::size_t i1 = std::min(i0 + brick + 2, row_len);
+        for (std::size_t i = i0; i < i1; ++i) l = std::min(l, lo[i]), h = std::max(h, hi[i]);
+        scan.lo = std::min(scan.lo, l);
+        scan.hi = std::max(scan.hi, h);
+        flags[bx + nb[0] * (by + static_cast<std::size_t>(nb[1]) * bz)] =
+            footprint_transparent(l, h, lut, norm) ? HELIO_BRICK_TRANSPARENT : 0;
+      }
+    }
+    std::fill(lo_slot, lo_slot + slot_len, kInf);
+    std::fill(hi_slot, hi_slot + slot_len, -kInf);
+  };
+  // The storage rows of layer bz's footprint: local cells bz * brick - 1 .. (bz + 1) * brick
+  // (clipped), storage rows one more.
+  const auto last_row = [&](int bz) { return std::min<std::int64_t>(static_cast<std::int64_t>(bz) * brick + brick + 1, e[2] - 1); };
   const std::int64_t r0 = static_cast<std::int64_t>(bz0) * brick;
-  const std::int64_t r1 = std::min<std::int64_t>(static_cast<std::int64_t>(bz1) * brick + 2, e[2]);
-  for (std::int64_t k = r0; k < r1; ++k)
+  const std::int64_t r1 = last_row(bz1 - 1) + 1;
+  for (std::int64_t k = r0; k < r1; ++k) {
+    const int z = static_cast<int>(k);
+    const int lz0 = std::max(z >= 2 ? (z - 2) / brick : 0, bz0), lz1 = std::min(bz1 - 1, z / brick);
     for (std::int64_t j = 0; j < e[1]; ++j) {
       const float* row = block.data.data() + row_len * static_cast<std::size_t>(j + e[1] * k);
       int bad = 0;
@@ -102,12 +129,11 @@ __attribute__((target_clones("avx2", "default"))) BlockScan classify_slab(
         scan.non_finite += bad;
       }
       // Storage row j is local cell j - 1, in the footprints of bricks (j - 2) / brick .. j / brick.
-      const int y = static_cast<int>(j), z = static_cast<int>(k);
+      const int y = static_cast<int>(j);
       const int by0 = y >= 2 ? (y - 2) / brick : 0, by1 = std::min(nb[1] - 1, y / brick);
-      const int lz0 = std::max(z >= 2 ? (z - 2) / brick : 0, bz0), lz1 = std::min(bz1 - 1, z / brick);
       for (int bz = lz0; bz <= lz1; ++bz)
         for (int by = by0; by <= by1; ++by) {
-          const std::size_t at = row_len * (by + static_cast<std::size_t>(nb[1]) * (bz - bz0));
+          const std::size_t at = (bz % 2) * slot_len + row_len * by;
           float* lo = acc_lo.data() + at;
           float* hi = acc_hi.data() + at;
           for (std::size_t i = 0; i < row_len; ++i) {
@@ -116,23 +142,9 @@ __attribute__((target_clones("avx2", "default"))) BlockScan classify_slab(
           }
         }
     }
-  // Then along x, over each brick's footprint of storage cells bx * brick .. bx * brick +
-  // brick + 1 (clipped to the row), and the LUT test. Every cell lies in some brick's
-  // footprint, so the bricks' ranges also give the block's.
-  for (int bz = bz0; bz < bz1; ++bz)
-    for (int by = 0; by < nb[1]; ++by) {
-      const std::size_t at = row_len * (by + static_cast<std::size_t>(nb[1]) * (bz - bz0));
-      for (int bx = 0; bx < nb[0]; ++bx) {
-        float l = kInf, h = -kInf;
-        const std::size_t i0 = static_cast<std::size_t>(bx) * brick;
-        const std::size_t i1 = std::min(i0 + brick + 2, row_len);
-        for (std::size_t i = i0; i < i1; ++i) l = std::min(l, acc_lo[at + i]), h = std::max(h, acc_hi[at + i]);
-        scan.lo = std::min(scan.lo, l);
-        scan.hi = std::max(scan.hi, h);
-        flags[bx + nb[0] * (by + static_cast<std::size_t>(nb[1]) * bz)] =
-            footprint_transparent(l, h, lut, norm) ? HELIO_BRICK_TRANSPARENT : 0;
-      }
-    }
+    for (int bz = lz0; bz <= lz1; ++bz)
+      if (k == last_row(bz)) finish_layer(bz);
+  }
   return scan;
 }
 
