@@ -19,6 +19,7 @@
 #include <omp.h>
 #include <numbers>
 #include <time.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cerrno>
@@ -262,6 +263,16 @@ int slice(OpenClRuntime& rt, std::int64_t n, int size, int frames, Csv& csv) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // libgomp's threads spin for a while after each parallel region by default; with the
+  // methods taking turns on the same cores, that spinning ran beside heliograph's frames and
+  // was charged to them (17% of a slice run's CPU samples). Passive waiting is read when
+  // libgomp loads, so the process starts again with it set.
+  if (!std::getenv("OMP_WAIT_POLICY")) {
+    setenv("OMP_WAIT_POLICY", "passive", 1);
+    execv("/proc/self/exe", argv);
+    std::fprintf(stderr, "bench-throughput: could not restart with OMP_WAIT_POLICY=passive (%s); going on\n",
+                 std::strerror(errno));
+  }
   int frames = 4;
   bool quick = false;
   std::string device = "auto", csv_path, only, field_kind;
