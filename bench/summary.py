@@ -45,7 +45,7 @@ def main():
     parts = []
     for s in suites:
         r = when.get(s)
-        parts.append(f"{s} {r['date']}, commit `{r['commit']}` (`{r['how']}`)" if r else f"{s} (date not recorded)")
+        parts.append(f"{s} {r['date']}, commit `{r['commit']}` ({r['how']})" if r else f"{s} (date not recorded)")
     md = [f"Measured on {machine()}; " + "; ".join(parts) + ".", "",
           "| suite | figure | value | unit | note |", "|---|---|---:|---|---|"]
     md += [f"| {r['suite']} | {r['figure']} | {r['value']} | {r['unit']} | {r['note']} |" for r in rows]
