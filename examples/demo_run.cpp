@@ -118,12 +118,12 @@ DemoResult run_demo(const Config& config, const DemoOptions& options, MPI_Comm c
   {
     const std::size_t cells = static_cast<std::size_t>(block.cells());
     std::vector<float> from(cells, 1.0f), to(cells, 0.0f);  // both touched before timing
-    out.copy_ms = 1e300;
-    for (int i = 0; i < 5; ++i) {
+    out.copy_ms = cells > 0 ? 1e300 : 0.0;
+    for (std::size_t i = 0; i < 5 && cells > 0; ++i) {
       const auto c0 = std::chrono::steady_clock::now();
       std::copy(from.begin(), from.end(), to.begin());
       out.copy_ms = std::min(out.copy_ms, std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - c0).count());
-      from[i] = to[cells - 1 - static_cast<std::size_t>(i) % cells];  // keep the copies observable
+      from[i % cells] = to[cells - 1 - i % cells];  // keep the copies observable
     }
   }
   return out;

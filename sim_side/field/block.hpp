@@ -45,8 +45,8 @@ struct ScalarBlock {
 
   ScalarBlock() = default;
   ScalarBlock(const CellBox& b, int dimension);  // zero-filled
-  // On `storage` (a spare buffer, resized): its values are left as they were, for a caller
-  // that writes every cell (the active cells from the source, the ghosts by the halo).
+  // On `storage` (a spare buffer, resized): its values are left as they were (the caller
+  // zeroes or writes them).
   ScalarBlock(const CellBox& b, int dimension, std::vector<float>&& storage);
   std::array<std::int64_t, 3> extent() const;  // stored size per axis, ghosts included
   int ghost(int axis) const { return axis < dim ? 1 : 0; }

@@ -1,5 +1,6 @@
 #include "sim_side/field/field_preparation.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace helio {
@@ -41,7 +42,11 @@ bool prepare_scalar(const FieldRequest& request, FieldSource& source, const Halo
     if (!spare || spare->empty()) return ScalarBlock(box, dim);
     std::vector<float> storage = std::move(spare->back());
     spare->pop_back();
-    return ScalarBlock(box, dim, std::move(storage));
+    // Zeroed as a new block is: a source may add into its buffer (a moment summed over
+    // species) or leave cells it has no value for.
+    ScalarBlock b(box, dim, std::move(storage));
+    std::fill(b.data.begin(), b.data.end(), 0.0f);
+    return b;
   };
   out.clear();
   for (int idx : halo.local_indices()) out.push_back(take(boxes[idx]));

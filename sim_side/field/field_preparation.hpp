@@ -13,8 +13,8 @@ namespace helio {
 // Collective over the halo's communicator. Returns false with `error` set when the source
 // cannot provide it; every rank must then skip the scene (the caller agrees on that over MPI).
 // `spare` (optional): buffers of earlier frames to build the blocks on, taken from its back,
-// so that a frame neither allocates nor zero-fills its blocks anew (every cell is written:
-// the active cells by the source, the ghosts by the halo).
+// so that a frame does not allocate its blocks anew (a large block's fresh pages cost a
+// fault each); they are zeroed as new blocks are, so a source sees the same buffer either way.
 bool prepare_scalar(const FieldRequest& request, FieldSource& source, const HaloExchange& halo, int dim,
                     std::vector<ScalarBlock>& out, std::string* error,
                     std::vector<std::vector<float>>* spare = nullptr);

@@ -157,6 +157,7 @@ BlockScan scan_and_classify_bricks(const ScalarBlock& block, int brick, std::spa
                      static_cast<int>((block.box.n[1] + brick - 1) / brick),
                      static_cast<int>((block.box.n[2] + brick - 1) / brick)};
   flags.resize(static_cast<std::size_t>(nb[0]) * nb[1] * nb[2]);
+  if (flags.empty()) return BlockScan{};  // a block without cells: nothing to scan or flag
   // Slabs of whole brick layers; slab s counts the storage rows from its first layer's first
   // row up to the next slab's (the last to the end).
   const int slabs = std::clamp(threads, 1, nb[2]);

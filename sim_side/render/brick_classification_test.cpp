@@ -245,6 +245,22 @@ TEST(BrickClassification, RayOctantsHoldEveryRayOfTheFootprint) {
   EXPECT_GT(partial, 100) << "the masks should mostly leave octants out";
 }
 
+// A block without cells along an axis has no bricks: no flags, nothing counted, no slab
+// arithmetic over zero layers.
+TEST(BrickClassification, ABlockWithoutCellsHasNoBricks) {
+  const Colormap* map = find_colormap("viridis");
+  ASSERT_NE(map, nullptr);
+  const AlphaPoint ramp[] = {{0.0, 0.0}, {1.0, 0.5}};
+  const auto lut = build_volume_lut(*map, ramp, 256, 1.0);
+  for (const std::array<std::int64_t, 3> n : {std::array<std::int64_t, 3>{4, 4, 0}, {0, 3, 5}, {6, 0, 2}}) {
+    ScalarBlock block(CellBox{{0, 0, 0}, n}, 3);
+    std::vector<std::uint8_t> flags(3, 1);
+    const BlockScan scan = scan_and_classify_bricks(block, 8, lut, make_normalization(0.0, 1.0, false), flags, 2);
+    EXPECT_TRUE(flags.empty());
+    EXPECT_EQ(scan.non_finite, 0);
+  }
+}
+
 // The host's shortcut may only say "nothing to classify" when no brick could be transparent.
 TEST(BrickClassification, BlocksWithNothingTransparentAreKnownFromTheirRange) {
   const Colormap* map = find_colormap("viridis");

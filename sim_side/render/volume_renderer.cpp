@@ -167,9 +167,20 @@ VolumeFrame VolumeRenderer::render(const VolumeView& view, const MetricGeometry&
       frame.tiles.clear();
       return frame;
     }
+    const BlockSpan span = block_span(grid, region, block.box);
+    const Box& march_world = span.world;
+    for (int a = 0; a < 3; ++a) {
+      p.march_lo[a] = span.lo[a];
+      p.march_hi[a] = span.hi[a];
+      p.block_lo[a] = static_cast<cl_int>(block.box.lo[a]);
+      p.block_n[a] = static_cast<cl_int>(block.box.n[a]);
+      p.brick_n[a] = static_cast<cl_int>((block.box.n[a] + kBrick - 1) / kBrick);
+    }
+    const proto::PixelBox fp = span.inside ? footprint(cam, march_world, 1 + spine_margin(view)) : proto::PixelBox{};
     // On a host-memory device the brick flags come from the host, in the pass that scans the
-    // block; otherwise the block is scanned here and classified by the device below.
-    bool classify_here = volume_on && view.skip_empty && rt_->host_memory;
+    // block; otherwise the block is scanned here and classified by the device below. A block
+    // that draws nothing is only scanned (its non-finite cells are counted all the same).
+    bool classify_here = volume_on && view.skip_empty && rt_->host_memory && !fp.empty();
     if (all_visible_.size() < blocks.size()) all_visible_.resize(blocks.size(), 0);
     std::vector<std::uint8_t> flags;
     BlockScan scan;
@@ -185,17 +196,6 @@ VolumeFrame VolumeRenderer::render(const VolumeView& view, const MetricGeometry&
     if (classify_here)
       all_visible_[bi] = std::none_of(flags.begin(), flags.end(), [](std::uint8_t f) { return f != 0; }) ? 1 : 0;
     frame.non_finite_cells += scan.non_finite;
-
-    const BlockSpan span = block_span(grid, region, block.box);
-    const Box& march_world = span.world;
-    for (int a = 0; a < 3; ++a) {
-      p.march_lo[a] = span.lo[a];
-      p.march_hi[a] = span.hi[a];
-      p.block_lo[a] = static_cast<cl_int>(block.box.lo[a]);
-      p.block_n[a] = static_cast<cl_int>(block.box.n[a]);
-      p.brick_n[a] = static_cast<cl_int>((block.box.n[a] + kBrick - 1) / kBrick);
-    }
-    const proto::PixelBox fp = span.inside ? footprint(cam, march_world, 1 + spine_margin(view)) : proto::PixelBox{};
     if (fp.empty()) {
       frame.tiles.push_back(std::move(tile));  // outside the region or the image: header only
       continue;
