@@ -79,7 +79,7 @@ struct LimitCounts {
   std::uint64_t frames_forced = 0;     // frames written early: too many in flight in their session
   std::uint64_t sessions_refused = 0;  // session begins beyond --max-sessions
   std::uint64_t memory_frames = 0;     // frames written early or given up for the fragment budget
-  std::uint64_t memory_refused = 0;    // pieces refused for it (alone too big, or the hold full)
+  std::uint64_t memory_refused = 0;    // pieces refused for it (alone too big) or dropped from the full hold
 
   std::string summary() const {
     return "limits: " + std::to_string(oversize) + " tile(s) over their session's size, " +
@@ -505,10 +505,10 @@ void Daemon::on_tile(proto::Tile&& tile, std::size_t bytes, Clock::time_point no
     it->second.last_seen = now;
     if (!make_room(need, proto::describe(tile) + " of session " + std::to_string(tile.session_id)))
       return;
-  } else if (!frames_->has_session(tile.session_id) && !frames_->hold_has_room(need)) {
+  } else if (!frames_->has_session(tile.session_id) && !frames_->hold_can_fit(need)) {
     ++limits_.memory_refused;
     reject("hold_full", proto::describe(tile) + " of unknown session " + std::to_string(tile.session_id) +
-                            ": the hold for pieces of sessions not yet begun is full");
+                            ": larger alone than the hold for pieces of sessions not yet begun");
     return;
   }
   if (proto::is_fragment_encoding(tile.encoding)) {
@@ -569,6 +569,13 @@ void Daemon::end_session(std::uint64_t id, Clock::time_point now) {
 }
 
 void Daemon::on_outcome(const AddOutcome& o) {
+  if (o.evicted > 0) {
+    limits_.memory_refused += o.evicted;
+    log_.limited("hold_evict", "the hold for pieces of sessions not yet begun is full: " + std::to_string(o.evicted) +
+                                   " of its oldest piece(s) dropped for one of session " +
+                                   std::to_string(o.key.session),
+                 Clock::now());
+  }
   switch (o.verdict) {
     case Verdict::accepted:
       if (!o.message.empty()) log_.limited("overlay-count", "warning: " + o.message, Clock::now());

@@ -164,8 +164,8 @@ TEST(DaemonLimits, FragmentMemoryGivesUpTheBiggestSessionsOldestFrame) {
   EXPECT_FALSE(std::filesystem::exists(frame(d, 3, 1)));
 }
 
-// Pieces of sessions not yet begun get a quarter of the budget: beyond it they are refused
-// before they are decoded, and the session that does begin is served.
+// Pieces of sessions not yet begun get a quarter of the budget: beyond it the oldest make
+// room for the newest, and the session that does begin is served.
 TEST(DaemonLimits, HoldForSessionsNotYetBegunIsBounded) {
   CompositorOptions o;
   o.max_fragment_bytes = 4u << 20;  // the hold: 1 MiB, four 128x128 tiles
@@ -177,7 +177,7 @@ TEST(DaemonLimits, HoldForSessionsNotYetBegunIsBounded) {
   ASSERT_TRUE(wait_until([&] { return std::filesystem::exists(frame(d, 1, 1)); }, 10s)) << d.log();
   EXPECT_EQ(d.stop(), 0);
   const std::string log = d.log();
-  EXPECT_TRUE(has(log, "of unknown session 9: the hold for pieces of sessions not yet begun is full")) << log;
+  EXPECT_TRUE(has(log, "the hold for pieces of sessions not yet begun is full: 1 of its oldest piece(s) dropped")) << log;
   EXPECT_TRUE(counted(log, 6, "piece(s) refused for memory")) << log;
 }
 

@@ -127,15 +127,28 @@ AddOutcome FrameAssembler::refuse_unknown(FrameKey key, Verdict why, std::string
   o.key = key;
   o.verdict = why;
   if (why == Verdict::hold_full)
-    o.message = what + ": session " + std::to_string(key.session) + " is unknown and the pieces waiting for " +
-                "their session fill the hold (" + std::to_string(held_.size()) + " of " +
-                std::to_string(limits_.max_held) + " pieces, " + std::to_string(held_bytes_ >> 20) + " of " +
-                std::to_string(limits_.max_held_bytes >> 20) + " MiB)";
+    o.message = what + ": session " + std::to_string(key.session) + " is unknown and the piece alone is larger " +
+                "than the hold for pieces waiting for their session (" + std::to_string(limits_.max_held_bytes >> 20) +
+                " MiB)";
   return o;
 }
 
 bool FrameAssembler::hold_has_room(std::uint64_t bytes) const {
   return held_.size() < limits_.max_held && held_bytes_ + bytes <= limits_.max_held_bytes;
+}
+
+bool FrameAssembler::hold_can_fit(std::uint64_t bytes) const {
+  return limits_.max_held > 0 && bytes <= limits_.max_held_bytes;
+}
+
+std::size_t FrameAssembler::make_hold_room(std::uint64_t bytes) {
+  std::size_t dropped = 0;
+  while (!held_.empty() && !hold_has_room(bytes)) {
+    held_bytes_ -= held_.front().memory;
+    held_.pop_front();
+    ++dropped;
+  }
+  return dropped;
 }
 
 void FrameAssembler::hold(Held h) {
@@ -199,7 +212,8 @@ AddOutcome FrameAssembler::add_piece(const proto::Tile& tile, FragmentTile pixel
   if (sit == sessions_.end()) {
     if (retired_.count(tile.session_id)) return fail(Verdict::ended, "the session has ended");
     const std::uint64_t memory = piece_bytes(pixels);
-    if (!hold_has_room(memory)) return refuse_unknown(key, Verdict::hold_full, what);
+    if (!hold_can_fit(memory)) return refuse_unknown(key, Verdict::hold_full, what);
+    o.evicted = make_hold_room(memory);
     Held h;
     h.since = now;
     h.tile = tile;
@@ -278,7 +292,8 @@ AddOutcome FrameAssembler::add_overlay(proto::FrameOverlay overlay, Clock::time_
   if (sit == sessions_.end()) {
     if (retired_.count(overlay.session_id)) return fail(Verdict::ended, "the session has ended");
     const std::uint64_t memory = piece_bytes(overlay);
-    if (!hold_has_room(memory)) return refuse_unknown(key, Verdict::hold_full, what);
+    if (!hold_can_fit(memory)) return refuse_unknown(key, Verdict::hold_full, what);
+    o.evicted = make_hold_room(memory);
     Held h;
     h.since = now;
     h.memory = memory;
@@ -310,7 +325,8 @@ void FrameAssembler::note_remote(const FrameKey& key, std::uint32_t from, bool c
                                  Clock::time_point now) {
   auto sit = sessions_.find(key.session);
   if (sit == sessions_.end()) {
-    if (retired_.count(key.session) || !hold_has_room(0)) return;
+    if (retired_.count(key.session) || !hold_can_fit(0)) return;
+    make_hold_room(0);
     Held h;
     h.since = now;
     h.note = key;

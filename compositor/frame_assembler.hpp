@@ -68,7 +68,7 @@ enum class Verdict {
   ended,             // the session has ended
   not_mine,          // the position belongs to another compositor rank
   mismatch,          // disagrees with its session: scene, position, rank, canvas or encoding
-  hold_full,         // unknown session and the hold is full (pieces or bytes)
+  hold_full,         // unknown session and the piece alone is larger than the hold
 };
 const char* to_string(Verdict v);
 
@@ -78,6 +78,10 @@ struct AddOutcome {
   std::string message;         // for anything but accepted / held: why, naming the tile
   bool frame_created = false;  // the first piece of this frame on this rank
   bool run_completed = false;  // this piece completed this rank's run
+  // Pieces of unknown sessions dropped from the hold, oldest first, to make room for this
+  // one: a sender flooding the hold with sessions that never begin loses its old pieces
+  // rather than keeping out those of a session whose begin is on its way.
+  std::size_t evicted = 0;
 };
 
 // A frame as handed to the reduction: this rank's tiles in visibility order (absent
@@ -138,6 +142,8 @@ class FrameAssembler {
   std::uint64_t session_bytes(std::uint64_t id) const;
   // Whether a piece of `bytes` for an unknown session would still fit in the hold.
   bool hold_has_room(std::uint64_t bytes) const;
+  // Whether it fits once older held pieces are dropped (false: it alone is too large).
+  bool hold_can_fit(std::uint64_t bytes) const;
   // The frame to give up when memory runs short: the oldest frame of the session holding the
   // most memory in frames (so a session flooding the compositor pays for itself first).
   std::optional<FrameKey> memory_victim() const;
@@ -193,6 +199,8 @@ class FrameAssembler {
   AddOutcome refuse_unknown(FrameKey key, Verdict why, std::string what);
   void count(Frame& f, const FrameKey& key, std::uint64_t bytes);
   void hold(Held h);
+  // Drops the oldest held pieces until `bytes` more fit; how many went.
+  std::size_t make_hold_room(std::uint64_t bytes);
 
   AssemblerLimits limits_;
   std::map<std::uint64_t, Session> sessions_;

@@ -170,14 +170,12 @@ TEST(FrameAssembler, DuplicatesAreRefused) {
 
 // Pieces of an unknown session wait (bounded) and join their frame when the session begins.
 TEST(FrameAssembler, UnknownSessionPiecesAreHeldThenReplayed) {
-  FrameAssembler a(limits(0, 1));
+  FrameAssembler a(limits(0, 1));  // a hold of 3 pieces
   EXPECT_EQ(a.add_tile(header(9, 1, 0, 0, 0), marked(0.5f), 10, t0).verdict, Verdict::held);
   EXPECT_EQ(a.add_overlay(overlay(9, 1, 0), t0).verdict, Verdict::held);
   EXPECT_EQ(a.add_tile(header(8, 1, 0, 0, 0), {}, 10, t0).verdict, Verdict::held);
-  AddOutcome full = a.add_tile(header(8, 1, 0, 1, 1), {}, 10, t0);
-  EXPECT_EQ(full.verdict, Verdict::hold_full);
-  EXPECT_NE(full.message.find("session 8 is unknown"), std::string::npos) << full.message;
   EXPECT_EQ(a.frame_count(), 0u);
+  EXPECT_EQ(a.held_count(), 3u);
 
   const std::vector<AddOutcome> replayed = a.begin_session(9, shape(1), t0 + 1s);
   ASSERT_EQ(replayed.size(), 2u);
@@ -192,6 +190,24 @@ TEST(FrameAssembler, UnknownSessionPiecesAreHeldThenReplayed) {
   EXPECT_EQ(a.expire_held(t0 + 5s), 1u);
   EXPECT_EQ(a.held_count(), 0u);
   EXPECT_TRUE(a.begin_session(8, shape(2), t0 + 6s).empty()) << "expired pieces are gone";
+}
+
+// A full hold drops its oldest pieces for a new one: pieces of sessions that never begin
+// (a flood) give way to those of a session whose begin is on its way, which arrive last.
+TEST(FrameAssembler, AFullHoldDropsItsOldestPieces) {
+  FrameAssembler a(limits(0, 1));  // a hold of 3 pieces
+  for (std::uint64_t c = 1; c <= 3; ++c) EXPECT_EQ(a.add_tile(header(7, c, 0, 0, 0), {}, 10, t0).verdict, Verdict::held);
+  const AddOutcome late_comer = a.add_tile(header(9, 1, 0, 0, 0), marked(0.5f), 10, t0 + 1ms);
+  EXPECT_EQ(late_comer.verdict, Verdict::held);
+  EXPECT_EQ(late_comer.evicted, 1u);
+  const AddOutcome overlay_too = a.add_overlay(overlay(9, 1, 0), t0 + 2ms);
+  EXPECT_EQ(overlay_too.verdict, Verdict::held);
+  EXPECT_EQ(overlay_too.evicted, 1u);
+  EXPECT_EQ(a.held_count(), 3u);
+  const std::vector<AddOutcome> replayed = a.begin_session(9, shape(1), t0 + 3ms);
+  ASSERT_EQ(replayed.size(), 2u) << "session 9's tile and overlay were kept";
+  EXPECT_TRUE(replayed[0].run_completed);
+  EXPECT_EQ(a.held_count(), 1u) << "the newest of session 7's three";
 }
 
 // The root may hear from another rank about a session before its own SessionBegin arrives:
@@ -336,7 +352,7 @@ TEST(FrameAssemblerMemory, CountsWhatWaitsAndReleasesIt) {
   EXPECT_EQ(a.memory_bytes(), 0u);
 }
 
-// The hold refuses by bytes as well as by count; a fragment piece counts its depth too.
+// The hold is bounded by bytes as well as by count; a fragment piece counts its depth too.
 TEST(FrameAssemblerMemory, HoldIsBoundedInBytes) {
   AssemblerLimits l = limits(0, 1);
   l.max_held = 100;
@@ -345,9 +361,18 @@ TEST(FrameAssemblerMemory, HoldIsBoundedInBytes) {
   EXPECT_EQ(a.add_tile(header(5, 1, 0, 0, 0), sized(6, 6), 0, t0).verdict, Verdict::held);  // 576 B
   EXPECT_TRUE(a.hold_has_room(1000 - 576));
   EXPECT_FALSE(a.hold_has_room(1000 - 575));
-  const AddOutcome full = a.add_tile(header(5, 2, 0, 0, 0), sized(6, 6), 0, t0);
+  // A second one fits only without the first, which goes; one larger than the hold alone
+  // is refused.
+  const AddOutcome second = a.add_tile(header(5, 2, 0, 0, 0), sized(6, 6), 0, t0);
+  EXPECT_EQ(second.verdict, Verdict::held);
+  EXPECT_EQ(second.evicted, 1u);
+  EXPECT_EQ(a.held_count(), 1u);
+  EXPECT_EQ(a.held_bytes(), 576u);
+  EXPECT_TRUE(a.hold_can_fit(1000));
+  EXPECT_FALSE(a.hold_can_fit(1001));
+  const AddOutcome full = a.add_tile(header(5, 4, 0, 0, 0), sized(8, 8), 0, t0);  // 1024 B
   EXPECT_EQ(full.verdict, Verdict::hold_full);
-  EXPECT_NE(full.message.find("fill the hold"), std::string::npos) << full.message;
+  EXPECT_NE(full.message.find("larger than the hold"), std::string::npos) << full.message;
   EXPECT_EQ(a.held_count(), 1u);
 
   FragmentTile f;

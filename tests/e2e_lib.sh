@@ -45,13 +45,13 @@ start_compositor() {
   return 1
 }
 
-# stop_compositor NAME LOG: SIGTERM to the root rank (it writes what is in flight), then
-# expects mpiexec to exit 0 within 10 s.
+# stop_compositor NAME LOG [SECONDS]: SIGTERM to the root rank (it writes what is in flight),
+# then expects mpiexec to exit 0 within SECONDS (10 by default).
 stop_compositor() {
-  local name="$1" log="$2" root_pid
+  local name="$1" log="$2" seconds="${3:-10}" root_pid
   root_pid=$(sed -n 's/^pid = //p' "$work/compositor.contact")
   kill -TERM "$root_pid"
-  for _ in $(seq 100); do kill -0 "$compositor_pid" 2>/dev/null || break; sleep 0.1; done
-  if kill -0 "$compositor_pid" 2>/dev/null; then echo "$name: compositor still running 10 s after SIGTERM"; return 1; fi
+  for _ in $(seq $((seconds * 10))); do kill -0 "$compositor_pid" 2>/dev/null || break; sleep 0.1; done
+  if kill -0 "$compositor_pid" 2>/dev/null; then echo "$name: compositor still running $seconds s after SIGTERM"; return 1; fi
   wait "$compositor_pid" || { echo "$name: compositor exited non-zero after SIGTERM"; tail "$log"; return 1; }
 }

@@ -78,7 +78,10 @@ for rep in $(seq "$runs"); do
     kill -TERM "$flood" 2>/dev/null || true
     wait "$flood" 2>/dev/null || true
   fi
-  stop_compositor skew_e2e compositor.log || exit 1
+  # Under the flood the group still holds the flooder's never-completing frames, which it
+  # writes, incomplete, before it exits: on a loaded machine that took 14 s once (CI with two
+  # builds beside it), so that run gets longer.
+  stop_compositor skew_e2e compositor.log "$([ -n "$flood" ] && echo 40 || echo 10)" || exit 1
   # The run's own frames (the flooder's bogus sessions write theirs, incomplete, elsewhere).
   grep "frame cycle" compositor.log | grep -F -- "/skew/renders/" > frames.log || true
   complete=$(grep -c "complete, received" frames.log || true)
