@@ -120,8 +120,8 @@ struct Renderer::Impl {
   bool finished = false;
 
   mutable std::mutex stats_mutex;
-  // Block buffers of frames already rendered, for the next render() call to fill rather than
-  // allocate and zero anew (prepare_scalar); at most one call's worth is kept.
+  // Block buffers of frames already rendered, for the next render() call to build its blocks
+  // on rather than allocate anew (prepare_scalar zeroes them); at most one call's worth is kept.
   std::mutex spare_mutex;
   std::vector<std::vector<float>> spare;
   RendererStats stats;
