@@ -107,7 +107,7 @@ def montage(images, work, field, names, out, title):
     plt.close(fig)
 
 
-def headlines(images, times):
+def headlines(images, times, size):
     def ms(tool, setting, table=times):
         return float(one(table, field="blobs", tool=tool, setting=setting)["ms"])
 
@@ -143,9 +143,10 @@ def headlines(images, times):
         t = float(got[0]["ms"])
         lines.append(("goal: VTK with new data every frame / heliograph (256^3 field)", f"{t / ours:.2f}", "x",
                       f"goal >= 3x at lower error: {verdict(t / ours, 3.0)}; VTK {t:.0f} ms, heliograph {ours:.0f} ms"))
-    lines.append(("goal: fixed per-frame cost / a frame (256^3 block)", f"{fixed / ours:.3f}", "ratio",
-                  f"goal <= 0.10 at 512^2 (the full run's image; --quick: 128^2): "
-                  f"{verdict(fixed / ours, 0.10, at_least=False)}; {fixed:.1f} of {ours:.1f} ms (the same frame at 8^2)"))
+    # The goal is stated for a 512^2 frame; a quick run's smaller image only shows the share.
+    judged = verdict(fixed / ours, 0.10, at_least=False) if size == 512 else f"not judged at {size}^2"
+    lines.append((f"goal: fixed per-frame cost / a {size}^2 frame (256^3 block)", f"{fixed / ours:.3f}", "ratio",
+                  f"goal <= 0.10 at 512^2: {judged}; {fixed:.1f} of {ours:.1f} ms (the same frame at 8^2)"))
     # Figure names carry no commas: bench_summary writes them unquoted.
     for tool, what in (("heliograph", "heliograph at 400 samples"), ("vtk", "VTK at sample distance diag/400"),
                        ("yt", "yt at 1 sample per cell")):
@@ -176,7 +177,7 @@ def main():
     montage(images, work, "constant", [("heliograph", "400"), ("vtk", "400"), ("vtkraw", "400"), ("yt", "1")],
             os.path.join(perf, "peers_constant.png"),
             f"Convention check: a constant field (64³, {csize}² image), every pixel inside the box known in closed form")
-    for figure, value, unit, note in headlines(images, times):
+    for figure, value, unit, note in headlines(images, times, size):
         print(f"{figure}|{value}|{unit}|{note}")
     return 0
 
