@@ -64,6 +64,7 @@ bool prepare_scalar(const FieldRequest& request, FieldSource& source, const Halo
     ScalarBlock part = take(blk.box);
     ok = fetch(request, 2, source, part);
     if (ok) combine_active(blk, part, [](float a, float b) { return a * a + b * b; });
+    std::fill(part.data.begin(), part.data.end(), 0.0f);  // every request starts on zeros
     ok = ok && fetch(request, 3, source, part);
     if (ok) combine_active(blk, part, [](float a, float b) { return std::sqrt(a + b * b); });
     if (spare) spare->push_back(std::move(part.data));

@@ -88,6 +88,35 @@ TEST(FieldPreparation, SpareBuffersGiveTheSameBlocksAsFreshOnes) {
   }
 }
 
+// A source that sums into its buffer (as over species) sees zeros for every request, the
+// magnitude's second and third components included, with spare buffers or without.
+TEST(FieldPreparation, EveryRequestStartsOnZeros) {
+  struct Adding : RecordingSource {
+    bool vector_component(VectorField f, int c, const BlockView& out) override {
+      for (std::int64_t k = 0; k < out.box.n[2]; ++k)
+        for (std::int64_t j = 0; j < out.box.n[1]; ++j)
+          for (std::int64_t i = 0; i < out.box.n[0]; ++i) out.at(i, j, k) += value(c, out.box, i, j, k);
+      return f == VectorField::B;
+    }
+  };
+  HaloExchange halo(halves(), grid(), 3, MPI_COMM_NULL);
+  FieldRequest r;
+  r.quantity = Quantity::B;
+  r.magnitude = true;
+  std::string err;
+  RecordingSource assigning;
+  std::vector<ScalarBlock> want;
+  ASSERT_TRUE(prepare_scalar(r, assigning, halo, 3, want, &err)) << err;
+  for (const bool spares : {false, true}) {
+    Adding adding;
+    std::vector<std::vector<float>> spare(4, std::vector<float>(200, 7.0f));
+    std::vector<ScalarBlock> got;
+    ASSERT_TRUE(prepare_scalar(r, adding, halo, 3, got, &err, spares ? &spare : nullptr)) << err;
+    ASSERT_EQ(got.size(), want.size());
+    for (std::size_t b = 0; b < got.size(); ++b) EXPECT_EQ(got[b].data, want[b].data) << "spares " << spares;
+  }
+}
+
 TEST(FieldPreparation, MagnitudeAsksForThreeComponentsAndFillsGhosts) {
   RecordingSource src;
   HaloExchange halo(halves(), grid(), 3, MPI_COMM_NULL);

@@ -2,6 +2,8 @@
 // What a simulation implements so heliograph can ask it for fields. heliograph asks only for
 // what a due scene needs, one scalar at a time, into its own staging buffer (the view's
 // active cells; the ghost layer is heliograph's job). Components are physical-basis values.
+// Every request's buffer starts at zero, so a source may sum into it (over species, say); a
+// cell it leaves alone stays 0.
 #include "sim_side/field/block.hpp"
 #include "sim_side/config/config.hpp"
 #include "sim_side/config/field_request.hpp"
