@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <thread>
+#include <utility>
 #include <vector>
 
 namespace helio {
@@ -41,24 +42,25 @@ void enqueue_brick_classification(OpenClRuntime& rt, BrickClassifier& c, const c
 
 namespace {
 
-// Whether a brick whose footprint holds finite values in [lo, hi] (none: lo > hi) can only give
-// samples of alpha 0: the LUT entries a sample there can interpolate, with bricks.cl's margin
-// of one entry below and one above.
-bool footprint_transparent(float lo, float hi, std::span<const Rgba> lut, const ValueNormalization& norm) {
-  if (!(lo <= hi)) return true;
+// The LUT entries a sample of a value in [lo, hi] can interpolate (its entry and the next),
+// with `margin` more on each side for rounding, clipped to the table (of 2 entries or more).
+std::pair<int, int> lut_entries(double lo, double hi, std::size_t n_lut, const ValueNormalization& norm, int margin) {
   double t0 = normalize(norm, lo), t1 = normalize(norm, hi);
   if (t0 > t1) std::swap(t0, t1);
-  const int last = static_cast<int>(lut.size()) - 1;
+  const int last = static_cast<int>(n_lut) - 1;
   const auto entry = [&](double t) { return std::clamp(static_cast<int>(std::floor(t * last)), 0, last - 1); };
-  const int i0 = std::max(entry(t0) - 1, 0), i1 = std::min(entry(t1) + 2, last);
+  return {std::max(entry(t0) - margin, 0), std::min(entry(t1) + 1 + margin, last)};
+}
+
+// Whether a brick whose footprint holds finite values in [lo, hi] (none: lo > hi) can only give
+// samples of alpha 0, with bricks.cl's margin of one entry.
+bool footprint_transparent(float lo, float hi, std::span<const Rgba> lut, const ValueNormalization& norm) {
+  if (!(lo <= hi)) return true;
+  const auto [i0, i1] = lut_entries(lo, hi, lut.size(), norm, 1);
   for (int i = i0; i <= i1; ++i)
     if (lut[static_cast<std::size_t>(i)].a > 0.0f) return false;
   return true;
 }
-
-}  // namespace
-
-namespace {
 
 // The bricks of layers bz0 .. bz1 - 1 (their flags into `flags`), and the scan of the storage
 // rows k0 .. k1 - 1 (each row counted by one slab), the block's range from these bricks.
@@ -243,11 +245,7 @@ std::uint8_t ray_octants(const kernel_abi::MarchParams& p) {
 
 bool may_hold_transparent_bricks(const BlockScan& scan, std::span<const Rgba> lut, const ValueNormalization& norm) {
   if (scan.non_finite > 0 || !(scan.lo <= scan.hi) || lut.size() < 2) return true;
-  double t0 = normalize(norm, scan.lo), t1 = normalize(norm, scan.hi);
-  if (t0 > t1) std::swap(t0, t1);
-  const int last = static_cast<int>(lut.size()) - 1;
-  const auto entry = [&](double t) { return std::clamp(static_cast<int>(std::floor(t * last)), 0, last - 1); };
-  const int i0 = std::max(entry(t0) - 2, 0), i1 = std::min(entry(t1) + 3, last);
+  const auto [i0, i1] = lut_entries(scan.lo, scan.hi, lut.size(), norm, 2);  // one more than bricks.cl
   for (int i = i0; i <= i1; ++i)
     if (!(lut[static_cast<std::size_t>(i)].a > 0.0f)) return true;
   return false;

@@ -65,13 +65,13 @@ DepthTiles depth_tiles(const kernel_abi::MarchParams& p, std::span<const std::ui
           const double z = dot(rel, p.fwd), u = dot(rel, p.right), v = dot(rel, p.up);
           double px, py;
           if (p.perspective) {
-            if (!(z > 1e-6 * std::sqrt(rel[0] * rel[0] + rel[1] * rel[1] + rel[2] * rel[2]))) {
-              whole = true;
-              break;
-            }
+            // Along a ray from the eye, t is the distance: at most the farthest corner's.
+            const double r = std::sqrt(rel[0] * rel[0] + rel[1] * rel[1] + rel[2] * rel[2]);
+            t1 = std::max(t1, r);
+            if (!(z > 1e-6 * r)) whole = true;
+            if (whole) continue;  // the other corners still count towards t1
             px = (u / (z * p.tan_half_fov * p.aspect) + 1.0) * 0.5 * p.width;
             py = (1.0 - v / (z * p.tan_half_fov)) * 0.5 * p.height;
-            t1 = std::max(t1, std::sqrt(rel[0] * rel[0] + rel[1] * rel[1] + rel[2] * rel[2]));
           } else {
             px = (u / (p.ortho_height * p.aspect) + 0.5) * p.width;
             py = (0.5 - v / p.ortho_height) * p.height;
@@ -82,24 +82,13 @@ DepthTiles depth_tiles(const kernel_abi::MarchParams& p, std::span<const std::ui
           py0 = std::min(py0, py), py1 = std::max(py1, py);
         }
         if (p.perspective) {
-          // Along a ray from the eye, t is the distance: at least the eye's distance to the box.
+          // And at least the eye's distance to the box.
           double dist2 = 0.0;
           for (int a = 0; a < 3; ++a) {
             const double q = std::clamp(eye[a], box_lo[a], box_hi[a]) - eye[a];
             dist2 += q * q;
           }
           t0 = std::sqrt(dist2);
-          if (whole) {
-            t1 = 0.0;
-            for (int c = 0; c < 8; ++c) {
-              double r2 = 0.0;
-              for (int a = 0; a < 3; ++a) {
-                const double q = ((c >> a) & 1 ? box_hi[a] : box_lo[a]) - eye[a];
-                r2 += q * q;
-              }
-              t1 = std::max(t1, std::sqrt(r2));
-            }
-          }
         }
         if (whole) {
           mark(0, d.nx - 1, 0, d.ny - 1, t0, t1);
