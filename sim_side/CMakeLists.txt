@@ -6,6 +6,8 @@ helio_include_root(heliograph sim_side)
 target_link_libraries(heliograph
   PUBLIC helio_proto MPI::MPI_CXX
   PRIVATE helio_kernels OpenCL::OpenCL toml11::toml11 cppzmq Threads::Threads)
+# The magnitude's square roots vectorize only where sqrt need not set errno (nothing reads it).
+set_source_files_properties(field/field_preparation.cpp PROPERTIES COMPILE_OPTIONS -fno-math-errno)
 helio_unit_tests(sim_side_tests ${CMAKE_CURRENT_SOURCE_DIR} heliograph toml11::toml11 OpenCL::OpenCL)
 # config_test runs the helio-config tool as a user would, so build it with the tests.
 if(TARGET sim_side_tests)

@@ -499,16 +499,22 @@ struct Renderer::Impl {
     std::lock_guard lock(spare_mutex);
     return std::exchange(spare, {});
   }
-  // Keeps up to one render() call's worth: every scene's blocks and a magnitude's scratch.
-  void give_spare(std::vector<std::vector<float>>&& buffers) {
+  // Keeps up to one render() call's worth: every scene's blocks and a magnitude's scratch,
+  // each all zeros, as prepare_scalar() takes them.
+  void give_spare(std::vector<std::vector<float>>&& zeroed) {
     const std::size_t most = (scenes.size() + 1) * halo->local_indices().size();
     std::lock_guard lock(spare_mutex);
-    for (std::vector<float>& b : buffers)
+    for (std::vector<float>& b : zeroed)
       if (spare.size() < most && !b.empty()) spare.push_back(std::move(b));
   }
+  // A job's blocks, once rendered: zeroed here, on the background thread, so that the step
+  // does not zero them when it takes them again.
   void give_spare(std::vector<ScalarBlock>& blocks) {
     std::vector<std::vector<float>> buffers;
-    for (ScalarBlock& b : blocks) buffers.push_back(std::move(b.data));
+    for (ScalarBlock& b : blocks) {
+      std::fill(b.data.begin(), b.data.end(), 0.0f);
+      buffers.push_back(std::move(b.data));
+    }
     give_spare(std::move(buffers));
   }
 

@@ -19,17 +19,30 @@ bool fetch(const FieldRequest& r, int component, FieldSource& src, ScalarBlock& 
   return src.moment(one, blk.active());
 }
 
-// Over the active cells of `acc` (its ghosts come from the halo): acc = op(acc, c) cell by cell.
-template <class Op>
-void combine_active(ScalarBlock& acc, const ScalarBlock& c, Op op) {
+// Over the active cells of `acc` (its ghosts come from the halo): acc = acc^2 + c^2 (the
+// second component) or sqrt(acc + c^2) (the last), cell by cell, and c back to zero as it is
+// read (the source writes only active cells, so c is then all zeros again: the next
+// component starts on zeros, and a spare goes back as it came). Cloned for AVX2 and built
+// without errno (CMakeLists.txt) so that sqrt vectorizes; the bits are the scalar loop's
+// (no FMA in either clone, sqrt correctly rounded in both).
+__attribute__((target_clones("avx2", "default"))) void combine_magnitude(ScalarBlock& acc, ScalarBlock& c, bool last) {
   const auto e = acc.extent();
   const std::int64_t g[3] = {acc.ghost(0), acc.ghost(1), acc.ghost(2)};
   for (std::int64_t k = g[2]; k < e[2] - g[2]; ++k)
     for (std::int64_t j = g[1]; j < e[1] - g[1]; ++j) {
       const std::size_t row = static_cast<std::size_t>(e[0] * (j + e[1] * k));
-      float* a = acc.data.data() + row;
-      const float* b = c.data.data() + row;
-      for (std::int64_t i = g[0]; i < e[0] - g[0]; ++i) a[i] = op(a[i], b[i]);
+      float* __restrict a = acc.data.data() + row;
+      float* __restrict b = c.data.data() + row;
+      if (last)
+        for (std::int64_t i = g[0]; i < e[0] - g[0]; ++i) {
+          a[i] = std::sqrt(a[i] + b[i] * b[i]);
+          b[i] = 0.0f;
+        }
+      else
+        for (std::int64_t i = g[0]; i < e[0] - g[0]; ++i) {
+          a[i] = a[i] * a[i] + b[i] * b[i];
+          b[i] = 0.0f;
+        }
     }
 }
 
@@ -38,15 +51,13 @@ void combine_active(ScalarBlock& acc, const ScalarBlock& c, Op op) {
 bool prepare_scalar(const FieldRequest& request, FieldSource& source, const HaloExchange& halo, int dim,
                     std::vector<ScalarBlock>& out, std::string* error, std::vector<std::vector<float>>* spare) {
   const auto& boxes = halo.boxes();
+  // Spares are all zeros (the caller's promise), as a new block is: a source may add into its
+  // buffer (a moment summed over species) or leave cells it has no value for.
   const auto take = [&](const CellBox& box) {
     if (!spare || spare->empty()) return ScalarBlock(box, dim);
     std::vector<float> storage = std::move(spare->back());
     spare->pop_back();
-    // Zeroed as a new block is: a source may add into its buffer (a moment summed over
-    // species) or leave cells it has no value for.
-    ScalarBlock b(box, dim, std::move(storage));
-    std::fill(b.data.begin(), b.data.end(), 0.0f);
-    return b;
+    return ScalarBlock(box, dim, std::move(storage));
   };
   out.clear();
   for (int idx : halo.local_indices()) out.push_back(take(boxes[idx]));
@@ -63,10 +74,10 @@ bool prepare_scalar(const FieldRequest& request, FieldSource& source, const Halo
     if (!ok) continue;
     ScalarBlock part = take(blk.box);
     ok = fetch(request, 2, source, part);
-    if (ok) combine_active(blk, part, [](float a, float b) { return a * a + b * b; });
-    std::fill(part.data.begin(), part.data.end(), 0.0f);  // every request starts on zeros
+    if (ok) combine_magnitude(blk, part, false);
     ok = ok && fetch(request, 3, source, part);
-    if (ok) combine_active(blk, part, [](float a, float b) { return std::sqrt(a + b * b); });
+    if (ok) combine_magnitude(blk, part, true);
+    if (!ok) std::fill(part.data.begin(), part.data.end(), 0.0f);  // a source that failed may have written
     if (spare) spare->push_back(std::move(part.data));
   }
   if (!halo.all(ok)) {

@@ -14,7 +14,9 @@ namespace helio {
 // cannot provide it; every rank must then skip the scene (the caller agrees on that over MPI).
 // `spare` (optional): buffers of earlier frames to build the blocks on, taken from its back,
 // so that a frame does not allocate its blocks anew (a large block's fresh pages cost a
-// fault each); they are zeroed as new blocks are, so a source sees the same buffer either way.
+// fault each). Each must be all zeros, as a new block is, so that a source sees the same
+// buffer either way and the step does not pay for zeroing (the renderer zeroes them on its
+// background thread). A magnitude's scratch buffer goes back onto it, all zeros again.
 bool prepare_scalar(const FieldRequest& request, FieldSource& source, const HaloExchange& halo, int dim,
                     std::vector<ScalarBlock>& out, std::string* error,
                     std::vector<std::vector<float>>* spare = nullptr);

@@ -3,7 +3,6 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <limits>
 #include <set>
 
 namespace helio {
@@ -72,8 +71,9 @@ TEST(FieldPreparation, SpareBuffersGiveTheSameBlocksAsFreshOnes) {
       std::vector<ScalarBlock> fresh, reused;
       std::string err;
       ASSERT_TRUE(prepare_scalar(r, src, halo, dim, fresh, &err)) << err;
+      // Zeroed spares of other sizes (the contract), one larger than a block, one smaller.
       std::vector<std::vector<float>> spare;
-      for (std::size_t n : {7u, 500u, 90u}) spare.emplace_back(n, std::numeric_limits<float>::quiet_NaN());
+      for (std::size_t n : {7u, 500u, 90u}) spare.emplace_back(n, 0.0f);
       ASSERT_TRUE(prepare_scalar(r, src, halo, dim, reused, &err, &spare)) << err;
       ASSERT_EQ(fresh.size(), reused.size());
       for (std::size_t b = 0; b < fresh.size(); ++b) {
@@ -82,8 +82,11 @@ TEST(FieldPreparation, SpareBuffersGiveTheSameBlocksAsFreshOnes) {
           ASSERT_EQ(fresh[b].data[i], reused[b].data[i]) << "dim " << dim << " magnitude " << magnitude << " block " << b
                                                          << " cell " << i;
       }
-      // Two of the three went into the blocks; a magnitude's scratch buffer came back.
-      EXPECT_EQ(spare.size(), 1u);
+      // Two of the three went into the blocks; a magnitude's scratch buffer came back, all
+      // zeros again (the source wrote its active cells twice).
+      ASSERT_EQ(spare.size(), 1u);
+      for (std::size_t i = 0; i < spare[0].size(); ++i)
+        ASSERT_EQ(spare[0][i], 0.0f) << "dim " << dim << " magnitude " << magnitude << " spare cell " << i;
     }
   }
 }
@@ -109,11 +112,38 @@ TEST(FieldPreparation, EveryRequestStartsOnZeros) {
   ASSERT_TRUE(prepare_scalar(r, assigning, halo, 3, want, &err)) << err;
   for (const bool spares : {false, true}) {
     Adding adding;
-    std::vector<std::vector<float>> spare(4, std::vector<float>(200, 7.0f));
+    std::vector<std::vector<float>> spare(4, std::vector<float>(200, 0.0f));
     std::vector<ScalarBlock> got;
     ASSERT_TRUE(prepare_scalar(r, adding, halo, 3, got, &err, spares ? &spare : nullptr)) << err;
     ASSERT_EQ(got.size(), want.size());
     for (std::size_t b = 0; b < got.size(); ++b) EXPECT_EQ(got[b].data, want[b].data) << "spares " << spares;
+  }
+}
+
+// A source that writes its buffer and then fails: the scene is refused, and the scratch
+// buffer it wrote goes back onto the spares all zeros, so the next frame's request still
+// starts on zeros.
+TEST(FieldPreparation, AFailedComponentLeavesTheSparesZero) {
+  for (const int failing : {2, 3}) {
+    struct FailsLate : RecordingSource {
+      int failing = 0;
+      bool vector_component(VectorField f, int c, const BlockView& out) override {
+        RecordingSource::vector_component(f, c, out);
+        return c != failing;
+      }
+    } src;
+    src.failing = failing;
+    HaloExchange halo({grid()}, grid(), 3, MPI_COMM_NULL);
+    FieldRequest r;
+    r.quantity = Quantity::B;
+    r.magnitude = true;
+    std::vector<std::vector<float>> spare(2, std::vector<float>(10, 0.0f));
+    std::vector<ScalarBlock> out;
+    std::string err;
+    EXPECT_FALSE(prepare_scalar(r, src, halo, 3, out, &err, &spare));
+    EXPECT_NE(err.find("cannot provide"), std::string::npos) << err;
+    ASSERT_EQ(spare.size(), 1u) << "component " << failing;
+    for (std::size_t i = 0; i < spare[0].size(); ++i) ASSERT_EQ(spare[0][i], 0.0f) << "component " << failing << " cell " << i;
   }
 }
 
