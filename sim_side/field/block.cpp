@@ -28,18 +28,6 @@ ScalarBlock::ScalarBlock(const CellBox& b, int dimension, std::vector<float>&& s
   data.resize(static_cast<std::size_t>(e[0] * e[1] * e[2]));
 }
 
-std::array<std::int64_t, 3> ScalarBlock::extent() const {
-  return {box.n[0] + 2 * ghost(0), box.n[1] + 2 * ghost(1), box.n[2] + 2 * ghost(2)};
-}
-
-std::size_t ScalarBlock::index(const std::array<std::int64_t, 3>& c) const {
-  const auto e = extent();
-  const std::int64_t i = c[0] - box.lo[0] + ghost(0);
-  const std::int64_t j = c[1] - box.lo[1] + ghost(1);
-  const std::int64_t k = c[2] - box.lo[2] + ghost(2);
-  return static_cast<std::size_t>(i + e[0] * (j + e[1] * k));
-}
-
 BlockView ScalarBlock::active() {
   const auto e = extent();
   BlockView v;

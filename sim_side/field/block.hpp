@@ -48,10 +48,18 @@ struct ScalarBlock {
   // On `storage` (a spare buffer, resized): its values are left as they were (the caller
   // zeroes or writes them).
   ScalarBlock(const CellBox& b, int dimension, std::vector<float>&& storage);
-  std::array<std::int64_t, 3> extent() const;  // stored size per axis, ghosts included
+  // Stored size per axis, ghosts included. Inline with index(): the halo fill and the tests
+  // call them per cell.
+  std::array<std::int64_t, 3> extent() const {
+    return {box.n[0] + 2 * ghost(0), box.n[1] + 2 * ghost(1), box.n[2] + 2 * ghost(2)};
+  }
   int ghost(int axis) const { return axis < dim ? 1 : 0; }
   // Storage index of global cell c (ghost cells allowed: one outside the box).
-  std::size_t index(const std::array<std::int64_t, 3>& c) const;
+  std::size_t index(const std::array<std::int64_t, 3>& c) const {
+    const std::int64_t e0 = box.n[0] + 2 * ghost(0), e1 = box.n[1] + 2 * ghost(1);
+    const std::int64_t i = c[0] - box.lo[0] + ghost(0), j = c[1] - box.lo[1] + ghost(1), k = c[2] - box.lo[2] + ghost(2);
+    return static_cast<std::size_t>(i + e0 * (j + e1 * k));
+  }
   float& at(const std::array<std::int64_t, 3>& c) { return data[index(c)]; }
   float at(const std::array<std::int64_t, 3>& c) const { return data[index(c)]; }
   BlockView active();  // the view a FieldSource fills

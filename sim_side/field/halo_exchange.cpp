@@ -28,10 +28,11 @@ void for_each_cell(const CellBox& b, F&& f) {
       for (std::int64_t i = b.lo[0]; i < b.lo[0] + b.n[0]; ++i) f(std::array<std::int64_t, 3>{i, j, k});
 }
 
-// Ghost cells of `blk` whose clamped cell lies in `region`: the region widened to the grown
-// box wherever it touches the global boundary (clamping maps those ghosts onto it).
+// Ghost cells of `blk` whose clamped cell lies in `region` (the region widened to the grown
+// box wherever it touches the global boundary: clamping maps those ghosts onto it), as runs
+// along x: f(j, k, i0, i1) for the cells (i0 .. i1-1, j, k).
 template <class F>
-void for_each_ghost_reading(const ScalarBlock& blk, const CellBox& region, const CellBox& global, F&& f) {
+void for_each_ghost_run(const ScalarBlock& blk, const CellBox& region, const CellBox& global, F&& f) {
   const CellBox g = grow(blk.box, blk.dim);
   CellBox pre = region;
   for (int a = 0; a < 3; ++a) {
@@ -50,11 +51,11 @@ void for_each_ghost_reading(const ScalarBlock& blk, const CellBox& region, const
       const bool inside = j >= b.lo[1] && j < b.lo[1] + b.n[1] && k >= b.lo[2] && k < b.lo[2] + b.n[2];
       const std::int64_t i0 = r.lo[0], i1 = r.lo[0] + r.n[0];
       if (!inside) {
-        for (std::int64_t i = i0; i < i1; ++i) f(std::array<std::int64_t, 3>{i, j, k});
+        if (i0 < i1) f(j, k, i0, i1);
         continue;
       }
-      for (std::int64_t i = i0; i < std::min(i1, b.lo[0]); ++i) f(std::array<std::int64_t, 3>{i, j, k});
-      for (std::int64_t i = std::max(i0, b.lo[0] + b.n[0]); i < i1; ++i) f(std::array<std::int64_t, 3>{i, j, k});
+      if (i0 < std::min(i1, b.lo[0])) f(j, k, i0, std::min(i1, b.lo[0]));
+      if (std::max(i0, b.lo[0] + b.n[0]) < i1) f(j, k, std::max(i0, b.lo[0] + b.n[0]), i1);
     }
 }
 
@@ -174,14 +175,15 @@ void HaloExchange::fill(const std::vector<ScalarBlock*>& blocks) const {
       recv_at[owner_[c.src_block]] += static_cast<std::size_t>(c.region.cells());
     }
     const ScalarBlock* src = remote ? nullptr : blocks[local_of.at(c.src_block)];
-    for_each_ghost_reading(dst, c.region, global_, [&](const std::array<std::int64_t, 3>& g) {
-      const auto s = clamp_cell(g, global_);
-      if (!remote) {
-        dst.at(g) = src->at(s);
-        return;
-      }
-      const std::int64_t i = s[0] - c.region.lo[0], j = s[1] - c.region.lo[1], k = s[2] - c.region.lo[2];
-      dst.at(g) = remote_vals[i + c.region.n[0] * (j + c.region.n[1] * k)];
+    // Run by run: the clamped source row is found once, then each cell clamps only x.
+    const std::int64_t x_lo = global_.lo[0], x_hi = global_.lo[0] + global_.n[0] - 1;
+    const CellBox& reg = c.region;
+    for_each_ghost_run(dst, reg, global_, [&](std::int64_t j, std::int64_t k, std::int64_t i0, std::int64_t i1) {
+      const auto s = clamp_cell({reg.lo[0], j, k}, global_);  // the row; its x is the region's first
+      float* out = &dst.at({i0, j, k});
+      const float* row = remote ? remote_vals + reg.n[0] * ((s[1] - reg.lo[1]) + reg.n[1] * (s[2] - reg.lo[2]))
+                                : src->data.data() + src->index(s);
+      for (std::int64_t i = i0; i < i1; ++i) out[i - i0] = row[std::clamp(i, x_lo, x_hi) - reg.lo[0]];
     });
   }
 }
