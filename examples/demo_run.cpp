@@ -1,6 +1,7 @@
 #include "examples/demo_run.hpp"
 
 #include <time.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <chrono>
@@ -21,6 +22,42 @@ double process_cpu_s() {
   timespec ts{};
   clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
   return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
+// Best of 5 copies between the same two buffers, both touched before timing.
+double warm_copy_ms(std::size_t cells) {
+  if (cells == 0) return 0.0;
+  std::vector<float> from(cells, 1.0f), to(cells, 0.0f);
+  double best = 1e300;
+  for (std::size_t i = 0; i < 5; ++i) {
+    const auto c0 = std::chrono::steady_clock::now();
+    std::copy(from.begin(), from.end(), to.begin());
+    best = std::min(best, std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - c0).count());
+    from[i % cells] = to[cells - 1 - i % cells];  // keep the copies observable
+  }
+  return best;
+}
+
+// The median of 31 copies, each between slices of two rings of at least 128 MiB (and 4 of
+// the L3 cache, where sysconf knows it) that the earlier copies have not touched since, so
+// that neither side is in cache, as a simulation's field is not when render() reads it.
+double cold_copy_ms(std::size_t cells) {
+  if (cells == 0) return 0.0;
+  const long l3 = sysconf(_SC_LEVEL3_CACHE_SIZE);
+  const std::size_t ring_bytes = std::max<std::size_t>(std::size_t{128} << 20, l3 > 0 ? 4 * static_cast<std::size_t>(l3) : 0);
+  const std::size_t slots = std::max<std::size_t>(2, (ring_bytes / sizeof(float) + cells - 1) / cells);
+  std::vector<float> from(slots * cells, 1.0f), to(slots * cells, 0.0f);
+  std::vector<double> ms;
+  for (std::size_t i = 0; i < 31; ++i) {
+    const std::size_t at = (i % slots) * cells;
+    const auto c0 = std::chrono::steady_clock::now();
+    std::copy(from.begin() + static_cast<std::ptrdiff_t>(at), from.begin() + static_cast<std::ptrdiff_t>(at + cells),
+              to.begin() + static_cast<std::ptrdiff_t>(at));
+    ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - c0).count());
+    from[at] = to[at + cells - 1];  // keep the copies observable
+  }
+  std::nth_element(ms.begin(), ms.begin() + 15, ms.end());
+  return ms[15];
 }
 
 constexpr double kQueueBytes = 512.0 * 1024 * 1024;
@@ -115,16 +152,12 @@ DemoResult run_demo(const Config& config, const DemoOptions& options, MPI_Comm c
   out.finish_s = std::chrono::duration<double>(t_end - t_finish).count();
   out.cpu_s = process_cpu_s() - cpu_loop;
   out.stats = r.stats();
-  {
+  out.scenes = config.render.scenes.size();
+  // Only for the benchmark's runs (the cold copy's rings take 256 MiB per rank for a moment).
+  if (options.compute_every_step) {
     const std::size_t cells = static_cast<std::size_t>(block.cells());
-    std::vector<float> from(cells, 1.0f), to(cells, 0.0f);  // both touched before timing
-    out.copy_ms = cells > 0 ? 1e300 : 0.0;
-    for (std::size_t i = 0; i < 5 && cells > 0; ++i) {
-      const auto c0 = std::chrono::steady_clock::now();
-      std::copy(from.begin(), from.end(), to.begin());
-      out.copy_ms = std::min(out.copy_ms, std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - c0).count());
-      from[i % cells] = to[cells - 1 - i % cells];  // keep the copies observable
-    }
+    out.copy_ms = warm_copy_ms(cells);
+    out.copy_cold_ms = cold_copy_ms(cells);
   }
   return out;
 }
@@ -163,8 +196,11 @@ std::string timing_line(const DemoResult& result, MPI_Comm comm) {
   MPI_Reduce(&result.cpu_s, &cpu, 1, MPI_DOUBLE, MPI_SUM, 0, comm);
   if (rank != 0) return "";
   char line[256];
-  std::snprintf(line, sizeof line, "helio-demo: steps=%llu init_s=%.3f loop_s=%.3f finish_s=%.3f cpu_s=%.3f copy_ms=%.3f",
-                static_cast<unsigned long long>(result.steps), most[0], most[1], most[2], cpu, result.copy_ms);
+  std::snprintf(line, sizeof line,
+                "helio-demo: steps=%llu init_s=%.3f loop_s=%.3f finish_s=%.3f cpu_s=%.3f copy_ms=%.3f copy_cold_ms=%.3f "
+                "scenes=%zu",
+                static_cast<unsigned long long>(result.steps), most[0], most[1], most[2], cpu, result.copy_ms,
+                result.copy_cold_ms, result.scenes);
   return line;
 }
 

@@ -39,9 +39,14 @@ struct DemoResult {
   // the background render with the OpenCL runtime's threads (on a CPU device, the cores the
   // render takes from the simulation; a run with rendering off gives the steps' own share).
   double cpu_s = 0.0;
-  // One copy of this rank's block as float32 (its active cells), best of 5 after the run:
-  // the yardstick for what render() holds the step beyond the source's own time.
-  double copy_ms = 0.0;
+  // With compute_every_step (the benchmark's runs; 0 otherwise), one copy of this rank's
+  // block as float32 (its active cells), after the run: the yardstick
+  // for what render() holds the step beyond the source's own time. Warm: best of 5, the same
+  // buffers each time (in cache when the block fits). Cold: the median over copies that each
+  // read and write memory untouched for more than the last-level cache, as in situ, where
+  // the simulation has streamed through its whole state since the block was last read.
+  double copy_ms = 0.0, copy_cold_ms = 0.0;
+  std::size_t scenes = 0;  // scenes per render() call
 };
 
 struct DemoHooks {

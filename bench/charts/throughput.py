@@ -178,18 +178,23 @@ def headline(rates, demo):
            f"{main_cfg[0]} ranks {main_cfg[1]}: {on['blocked_ms_median']:.1f} ms blocked per render() call, "
            f"{on['render_ms_median']:.0f} ms per scene frame in the background{extra}")
     # Issue #15's goal 5: what render() has the simulation's thread compute beyond the
-    # source's own calls (thread CPU time, medians), against one copy of a rank's block; the
-    # wall time it holds the step beside it, which on these 2 shared cores also waits for the
-    # cores the background render holds and for the other ranks.
+    # source's own calls (thread CPU time, medians), per scene, against one copy of a rank's
+    # block. The goal is judged on the cold copy: in situ the block is not in cache when
+    # render() reads it (the simulation has streamed through its state since); the warm
+    # copy, the same buffers again, is printed beside it. The wall time it holds the step,
+    # which on these 2 shared cores also waits for the cores the background render holds and
+    # for the other ranks, is printed too.
     for cfg in cfgs:
         r = best(demo, cfg, "true")
-        if r and r["copy_ms"] > 0.0:
-            share = r["blocked_cpu_ms_median"] - r["source_cpu_ms_median"]
-            ratio = share / r["copy_ms"]
-            yield (f"goal: render() work beyond the source / one block copy ({cfg[0]} rank(s) {cfg[1]})",
+        if r and r["copy_cold_ms"] > 0.0 and r["scenes"] > 0:
+            share = (r["blocked_cpu_ms_median"] - r["source_cpu_ms_median"]) / r["scenes"]
+            ratio = share / r["copy_cold_ms"]
+            yield (f"goal: render() work beyond the source per scene / one block copy ({cfg[0]} rank(s) {cfg[1]})",
                    f"{ratio:.1f}", "x",
-                   f"goal <= 3: {'met' if ratio <= 3.0 else 'not met'}; per call {r['blocked_cpu_ms_median']:.2f} ms CPU "
-                   f"of it {r['source_cpu_ms_median']:.2f} in the source; a copy of the block {r['copy_ms']:.3f} ms; "
+                   f"goal <= 3: {'met' if ratio <= 3.0 else 'not met'}; {share:.2f} ms CPU per scene "
+                   f"({int(r['scenes'])} per call: {r['blocked_cpu_ms_median']:.2f} ms, of it "
+                   f"{r['source_cpu_ms_median']:.2f} in the source); a cold copy of the block {r['copy_cold_ms']:.3f} ms, "
+                   f"warm {r['copy_ms']:.3f} ms ({share / r['copy_ms']:.0f}x); "
                    f"wall time held {r['blocked_ms_median']:.1f} ms (source {r['source_ms_median']:.1f})")
     n_on = len([r for r in demo if (int(r["ranks"]), r["grid"], int(r["steps"])) == main_cfg and r["render"] == "true"])
     # What a frame costs the machine, not only the clock: on a CPU device the background
@@ -213,7 +218,7 @@ def main():
     rates = load(sys.argv[1], ("work", "ms", "rate_millions_per_s", "cpu_ms", "rate_per_cpu_s"))
     demo = load(sys.argv[2], ("run", "ranks", "steps", "frames", "render_ms_median", "blocked_ms_median", "dropped", "init_s",
                               "loop_s", "finish_s", "cpu_s", "source_ms_median", "blocked_cpu_ms_median",
-                              "source_cpu_ms_median", "copy_ms"))
+                              "source_cpu_ms_median", "copy_ms", "copy_cold_ms", "scenes"))
     rates_chart(rates, sys.argv[3])
     if demo:
         demo_chart(demo, sys.argv[3])
