@@ -40,7 +40,7 @@ demo_toml() {  # demo_toml N true|false
   }
 }
 
-echo "run,ranks,render,grid,steps,frames,render_ms_median,blocked_ms_median,dropped,source_ms_median,blocked_cpu_ms_median,source_cpu_ms_median,init_s,loop_s,finish_s,cpu_s,copy_ms,copy_cold_ms,scenes" > "$demo_csv"
+echo "run,ranks,render,grid,steps,frames,render_ms_median,blocked_ms_median,dropped,source_ms_median,blocked_cpu_ms_median,source_cpu_ms_median,wait_cpu_ms_median,own_cpu_ms_median,init_s,loop_s,finish_s,cpu_s,copy_ms,copy_cold_ms,scenes" > "$demo_csv"
 run_demo() {  # run_demo INDEX RANKS N STEPS true|false
   local log="$work/demo_$1_$2_$3_$5.log"
   if ! (cd "$work" && mpiexec --oversubscribe -n "$2" "$HELIO_BIN/helio-demo" "demo_$3_$5.toml" --steps "$4" > "$log" 2>&1); then
@@ -49,7 +49,7 @@ run_demo() {  # run_demo INDEX RANKS N STEPS true|false
     return 1
   fi
   local s t
-  s="$(grep -o 'frames=.*' "$log" | sed -E 's/frames=([0-9]+) render_ms_median=([0-9.]+) blocked_ms_median=([0-9.]+) dropped=([0-9]+) rejected=[0-9]+ source_ms_median=([0-9.]+) blocked_cpu_ms_median=([0-9.]+) source_cpu_ms_median=([0-9.]+).*/\1,\2,\3,\4,\5,\6,\7/')"
+  s="$(grep -o 'frames=.*' "$log" | sed -E 's/frames=([0-9]+) render_ms_median=([0-9.]+) blocked_ms_median=([0-9.]+) dropped=([0-9]+) rejected=[0-9]+ source_ms_median=([0-9.]+) blocked_cpu_ms_median=([0-9.]+) source_cpu_ms_median=([0-9.]+) wait_cpu_ms_median=([0-9.]+) own_cpu_ms_median=(-?[0-9.]+).*/\1,\2,\3,\4,\5,\6,\7,\8,\9/')"
   t="$(grep -o 'steps=[0-9]* init_s=.*' "$log" | sed -E 's/steps=([0-9]+) init_s=([0-9.]+) loop_s=([0-9.]+) finish_s=([0-9.]+) cpu_s=([0-9.]+) copy_ms=([0-9.]+) copy_cold_ms=([0-9.]+) scenes=([0-9]+).*/\2,\3,\4,\5,\6,\7,\8/')"
   [ -n "$s" ] && [ -n "$t" ] || { echo "suite_throughput: no summary lines in the demo log" >&2; cat "$log" >&2; return 1; }
   echo "$1,$2,$5,$3^3,$4,$s,$t" >> "$demo_csv"

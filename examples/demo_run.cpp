@@ -177,12 +177,19 @@ std::string summary_line(const RendererStats& stats, MPI_Comm comm) {
   unsigned long long mine[2] = {stats.frames_dropped, stats.frames_rejected}, total[2] = {0, 0};
   MPI_Reduce(mine, total, 2, MPI_UNSIGNED_LONG_LONG, MPI_SUM, 0, comm);
   if (rank != 0) return "";
-  char line[256];
+  // heliograph's own CPU time per call: what render() computed beyond the source's calls and
+  // the MPI waits for the other ranks.
+  std::vector<double> own;
+  for (std::size_t i = 0; i < stats.blocked_cpu_ms.size(); ++i)
+    own.push_back(stats.blocked_cpu_ms[i] - stats.source_cpu_ms[i] - stats.wait_cpu_ms[i]);
+  char line[384];
   std::snprintf(line, sizeof line,
                 "helio-demo: frames=%llu render_ms_median=%.2f blocked_ms_median=%.2f dropped=%llu rejected=%llu "
-                "source_ms_median=%.2f blocked_cpu_ms_median=%.3f source_cpu_ms_median=%.3f",
+                "source_ms_median=%.2f blocked_cpu_ms_median=%.3f source_cpu_ms_median=%.3f wait_cpu_ms_median=%.3f "
+                "own_cpu_ms_median=%.3f",
                 static_cast<unsigned long long>(stats.frames_rendered), median(stats.render_ms), median(stats.blocked_ms),
-                total[0], total[1], median(stats.source_ms), median(stats.blocked_cpu_ms), median(stats.source_cpu_ms));
+                total[0], total[1], median(stats.source_ms), median(stats.blocked_cpu_ms), median(stats.source_cpu_ms),
+                median(stats.wait_cpu_ms), median(own));
   return line;
 }
 

@@ -71,7 +71,8 @@ struct Job {
   std::uint64_t cycle = 0;
   double time = 0;
   std::shared_ptr<const FrameSetupResult> frame;  // resolved once per render() call, shared by its scenes
-  std::vector<ScalarBlock> blocks;
+  std::vector<ScalarBlock> blocks;  // ghosts still to fill from `ghosts`
+  HaloExchange::Received ghosts;    // what the other ranks sent for them
   std::shared_ptr<const FieldLineInputs> lines;  // shared by the frame's scenes; null: none
   std::optional<SceneConfig> colorbar;           // what the colorbar shows, when not the scene
   bool no_colorbar = false;
@@ -320,10 +321,23 @@ struct Renderer::Impl {
 
   // --- the time-step side ---------------------------------------------------------------
 
+  // Where a render() call started, for its stats.
+  struct CallStart {
+    Clock::time_point wall;
+    double cpu_ms, wait_cpu_ms;
+  };
+  // One render() call's stats (stats_mutex held).
+  void record_call(const CallStart& start, double source_ms, double source_cpu_ms) {
+    stats.blocked_ms.push_back(ms_since(start.wall));
+    stats.source_ms.push_back(source_ms);
+    stats.blocked_cpu_ms.push_back(thread_cpu_ms() - start.cpu_ms);
+    stats.source_cpu_ms.push_back(source_cpu_ms);
+    stats.wait_cpu_ms.push_back(halo->wait_cpu_ms() - start.wait_cpu_ms);
+  }
+
   void render(std::uint64_t step, double time, FieldSource& simulation) {
     if (!active || finished) return;
-    const auto t0 = Clock::now();
-    const double cpu0 = thread_cpu_ms();
+    const CallStart start{Clock::now(), thread_cpu_ms(), halo->wait_cpu_ms()};
     // A frame is queued on every rank or on none: were each rank to drop from its own full
     // queue, the compositor would get frames some ranks never send (cut, or held until they
     // time out). So the ranks agree first, before anything is captured; a frame none can take
@@ -340,12 +354,12 @@ struct Renderer::Impl {
       const std::uint32_t mine =
           (queue.has_room(due, due_bytes) ? 0 : kNoRoom) | (backlogged.load() ? kBacklog : 0) | refusal.load();
       const std::uint32_t agreed = halo->any_bits(mine);
-      if (agreed & kRefusalBits) return refused(agreed, due, t0, cpu0);
+      if (agreed & kRefusalBits) return refused(agreed, due, start);
       if (refusal_logged && accepted_heard.load()) {  // not before: a retry may be refused again
         refusal_logged = false;
         log_collective(Severity::info, "frames are sent to the compositor again: its refusal no longer holds");
       }
-      if (agreed & kBacklog) return backlog(due, step, t0, cpu0);
+      if (agreed & kBacklog) return backlog(due, step, start);
       if (backlog_logged) {
         backlog_logged = false;
         log_collective(Severity::info, "the link to the compositor has caught up: frames are sent again (" +
@@ -359,7 +373,7 @@ struct Renderer::Impl {
                                                 "rank skips it, so no frame is sent in part; counted as dropped; "
                                                 "warned once)");
         warned_skip = true;
-        return count_skipped(due, false, t0, cpu0);
+        return count_skipped(due, false, start);
       }
     }
     TimedSource source(simulation);
@@ -369,7 +383,7 @@ struct Renderer::Impl {
       if (setup_warned.insert(d.key + ": " + d.message).second) log_collective(Severity::warning, d.key + ": " + d.message);
     std::shared_ptr<const FieldLineInputs> lines = prepare_lines(source);
     std::vector<std::vector<float>> spare_now = take_spare();
-    auto scene_t0 = t0;  // the lines' preparation counts towards the first scene
+    auto scene_t0 = start.wall;  // the lines' preparation counts towards the first scene
     for (std::uint32_t s = 0; s < scenes.size(); ++s) {
       if (scene_failed[s]) continue;
       Job job;
@@ -386,7 +400,7 @@ struct Renderer::Impl {
           continue;
         }
       } else if (!prepare_scalar(scenes[s].config.request, source, *halo, geometry.dim, job.blocks, &err,
-                                 &spare_now)) {
+                                 &spare_now, &job.ghosts)) {
         scene_failed[s] = true;
         log_collective(Severity::warning, "scene \"" + scenes[s].config.field + "\" skipped: " + err);
         continue;
@@ -402,32 +416,26 @@ struct Renderer::Impl {
     }
     give_spare(std::move(spare_now));  // what this frame did not use
     std::lock_guard lock(stats_mutex);
-    stats.blocked_ms.push_back(ms_since(t0));
-    stats.source_ms.push_back(source.ms());
-    stats.blocked_cpu_ms.push_back(thread_cpu_ms() - cpu0);
-    stats.source_cpu_ms.push_back(source.cpu_ms());
+    record_call(start, source.ms(), source.cpu_ms());
   }
 
   // Some rank's compositor refused its frames: every rank skips this one (counted as dropped
   // and rejected), rank 0 says why once, and each worker gets a probe, which reads the answers
   // and the contact file, so a compositor with the right token is found before the next frame.
-  void refused(std::uint32_t agreed, std::size_t due, Clock::time_point t0, double cpu0) {
+  void refused(std::uint32_t agreed, std::size_t due, const CallStart& start) {
     if (!refusal_logged) log_collective(Severity::error, explain_refusals(agreed, sink->contact()));
     refusal_logged = true;
     push_probe();
-    count_skipped(due, true, t0, cpu0);
+    count_skipped(due, true, start);
   }
 
   // A frame every rank skips: its scenes count as dropped (and as rejected, for a refusal);
   // the step paid only the agreement.
-  void count_skipped(std::size_t due, bool rejected, Clock::time_point t0, double cpu0) {
+  void count_skipped(std::size_t due, bool rejected, const CallStart& start) {
     std::lock_guard lock(stats_mutex);
     stats.frames_dropped += due;
     if (rejected) stats.frames_rejected += due;
-    stats.blocked_ms.push_back(ms_since(t0));
-    stats.source_ms.push_back(0.0);
-    stats.blocked_cpu_ms.push_back(thread_cpu_ms() - cpu0);
-    stats.source_cpu_ms.push_back(0.0);
+    record_call(start, 0.0, 0.0);
   }
 
   // While every rank skips frames for a refusal or a backlog, the worker would sit idle and
@@ -443,7 +451,7 @@ struct Renderer::Impl {
   // every rank skips this frame rather than let a send find ZeroMQ's queue full and cut it.
   // A probe keeps the worker reading the compositor's progress, so sending resumes when the
   // link catches up.
-  void backlog(std::size_t due, std::uint64_t step, Clock::time_point t0, double cpu0) {
+  void backlog(std::size_t due, std::uint64_t step, const CallStart& start) {
     if (!backlog_logged)
       log_collective(Severity::warning, "frames skipped from step " + std::to_string(step) +
                                             ": the compositor has not yet received more than " +
@@ -452,7 +460,7 @@ struct Renderer::Impl {
     backlog_logged = true;
     backlog_skipped += due;
     push_probe();
-    count_skipped(due, false, t0, cpu0);
+    count_skipped(due, false, start);
   }
 
   // The frame's coarse field (and fine strength) when some scene draws lines. Collective; on
@@ -580,6 +588,11 @@ struct Renderer::Impl {
     const ScenePlan& plan = scenes[job.scene];
     if (job.frame->error) throw std::runtime_error(job.frame->error->key + ": " + job.frame->error->message);
     const FrameSetup& frame = job.frame->setup;
+    if (!job.blocks.empty()) {  // the ghosts, here rather than on the time step
+      std::vector<ScalarBlock*> mutable_blocks;
+      for (ScalarBlock& b : job.blocks) mutable_blocks.push_back(&b);
+      halo->apply(mutable_blocks, job.ghosts);
+    }
     std::vector<const ScalarBlock*> blocks;
     for (const ScalarBlock& b : job.blocks) blocks.push_back(&b);
     if (plan.lines_only) blocks = strength_blocks(job);  // the lines' strength stands in for the scalar

@@ -57,6 +57,9 @@ struct RendererStats {
   // The same two as CPU time of the calling thread: what render() had it compute, without
   // the time it waited (for the other ranks, or for cores the background render holds).
   std::vector<double> blocked_cpu_ms, source_cpu_ms;
+  // Of blocked_cpu_ms, the part spent inside MPI waiting for the other ranks (the agreement,
+  // the halo exchange): Open MPI polls while it waits, so waiting costs CPU time too.
+  std::vector<double> wait_cpu_ms;
   std::uint64_t device_bytes = 0;     // OpenCL buffers kept between frames
 };
 

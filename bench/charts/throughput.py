@@ -177,25 +177,27 @@ def headline(rates, demo):
     yield ("demo blocked / render (medians)", f"{on['blocked_ms_median'] / on['render_ms_median']:.3f}", "x",
            f"{main_cfg[0]} ranks {main_cfg[1]}: {on['blocked_ms_median']:.1f} ms blocked per render() call, "
            f"{on['render_ms_median']:.0f} ms per scene frame in the background{extra}")
-    # Issue #15's goal 5: what render() has the simulation's thread compute beyond the
-    # source's own calls (thread CPU time, medians), per scene, against one copy of a rank's
+    # Issue #15's goal 5: what render() has the simulation's thread compute itself (thread
+    # CPU time beyond the source's own calls and the MPI waits for the other ranks, which
+    # Open MPI spends polling; median per call), per scene, against one copy of a rank's
     # block. The goal is judged on the cold copy: in situ the block is not in cache when
     # render() reads it (the simulation has streamed through its state since); the warm
-    # copy, the same buffers again, is printed beside it. The wall time it holds the step,
-    # which on these 2 shared cores also waits for the cores the background render holds and
-    # for the other ranks, is printed too.
+    # copy, the same buffers again, is printed beside it, and so are the waits and the wall
+    # time render() held the step (on these 2 shared cores it also waits for the cores the
+    # background render holds).
     for cfg in cfgs:
         r = best(demo, cfg, "true")
         if r and r["copy_cold_ms"] > 0.0 and r["scenes"] > 0:
-            share = (r["blocked_cpu_ms_median"] - r["source_cpu_ms_median"]) / r["scenes"]
+            share = r["own_cpu_ms_median"] / r["scenes"]
             ratio = share / r["copy_cold_ms"]
-            yield (f"goal: render() work beyond the source per scene / one block copy ({cfg[0]} rank(s) {cfg[1]})",
+            yield (f"goal: render()'s own work per scene / one block copy ({cfg[0]} rank(s) {cfg[1]})",
                    f"{ratio:.1f}", "x",
                    f"goal <= 3: {'met' if ratio <= 3.0 else 'not met'}; {share:.2f} ms CPU per scene "
                    f"({int(r['scenes'])} per call: {r['blocked_cpu_ms_median']:.2f} ms, of it "
-                   f"{r['source_cpu_ms_median']:.2f} in the source); a cold copy of the block {r['copy_cold_ms']:.3f} ms, "
-                   f"warm {r['copy_ms']:.3f} ms ({share / r['copy_ms']:.0f}x); "
-                   f"wall time held {r['blocked_ms_median']:.1f} ms (source {r['source_ms_median']:.1f})")
+                   f"{r['source_cpu_ms_median']:.2f} in the source and {r['wait_cpu_ms_median']:.2f} waiting in MPI); "
+                   f"a cold copy of the block {r['copy_cold_ms']:.3f} ms, warm {r['copy_ms']:.3f} ms "
+                   f"({share / r['copy_ms']:.0f}x); wall time held {r['blocked_ms_median']:.1f} ms "
+                   f"(source {r['source_ms_median']:.1f})")
     n_on = len([r for r in demo if (int(r["ranks"]), r["grid"], int(r["steps"])) == main_cfg and r["render"] == "true"])
     # What a frame costs the machine, not only the clock: on a CPU device the background
     # render's threads take cores the ranks would step on.
@@ -218,7 +220,8 @@ def main():
     rates = load(sys.argv[1], ("work", "ms", "rate_millions_per_s", "cpu_ms", "rate_per_cpu_s"))
     demo = load(sys.argv[2], ("run", "ranks", "steps", "frames", "render_ms_median", "blocked_ms_median", "dropped", "init_s",
                               "loop_s", "finish_s", "cpu_s", "source_ms_median", "blocked_cpu_ms_median",
-                              "source_cpu_ms_median", "copy_ms", "copy_cold_ms", "scenes"))
+                              "source_cpu_ms_median", "wait_cpu_ms_median", "own_cpu_ms_median", "copy_ms", "copy_cold_ms",
+                              "scenes"))
     rates_chart(rates, sys.argv[3])
     if demo:
         demo_chart(demo, sys.argv[3])

@@ -49,7 +49,8 @@ __attribute__((target_clones("avx2", "default"))) void combine_magnitude(ScalarB
 }  // namespace
 
 bool prepare_scalar(const FieldRequest& request, FieldSource& source, const HaloExchange& halo, int dim,
-                    std::vector<ScalarBlock>& out, std::string* error, std::vector<std::vector<float>>* spare) {
+                    std::vector<ScalarBlock>& out, std::string* error, std::vector<std::vector<float>>* spare,
+                    HaloExchange::Received* ghosts_later) {
   const auto& boxes = halo.boxes();
   // Spares are all zeros (the caller's promise), as a new block is: a source may add into its
   // buffer (a moment summed over species) or leave cells it has no value for.
@@ -86,7 +87,13 @@ bool prepare_scalar(const FieldRequest& request, FieldSource& source, const Halo
                to_string(request);
     return false;
   }
-  halo.fill(out);
+  if (!ghosts_later) {
+    halo.fill(out);
+    return true;
+  }
+  std::vector<ScalarBlock*> ptrs;
+  for (ScalarBlock& b : out) ptrs.push_back(&b);
+  *ghosts_later = halo.exchange(ptrs);
   return true;
 }
 

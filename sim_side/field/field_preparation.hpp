@@ -17,8 +17,12 @@ namespace helio {
 // fault each). Each must be all zeros, as a new block is, so that a source sees the same
 // buffer either way and the step does not pay for zeroing (the renderer zeroes them on its
 // background thread). A magnitude's scratch buffer goes back onto it, all zeros again.
+// `ghosts_later` (optional): only the halo's MPI half runs here, its values land there, and
+// the caller fills the ghosts with halo.apply() before the blocks are read (the renderer
+// does so on its background thread, so the step pays only for the exchange).
 bool prepare_scalar(const FieldRequest& request, FieldSource& source, const HaloExchange& halo, int dim,
                     std::vector<ScalarBlock>& out, std::string* error,
-                    std::vector<std::vector<float>>* spare = nullptr);
+                    std::vector<std::vector<float>>* spare = nullptr,
+                    HaloExchange::Received* ghosts_later = nullptr);
 
 }  // namespace helio

@@ -1,5 +1,7 @@
 #include "sim_side/field/halo_exchange.hpp"
 
+#include "sim_side/field/timed_source.hpp"
+
 #include <algorithm>
 #include <map>
 #include <stdexcept>
@@ -19,13 +21,6 @@ CellBox grow(const CellBox& b, int dim) {
     r.n[a] += 2;
   }
   return r;
-}
-
-template <class F>
-void for_each_cell(const CellBox& b, F&& f) {
-  for (std::int64_t k = b.lo[2]; k < b.lo[2] + b.n[2]; ++k)
-    for (std::int64_t j = b.lo[1]; j < b.lo[1] + b.n[1]; ++j)
-      for (std::int64_t i = b.lo[0]; i < b.lo[0] + b.n[0]; ++i) f(std::array<std::int64_t, 3>{i, j, k});
 }
 
 // Ghost cells of `blk` whose clamped cell lies in `region` (the region widened to the grown
@@ -57,6 +52,12 @@ void for_each_ghost_run(const ScalarBlock& blk, const CellBox& region, const Cel
       if (i0 < std::min(i1, b.lo[0])) f(j, k, i0, std::min(i1, b.lo[0]));
       if (std::max(i0, b.lo[0] + b.n[0]) < i1) f(j, k, std::max(i0, b.lo[0] + b.n[0]), i1);
     }
+}
+
+std::map<int, int> local_positions(const std::vector<int>& mine) {  // global block index -> position
+  std::map<int, int> local_of;
+  for (std::size_t i = 0; i < mine.size(); ++i) local_of[mine[i]] = static_cast<int>(i);
+  return local_of;
 }
 
 }  // namespace
@@ -117,14 +118,18 @@ HaloExchange::HaloExchange(std::vector<CellBox> local, const CellBox& global, in
 bool HaloExchange::all(bool mine) const {
   if (comm_ == MPI_COMM_NULL) return mine;
   int in = mine ? 1 : 0, out = 0;
+  const double c0 = thread_cpu_ms();
   MPI_Allreduce(&in, &out, 1, MPI_INT, MPI_LAND, comm_);
+  wait_cpu_ms_ += thread_cpu_ms() - c0;
   return out != 0;
 }
 
 std::uint32_t HaloExchange::any_bits(std::uint32_t mine) const {
   if (comm_ == MPI_COMM_NULL) return mine;
   std::uint32_t out = 0;
+  const double c0 = thread_cpu_ms();
   MPI_Allreduce(&mine, &out, 1, MPI_UINT32_T, MPI_BOR, comm_);
+  wait_cpu_ms_ += thread_cpu_ms() - c0;
   return out;
 }
 
@@ -134,26 +139,35 @@ void HaloExchange::fill(std::vector<ScalarBlock>& blocks) const {
   fill(ptrs);
 }
 
-void HaloExchange::fill(const std::vector<ScalarBlock*>& blocks) const {
-  if (blocks.size() != mine_.size()) throw std::invalid_argument("HaloExchange::fill: block count differs");
-  std::map<int, int> local_of;  // global block index -> position in `blocks`
-  for (std::size_t i = 0; i < mine_.size(); ++i) local_of[mine_[i]] = static_cast<int>(i);
+void HaloExchange::fill(const std::vector<ScalarBlock*>& blocks) const { apply(blocks, exchange(blocks)); }
 
-  // Pack what other ranks need from us, one buffer per peer, in copies_ order.
-  std::map<int, std::vector<float>> send, recv;
+HaloExchange::Received HaloExchange::exchange(const std::vector<ScalarBlock*>& blocks) const {
+  if (blocks.size() != mine_.size()) throw std::invalid_argument("HaloExchange::exchange: block count differs");
+  const std::map<int, int> local_of = local_positions(mine_);
+  // Pack what other ranks need from us, one buffer per peer, in copies_ order, row by row.
+  std::map<int, std::vector<float>> send;
+  Received recv;
   for (const Copy& c : copies_) {
     const int dst_owner = owner_[c.dst_block], src_owner = owner_[c.src_block];
     if (src_owner == rank_ && dst_owner != rank_) {
       const ScalarBlock& src = *blocks[local_of.at(c.src_block)];
       auto& buf = send[dst_owner];
-      for_each_cell(c.region, [&](const auto& cell) { buf.push_back(src.at(cell)); });
+      const CellBox& reg = c.region;
+      std::size_t at = buf.size();
+      buf.resize(at + static_cast<std::size_t>(reg.cells()));
+      for (std::int64_t k = reg.lo[2]; k < reg.lo[2] + reg.n[2]; ++k)
+        for (std::int64_t j = reg.lo[1]; j < reg.lo[1] + reg.n[1]; ++j, at += static_cast<std::size_t>(reg.n[0])) {
+          const float* row = src.data.data() + src.index({reg.lo[0], j, k});
+          std::copy(row, row + reg.n[0], buf.begin() + static_cast<std::ptrdiff_t>(at));
+        }
     } else if (dst_owner == rank_ && src_owner != rank_) {
-      recv[src_owner].resize(recv[src_owner].size() + static_cast<std::size_t>(c.region.cells()));
+      auto& buf = recv.from[src_owner];
+      buf.resize(buf.size() + static_cast<std::size_t>(c.region.cells()));
     }
   }
   std::vector<MPI_Request> reqs;
   constexpr int kTag = 7301;
-  for (auto& [peer, buf] : recv) {
+  for (auto& [peer, buf] : recv.from) {
     reqs.emplace_back();
     MPI_Irecv(buf.data(), static_cast<int>(buf.size()), MPI_FLOAT, peer, kTag, comm_, &reqs.back());
   }
@@ -161,8 +175,17 @@ void HaloExchange::fill(const std::vector<ScalarBlock*>& blocks) const {
     reqs.emplace_back();
     MPI_Isend(buf.data(), static_cast<int>(buf.size()), MPI_FLOAT, peer, kTag, comm_, &reqs.back());
   }
-  if (!reqs.empty()) MPI_Waitall(static_cast<int>(reqs.size()), reqs.data(), MPI_STATUSES_IGNORE);
+  if (!reqs.empty()) {
+    const double c0 = thread_cpu_ms();
+    MPI_Waitall(static_cast<int>(reqs.size()), reqs.data(), MPI_STATUSES_IGNORE);
+    wait_cpu_ms_ += thread_cpu_ms() - c0;
+  }
+  return recv;
+}
 
+void HaloExchange::apply(const std::vector<ScalarBlock*>& blocks, const Received& received) const {
+  if (blocks.size() != mine_.size()) throw std::invalid_argument("HaloExchange::apply: block count differs");
+  const std::map<int, int> local_of = local_positions(mine_);
   // Each ghost cell takes the value of its clamped cell, from whichever region holds it.
   std::map<int, std::size_t> recv_at;
   for (const Copy& c : copies_) {
@@ -171,8 +194,12 @@ void HaloExchange::fill(const std::vector<ScalarBlock*>& blocks) const {
     const bool remote = owner_[c.src_block] != rank_;
     const float* remote_vals = nullptr;
     if (remote) {
-      remote_vals = recv[owner_[c.src_block]].data() + recv_at[owner_[c.src_block]];
-      recv_at[owner_[c.src_block]] += static_cast<std::size_t>(c.region.cells());
+      const std::vector<float>& from = received.from.at(owner_[c.src_block]);
+      std::size_t& at = recv_at[owner_[c.src_block]];
+      if (at + static_cast<std::size_t>(c.region.cells()) > from.size())
+        throw std::invalid_argument("HaloExchange::apply: fewer values received than the ghosts read");
+      remote_vals = from.data() + at;
+      at += static_cast<std::size_t>(c.region.cells());
     }
     const ScalarBlock* src = remote ? nullptr : blocks[local_of.at(c.src_block)];
     // Run by run: the clamped source row is found once, then each cell clamps only x.

@@ -5,6 +5,7 @@
 #include <mpi.h>
 
 #include <cstdint>
+#include <map>
 #include <vector>
 
 #include "sim_side/field/block.hpp"
@@ -19,14 +20,30 @@ class HaloExchange {
   HaloExchange(std::vector<CellBox> local, const CellBox& global, int dim, MPI_Comm comm);
 
   // `blocks[i]` is the scalar on local[i] with its active cells filled; fills the ghosts.
-  // Collective over comm.
+  // Collective over comm. fill() = apply(exchange()).
   void fill(const std::vector<ScalarBlock*>& blocks) const;
   void fill(std::vector<ScalarBlock>& blocks) const;  // the same, blocks held by value
+
+  // What the other ranks sent for this rank's ghosts, one buffer per peer rank.
+  struct Received {
+    std::map<int, std::vector<float>> from;
+  };
+  // fill()'s MPI half: sends the cells other ranks' ghosts read, receives those this rank's
+  // read. Collective over comm; touches no ghost.
+  Received exchange(const std::vector<ScalarBlock*>& blocks) const;
+  // fill()'s local half: every ghost from its clamped cell, in `blocks` or in `received`. No
+  // MPI, so it may run on another thread (the renderer's background, off the time step).
+  void apply(const std::vector<ScalarBlock*>& blocks, const Received& received) const;
 
   // True when `mine` is true on every rank (collective); lets ranks agree before a fill.
   bool all(bool mine) const;
   // The bitwise or of every rank's `mine` (collective): several yes/no facts in one reduction.
   std::uint32_t any_bits(std::uint32_t mine) const;
+
+  // CPU time the calling thread has spent so far in this exchange's MPI waits (the
+  // reductions, the halo's Waitall): Open MPI polls while it waits for the other ranks, so
+  // render() reports this apart from its own work.
+  double wait_cpu_ms() const { return wait_cpu_ms_; }
 
   const std::vector<CellBox>& boxes() const { return all_; }         // every block, rank order
   const std::vector<int>& owners() const { return owner_; }      // rank of each block
@@ -46,6 +63,7 @@ class HaloExchange {
   MPI_Comm comm_ = MPI_COMM_NULL;
   int rank_ = 0;
   std::vector<Copy> copies_;  // every region a local block's ghosts read, in a fixed order
+  mutable double wait_cpu_ms_ = 0.0;  // a tally, not state: the const calls add to it
 };
 
 }  // namespace helio

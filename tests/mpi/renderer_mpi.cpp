@@ -97,7 +97,11 @@ void run_case(const std::string& toml, const std::array<int, 3>& parts2, const s
   ASSERT_EQ(st.source_ms.size(), 3u);
   ASSERT_EQ(st.blocked_cpu_ms.size(), 3u);
   ASSERT_EQ(st.source_cpu_ms.size(), 3u);
+  ASSERT_EQ(st.wait_cpu_ms.size(), 3u);
   for (std::size_t i = 0; i < 3; ++i) {
+    // The MPI waits are part of what render() computed, apart from the source's calls.
+    EXPECT_GE(st.wait_cpu_ms[i], 0.0);
+    EXPECT_LE(st.wait_cpu_ms[i] + st.source_cpu_ms[i], st.blocked_cpu_ms[i] + 0.1);
     EXPECT_GE(st.source_ms[i], 20.0);  // the source's sleep is counted as its own
     EXPECT_LE(st.source_ms[i], st.blocked_ms[i]);  // the source's time is part of what render() held
     // A sleep is wall time, not CPU time; a thread's CPU time cannot pass its wall time (a
