@@ -75,6 +75,7 @@ std::vector<PngText> frame_text(const proto::SessionBegin& session, std::uint32_
   text.push_back({"cycle", std::to_string(cycle)});
   if (scene < session.scenes.size()) {
     const proto::SceneInfo& sc = session.scenes[scene];
+    text.push_back({"scene", std::to_string(scene)});  // its place in [[render.scene]]: render.py orders panels by it
     text.push_back({"field", sc.field});
     text.push_back({"min", shortest(sc.min)});
     text.push_back({"max", shortest(sc.max)});

@@ -81,6 +81,7 @@ TEST(FrameImage, TextChunksDescribeTheFrame) {
   for (const PngText& t : text) m[t.key] = t.value;
   EXPECT_EQ(m["time"], "3.5");
   EXPECT_EQ(m["cycle"], "120");
+  EXPECT_EQ(m["scene"], "0");
   EXPECT_EQ(m["field"], "N");
   EXPECT_EQ(m["min"], "0.5");
   EXPECT_EQ(m["max"], "2000");

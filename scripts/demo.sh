@@ -58,7 +58,7 @@ renders="$(find "$run" -type d -name renders | head -1)"
 count=$(ls "$renders"/*.png 2>/dev/null | wc -l)
 [ "$count" -gt 0 ] || { echo "no PNGs were written; see $run/demo.err and $run/compositor.log"; exit 1; }
 echo "heliograph demo: $count PNG(s) in $renders"
-/usr/bin/python3 "$root/scripts/render.py" movie -m -c 2 "$renders" || echo "(movie not made)"
+/usr/bin/python3 "$root/scripts/render.py" movie -m "$renders" || echo "(movie not made)"
 for prefix in $(ls "$renders" | sed -n 's/[0-9]\{8\}\.png$//p' | sort -u); do
   /usr/bin/python3 "$root/scripts/render.py" movie -p "$prefix" "$renders" >/dev/null 2>&1 || true
 done

@@ -12,9 +12,13 @@
       (libx264, yuv420p) with ffmpeg, written to <folder>/<name>.mp4, where <name> is the
       prefix without its trailing separator ("N_" -> N.mp4) or "merged" with -m. Frames are
       ordered by cycle; gaps in the cycle numbers are fine. With -m every scene found becomes
-      one panel of a grid COLS panels wide (scenes sorted by prefix, row by row), and only the
-      cycles present in every scene are kept. Panels are padded to the largest frame, and the
-      movie to even sizes, as yuv420p needs.
+      one panel of a grid, row by row in the order of the run's [[render.scene]] list (the
+      "scene" text heliograph writes into each PNG; by prefix for frames without it), and
+      only the cycles present in every scene are kept. The grid leaves no panel empty: of the
+      layouts that hold every scene exactly, the one nearest 16:9, unless -c sets the panels
+      per row. Panels are padded to the largest frame, and the movie to even sizes, as
+      yuv420p needs. The frame rate is 30 fps, or lower so that the movie lasts at least 3 s,
+      unless -r (--fps) sets it.
 
 Compression (-z) picks the x264 constant rate factor (CRF; lower means better quality and
 larger files): CRF = min(51, 12 + 6 z), with preset "slow" at z = 0 and "medium" otherwise.
@@ -23,6 +27,7 @@ So 0 is near transparent (CRF 12), the default 1 visually lossless for renders (
 """
 
 import argparse
+import math
 import os
 import re
 import shutil
@@ -88,6 +93,56 @@ def png_size(path):
     return struct.unpack(">II", head[16:24])
 
 
+def png_text(path):
+    """The tEXt chunks ahead of a PNG's image data, as {key: value}; {} for anything unreadable."""
+    out = {}
+    try:
+        with open(path, "rb") as f:
+            if f.read(8) != b"\x89PNG\r\n\x1a\n":
+                return out
+            while True:
+                head = f.read(8)
+                if len(head) < 8:
+                    break
+                length, kind = struct.unpack(">I4s", head)
+                if kind in (b"IDAT", b"IEND"):
+                    break
+                data = f.read(length)
+                f.read(4)  # CRC
+                if kind == b"tEXt" and b"\0" in data:
+                    key, value = data.split(b"\0", 1)
+                    out[key.decode("latin-1")] = value.decode("latin-1")
+    except OSError:
+        pass
+    return out
+
+
+def scene_order(folder, scenes, prefixes, cycle):
+    """The prefixes in the order of their scenes in the run's [[render.scene]] list (the "scene"
+    text of their frame at `cycle`), or by name when some frame does not carry it."""
+    index = {}
+    for p in prefixes:
+        value = png_text(os.path.join(folder, scenes[p][cycle])).get("scene", "")
+        if not value.isdigit():
+            print("%s: note: %s carries no scene index, so the panels go by file name"
+                  % (PROG, scenes[p][cycle]), file=sys.stderr)
+            return sorted(prefixes)
+        index[p] = int(value)
+    return sorted(prefixes, key=lambda p: (index[p], p))
+
+
+def choose_grid(n, width, height):
+    """(cols, rows) with cols * rows == n, so no panel is empty, whose movie is nearest 16:9."""
+    best = None
+    for cols in range(1, n + 1):
+        if n % cols == 0:
+            rows = n // cols
+            score = abs(math.log(cols * width / (rows * height) / (16.0 / 9.0)))
+            if best is None or score < best[0]:
+                best = (score, cols, rows)
+    return best[1], best[2]
+
+
 def scan_frames(folder):
     """{prefix: {cycle: file name}} for every <prefix><8-digit cycle>.png in the folder."""
     scenes = {}
@@ -129,9 +184,9 @@ def cmd_movie(args):
     folder = args.path
     if not os.path.isdir(folder):
         return fail("%s is not a folder of rendered PNGs" % folder)
-    if args.cols < 1:
+    if args.cols is not None and args.cols < 1:
         return fail("-c/--cols must be at least 1, got %d" % args.cols)
-    if not args.framerate > 0:
+    if args.framerate is not None and not args.framerate > 0:
         return fail("-r/--framerate must be > 0, got %s" % args.framerate)
     if args.compression < 0:
         return fail("-z/--compression must be 0 or more, got %d" % args.compression)
@@ -155,6 +210,7 @@ def cmd_movie(args):
             print("%s: %d cycle(s) missing in some scene were dropped; %d frame(s) kept"
                   % (PROG, dropped, len(common)), file=sys.stderr)
         cycles = sorted(common)
+        prefixes = scene_order(folder, scenes, prefixes, cycles[0])
         out = os.path.join(folder, "merged.mp4")
     else:
         if args.prefix is not None:
@@ -180,10 +236,21 @@ def cmd_movie(args):
             width, height = max(width, size[0]), max(height, size[1])
 
     n = len(prefixes)
-    cols = min(args.cols, n)
-    rows = (n + cols - 1) // cols
+    if args.cols is None:
+        cols, rows = choose_grid(n, width, height)
+    else:
+        cols = min(args.cols, n)
+        rows = (n + cols - 1) // cols
+        if cols * rows > n:
+            print("%s: note: -c %d leaves %d panel(s) empty; without -c the grid holds every scene exactly"
+                  % (PROG, args.cols, cols * rows - n), file=sys.stderr)
     crf, preset = x264_settings(args.compression)
-    rate = "%g" % args.framerate
+    if args.framerate is not None:
+        rate, fps = "%g" % args.framerate, args.framerate
+    elif len(cycles) >= 90:
+        rate, fps = "30", 30.0
+    else:  # a rational rate, so the movie lasts 3 s exactly
+        rate, fps = "%d/3" % len(cycles), len(cycles) / 3.0
     with tempfile.TemporaryDirectory(prefix="render-movie-") as tmp:
         argv = [ffmpeg, "-hide_banner", "-loglevel", "error", "-nostdin", "-y"]
         for i, p in enumerate(prefixes):
@@ -207,8 +274,9 @@ def cmd_movie(args):
         sys.stderr.write(result.stderr)
         return fail("ffmpeg failed (exit %d) writing %s" % (result.returncode, out))
     w, h = cols * width, rows * height
-    print("%s: wrote %s: %d frame(s), %dx%d, %s fps, %d scene(s) (CRF %d, preset %s)"
-          % (PROG, out, len(cycles), w + w % 2, h + h % 2, rate, n, crf, preset))
+    print("%s: wrote %s: %d frame(s), %dx%d, %.4g fps (%.1f s), %d scene(s)%s (CRF %d, preset %s)"
+          % (PROG, out, len(cycles), w + w % 2, h + h % 2, fps, len(cycles) / fps, n,
+             " in %d x %d panels" % (cols, rows) if n > 1 else "", crf, preset))
     return 0
 
 
@@ -240,12 +308,13 @@ def build_parser():
     mv.add_argument("path", help="folder holding the rendered PNGs")
     mv.add_argument("-p", "--prefix", metavar="PREFIX",
                     help="file name prefix of the scene to encode (needed when several scenes are present, without -m)")
-    mv.add_argument("-c", "--cols", metavar="COLS", type=int, default=1,
-                    help="panels per row when merging scenes (default: 1)")
+    mv.add_argument("-c", "--cols", metavar="COLS", type=int, default=None,
+                    help="panels per row when merging scenes (default: chosen from the count of scenes, "
+                         "so that no panel is empty)")
     mv.add_argument("-m", "--merge", action="store_true",
                     help="put every scene side by side in one movie (default: false)")
-    mv.add_argument("-r", "--framerate", metavar="FRAMERATE", type=float, default=30.0,
-                    help="frames per second of the movie (default: 30)")
+    mv.add_argument("-r", "--framerate", "--fps", metavar="FRAMERATE", type=float, default=None,
+                    help="frames per second of the movie (default: 30, or lower so that it lasts at least 3 s)")
     mv.add_argument("-z", "--compression", metavar="COMPRESSION", type=int, default=1,
                     help="0 = best quality; each step up gives a smaller file (default: 1)")
     mv.set_defaults(run=cmd_movie)

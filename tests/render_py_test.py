@@ -24,8 +24,9 @@ SCRIPT = os.path.join(HERE, "..", "scripts", "render.py")
 TIMEOUT = 60
 
 
-def write_png(path, width, height, rgb):
-    """An 8-bit RGB PNG of one colour per pixel, rgb(x, y) -> (r, g, b)."""
+def write_png(path, width, height, rgb, text=None):
+    """An 8-bit RGB PNG of one colour per pixel, rgb(x, y) -> (r, g, b), with tEXt chunks
+    from `text` ({key: value}) ahead of the image data, as heliograph writes them."""
     rows = bytearray()
     for y in range(height):
         rows.append(0)  # filter: none
@@ -39,6 +40,8 @@ def write_png(path, width, height, rgb):
     with open(path, "wb") as f:
         f.write(b"\x89PNG\r\n\x1a\n")
         f.write(chunk(b"IHDR", struct.pack(">IIBBBBB", width, height, 8, 2, 0, 0, 0)))
+        for key, value in (text or {}).items():
+            f.write(chunk(b"tEXt", key.encode("latin-1") + b"\0" + value.encode("latin-1")))
         f.write(chunk(b"IDAT", zlib.compress(bytes(rows))))
         f.write(chunk(b"IEND", b""))
 
@@ -82,9 +85,10 @@ class Movie(unittest.TestCase):
     def tearDown(self):
         shutil.rmtree(self.tmp, ignore_errors=True)
 
-    def frames(self, prefix, cycles, width, height, colour):
+    def frames(self, prefix, cycles, width, height, colour, scene=None):
+        text = None if scene is None else {"time": "1.5", "scene": str(scene), "field": prefix}
         for c in cycles:
-            write_png(os.path.join(self.tmp, "%s%08d.png" % (prefix, c)), width, height, solid(colour))
+            write_png(os.path.join(self.tmp, "%s%08d.png" % (prefix, c)), width, height, solid(colour), text)
 
     def test_single_scene_with_gaps_and_odd_size(self):
         self.frames("N_", [0, 2, 4, 6, 10], 33, 21, RED)
@@ -110,9 +114,52 @@ class Movie(unittest.TestCase):
         self.assertEqual(int(s["nb_read_frames"]), 4)
         self.assertEqual((s["width"], s["height"]), (60, 20))
         px = first_frame_rgb(out, 60, 20)
-        # Scenes go by prefix: Bmag_ on the left, N_ on the right.
+        # Frames without a scene index go by prefix: Bmag_ on the left, N_ on the right.
+        self.assertIn("carries no scene index, so the panels go by file name", r.stderr)
         self.assertTrue(close_colour(px(12, 10), BLUE), px(12, 10))
         self.assertTrue(close_colour(px(46, 10), RED), px(46, 10))
+
+    def test_merged_panels_follow_the_scene_list_and_fill_the_grid(self):
+        # The run's order is N, Bmag, Jz: not the name order.
+        self.frames("N_", [3, 4], 20, 20, RED, scene=0)
+        self.frames("Bmag_", [3, 4], 20, 20, BLUE, scene=1)
+        self.frames("Jz_", [3, 4], 20, 20, GREEN, scene=2)
+        r = run(["movie", "-m", self.tmp])
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertNotIn("scene index", r.stderr)
+        s = probe(os.path.join(self.tmp, "merged.mp4"))
+        self.assertEqual((s["width"], s["height"]), (60, 20))  # 3 x 1: no empty fourth panel
+        px = first_frame_rgb(os.path.join(self.tmp, "merged.mp4"), 60, 20)
+        for x, colour in ((10, RED), (30, BLUE), (50, GREEN)):
+            self.assertTrue(close_colour(px(x, 10), colour), (x, px(x, 10)))
+        self.assertIn("in 3 x 1 panels", r.stdout)
+
+    def test_grid_from_the_count_leaves_no_panel_empty(self):
+        for n, want in ((2, (2, 1)), (3, (3, 1)), (4, (2, 2)), (6, (3, 2)), (8, (4, 2)), (9, (3, 3))):
+            for k in range(n):
+                write_png(os.path.join(self.tmp, "S%d_%08d.png" % (k, 1)), 16, 16, solid(RED), {"scene": str(k)})
+            r = run(["movie", "-m", "-r", "5", self.tmp])
+            self.assertEqual(r.returncode, 0, r.stderr)
+            self.assertIn("in %d x %d panels" % want, r.stdout)
+            s = probe(os.path.join(self.tmp, "merged.mp4"))
+            self.assertEqual((s["width"], s["height"]), (16 * want[0], 16 * want[1]))
+            for name in os.listdir(self.tmp):
+                os.remove(os.path.join(self.tmp, name))
+
+    def test_default_rate_makes_a_short_run_last_three_seconds(self):
+        self.frames("N_", range(11), 16, 16, RED)
+        r = run(["movie", self.tmp])
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertIn("(3.0 s)", r.stdout)
+        out = subprocess.run(["ffprobe", "-v", "error", "-show_entries", "format=duration", "-of", "csv=p=0",
+                              os.path.join(self.tmp, "N.mp4")], stdout=subprocess.PIPE, universal_newlines=True,
+                             timeout=TIMEOUT, check=True).stdout
+        self.assertAlmostEqual(float(out), 3.0, delta=0.2)
+        self.assertEqual(int(probe(os.path.join(self.tmp, "N.mp4"))["nb_read_frames"]), 11)
+        # --fps sets it.
+        r = run(["movie", "--fps", "11", self.tmp])
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertIn("11 fps (1.0 s)", r.stdout)
 
     def test_merge_three_scenes_of_different_sizes_in_two_columns(self):
         self.frames("A_", [7, 8], 20, 14, RED)
@@ -121,7 +168,8 @@ class Movie(unittest.TestCase):
         r = run(["movie", "-m", "-c", "2", self.tmp])
         self.assertEqual(r.returncode, 0, r.stderr)
         s = probe(os.path.join(self.tmp, "merged.mp4"))
-        # Panels of the largest frame (25 x 15), 2 x 2 of them, the fourth left black.
+        # Panels of the largest frame (25 x 15), 2 x 2 of them as asked, the fourth left black.
+        self.assertIn("-c 2 leaves 1 panel(s) empty", r.stderr)
         self.assertEqual((s["width"], s["height"]), (50, 30))
         self.assertEqual(int(s["nb_read_frames"]), 2)
         px = first_frame_rgb(os.path.join(self.tmp, "merged.mp4"), 50, 30)
