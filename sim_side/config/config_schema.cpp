@@ -321,8 +321,9 @@ std::vector<Key> make_keys() {
       // [render.compositor]
       {.table = "render.compositor", .name = "endpoint",
        .ref = HELIO_CFG(render.compositor.endpoint),
-       .meaning = "ZeroMQ address of the compositor; empty: contact file, then "
-                  "HELIO_COMPOSITOR, then embedded"},
+       .meaning = "the compositor's ZeroMQ address (tcp://, ipc://) or its contact file; the "
+                  "HELIO_COMPOSITOR variable overrides it; both empty: embedded where the program "
+                  "links it, else ./compositor.contact"},
       {.table = "render.compositor", .name = "mode", .ref = HELIO_CFG(render.compositor.mode),
        .meaning = "external daemon job or a thread of rank 0",
        .choices = {"external", "embedded"},
