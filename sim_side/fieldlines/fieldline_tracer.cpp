@@ -241,6 +241,7 @@ SeedLattice make_seed_lattice(const Vec3& lo, const Vec3& hi, int dim, double sp
       l.spacing[a] = size > 0.0 ? size / k : 1.0;
       count *= k;
     }
+    if (it == 0) l.requested_count = static_cast<std::int64_t>(count);
     if (count <= seed_max) break;
     l.capped = true;
     s *= std::pow(count / seed_max, 1.0 / std::max(1, dim)) * 1.001;

@@ -65,6 +65,7 @@ struct SeedLattice {
   std::array<int, 3> n{0, 0, 0};  // 1 on unused axes
   bool capped = false;            // the spacing was widened to stay within seed_max
   double requested_spacing = 0.0;
+  std::int64_t requested_count = 0;  // the seeds at the requested spacing (above seed_max when capped)
   std::int64_t count() const { return static_cast<std::int64_t>(n[0]) * n[1] * n[2]; }
   Vec3 seed(int i, int j, int k) const {
     return {origin[0] + (i + 0.5) * spacing[0], origin[1] + (j + 0.5) * spacing[1], origin[2] + (k + 0.5) * spacing[2]};

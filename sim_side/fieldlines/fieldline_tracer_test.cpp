@@ -114,8 +114,10 @@ TEST(SeedLattice, SpacingGrowsToStayWithinTheCap) {
   EXPECT_TRUE(l.capped);
   EXPECT_LE(l.count(), 4096);
   EXPECT_GE(l.count(), 4096 / 4);  // widened only as far as needed
+  EXPECT_EQ(l.requested_count, 100 * 100 * 100);  // what the log line says was asked for
   const SeedLattice u = make_seed_lattice({0, 0, 0}, {2, 1, 0}, 2, 0.25, 4096);
   EXPECT_FALSE(u.capped);
+  EXPECT_EQ(u.requested_count, u.count());
   EXPECT_EQ(u.n[0], 8);
   EXPECT_EQ(u.n[1], 4);
   EXPECT_EQ(u.n[2], 1);

@@ -10,9 +10,10 @@ void note_lines(const FrameLines& l, const FieldLinesConfig& c, std::vector<std:
   if (l.lattice.capped) {
     char buf[240];
     std::snprintf(buf, sizeof buf,
-                  "render.fieldlines.seed_max: %d seeds at seed_px %g would be too many; the seed spacing grows "
-                  "to %d seeds",
-                  c.seed_max, c.seed_px, static_cast<int>(l.lattice.count()));
+                  "render.fieldlines.seed_max: seed_px %g asks for %lld seeds, more than seed_max = %d; the seeds "
+                  "are spaced wider, %lld of them",
+                  c.seed_px, static_cast<long long>(l.lattice.requested_count), c.seed_max,
+                  static_cast<long long>(l.lattice.count()));
     notes.push_back(buf);
   }
   if (l.set.point_budget_hit)
