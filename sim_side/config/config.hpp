@@ -153,6 +153,7 @@ struct RenderConfig {
   std::array<double, 3> background{0.0, 0.0, 0.0};
   bool colorbar = true;
   bool colorbar_outside = true;
+  bool colorbar_nice_ticks = false;  // linear colorbars: round 1-2-5 ticks instead of five even ones
   int n_lut = 256;
   bool mirror = true;
   bool axes = false;

@@ -177,6 +177,9 @@ std::vector<Key> make_keys() {
        .meaning = "draw a colorbar with ticks and the scene label"},
       {.table = "render", .name = "colorbar_outside", .ref = HELIO_CFG(render.colorbar_outside),
        .meaning = "place the colorbar in an extra right margin rather than over the data"},
+      {.table = "render", .name = "colorbar_nice_ticks", .ref = HELIO_CFG(render.colorbar_nice_ticks),
+       .meaning = "linear colorbars: ticks at round 1-2-5 values within the range instead of five "
+                  "evenly spaced ones from min to max"},
       {.table = "render", .name = "n_lut", .ref = HELIO_CFG(render.n_lut),
        .meaning = "entries of the color and opacity lookup tables",
        .range = closed(2, proto::kMaxLutEntries)},

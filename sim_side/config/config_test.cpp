@@ -92,6 +92,7 @@ field = "N"
   EXPECT_EQ(r.background, (std::array<double, 3>{0.0, 0.0, 0.0}));
   EXPECT_TRUE(r.colorbar);
   EXPECT_TRUE(r.colorbar_outside);
+  EXPECT_FALSE(r.colorbar_nice_ticks);
   EXPECT_EQ(r.n_lut, 256);
   EXPECT_TRUE(r.mirror);
   EXPECT_FALSE(r.axes);
@@ -217,6 +218,7 @@ height = 480
 background = [0.1, 0.2, 1]
 colorbar = false
 colorbar_outside = false
+colorbar_nice_ticks = true
 n_lut = 64
 mirror = false
 axes = true
@@ -284,6 +286,7 @@ field = "N"
   EXPECT_EQ(r.background, (std::array<double, 3>{0.1, 0.2, 1.0}));
   EXPECT_FALSE(r.colorbar);
   EXPECT_FALSE(r.colorbar_outside);
+  EXPECT_TRUE(r.colorbar_nice_ticks);
   EXPECT_EQ(r.n_lut, 64);
   EXPECT_FALSE(r.mirror);
   EXPECT_TRUE(r.axes);
@@ -1043,9 +1046,9 @@ TEST(ConfigReference, EveryDocumentedKeyIsParsed) {
   }
   // The spec's keys (render 16 + extent 3 + moving_view 2 + volume 3 + camera 8 +
   // fieldlines 15 + dome 5 + scene 10), the issues' additions (render.device, render.wire,
-  // render.device_threads, render.volume.preintegrate, compositor 5) and the simulation keys
-  // read (simulation 2, grid 2, grid.metric 4, output 2).
-  EXPECT_EQ(keys, 16u + 3 + 2 + 3 + 8 + 15 + 5 + 10 + 4 + 5 + 2 + 2 + 4 + 2);
+  // render.device_threads, render.volume.preintegrate, render.colorbar_nice_ticks, compositor
+  // 5) and the simulation keys read (simulation 2, grid 2, grid.metric 4, output 2).
+  EXPECT_EQ(keys, 16u + 3 + 2 + 3 + 8 + 15 + 5 + 10 + 5 + 5 + 2 + 2 + 4 + 2);
 }
 
 TEST(ConfigReference, EntriesCarryTypeDefaultAndRange) {

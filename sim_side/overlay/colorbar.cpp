@@ -42,7 +42,7 @@ std::string append_colorbar(proto::DisplayList& out, const CanvasLayout& layout,
                                        {c.bar.x0 - h, c.bar.y1 + h}},
                                       lw, s.ink, true});
 
-  const std::vector<ColorbarTick> ticks = colorbar_ticks(spec.min, spec.max, spec.log, spec.ticks);
+  const std::vector<ColorbarTick> ticks = colorbar_ticks(spec.min, spec.max, spec.log, spec.ticks, spec.nice_ticks);
   if (ticks.empty() && warning.empty()) {
     char range[128];
     std::snprintf(range, sizeof range, "[%g, %g]%s", spec.min, spec.max, spec.log ? " on a log scale" : "");

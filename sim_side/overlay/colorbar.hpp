@@ -17,6 +17,7 @@ struct ColorbarSpec {
   bool log = false;
   std::vector<double> ticks;  // explicit tick values; empty = automatic
   std::string label;          // the title
+  bool nice_ticks = false;    // automatic linear ticks at round 1-2-5 values
 };
 
 // Appends the colorbar when layout.colorbar is set. Returns "" or a warning naming what could

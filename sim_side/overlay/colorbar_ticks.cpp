@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "sim_side/overlay/nice_ticks.hpp"
 #include "sim_side/overlay/tick_format.hpp"
 
 namespace helio {
@@ -46,7 +47,7 @@ std::vector<double> log_ticks(double lo, double hi) {
 }  // namespace
 
 std::vector<ColorbarTick> colorbar_ticks(double min, double max, bool log,
-                                         const std::vector<double>& explicit_ticks) {
+                                         const std::vector<double>& explicit_ticks, bool nice) {
   std::vector<ColorbarTick> out;
   if (!std::isfinite(min) || !std::isfinite(max) || !(min < max) || (log && !(min > 0))) return out;
   auto position = [&](double v) {
@@ -64,7 +65,11 @@ std::vector<ColorbarTick> colorbar_ticks(double min, double max, bool log,
   } else if (log) {
     values = log_ticks(min, max);
   } else {
-    for (int i = 0; i <= 4; ++i) values.push_back(i == 4 ? max : min + i * (max - min) / 4);
+    if (nice) values = nice_ticks(min, max, 5).values;
+    if (values.size() < 2) {
+      values.clear();
+      for (int i = 0; i <= 4; ++i) values.push_back(i == 4 ? max : min + i * (max - min) / 4);
+    }
   }
   const std::vector<std::string> labels = format_ticks(values);
   for (std::size_t i = 0; i < values.size(); ++i) {

@@ -88,5 +88,25 @@ TEST(ColorbarTicks, UnusableRangesGiveNoTicks) {
   EXPECT_TRUE(colorbar_ticks(0, std::numeric_limits<double>::infinity(), false).empty());
 }
 
+TEST(ColorbarTicks, EvenTicksAreLabelledExactly) {
+  const auto t = colorbar_ticks(0, 1.5, false);
+  ASSERT_EQ(t.size(), 5u);
+  const std::vector<std::string> want{"0", "0.375", "0.75", "1.125", "1.5"};
+  for (std::size_t i = 0; i < t.size(); ++i) EXPECT_EQ(t[i].label, want[i]);
+}
+
+TEST(ColorbarTicks, NiceTicksAreRoundValuesInsideTheRange) {
+  const auto t = colorbar_ticks(0.11, 1.59, false, {}, true);
+  std::vector<std::string> labels;
+  for (const ColorbarTick& k : t) labels.push_back(k.label);
+  // The tube range: 0.11 / 0.85 / 1.59 evenly; round values at most 5 intervals apart.
+  EXPECT_EQ(labels, (std::vector<std::string>{"0.5", "1", "1.5"}));
+  EXPECT_NEAR(t.front().position, (0.5 - 0.11) / 1.48, 1e-12);
+  // Explicit ticks still win, and a log bar keeps its decades.
+  EXPECT_EQ(colorbar_ticks(0, 1, false, {0.5}, true).size(), 1u);
+  EXPECT_EQ(colorbar_ticks(0.1, 1000, true, {}, true).size(), 5u);
+  EXPECT_EQ(colorbar_ticks(1.01, 1.02, false, {}, true).front().label, "1.01");
+}
+
 }  // namespace
 }  // namespace helio

@@ -42,6 +42,7 @@ FrameOverlayBuild build_frame_overlay(const FrameSetup& frame, const RenderConfi
     spec.max = scene.max;
     spec.log = scene.log;
     spec.ticks = scene.colorbar_ticks;
+    spec.nice_ticks = r.colorbar_nice_ticks;
     spec.label = scene.label;
     out.warning = append_colorbar(out.list, layout, spec);
   }

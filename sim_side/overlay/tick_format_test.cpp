@@ -28,6 +28,21 @@ TEST(TickFormat, LargeAndTinyMagnitudesUseExponents) {
   EXPECT_EQ(format_ticks(V{-2e-4, 2e-4}), (S{"-2e-04", "2e-04"}));
 }
 
+// The case: five even ticks on 0..1.5 sit at 0.375 and 1.125, and say so.
+TEST(TickFormat, ExactWhereAShortLabelIsExact) {
+  EXPECT_EQ(format_ticks(V{0, 0.375, 0.75, 1.125, 1.5}), (S{"0", "0.375", "0.75", "1.125", "1.5"}));
+  EXPECT_EQ(format_ticks(V{0, 0.00375, 0.0075, 0.01125, 0.015}), (S{"0", "0.00375", "0.0075", "0.01125", "0.015"}));
+  EXPECT_EQ(format_ticks(V{0, 0.0625, 0.125}), (S{"0", "0.0625", "0.125"}));
+  EXPECT_EQ(format_ticks(V{0, 1.25e5, 2.5e5}), (S{"0", "1.25e+05", "2.5e+05"}));
+  // A label is never a rounding of its tick when six decimals would have been exact.
+  for (const double max : {1.5, 0.7, 2.2, 0.03, 12.5, 4.0}) {
+    V v;
+    for (int i = 0; i <= 4; ++i) v.push_back(i == 4 ? max : i * max / 4);
+    const S labels = format_ticks(v);
+    for (std::size_t i = 0; i < v.size(); ++i) EXPECT_DOUBLE_EQ(std::stod(labels[i]), v[i]) << labels[i];
+  }
+}
+
 TEST(TickFormat, EnoughDecimalsToSeparateNeighbours) {
   // Thirds: one decimal would be off by 10% of the spacing, two are within 1%.
   EXPECT_EQ(format_ticks(V{0, 1.0 / 3, 2.0 / 3, 1}), (S{"0", "0.33", "0.67", "1"}));
