@@ -34,6 +34,8 @@ constexpr const char* kUsage =
     "  --curve-secret FILE    encrypt and authenticate with CURVE: the server.key that\n"
     "                         --keygen wrote (the simulations get client.key, server.pub)\n"
     "  --insecure             allow non-loopback addresses without CURVE\n"
+    "  --verbose              a log line per written frame (default: a session's first frame,\n"
+    "                         the incomplete or early ones, and a summary every 10 s)\n"
     "  --max-frames N         frames in flight per session before its oldest is written as\n"
     "                         is (default: no count; --max-fragment-mib bounds the memory)\n"
     "  --max-sessions N       open sessions; more are refused (default 16)\n"
@@ -87,6 +89,10 @@ Parsed parse(int argc, char** argv) {
     }
     if (flag == "--insecure") {
       p.options.insecure = true;
+      continue;
+    }
+    if (flag == "--verbose") {
+      p.options.verbose = true;
       continue;
     }
     static const char* kWithValue[] = {"--listen", "--tap", "--frame-timeout", "--contact", "--output-root",

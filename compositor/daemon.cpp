@@ -65,12 +65,21 @@ bool forced_by_limit(const std::string& reason) {
   return reason == kMemoryReason || reason.rfind(kInFlightReason, 0) == 0;
 }
 
+// Complete frames not logged one by one (without --verbose), summed until their summary.
+struct QuietFrames {
+  std::uint64_t frames = 0, first_cycle = 0, last_cycle = 0;
+  double composite_ms = 0, encode_ms = 0, write_ms = 0;  // sums
+  std::string latest;                                     // the last one's path
+  Clock::time_point since{};                              // when the first of them was written
+};
+
 struct SessionRecord {
   std::shared_ptr<const proto::SessionBegin> begin;
   std::string renders;  // folder the PNGs go to
   std::uint64_t written = 0, incomplete = 0, failed = 0;
   bool ended = false;
   Clock::time_point last_seen{};  // its last accepted message
+  QuietFrames quiet;
 };
 
 // How often each limit acted (CompositorOptions), for the "stopped" line.
@@ -142,6 +151,7 @@ class Daemon {
   void schedule(Clock::time_point now);
   void reduce(const FrameKey& key, const std::string& reason);
   void on_done(FrameDone&& d);
+  void log_quiet(std::uint64_t id, SessionRecord& s);  // the summary of s.quiet, then resets it
   void housekeeping(Clock::time_point now);
   void shutdown();
   void reject(const std::string& category, const std::string& text);
@@ -693,8 +703,30 @@ void Daemon::on_done(FrameDone&& d) {
     ++sit->second.written;
     if (incomplete) ++sit->second.incomplete;
   }
-  if (limited) log_.limited("limit-frame", line + " -> " + j.path, Clock::now());
-  else log_.line(line + " -> " + j.path);
+  // One line per frame only where asked (--verbose) or where something is worth a look: a
+  // session's first frame (where its PNGs go), an incomplete or early-written one. The rest is
+  // summed into a line every summary_every_s.
+  const bool quiet = !opt_.verbose && !incomplete && !limited && sit != sessions_.end() && sit->second.written > 1;
+  if (quiet) {
+    QuietFrames& q = sit->second.quiet;
+    const Clock::time_point now = Clock::now();
+    if (q.frames == 0) {
+      q.since = now;
+      q.first_cycle = j.key.cycle;
+    }
+    ++q.frames;
+    q.first_cycle = std::min(q.first_cycle, j.key.cycle);
+    q.last_cycle = std::max(q.last_cycle, j.key.cycle);
+    q.composite_ms += j.composite_ms;
+    q.encode_ms += d.encode_ms;
+    q.write_ms += d.write_ms;
+    q.latest = j.path;
+    if (std::chrono::duration<double>(now - q.since).count() >= opt_.summary_every_s) log_quiet(j.key.session, sit->second);
+  } else if (limited) {
+    log_.limited("limit-frame", line + " -> " + j.path, Clock::now());
+  } else {
+    log_.line(line + " -> " + j.path);
+  }
   if (tap_) {
     proto::TapHeader h;
     h.session = j.key.session;
@@ -711,6 +743,17 @@ void Daemon::on_done(FrameDone&& d) {
     h.bytes = j.bytes;
     if (!tap_->publish(std::move(h), d.png)) log_.limited("tap", "warning: live tap full, frame not published", Clock::now());
   }
+}
+
+void Daemon::log_quiet(std::uint64_t id, SessionRecord& s) {
+  QuietFrames& q = s.quiet;
+  if (q.frames == 0) return;
+  const double n = static_cast<double>(q.frames);
+  log_.line("session " + std::to_string(id) + ": " + std::to_string(q.frames) + " more frame(s) written, complete, cycles " +
+            std::to_string(q.first_cycle) + "-" + std::to_string(q.last_cycle) + "; mean composite " +
+            ms(q.composite_ms / n) + ", encode " + ms(q.encode_ms / n) + ", write " + ms(q.write_ms / n) +
+            "; latest -> " + q.latest + " (--verbose: a line per frame)");
+  q = QuietFrames{};
 }
 
 void Daemon::schedule(Clock::time_point now) {
@@ -750,6 +793,7 @@ void Daemon::housekeeping(Clock::time_point now) {
   for (std::uint64_t id : frames_->retire_ended_sessions(now)) {
     auto it = sessions_.find(id);
     if (it == sessions_.end()) continue;
+    if (root()) log_quiet(id, it->second);
     if (root())
       log_.line("session " + std::to_string(id) + " finished: " + std::to_string(it->second.written) +
                 " frame(s) written, " + std::to_string(it->second.incomplete) + " incomplete, " +
@@ -817,6 +861,7 @@ void Daemon::shutdown() {
   }
   writer_->finish();
   for (FrameDone& d : writer_->drain()) on_done(std::move(d));
+  for (auto& [id, rec] : sessions_) log_quiet(id, rec);
   log_.line(stopped_line());
 }
 

@@ -34,6 +34,10 @@ struct CompositorOptions {
   std::string contact_path = "compositor.contact";  // written by the root; "" = none
   std::string output_root;                      // "" = working folder, unconfined
   bool insecure = false;                        // allow non-loopback addresses without CURVE
+  // A log line per written frame; otherwise only a session's first frame and the unusual ones
+  // (incomplete, written early, failed), the rest summed into a line every summary_every_s.
+  bool verbose = false;
+  double summary_every_s = 10.0;
   std::optional<CurveServerKeys> curve;         // CURVE on the listening sockets (--curve-secret)
   // Limits that keep a rank's memory bounded whatever senders do; each refusal or early write
   // is logged (rate-limited) and counted, and the counts end the "stopped" line.

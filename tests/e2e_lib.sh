@@ -27,7 +27,7 @@ start_compositor() {
     flags=("${flags[@]//@TAP@/tcp://127.0.0.1:$((port + 10))}")
     rm -f "$work/compositor.contact"
     mpiexec -n "$ranks" --oversubscribe "$bin/helio-compositor" --listen "tcp://127.0.0.1:$port" \
-      --contact "$work/compositor.contact" "${flags[@]}" > "$log" 2>&1 &
+      --contact "$work/compositor.contact" --verbose "${flags[@]}" > "$log" 2>&1 &
     compositor_pid=$!
     pids+=("$compositor_pid")
     for _ in $(seq 600); do  # 60 s: mpiexec alone can take seconds on a loaded machine

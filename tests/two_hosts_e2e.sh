@@ -81,7 +81,7 @@ max_cycle() { ls sim/faults/renders 2> /dev/null | sed -n 's/^N_0*\([0-9][0-9]*\
 "$bin/helio-compositor" --keygen keys > keygen.log 2>&1 || fail "helio-compositor --keygen: $(cat keygen.log)"
 port=$((20000 + RANDOM % 10000))
 in_comp mpiexec -n 2 --oversubscribe "$bin/helio-compositor" --listen "tcp://$net.2:$port" \
-  --curve-secret keys/server.key --contact "$work/compositor.contact" --output-root "$work" > compositor.log 2>&1 &
+  --curve-secret keys/server.key --contact "$work/compositor.contact" --output-root "$work" --verbose > compositor.log 2>&1 &
 compositor_pid=$!
 pids+=("$compositor_pid")
 for _ in $(seq 600); do [ -s compositor.contact ] && break; kill -0 "$compositor_pid" 2> /dev/null || break; sleep 0.1; done

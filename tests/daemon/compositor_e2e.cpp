@@ -224,6 +224,39 @@ TEST(CompositorE2E, IncompleteFrameIsWrittenAfterTheTimeout) {
   EXPECT_TRUE(wait_until([&] { return g.log().find("missing sim ranks 2") != std::string::npos; }, 10s)) << g.log();
 }
 
+// Without --verbose the log says where a session's frames go (its first frame), every frame
+// that is not complete, and sums the rest into one line, here when the session finishes.
+TEST(CompositorE2E, QuietLogSummarisesCompleteFrames) {
+  Group g;
+  g.verbose = false;
+  ASSERT_TRUE(g.dir.ok());
+  ASSERT_TRUE(g.start(1.0, 0));
+  Simulation sim(g.contact, g.token);
+  send_session(sim);
+  std::vector<proto::Tile> tiles;
+  for (std::uint64_t cycle : {10, 20, 30, 40}) send_frame(sim, cycle, 0, tiles);
+  send_frame(sim, 50, 0, tiles, 2u);  // rank 2's tile never comes: incomplete after 1 s
+  send_frame(sim, 60, 0, tiles);
+  ASSERT_TRUE(wait_until([&] { return std::filesystem::exists(g.renders() + "/N_00000050.png"); }, 20s)) << g.log();
+  proto::SessionEnd end;
+  end.session_id = kSession;
+  end.last_cycle = 60;
+  end.frames_sent = 6;
+  for (std::uint32_t c = 0; c < kCompositors; ++c) sim.send(0, c, end);
+  ASSERT_TRUE(wait_until([&] { return g.log().find(" finished: ") != std::string::npos; }, 20s)) << g.log();
+  const std::string log = g.log();
+  // The first one written (two writers: not always cycle 10) alone, the other four complete
+  // ones in the summary.
+  std::size_t alone = 0;
+  for (std::size_t at = log.find("frame cycle "); at != std::string::npos; at = log.find("frame cycle ", at + 1))
+    if (log.compare(log.find(": tiles", at), 22, ": tiles 4/4, complete,") == 0) ++alone;
+  EXPECT_EQ(alone, 1u) << log;
+  EXPECT_NE(log.find("frame cycle 00000050 scene 0 (N_): tiles 3/4, INCOMPLETE"), std::string::npos) << log;
+  EXPECT_NE(log.find(": 4 more frame(s) written, complete, cycles "), std::string::npos) << log;
+  EXPECT_LT(log.find("more frame(s) written"), log.find(" finished: ")) << log;
+  EXPECT_NE(log.find("finished: 6 frame(s) written, 1 incomplete"), std::string::npos) << log;
+}
+
 // SIGTERM to the root (pid from the contact file) makes the whole group write the frames in
 // flight, here one still waiting for a tile with a 30 s timeout, and exit 0 promptly.
 TEST(CompositorE2E, SigtermWritesFramesInFlightAndExitsZero) {

@@ -54,6 +54,7 @@ struct Group {
   std::string tap_out() const { return slurp(dir.file("tap.out")); }
 
   int port = 0;  // base port of the last start
+  bool verbose = true;  // start() passes --verbose
 
   // Starts `mpiexec -n 2 helio-compositor` with `extra` flags and --frame-timeout (none when
   // `frame_timeout` <= 0: each session keeps its own); a random base port, retried when taken,
@@ -67,6 +68,7 @@ struct Group {
                                        "--tap", "tcp://127.0.0.1:" + std::to_string(port + 2),
                                        "--contact", dir.file("compositor.contact"),
                                        "--output-root", dir.path()};
+      if (verbose) argv.push_back("--verbose");  // the tests read the per-frame lines
       if (frame_timeout > 0) argv.insert(argv.end(), {"--frame-timeout", std::to_string(frame_timeout)});
       argv.insert(argv.end(), extra.begin(), extra.end());
       // A restart overwrites the contact file a killed group left behind: wait for new content.
