@@ -27,6 +27,7 @@
 #include "sim_side/geometry/metric.hpp"
 #include "sim_side/overlay/canvas_layout.hpp"
 #include "sim_side/overlay/frame_overlay.hpp"
+#include "sim_side/progress_notice.hpp"
 #include "sim_side/color/colormap.hpp"
 #include "sim_side/render/device/opencl_runtime.hpp"
 #include "sim_side/render/scene_renderer.hpp"
@@ -98,6 +99,7 @@ struct Renderer::Impl {
   FrameKind kind;
   MetricGeometry geometry;
   std::unique_ptr<HaloExchange> halo;
+  bool first_frame_rendered = false;  // the worker's: its first render compiles the kernels
   CadenceClock clock{Cadence{}};
   std::vector<ScenePlan> scenes;
   std::vector<bool> scene_failed;  // scenes skipped for good (warned once)
@@ -282,7 +284,13 @@ struct Renderer::Impl {
     try {
       cl = open_opencl(config.render.device, node_rank, config.render.device_threads);
       if (!cl->note.empty()) log(Severity::warning, cl->note);
-      scene_renderer = make_scene_renderer(kind, *cl);
+      {
+        std::optional<ProgressNotice> notice;  // building the programs: fast on PoCL, not everywhere
+        if (rank == 0)
+          notice.emplace([this](const std::string& m) { log(Severity::info, m); }, "building the OpenCL programs", "",
+                         nullptr, std::chrono::milliseconds(1500), std::chrono::milliseconds(10000));
+        scene_renderer = make_scene_renderer(kind, *cl);
+      }
     } catch (const std::exception& e) {
       err = e.what();
     }
@@ -602,8 +610,17 @@ struct Renderer::Impl {
     if (job.lines && scene_renderer->draws_lines())
       lf = &line_frame(job, [&] { return scene_renderer->build_lines(frame, *job.lines->coarse, fl, r.n_lut); });
     const std::vector<const ScalarBlock*> strength = strength_blocks(job);
+    // PoCL compiles a kernel at its first launch (seconds on a CPU, cached for later runs):
+    // the first frame says so when it takes long.
+    std::optional<ProgressNotice> first;
+    if (rank == 0 && !first_frame_rendered)
+      first.emplace([this](const std::string& m) { log(Severity::info, m); },
+                    "first frame: compiling the OpenCL kernels",
+                    "the driver compiles each at its first use and caches it for later runs", nullptr, std::chrono::milliseconds(1500), std::chrono::milliseconds(10000));
     SceneOutput f = scene_renderer->render(
         {frame, blocks, plan.lut, plan.norm, r.wire, order, lf, strength, plan.lines_only, fl.tube_px});
+    first.reset();
+    first_frame_rendered = true;
     if (plan.lines_only && lf) {
       job.colorbar = fieldline_colorbar_scene(plan.config, fl, lf->color_min, lf->color_max);
       job.no_colorbar = !job.colorbar;
@@ -727,7 +744,15 @@ struct Renderer::Impl {
     finished = true;
     if (!active) return;
     queue.close();
-    if (worker.joinable()) worker.join();
+    {
+      std::optional<ProgressNotice> notice;  // the frames still queued may take a while
+      if (rank == 0)
+        notice.emplace([this](const std::string& m) { log(Severity::info, m); },
+                       "finishing: rendering the frames still queued", "",
+                       [this] { return std::to_string(queue.pending()) + " scene frame(s) left on rank 0"; },
+                       std::chrono::milliseconds(3000), std::chrono::milliseconds(5000));
+      if (worker.joinable()) worker.join();
+    }
     // The last frames may have been refused after they were sent. Rank 0's session begin is
     // always answered, so rank 0 waits briefly for that answer if none came; the others read
     // what came (their tiles may have preceded the begin and be answered by nothing).

@@ -70,6 +70,12 @@ class FrameQueue {
     idle_.wait(lock, [&] { return queue_.empty() && busy_ == 0; });
   }
 
+  // Jobs waiting or being worked on.
+  std::size_t pending() const {
+    std::lock_guard lock(mutex_);
+    return queue_.size() + busy_;
+  }
+
   void close() {
     std::lock_guard lock(mutex_);
     closed_ = true;
