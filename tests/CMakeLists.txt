@@ -88,6 +88,7 @@ endif()
 add_test(NAME render_py COMMAND ${HELIO_SYSTEM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/render_py_test.py)
 set_tests_properties(render_py PROPERTIES TIMEOUT 180
   ENVIRONMENT "HELIO_BIN=$<TARGET_FILE_DIR:helio-preview>")
+add_test(NAME docs_gallery_matches_examples COMMAND ${HELIO_SYSTEM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/gallery_test.py)
 
 # The whole pipeline with real processes: 4 simulation ranks, a 2-rank compositor group, the
 # tap, then the embedded mode (tests/pipeline_e2e.sh drives it).
