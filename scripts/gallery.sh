@@ -3,16 +3,17 @@
 # helio-demo (scripts/render_examples.sh: 4 ranks, embedded compositor), the last frame of
 # each scene scaled to 480 pixels wide with ffmpeg, written to docs/gallery/<example>_<scene>.png,
 # and one section per example with its own description (the TOML's opening comment).
-#   scripts/gallery.sh [EXAMPLE...]        (about 3 minutes for all of them on 2 cores)
+#   scripts/gallery.sh        (every example: the page lists them all; about 40 s on 2 cores)
 # Needs a build in build/ and ffmpeg.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 command -v ffmpeg > /dev/null || { echo "gallery: ffmpeg is needed (Debian: apt install ffmpeg)" >&2; exit 1; }
-names=("$@")
-[ ${#names[@]} -gt 0 ] || names=($(ls "$root/examples" | sed -n 's/\.toml$//p'))
+[ $# -eq 0 ] || { echo "usage: $0 (it renders every example)" >&2; exit 2; }
+names=($(ls "$root/examples" | sed -n 's/\.toml$//p'))
 work="$(mktemp -d /tmp/helio-gallery-XXXXXX)"
 trap 'rm -rf "$work"' EXIT
 bash "$root/scripts/render_examples.sh" "$work" "${names[@]}"
+rm -rf "$root/docs/gallery"
 mkdir -p "$root/docs/gallery"
 doc="$root/docs/GALLERY.md"
 {

@@ -68,6 +68,9 @@ AxesMargins polar_axes_margins(const AnnotationStyle& s, bool mirror) {
   m.right = static_cast<int>(std::ceil(reach + kThetaLabelRoom * em));
   m.left = mirror ? m.right : static_cast<int>(std::ceil(reach + (kRLabelRoom + 0.4 + kNameThickness + 0.4) * em));
   m.top = m.bottom = static_cast<int>(std::ceil(reach + kLabelHeight * em));
+  // The mirrored disk's R ruler runs below it, under the bottom theta label: its line, ticks,
+  // labels and name.
+  if (mirror) m.bottom += static_cast<int>(std::ceil(s.gap_px + reach + (kLabelHeight + kNameThickness) * em));
   return m;
 }
 
@@ -85,27 +88,28 @@ void append_polar_axes(proto::DisplayList& out, const CanvasLayout& layout, cons
     add_line(out, arc(m, f, f.r_hi, th0, th1, sign), s);
     if (f.r_lo > 0) add_line(out, arc(m, f, f.r_lo, th0, th1, sign), s);
     for (double a : {th0, th1}) {
-      if (sign < 0 && (a == 0.0 || a == std::numbers::pi)) continue;  // on the axis: drawn by the right half
+      // An edge on the symmetry axis bounds the mirrored disk nowhere (the data runs across
+      // it): no line there, over the polar data.
+      if (f.mirror && (a == 0.0 || a == std::numbers::pi)) continue;
       add_line(out, {m(f.centre[0] + sign * f.r_lo * std::sin(a), f.centre[1] + f.r_lo * std::cos(a)),
                      m(f.centre[0] + sign * f.r_hi * std::sin(a), f.centre[1] + f.r_hi * std::cos(a))},
                s);
     }
   }
 
-  // R along the symmetry axis.
+  // R. The half disk has no data left of its symmetry axis: the axis is the data's left edge,
+  // ticks point left and labels sit in the margin. The mirrored disk has data on both sides
+  // of it, so R gets a ruler of its own below the disk (X = +-R from the centre, the radius
+  // along the equator), where it covers nothing.
+  const NiceTicks nt = nice_ticks(0.0, f.r_hi, spec.target_ticks);
+  const std::vector<std::string> labels = format_ticks(nt.values);
+  const double widest = widest_em(labels);
   const proto::Point axis_top = m(f.centre[0], f.centre[1] + f.r_hi);
-  const float ax = axis_top.x;
-  if (ax >= r.x - 0.5f && ax <= r.right() + 0.5f) {
-    // The half disk has no data left of the axis: ticks point that way and labels need no
-    // backing. The mirrored disk has data on both sides: ticks cross the axis.
-    const bool at_edge = !f.mirror;
-    const float x = crisp_coordinate(ax, lw);
-    const NiceTicks nt = nice_ticks(0.0, f.r_hi, spec.target_ticks);
-    const std::vector<std::string> labels = format_ticks(nt.values);
-    const double widest = widest_em(labels);
+  if (!f.mirror && axis_top.x >= r.x - 0.5f && axis_top.x <= r.right() + 0.5f) {
+    const float x = crisp_coordinate(axis_top.x, lw);
     const float room = static_cast<float>(kRLabelRoom * em);
     const float size = widest * em > room ? static_cast<float>(room / widest) : em;
-    const float tick0 = at_edge ? x - lw - s.tick_px : x - s.tick_px / 2, tick1 = at_edge ? x : x + s.tick_px / 2;
+    const float tick0 = x - lw - s.tick_px, tick1 = x;
     const float label_right = tick0 - s.gap_px;
     for (std::size_t i = 0; i < nt.values.size(); ++i) {
       for (double side : {1.0, -1.0}) {
@@ -114,19 +118,32 @@ void append_polar_axes(proto::DisplayList& out, const CanvasLayout& layout, cons
         if (yv < r.y - 0.5f || yv > r.bottom() + 0.5f) continue;
         const float y = crisp_coordinate(yv, lw);
         out.items.push_back(proto::Polyline{{{tick0, y}, {tick1, y}}, lw, s.ink, false});
-        if (!at_edge) {
-          const float w = static_cast<float>(text_width_em(labels[i])) * size, pad = 0.2f * em;
-          out.items.push_back(proto::FilledRect{label_right - w - pad, y - 0.55f * size, label_right + pad,
-                                                y + 0.55f * size, s.backing});
-        }
         out.items.push_back(proto::Text{labels[i], label_right, y, size, 0, proto::Anchor::right, s.ink});
       }
     }
-    if (at_edge) {
-      // Reads upwards beside the upper half of the axis, bottom edge facing the labels.
-      const float nx = label_right - static_cast<float>(widest * size + 0.4 * em);
-      const float ny = (axis_top.y + m(f.centre[0], f.centre[1]).y) / 2;
-      out.items.push_back(proto::Text{"r", nx, ny, s.label_font_px, 90, proto::Anchor::bottom, s.ink});
+    // Reads upwards beside the upper half of the axis, bottom edge facing the labels.
+    const float nx = label_right - static_cast<float>(widest * size + 0.4 * em);
+    const float ny = (axis_top.y + m(f.centre[0], f.centre[1]).y) / 2;
+    out.items.push_back(proto::Text{"r", nx, ny, s.label_font_px, 90, proto::Anchor::bottom, s.ink});
+  } else if (f.mirror) {
+    // Below the shape's lowest point and the theta label there.
+    const double z_low = f.centre[1] + std::cos(th1) * (std::cos(th1) < 0 ? f.r_hi : f.r_lo);
+    const float reach = lw + s.tick_px + s.gap_px;
+    const float y = crisp_coordinate(m(f.centre[0], z_low).y + reach + static_cast<float>(kLabelHeight) * em + s.gap_px, lw);
+    const float x0 = m(f.centre[0] - f.r_hi, 0).x, x1 = m(f.centre[0] + f.r_hi, 0).x;
+    if (near_canvas({x0, y}) && near_canvas({x1, y})) {
+      out.items.push_back(proto::Polyline{{{x0, y}, {x1, y}}, lw, s.ink, false});
+      const float label_y = y + lw + s.tick_px + s.gap_px;
+      for (std::size_t i = 0; i < nt.values.size(); ++i)
+        for (double side : {1.0, -1.0}) {
+          if (nt.values[i] == 0.0 && side < 0) continue;
+          const float x = crisp_coordinate(m(f.centre[0] + side * nt.values[i], 0).x, lw);
+          out.items.push_back(proto::Polyline{{{x, y}, {x, y + lw + s.tick_px}}, lw, s.ink, false});
+          out.items.push_back(proto::Text{labels[i], x, label_y, em, 0, proto::Anchor::top, s.ink});
+        }
+      // The name right of the ruler's last label, on the labels' line.
+      const float name_x = x1 + static_cast<float>((0.5 * widest_em({labels.back()}) + 0.6) * em);
+      out.items.push_back(proto::Text{"r", name_x, label_y, s.label_font_px, 0, proto::Anchor::top_left, s.ink});
     }
   }
 
@@ -149,6 +166,17 @@ void append_polar_axes(proto::DisplayList& out, const CanvasLayout& layout, cons
       out.items.push_back(proto::Text{label, p.x + static_cast<float>(nx) * at, p.y + static_cast<float>(ny) * at, em,
                                       0, anchor_away_from(nx, ny), s.ink});
     }
+  }
+  // The name between the first two ticks on the right, where no label sits.
+  const int k0 = static_cast<int>(std::ceil(th0 * d / std::numbers::pi - 1e-9));
+  if ((k0 + 1) * std::numbers::pi / d <= th1 + 1e-9) {
+    const double a = (k0 + 0.5) * std::numbers::pi / d;
+    const double nx = std::sin(a), ny = -std::cos(a);
+    const proto::Point p = m(f.centre[0] + f.r_hi * std::sin(a), f.centre[1] + f.r_hi * std::cos(a));
+    const float at = lw + s.gap_px;
+    if (near_canvas(p))
+      out.items.push_back(proto::Text{"\xce\xb8", p.x + static_cast<float>(nx) * at, p.y + static_cast<float>(ny) * at,
+                                      s.label_font_px, 0, anchor_away_from(nx, ny), s.ink});  // U+03B8
   }
 }
 

@@ -4,18 +4,18 @@
 // centre moved by the moving view's pan:
 //  - the spine: the outer arc r = r_hi and, when r_lo > 0, the inner arc r = r_lo, over
 //    [theta_lo, theta_hi], and the radial edges at theta_lo and theta_hi (with mirror, the same
-//    reflected to X < 0: the full disk or annulus);
-//  - the R axis along the symmetry axis X = 0, measured from the centre (R = 0 there): ticks
-//    at Z = +R and Z = -R for nice values R in [0, r_hi], each labelled R. On the half disk the
-//    axis is the data's left edge (the frame's, up to the aspect widening), ticks point left and
-//    labels sit left of it, in the margin; on the mirrored disk the axis runs through the
-//    middle, ticks cross it and labels sit left of it on a translucent backing. On the half disk the name "r" reads upwards beside the upper
-//    half (axis_labels name Cartesian axes only);
+//    reflected to X < 0: the full disk or annulus, with no edge along the symmetry axis, which
+//    the data runs across);
+//  - R: nice values in [0, r_hi]. On the half disk, along the symmetry axis X = 0 (the data's
+//    left edge, up to the aspect widening): ticks at Z = +-R pointing left, labels and the name
+//    "r" (reading upwards) in the left margin. On the mirrored disk, whose data lies on both
+//    sides of that axis, on a ruler of its own below the disk (under the bottom theta label):
+//    ticks at X = +-R from the centre, labels below them, the name "r" at its right end;
 //  - the Theta axis along the outer arc: ticks pointing outwards at multiples of pi / d
 //    (d a power of two, at most axis_ticks intervals over [theta_lo, theta_hi]), labelled as pi
 //    fractions with the Greek letter ("0", "π/4", "π/2", "3π/4", "π"), each label placed
 //    radially outside its tick; mirrored ticks on the left half repeat the labels (theta is
-//    measured from +Z on both sides).
+//    measured from +Z on both sides); its name "θ" outside the arc between the first two ticks.
 #include "proto/display_list.hpp"
 #include "sim_side/overlay/axes_style.hpp"
 #include "sim_side/overlay/canvas_layout.hpp"

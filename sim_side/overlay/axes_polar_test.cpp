@@ -76,22 +76,38 @@ TEST(PolarAxes, MirroredDiskTicksAndLabels) {
     EXPECT_NEAR(std::fabs(t.x - cx), (100 + out) * std::sqrt(0.5), 0.01);
     EXPECT_NEAR(t.y - cy, (100 + out) * std::sqrt(0.5), 0.01);
   }
-  // R along the axis: 0, 2, ..., 10 at the centre's column, above and below; "0" once at the
-  // centre (one of the "0" texts is the theta label at the top).
+  // R on a ruler below the disk, under the pi label: 0 at the centre's column, 2, ..., 10 at
+  // X = +-R (one of the "0" texts is the theta label at the top).
   ASSERT_EQ(zero.size(), 2u);
+  const float ruler_labels = zero[0].y > zero[1].y ? zero[0].y : zero[1].y;
+  EXPECT_GT(ruler_labels, pi[0].y + 1.0f * s.tick_font_px) << "below the pi label";
   for (int v : {2, 4, 6, 8, 10}) {
     const auto ts = texts_named(list, std::to_string(v));
     ASSERT_EQ(ts.size(), 2u) << v;
     for (const auto& t : ts) {
-      EXPECT_NEAR(std::fabs(t.y - cy), 10.0f * v, 0.5f) << v;
-      EXPECT_LT(t.x, cx);
-      EXPECT_EQ(t.anchor, proto::Anchor::right);
+      EXPECT_NEAR(std::fabs(t.x - cx), 10.0f * v, 0.5f) << v;
+      EXPECT_FLOAT_EQ(t.y, ruler_labels) << v;
+      EXPECT_EQ(t.anchor, proto::Anchor::top);
     }
   }
-  // Labels over the data get a backing box.
-  int backings = 0;
-  for (const auto& item : list.items) backings += std::holds_alternative<proto::FilledRect>(item);
-  EXPECT_EQ(backings, 11);
+  EXPECT_EQ(texts_named(list, "r").size(), 1u);
+  EXPECT_EQ(texts_named(list, "\xce\xb8").size(), 1u);  // theta's name
+  // Nothing over the data: no backing boxes, every label outside the outer arc, and no line
+  // along the symmetry axis (the data runs across it).
+  for (const auto& item : list.items) {
+    EXPECT_FALSE(std::holds_alternative<proto::FilledRect>(item));
+    if (const auto* t = std::get_if<proto::Text>(&item))
+      EXPECT_GT(std::hypot(t->x - cx, t->y - cy), 100.0f) << t->utf8;
+    if (const auto* p = std::get_if<proto::Polyline>(&item)) {
+      bool vertical_through_centre = p->points.size() == 2 && std::fabs(p->points[0].x - cx) < 1.0f &&
+                                     std::fabs(p->points[1].x - cx) < 1.0f &&
+                                     std::fabs(p->points[0].y - p->points[1].y) > 20.0f;
+      EXPECT_FALSE(vertical_through_centre) << "a line on the symmetry axis";
+    }
+  }
+  // The bottom margin holds the ruler: every text inside the canvas.
+  for (const auto& item : list.items)
+    if (const auto* t = std::get_if<proto::Text>(&item)) EXPECT_LT(t->y + s.tick_font_px, l.height) << t->utf8;
 }
 
 TEST(PolarAxes, HalfDiskPutsTheRAxisOnTheLeftEdge) {
