@@ -9,6 +9,9 @@
 
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <string>
 
 #include "compositor/overlay_raster.hpp"
@@ -189,6 +192,56 @@ TEST(AxesFrames, LabelsStayOnTheCanvasAndApart) {
   }
 }
 
+// Each text drawn alone with the compositor's rasterizer: its solid ink inside the canvas and
+// off its 1-pixel edge, and apart from every other text's, with a gap (each ink grown by a fifth
+// of the tick font stays clear of every other's: touching labels read as one, "10" and "10" as
+// "1010").
+void expect_ink_apart(const CanvasLayout& l, const proto::DisplayList& list, Font& font, const std::string& name) {
+  std::vector<std::vector<bool>> inks;
+  std::vector<std::string> texts;
+  const int r = std::max(1, static_cast<int>(std::lround(0.2 * l.style.tick_font_px)));
+  for (const auto& item : list.items) {
+    const auto* t = std::get_if<proto::Text>(&item);
+    if (!t) continue;
+    RgbImage alone(l.width, l.height, 0.0f, 0.0f, 0.0f);
+    proto::DisplayList one;
+    proto::Text white = *t;
+    white.color = {1, 1, 1, 1};
+    one.items.push_back(white);
+    ASSERT_EQ(draw_display_list(alone, one, font), "");
+    std::vector<bool> ink(static_cast<std::size_t>(l.width) * l.height);
+    std::size_t solid = 0, on_edge = 0;
+    for (int y = 0; y < l.height; ++y)
+      for (int x = 0; x < l.width; ++x) {
+        const std::size_t p = static_cast<std::size_t>(y) * l.width + x;
+        ink[p] = alone.rgb[3 * p] > 0.5f;  // solid ink, not its fringe
+        solid += ink[p];
+        on_edge += ink[p] && (x == 0 || y == 0 || x == l.width - 1 || y == l.height - 1);
+      }
+    // A text cut by the canvas leaves ink on its edge (or none at all, wholly outside).
+    EXPECT_GT(solid, 0u) << name << ": \"" << t->utf8 << "\" draws nothing (off the canvas?)";
+    EXPECT_EQ(on_edge, 0u) << name << ": \"" << t->utf8 << "\" touches the canvas edge";
+    std::vector<bool> grown(ink.size());
+    for (int y = 0; y < l.height; ++y)
+      for (int x = 0; x < l.width; ++x)
+        if (ink[static_cast<std::size_t>(y) * l.width + x])
+          for (int dy = -r; dy <= r; ++dy)
+            for (int dx = -r; dx <= r; ++dx) {
+              const int X = x + dx, Y = y + dy;
+              if (X >= 0 && Y >= 0 && X < l.width && Y < l.height) grown[static_cast<std::size_t>(Y) * l.width + X] = true;
+            }
+    for (std::size_t i = 0; i < inks.size(); ++i) {
+      std::size_t near = 0;
+      for (std::size_t p = 0; p < ink.size(); ++p) near += grown[p] && inks[i][p];
+      EXPECT_EQ(near, 0u) << name << ": \"" << texts[i] << "\" and \"" << t->utf8 << "\" come within " << r
+                          << " px of each other (" << near << " px)";
+    }
+    inks.push_back(std::move(ink));
+    texts.push_back(t->utf8);
+  }
+  EXPECT_GT(inks.size(), 2u) << name;
+}
+
 // The 3D axes' labels turn with their edges, so their ink is found by drawing each alone with
 // the compositor's rasterizer: no two texts of the overlay (tick labels, names, colorbar,
 // time) come near each other's solid ink. The
@@ -212,43 +265,30 @@ TEST(AxesFrames, RotatedLabelsKeepAGap) {
   for (const auto& [name, toml] : views) {
     const Config cfg = load_config(toml);
     const CanvasLayout l = frame_canvas_layout(cfg);
-    const FrameOverlayBuild o = frame_overlay_at(cfg, l, 1.25);
-    std::vector<std::vector<bool>> inks;
-    std::vector<std::string> texts;
-    for (const auto& item : o.list.items) {
-      const auto* t = std::get_if<proto::Text>(&item);
-      if (!t) continue;
-      RgbImage alone(l.width, l.height, 0.0f, 0.0f, 0.0f);
-      proto::DisplayList one;
-      proto::Text white = *t;
-      white.color = {1, 1, 1, 1};
-      one.items.push_back(white);
-      ASSERT_EQ(draw_display_list(alone, one, font), "");
-      std::vector<bool> ink(static_cast<std::size_t>(l.width) * l.height);
-      for (std::size_t p = 0; p < ink.size(); ++p) ink[p] = alone.rgb[3 * p] > 0.5f;  // solid ink, not its fringe
-      // Apart means a gap: each text's ink grown by a fifth of the tick font must stay clear
-      // of every other's (touching labels read as one: "10" and "10" as "1010").
-      const int r = std::max(1, static_cast<int>(std::lround(0.2 * l.style.tick_font_px)));
-      std::vector<bool> grown(ink.size());
-      for (int y = 0; y < l.height; ++y)
-        for (int x = 0; x < l.width; ++x)
-          if (ink[static_cast<std::size_t>(y) * l.width + x])
-            for (int dy = -r; dy <= r; ++dy)
-              for (int dx = -r; dx <= r; ++dx) {
-                const int X = x + dx, Y = y + dy;
-                if (X >= 0 && Y >= 0 && X < l.width && Y < l.height) grown[static_cast<std::size_t>(Y) * l.width + X] = true;
-              }
-      for (std::size_t i = 0; i < inks.size(); ++i) {
-        std::size_t near = 0;
-        for (std::size_t p = 0; p < ink.size(); ++p) near += grown[p] && inks[i][p];
-        EXPECT_EQ(near, 0u) << name << ": \"" << texts[i] << "\" and \"" << t->utf8 << "\" come within " << r
-                            << " px of each other (" << near << " px)";
-      }
-      inks.push_back(std::move(ink));
-      texts.push_back(t->utf8);
-    }
-    EXPECT_GT(inks.size(), 8u) << name;
+    expect_ink_apart(l, frame_overlay_at(cfg, l, 1.25).list, font, name);
   }
+}
+
+// Every example as it ships, every scene, at its first and last frame time: no two texts of
+// the overlay come near each other's ink, and none leaves the canvas or crosses its edge.
+TEST(AxesFrames, EveryExampleKeepsItsLabelsApartAndOnTheCanvas) {
+  Font font;
+  ASSERT_TRUE(font.ok());
+  int examples = 0;
+  for (const auto& e : std::filesystem::directory_iterator(std::string(HELIO_SOURCE_DIR) + "/examples")) {
+    if (e.path().extension() != ".toml") continue;
+    ++examples;
+    std::ifstream in(e.path());
+    const std::string toml((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const Config cfg = load_config(toml);
+    const CanvasLayout l = frame_canvas_layout(cfg);
+    for (std::size_t scene = 0; scene < cfg.render.scenes.size(); ++scene)
+      for (double t : {0.0, 10.0}) {
+        const std::string name = e.path().stem().string() + " scene " + std::to_string(scene) + " t " + std::to_string(t);
+        expect_ink_apart(l, frame_overlay_at(cfg, l, t, scene).list, font, name);
+      }
+  }
+  EXPECT_GE(examples, 8);
 }
 
 TEST(AxesFrames, ReadableAt4096) {
