@@ -58,7 +58,8 @@ Figures run(const std::string& encoding, std::uint32_t n, std::uint32_t k, std::
   const int port = 20000 + static_cast<int>(rng() % 30000);
   helio::testing::Child mpi({MPIEXEC, "-n", std::to_string(k), "--oversubscribe", exe_dir + "/helio-compositor",
                              "--listen", "tcp://127.0.0.1:" + std::to_string(port), "--contact", work + "/contact",
-                             "--output-root", work, "--tree-encoding", encoding, "--max-frames", "16"},
+                             "--output-root", work, "--tree-encoding", encoding, "--max-frames", "16",
+                             "--verbose"},  // the figures come from the per-frame lines
                             work + "/out.txt", work + "/err.txt");
   const auto until = Clock::now() + std::chrono::seconds(60);
   while (!std::filesystem::exists(work + "/contact") && mpi.running() && Clock::now() < until)

@@ -17,7 +17,7 @@ group_start() {
     rm -f "$dir/contact"
     port=$((20000 + (RANDOM * 32768 + RANDOM) % 12000))  # below the ephemeral range the loadgen's N connections use
     setsid mpiexec -n "$k" --oversubscribe "$HELIO_BIN/helio-compositor" --listen "tcp://127.0.0.1:$port" \
-      --contact "$dir/contact" --output-root "$dir/out" "$@" >"$dir/compositor.out" 2>"$dir/compositor.err" &
+      --contact "$dir/contact" --output-root "$dir/out" --verbose "$@" >"$dir/compositor.out" 2>"$dir/compositor.err" &
     GROUP_PID=$!
     GROUP_DIR="$dir"
     for i in $(seq 600); do

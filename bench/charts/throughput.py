@@ -190,13 +190,14 @@ def headline(rates, demo):
         if r and r["copy_cold_ms"] > 0.0 and r["scenes"] > 0:
             share = r["own_cpu_ms_median"] / r["scenes"]
             ratio = share / r["copy_cold_ms"]
+            warm = f"{share / r['copy_ms']:.0f}x" if r["copy_ms"] > 0 else "below the clock"
             yield (f"goal: render()'s own work per scene / one block copy ({cfg[0]} rank(s) {cfg[1]})",
                    f"{ratio:.1f}", "x",
                    f"goal <= 3: {'met' if ratio <= 3.0 else 'not met'}; {share:.2f} ms CPU per scene "
                    f"({int(r['scenes'])} per call: {r['blocked_cpu_ms_median']:.2f} ms, of it "
                    f"{r['source_cpu_ms_median']:.2f} in the source and {r['wait_cpu_ms_median']:.2f} waiting in MPI); "
                    f"a cold copy of the block {r['copy_cold_ms']:.3f} ms, warm {r['copy_ms']:.3f} ms "
-                   f"({share / r['copy_ms']:.0f}x); wall time held {r['blocked_ms_median']:.1f} ms "
+                   f"({warm}); wall time held {r['blocked_ms_median']:.1f} ms "
                    f"(source {r['source_ms_median']:.1f})")
     n_on = len([r for r in demo if (int(r["ranks"]), r["grid"], int(r["steps"])) == main_cfg and r["render"] == "true"])
     # What a frame costs the machine, not only the clock: on a CPU device the background
