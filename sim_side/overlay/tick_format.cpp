@@ -60,23 +60,19 @@ std::vector<std::string> format_ticks(const std::vector<double>& values) {
   if (spacing == 0) spacing = max_abs > 0 ? max_abs : 1;  // a single distinct value
   const double tol = 0.05 * spacing;
 
-  // Exact first: a tick at 0.375 reads "0.375", not a "0.38" that no tick sits at. Only where
-  // no short label is exact (thirds, an arbitrary range's quarters) does the precision stop
-  // at what tells neighbours apart.
+  // What tells neighbours apart, then exact where that costs at most two more digits: a tick
+  // at 0.375 reads "0.375", not a "0.38" that no tick sits at, while thirds or the quarters of
+  // an arbitrary range (0.250075) keep their short labels.
   const bool plain = max_abs == 0 || (max_abs >= 1e-3 && max_abs < 1e5);
-  const double exact = 1e-9 * spacing;
   bool fixed = plain;
-  int p = plain ? precision_for(sorted, "%.*f", 6, exact) : -1;
-  if (p < 0 && !plain) p = precision_for(sorted, "%.*e", 6, exact);
-  if (p < 0) {
-    fixed = plain;
-    p = fixed ? precision_for(sorted, "%.*f", 4, tol) : -1;
-    if (p < 0) fixed = false;
-    if (!fixed) {
-      p = precision_for(sorted, "%.*e", 6, tol);
-      if (p < 0) p = 6;
-    }
+  int p = fixed ? precision_for(sorted, "%.*f", 4, tol) : -1;
+  if (p < 0) fixed = false;
+  if (!fixed) {
+    p = precision_for(sorted, "%.*e", 6, tol);
+    if (p < 0) p = 6;
   }
+  const int exact = precision_for(sorted, fixed ? "%.*f" : "%.*e", std::min(p + 2, 6), 1e-9 * spacing);
+  if (exact >= 0) p = exact;
   for (double v : values) {
     if (!std::isfinite(v)) {
       out.push_back(std::isnan(v) ? "nan" : (v > 0 ? "inf" : "-inf"));

@@ -34,7 +34,11 @@ TEST(TickFormat, ExactWhereAShortLabelIsExact) {
   EXPECT_EQ(format_ticks(V{0, 0.00375, 0.0075, 0.01125, 0.015}), (S{"0", "0.00375", "0.0075", "0.01125", "0.015"}));
   EXPECT_EQ(format_ticks(V{0, 0.0625, 0.125}), (S{"0", "0.0625", "0.125"}));
   EXPECT_EQ(format_ticks(V{0, 1.25e5, 2.5e5}), (S{"0", "1.25e+05", "2.5e+05"}));
-  // A label is never a rounding of its tick when six decimals would have been exact.
+  // Exact only where it costs at most two digits more than telling neighbours apart: an
+  // arbitrary range's quarters keep short labels.
+  EXPECT_EQ(format_ticks(V{1e-4, 0.250075, 0.50005, 0.750025, 1}), (S{"0", "0.25", "0.5", "0.75", "1"}));
+  EXPECT_EQ(format_ticks(V{0.123, 0.31725, 0.5115, 0.70575, 0.9}), (S{"0.12", "0.32", "0.51", "0.71", "0.9"}));
+  // Even quarters of short decimals read exactly.
   for (const double max : {1.5, 0.7, 2.2, 0.03, 12.5, 4.0}) {
     V v;
     for (int i = 0; i <= 4; ++i) v.push_back(i == 4 ? max : i * max / 4);
