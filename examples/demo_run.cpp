@@ -39,8 +39,9 @@ double warm_copy_ms(std::size_t cells) {
 }
 
 // The median of 31 copies, each between slices of two rings of at least 128 MiB (and 4 of
-// the L3 cache, where sysconf knows it) that the earlier copies have not touched since, so
-// that neither side is in cache, as a simulation's field is not when render() reads it.
+// the L3 cache, where sysconf knows it), taken in turn: between two copies of one slice the
+// others touch the rest of the rings, so neither side is in cache, as a simulation's field is
+// not when render() reads it.
 double cold_copy_ms(std::size_t cells) {
   if (cells == 0) return 0.0;
   const long l3 = sysconf(_SC_LEVEL3_CACHE_SIZE);

@@ -43,7 +43,7 @@ struct DemoResult {
   // block as float32 (its active cells), after the run: the yardstick
   // for what render() holds the step beyond the source's own time. Warm: best of 5, the same
   // buffers each time (in cache when the block fits). Cold: the median over copies that each
-  // read and write memory untouched for more than the last-level cache, as in situ, where
+  // read and write memory not touched since more than the last-level cache was, as in situ, where
   // the simulation has streamed through its whole state since the block was last read.
   double copy_ms = 0.0, copy_cold_ms = 0.0;
   std::size_t scenes = 0;  // scenes per render() call

@@ -123,8 +123,10 @@ struct Renderer::Impl {
   bool finished = false;
 
   mutable std::mutex stats_mutex;
+  mutable std::mutex log_mutex;  // options.log is called one line at a time
   // Block buffers of frames already rendered, for the next render() call to build its blocks
-  // on rather than allocate anew (prepare_scalar zeroes them); at most one call's worth is kept.
+  // on rather than allocate anew; all zeros (the worker zeroes what it gives back), at most
+  // one call's worth.
   std::mutex spare_mutex;
   std::vector<std::vector<float>> spare;
   RendererStats stats;
@@ -148,6 +150,7 @@ struct Renderer::Impl {
   }
 
   void log(Severity s, const std::string& msg) const {
+    std::lock_guard lock(log_mutex);  // the step, the worker and a progress thread all log
     if (options.log) return options.log(s, msg);
     if (s == Severity::info && rank != 0) return;
     const char* tag = s == Severity::error ? "error: " : s == Severity::warning ? "warning: " : "";

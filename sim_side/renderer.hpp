@@ -32,7 +32,8 @@ struct RendererOptions {
   // endpoint / HELIO_COMPOSITOR / ./compositor.contact.
   std::shared_ptr<MessageSink> sink;
   // Receives every log line. Null: stderr ("heliograph: warning: ..."); info lines only from
-  // rank 0, warnings and errors from every rank.
+  // rank 0, warnings and errors from every rank. Called from the simulation's thread, the
+  // background render thread and a progress thread (long phases), one call at a time.
   std::function<void(Severity, const std::string&)> log;
   // Starts the embedded compositor (collective; see embedded/embedded_compositor.hpp, which
   // fills this in). Used when [render.compositor] asks for the embedded mode, the default

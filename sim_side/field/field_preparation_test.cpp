@@ -49,10 +49,10 @@ std::vector<CellBox> halves() {
   return {a, b};
 }
 
-// Blocks built on spare buffers of earlier frames must be what fresh blocks are (zeroed, then
-// filled: a source may add into its buffer): spare buffers full of NaN, of other sizes, give
-// the same bits as fresh blocks, in 3D and 2D, for a plain quantity and a magnitude (which
-// takes a scratch buffer from the spares too).
+// Blocks built on spare buffers of earlier frames must be what fresh blocks are: zeroed spares
+// (the contract) of other sizes give the same bits as fresh blocks, in 3D and 2D, for a plain
+// quantity and a magnitude (which takes a scratch buffer from the spares too and gives it back
+// zeroed).
 TEST(FieldPreparation, SpareBuffersGiveTheSameBlocksAsFreshOnes) {
   for (const int dim : {3, 2}) {
     CellBox g = grid();

@@ -10,6 +10,7 @@
 #include "tests/mpi/mpi_support.hpp"
 
 #include <chrono>
+#include <map>
 #include <functional>
 #include <cmath>
 #include <thread>
@@ -223,6 +224,91 @@ std::function<void(Severity, const std::string&)> keep_warnings(std::vector<std:
   return [&into](Severity s, const std::string& m) {
     if (s == Severity::warning) into.push_back(m);
   };
+}
+
+// A source that adds into its buffer (as one summing a moment over species does) sees zeros
+// on every frame: the blocks the renderer reuses from earlier frames come back zeroed. The
+// field does not change with time, so every frame's tiles are the first frame's, bit for bit,
+// for a plain moment and for a magnitude (whose scratch buffer is reused too).
+TEST(RendererMpi, ASourceThatAddsIntoItsBufferSeesZerosOnEveryFrame) {
+  struct Adding : AnalyticSource {
+    bool moment(const FieldRequest& r, const BlockView& out) override {
+      if (r.quantity != Quantity::N) return false;
+      for (std::int64_t k = 0; k < out.box.n[2]; ++k)
+        for (std::int64_t j = 0; j < out.box.n[1]; ++j)
+          for (std::int64_t i = 0; i < out.box.n[0]; ++i)
+            out.at(i, j, k) += static_cast<float>(analytic(out.box.lo[0] + i + 0.5, out.box.lo[1] + j + 0.5, 0.0));
+      return true;
+    }
+    bool vector_component(VectorField f, int c, const BlockView& out) override {
+      if (f != VectorField::B) return false;
+      for (std::int64_t k = 0; k < out.box.n[2]; ++k)
+        for (std::int64_t j = 0; j < out.box.n[1]; ++j)
+          for (std::int64_t i = 0; i < out.box.n[0]; ++i)
+            out.at(i, j, k) += static_cast<float>(c * analytic(out.box.lo[0] + i + 0.5, out.box.lo[1] + j + 0.5, 0.0));
+      return true;
+    }
+  };
+  const Config cfg = load(R"(
+[simulation]
+name = "adding"
+[grid]
+resolution = [48, 32]
+extent = [[-3.0, 3.0], [-2.0, 2.0]]
+[render]
+enable = true
+interval = 1
+width = 96
+height = 64
+colorbar = false
+[[render.scene]]
+field = "N"
+min = 0.0
+max = 1.0
+[[render.scene]]
+field = "Bmag"
+min = 0.0
+max = 3.0
+)");
+  auto sink = std::make_shared<CollectingSink>(1, 7);
+  RendererOptions opt;
+  opt.sink = sink;
+  opt.output_folder = "/tmp";
+  opt.queue_frames = 8;
+  std::vector<std::string> warnings;
+  opt.log = keep_warnings(warnings);
+  {
+    Renderer r(cfg, {my_slab(48, 32)}, MPI_COMM_WORLD, opt);
+    ASSERT_TRUE(r.active());
+    Adding src;
+    // One frame at a time, so that each takes the buffers the one before gave back (the
+    // worker gives them back right after it counts the frame rendered).
+    for (std::uint64_t step = 0; step < 4; ++step) {
+      r.render(step, 0.0, src);
+      const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+      while (r.stats().frames_rendered < 2 * (step + 1) && std::chrono::steady_clock::now() < until)
+        std::this_thread::sleep_for(std::chrono::milliseconds(5));
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    }
+    r.finish();
+    EXPECT_EQ(r.stats().frames_rendered, 8u);
+  }
+  EXPECT_TRUE(warnings.empty()) << warnings.front();
+  std::map<std::pair<std::uint64_t, std::uint32_t>, std::vector<proto::Tile>> tiles;  // (cycle, scene)
+  for (auto& [k, bytes] : sink->sent) {
+    proto::DecodeResult d = proto::decode(bytes, sink->tok);
+    if (auto* t = std::get_if<proto::Tile>(&d)) tiles[{t->cycle, t->scene_index}].push_back(*t);
+  }
+  for (std::uint32_t scene : {0u, 1u}) {
+    const auto& a = tiles[std::make_pair(std::uint64_t{0}, scene)];
+    ASSERT_FALSE(a.empty()) << scene;
+    for (std::uint64_t cycle = 1; cycle < 4; ++cycle) {
+      const auto& b = tiles[std::make_pair(cycle, scene)];
+      ASSERT_EQ(a.size(), b.size()) << scene << " " << cycle;
+      for (std::size_t i = 0; i < a.size(); ++i)
+        EXPECT_EQ(a[i].pixels, b[i].pixels) << "scene " << scene << " cycle " << cycle << ": not the first frame's";
+    }
+  }
 }
 
 TEST(RendererMpi, NonFiniteCellsAreCountedAndWarnedOncePerScene) {
