@@ -14,6 +14,58 @@ constexpr double kTitle = 1.2 * 1.17;
 
 double block_width_em() { return kBar + kLabelRoom + kTitleGap + kTitle; }
 
+// The colorbar's placement for the layout's style (see the header); bar from 10% to 90% of
+// the region's height.
+void place_colorbar(CanvasLayout& out, int w, int h, int ml, int mr, int mt) {
+  const AnnotationStyle& s = out.style;
+  const double em = s.tick_font_px;
+  const double parts = s.tick_px + s.gap_px;
+  ColorbarPlacement& c = out.colorbar_place;
+  const double block = block_width_em() * em + parts;
+  // Outside: the bar starts a gap to the right of the region (and of any axis margin);
+  // inside: the block ends a gap before the region's right edge.
+  const double bar_x0 = out.colorbar_outside ? ml + w + mr + kGapBefore * em
+                                             : out.region.right() - kAfter * em - block;
+  c.bar.x0 = static_cast<float>(std::round(bar_x0));
+  c.bar.x1 = c.bar.x0 + static_cast<float>(std::max(1.0, std::round(kBar * em)));
+  c.bar.y0 = static_cast<float>(mt + std::round(0.1 * h));
+  c.bar.y1 = static_cast<float>(mt + std::round(0.9 * h));
+  c.tick_label_x = c.bar.x1 + s.tick_px + s.gap_px;
+  c.tick_label_room = static_cast<float>(kLabelRoom * em);
+  c.title_x = c.tick_label_x + c.tick_label_room + static_cast<float>(kTitleGap * em);
+  c.title_room = c.bar.y1 - c.bar.y0;
+  const float pad = static_cast<float>(0.5 * em);
+  c.block = {c.bar.x0 - pad, c.bar.y0 - pad, c.title_x + static_cast<float>(kTitle * em) + pad,
+             c.bar.y1 + pad};
+}
+
+// A dome master's colorbar in the region's bottom-right corner, outside the inscribed disk:
+// the fonts go down (to 9 px) until the bar, pushed below the disk's edge, holds five labels.
+// The time band then ends above where the disk's edge meets the time label's left end (its
+// width taken as that of "T = 100.00"). False when the bar cannot hold four labels.
+bool place_in_corner(CanvasLayout& out, int w, int h, int ml, int mr, int mt, const std::array<double, 3>& background) {
+  ColorbarPlacement& c = out.colorbar_place;
+  const double cx = ml + 0.5 * w, cy = mt + 0.5 * h, radius = 0.5 * std::min(w, h);
+  for (double k = 1.0; k >= 0.3; k -= 0.05) {
+    out.style = annotation_style(static_cast<int>(std::lround(h * k)), background);
+    place_colorbar(out, w, h, ml, mr, mt);
+    const double e = out.style.tick_font_px;
+    const double dx = std::max(0.0, c.block.x0 - cx);
+    const double edge = dx < radius ? cy + std::sqrt(radius * radius - dx * dx) : mt;
+    c.bar.y0 = static_cast<float>(std::round(c.bar.y0 + std::max(0.0, edge + 0.3 * e - c.block.y0)));
+    c.bar.y1 = static_cast<float>(std::round(out.region.bottom() - (kAfter + 0.5) * e));  // the right edge's gap
+    c.block.y0 = c.bar.y0 - static_cast<float>(0.5 * e);
+    c.block.y1 = c.bar.y1 + static_cast<float>(0.5 * e);
+    c.title_room = c.bar.y1 - c.bar.y0;
+    if (c.bar.y1 - c.bar.y0 >= 6.0 * e || out.style.tick_font_px <= 9.0f) break;
+  }
+  if (c.bar.y1 - c.bar.y0 < 4.0 * out.style.tick_font_px) return false;
+  const double left = out.region.right() - 0.8 * out.style.tick_font_px - 5.2 * out.style.label_font_px;
+  const double dx = std::max(0.0, left - cx);
+  out.time_band_y1 = static_cast<float>(dx < radius ? cy - std::sqrt(radius * radius - dx * dx) : cy);
+  return true;
+}
+
 }  // namespace
 
 CanvasLayout layout_canvas(int region_width, int region_height, const CanvasOptions& options) {
@@ -36,22 +88,15 @@ CanvasLayout layout_canvas(int region_width, int region_height, const CanvasOpti
   out.height = mt + h + mb;
 
   ColorbarPlacement& c = out.colorbar_place;
-  const double block = block_width_em() * em + parts;
-  // Outside: the bar starts a gap to the right of the region (and of any axis margin);
-  // inside: the block ends a gap before the region's right edge.
-  const double bar_x0 = out.colorbar_outside ? ml + w + mr + kGapBefore * em
-                                             : out.region.right() - kAfter * em - block;
-  c.bar.x0 = static_cast<float>(std::round(bar_x0));
-  c.bar.x1 = c.bar.x0 + static_cast<float>(std::max(1.0, std::round(kBar * em)));
-  c.bar.y0 = static_cast<float>(mt + std::round(0.1 * h));
-  c.bar.y1 = static_cast<float>(mt + std::round(0.9 * h));
-  c.tick_label_x = c.bar.x1 + s.tick_px + s.gap_px;
-  c.tick_label_room = static_cast<float>(kLabelRoom * em);
-  c.title_x = c.tick_label_x + c.tick_label_room + static_cast<float>(kTitleGap * em);
-  c.title_room = c.bar.y1 - c.bar.y0;
-  const float pad = static_cast<float>(0.5 * em);
-  c.block = {c.bar.x0 - pad, c.bar.y0 - pad, c.title_x + static_cast<float>(kTitle * em) + pad,
-             c.bar.y1 + pad};
+  place_colorbar(out, w, h, ml, mr, mt);
+  out.time_band_y1 = c.bar.y0;
+  if (out.colorbar && !out.colorbar_outside && options.colorbar_in_corner &&
+      !place_in_corner(out, w, h, ml, mr, mt, options.background)) {
+    // Too small a frame (below about 480 px) for a readable bar in the corner: over the
+    // region's right edge, as on any other frame.
+    out.style = annotation_style(h, options.background);
+    place_colorbar(out, w, h, ml, mr, mt);
+  }
   return out;
 }
 

@@ -17,6 +17,11 @@ namespace helio {
 struct CanvasOptions {
   bool colorbar = true;
   bool colorbar_outside = true;
+  // A dome master's inside colorbar: in the region's bottom-right corner, outside the disk
+  // inscribed in it (whose corners carry no data), its fonts scaled down as far as 9 px so
+  // that the bar holds five labels; the time label in the top-right corner, also outside it.
+  // Frames too small for that (below about 480 px) keep the usual inside colorbar.
+  bool colorbar_in_corner = false;
   std::array<double, 3> background{0.0, 0.0, 0.0};
   // Room reserved around the region (pixels), for the axes; zero until they need it.
   int margin_left = 0, margin_right = 0, margin_top = 0, margin_bottom = 0;
@@ -47,8 +52,9 @@ struct CanvasLayout {
   AnnotationStyle style;
   bool colorbar = false;
   bool colorbar_outside = false;
-  // Computed even without a colorbar: bar.y0 is the top of the band the time label centres in.
+  // Computed even without a colorbar.
   ColorbarPlacement colorbar_place;
+  float time_band_y1 = 0;  // the time label centres in [region.y, time_band_y1] (bar.y0 but in a corner)
 };
 
 // region_width, region_height: the rendered image in pixels (values below 1 count as 1).

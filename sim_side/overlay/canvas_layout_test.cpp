@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 namespace helio {
 namespace {
 
@@ -38,6 +40,47 @@ TEST(CanvasLayout, InsideColorbarKeepsTheCanvasAndSitsInTheRegion) {
   EXPECT_LT(l.colorbar_place.block.x1, 512);
   EXPECT_GT(l.colorbar_place.block.y0, 0);
   EXPECT_LT(l.colorbar_place.block.y1, 384);
+}
+
+// A dome master's colorbar sits in the bottom-right corner, wholly outside the disk inscribed
+// in the region (the backing box's corner nearest the centre lies beyond the radius), with a
+// bar long enough for five labels at the font it is drawn with; the time label's band ends
+// above where the disk's edge meets the label's left end.
+TEST(CanvasLayout, DomeColorbarFitsTheCornerOutsideTheDisk) {
+  for (int size : {512, 1024, 4096}) {
+    CanvasOptions opt;
+    opt.colorbar_outside = false;
+    opt.colorbar_in_corner = true;
+    const CanvasLayout l = layout_canvas(size, size, opt);
+    EXPECT_EQ(l.width, size);
+    EXPECT_EQ(l.height, size);
+    const ColorbarPlacement& c = l.colorbar_place;
+    const double r = size / 2.0, dx = c.block.x0 - r, dy = c.block.y0 - r;
+    EXPECT_GT(dx, 0) << size;
+    EXPECT_GT(dy, 0) << size;
+    EXPECT_GE(dx * dx + dy * dy, r * r) << size << ": the colorbar reaches into the disk";
+    EXPECT_LE(c.block.x1, size) << size;
+    EXPECT_LE(c.block.y1, size) << size;
+    EXPECT_GE(l.style.tick_font_px, 9.0f) << size;
+    EXPECT_GE(c.bar.y1 - c.bar.y0, 5.0f * l.style.tick_font_px) << size;
+    // The time label: its band's bottom at or above the disk's edge below its left end.
+    const double left = size - 0.8 * l.style.tick_font_px - 5.2 * l.style.label_font_px - r;
+    EXPECT_LE(l.time_band_y1, r - std::sqrt(r * r - left * left) + 1e-3) << size;
+    EXPECT_GT(l.time_band_y1, 0.05 * size) << size;
+  }
+  // Elsewhere the bar spans 10%..90% of the height and the time band ends at its top; so it
+  // does on a dome master too small for the corner.
+  CanvasOptions inside;
+  inside.colorbar_outside = false;
+  const CanvasLayout l = layout_canvas(512, 512, inside);
+  EXPECT_EQ(l.colorbar_place.bar.y0, std::round(0.1 * 512));
+  EXPECT_EQ(l.time_band_y1, l.colorbar_place.bar.y0);
+  CanvasOptions small = inside;
+  small.colorbar_in_corner = true;
+  const CanvasLayout s256 = layout_canvas(256, 256, small), p256 = layout_canvas(256, 256, inside);
+  EXPECT_EQ(s256.colorbar_place.bar.y0, p256.colorbar_place.bar.y0);
+  EXPECT_EQ(s256.colorbar_place.bar.x0, p256.colorbar_place.bar.x0);
+  EXPECT_EQ(s256.style.tick_font_px, p256.style.tick_font_px);
 }
 
 TEST(CanvasLayout, NoColorbarNoMargin) {

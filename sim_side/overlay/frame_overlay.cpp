@@ -15,6 +15,7 @@ CanvasLayout frame_canvas_layout(const Config& config) {
   CanvasOptions co;
   co.colorbar = r.colorbar;
   co.colorbar_outside = kind.colorbar_outside;
+  co.colorbar_in_corner = kind.dome;  // a dome master's corners carry no data
   co.background = r.background;
   const AxesMargins m = frame_axes_margins(kind, r, annotation_style(r.height, r.background));
   co.margin_left = m.left;

@@ -19,7 +19,7 @@ void append_time_label(proto::DisplayList& out, const CanvasLayout& layout, doub
   const AnnotationStyle& s = layout.style;
   const PixelRect& r = layout.region;
   const std::string text = time_label_text(time);
-  const float band = layout.colorbar_place.bar.y0 - static_cast<float>(r.y);
+  const float band = layout.time_band_y1 - static_cast<float>(r.y);
   // The label font, unless the band (small frames) or half the region's width is too narrow:
   // digits and capitals are at most 0.76 em tall in DejaVu Sans.
   const float by_height = 0.8f * band / 0.76f;
