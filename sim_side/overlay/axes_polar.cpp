@@ -126,24 +126,33 @@ void append_polar_axes(proto::DisplayList& out, const CanvasLayout& layout, cons
     const float ny = (axis_top.y + m(f.centre[0], f.centre[1]).y) / 2;
     out.items.push_back(proto::Text{"r", nx, ny, s.label_font_px, 90, proto::Anchor::bottom, s.ink});
   } else if (f.mirror) {
-    // Below the shape's lowest point and the theta label there.
-    const double z_low = f.centre[1] + std::cos(th1) * (std::cos(th1) < 0 ? f.r_hi : f.r_lo);
+    // In the bottom margin, below the region and the theta label that may sit just below it
+    // (the slice draws the whole domain, so inside the region the ruler could cover data even
+    // where the framed wedge does not reach), across the part of X = +-r_hi the region shows.
     const float reach = lw + s.tick_px + s.gap_px;
-    const float y = crisp_coordinate(m(f.centre[0], z_low).y + reach + static_cast<float>(kLabelHeight) * em + s.gap_px, lw);
-    const float x0 = m(f.centre[0] - f.r_hi, 0).x, x1 = m(f.centre[0] + f.r_hi, 0).x;
-    if (near_canvas({x0, y}) && near_canvas({x1, y})) {
+    const float y = crisp_coordinate(static_cast<float>(r.bottom()) + reach + static_cast<float>(kLabelHeight) * em + s.gap_px, lw);
+    const float x0 = std::max(m(f.centre[0] - f.r_hi, 0).x, static_cast<float>(r.x));
+    const float x1 = std::min(m(f.centre[0] + f.r_hi, 0).x, static_cast<float>(r.right()));
+    if (x1 > x0 && near_canvas({x0, y}) && near_canvas({x1, y})) {
       out.items.push_back(proto::Polyline{{{x0, y}, {x1, y}}, lw, s.ink, false});
       const float label_y = y + lw + s.tick_px + s.gap_px;
+      // Every tick, and a label on every `stride`-th, so that neighbours keep 0.6 em apart.
+      const double step_px = nt.step * m.sx;
+      const int stride = step_px > 0 ? std::max(1, static_cast<int>(std::ceil((widest + 0.6) * em / step_px))) : 1;
+      float labels_end = x1;
       for (std::size_t i = 0; i < nt.values.size(); ++i)
         for (double side : {1.0, -1.0}) {
           if (nt.values[i] == 0.0 && side < 0) continue;
-          const float x = crisp_coordinate(m(f.centre[0] + side * nt.values[i], 0).x, lw);
+          const float xv = m(f.centre[0] + side * nt.values[i], 0).x;
+          if (xv < x0 - 0.5f || xv > x1 + 0.5f) continue;
+          const float x = crisp_coordinate(xv, lw);
           out.items.push_back(proto::Polyline{{{x, y}, {x, y + lw + s.tick_px}}, lw, s.ink, false});
+          if (i % static_cast<std::size_t>(stride) != 0) continue;
           out.items.push_back(proto::Text{labels[i], x, label_y, em, 0, proto::Anchor::top, s.ink});
+          labels_end = std::max(labels_end, x + static_cast<float>(0.5 * text_width_em(labels[i])) * em);
         }
-      // The name right of the ruler's last label, on the labels' line.
-      const float name_x = x1 + static_cast<float>((0.5 * widest_em({labels.back()}) + 0.6) * em);
-      out.items.push_back(proto::Text{"r", name_x, label_y, s.label_font_px, 0, proto::Anchor::top_left, s.ink});
+      // The name right of the ruler and its last label, on the labels' line.
+      out.items.push_back(proto::Text{"r", labels_end + 0.5f * em, label_y, s.label_font_px, 0, proto::Anchor::top_left, s.ink});
     }
   }
 
@@ -167,9 +176,14 @@ void append_polar_axes(proto::DisplayList& out, const CanvasLayout& layout, cons
                                       0, anchor_away_from(nx, ny), s.ink});
     }
   }
-  // The name between the first two ticks on the right, where no label sits.
+  // The name between the first two ticks on the right, where no label sits, when the arc
+  // between them holds it beside their labels (fine ticks leave no room: the labels, pi
+  // fractions, say what they are).
   const int k0 = static_cast<int>(std::ceil(th0 * d / std::numbers::pi - 1e-9));
-  if ((k0 + 1) * std::numbers::pi / d <= th1 + 1e-9) {
+  const double gap_px = f.r_hi * (std::numbers::pi / d) * m.sx;
+  const double needs_px = (0.5 * (text_width_em(pi_fraction_label(k0, d)) + text_width_em(pi_fraction_label(k0 + 1, d))) +
+                           1.2 * text_width_em("\xce\xb8") + 1.0) * em;
+  if ((k0 + 1) * std::numbers::pi / d <= th1 + 1e-9 && gap_px >= needs_px) {
     const double a = (k0 + 0.5) * std::numbers::pi / d;
     const double nx = std::sin(a), ny = -std::cos(a);
     const proto::Point p = m(f.centre[0] + f.r_hi * std::sin(a), f.centre[1] + f.r_hi * std::cos(a));

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <string>
@@ -108,6 +109,46 @@ TEST(PolarAxes, MirroredDiskTicksAndLabels) {
   // The bottom margin holds the ruler: every text inside the canvas.
   for (const auto& item : list.items)
     if (const auto* t = std::get_if<proto::Text>(&item)) EXPECT_LT(t->y + s.tick_font_px, l.height) << t->utf8;
+}
+
+// A mirrored wedge narrower than its disk: the ruler keeps to the region's width and to the
+// bottom margin, below the data (the slice draws the whole domain), its labels thinned so that
+// they keep apart at many ticks; fine theta ticks leave no room for theta's name.
+TEST(PolarAxes, MirroredWedgeRulerStaysInTheMarginAndApart) {
+  const CanvasLayout l = layout_for(300, 200, true);
+  PolarFrame f;
+  f.r_lo = 1;
+  f.r_hi = 10;
+  f.theta_lo = 0;
+  f.theta_hi = std::numbers::pi / 4;
+  f.window = {{-7.5, 0.0}, {7.5, 10.0}};  // X = +-r_hi sin(pi/4) or so, Z = 0..r_hi
+  AxesSpec spec;
+  spec.target_ticks = 10;
+  proto::DisplayList list;
+  append_polar_axes(list, l, f, spec);
+  std::vector<proto::Text> ruler;
+  for (const auto& item : list.items)
+    if (const auto* t = std::get_if<proto::Text>(&item); t && t->anchor == proto::Anchor::top && t->y > l.region.bottom())
+      ruler.push_back(*t);
+  ASSERT_GE(ruler.size(), 3u);
+  std::sort(ruler.begin(), ruler.end(), [](const proto::Text& a, const proto::Text& b) { return a.x < b.x; });
+  const float em = l.style.tick_font_px;
+  for (std::size_t i = 0; i < ruler.size(); ++i) {
+    EXPECT_GE(ruler[i].x, l.region.x - 0.5f) << ruler[i].utf8;
+    EXPECT_LE(ruler[i].x, l.region.right() + 0.5f) << ruler[i].utf8;
+    EXPECT_LT(ruler[i].y + em, l.height) << ruler[i].utf8;
+    if (i > 0) {
+      // Label centres at least their half widths and 0.5 em apart (4 em covers "10" twice).
+      EXPECT_GE(ruler[i].x - ruler[i - 1].x, 1.6f * em) << ruler[i - 1].utf8 << " " << ruler[i].utf8;
+    }
+  }
+  // Every polyline of the ruler (its line and ticks) below the region.
+  int below = 0;
+  for (const auto& item : list.items)
+    if (const auto* p = std::get_if<proto::Polyline>(&item))
+      if (p->points.size() == 2 && p->points[0].y > l.region.bottom() && p->points[1].y > l.region.bottom()) ++below;
+  EXPECT_GE(below, 4);
+  EXPECT_TRUE(texts_named(list, "\xce\xb8").empty());
 }
 
 TEST(PolarAxes, HalfDiskPutsTheRAxisOnTheLeftEdge) {
