@@ -196,7 +196,8 @@ TEST(AxesFrames, LabelsStayOnTheCanvasAndApart) {
 // off its 1-pixel edge, and apart from every other text's, with a gap (each ink grown by a fifth
 // of the tick font stays clear of every other's: touching labels read as one, "10" and "10" as
 // "1010").
-void expect_ink_apart(const CanvasLayout& l, const proto::DisplayList& list, Font& font, const std::string& name) {
+void expect_ink_apart(const CanvasLayout& l, const proto::DisplayList& list, Font& font, const std::string& name,
+                      std::size_t at_least) {
   std::vector<std::vector<bool>> inks;
   std::vector<std::string> texts;
   const int r = std::max(1, static_cast<int>(std::lround(0.2 * l.style.tick_font_px)));
@@ -239,7 +240,7 @@ void expect_ink_apart(const CanvasLayout& l, const proto::DisplayList& list, Fon
     inks.push_back(std::move(ink));
     texts.push_back(t->utf8);
   }
-  EXPECT_GT(inks.size(), 2u) << name;
+  EXPECT_GE(inks.size(), at_least) << name;
 }
 
 // The 3D axes' labels turn with their edges, so their ink is found by drawing each alone with
@@ -265,11 +266,11 @@ TEST(AxesFrames, RotatedLabelsKeepAGap) {
   for (const auto& [name, toml] : views) {
     const Config cfg = load_config(toml);
     const CanvasLayout l = frame_canvas_layout(cfg);
-    expect_ink_apart(l, frame_overlay_at(cfg, l, 1.25).list, font, name);
+    expect_ink_apart(l, frame_overlay_at(cfg, l, 1.25).list, font, name, 9);
   }
 }
 
-// Every example as it ships, every scene, at its first and last frame time: no two texts of
+// Every example as it ships, every scene, at t = 0 and t = 10 (the time label's width changes): no two texts of
 // the overlay come near each other's ink, and none leaves the canvas or crosses its edge.
 TEST(AxesFrames, EveryExampleKeepsItsLabelsApartAndOnTheCanvas) {
   Font font;
@@ -285,7 +286,7 @@ TEST(AxesFrames, EveryExampleKeepsItsLabelsApartAndOnTheCanvas) {
     for (std::size_t scene = 0; scene < cfg.render.scenes.size(); ++scene)
       for (double t : {0.0, 10.0}) {
         const std::string name = e.path().stem().string() + " scene " + std::to_string(scene) + " t " + std::to_string(t);
-        expect_ink_apart(l, frame_overlay_at(cfg, l, t, scene).list, font, name);
+        expect_ink_apart(l, frame_overlay_at(cfg, l, t, scene).list, font, name, 3);
       }
   }
   EXPECT_GE(examples, 8);

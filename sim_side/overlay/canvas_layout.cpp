@@ -42,7 +42,8 @@ void place_colorbar(CanvasLayout& out, int w, int h, int ml, int mr, int mt) {
 // A dome master's colorbar in the region's bottom-right corner, outside the inscribed disk:
 // the fonts go down (to 9 px) until the bar, pushed below the disk's edge, holds five labels.
 // The time band then ends above where the disk's edge meets the time label's left end (its
-// width taken as that of "T = 100.00"). False when the bar cannot hold four labels.
+// width taken as that of "T = 10.00" and its backing). False when the bar is shorter than
+// 5.5 em (six labels, as thinned log ticks may have, then keep a gap).
 bool place_in_corner(CanvasLayout& out, int w, int h, int ml, int mr, int mt, const std::array<double, 3>& background) {
   ColorbarPlacement& c = out.colorbar_place;
   const double cx = ml + 0.5 * w, cy = mt + 0.5 * h, radius = 0.5 * std::min(w, h);
@@ -59,7 +60,7 @@ bool place_in_corner(CanvasLayout& out, int w, int h, int ml, int mr, int mt, co
     c.title_room = c.bar.y1 - c.bar.y0;
     if (c.bar.y1 - c.bar.y0 >= 6.0 * e || out.style.tick_font_px <= 9.0f) break;
   }
-  if (c.bar.y1 - c.bar.y0 < 4.0 * out.style.tick_font_px) return false;
+  if (c.bar.y1 - c.bar.y0 < 5.5 * out.style.tick_font_px) return false;
   const double left = out.region.right() - 0.8 * out.style.tick_font_px - 5.2 * out.style.label_font_px;
   const double dx = std::max(0.0, left - cx);
   out.time_band_y1 = static_cast<float>(dx < radius ? cy - std::sqrt(radius * radius - dx * dx) : cy);
@@ -92,7 +93,7 @@ CanvasLayout layout_canvas(int region_width, int region_height, const CanvasOpti
   out.time_band_y1 = c.bar.y0;
   if (out.colorbar && !out.colorbar_outside && options.colorbar_in_corner &&
       !place_in_corner(out, w, h, ml, mr, mt, options.background)) {
-    // Too small a frame (below about 480 px) for a readable bar in the corner: over the
+    // Too small a frame (below about 490 px) for a readable bar in the corner: over the
     // region's right edge, as on any other frame.
     out.style = annotation_style(h, options.background);
     place_colorbar(out, w, h, ml, mr, mt);

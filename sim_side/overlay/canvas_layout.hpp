@@ -7,7 +7,7 @@
 // Across the colorbar, left to right (em = the tick font size): 1 em gap from the region
 // edge, the bar (1.1 em), ticks, a gap, tick labels (room for 3.6 em), 0.5 em, the title
 // rotated to read upwards, and 0.8 em before the canvas edge. The bar spans 10%..90% of the
-// region's height; the time label sits in the band above it.
+// region's height (but see colorbar_in_corner); the time label sits in the band above it.
 #include <array>
 
 #include "sim_side/overlay/annotation_style.hpp"
@@ -20,7 +20,9 @@ struct CanvasOptions {
   // A dome master's inside colorbar: in the region's bottom-right corner, outside the disk
   // inscribed in it (whose corners carry no data), its fonts scaled down as far as 9 px so
   // that the bar holds five labels; the time label in the top-right corner, also outside it.
-  // Frames too small for that (below about 480 px) keep the usual inside colorbar.
+  // Frames too small for that (below about 490 px) keep the usual inside colorbar. The
+  // scaled fonts are the whole overlay's (a dome has no axes: the time label shrinks too);
+  // with no colorbar the time label keeps its band (the top 10%, outside the disk too).
   bool colorbar_in_corner = false;
   std::array<double, 3> background{0.0, 0.0, 0.0};
   // Room reserved around the region (pixels), for the axes; zero until they need it.

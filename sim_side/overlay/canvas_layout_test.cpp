@@ -90,7 +90,8 @@ TEST(CanvasLayout, NoColorbarNoMargin) {
   EXPECT_EQ(l.width, 300);
   EXPECT_FALSE(l.colorbar);
   EXPECT_FALSE(l.colorbar_outside);
-  EXPECT_FLOAT_EQ(l.colorbar_place.bar.y0, 20);  // still marks the time label's band
+  EXPECT_FLOAT_EQ(l.colorbar_place.bar.y0, 20);
+  EXPECT_FLOAT_EQ(l.time_band_y1, 20);  // the time label's band
 }
 
 TEST(CanvasLayout, AxisMarginsMoveTheRegion) {

@@ -1,6 +1,7 @@
 #pragma once
 // "T = <time>" in the top-right corner of the render region, centred vertically in the band
-// between the region's top and the colorbar's top, in white or black by the background's
+// from the region's top to CanvasLayout::time_band_y1 (the colorbar's top, or on a dome
+// master with a corner colorbar the disk's edge), in white or black by the background's
 // luminance.
 #include <string>
 
