@@ -36,24 +36,8 @@ doc="$root/docs/GALLERY.md"
     # Scenes in the order of the run's [[render.scene]] list: the PNGs' "scene" text.
     for prefix in $(ls "$work/$name" | sed -E 's/[0-9]{8}\.png$//' | sort -u); do
       last="$(ls "$work/$name/$prefix"*.png | sort | tail -1)"
-      index="$(python3 - "$last" <<'PY'
-import struct, sys
-with open(sys.argv[1], "rb") as f:
-    f.read(8)
-    while True:
-        head = f.read(8)
-        if len(head) < 8:
-            break
-        n, kind = struct.unpack(">I4s", head)
-        data = f.read(n)
-        f.read(4)
-        if kind == b"IDAT":
-            break
-        if kind == b"tEXt" and data.startswith(b"scene\0"):
-            print(data[6:].decode())
-            break
-PY
-)"
+      index="$(python3 -B -c 'import sys; sys.path.insert(0, sys.argv[1]); import render; print(render.png_text(sys.argv[2]).get("scene", ""))' \
+        "$root/scripts" "$last")"
       echo "${index:-0} $prefix $last"
     done | sort -n | while read -r _ prefix last; do
       img="gallery/${name}_${prefix%_}.png"
