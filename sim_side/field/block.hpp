@@ -56,9 +56,9 @@ struct ScalarBlock {
   int ghost(int axis) const { return axis < dim ? 1 : 0; }
   // Storage index of global cell c (ghost cells allowed: one outside the box).
   std::size_t index(const std::array<std::int64_t, 3>& c) const {
-    const std::int64_t e0 = box.n[0] + 2 * ghost(0), e1 = box.n[1] + 2 * ghost(1);
+    const auto e = extent();
     const std::int64_t i = c[0] - box.lo[0] + ghost(0), j = c[1] - box.lo[1] + ghost(1), k = c[2] - box.lo[2] + ghost(2);
-    return static_cast<std::size_t>(i + e0 * (j + e1 * k));
+    return static_cast<std::size_t>(i + e[0] * (j + e[1] * k));
   }
   float& at(const std::array<std::int64_t, 3>& c) { return data[index(c)]; }
   float at(const std::array<std::int64_t, 3>& c) const { return data[index(c)]; }

@@ -91,9 +91,7 @@ bool prepare_scalar(const FieldRequest& request, FieldSource& source, const Halo
     halo.fill(out);
     return true;
   }
-  std::vector<ScalarBlock*> ptrs;
-  for (ScalarBlock& b : out) ptrs.push_back(&b);
-  *ghosts_later = halo.exchange(ptrs);
+  *ghosts_later = halo.exchange(out);
   return true;
 }
 

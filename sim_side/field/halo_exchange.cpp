@@ -54,6 +54,12 @@ void for_each_ghost_run(const ScalarBlock& blk, const CellBox& region, const Cel
     }
 }
 
+std::vector<ScalarBlock*> pointers(std::vector<ScalarBlock>& blocks) {
+  std::vector<ScalarBlock*> out;
+  for (ScalarBlock& b : blocks) out.push_back(&b);
+  return out;
+}
+
 std::map<int, int> local_positions(const std::vector<int>& mine) {  // global block index -> position
   std::map<int, int> local_of;
   for (std::size_t i = 0; i < mine.size(); ++i) local_of[mine[i]] = static_cast<int>(i);
@@ -115,31 +121,38 @@ HaloExchange::HaloExchange(std::vector<CellBox> local, const CellBox& global, in
   std::erase_if(copies_, [&](const Copy& c) { return owner_[c.dst_block] != rank_ && owner_[c.src_block] != rank_; });
 }
 
+template <class F>
+void HaloExchange::waited(F&& wait) const {
+  const double c0 = thread_cpu_ms();
+  wait();
+  wait_cpu_ms_ += thread_cpu_ms() - c0;
+}
+
 bool HaloExchange::all(bool mine) const {
   if (comm_ == MPI_COMM_NULL) return mine;
   int in = mine ? 1 : 0, out = 0;
-  const double c0 = thread_cpu_ms();
-  MPI_Allreduce(&in, &out, 1, MPI_INT, MPI_LAND, comm_);
-  wait_cpu_ms_ += thread_cpu_ms() - c0;
+  waited([&] { MPI_Allreduce(&in, &out, 1, MPI_INT, MPI_LAND, comm_); });
   return out != 0;
 }
 
 std::uint32_t HaloExchange::any_bits(std::uint32_t mine) const {
   if (comm_ == MPI_COMM_NULL) return mine;
   std::uint32_t out = 0;
-  const double c0 = thread_cpu_ms();
-  MPI_Allreduce(&mine, &out, 1, MPI_UINT32_T, MPI_BOR, comm_);
-  wait_cpu_ms_ += thread_cpu_ms() - c0;
+  waited([&] { MPI_Allreduce(&mine, &out, 1, MPI_UINT32_T, MPI_BOR, comm_); });
   return out;
 }
 
-void HaloExchange::fill(std::vector<ScalarBlock>& blocks) const {
-  std::vector<ScalarBlock*> ptrs;
-  for (ScalarBlock& b : blocks) ptrs.push_back(&b);
-  fill(ptrs);
-}
+void HaloExchange::fill(std::vector<ScalarBlock>& blocks) const { apply(blocks, exchange(blocks)); }
 
 void HaloExchange::fill(const std::vector<ScalarBlock*>& blocks) const { apply(blocks, exchange(blocks)); }
+
+HaloExchange::Received HaloExchange::exchange(std::vector<ScalarBlock>& blocks) const {
+  return exchange(pointers(blocks));
+}
+
+void HaloExchange::apply(std::vector<ScalarBlock>& blocks, const Received& received) const {
+  apply(pointers(blocks), received);
+}
 
 HaloExchange::Received HaloExchange::exchange(const std::vector<ScalarBlock*>& blocks) const {
   if (blocks.size() != mine_.size()) throw std::invalid_argument("HaloExchange::exchange: block count differs");
@@ -175,11 +188,7 @@ HaloExchange::Received HaloExchange::exchange(const std::vector<ScalarBlock*>& b
     reqs.emplace_back();
     MPI_Isend(buf.data(), static_cast<int>(buf.size()), MPI_FLOAT, peer, kTag, comm_, &reqs.back());
   }
-  if (!reqs.empty()) {
-    const double c0 = thread_cpu_ms();
-    MPI_Waitall(static_cast<int>(reqs.size()), reqs.data(), MPI_STATUSES_IGNORE);
-    wait_cpu_ms_ += thread_cpu_ms() - c0;
-  }
+  if (!reqs.empty()) waited([&] { MPI_Waitall(static_cast<int>(reqs.size()), reqs.data(), MPI_STATUSES_IGNORE); });
   return recv;
 }
 

@@ -31,9 +31,11 @@ class HaloExchange {
   // fill()'s MPI half: sends the cells other ranks' ghosts read, receives those this rank's
   // read. Collective over comm; touches no ghost.
   Received exchange(const std::vector<ScalarBlock*>& blocks) const;
+  Received exchange(std::vector<ScalarBlock>& blocks) const;
   // fill()'s local half: every ghost from its clamped cell, in `blocks` or in `received`. No
   // MPI, so it may run on another thread (the renderer's background, off the time step).
   void apply(const std::vector<ScalarBlock*>& blocks, const Received& received) const;
+  void apply(std::vector<ScalarBlock>& blocks, const Received& received) const;
 
   // True when `mine` is true on every rank (collective); lets ranks agree before a fill.
   bool all(bool mine) const;
@@ -64,6 +66,9 @@ class HaloExchange {
   int rank_ = 0;
   std::vector<Copy> copies_;  // every region a local block's ghosts read, in a fixed order
   mutable double wait_cpu_ms_ = 0.0;  // a tally, not state: the const calls add to it
+  // Runs one MPI wait, adding the calling thread's CPU time in it to the tally.
+  template <class F>
+  void waited(F&& wait) const;
 };
 
 }  // namespace helio
