@@ -157,6 +157,15 @@ struct Renderer::Impl {
     std::fprintf(stderr, "heliograph: %s%s\n", tag, msg.c_str());
   }
 
+  // A notice of a long phase, said by rank 0 only (every rank goes through the same phases).
+  std::optional<ProgressNotice> progress_on_root(std::string what, std::string why,
+                                                 std::function<std::string()> status, std::chrono::milliseconds after,
+                                                 std::chrono::milliseconds every) const {
+    if (rank != 0) return std::nullopt;
+    return std::optional<ProgressNotice>(std::in_place, [this](const std::string& m) { log(Severity::info, m); },
+                                         std::move(what), std::move(why), std::move(status), after, every);
+  }
+
   // For what every rank decides alike (a scene skipped, a mode unsupported): one line, not N.
   void log_collective(Severity s, const std::string& msg) const {
     if (rank == 0) log(s, msg);
@@ -288,10 +297,9 @@ struct Renderer::Impl {
       cl = open_opencl(config.render.device, node_rank, config.render.device_threads);
       if (!cl->note.empty()) log(Severity::warning, cl->note);
       {
-        std::optional<ProgressNotice> notice;  // building the programs: fast on PoCL, not everywhere
-        if (rank == 0)
-          notice.emplace([this](const std::string& m) { log(Severity::info, m); }, "building the OpenCL programs", "",
-                         nullptr, std::chrono::milliseconds(1500), std::chrono::milliseconds(10000));
+        // Building the programs: fast on PoCL, not on every driver.
+        const auto notice = progress_on_root("building the OpenCL programs", "", nullptr, std::chrono::milliseconds(1500),
+                                             std::chrono::milliseconds(10000));
         scene_renderer = make_scene_renderer(kind, *cl);
       }
     } catch (const std::exception& e) {
@@ -599,11 +607,7 @@ struct Renderer::Impl {
     const ScenePlan& plan = scenes[job.scene];
     if (job.frame->error) throw std::runtime_error(job.frame->error->key + ": " + job.frame->error->message);
     const FrameSetup& frame = job.frame->setup;
-    if (!job.blocks.empty()) {  // the ghosts, here rather than on the time step
-      std::vector<ScalarBlock*> mutable_blocks;
-      for (ScalarBlock& b : job.blocks) mutable_blocks.push_back(&b);
-      halo->apply(mutable_blocks, job.ghosts);
-    }
+    if (!job.blocks.empty()) halo->apply(job.blocks, job.ghosts);  // the ghosts, here rather than on the time step
     std::vector<const ScalarBlock*> blocks;
     for (const ScalarBlock& b : job.blocks) blocks.push_back(&b);
     if (plan.lines_only) blocks = strength_blocks(job);  // the lines' strength stands in for the scalar
@@ -615,11 +619,11 @@ struct Renderer::Impl {
     const std::vector<const ScalarBlock*> strength = strength_blocks(job);
     // PoCL compiles a kernel at its first launch (seconds on a CPU, cached for later runs):
     // the first frame says so when it takes long.
-    std::optional<ProgressNotice> first;
-    if (rank == 0 && !first_frame_rendered)
-      first.emplace([this](const std::string& m) { log(Severity::info, m); },
-                    "first frame: compiling the OpenCL kernels",
-                    "the driver compiles each at its first use and caches it for later runs", nullptr, std::chrono::milliseconds(1500), std::chrono::milliseconds(10000));
+    std::optional<ProgressNotice> first =
+        first_frame_rendered ? std::nullopt
+                             : progress_on_root("first frame: compiling the OpenCL kernels",
+                                                "the driver compiles each at its first use and caches it for later runs",
+                                                nullptr, std::chrono::milliseconds(1500), std::chrono::milliseconds(10000));
     SceneOutput f = scene_renderer->render(
         {frame, blocks, plan.lut, plan.norm, r.wire, order, lf, strength, plan.lines_only, fl.tube_px});
     first.reset();
@@ -748,12 +752,10 @@ struct Renderer::Impl {
     if (!active) return;
     queue.close();
     {
-      std::optional<ProgressNotice> notice;  // the frames still queued may take a while
-      if (rank == 0)
-        notice.emplace([this](const std::string& m) { log(Severity::info, m); },
-                       "finishing: rendering the frames still queued", "",
-                       [this] { return std::to_string(queue.pending()) + " scene frame(s) left on rank 0"; },
-                       std::chrono::milliseconds(3000), std::chrono::milliseconds(5000));
+      const auto notice = progress_on_root(  // the frames still queued may take a while
+          "finishing: rendering the frames still queued", "",
+          [this] { return std::to_string(queue.pending()) + " scene frame(s) left on rank 0"; },
+          std::chrono::milliseconds(3000), std::chrono::milliseconds(5000));
       if (worker.joinable()) worker.join();
     }
     // The last frames may have been refused after they were sent. Rank 0's session begin is
