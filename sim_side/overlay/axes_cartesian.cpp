@@ -3,8 +3,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include "sim_side/overlay/nice_ticks.hpp"
-#include "sim_side/overlay/tick_format.hpp"
 
 namespace helio {
 namespace {
@@ -15,26 +13,6 @@ constexpr double kXLabelHeight = 0.95;  // digits are 0.76 em tall, minus signs 
 constexpr double kNameGap = 0.4;
 constexpr double kNameThickness = 1.2 * 1.17;  // the name's ink height at the label font (1.2 em)
 constexpr double kPad = 0.4;
-
-struct Ticks {
-  std::vector<double> values;
-  std::vector<std::string> labels;
-};
-
-// At most `target` intervals, fewer while neighbouring labels (extent along the axis, pixels)
-// would come closer than `clearance`.
-Ticks thinned(double lo, double hi, int target, double px_per_unit, double clearance, bool along_is_width,
-              double size_px) {
-  Ticks t;
-  for (int n = std::max(target, 1); n >= 1; --n) {
-    const NiceTicks nt = nice_ticks(lo, hi, n);
-    t.values = nt.values;
-    t.labels = format_ticks(t.values);
-    const double extent = along_is_width ? widest_em(t.labels) * size_px : size_px;
-    if (nt.step * px_per_unit >= extent + clearance) break;
-  }
-  return t;
-}
 
 }  // namespace
 

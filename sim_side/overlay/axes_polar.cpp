@@ -101,11 +101,11 @@ void append_polar_axes(proto::DisplayList& out, const CanvasLayout& layout, cons
   // ticks point left and labels sit in the margin. The mirrored disk has data on both sides
   // of it, so R gets a ruler of its own below the disk (X = +-R from the centre, the radius
   // along the equator), where it covers nothing.
-  const NiceTicks nt = nice_ticks(0.0, f.r_hi, spec.target_ticks);
-  const std::vector<std::string> labels = format_ticks(nt.values);
-  const double widest = widest_em(labels);
   const proto::Point axis_top = m(f.centre[0], f.centre[1] + f.r_hi);
   if (!f.mirror && axis_top.x >= r.x - 0.5f && axis_top.x <= r.right() + 0.5f) {
+    const NiceTicks nt = nice_ticks(0.0, f.r_hi, spec.target_ticks);
+    const std::vector<std::string> labels = format_ticks(nt.values);
+    const double widest = widest_em(labels);
     const float x = crisp_coordinate(axis_top.x, lw);
     const float room = static_cast<float>(kRLabelRoom * em);
     const float size = widest * em > room ? static_cast<float>(room / widest) : em;
@@ -136,20 +136,19 @@ void append_polar_axes(proto::DisplayList& out, const CanvasLayout& layout, cons
     if (x1 > x0 && near_canvas({x0, y}) && near_canvas({x1, y})) {
       out.items.push_back(proto::Polyline{{{x0, y}, {x1, y}}, lw, s.ink, false});
       const float label_y = y + lw + s.tick_px + s.gap_px;
-      // Every tick, and a label on every `stride`-th, so that neighbours keep 0.6 em apart.
-      const double step_px = nt.step * m.sx;
-      const int stride = step_px > 0 ? std::max(1, static_cast<int>(std::ceil((widest + 0.6) * em / step_px))) : 1;
+      // Horizontal labels: fewer ticks where neighbours would come within 0.6 em, as on a
+      // Cartesian x axis.
+      const Ticks rt = thinned(0.0, f.r_hi, spec.target_ticks, m.sx, 0.6 * em, true, em);
       float labels_end = x1;
-      for (std::size_t i = 0; i < nt.values.size(); ++i)
+      for (std::size_t i = 0; i < rt.values.size(); ++i)
         for (double side : {1.0, -1.0}) {
-          if (nt.values[i] == 0.0 && side < 0) continue;
-          const float xv = m(f.centre[0] + side * nt.values[i], 0).x;
+          if (rt.values[i] == 0.0 && side < 0) continue;
+          const float xv = m(f.centre[0] + side * rt.values[i], 0).x;
           if (xv < x0 - 0.5f || xv > x1 + 0.5f) continue;
           const float x = crisp_coordinate(xv, lw);
           out.items.push_back(proto::Polyline{{{x, y}, {x, y + lw + s.tick_px}}, lw, s.ink, false});
-          if (i % static_cast<std::size_t>(stride) != 0) continue;
-          out.items.push_back(proto::Text{labels[i], x, label_y, em, 0, proto::Anchor::top, s.ink});
-          labels_end = std::max(labels_end, x + static_cast<float>(0.5 * text_width_em(labels[i])) * em);
+          out.items.push_back(proto::Text{rt.labels[i], x, label_y, em, 0, proto::Anchor::top, s.ink});
+          labels_end = std::max(labels_end, x + static_cast<float>(0.5 * text_width_em(rt.labels[i])) * em);
         }
       // The name right of the ruler and its last label, on the labels' line.
       out.items.push_back(proto::Text{"r", labels_end + 0.5f * em, label_y, s.label_font_px, 0, proto::Anchor::top_left, s.ink});

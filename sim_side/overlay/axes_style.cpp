@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <cmath>
 
+#include "sim_side/overlay/nice_ticks.hpp"
 #include "sim_side/overlay/text_width.hpp"
+#include "sim_side/overlay/tick_format.hpp"
 
 namespace helio {
 
@@ -15,6 +17,19 @@ double widest_em(const std::vector<std::string>& labels) {
   double w = 0;
   for (const std::string& s : labels) w = std::max(w, text_width_em(s));
   return w;
+}
+
+Ticks thinned(double lo, double hi, int target, double px_per_unit, double clearance, bool along_is_width,
+              double size_px) {
+  Ticks t;
+  for (int n = std::max(target, 1); n >= 1; --n) {
+    const NiceTicks nt = nice_ticks(lo, hi, n);
+    t.values = nt.values;
+    t.labels = format_ticks(t.values);
+    const double extent = along_is_width ? widest_em(t.labels) * size_px : size_px;
+    if (nt.step * px_per_unit >= extent + clearance) break;
+  }
+  return t;
 }
 
 proto::Anchor anchor_away_from(double dx, double dy) {

@@ -28,6 +28,16 @@ float crisp_coordinate(float v, float width);
 // The largest advance width among `labels` at size 1 (em).
 double widest_em(const std::vector<std::string>& labels);
 
+// Nice tick values over [lo, hi] and their labels: at most `target` intervals, fewer while
+// neighbouring labels (their extent along the axis, pixels: the widest label's width at
+// `size_px` when `along_is_width`, else `size_px`) would come closer than `clearance`.
+struct Ticks {
+  std::vector<double> values;
+  std::vector<std::string> labels;
+};
+Ticks thinned(double lo, double hi, int target, double px_per_unit, double clearance, bool along_is_width,
+              double size_px);
+
 // Anchor that puts a label's box on the far side of its reference point along the screen
 // direction (dx, dy) (y down): pointing right gives `left`, pointing down gives `top`, and so on.
 proto::Anchor anchor_away_from(double dx, double dy);
