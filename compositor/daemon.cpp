@@ -793,11 +793,12 @@ void Daemon::housekeeping(Clock::time_point now) {
   for (std::uint64_t id : frames_->retire_ended_sessions(now)) {
     auto it = sessions_.find(id);
     if (it == sessions_.end()) continue;
-    if (root()) log_quiet(id, it->second);
-    if (root())
+    if (root()) {
+      log_quiet(id, it->second);
       log_.line("session " + std::to_string(id) + " finished: " + std::to_string(it->second.written) +
                 " frame(s) written, " + std::to_string(it->second.incomplete) + " incomplete, " +
                 std::to_string(it->second.failed) + " failed");
+    }
     sessions_.erase(it);
   }
 }

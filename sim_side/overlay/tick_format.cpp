@@ -63,8 +63,7 @@ std::vector<std::string> format_ticks(const std::vector<double>& values) {
   // What tells neighbours apart, then exact where that costs at most two more digits: a tick
   // at 0.375 reads "0.375", not a "0.38" that no tick sits at, while thirds or the quarters of
   // an arbitrary range (0.250075) keep their short labels.
-  const bool plain = max_abs == 0 || (max_abs >= 1e-3 && max_abs < 1e5);
-  bool fixed = plain;
+  bool fixed = max_abs == 0 || (max_abs >= 1e-3 && max_abs < 1e5);
   int p = fixed ? precision_for(sorted, "%.*f", 4, tol) : -1;
   if (p < 0) fixed = false;
   if (!fixed) {
