@@ -69,7 +69,8 @@ std::string incomplete_note(const std::vector<std::uint32_t>& missing_ranks, boo
 
 std::vector<PngText> frame_text(const proto::SessionBegin& session, std::uint32_t scene,
                                 std::uint64_t cycle, double sim_time,
-                                const std::vector<std::uint32_t>& missing_ranks, bool missing_overlay) {
+                                const std::vector<std::uint32_t>& missing_ranks, bool missing_overlay,
+                                const proto::FrameOverlay* overlay) {
   std::vector<PngText> text;
   text.push_back({"time", shortest(sim_time)});
   text.push_back({"cycle", std::to_string(cycle)});
@@ -77,8 +78,8 @@ std::vector<PngText> frame_text(const proto::SessionBegin& session, std::uint32_
     const proto::SceneInfo& sc = session.scenes[scene];
     text.push_back({"scene", std::to_string(scene)});  // its place in [[render.scene]]: render.py orders panels by it
     text.push_back({"field", sc.field});
-    text.push_back({"min", shortest(sc.min)});
-    text.push_back({"max", shortest(sc.max)});
+    text.push_back({"min", shortest(overlay ? overlay->range_min : sc.min)});
+    text.push_back({"max", shortest(overlay ? overlay->range_max : sc.max)});
     text.push_back({"log", sc.log ? "true" : "false"});
     text.push_back({"colormap", sc.colormap});
     if (!sc.label.empty()) text.push_back({"label", sc.label});

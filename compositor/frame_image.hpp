@@ -22,10 +22,12 @@ RgbImage compose_frame(const FloatTile& composite, const proto::SessionBegin& se
 
 // Text chunks: time, cycle, field, min, max, log, colormap (and label, simulation, software);
 // for an incomplete frame also `incomplete = missing sim ranks: 3, 5`, with "; missing
-// overlay" appended (or alone) when the overlay never came.
+// overlay" appended (or alone) when the overlay never came. min and max are `overlay`'s (the
+// range the frame's colours map, automatic ranges included), the session's without one.
 std::vector<PngText> frame_text(const proto::SessionBegin& session, std::uint32_t scene,
                                 std::uint64_t cycle, double sim_time,
-                                const std::vector<std::uint32_t>& missing_ranks, bool missing_overlay = false);
+                                const std::vector<std::uint32_t>& missing_ranks, bool missing_overlay = false,
+                                const proto::FrameOverlay* overlay = nullptr);
 
 // The `incomplete` text ("" for a complete frame).
 std::string incomplete_note(const std::vector<std::uint32_t>& missing_ranks, bool missing_overlay);

@@ -98,6 +98,15 @@ TEST(FrameImage, TextChunksDescribeTheFrame) {
   for (const PngText& t : frame_text(session(), 0, 1, 0.1, {}, true)) overlay_only[t.key] = t.value;
   EXPECT_EQ(both["incomplete"], "missing sim ranks: 4; missing overlay");
   EXPECT_EQ(overlay_only["incomplete"], "missing overlay");
+
+  // A frame's overlay carries the range its colours map (automatic ranges move per frame).
+  proto::FrameOverlay o;
+  o.range_min = -0.125;
+  o.range_max = 37.5;
+  std::map<std::string, std::string> own;
+  for (const PngText& t : frame_text(session(), 0, 1, 0.1, {}, false, &o)) own[t.key] = t.value;
+  EXPECT_EQ(own["min"], "-0.125");
+  EXPECT_EQ(own["max"], "37.5");
 }
 
 TEST(FrameImage, RankListsJoinRunsAndStayShort) {

@@ -74,7 +74,8 @@ FrameDone FrameWriter::run(FrameJob job, int worker) {
   }
   const RgbImage canvas = compose_frame(job.composite, *job.session, overlay, font, &d.overlay_error);
   const std::vector<PngText> text = frame_text(*job.session, job.key.scene, job.key.cycle, job.sim_time,
-                                               job.missing_ranks, !job.overlay.has_value());
+                                               job.missing_ranks, !job.overlay.has_value(),
+                                               job.overlay ? &*job.overlay : nullptr);
   PngEncodeResult png = encode_png(to_rgb8(canvas), text, png_);
   d.encode_ms = ms_since(t0);
   job.composite = FloatTile{};

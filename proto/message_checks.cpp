@@ -124,6 +124,8 @@ std::optional<DecodeError> check_message(const FrameOverlay& m) {
   const std::string at = "frame overlay (scene " + std::to_string(m.scene_index) + ", cycle " +
                          std::to_string(m.cycle) + "): ";
   if (!std::isfinite(m.sim_time)) return err(DecodeErrorKind::not_finite, at + "time is not finite");
+  if (!std::isfinite(m.range_min) || !std::isfinite(m.range_max))
+    return err(DecodeErrorKind::not_finite, at + "value range is not finite");
   if (m.expected_tiles > kMaxSimRanks)
     return err(DecodeErrorKind::bad_value, at + "expects " + std::to_string(m.expected_tiles) +
                                                " tiles, more than " + std::to_string(kMaxSimRanks));

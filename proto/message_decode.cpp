@@ -182,11 +182,13 @@ DecodeResult parse_frame_overlay(std::span<const std::uint8_t> body, std::uint64
   LeReader& r = p.reader();
   FrameOverlay m;
   m.session_id = session;
-  if (!p.need(8 + 4 + 8 + 4, "the fixed fields")) return *p.finish();
+  if (!p.need(8 + 4 + 8 + 4 + 8 + 8, "the fixed fields")) return *p.finish();
   m.cycle = r.u64();
   m.scene_index = r.u32();
   m.sim_time = r.f64();
   m.expected_tiles = r.u32();
+  m.range_min = r.f64();
+  m.range_max = r.f64();
   std::uint32_t items = 0;
   if (p.count(items, kMaxDisplayItems, kItemMinBytes, "display item count"))
     m.overlay.items.reserve(items);

@@ -144,6 +144,8 @@ EncodeResult encode(const FrameOverlay& m, const SessionToken& token) {
   w.u32(m.scene_index);
   w.f64(m.sim_time);
   w.u32(m.expected_tiles);
+  w.f64(m.range_min);
+  w.f64(m.range_max);
   w.u32(static_cast<std::uint32_t>(m.overlay.items.size()));
   for (const Primitive& item : m.overlay.items) std::visit(ItemWriter{w}, item);
   return finish(std::move(out));

@@ -24,7 +24,7 @@
 
 namespace helio::proto {
 
-inline constexpr std::uint16_t kProtocolVersion = 4;  // 2: span tile encodings; 3: no scene LUT; 4: answers
+inline constexpr std::uint16_t kProtocolVersion = 5;  // 2: span tiles; 3: no scene LUT; 4: answers; 5: frame ranges
 inline constexpr std::size_t kHeaderSize = 56;
 inline constexpr std::size_t kTokenSize = 32;
 
@@ -102,6 +102,9 @@ struct FrameOverlay {
   std::uint32_t scene_index = 0;
   double sim_time = 0.0;             // finite
   std::uint32_t expected_tiles = 0;  // tiles that make this frame; 0 = one per sim rank
+  // The values this frame's colours map (an automatic range changes from frame to frame; the
+  // session's SceneInfo holds only the configured one). Finite.
+  double range_min = 0.0, range_max = 1.0;
   DisplayList overlay;               // in canvas pixels (see SessionBegin)
   bool operator==(const FrameOverlay&) const = default;
 };

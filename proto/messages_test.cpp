@@ -50,7 +50,7 @@ std::size_t scene_count_offset(const SessionBegin& m) {
   return kBody + 50 + 4 + m.simulation_name.size() + 4 + m.output_folder.size();
 }
 // Frame overlay: items start at kBody + 28; the sample's first item is a polyline.
-constexpr std::size_t kOverlayItems = kBody + 28;
+constexpr std::size_t kOverlayItems = kBody + 44;
 
 TEST(Messages, EveryMessageRoundTrips) {
   for (const auto& [name, msg] : samples::all()) {
@@ -112,7 +112,7 @@ struct ByteBuilder {
   }
   void header(std::uint16_t type, std::uint32_t length) {
     for (char c : {'H', 'L', 'I', 'O'}) u8(static_cast<std::uint8_t>(c));
-    le(4, 2);  // version
+    le(5, 2);  // version
     le(type, 2);
     le(length, 4);
     le(0, 4);  // CRC placeholder
@@ -136,8 +136,8 @@ TEST(Messages, SessionEndLayoutIsPinned) {
   const Bytes want = w.sealed();
   ASSERT_EQ(want.size(), 80u);
   EXPECT_EQ(encoded(samples::session_end()), want);
-  // Spelled out: magic, version 4, type 4, length 80 (0x50), all little-endian.
-  const Bytes head = {'H', 'L', 'I', 'O', 0x04, 0x00, 0x04, 0x00, 0x50, 0x00, 0x00, 0x00};
+  // Spelled out: magic, version 5, type 4, length 80 (0x50), all little-endian.
+  const Bytes head = {'H', 'L', 'I', 'O', 0x05, 0x00, 0x04, 0x00, 0x50, 0x00, 0x00, 0x00};
   EXPECT_TRUE(std::equal(head.begin(), head.end(), want.begin()));
   EXPECT_EQ(want[48], 0xEF);  // session id 0x0123456789ABCDEF, lowest byte first
   EXPECT_EQ(want[55], 0x01);
@@ -215,14 +215,14 @@ TEST(Messages, RejectsWrongMagic) {
 }
 
 TEST(Messages, ForeignVersionNamesBothVersions) {
-  for (std::uint8_t other : {3, 5}) {  // version 3 (no answers) and a future one
+  for (std::uint8_t other : {4, 6}) {  // version 4 (no frame ranges) and a future one
     const Bytes b = edited(samples::session_end(), [&](Bytes& x) { x[4] = other; });
     const DecodeError e = error_of(b);
     EXPECT_EQ(e.kind, DecodeErrorKind::foreign_version);
     EXPECT_NE(e.message.find("version " + std::to_string(other)), std::string::npos) << e.message;
-    EXPECT_NE(e.message.find("speaks version 4"), std::string::npos) << e.message;
+    EXPECT_NE(e.message.find("speaks version 5"), std::string::npos) << e.message;
   }
-  const Bytes b = edited(samples::session_end(), [](Bytes& x) { x[4] = 5; });
+  const Bytes b = edited(samples::session_end(), [](Bytes& x) { x[4] = 6; });
   // A future version with a longer header is still recognized from its first 8 bytes.
   Bytes future(b.begin(), b.begin() + 8);
   EXPECT_EQ(error_of(future).kind, DecodeErrorKind::foreign_version);
@@ -328,8 +328,8 @@ TEST(Messages, RejectsHugeCounts) {
   auto overlay_with = [&](std::size_t at, std::uint32_t v) {
     return error_of(edited(o, [&](Bytes& x) { put_le32(x, at, v); })).kind;
   };
-  EXPECT_EQ(overlay_with(kBody + 24, kMaxDisplayItems + 1), DecodeErrorKind::limit_exceeded);
-  EXPECT_EQ(overlay_with(kBody + 24, kMaxDisplayItems), DecodeErrorKind::malformed);
+  EXPECT_EQ(overlay_with(kBody + 40, kMaxDisplayItems + 1), DecodeErrorKind::limit_exceeded);
+  EXPECT_EQ(overlay_with(kBody + 40, kMaxDisplayItems), DecodeErrorKind::malformed);
   EXPECT_EQ(overlay_with(kOverlayItems + 22, kMaxPolylinePoints + 1), DecodeErrorKind::limit_exceeded);
   EXPECT_EQ(overlay_with(kOverlayItems + 22, kMaxPolylinePoints), DecodeErrorKind::malformed);
   EXPECT_EQ(overlay_with(kBody + 20, kMaxSimRanks + 1), DecodeErrorKind::bad_value);  // expected tiles
@@ -409,6 +409,10 @@ TEST(Messages, RejectsNonFiniteFloats) {
   const FrameOverlay o = samples::frame_overlay();
   EXPECT_EQ(error_of(edited(o, [&](Bytes& x) { put_f64(x, kBody + 12, nan); })).kind,
             DecodeErrorKind::not_finite);
+  EXPECT_EQ(error_of(edited(o, [&](Bytes& x) { put_f64(x, kBody + 24, inf); })).kind,
+            DecodeErrorKind::not_finite);  // range min
+  EXPECT_EQ(error_of(edited(o, [&](Bytes& x) { put_f64(x, kBody + 32, nan); })).kind,
+            DecodeErrorKind::not_finite);  // range max
   // Polyline point 0 x: kind, width, colour, closed, count, then the points.
   EXPECT_EQ(error_of(edited(o, [&](Bytes& x) { put_f32(x, kOverlayItems + 26, std::nanf("")); })).kind,
             DecodeErrorKind::bad_display_list);

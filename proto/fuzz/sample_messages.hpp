@@ -102,6 +102,8 @@ inline FrameOverlay frame_overlay() {
   m.scene_index = 2;
   m.sim_time = 12.375;
   m.expected_tiles = 9;
+  m.range_min = -0.375;
+  m.range_max = 1.5e3;
   Polyline axis;
   axis.points = {{10, 160}, {210, 160}, {210.5f, 20.25f}};
   axis.width = 2;

@@ -155,7 +155,7 @@ TEST(CompositorE2E, FramesMatchTheInProcessCompositeAndReachTheTap) {
       EXPECT_EQ(text["field"], scene == 0 ? "N" : "Bx");
       EXPECT_EQ(text["colormap"], "viridis");
       EXPECT_EQ(text["min"], "0");
-      EXPECT_EQ(text["max"], "4");
+      EXPECT_EQ(text["max"], cycle == 10 ? "4.5" : "5") << "the frame's own range, not the session's [0, 4]";
       EXPECT_EQ(text["log"], "false");
       EXPECT_EQ(text["time"], cycle == 10 ? "0.1" : "0.2");
       EXPECT_EQ(text.count("incomplete"), 0u) << text["incomplete"];

@@ -221,6 +221,10 @@ inline proto::FrameOverlay make_overlay(std::uint64_t cycle, std::uint32_t scene
   o.scene_index = scene;
   o.sim_time = 0.01 * static_cast<double>(cycle);
   o.expected_tiles = kSimRanks;
+  // What the frame's colours map: an automatic range that grows by 0.05 a cycle from the
+  // session's [0, 4] at cycle 0, so a PNG shows whose range it records.
+  o.range_min = 0.0;
+  o.range_max = 4.0 + 0.05 * static_cast<double>(cycle);
   proto::Gradient bar;  // a colorbar in the canvas margin, outside the region
   bar.x0 = 58;
   bar.y0 = 6;
