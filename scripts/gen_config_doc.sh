@@ -16,6 +16,35 @@ when the two differ. Check a file before a long run with `build/bin/helio-config
 
 HEAD
   "$bin/helio-config" reference --markdown
+  cat <<'TAIL'
+
+## Automatic colour ranges
+
+In situ nobody knows a field's range before the run, so a scene's `min` and `max` are
+optional: an end the file leaves out comes from the data, each frame, over every rank's cells
+(not only the rank that writes the PNG). `range = "auto"` takes both ends from the data even
+where they are given; `range = "fixed"` keeps the old defaults 0 and 1 for an end not given.
+
+- `range_policy` says how the range moves from frame to frame: `"grow"` (the default) only
+  widens, so a colour means the same value all through a movie; `"frame"` fits every frame
+  anew; `"first"` is set by the first frame and kept (and costs nothing after it).
+- `range_percentiles = [0.5, 99.5]` puts the automatic ends at those percentiles rather than
+  at the extremes, so a few hot cells do not wash out the rest. They come from a histogram of
+  4096 bins summed over the ranks (logarithmic bins for a log scene), so each end is within
+  one bin of the exact percentile.
+- A log scene takes its range from the positive values only. NaN and Inf never count. A frame
+  without a usable value keeps the range before it (0..1, or 1..10 for log, before the first);
+  a constant field gets a range around its value.
+- The colorbar shows the range the frame used, and its PNG records it in the `min` and `max`
+  text chunks, frame by frame.
+
+The step pays for it: render() scans each automatic scene's cells, about as long as one copy
+of the block, and adds one small reduction per call for all of them; percentiles cost about
+five copies more and a second reduction (`docs/PERFORMANCE.md`, "Automatic ranges"). A fixed
+range, or `"first"` after its first frame, costs nothing.
+Field-line colours (`render.fieldlines.min`/`max`) were automatic already: from the lines
+drawn in each frame.
+TAIL
 }
 if [ "${1:-}" = "--check" ]; then
   if ! diff -u "$doc" <(render); then

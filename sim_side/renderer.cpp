@@ -18,10 +18,12 @@
 #include "proto/tile_crop.hpp"
 #include "sim_side/config/cadence.hpp"
 #include "sim_side/field/field_preparation.hpp"
+#include "sim_side/field/global_range.hpp"
 #include "sim_side/field/halo_exchange.hpp"
 #include "sim_side/field/timed_source.hpp"
 #include "sim_side/fieldlines/frame_fieldlines.hpp"
 #include "sim_side/frame/frame_order.hpp"
+#include "sim_side/frame/auto_range.hpp"
 #include "sim_side/frame/frame_setup.hpp"
 #include "sim_side/frame/startup_check.hpp"
 #include "sim_side/geometry/metric.hpp"
@@ -75,6 +77,7 @@ struct Job {
   std::vector<ScalarBlock> blocks;  // ghosts still to fill from `ghosts`
   HaloExchange::Received ghosts;    // what the other ranks sent for them
   std::shared_ptr<const FieldLineInputs> lines;  // shared by the frame's scenes; null: none
+  ValueRange range;                              // what the scene's colours map this frame
   std::optional<SceneConfig> colorbar;           // what the colorbar shows, when not the scene
   bool no_colorbar = false;
   double capture_ms = 0;  // this scene's share of the time step: fields gathered, halos swapped
@@ -103,6 +106,7 @@ struct Renderer::Impl {
   CadenceClock clock{Cadence{}};
   std::vector<ScenePlan> scenes;
   std::vector<bool> scene_failed;  // scenes skipped for good (warned once)
+  std::vector<AutoRangeState> scene_range;  // the step's: what each scene's range policy holds
   std::vector<std::uint64_t> scene_bytes;  // each scene's last queued job, bytes of field data
   std::set<std::string> setup_warned;      // the frame set-up's warnings already logged
   bool warned_skip = false;
@@ -276,6 +280,7 @@ struct Renderer::Impl {
       scenes.push_back(std::move(p));
     }
     scene_failed.assign(scenes.size(), false);
+    scene_range.assign(scenes.size(), {});
     scene_bytes.assign(scenes.size(), 0);
     warned_non_finite.assign(scenes.size(), false);
     for (const ScenePlan& p : scenes) {
@@ -403,6 +408,7 @@ struct Renderer::Impl {
     std::shared_ptr<const FieldLineInputs> lines = prepare_lines(source);
     std::vector<std::vector<float>> spare_now = take_spare();
     auto scene_t0 = start.wall;  // the lines' preparation counts towards the first scene
+    std::vector<std::pair<Job, std::uint64_t>> jobs;  // queued once their ranges are known
     for (std::uint32_t s = 0; s < scenes.size(); ++s) {
       if (scene_failed[s]) continue;
       Job job;
@@ -430,12 +436,40 @@ struct Renderer::Impl {
       std::uint64_t bytes = std::uint64_t{1} << 20;
       for (const ScalarBlock& blk : job.blocks) bytes += blk.data.size() * sizeof(float);
       scene_bytes[s] = bytes;  // the next frame's estimate for has_room()
-      queue.push(std::move(job), bytes);  // has_room() said yes; stats() adds queue.dropped() all the same
+      jobs.emplace_back(std::move(job), bytes);
       scene_t0 = Clock::now();
     }
+    resolve_ranges(jobs);
+    for (auto& [job, bytes] : jobs)
+      queue.push(std::move(job), bytes);  // has_room() said yes; stats() adds queue.dropped() all the same
     give_spare(std::move(spare_now));  // what this frame did not use
     std::lock_guard lock(stats_mutex);
     record_call(start, source.ms(), source.cpu_ms());
+  }
+
+  // Each job's colour range: fixed, or from its data over every rank (one reduction for all the
+  // frame's automatic scenes, a second for percentiles; every rank has the same jobs, as every
+  // rank skips alike) and its scene's policy. Its share goes to the scene's capture time.
+  void resolve_ranges(std::vector<std::pair<Job, std::uint64_t>>& jobs) {
+    const auto t0 = Clock::now();
+    std::vector<RangeRequest> requests;
+    std::vector<std::size_t> asked;  // the job of each request
+    for (std::size_t i = 0; i < jobs.size(); ++i) {
+      const Job& job = jobs[i].first;
+      const ScenePlan& plan = scenes[job.scene];
+      if (plan.lines_only || range_need(plan.config, scene_range[job.scene]) == RangeNeed::none) continue;
+      requests.push_back({&job.blocks, plan.config.log, plan.config.range_percentiles});
+      asked.push_back(i);
+    }
+    const std::vector<std::optional<ValueRange>> data =
+        requests.empty() ? std::vector<std::optional<ValueRange>>{} : global_ranges(requests, *halo);
+    std::size_t next = 0;
+    for (std::size_t i = 0; i < jobs.size(); ++i) {
+      Job& job = jobs[i].first;
+      const std::optional<ValueRange> mine = next < asked.size() && asked[next] == i ? data[next++] : std::nullopt;
+      job.range = resolve_range(scenes[job.scene].config, mine, scene_range[job.scene]);
+    }
+    if (!requests.empty()) jobs[asked[0]].first.capture_ms += ms_since(t0);
   }
 
   // Some rank's compositor refused its frames: every rank skips this one (counted as dropped
@@ -624,8 +658,10 @@ struct Renderer::Impl {
                              : progress_on_root("first frame: compiling the OpenCL kernels",
                                                 "the driver compiles each at its first use and caches it for later runs",
                                                 nullptr, std::chrono::milliseconds(1500), std::chrono::milliseconds(10000));
+    const ValueNormalization norm =
+        plan.lines_only ? plan.norm : make_normalization(job.range.lo, job.range.hi, plan.config.log);
     SceneOutput f = scene_renderer->render(
-        {frame, blocks, plan.lut, plan.norm, r.wire, order, lf, strength, plan.lines_only, fl.tube_px});
+        {frame, blocks, plan.lut, norm, r.wire, order, lf, strength, plan.lines_only, fl.tube_px});
     first.reset();
     first_frame_rendered = true;
     if (plan.lines_only && lf) {
@@ -718,7 +754,10 @@ struct Renderer::Impl {
       o.scene_index = job.scene;
       o.sim_time = job.time;
       o.expected_tiles = session.sim_ranks;
-      o.overlay = overlay(job);
+      const SceneConfig shown = colorbar_scene(job);
+      o.range_min = shown.min;
+      o.range_max = shown.max;
+      o.overlay = overlay(job, shown);
       const proto::EncodeResult e = proto::encode(o, sink->token());
       if (!e.ok()) throw std::runtime_error("overlay message: " + e.error);
       refused += !sink->send(0, e.bytes);
@@ -736,12 +775,23 @@ struct Renderer::Impl {
     ++sent_on_connection;
   }
 
-  proto::DisplayList overlay(const Job& job) const {
+  // The scene as this frame's colorbar and PNG show it: the lines' own when they stand for the
+  // scalar, else the scene with the range its colours map this frame.
+  SceneConfig colorbar_scene(const Job& job) const {
+    if (job.colorbar) return *job.colorbar;
+    SceneConfig shown = scenes[job.scene].config;
+    if (!scenes[job.scene].lines_only) {
+      shown.min = job.range.lo;
+      shown.max = job.range.hi;
+    }
+    return shown;
+  }
+
+  proto::DisplayList overlay(const Job& job, const SceneConfig& shown) const {
     CanvasLayout l = layout;
     l.colorbar = l.colorbar && !job.no_colorbar;  // monochrome lines alone have no scale
     const ScenePlan& plan = scenes[job.scene];
-    FrameOverlayBuild o = build_frame_overlay(job.frame->setup, config.render, l,
-                                              job.colorbar ? *job.colorbar : plan.config, plan.colorbar);
+    FrameOverlayBuild o = build_frame_overlay(job.frame->setup, config.render, l, shown, plan.colorbar);
     if (!o.warning.empty()) log(Severity::warning, o.warning);
     return std::move(o.list);
   }

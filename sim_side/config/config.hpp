@@ -26,6 +26,8 @@ enum class DomeProjection { equidistant, gnomonic, stereographic, orthographic }
 enum class CompositorMode { external, embedded };
 enum class WireFormat { rgba8, rgba16f };
 enum class VectorField { B, E, J };
+// How a scene's automatic range follows the data from frame to frame (frame/auto_range.hpp).
+enum class RangePolicy { frame, grow, first };
 
 struct AlphaPoint {
   double position = 0;  // in [0, 1] along the mapped value range
@@ -67,6 +69,12 @@ struct SceneConfig {
   std::string label;     // default "<field>"
   double min = 0.0;
   double max = 1.0;
+  // The ends the file leaves out (or all, with range = "auto") come from the data each frame,
+  // reduced over every rank; min / max above hold the fixed ends only.
+  bool auto_min = false, auto_max = false;
+  std::string range;  // as written: "", "auto" or "fixed"
+  RangePolicy range_policy = RangePolicy::grow;
+  std::optional<std::array<double, 2>> range_percentiles;  // unset: the whole range [0, 100]
   bool log = false;
   std::string colormap = "viridis";  // canonical name, without the "cmr." prefix
   std::vector<AlphaPoint> alpha;     // default ramp when absent

@@ -54,12 +54,24 @@ bool resolve_scene(SceneConfig& s, const std::string& path, const SimulationConf
 
   // A field-lines-only scene samples no scalar, so its value range is unused.
   if (s.request.quantity == Quantity::FieldLines) return true;
-  const std::string min = path + ".min", max = path + ".max", log = path + ".log";
-  if (lines.bad(min) || lines.bad(max) || lines.bad(log)) return true;
-  if (s.log && s.min <= 0)
+  const std::string min = path + ".min", max = path + ".max", log = path + ".log", range = path + ".range";
+  if (lines.bad(min) || lines.bad(max) || lines.bad(log) || lines.bad(range)) return true;
+  // Each end the file leaves out comes from the data; range = "auto" takes both from it and
+  // "fixed" neither (the old defaults 0 and 1 for an end not given).
+  s.auto_min = s.range == "auto" || (s.range.empty() && !lines.given(min));
+  s.auto_max = s.range == "auto" || (s.range.empty() && !lines.given(max));
+  if (s.range == "auto")
+    for (const std::string& end : {min, max})
+      if (lines.given(end))
+        sink.warning(end, lines.at(end), "ignored: range = \"auto\" takes both ends from the data");
+  if (!s.auto_min && !s.auto_max)
+    for (const char* k : {".range_policy", ".range_percentiles"})
+      if (lines.given(path + k))
+        sink.warning(path + k, lines.at(path + k), "ignored: min and max are both fixed");
+  if (s.log && !s.auto_min && s.min <= 0)
     sink.error(min, lines.at(min, lines.at(log, s.line)),
                "log = true needs min > 0, got " + num(s.min));
-  if (s.min >= s.max)
+  if (!s.auto_min && !s.auto_max && s.min >= s.max)
     sink.error(max, lines.at(max, lines.at(min, s.line)),
                "min (" + num(s.min) + ") must be less than max (" + num(s.max) + ")");
   return true;

@@ -117,6 +117,17 @@ std::string check_file_prefix(std::string& value) {
 }
 
 bool compositor_mode_unset(const Target& t) { return !t.config->render.compositor.mode_set; }
+// An automatic end has no value to write: to_toml leaves it out, so the file reads back alike.
+bool scene_min_auto(const Target& t) { return t.scene->auto_min; }
+bool scene_max_auto(const Target& t) { return t.scene->auto_max; }
+bool scene_range_unset(const Target& t) { return t.scene->range.empty(); }
+bool scene_range_fixed(const Target& t) { return !t.scene->auto_min && !t.scene->auto_max; }
+
+std::string check_range_word(std::string& value) {
+  if (value == "auto" || value == "fixed") return {};
+  return "\"" + value + "\" is not a range; valid: \"auto\" (both ends from the data) or \"fixed\" (min and max "
+         "as given)";
+}
 
 std::vector<Key> make_keys() {
   const std::vector<std::string_view> colormaps = all_colormaps();
@@ -355,9 +366,25 @@ std::vector<Key> make_keys() {
       {.table = "render.scene", .name = "label", .ref = HELIO_SCENE(label),
        .meaning = "colorbar title", .check = check_text, .default_text = "\"<field>\""},
       {.table = "render.scene", .name = "min", .ref = HELIO_SCENE(min),
-       .meaning = "value mapped to the low end of the colormap"},
+       .meaning = "value mapped to the low end of the colormap",
+       .default_text = "unset: from the data", .omit = scene_min_auto},
       {.table = "render.scene", .name = "max", .ref = HELIO_SCENE(max),
-       .meaning = "value mapped to the high end (must exceed min)"},
+       .meaning = "value mapped to the high end (must exceed min)",
+       .default_text = "unset: from the data", .omit = scene_max_auto},
+      {.table = "render.scene", .name = "range", .ref = HELIO_SCENE(range),
+       .meaning = "auto: both ends from the data, even where min or max is given; fixed: min and "
+                  "max as given, 0 and 1 where not",
+       .choices = {"auto", "fixed"}, .check = check_range_word,
+       .default_text = "unset: from the data where min or max is not given",
+       .omit = scene_range_unset},
+      {.table = "render.scene", .name = "range_policy", .ref = HELIO_SCENE(range_policy),
+       .meaning = "how an automatic range follows the data: frame (each frame its own), grow (only "
+                  "widens, so colours keep their meaning through a movie), first (set by the first frame)",
+       .choices = {"frame", "grow", "first"}, .omit = scene_range_fixed},
+      {.table = "render.scene", .name = "range_percentiles", .ref = HELIO_SCENE(range_percentiles),
+       .meaning = "automatic ends at these percentiles of the data (e.g. [0.5, 99.5]) rather than "
+                  "at its extremes, from a global histogram",
+       .range = closed(0, 100), .default_text = "unset: [0, 100]", .increasing = true},
       {.table = "render.scene", .name = "log", .ref = HELIO_SCENE(log),
        .meaning = "map min..max logarithmically (needs min > 0)"},
       {.table = "render.scene", .name = "colormap", .ref = HELIO_SCENE(colormap),

@@ -34,7 +34,7 @@ using AnyRef = std::variant<Ref<bool>, Ref<int>, Ref<std::uint64_t>, Ref<double>
                             Ref<std::vector<double>>, Ref<std::vector<AlphaPoint>>,
                             Ref<std::vector<std::int64_t>>, Ref<std::vector<Float2>>,
                             Ref<Engine>, Ref<Metric>, Ref<CameraMode>, Ref<DomeProjection>,
-                            Ref<CompositorMode>, Ref<WireFormat>, Ref<VectorField>>;
+                            Ref<CompositorMode>, Ref<WireFormat>, Ref<VectorField>, Ref<RangePolicy>>;
 
 // Allowed numeric values; applies to a number and to every number inside an array value.
 struct Range {

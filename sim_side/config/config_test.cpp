@@ -667,9 +667,11 @@ min = 0.0
 max = 10.0
 )");
   expect_error(zero, "render.scene[0].min", 4, {"log", "min > 0"});
-  // Default min is 0: the error points at the log key then.
-  const LoadResult implicit = load("[[render.scene]]\nfield = \"N\"\nlog = true\n");
-  expect_error(implicit, "render.scene[0].min", 3, {"min > 0"});
+  // Without min the low end comes from the positive values: nothing to refuse. With
+  // range = "fixed" the old default 0 holds, and the error points at the log key.
+  expect_clean(load("[[render.scene]]\nfield = \"N\"\nlog = true\n"));
+  expect_error(load("[[render.scene]]\nfield = \"N\"\nrange = \"fixed\"\nlog = true\n"), "render.scene[0].min", 4,
+               {"min > 0"});
   expect_error(load("[[render.scene]]\nfield = \"N\"\nlog = true\nmin = -1\n"),
                "render.scene[0].min", 4);
   expect_clean(load("[[render.scene]]\nfield = \"N\"\nlog = true\nmin = 0.1\nmax = 100\n"));
@@ -684,7 +686,53 @@ min = 2.0
 max = 2.0
 )");
   expect_error(res, "render.scene[1].max", 6, {"2.0", "less than"});
-  expect_error(load("[[render.scene]]\nfield = \"N\"\nmin = 5\n"), "render.scene[0].max", 3);
+  // A fixed min beyond the default max only matters once both ends are fixed.
+  expect_clean(load("[[render.scene]]\nfield = \"N\"\nmin = 5\n"));
+  expect_error(load("[[render.scene]]\nfield = \"N\"\nrange = \"fixed\"\nmin = 5\n"), "render.scene[0].max", 4);
+}
+
+TEST(ConfigRules, EndsNotGivenComeFromTheData) {
+  const LoadResult r = load(R"([[render.scene]]
+field = "N"
+[[render.scene]]
+field = "Rho"
+min = 0.0
+range_policy = "frame"
+range_percentiles = [0.5, 99.5]
+[[render.scene]]
+field = "B3"
+min = -1.0
+max = 1.0
+[[render.scene]]
+field = "E3"
+range = "auto"
+min = -1.0
+[[render.scene]]
+field = "J3"
+range = "fixed"
+)");
+  ASSERT_EQ(r.config.render.scenes.size(), 5u) << dump(r);
+  const auto& s = r.config.render.scenes;
+  EXPECT_TRUE(s[0].auto_min && s[0].auto_max);
+  EXPECT_EQ(s[0].range_policy, RangePolicy::grow);  // the default: a movie's colours keep their meaning
+  EXPECT_FALSE(s[1].auto_min);
+  EXPECT_TRUE(s[1].auto_max);
+  EXPECT_EQ(s[1].range_policy, RangePolicy::frame);
+  ASSERT_TRUE(s[1].range_percentiles.has_value());
+  EXPECT_EQ((*s[1].range_percentiles)[1], 99.5);
+  EXPECT_FALSE(s[2].auto_min || s[2].auto_max);
+  EXPECT_TRUE(s[3].auto_min && s[3].auto_max);  // range = "auto" wins over min, with a warning
+  EXPECT_EQ(about(r, "render.scene[3].min", Severity::warning).size(), 1u) << dump(r);
+  EXPECT_FALSE(s[4].auto_min || s[4].auto_max);
+  EXPECT_EQ(s[4].min, 0.0);
+  EXPECT_EQ(s[4].max, 1.0);
+  // Policy keys on a scene with both ends fixed do nothing, and say so.
+  const LoadResult fixed = load("[[render.scene]]\nfield = \"N\"\nmin = 0\nmax = 2\nrange_policy = \"first\"\n");
+  EXPECT_EQ(about(fixed, "render.scene[0].range_policy", Severity::warning).size(), 1u) << dump(fixed);
+  expect_error(load("[[render.scene]]\nfield = \"N\"\nrange_percentiles = [99.0, 1.0]\n"),
+               "render.scene[0].range_percentiles", 3);
+  expect_error(load("[[render.scene]]\nfield = \"N\"\nrange_policy = \"sometimes\"\n"),
+               "render.scene[0].range_policy", 3, {"frame", "grow", "first"});
 }
 
 TEST(ConfigRules, AlphaControlPoints) {
@@ -1047,8 +1095,9 @@ TEST(ConfigReference, EveryDocumentedKeyIsParsed) {
   // The spec's keys (render 16 + extent 3 + moving_view 2 + volume 3 + camera 8 +
   // fieldlines 15 + dome 5 + scene 10), the issues' additions (render.device, render.wire,
   // render.device_threads, render.volume.preintegrate, render.colorbar_nice_ticks, compositor
-  // 5) and the simulation keys read (simulation 2, grid 2, grid.metric 4, output 2).
-  EXPECT_EQ(keys, 16u + 3 + 2 + 3 + 8 + 15 + 5 + 10 + 5 + 5 + 2 + 2 + 4 + 2);
+  // 5, the scene's range, range_policy and range_percentiles) and the simulation keys read
+  // (simulation 2, grid 2, grid.metric 4, output 2).
+  EXPECT_EQ(keys, 16u + 3 + 2 + 3 + 8 + 15 + 5 + 10 + 5 + 5 + 3 + 2 + 2 + 4 + 2);
 }
 
 TEST(ConfigReference, EntriesCarryTypeDefaultAndRange) {

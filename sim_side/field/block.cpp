@@ -41,29 +41,25 @@ namespace {
 
 // Range and non-finite count of one row, into `s` (the count returned). In lanes of 16: the
 // selects of a min/max reduction stay scalar for GCC (NaN rules), the same selects per lane
-// do not.
+// do not. `Positive`: the range of the positive values only (a log scene's), the count as before.
+template <bool Positive = false>
 inline int scan_row(const float* row, std::int64_t n, BlockScan& s) {
   constexpr int kLanes = 16;
   constexpr float kMax = std::numeric_limits<float>::max();
   float lo[kLanes], hi[kLanes];
   int bad[kLanes];
   for (int l = 0; l < kLanes; ++l) lo[l] = s.lo, hi[l] = s.hi, bad[l] = 0;
+  const auto lane = [&](int l, float v) {
+    const bool ok = std::fabs(v) <= kMax;  // false for NaN and Inf
+    const bool in = Positive ? ok & (v > 0.0f) : ok;
+    lo[l] = in & (v < lo[l]) ? v : lo[l];
+    hi[l] = in & (v > hi[l]) ? v : hi[l];
+    bad[l] += !ok;
+  };
   std::int64_t i = 0;
   for (; i + kLanes <= n; i += kLanes)
-    for (int l = 0; l < kLanes; ++l) {
-      const float v = row[i + l];
-      const bool ok = std::fabs(v) <= kMax;  // false for NaN and Inf
-      lo[l] = ok & (v < lo[l]) ? v : lo[l];
-      hi[l] = ok & (v > hi[l]) ? v : hi[l];
-      bad[l] += !ok;
-    }
-  for (int l = 0; i + l < n; ++l) {
-    const float v = row[i + l];
-    const bool ok = std::fabs(v) <= kMax;
-    lo[l] = ok & (v < lo[l]) ? v : lo[l];
-    hi[l] = ok & (v > hi[l]) ? v : hi[l];
-    bad[l] += !ok;
-  }
+    for (int l = 0; l < kLanes; ++l) lane(l, row[i + l]);
+  for (int l = 0; i + l < n; ++l) lane(l, row[i + l]);
   int total = 0;
   for (int l = 0; l < kLanes; ++l) {
     s.lo = std::min(s.lo, lo[l]);
@@ -89,6 +85,18 @@ __attribute__((target_clones("avx2", "default"))) BlockScan scan_block(const Sca
       for (std::int64_t i = 0; i < g[0]; ++i) bad -= std::isfinite(row[i]) ? 0 : 1;  // ghosts off the count
       for (std::int64_t i = e[0] - g[0]; i < e[0]; ++i) bad -= std::isfinite(row[i]) ? 0 : 1;
       s.non_finite += bad;
+    }
+  return s;
+}
+
+__attribute__((target_clones("avx2", "default"))) BlockScan scan_active(const ScalarBlock& b, bool positive_only) {
+  BlockScan s;
+  const auto e = b.extent();
+  const std::int64_t g[3] = {b.ghost(0), b.ghost(1), b.ghost(2)};
+  for (std::int64_t k = g[2]; k < e[2] - g[2]; ++k)
+    for (std::int64_t j = g[1]; j < e[1] - g[1]; ++j) {
+      const float* row = b.data.data() + static_cast<std::size_t>(e[0] * (j + e[1] * k) + g[0]);
+      s.non_finite += positive_only ? scan_row<true>(row, b.box.n[0], s) : scan_row(row, b.box.n[0], s);
     }
   return s;
 }

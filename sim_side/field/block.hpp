@@ -73,5 +73,9 @@ struct BlockScan {
   float lo = std::numeric_limits<float>::infinity(), hi = -std::numeric_limits<float>::infinity();
 };
 BlockScan scan_block(const ScalarBlock& block);
+// The same over the active cells alone (what the simulation holds, not its neighbours'
+// copies): the range a scene's automatic colour range is reduced from. `positive_only`: the
+// range of the finite values > 0 (a log scene's); the non-finite count is the same either way.
+BlockScan scan_active(const ScalarBlock& block, bool positive_only);
 
 }  // namespace helio

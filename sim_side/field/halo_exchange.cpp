@@ -142,6 +142,20 @@ std::uint32_t HaloExchange::any_bits(std::uint32_t mine) const {
   return out;
 }
 
+void HaloExchange::min_in_place(std::span<double> values) const {
+  if (comm_ == MPI_COMM_NULL || values.empty()) return;
+  waited([&] {
+    MPI_Allreduce(MPI_IN_PLACE, values.data(), static_cast<int>(values.size()), MPI_DOUBLE, MPI_MIN, comm_);
+  });
+}
+
+void HaloExchange::sum_in_place(std::span<std::uint64_t> values) const {
+  if (comm_ == MPI_COMM_NULL || values.empty()) return;
+  waited([&] {
+    MPI_Allreduce(MPI_IN_PLACE, values.data(), static_cast<int>(values.size()), MPI_UINT64_T, MPI_SUM, comm_);
+  });
+}
+
 void HaloExchange::fill(std::vector<ScalarBlock>& blocks) const { apply(blocks, exchange(blocks)); }
 
 void HaloExchange::fill(const std::vector<ScalarBlock*>& blocks) const { apply(blocks, exchange(blocks)); }

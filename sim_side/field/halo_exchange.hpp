@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <map>
+#include <span>
 #include <vector>
 
 #include "sim_side/field/block.hpp"
@@ -41,6 +42,9 @@ class HaloExchange {
   bool all(bool mine) const;
   // The bitwise or of every rank's `mine` (collective): several yes/no facts in one reduction.
   std::uint32_t any_bits(std::uint32_t mine) const;
+  // Element-wise minimum / sum over every rank, in place (collective; the same length on each).
+  void min_in_place(std::span<double> values) const;
+  void sum_in_place(std::span<std::uint64_t> values) const;
 
   // CPU time the calling thread has spent so far in this exchange's MPI waits (the
   // reductions, the halo's Waitall): Open MPI polls while it waits for the other ranks, so

@@ -3,9 +3,11 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 #include <utility>
 
+#include "sim_side/frame/auto_range.hpp"
 #include "sim_side/frame/frame_setup.hpp"
 #include "sim_side/geometry/region.hpp"
 #include "sim_side/geometry/volume_view.hpp"
@@ -325,8 +327,21 @@ Preview build_preview(const Config& config, std::size_t scene, double time) {
     p.warnings.push_back(make_diagnostic(Severity::warning, "render.scene[" + std::to_string(scene) + "].field",
                                    "\"fieldlines\" scenes are not rendered by this version: no colorbar or time label"));
   } else {
-    FrameOverlayBuild o =
-        build_frame_overlay(frame, r, p.layout, r.scenes[scene], colorbar_colors(r.scenes[scene], r.n_lut));
+    // Without data an automatic range has nothing to come from: the colorbar shows what a run
+    // maps before its first usable value, and the preview says so.
+    SceneConfig shown = r.scenes[scene];
+    AutoRangeState none;
+    const ValueRange stand_in = resolve_range(shown, std::nullopt, none);
+    shown.min = stand_in.lo;
+    shown.max = stand_in.hi;
+    if (shown.auto_min || shown.auto_max) {
+      char range[96];
+      std::snprintf(range, sizeof range, "[%g, %g]", stand_in.lo, stand_in.hi);
+      p.warnings.push_back(make_diagnostic(Severity::warning, "render.scene[" + std::to_string(scene) + "]",
+                                           std::string("its range comes from the data each frame; the preview's "
+                                                       "colorbar shows a stand-in ") + range));
+    }
+    FrameOverlayBuild o = build_frame_overlay(frame, r, p.layout, shown, colorbar_colors(shown, r.n_lut));
     if (!o.warning.empty())
       p.warnings.push_back(make_diagnostic(Severity::warning, "render.scene[" + std::to_string(scene) + "]", o.warning));
     p.overlay = std::move(o.list);

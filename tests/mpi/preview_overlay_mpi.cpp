@@ -142,6 +142,8 @@ background = [0.9, 0.9, 0.85]
 [[render.scene]]
 field = "N"
 colormap = "plasma"
+min = 0.0
+max = 1.0
 [[render.scene]]
 field = "Emag"
 label = "|E|"
