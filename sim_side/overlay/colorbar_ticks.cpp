@@ -34,11 +34,20 @@ std::vector<double> thin(const std::vector<double>& v) {
   return out;
 }
 
+// Decades when the range holds three, else 1-2-5 steps; a range under a decade or so (an
+// automatic range often is) gets round linear steps, which a log bar still places truly,
+// rather than two ticks that leave most of it unlabelled.
 std::vector<double> log_ticks(double lo, double hi) {
   std::vector<double> t = mantissa_ticks(lo, hi, {1});
-  if (t.size() >= 2) return thin(t);
-  t = mantissa_ticks(lo, hi, {1, 2, 5});
-  if (t.size() >= 2) return thin(t);
+  if (t.size() >= 3) return thin(t);
+  const std::vector<double> steps = mantissa_ticks(lo, hi, {1, 2, 5});
+  if (steps.size() >= 3) return thin(steps);
+  std::vector<double> linear;
+  for (double v : nice_ticks(lo, hi, 5).values)
+    if (v > 0) linear.push_back(v);
+  if (linear.size() >= 3) return thin(linear);
+  if (t.size() >= 2) return t;
+  if (steps.size() >= 2) return steps;
   t = mantissa_ticks(lo, hi, {1, 2, 3, 4, 5, 6, 7, 8, 9});
   if (t.size() >= 2) return thin(t);
   return {lo, hi};

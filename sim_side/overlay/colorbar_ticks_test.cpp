@@ -61,15 +61,16 @@ TEST(ColorbarTicks, LogFallsBackToOneTwoFive) {
   EXPECT_NEAR(t[1].value, 10, 1e-12);
   EXPECT_NEAR(t[2].value, 20, 1e-12);
   EXPECT_NEAR(t[1].position, std::log10(10 / 3.0) / std::log10(40 / 3.0), 1e-12);
-  // No 1-2-5 value in [2.1, 4.9]: the integers 3 and 4.
-  t = colorbar_ticks(2.1, 4.9, true);
-  ASSERT_EQ(t.size(), 2u);
-  EXPECT_NEAR(t[0].value, 3, 1e-12);
-  EXPECT_NEAR(t[1].value, 4, 1e-12);
-  // Nothing of the form m * 10^k at all: the ends.
+  // Under a decade, with fewer than three 1-2-5 values: round linear steps, placed on the log
+  // bar, so an automatic range's bar is labelled along its length and not at one or two points.
+  t = colorbar_ticks(0.42, 1.9, true);
+  EXPECT_EQ(labels(t), (std::vector<std::string>{"0.5", "1", "1.5"}));
+  EXPECT_NEAR(t[1].position, std::log10(1 / 0.42) / std::log10(1.9 / 0.42), 1e-12);
   t = colorbar_ticks(2.1, 2.9, true);
-  EXPECT_EQ(values(t), (std::vector<double>{2.1, 2.9}));
-  EXPECT_EQ(labels(t), (std::vector<std::string>{"2.1", "2.9"}));
+  EXPECT_EQ(labels(t), (std::vector<std::string>{"2.2", "2.4", "2.6", "2.8"}));
+  // Two decades alone are too few: 1-2-5 steps.
+  t = colorbar_ticks(0.5, 15, true);
+  EXPECT_EQ(labels(t), (std::vector<std::string>{"0.5", "1", "2", "5", "10"}));
 }
 
 TEST(ColorbarTicks, ExplicitTicksOutsideTheRangeAreDropped) {
