@@ -90,10 +90,14 @@ void append_polar_axes(proto::DisplayList& out, const CanvasLayout& layout, cons
     for (double a : {th0, th1}) {
       // An edge on the symmetry axis bounds the mirrored disk nowhere (the data runs across
       // it): no line there, over the polar data.
-      if (f.mirror && (a == 0.0 || a == std::numbers::pi)) continue;
-      add_line(out, {m(f.centre[0] + sign * f.r_lo * std::sin(a), f.centre[1] + f.r_lo * std::cos(a)),
-                     m(f.centre[0] + sign * f.r_hi * std::sin(a), f.centre[1] + f.r_hi * std::cos(a))},
-               s);
+      const bool on_axis = a == 0.0 || a == std::numbers::pi;
+      if (f.mirror && on_axis) continue;
+      proto::Point p0 = m(f.centre[0] + sign * f.r_lo * std::sin(a), f.centre[1] + f.r_lo * std::cos(a)),
+                   p1 = m(f.centre[0] + sign * f.r_hi * std::sin(a), f.centre[1] + f.r_hi * std::cos(a));
+      // The half disk's edge on the axis is the data's left edge: the line goes just left of
+      // it, beside the first column of data rather than over it.
+      if (on_axis) p0.x = p1.x = crisp_coordinate(p0.x - 0.5f * lw, lw);
+      add_line(out, {p0, p1}, s);
     }
   }
 
@@ -106,7 +110,7 @@ void append_polar_axes(proto::DisplayList& out, const CanvasLayout& layout, cons
     const NiceTicks nt = nice_ticks(0.0, f.r_hi, spec.target_ticks);
     const std::vector<std::string> labels = format_ticks(nt.values);
     const double widest = widest_em(labels);
-    const float x = crisp_coordinate(axis_top.x, lw);
+    const float x = crisp_coordinate(axis_top.x - 0.5f * lw, lw);  // on the spine, beside the data
     const float room = static_cast<float>(kRLabelRoom * em);
     const float size = widest * em > room ? static_cast<float>(room / widest) : em;
     const float tick0 = x - lw - s.tick_px, tick1 = x;
