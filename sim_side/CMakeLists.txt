@@ -18,7 +18,7 @@ endif()
 # instrumented, over any text.
 if(HELIO_FUZZ)
   helio_fuzzer(config_fuzzer config/fuzz/config_fuzzer.cpp
-    SOURCES config/config.cpp config/config_rules.cpp config/config_schema.cpp config/config_toml.cpp
+    SOURCES config/config.cpp config/config_rules.cpp config/alpha_peaks.cpp config/config_schema.cpp config/config_toml.cpp
             config/cadence.cpp config/field_request.cpp color/colormap.cpp color/colormap_tables.cpp
     LIBS helio_proto_fuzzing toml11::toml11)
 endif()

@@ -377,6 +377,32 @@ class Reader {
     return true;
   }
 
+  bool read(const Value& v, const Key& k, const std::string& path, std::vector<AlphaPeak>& out) {
+    const toml::array* a = array(v, k, path, "array of [position, width, opacity] triples");
+    if (!a) return false;
+    std::vector<AlphaPeak> x(a->size());
+    for (std::size_t i = 0; i < a->size(); ++i) {
+      const std::string at = path + "[" + std::to_string(i) + "]";
+      const Value& t = (*a)[i];
+      if (!t.is_array()) return type_error(t, at, "array of 3 floats");
+      if (t.as_array().size() != 3) {
+        error(at, toml_line(t), "has " + std::to_string(t.as_array().size()) + " entries; expected 3 "
+                                "([position, width, opacity])");
+        return false;
+      }
+      double p[3];
+      for (std::size_t j = 0; j < 3; ++j)
+        if (!number(t.as_array()[j], k, at + "[" + std::to_string(j) + "]", p[j])) return false;
+      if (!(p[1] > 0)) {
+        error(at, toml_line(t), "width " + number_text(p[1]) + " must be > 0");
+        return false;
+      }
+      x[i] = AlphaPeak{p[0], p[1], p[2]};
+    }
+    out = std::move(x);
+    return true;
+  }
+
   template <class E>
     requires std::is_enum_v<E>
   bool read(const Value& v, const Key& k, const std::string& path, E& out) {

@@ -35,6 +35,14 @@ struct AlphaPoint {
   bool operator==(const AlphaPoint&) const = default;
 };
 
+// A band of opacity around one value, for shells and filaments that show through each other:
+// `opacity` at `position` (on the same [0, 1] scale as the ramp), falling linearly to 0 at
+// position ± width. The loader folds the bands into the scene's ramp (their upper envelope).
+struct AlphaPeak {
+  double position = 0, width = 0, opacity = 0;
+  bool operator==(const AlphaPeak&) const = default;
+};
+
 enum class Severity { info, warning, error };
 
 // What a finding under [render] does to a run (frame/startup_check.hpp): helio-config check
@@ -77,7 +85,8 @@ struct SceneConfig {
   std::optional<std::array<double, 2>> range_percentiles;  // unset: the whole range [0, 100]
   bool log = false;
   std::string colormap = "viridis";  // canonical name, without the "cmr." prefix
-  std::vector<AlphaPoint> alpha;     // default ramp when absent
+  std::vector<AlphaPoint> alpha;     // default ramp when absent; the peaks folded in
+  std::vector<AlphaPeak> alpha_peaks;  // as written
   std::vector<double> colorbar_ticks;  // empty = automatic
   bool fieldlines = false;
   int line = 0;  // TOML line of the [[render.scene]] table, for later messages

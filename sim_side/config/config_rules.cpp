@@ -3,6 +3,7 @@
 #include <numbers>
 
 #include "proto/messages.hpp"
+#include "sim_side/config/alpha_peaks.hpp"
 #include "sim_side/config/cadence.hpp"
 #include "sim_side/config/config_schema.hpp"
 
@@ -51,6 +52,13 @@ bool resolve_scene(SceneConfig& s, const std::string& path, const SimulationConf
       }
   if (!lines.given(path + ".prefix")) s.prefix = s.field + "_";
   if (!lines.given(path + ".label")) s.label = s.field;
+
+  // The bands join the ramp here, once, so every reader of the ramp sees them; without an
+  // alpha of its own the scene is transparent but for them.
+  if (!s.alpha_peaks.empty() && !lines.bad(path + ".alpha") && !lines.bad(path + ".alpha_peaks")) {
+    const std::vector<AlphaPoint> base = lines.given(path + ".alpha") ? s.alpha : std::vector<AlphaPoint>{};
+    s.alpha = alpha_envelope(base, s.alpha_peaks);
+  }
 
   // A field-lines-only scene samples no scalar, so its value range is unused.
   if (s.request.quantity == Quantity::FieldLines) return true;

@@ -393,6 +393,11 @@ std::vector<Key> make_keys() {
        .meaning = "3D opacity ramp: [position, alpha] points in 0..1, positions non-decreasing; "
                   "alpha is the opacity of one reference step (box diagonal / 400)",
        .range = closed(0, 1)},
+      {.table = "render.scene", .name = "alpha_peaks", .ref = HELIO_SCENE(alpha_peaks),
+       .meaning = "3D bands of opacity: [position, width, opacity] each, opacity at position (0..1 "
+                  "along the range) falling to 0 at position +- width; taken with the alpha ramp "
+                  "(their maximum), and alone when alpha is not given",
+       .range = closed(0, 1), .default_text = "[] (none)"},
       {.table = "render.scene", .name = "colorbar_ticks", .ref = HELIO_SCENE(colorbar_ticks),
        .meaning = "explicit colorbar ticks; empty = automatic"},
       {.table = "render.scene", .name = "fieldlines", .ref = HELIO_SCENE(fieldlines),
@@ -449,6 +454,13 @@ std::string text_of(const std::vector<AlphaPoint>& v, const Key&) {
     s += (i ? ", [" : "[") + toml_float(v[i].position) + ", " + toml_float(v[i].alpha) + "]";
   return s + "]";
 }
+std::string text_of(const std::vector<AlphaPeak>& v, const Key&) {
+  std::string s = "[";
+  for (std::size_t i = 0; i < v.size(); ++i)
+    s += (i ? ", [" : "[") + toml_float(v[i].position) + ", " + toml_float(v[i].width) + ", " +
+         toml_float(v[i].opacity) + "]";
+  return s + "]";
+}
 std::string text_of(const std::vector<Float2>& v, const Key& k) {
   std::string s = "[";
   for (std::size_t i = 0; i < v.size(); ++i) s += (i ? ", " : "") + text_of(v[i], k);
@@ -496,6 +508,7 @@ std::string_view base_type() {
   else if constexpr (std::is_same_v<V, std::array<std::string, 3>>) return "array<string>";
   else if constexpr (std::is_same_v<V, std::vector<double>>) return "array<float>";
   else if constexpr (std::is_same_v<V, std::vector<std::int64_t>>) return "array<int>";
+  else if constexpr (std::is_same_v<V, std::vector<AlphaPeak>>) return "array<[float, float, float]>";
   else return "array<[float, float]>";  // alpha points and [lo, hi] pairs
 }
 
@@ -571,8 +584,8 @@ std::optional<std::string> value_text(const Key& key, const Target& target) {
         const auto& v = ref(target);
         using V = std::decay_t<decltype(v)>;
         // An empty grid array means "not given"; TOML has no null to write instead.
-        if constexpr (std::is_same_v<V, std::vector<std::int64_t>> ||
-                      std::is_same_v<V, std::vector<Float2>>) {
+        if constexpr (std::is_same_v<V, std::vector<std::int64_t>> || std::is_same_v<V, std::vector<Float2>> ||
+                      std::is_same_v<V, std::vector<AlphaPeak>>) {
           if (v.empty()) return std::nullopt;
         }
         return optional_text(v, key);

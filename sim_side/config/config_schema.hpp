@@ -32,7 +32,7 @@ using AnyRef = std::variant<Ref<bool>, Ref<int>, Ref<std::uint64_t>, Ref<double>
                             Ref<std::optional<double>>, Ref<Float3>, Ref<std::optional<Float2>>,
                             Ref<std::optional<Float3>>, Ref<std::array<std::string, 3>>,
                             Ref<std::vector<double>>, Ref<std::vector<AlphaPoint>>,
-                            Ref<std::vector<std::int64_t>>, Ref<std::vector<Float2>>,
+                            Ref<std::vector<std::int64_t>>, Ref<std::vector<Float2>>, Ref<std::vector<AlphaPeak>>,
                             Ref<Engine>, Ref<Metric>, Ref<CameraMode>, Ref<DomeProjection>,
                             Ref<CompositorMode>, Ref<WireFormat>, Ref<VectorField>, Ref<RangePolicy>>;
 

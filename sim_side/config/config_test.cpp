@@ -1095,9 +1095,9 @@ TEST(ConfigReference, EveryDocumentedKeyIsParsed) {
   // The spec's keys (render 16 + extent 3 + moving_view 2 + volume 3 + camera 8 +
   // fieldlines 15 + dome 5 + scene 10), the issues' additions (render.device, render.wire,
   // render.device_threads, render.volume.preintegrate, render.colorbar_nice_ticks, compositor
-  // 5, the scene's range, range_policy and range_percentiles) and the simulation keys read
-  // (simulation 2, grid 2, grid.metric 4, output 2).
-  EXPECT_EQ(keys, 16u + 3 + 2 + 3 + 8 + 15 + 5 + 10 + 5 + 5 + 3 + 2 + 2 + 4 + 2);
+  // 5, the scene's range, range_policy, range_percentiles and alpha_peaks) and the
+  // simulation keys read (simulation 2, grid 2, grid.metric 4, output 2).
+  EXPECT_EQ(keys, 16u + 3 + 2 + 3 + 8 + 15 + 5 + 10 + 5 + 5 + 4 + 2 + 2 + 4 + 2);
 }
 
 TEST(ConfigReference, EntriesCarryTypeDefaultAndRange) {
