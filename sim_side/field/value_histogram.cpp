@@ -3,67 +3,89 @@
 #include <algorithm>
 #include <bit>
 #include <cmath>
+#include <optional>
 #include <stdexcept>
 
 namespace helio {
 
-double histogram_x(float v, bool log) {
-  if (!log) return v;
+double histogram_x(float v) {
   const auto bits = std::bit_cast<std::uint32_t>(v);
-  const int exponent = static_cast<int>(bits >> 23) - 127;
-  const float mantissa = std::bit_cast<float>((bits & 0x7fffffu) | 0x3f800000u);  // in [1, 2)
-  return exponent + (static_cast<double>(mantissa) - 1.0);
+  const double magnitude = static_cast<double>(bits & 0x7fffffffu);
+  return (bits >> 31) ? -magnitude : magnitude;
 }
 
-double histogram_value(double x, bool log) {
-  if (!log) return x;
-  const double octave = std::floor(x);
-  return std::ldexp(1.0 + (x - octave), static_cast<int>(octave));
+float histogram_value(double x) {
+  const double k = std::round(std::clamp(x, -2139095039.0, 2139095039.0));  // the largest finite float's bits
+  const float m = std::bit_cast<float>(static_cast<std::uint32_t>(std::abs(k)));
+  return k < 0 ? -m : m;
 }
 
-HistogramAxis histogram_axis(double lo, double hi, bool log, int bins) {
-  return {histogram_x(static_cast<float>(lo), log), histogram_x(static_cast<float>(hi), log), log, bins};
+HistogramAxis histogram_axis(float lo, float hi, bool positive_only, int bins) {
+  return {histogram_x(lo), histogram_x(hi), positive_only, bins};
 }
 
-void add_to_histogram(const ScalarBlock& b, const HistogramAxis& axis, std::span<std::uint64_t> counts) {
+namespace {
+
+// The bin of ordinal x on the axis, or -1 outside it. One value everywhere (hi == lo): bin 0.
+struct Binner {
+  double lo, hi, per;
+  std::int64_t last;
+  explicit Binner(const HistogramAxis& a)
+      : lo(a.lo), hi(a.hi), per(a.hi > a.lo ? a.bins / (a.hi - a.lo) : 0.0), last(a.bins - 1) {}
+  std::int64_t operator()(double x) const {
+    if (x < lo || x > hi) return -1;
+    return std::clamp<std::int64_t>(static_cast<std::int64_t>((x - lo) * per), 0, last);
+  }
+};
+
+}  // namespace
+
+void add_to_histogram(const ScalarBlock& b, const HistogramAxis& axis, std::span<std::uint64_t> counts,
+                      const HistogramAxis* within, int within_bin) {
   if (counts.size() != static_cast<std::size_t>(axis.bins))
     throw std::invalid_argument("add_to_histogram: counts do not match the axis' bins");
-  // One value everywhere (hi == lo): all of it in bin 0, which a quantile reads back as lo.
-  const double width = axis.hi - axis.lo;
-  const double per = width > 0.0 ? axis.bins / width : 0.0;
+  const Binner bin_of(axis);
+  const std::optional<Binner> coarse = within ? std::optional<Binner>(*within) : std::nullopt;
   const auto e = b.extent();
   const std::int64_t g[3] = {b.ghost(0), b.ghost(1), b.ghost(2)};
-  const std::int64_t last = axis.bins - 1;
   for (std::int64_t k = g[2]; k < e[2] - g[2]; ++k)
     for (std::int64_t j = g[1]; j < e[1] - g[1]; ++j) {
       const float* row = b.data.data() + static_cast<std::size_t>(e[0] * (j + e[1] * k) + g[0]);
       for (std::int64_t i = 0; i < b.box.n[0]; ++i) {
         const float v = row[i];
-        if (!std::isfinite(v) || (axis.log && !(v > 0.0f))) continue;
-        const double x = histogram_x(v, axis.log);
-        if (x < axis.lo || x > axis.hi) continue;
-        const auto bin = static_cast<std::int64_t>((x - axis.lo) * per);
-        ++counts[static_cast<std::size_t>(std::clamp<std::int64_t>(bin, 0, last))];
+        if (!std::isfinite(v) || (axis.positive_only && !(v > 0.0f))) continue;
+        const double x = histogram_x(v);
+        if (coarse && (*coarse)(x) != within_bin) continue;
+        const std::int64_t bin = bin_of(x);
+        if (bin >= 0) ++counts[static_cast<std::size_t>(bin)];
       }
     }
 }
 
-double histogram_quantile(const HistogramAxis& axis, std::span<const std::uint64_t> counts, double q) {
-  const auto value = [&](double x) { return histogram_value(x, axis.log); };
-  std::uint64_t total = 0;
-  for (std::uint64_t c : counts) total += c;
-  if (total == 0 || q <= 0.0) return value(axis.lo);
-  if (q >= 1.0) return value(axis.hi);
-  const double target = q * static_cast<double>(total);
+QuantileBin locate_quantile(const HistogramAxis& axis, std::span<const std::uint64_t> counts, double q,
+                            std::uint64_t total, std::uint64_t below_axis) {
   const double width = (axis.hi - axis.lo) / static_cast<double>(counts.size());
-  double below = 0.0;
+  const double target = std::clamp(q, 0.0, 1.0) * static_cast<double>(total);
+  std::uint64_t below = below_axis;
   for (std::size_t b = 0; b < counts.size(); ++b) {
-    const double c = static_cast<double>(counts[b]);
-    if (c > 0.0 && below + c >= target)
-      return value(axis.lo + (static_cast<double>(b) + (target - below) / c) * width);
-    below += c;
+    if (counts[b] > 0 && static_cast<double>(below + counts[b]) >= target)
+      return {axis.lo + static_cast<double>(b) * width, axis.lo + static_cast<double>(b + 1) * width, below};
+    below += counts[b];
   }
-  return value(axis.hi);
+  return {axis.hi, axis.hi, below};
+}
+
+float histogram_quantile(const HistogramAxis& axis, std::span<const std::uint64_t> counts, double q,
+                         std::uint64_t total, std::uint64_t below_axis) {
+  if (total == 0 || q <= 0.0) return histogram_value(axis.lo);
+  if (q >= 1.0) return histogram_value(axis.hi);
+  const QuantileBin at = locate_quantile(axis, counts, q, total, below_axis);
+  const std::size_t b =
+      at.hi > at.lo ? static_cast<std::size_t>(std::llround((at.lo - axis.lo) / (at.hi - at.lo))) : counts.size();
+  if (b >= counts.size() || counts[b] == 0) return histogram_value(at.lo);
+  const double target = q * static_cast<double>(total);
+  const double f = std::clamp((target - static_cast<double>(at.below)) / static_cast<double>(counts[b]), 0.0, 1.0);
+  return histogram_value(at.lo + f * (at.hi - at.lo));
 }
 
 }  // namespace helio

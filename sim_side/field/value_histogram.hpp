@@ -1,7 +1,12 @@
 #pragma once
-// A histogram of a scalar's values over a known range, for percentile ends of an automatic
-// colour range: each rank counts its active cells into the same bins, the counts are summed
-// over the ranks, and a quantile is read from the sum. Its error is at most one bin's width.
+// A histogram of a scalar's values, for percentile ends of an automatic colour range: each
+// rank counts its active cells into the same bins, the counts are summed over the ranks, and a
+// quantile is read from the sum.
+//
+// The bins are even in the float's own order: its bits read as a signed ordinal (the
+// magnitude's bits, negated for negative values), which is monotone in the value and spaces
+// the bins about logarithmically in |v|. So a few huge values do not squeeze the rest into one
+// bin, as even bins over [min, max] would, and the one axis serves linear and log scenes.
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -11,24 +16,36 @@
 namespace helio {
 
 struct HistogramAxis {
-  double lo = 0.0, hi = 1.0;  // the counted range, in bin space (histogram_x of its values)
-  bool log = false;           // bins spaced logarithmically; only values > 0 count
+  double lo = 0.0, hi = 1.0;  // the counted range, as ordinals (histogram_x)
+  bool positive_only = false; // a log scene's: only values > 0 count
   int bins = 4096;
 };
 
-// Where a value falls on a log axis: log2 v to within its octave, exponent plus mantissa - 1,
-// read from the float's bits. Monotone and continuous, and cheap enough to bin every cell
-// (a log10 per cell costs more than the rest of the frame's step), with an exact inverse for normal floats;
-// a bin is 1.44x wider at most at one end of its octave than a true log bin. Linear: v itself.
-double histogram_x(float v, bool log);
-double histogram_value(double x, bool log);
-HistogramAxis histogram_axis(double lo, double hi, bool log, int bins = 4096);  // lo, hi: values
+// The ordinal of v and back: exact for every float, subnormals included (value rounds an
+// ordinal between two floats to the nearer).
+double histogram_x(float v);
+float histogram_value(double x);
+HistogramAxis histogram_axis(float lo, float hi, bool positive_only, int bins = 4096);
 
 // Adds the finite active values of `block` within the axis to `counts` (size axis.bins).
-void add_to_histogram(const ScalarBlock& block, const HistogramAxis& axis, std::span<std::uint64_t> counts);
+// `within` (optional): only the values that fall in bin `within_bin` of that coarser axis, so a
+// finer histogram of one bin counts exactly what the coarse one counted there.
+void add_to_histogram(const ScalarBlock& block, const HistogramAxis& axis, std::span<std::uint64_t> counts,
+                      const HistogramAxis* within = nullptr, int within_bin = 0);
 
-// The value below which a fraction q (in [0, 1]) of the counted values lie, linear within its
-// bin; the axis' ends for q = 0 and 1 and for an empty histogram. In values, not log10 values.
-double histogram_quantile(const HistogramAxis& axis, std::span<const std::uint64_t> counts, double q);
+// Where the value below which a fraction q of `total` values lie falls: its bin's ordinals,
+// and the values counted below that bin (`total`: the whole count, of which these bins may
+// hold a part).
+struct QuantileBin {
+  double lo = 0.0, hi = 0.0;
+  std::uint64_t below = 0;
+};
+QuantileBin locate_quantile(const HistogramAxis& axis, std::span<const std::uint64_t> counts, double q,
+                            std::uint64_t total, std::uint64_t below_axis = 0);
+
+// The quantile itself, linear in ordinals within its bin; the axis' ends for q = 0 and 1 and
+// for an empty histogram.
+float histogram_quantile(const HistogramAxis& axis, std::span<const std::uint64_t> counts, double q,
+                         std::uint64_t total, std::uint64_t below_axis = 0);
 
 }  // namespace helio

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace helio {
 namespace {
@@ -9,17 +10,22 @@ namespace {
 bool automatic(const SceneConfig& s) { return s.auto_min || s.auto_max; }
 
 // A range around c for a field with one value: a decade for log, ±half of |c| (or ±0.5 at 0).
+// Kept within the float range the kernels normalize in.
 ValueRange around(double c, bool log) {
-  if (log) return {c / std::sqrt(10.0), c * std::sqrt(10.0)};
+  constexpr double kMax = std::numeric_limits<float>::max();
+  if (log) return {c / std::sqrt(10.0), std::min(c * std::sqrt(10.0), kMax)};
   const double half = c != 0.0 ? 0.5 * std::abs(c) : 0.5;
-  return {c - half, c + half};
+  return {std::max(c - half, -kMax), std::min(c + half, kMax)};
 }
+
+// A range a policy can keep: one with some width (a constant first frame is not).
+bool settled(const std::optional<ValueRange>& r) { return r && r->lo < r->hi; }
 
 }  // namespace
 
 RangeNeed range_need(const SceneConfig& s, const AutoRangeState& state) {
   if (!automatic(s)) return RangeNeed::none;
-  if (s.range_policy == RangePolicy::first && state.held) return RangeNeed::none;
+  if (s.range_policy == RangePolicy::first && settled(state.held)) return RangeNeed::none;
   const bool clipped = s.range_percentiles && ((*s.range_percentiles)[0] > 0.0 || (*s.range_percentiles)[1] < 100.0);
   return clipped ? RangeNeed::percentiles : RangeNeed::extremes;
 }
@@ -36,8 +42,8 @@ ValueRange resolve_range(const SceneConfig& s, const std::optional<ValueRange>& 
         state.held = state.held ? ValueRange{std::min(state.held->lo, usable->lo), std::max(state.held->hi, usable->hi)}
                                 : *usable;
         break;
-      case RangePolicy::first:
-        if (!state.held) state.held = usable;
+      case RangePolicy::first:  // the first frame with some spread: a field that starts at zero is not fixed there
+        if (!settled(state.held)) state.held = usable;
         break;
     }
   // Before any usable value: the old fixed defaults, a decade from 1 for log.

@@ -74,6 +74,16 @@ TEST(AutoRange, FramesWithoutUsableValuesKeepTheLastRange) {
   EXPECT_EQ(resolve_range(automatic(RangePolicy::frame, true), ValueRange{0.0, 5.0}, l), (ValueRange{1.0, 10.0}));
 }
 
+TEST(AutoRange, FirstWaitsForAFrameWithSomeSpread) {
+  const SceneConfig once = automatic(RangePolicy::first);
+  AutoRangeState st;
+  EXPECT_EQ(resolve_range(once, ValueRange{0.0, 0.0}, st), (ValueRange{-0.5, 0.5}));  // E = 0 at t = 0
+  EXPECT_EQ(range_need(once, st), RangeNeed::extremes) << "a constant first frame fixes nothing";
+  EXPECT_EQ(resolve_range(once, ValueRange{-2.0, 3.0}, st), (ValueRange{-2.0, 3.0}));
+  EXPECT_EQ(range_need(once, st), RangeNeed::none);
+  EXPECT_EQ(resolve_range(once, std::nullopt, st), (ValueRange{-2.0, 3.0}));
+}
+
 TEST(AutoRange, AConstantFieldGetsARangeAroundItsValue) {
   AutoRangeState a, b, c;
   EXPECT_EQ(resolve_range(automatic(RangePolicy::frame), ValueRange{4.0, 4.0}, a), (ValueRange{2.0, 6.0}));
