@@ -49,6 +49,8 @@ typedef struct {
   // Depth tiles across the footprint (depth_tiles.hpp); 0: none, every ray walks its whole
   // block interval.
   helio_i32 depth_tiles_x;
+  // Shaded builds (-DHELIO_SHADE=1, shade.cl): headlight Blinn-Phong terms.
+  helio_f32 ambient, diffuse, specular, shininess;
 } MarchParams;
 
 HELIO_ABI_END

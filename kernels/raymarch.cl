@@ -28,11 +28,18 @@
 
 #include "march_params.h"
 
+// Headlight shading: a build of its own too (the host passes -DHELIO_SHADE=1), so the unshaded
+// march carries none of its code. Never together with pre-integration.
+#ifndef HELIO_SHADE
+#define HELIO_SHADE 0
+#endif
+
 // The slab test, the lattice rule and trilinear sampling are shared with the dome kernel.
 #include "slab.cl"
 #include "trilinear.cl"
 #include "bricks.cl"
 #include "segments.cl"
+#include "shade.cl"
 
 // Closest approach of the ray (t >= 0) to the segment p + s e_a, s in [0, len], e_a the unit
 // vector of axis a. Returns the squared distance; *t and *s receive the parameters.
@@ -94,11 +101,13 @@ __attribute__((always_inline)) inline void march_sample(__global const float* fi
 // compiler vectorizes, in scalar arithmetic), then the compositing in ray order. A non-finite
 // sample gets zero colour and alpha, which composites to exactly nothing, as skipping it
 // would; samples past an early end are computed and dropped.
+// Shaded builds light each visible sample (shade.cl) as it is composited; `inv_h` and `light`
+// (ambient, diffuse, specular, shininess) are unused otherwise.
 __attribute__((always_inline)) inline int march_span(__global const float* field, int3 blo, int3 bn,
                                                      const float oc[3], const float dc[3], float ds,
                                                      __global const float4* lut, Normalization norm,
                                                      float early_term, int k_from, int k_to, float3* C_io,
-                                                     float* A_io) {
+                                                     float* A_io, const float inv_h[3], float4 light) {
   __global const float* lutf = (__global const float*)lut;
   float3 C = *C_io;
   float A = *A_io;
@@ -110,9 +119,18 @@ __attribute__((always_inline)) inline int march_span(__global const float* field
       for (int j = 0; j < m; ++j) march_sample(field, blo, bn, oc, dc, ds, lutf, norm, 1, k0 + j, &sr[j], &sg[j], &sb[j], &sa[j]);
     else
       for (int j = 0; j < m; ++j) march_sample(field, blo, bn, oc, dc, ds, lutf, norm, 0, k0 + j, &sr[j], &sg[j], &sb[j], &sa[j]);
+
     for (int j = 0; j < m; ++j) {
       float w = (1.0f - A) * sa[j];
-      C += w * (float3)(sr[j], sg[j], sb[j]);
+      float3 rgb = (float3)(sr[j], sg[j], sb[j]);
+      // The shaded build lights the visible samples only, as they are composited (a loop of
+      // its own over the whole chunk ran 1.5x slower: most of a dense field's samples count).
+      if (HELIO_SHADE && w > 0.0f) {
+        float t = (float)(k0 + j) * ds;
+        rgb = helio_shade(field, blo, bn, oc[0] + t * dc[0], oc[1] + t * dc[1], oc[2] + t * dc[2], dc, inv_h,
+                          light.x, light.y, light.z, light.w, rgb);
+      }
+      C += w * rgb;
       A += w;
       // Only a visible sample can end the ray: with early_term_alpha = 0 a transparent one
       // must not, or skipping it would change the result.
@@ -135,11 +153,12 @@ __attribute__((always_inline)) inline int march_part(__global const float* field
                                                      __global const float4* table, __global const float4* ref_lut,
                                                      __global const float* interval_log,
                                                      Normalization norm, float inv_ds0, float early_term, int k_from,
-                                                     int k_to, int* b_next, float3* C, float* A) {
+                                                     int k_to, int* b_next, float3* C, float* A, const float inv_h[3],
+                                                     float4 light) {
   if (HELIO_PREINTEGRATE)
     return march_segments(field, blo, bn, oc, dc, ds, t_lo, t_hi, table, ref_lut, interval_log, norm, inv_ds0,
                           early_term, k_from, k_to, b_next, C, A);
-  return march_span(field, blo, bn, oc, dc, ds, lut, norm, early_term, k_from, k_to, C, A);
+  return march_span(field, blo, bn, oc, dc, ds, lut, norm, early_term, k_from, k_to, C, A, inv_h, light);
 }
 
 __kernel void raymarch(MarchParams p, Normalization norm, __global const float* field,
@@ -266,9 +285,10 @@ __kernel void raymarch(MarchParams p, Normalization norm, __global const float* 
     float t = (float)k * ds;
     int alive = 1;
     int b_next = k;  // pre-integration: the first segment not composited yet
+    const float4 light = (float4)(p.ambient, p.diffuse, p.specular, p.shininess);
 #define MARCH(k_from, k_to)                                                                                       \
   march_part(field, blo, bn, oc, dc, ds, b0, t_stop, lut, pi_table, pi_lut, pi_interval_log, norm, p.inv_ds0,      \
-             p.early_term, k_from, k_to, &b_next, &C, &A)
+             p.early_term, k_from, k_to, &b_next, &C, &A, p.inv_h, light)
     // The samples composited are the lattice samples with t < t_stop outside transparent
     // bricks, in ray order, so skipping changes no bit. Without skipping or tubes that is one
     // span. Otherwise the ray walks the bricks in order (a 3D DDA: each brick's exit is its

@@ -36,6 +36,8 @@ struct VolumeScene : SceneGrid {
   double step_size = 0.0;
   double early_term_alpha = 0.99;
   bool preintegrate = false;
+  bool shading = false;  // the volume only: the dome is not shaded
+  double ambient = 0.1, diffuse = 0.7, specular = 0.2, shininess = 10.0;
   bool spine = false;
   double spine_width = 2.0;
   std::array<double, 3> background{0, 0, 0};
@@ -54,6 +56,11 @@ struct VolumeScene : SceneGrid {
     VolumeView v;
     v.camera = resolved_camera();
     set_march_view(v, *this);
+    v.shading = shading;
+    v.ambient = ambient;
+    v.diffuse = diffuse;
+    v.specular = specular;
+    v.shininess = shininess;
     v.spine = spine;
     v.spine_width = spine_width;
     v.background = background;
@@ -145,6 +152,11 @@ inline reference::VolumeRefImage render_reference(const VolumeScene& sc) {
   reference::VolumeRefScene rs;
   set_march_reference(rs, sc);
   rs.log = sc.log;
+  rs.shading = sc.shading;
+  rs.ambient = sc.ambient;
+  rs.diffuse = sc.diffuse;
+  rs.specular = sc.specular;
+  rs.shininess = sc.shininess;
   rs.spine = sc.spine;
   rs.spine_width = sc.spine_width;
   return reference::render_volume_reference(ref_camera(sc.resolved_camera()), rs);

@@ -165,6 +165,13 @@ def headline(rates, demo):
         yield (f"{what} / plain OpenMP loop", f"{ours['rate_millions_per_s'] / base['rate_millions_per_s']:.2f}", "x",
                note)
     yield from goals(rates)
+    for data, image in cases(rates, "march"):
+        mine = {r["method"]: r for r in rates if r["kind"] == "march" and (r["data"], r["image"]) == (data, image)}
+        lit, plain_on = mine.get("heliograph (shading on)"), mine.get("heliograph (default: skip_empty on)")
+        if lit and plain_on:
+            yield (f"shading's cost: time shaded / unshaded ({data} -> {image})",
+                   f"{lit['cpu_ms'] / plain_on['cpu_ms']:.2f}", "x",
+                   "CPU time per frame, skipping on; six more trilinear reads per visible sample")
     cfgs = configs(demo)
     if not cfgs:
         return

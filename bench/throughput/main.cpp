@@ -181,10 +181,11 @@ int march(OpenClRuntime& rt, std::int64_t n, int size, bool sparse, int frames, 
   const ScalarBlock* ptr = &block;
   const std::uint32_t pos = 0;
   std::string error;
-  const auto render = [&](bool skip) {
-    return [&, skip] {
+  const auto render = [&](bool skip, bool shade = false) {
+    return [&, skip, shade] {
       VolumeView v = view;
       v.skip_empty = skip;
+      v.shading = shade;  // [render.volume] shading: what the headlight costs
       const VolumeFrame fr = renderer.render(v, grid, {&ptr, 1}, lut, norm, WireFormat::rgba8, {&pos, 1});
       if (!fr.ok()) error = fr.error;
     };
@@ -202,7 +203,7 @@ int march(OpenClRuntime& rt, std::int64_t n, int size, bool sparse, int frames, 
                  taken = bench::plain_march(f, rays, static_cast<float>(ds), pl,
                                             static_cast<float>(view.early_term_alpha), out);
                },
-               [&] { naive.run(static_cast<float>(ds), out); }});
+               [&] { naive.run(static_cast<float>(ds), out); }, render(true, true)});
   if (!error.empty()) {
     std::fprintf(stderr, "bench-throughput: volume render failed: %s\n", error.c_str());
     return 1;
@@ -212,6 +213,7 @@ int march(OpenClRuntime& rt, std::int64_t n, int size, bool sparse, int frames, 
   csv.row("march", data, image, nominal, "samples", "plain OpenMP trilinear", s[2]);
   csv.row("march", data, image, taken, "samples", "plain OpenMP trilinear+LUT+over", s[3]);
   csv.row("march", data, image, nominal, "samples", "naive OpenCL trilinear+LUT+over (probe)", s[4]);
+  csv.row("march", data, image, nominal, "samples", "heliograph (shading on)", s[5]);
   if (taken < 0.999 * nominal) std::printf("# note: rays ended early: %.0f of %.0f samples taken\n", taken, nominal);
   return 0;
 }

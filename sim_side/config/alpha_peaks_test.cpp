@@ -1,7 +1,7 @@
 // alpha_envelope against the definition, sampled densely: at every position the folded ramp
 // (read as the renderer reads a ramp) equals the largest of the ramp and each peak's tent,
-// steps and peaks cut at the ends included; and folding twice changes nothing, so a
-// configuration written back by to_toml reads the same.
+// steps and peaks cut at the ends included; folding twice gives the same ramp (to rounding);
+// and a configuration written back by to_toml, which writes the folded ramp alone, reads the same.
 #include "sim_side/config/alpha_peaks.hpp"
 
 #include <gtest/gtest.h>
@@ -28,7 +28,9 @@ void expect_envelope(const std::vector<AlphaPoint>& ramp, const std::vector<Alph
     for (const AlphaPeak& p : peaks) want = std::max(want, tent(p, x));
     ASSERT_NEAR(ramp_alpha(env, x), want, 1e-12) << name << " at " << x;
   }
-  EXPECT_EQ(alpha_envelope(env, peaks), env) << name << ": folding twice";
+  const std::vector<AlphaPoint> twice = alpha_envelope(env, peaks);
+  for (int k = 0; k <= 2000; ++k)
+    ASSERT_NEAR(ramp_alpha(twice, k / 2000.0), ramp_alpha(env, k / 2000.0), 1e-12) << name << ": folding twice";
 }
 
 TEST(AlphaPeaks, TheFoldedRampIsTheMaximumOfRampAndTents) {
@@ -56,14 +58,14 @@ alpha_peaks = [[0.5, 0.1, 1.0]]
   EXPECT_NEAR(ramp_alpha(s[0].alpha, 0.55), 0.0, 1e-12);  // between the bands: transparent
   EXPECT_NEAR(ramp_alpha(s[1].alpha, 0.5), 1.0, 1e-12);
   EXPECT_NEAR(ramp_alpha(s[1].alpha, 0.9), 0.18, 1e-12);  // the ramp outside the band
-  // Written back and read again, the same configuration.
-  const LoadResult again = load_config_string(to_toml(r.config));
+  // Written back (the folded ramp, without the peaks) and read again: the same ramp, bit for bit.
+  const std::string text = to_toml(r.config);
+  EXPECT_EQ(text.find("\nalpha_peaks ="), std::string::npos) << text;
+  const LoadResult again = load_config_string(text);
   ASSERT_TRUE(again.ok());
   ASSERT_EQ(again.config.render.scenes.size(), 2u);
-  for (std::size_t i = 0; i < 2; ++i) {
-    EXPECT_EQ(again.config.render.scenes[i].alpha, s[i].alpha) << i;
-    EXPECT_EQ(again.config.render.scenes[i].alpha_peaks, s[i].alpha_peaks) << i;
-  }
+  for (std::size_t i = 0; i < 2; ++i) EXPECT_EQ(again.config.render.scenes[i].alpha, s[i].alpha) << i;
+  EXPECT_EQ(to_toml(again.config), text);
   const LoadResult bad = load_config_string("[[render.scene]]\nfield = \"N\"\nalpha_peaks = [[0.5, 0.0, 1.0]]\n");
   EXPECT_FALSE(bad.ok());
 }

@@ -110,6 +110,9 @@ struct VolumeConfig {
   double step_size = 0.0;  // 0 = derived from samples
   double early_term_alpha = 0.99;
   bool preintegrate = false;
+  // Headlight Blinn-Phong shading from the field's gradient (kernels/shade.cl).
+  bool shading = false;
+  double ambient = 0.1, diffuse = 0.7, specular = 0.2, shininess = 10.0;
   bool operator==(const VolumeConfig&) const = default;
 };
 

@@ -76,6 +76,18 @@ bool resolve_scene(SceneConfig& s, const std::string& path, const SimulationConf
     for (const char* k : {".range_policy", ".range_percentiles"})
       if (lines.given(path + k))
         sink.warning(path + k, lines.at(path + k), "ignored: min and max are both fixed");
+  if (s.log && s.auto_min && !s.auto_max && s.max <= 0)
+    sink.error(max, lines.at(max, lines.at(log, s.line)),
+               "log = true needs max > 0, got " + num(s.max) + " (min comes from the positive values)");
+  // What an automatic end or an unused policy holds is no setting: the defaults, so that a
+  // configuration reads alike however it was written (and to_toml, which leaves them out).
+  const SceneConfig defaults = schema::default_scene();
+  if (s.auto_min) s.min = defaults.min;
+  if (s.auto_max) s.max = defaults.max;
+  if (!s.auto_min && !s.auto_max) {
+    s.range_policy = defaults.range_policy;
+    s.range_percentiles.reset();
+  }
   if (s.log && !s.auto_min && s.min <= 0)
     sink.error(min, lines.at(min, lines.at(log, s.line)),
                "log = true needs min > 0, got " + num(s.min));
@@ -139,6 +151,13 @@ void resolve_render(Config& config, const KeyLines& lines, std::vector<Diagnosti
     sink.warning("render.interval_time", lines.at("render.interval_time"),
                  "ignored: render.interval = " + std::to_string(r.interval) +
                      " sets the cadence (give one of render.interval and render.interval_time)");
+
+  if (r.volume.shading && r.volume.preintegrate)
+    sink.warning("render.volume.shading", lines.at("render.volume.shading"),
+                 "ignored with render.volume.preintegrate = true: pre-integrated segments are not shaded");
+  else if (r.volume.shading && r.camera.mode == CameraMode::dome)
+    sink.warning("render.volume.shading", lines.at("render.volume.shading"),
+                 "ignored by the dome camera: its march is not shaded");
 
   std::vector<SceneConfig> kept;
   for (std::size_t i = 0; i < r.scenes.size(); ++i) {

@@ -122,6 +122,9 @@ bool scene_min_auto(const Target& t) { return t.scene->auto_min; }
 bool scene_max_auto(const Target& t) { return t.scene->auto_max; }
 bool scene_range_unset(const Target& t) { return t.scene->range.empty(); }
 bool scene_range_fixed(const Target& t) { return !t.scene->auto_min && !t.scene->auto_max; }
+// The loader folds the peaks into alpha, which to_toml writes: written too, they would fold
+// again on reading (the same ramp, but not always to the last bit).
+bool folded_into_alpha(const Target&) { return true; }
 
 std::string check_range_word(std::string& value) {
   if (value == "auto" || value == "fixed") return {};
@@ -250,6 +253,17 @@ std::vector<Key> make_keys() {
       {.table = "render.volume", .name = "preintegrate", .ref = HELIO_CFG(render.volume.preintegrate),
        .meaning = "composite each step as a segment from a pre-integrated transfer function table (3D "
                   "cameras): steep transfer functions need fewer samples"},
+      {.table = "render.volume", .name = "shading", .ref = HELIO_CFG(render.volume.shading),
+       .meaning = "light the volume from the camera (Blinn-Phong on the field's gradient, from central "
+                  "differences): surfaces and shells get depth; orthographic and perspective cameras"},
+      {.table = "render.volume", .name = "ambient", .ref = HELIO_CFG(render.volume.ambient),
+       .meaning = "shading: light every sample gets", .range = closed(0, 1)},
+      {.table = "render.volume", .name = "diffuse", .ref = HELIO_CFG(render.volume.diffuse),
+       .meaning = "shading: light a sample gets as its gradient faces the camera", .range = closed(0, 1)},
+      {.table = "render.volume", .name = "specular", .ref = HELIO_CFG(render.volume.specular),
+       .meaning = "shading: white highlight where the gradient faces the camera", .range = closed(0, 1)},
+      {.table = "render.volume", .name = "shininess", .ref = HELIO_CFG(render.volume.shininess),
+       .meaning = "shading: exponent of the highlight (larger: smaller highlights)", .range = closed(1, 128)},
 
       // [render.camera]
       {.table = "render.camera", .name = "mode", .ref = HELIO_CFG(render.camera.mode),
@@ -380,7 +394,7 @@ std::vector<Key> make_keys() {
       {.table = "render.scene", .name = "range_policy", .ref = HELIO_SCENE(range_policy),
        .meaning = "how an automatic range follows the data: frame (each frame its own), grow (only "
                   "widens, so colours keep their meaning through a movie), first (set by the first frame)",
-       .choices = {"frame", "grow", "first"}, .omit = scene_range_fixed},
+       .choices = {"frame", "grow", "first"}, .default_text = "\"grow\"", .omit = scene_range_fixed},
       {.table = "render.scene", .name = "range_percentiles", .ref = HELIO_SCENE(range_percentiles),
        .meaning = "automatic ends at these percentiles of the data (e.g. [0.5, 99.5]) rather than "
                   "at its extremes, from a global histogram",
@@ -397,7 +411,7 @@ std::vector<Key> make_keys() {
        .meaning = "3D bands of opacity: [position, width, opacity] each, opacity at position (0..1 "
                   "along the range) falling to 0 at position +- width; taken with the alpha ramp "
                   "(their maximum), and alone when alpha is not given",
-       .range = closed(0, 1), .default_text = "[] (none)"},
+       .range = closed(0, 1), .default_text = "[] (none)", .omit = folded_into_alpha},
       {.table = "render.scene", .name = "colorbar_ticks", .ref = HELIO_SCENE(colorbar_ticks),
        .meaning = "explicit colorbar ticks; empty = automatic"},
       {.table = "render.scene", .name = "fieldlines", .ref = HELIO_SCENE(fieldlines),

@@ -726,6 +726,14 @@ range = "fixed"
   EXPECT_FALSE(s[4].auto_min || s[4].auto_max);
   EXPECT_EQ(s[4].min, 0.0);
   EXPECT_EQ(s[4].max, 1.0);
+  // A log scene whose fixed max is not positive has no range to find below it.
+  expect_error(load("[[render.scene]]\nfield = \"N\"\nlog = true\nmax = 0.0\n"), "render.scene[0].max", 4,
+               {"max > 0"});
+  // What an ignored end holds does not survive: range = "auto" with min = 5 reads as without it.
+  const LoadResult a = load("[[render.scene]]\nfield = \"N\"\nrange = \"auto\"\nmin = 5.0\n");
+  const LoadResult b = load("[[render.scene]]\nfield = \"N\"\nrange = \"auto\"\n");
+  ASSERT_EQ(a.config.render.scenes.size(), 1u);
+  EXPECT_EQ(a.config.render.scenes[0].min, b.config.render.scenes[0].min);
   // Policy keys on a scene with both ends fixed do nothing, and say so.
   const LoadResult fixed = load("[[render.scene]]\nfield = \"N\"\nmin = 0\nmax = 2\nrange_policy = \"first\"\n");
   EXPECT_EQ(about(fixed, "render.scene[0].range_policy", Severity::warning).size(), 1u) << dump(fixed);
@@ -1095,9 +1103,10 @@ TEST(ConfigReference, EveryDocumentedKeyIsParsed) {
   // The spec's keys (render 16 + extent 3 + moving_view 2 + volume 3 + camera 8 +
   // fieldlines 15 + dome 5 + scene 10), the issues' additions (render.device, render.wire,
   // render.device_threads, render.volume.preintegrate, render.colorbar_nice_ticks, compositor
-  // 5, the scene's range, range_policy, range_percentiles and alpha_peaks) and the
-  // simulation keys read (simulation 2, grid 2, grid.metric 4, output 2).
-  EXPECT_EQ(keys, 16u + 3 + 2 + 3 + 8 + 15 + 5 + 10 + 5 + 5 + 4 + 2 + 2 + 4 + 2);
+  // 5, the scene's range, range_policy, range_percentiles and alpha_peaks, the volume's
+  // shading and its 4 terms) and the simulation keys read (simulation 2, grid 2, grid.metric 4,
+  // output 2).
+  EXPECT_EQ(keys, 16u + 3 + 2 + 3 + 8 + 15 + 5 + 10 + 5 + 5 + 4 + 5 + 2 + 2 + 4 + 2);
 }
 
 TEST(ConfigReference, EntriesCarryTypeDefaultAndRange) {

@@ -18,6 +18,11 @@ VolumeView make_volume_view(const RenderConfig& render, const Camera& camera, co
   v.step_size = render.volume.step_size;
   v.early_term_alpha = render.volume.early_term_alpha;
   v.preintegrate = render.volume.preintegrate;
+  v.shading = render.volume.shading && !v.preintegrate;
+  v.ambient = render.volume.ambient;
+  v.diffuse = render.volume.diffuse;
+  v.specular = render.volume.specular;
+  v.shininess = render.volume.shininess;
   v.spine = render.axes;
   v.spine_width = render.spine_width;
   v.background = render.background;

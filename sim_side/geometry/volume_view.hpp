@@ -20,6 +20,9 @@ struct VolumeView {
   double step_size = 0.0;
   double early_term_alpha = 0.99;
   bool preintegrate = false;  // segments from a pre-integrated table (volume_renderer.hpp)
+  // Headlight shading (kernels/shade.cl); never with preintegrate (the loader warns).
+  bool shading = false;
+  double ambient = 0.1, diffuse = 0.7, specular = 0.2, shininess = 10.0;
   bool spine = false;
   double spine_width = 2.0;  // pixels
   std::array<double, 3> background{0.0, 0.0, 0.0};

@@ -38,7 +38,12 @@ MarchBuilds::MarchBuilds(OpenClRuntime& rt, const char* program, const char* ker
     : rt_(&rt), program_(program), kernel_(kernel),
       point_(rt.program(program, exact_division_options(rt.device)), kernel) {}
 
-cl::Kernel& MarchBuilds::get(bool preintegrate) {
+cl::Kernel& MarchBuilds::get(bool preintegrate, bool shade) {
+  if (shade && !preintegrate) {
+    if (!shaded_)
+      shaded_ = cl::Kernel(rt_->program(program_, exact_division_options(rt_->device) + " -DHELIO_SHADE=1"), kernel_);
+    return *shaded_;
+  }
   if (!preintegrate) return point_;
   if (!preintegrated_)
     preintegrated_ =

@@ -40,12 +40,13 @@ class PreintegrationCache {
   DeviceBuffer table_, lut_, interval_log_;
 };
 
-// Kernel `kernel` of program `program`: the point-sampled build, or the one with
-// -DHELIO_PREINTEGRATE=1.
+// Kernel `kernel` of program `program`: the point-sampled build, the one with
+// -DHELIO_PREINTEGRATE=1, or the shaded one (-DHELIO_SHADE=1; the raymarch only), each built
+// at its first use.
 class MarchBuilds {
  public:
   MarchBuilds(OpenClRuntime& rt, const char* program, const char* kernel);
-  cl::Kernel& get(bool preintegrate);
+  cl::Kernel& get(bool preintegrate, bool shade = false);
   cl::Kernel& point() { return point_; }
 
  private:
@@ -53,7 +54,7 @@ class MarchBuilds {
   const char* program_;
   const char* kernel_;
   cl::Kernel point_;
-  std::optional<cl::Kernel> preintegrated_;
+  std::optional<cl::Kernel> preintegrated_, shaded_;
 };
 
 }  // namespace helio

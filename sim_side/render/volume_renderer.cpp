@@ -152,7 +152,11 @@ VolumeFrame VolumeRenderer::render(const VolumeView& view, const MetricGeometry&
   const PreintegrationArgs pi =
       view.preintegrate ? preintegration_.bind(*rt_, reference_lut, ds, view.domain) : PreintegrationArgs{};
   p.inv_ds0 = pi.inv_ds0;
-  cl::Kernel& march = march_.get(view.preintegrate);
+  cl::Kernel& march = march_.get(view.preintegrate, view.shading);
+  p.ambient = static_cast<cl_float>(view.ambient);
+  p.diffuse = static_cast<cl_float>(view.diffuse);
+  p.specular = static_cast<cl_float>(view.specular);
+  p.shininess = static_cast<cl_float>(view.shininess);
 
   const proto::PixelEncoding encoding = wire_encoding(wire);
   for (std::size_t bi = 0; bi < blocks.size(); ++bi) {

@@ -74,14 +74,18 @@ std::int64_t first_lattice_index(double t0, double ds) {
 double opacity_exponent(const MarchRefScene& sc, double ds) { return ds / (norm(sc.domain.hi - sc.domain.lo) / 400.0); }
 
 double add_sample(const MarchRefScene& sc, const ValueNormalization& norm, double r_step, double v, double (&C)[3],
-                  double& A) {
+                  double& A, double facing) {
   const double tn = normalize(norm, v);
   const Rgb c = evaluate(*sc.colormap, tn);
   const double a = corrected_alpha(ramp_alpha(sc.ramp, tn), r_step);
   const double w = (1.0 - A) * a;
-  C[0] += w * c.r;
-  C[1] += w * c.g;
-  C[2] += w * c.b;
+  double rgb[3] = {c.r, c.g, c.b};
+  if (facing >= 0.0)
+    for (double& x : rgb)
+      x = std::min(1.0, x * (sc.ambient + sc.diffuse * facing) + sc.specular * std::pow(facing, sc.shininess));
+  C[0] += w * rgb[0];
+  C[1] += w * rgb[1];
+  C[2] += w * rgb[2];
   A += w;
   return w;
 }

@@ -33,6 +33,9 @@ struct MarchRefScene {
   bool log = false;
   std::array<double, 3> background{0, 0, 0};
   bool preintegrate = false;  // segments between the lattice points (march_segments)
+  // Headlight shading (kernels/shade.cl's contract): the volume reference lights each sample.
+  bool shading = false;
+  double ambient = 0.1, diffuse = 0.7, specular = 0.2, shininess = 10.0;
 };
 
 // A march's image before and after the background; each reference adds its own per-pixel data.
@@ -69,8 +72,10 @@ double opacity_exponent(const MarchRefScene& sc, double ds);
 
 // Composites the sample value v front to back into (C, A) with the exact transfer function
 // (colormap evaluate, ramp_alpha, corrected_alpha; no LUT). Returns the weight it added.
+// `facing` >= 0: the colour lit by the scene's shading terms with c = facing,
+// min(1, rgb (ambient + diffuse c) + specular c^shininess).
 double add_sample(const MarchRefScene& sc, const ValueNormalization& norm, double r_step, double v, double (&C)[3],
-                  double& A);
+                  double& A, double facing = -1.0);
 
 // Pre-integrated: the segment of length L along which the normalized value runs linearly from
 // tf to tb, integrated from the exact transfer function (extinction ln(1 - alpha) per ds0, a

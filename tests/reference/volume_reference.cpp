@@ -81,6 +81,27 @@ struct Renderer {
 
   bool near(double a, double b) const { return std::abs(a - b) <= tol; }
 
+  // How squarely the field's gradient at p faces the ray (|G . d| / |G|, the gradient from
+  // central differences half a cell either side in code units, in world units): shade.cl's
+  // rule in double. 1 where the gradient is zero or not finite.
+  double facing(const Vec3& p, const Vec3& d) const {
+    const Vec3 x = code_point(sc.domain, sc.cells, p);
+    double dot_gd = 0.0, g2 = 0.0;
+    for (std::size_t a = 0; a < 3; ++a) {
+      Vec3 hi = x, lo = x;
+      hi[a] += 0.5;
+      lo[a] -= 0.5;
+      double vh, vl;
+      if (!trilinear(sc.values, sc.cells, hi, vh) || !trilinear(sc.values, sc.cells, lo, vl)) return 1.0;
+      const double inv_h = static_cast<double>(sc.cells[a]) / (sc.domain.hi[a] - sc.domain.lo[a]);
+      const double g = (vh - vl) * inv_h;
+      dot_gd += g * d[a];
+      g2 += g * g;
+    }
+    if (!(g2 > 0.0) || !std::isfinite(g2)) return 1.0;
+    return std::min(1.0, std::abs(dot_gd) / std::sqrt(g2));
+  }
+
   // Normalized value at ray parameter t, or -1 where a corner is not finite.
   double position(const Line& r, double t) const {
     double v;
@@ -111,7 +132,7 @@ struct Renderer {
         double v;
         ++taken;
         if (!sample(at(r, t), v)) continue;
-        const double w = add_sample(sc, norm, r_step, v, C, A);
+        const double w = add_sample(sc, norm, r_step, v, C, A, sc.shading ? facing(at(r, t), r.d) : -1.0);
         if (w > 0.0 && A >= sc.early_term_alpha) {
           terminated = true;
           if (A - sc.early_term_alpha < 1e-5) flags |= kEarlyTermTie;
