@@ -29,9 +29,10 @@ where they are given; `range = "fixed"` keeps the old defaults 0 and 1 for an en
   widens, so a colour means the same value all through a movie; `"frame"` fits every frame
   anew; `"first"` is set by the first frame and kept (and costs nothing after it).
 - `range_percentiles = [0.5, 99.5]` puts the automatic ends at those percentiles rather than
-  at the extremes, so a few hot cells do not wash out the rest. They come from a histogram of
-  4096 bins summed over the ranks (logarithmic bins for a log scene), so each end is within
-  one bin of the exact percentile.
+  at the extremes, so a few hot cells do not wash out the rest. They come from two histograms
+  summed over the ranks: 4096 bins even in the floats' own order (about logarithmic in |v|,
+  so a single huge value does not crowd the rest into one bin), then 4096 within the bin that
+  holds each end. Each end lands within a few hundred float ulps of the exact percentile.
 - A log scene takes its range from the positive values only. NaN and Inf never count. A frame
   without a usable value keeps the range before it (0..1, or 1..10 for log, before the first);
   a constant field gets a range around its value.
@@ -39,8 +40,8 @@ where they are given; `range = "fixed"` keeps the old defaults 0 and 1 for an en
   text chunks, frame by frame.
 
 The step pays for it: render() scans each automatic scene's cells, about as long as one copy
-of the block, and adds one small reduction per call for all of them; percentiles cost about
-five copies more and a second reduction (`docs/PERFORMANCE.md`, "Automatic ranges"). A fixed
+of the block, and adds one small reduction per call for all of them; percentiles cost three
+more passes over the block (about 20 copies of it) and two more reductions (`docs/PERFORMANCE.md`, "Automatic ranges"). A fixed
 range, or `"first"` after its first frame, costs nothing.
 Field-line colours (`render.fieldlines.min`/`max`) were automatic already: from the lines
 drawn in each frame.
