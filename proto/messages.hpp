@@ -67,7 +67,8 @@ struct SceneInfo {
   std::string prefix;    // output file name prefix; no '/', '\\' or NUL
   std::string label;     // colorbar label / PNG metadata
   std::string field;     // the field expression as written
-  double min = 0.0, max = 1.0;  // finite
+  double min = 0.0, max = 1.0;  // finite; as configured (0 and 1 for ends taken from the data:
+                                // each frame's FrameOverlay carries the range it maps)
   bool log = false;
   std::string colormap;  // canonical colormap name
   bool operator==(const SceneInfo&) const = default;

@@ -779,12 +779,8 @@ struct Renderer::Impl {
   // scalar, else the scene with the range its colours map this frame.
   SceneConfig colorbar_scene(const Job& job) const {
     if (job.colorbar) return *job.colorbar;
-    SceneConfig shown = scenes[job.scene].config;
-    if (!scenes[job.scene].lines_only) {
-      shown.min = job.range.lo;
-      shown.max = job.range.hi;
-    }
-    return shown;
+    const ScenePlan& plan = scenes[job.scene];
+    return plan.lines_only ? plan.config : with_range(plan.config, job.range);
   }
 
   proto::DisplayList overlay(const Job& job, const SceneConfig& shown) const {

@@ -26,7 +26,7 @@ std::vector<std::optional<ValueRange>> global_ranges(std::span<const RangeReques
     if (!(lo <= hi) || !std::isfinite(lo) || !std::isfinite(hi)) continue;  // no usable value anywhere
     out[i] = ValueRange{lo, hi};
     const auto& p = requests[i].percentiles;
-    if (p && ((*p)[0] > 0.0 || (*p)[1] < 100.0) && lo < hi) clipped.push_back(i);
+    if (clips(p) && lo < hi) clipped.push_back(i);
   }
   if (clipped.empty()) return out;  // the same on every rank: all skip the histograms
   // Two passes, each one reduction for every clipped scene: a coarse histogram over the whole

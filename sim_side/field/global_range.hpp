@@ -23,6 +23,12 @@ struct RangeRequest {
   std::optional<std::array<double, 2>> percentiles;   // ends at these percentiles (0..100)
 };
 
+// Whether percentiles other than [0, 100] are asked for: the histograms run then. One test for
+// the renderer's plan and this, which must agree on every rank.
+inline bool clips(const std::optional<std::array<double, 2>>& percentiles) {
+  return percentiles && ((*percentiles)[0] > 0.0 || (*percentiles)[1] < 100.0);
+}
+
 // One result per request, the same on every rank: unset when no rank holds a usable value.
 std::vector<std::optional<ValueRange>> global_ranges(std::span<const RangeRequest> requests,
                                                      const HaloExchange& halo);

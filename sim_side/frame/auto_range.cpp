@@ -26,8 +26,7 @@ bool settled(const std::optional<ValueRange>& r) { return r && r->lo < r->hi; }
 RangeNeed range_need(const SceneConfig& s, const AutoRangeState& state) {
   if (!automatic(s)) return RangeNeed::none;
   if (s.range_policy == RangePolicy::first && settled(state.held)) return RangeNeed::none;
-  const bool clipped = s.range_percentiles && ((*s.range_percentiles)[0] > 0.0 || (*s.range_percentiles)[1] < 100.0);
-  return clipped ? RangeNeed::percentiles : RangeNeed::extremes;
+  return clips(s.range_percentiles) ? RangeNeed::percentiles : RangeNeed::extremes;
 }
 
 ValueRange resolve_range(const SceneConfig& s, const std::optional<ValueRange>& data, AutoRangeState& state) {

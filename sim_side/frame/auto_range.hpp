@@ -29,4 +29,11 @@ RangeNeed range_need(const SceneConfig& scene, const AutoRangeState& state);
 // log scenes keep min > 0, and the policy's state is updated.
 ValueRange resolve_range(const SceneConfig& scene, const std::optional<ValueRange>& data, AutoRangeState& state);
 
+// The scene as a frame that maps `range` shows it (its colorbar, its PNG's min and max).
+inline SceneConfig with_range(SceneConfig scene, const ValueRange& range) {
+  scene.min = range.lo;
+  scene.max = range.hi;
+  return scene;
+}
+
 }  // namespace helio

@@ -329,11 +329,9 @@ Preview build_preview(const Config& config, std::size_t scene, double time) {
   } else {
     // Without data an automatic range has nothing to come from: the colorbar shows what a run
     // maps before its first usable value, and the preview says so.
-    SceneConfig shown = r.scenes[scene];
     AutoRangeState none;
-    const ValueRange stand_in = resolve_range(shown, std::nullopt, none);
-    shown.min = stand_in.lo;
-    shown.max = stand_in.hi;
+    const ValueRange stand_in = resolve_range(r.scenes[scene], std::nullopt, none);
+    const SceneConfig shown = with_range(r.scenes[scene], stand_in);
     if (shown.auto_min || shown.auto_max) {
       char range[96];
       std::snprintf(range, sizeof range, "[%g, %g]", stand_in.lo, stand_in.hi);
