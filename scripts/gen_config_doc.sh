@@ -43,8 +43,9 @@ The step pays for it: render() scans each automatic scene's cells, about as long
 of the block, and adds one small reduction per call for all of them; percentiles cost three
 more passes over the block (about 20 copies of it) and two more reductions (`docs/PERFORMANCE.md`, "Automatic ranges"). A fixed
 range, or `"first"` after its first frame, costs nothing.
-Field-line colours (`render.fieldlines.min`/`max`) were automatic already: from the lines
-drawn in each frame.
+Field-line colours (`render.fieldlines.min`/`max`, automatic when min >= max) come from the
+lines each frame draws, and follow `render.fieldlines.range_policy` the same way (`"grow"`
+by default).
 TAIL
 }
 if [ "${1:-}" = "--check" ]; then

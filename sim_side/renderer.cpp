@@ -116,6 +116,7 @@ struct Renderer::Impl {
   bool lines_used = false, lines_strength = false, lines_failed = false, warned_lines_nan = false;
   std::uint64_t lines_cycle = 0;                 // worker thread only: the cycle lines_frame is for
   std::shared_ptr<const FieldLineFrame> lines_frame;
+  AutoRangeState lines_range;                    // worker thread only: the lines' colour range policy
   std::set<std::string> lines_noted;             // one-time notes already logged
   std::unique_ptr<OpenClRuntime> cl;
   std::unique_ptr<SceneRenderer> scene_renderer;  // every scene of the run, chosen by the frame kind
@@ -540,7 +541,19 @@ struct Renderer::Impl {
   template <class Build>
   const FieldLineFrame& line_frame(const Job& job, Build build) {
     if (!lines_frame || lines_cycle != job.cycle) {
-      lines_frame = std::make_shared<const FieldLineFrame>(build());
+      FieldLineFrame f = build();
+      // An automatic colour range follows its policy: the same on every rank, as every rank
+      // traces the same lines from the replicated coarse field.
+      const FieldLinesConfig& fl = config.render.fieldlines;
+      if (!(fl.min < fl.max) && !fl.color && f.error.empty()) {
+        SceneConfig as_scene;
+        as_scene.auto_min = as_scene.auto_max = true;
+        as_scene.log = fl.log;
+        as_scene.range_policy = fl.range_policy;
+        const ValueRange r = resolve_range(as_scene, ValueRange{f.color_min, f.color_max}, lines_range);
+        if (r.lo != f.color_min || r.hi != f.color_max) recolor_fieldlines(f, fl, r.lo, r.hi, config.render.n_lut);
+      }
+      lines_frame = std::make_shared<const FieldLineFrame>(std::move(f));
       lines_cycle = job.cycle;
       for (const std::string& n : lines_frame->notes)
         if (lines_noted.insert(n).second) log(Severity::info, n + " (logged once)");

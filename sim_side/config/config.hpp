@@ -138,6 +138,7 @@ struct FieldLinesConfig {
   std::optional<std::array<double, 3>> color;  // monochrome lines when set
   bool log = false;
   double min = 0.0, max = 0.0;  // min >= max: automatic from the lines
+  RangePolicy range_policy = RangePolicy::grow;  // how that automatic range follows the frames
   double step_frac = 0.5;
   int max_steps = 4000;
   double max_length = 3.0;

@@ -65,6 +65,16 @@ FieldLineFrame build_slice_fieldlines(const CoarseField& coarse, const MetricGeo
   return f;
 }
 
+void recolor_fieldlines(FieldLineFrame& f, const FieldLinesConfig& config, double color_min, double color_max,
+                        int n_lut) {
+  f.color_min = f.slice.color_min = color_min;
+  f.color_max = f.slice.color_max = color_max;
+  std::string error;
+  f.style = make_line_style(config, color_min, color_max, n_lut, &error);
+  f.slice.overlay.style = f.style;
+  if (f.error.empty()) f.error = error;
+}
+
 std::optional<SceneConfig> fieldline_colorbar_scene(const SceneConfig& scene, const FieldLinesConfig& config,
                                                     double color_min, double color_max) {
   if (config.color) return std::nullopt;

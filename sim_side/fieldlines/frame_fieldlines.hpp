@@ -49,6 +49,11 @@ FieldLineFrame build_volume_fieldlines(const CoarseField& coarse, const MetricGe
 FieldLineFrame build_slice_fieldlines(const CoarseField& coarse, const MetricGeometry& grid, const SliceView& view,
                                       const Box& region, const FieldLinesConfig& config, int n_lut);
 
+// The frame's lines coloured over [color_min, color_max] instead of the range they were built
+// with (an automatic range's policy, frame/auto_range.hpp, may hold a wider or earlier one).
+void recolor_fieldlines(FieldLineFrame& frame, const FieldLinesConfig& config, double color_min, double color_max,
+                        int n_lut);
+
 // The scene a field = "fieldlines" frame's colorbar describes: |field| over the frame's colour
 // range in the line colormap. None (no colorbar) for monochrome lines.
 std::optional<SceneConfig> fieldline_colorbar_scene(const SceneConfig& scene, const FieldLinesConfig& config,

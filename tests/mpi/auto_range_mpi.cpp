@@ -44,7 +44,16 @@ struct Doubling : FieldSource {
       }
     return true;
   }
-  bool vector_component(VectorField, int, const BlockView&) override { return false; }
+  // B = (1 + |value|, value, 0): field lines whose strength doubles with the field, never zero.
+  bool vector_component(VectorField f, int c, const BlockView& out) override {
+    if (f != VectorField::B) return false;
+    for (std::int64_t j = 0; j < out.box.n[1]; ++j)
+      for (std::int64_t i = 0; i < out.box.n[0]; ++i) {
+        const float v = value(out.box.lo[0] + i, out.box.lo[1] + j, step);
+        out.at(i, j, 0) = c == 0 ? static_cast<float>(1u << step) + std::abs(v) : c == 1 ? v : 0.0f;
+      }
+    return true;
+  }
 };
 
 // Every finite value of the field at `step`, sorted (the positive ones only for log).
@@ -96,6 +105,11 @@ field = "N"
 prefix = "half_"
 min = 0.0
 range_policy = "frame"
+[[render.scene]]
+field = "fieldlines"
+prefix = "lines_"
+[render.fieldlines]
+range_policy = "grow"
 )",
                                          "auto_range_mpi");
   for (const Diagnostic& d : loaded.diagnostics) ADD_FAILURE() << format(d, "auto_range_mpi");
@@ -123,7 +137,7 @@ range_policy = "frame"
       r.render(step, 0.1 * static_cast<double>(step), src);
     }
     r.finish();
-    EXPECT_EQ(r.stats().frames_rendered, kSteps * 6);
+    EXPECT_EQ(r.stats().frames_rendered, kSteps * 7);
   }
   EXPECT_TRUE(warnings.empty()) << warnings.front();
 
@@ -143,7 +157,16 @@ range_policy = "frame"
       if (world_rank() == 0) images[{step, scene}] = composite(all, cfg.render.width, cfg.render.height, {0, 0, 0});
     }
   if (world_rank() != 0) return;
-  ASSERT_EQ(overlays.size(), kSteps * 6);
+  ASSERT_EQ(overlays.size(), kSteps * 7);
+  // The lines' automatic colour range under "grow": their strength doubles each frame, so the
+  // top end doubles and the bottom stays at the first frame's ("frame" would double it too).
+  for (std::uint64_t step = 1; step < kSteps; ++step) {
+    const auto& first = overlays.at({0, 6});
+    const auto& now = overlays.at({step, 6});
+    EXPECT_GT(first.range_min, 0.0);
+    EXPECT_EQ(now.range_min, first.range_min) << step;
+    EXPECT_EQ(now.range_max, first.range_max * static_cast<double>(1u << step)) << step;
+  }
 
   auto range_of = [&](std::uint64_t step, std::uint32_t scene) {
     const proto::FrameOverlay& o = overlays.at({step, scene});
