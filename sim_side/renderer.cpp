@@ -79,6 +79,7 @@ struct Job {
   std::shared_ptr<const FieldLineInputs> lines;  // shared by the frame's scenes; null: none
   ValueRange range;                              // what the scene's colours map this frame
   std::optional<SceneConfig> colorbar;           // what the colorbar shows, when not the scene
+  std::optional<LinesColorbar> lines_colorbar;   // the lines drawn over the scene, when coloured
   bool no_colorbar = false;
   double capture_ms = 0;  // this scene's share of the time step: fields gathered, halos swapped
   bool probe = false;     // no frame: the worker only reads the compositor's answers and contact file
@@ -680,6 +681,8 @@ struct Renderer::Impl {
     if (plan.lines_only && lf) {
       job.colorbar = fieldline_colorbar_scene(plan.config, fl, lf->color_min, lf->color_max);
       job.no_colorbar = !job.colorbar;
+    } else if (lf) {
+      job.lines_colorbar = lines_colorbar(plan.config, fl, lf->color_min, lf->color_max, r.n_lut);
     }
     const std::uint64_t non_finite = f.non_finite;
     if (non_finite && !warned_non_finite[job.scene]) {
@@ -800,7 +803,8 @@ struct Renderer::Impl {
     CanvasLayout l = layout;
     l.colorbar = l.colorbar && !job.no_colorbar;  // monochrome lines alone have no scale
     const ScenePlan& plan = scenes[job.scene];
-    FrameOverlayBuild o = build_frame_overlay(job.frame->setup, config.render, l, shown, plan.colorbar);
+    FrameOverlayBuild o = build_frame_overlay(job.frame->setup, config.render, l, shown, plan.colorbar,
+                                              job.lines_colorbar ? &*job.lines_colorbar : nullptr);
     if (!o.warning.empty()) log(Severity::warning, o.warning);
     return std::move(o.list);
   }

@@ -32,20 +32,68 @@ std::vector<proto::Rgba> colorbar_colors(const SceneConfig& scene, int n_lut) {
   return out;
 }
 
+namespace {
+
+ColorbarSpec colorbar_spec(const SceneConfig& scene, std::span<const proto::Rgba> colors, const RenderConfig& r) {
+  ColorbarSpec spec;
+  spec.lut.assign(colors.begin(), colors.end());
+  spec.min = scene.min;
+  spec.max = scene.max;
+  spec.log = scene.log;
+  spec.ticks = scene.colorbar_ticks;
+  spec.nice_ticks = r.colorbar_nice_ticks;
+  spec.label = scene.label;
+  return spec;
+}
+
+// Part `part` of `parts` of the colorbar's column, top first, a gap of 2.5 tick fonts between
+// the bars (room for the lower bar's top label and the upper's bottom one).
+CanvasLayout colorbar_part(const CanvasLayout& layout, int part, int parts) {
+  if (parts == 1) return layout;
+  CanvasLayout l = layout;
+  ColorbarPlacement& c = l.colorbar_place;
+  const float gap = std::round(2.5f * layout.style.tick_font_px);
+  const float each = std::floor((c.bar.y1 - c.bar.y0 - gap * (parts - 1)) / parts);
+  const float pad_top = c.bar.y0 - c.block.y0, pad_bottom = c.block.y1 - c.bar.y1;
+  c.bar.y0 = c.bar.y0 + part * (each + gap);
+  c.bar.y1 = c.bar.y0 + each;
+  c.block.y0 = c.bar.y0 - pad_top;
+  c.block.y1 = c.bar.y1 + pad_bottom;
+  c.title_room = std::min(c.title_room, each);
+  return l;
+}
+
+}  // namespace
+
+std::optional<LinesColorbar> lines_colorbar(const SceneConfig& scene, const FieldLinesConfig& config,
+                                            double color_min, double color_max, int n_lut) {
+  if (!scene.fieldlines || scene.request.quantity == Quantity::FieldLines || config.color) return std::nullopt;
+  LinesColorbar out;
+  out.scene = scene;
+  out.scene.colormap = config.colormap;
+  out.scene.min = color_min;
+  out.scene.max = color_max;
+  out.scene.log = config.log;
+  out.scene.colorbar_ticks.clear();
+  const char* names[] = {"|B|", "|E|", "|J|"};
+  out.scene.label = std::string(names[static_cast<int>(config.field)]) + " (lines)";
+  out.colors = colorbar_colors(out.scene, n_lut);
+  return out;
+}
+
 FrameOverlayBuild build_frame_overlay(const FrameSetup& frame, const RenderConfig& r, const CanvasLayout& layout,
-                                      const SceneConfig& scene, std::span<const proto::Rgba> colorbar) {
+                                      const SceneConfig& scene, std::span<const proto::Rgba> colorbar,
+                                      const LinesColorbar* lines) {
   FrameOverlayBuild out;
   append_frame_axes(out.list, layout, frame, r);
   if (layout.colorbar) {
-    ColorbarSpec spec;
-    spec.lut.assign(colorbar.begin(), colorbar.end());
-    spec.min = scene.min;
-    spec.max = scene.max;
-    spec.log = scene.log;
-    spec.ticks = scene.colorbar_ticks;
-    spec.nice_ticks = r.colorbar_nice_ticks;
-    spec.label = scene.label;
-    out.warning = append_colorbar(out.list, layout, spec);
+    const int parts = lines ? 2 : 1;
+    out.warning = append_colorbar(out.list, colorbar_part(layout, 0, parts), colorbar_spec(scene, colorbar, r));
+    if (lines) {
+      const std::string w =
+          append_colorbar(out.list, colorbar_part(layout, 1, 2), colorbar_spec(lines->scene, lines->colors, r));
+      if (out.warning.empty()) out.warning = w;
+    }
   }
   if (r.time_label) append_time_label(out.list, layout, frame.time);
   return out;

@@ -2,6 +2,7 @@
 // The per-frame overlay a run sends with every frame (axes, colorbar, then time label) and the
 // canvas it is laid out on. The Renderer and helio-preview both build them here, so a preview
 // shows the annotations the run will draw, item for item.
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -31,7 +32,20 @@ struct FrameOverlayBuild {
 // The overlay of one frame of `scene`: the axes when the frame kind has them (they follow the
 // moving view), its colorbar when layout.colorbar (`colorbar` colours, the scene's range,
 // scale, ticks and label), then "T = ..." at the frame's time when render.time_label.
+// `lines` (optional): what the field lines drawn over the scene are coloured by (their own
+// colormap and range, lines.label its title); its colorbar then shares the column, the
+// scene's in the upper part and the lines' below it, so each colour on the picture is told.
+struct LinesColorbar {
+  SceneConfig scene;
+  std::vector<proto::Rgba> colors;
+};
 FrameOverlayBuild build_frame_overlay(const FrameSetup& frame, const RenderConfig& render, const CanvasLayout& layout,
-                                      const SceneConfig& scene, std::span<const proto::Rgba> colorbar);
+                                      const SceneConfig& scene, std::span<const proto::Rgba> colorbar,
+                                      const LinesColorbar* lines = nullptr);
+
+// The colorbar of the lines drawn over `scene`, when they are coloured by strength (not one
+// colour, not a lines-only scene, whose own colorbar is theirs) over [color_min, color_max].
+std::optional<LinesColorbar> lines_colorbar(const SceneConfig& scene, const FieldLinesConfig& config,
+                                            double color_min, double color_max, int n_lut);
 
 }  // namespace helio

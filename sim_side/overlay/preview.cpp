@@ -339,7 +339,13 @@ Preview build_preview(const Config& config, std::size_t scene, double time) {
                                            std::string("its range comes from the data each frame; the preview's "
                                                        "colorbar shows a stand-in ") + range));
     }
-    FrameOverlayBuild o = build_frame_overlay(frame, r, p.layout, shown, colorbar_colors(shown, r.n_lut));
+    // The lines' colorbar too, over their fixed range or the stand-in a run starts from.
+    const FieldLinesConfig& fl = r.fieldlines;
+    const bool fixed = fl.min < fl.max;
+    const std::optional<LinesColorbar> lines =
+        lines_colorbar(shown, fl, fixed ? fl.min : (fl.log ? 1.0 : 0.0), fixed ? fl.max : (fl.log ? 10.0 : 1.0), r.n_lut);
+    FrameOverlayBuild o =
+        build_frame_overlay(frame, r, p.layout, shown, colorbar_colors(shown, r.n_lut), lines ? &*lines : nullptr);
     if (!o.warning.empty())
       p.warnings.push_back(make_diagnostic(Severity::warning, "render.scene[" + std::to_string(scene) + "]", o.warning));
     p.overlay = std::move(o.list);

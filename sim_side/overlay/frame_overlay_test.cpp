@@ -1,0 +1,85 @@
+// A scene with field lines coloured by strength gets a second colorbar for them, below its own
+// in the same column: two gradients that do not overlap, inside the one bar's span, each with
+// its title; monochrome lines, a lines-only scene and a scene without lines get one.
+#include "sim_side/overlay/frame_overlay.hpp"
+
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
+namespace helio {
+namespace {
+
+Config islands(const std::string& lines) {
+  const LoadResult r = load_config_string(R"([grid]
+resolution = [64, 32]
+extent = [[-2.0, 2.0], [-1.0, 1.0]]
+[render]
+width = 256
+height = 128
+[render.fieldlines]
+)" + lines + R"(
+[[render.scene]]
+field = "N"
+label = "N"
+min = 0.1
+max = 10.0
+log = true
+fieldlines = true
+[[render.scene]]
+field = "fieldlines"
+)");
+  EXPECT_TRUE(r.ok());
+  return r.config;
+}
+
+std::vector<proto::Gradient> gradients(const proto::DisplayList& l) {
+  std::vector<proto::Gradient> out;
+  for (const auto& item : l.items)
+    if (const auto* g = std::get_if<proto::Gradient>(&item)) out.push_back(*g);
+  return out;
+}
+
+bool has_text(const proto::DisplayList& l, const std::string& s) {
+  for (const auto& item : l.items)
+    if (const auto* t = std::get_if<proto::Text>(&item); t && t->utf8 == s) return true;
+  return false;
+}
+
+TEST(FrameOverlay, ColouredLinesGetASecondColorbarBelowTheScenes) {
+  const Config c = islands("levels = 8");
+  const FrameSetupResult f = resolve_frame_setup(c, 0.0);
+  ASSERT_FALSE(f.error.has_value());
+  const CanvasLayout layout = frame_canvas_layout(c);
+  const SceneConfig& scene = c.render.scenes[0];
+  const std::vector<proto::Rgba> colors = colorbar_colors(scene, 64);
+  const FrameOverlayBuild one = build_frame_overlay(f.setup, c.render, layout, scene, colors);
+  const std::optional<LinesColorbar> lines = lines_colorbar(scene, c.render.fieldlines, 0.25, 2.5, 64);
+  ASSERT_TRUE(lines.has_value());
+  const FrameOverlayBuild two = build_frame_overlay(f.setup, c.render, layout, scene, colors, &*lines);
+  EXPECT_TRUE(two.warning.empty()) << two.warning;
+  const std::vector<proto::Gradient> single = gradients(one.list), g = gradients(two.list);
+  ASSERT_EQ(single.size(), 1u);
+  ASSERT_EQ(g.size(), 2u);
+  const proto::Gradient& whole = single[0];
+  EXPECT_GE(g[0].y0, whole.y0);
+  EXPECT_LT(g[0].y1, g[1].y0) << "the scene's bar above the lines'";
+  EXPECT_LE(g[1].y1, whole.y1);
+  EXPECT_GT(g[1].y1 - g[1].y0, 0.3f * (whole.y1 - whole.y0));
+  EXPECT_TRUE(has_text(two.list, "N"));
+  EXPECT_TRUE(has_text(two.list, "|B| (lines)"));
+  EXPECT_TRUE(has_text(two.list, "2.5")) << "the lines' range ends as ticks";
+
+  // One colour for all lines, or no lines over the scene: nothing to explain.
+  const Config mono = islands("color = [1.0, 1.0, 1.0]");
+  EXPECT_FALSE(lines_colorbar(mono.render.scenes[0], mono.render.fieldlines, 0.25, 2.5, 64).has_value());
+  SceneConfig plain = scene;
+  plain.fieldlines = false;
+  EXPECT_FALSE(lines_colorbar(plain, c.render.fieldlines, 0.25, 2.5, 64).has_value());
+  // A lines-only scene's own colorbar is the lines'.
+  EXPECT_FALSE(lines_colorbar(c.render.scenes[1], c.render.fieldlines, 0.25, 2.5, 64).has_value());
+}
+
+}  // namespace
+}  // namespace helio
