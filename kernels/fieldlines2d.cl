@@ -17,7 +17,8 @@ inline float helio_node(int c, int bin, int fine) {
   return (float)lo + 0.5f * (float)min(bin, fine - lo);
 }
 
-// Bilinear psi between nodes, clamped at the outer nodes (as sim_side/fieldlines/flux_function.cpp).
+// The interval and fraction of a code coordinate between psi nodes, clamped at the outer
+// nodes (as node_weight in sim_side/fieldlines/coarse_field.cpp).
 inline float helio_psi_axis(float code, int n, int bin, int fine, int* c0) {
   if (n < 2 || !isfinite(code)) {
     *c0 = 0;
@@ -30,14 +31,29 @@ inline float helio_psi_axis(float code, int n, int bin, int fine, int* c0) {
   return clamp((code - x0) / (x1 - x0), 0.0f, 1.0f);
 }
 
+// Catmull-Rom weights of nodes c - 1 .. c + 2 at fraction f of [c, c + 1].
+inline float4 helio_catmull_rom(float f) {
+  float f2 = f * f, f3 = f2 * f;
+  return (float4)(0.5f * (-f3 + 2.0f * f2 - f), 0.5f * (3.0f * f3 - 5.0f * f2 + 2.0f),
+                  0.5f * (-3.0f * f3 + 4.0f * f2 + f), 0.5f * (f3 - f2));
+}
+
+// Bicubic psi between nodes (FluxFunction::sample): a continuous gradient, so contours bend
+// smoothly across node lines.
 inline float helio_psi(LineParams lp, __global const float* psi, float2 c) {
   int i, j;
   float f0 = helio_psi_axis(c.x, lp.psi_n0, lp.bin, lp.fine0, &i);
   float f1 = helio_psi_axis(c.y, lp.psi_n1, lp.bin, lp.fine1, &j);
-  int i1 = min(i + 1, lp.psi_n0 - 1), j1 = min(j + 1, lp.psi_n1 - 1);
-  float a = psi[j * lp.psi_n0 + i], b = psi[j * lp.psi_n0 + i1];
-  float d = psi[j1 * lp.psi_n0 + i], e = psi[j1 * lp.psi_n0 + i1];
-  return (1.0f - f1) * ((1.0f - f0) * a + f0 * b) + f1 * ((1.0f - f0) * d + f0 * e);
+  float4 a = helio_catmull_rom(f0), b = helio_catmull_rom(f1);
+  float wa[4] = {a.x, a.y, a.z, a.w}, wb[4] = {b.x, b.y, b.z, b.w};
+  float v = 0.0f;
+  for (int m = 0; m < 4; ++m) {
+    int jj = clamp(j - 1 + m, 0, lp.psi_n1 - 1);
+    float row = 0.0f;
+    for (int l = 0; l < 4; ++l) row += wa[l] * psi[jj * lp.psi_n0 + clamp(i - 1 + l, 0, lp.psi_n0 - 1)];
+    v += wb[m] * row;
+  }
+  return v;
 }
 
 // Distance in pixels from the frame point (cx, cy) to the nearest contour level.

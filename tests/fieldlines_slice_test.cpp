@@ -7,6 +7,7 @@
 //    over a heatmap).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
@@ -46,6 +47,7 @@ struct ContourFigures {
   double mean_offset = 0.0;
   std::int64_t drawn = 0, excluded = 0;
   std::int64_t on_contour = 0, missed = 0;  // analytic contour pixels, and those not drawn
+  double p95_distance = 0.0;    // px from a drawn pixel to the analytic contour, 95th percentile
 };
 
 ContourFigures contour_figures(const LineSliceFrame& f, const LineSliceCase& c) {
@@ -68,6 +70,7 @@ ContourFigures contour_figures(const LineSliceFrame& f, const LineSliceCase& c) 
   ContourFigures out;
   const double hw = c.render.fieldlines.tube_px / 2;
   double sum = 0.0;
+  std::vector<double> distances;
   for (int y = 0; y < f.view.height; ++y)
     for (int x = 0; x < f.view.width; ++x) {
       const auto s = reference::slice_point(f.view, g, x + 0.5, y + 0.5);
@@ -84,6 +87,7 @@ ContourFigures contour_figures(const LineSliceFrame& f, const LineSliceCase& c) 
       }
       if (cover >= 128) {  // drawn: its own distance to the drawn contour is <= half width
         ++out.drawn;
+        distances.push_back(da);
         const double off = std::max(0.0, da - hw);
         out.max_offset = std::max(out.max_offset, off);
         sum += off;
@@ -94,6 +98,10 @@ ContourFigures contour_figures(const LineSliceFrame& f, const LineSliceCase& c) 
       }
     }
   out.mean_offset = out.drawn ? sum / out.drawn : 0.0;
+  if (!distances.empty()) {
+    std::sort(distances.begin(), distances.end());
+    out.p95_distance = distances[static_cast<std::size_t>(0.95 * static_cast<double>(distances.size() - 1))];
+  }
   return out;
 }
 
@@ -103,9 +111,10 @@ TEST(FieldLinesSlice, FadeevContoursLieOnTheAnalyticLevels) {
     const LineSliceCase c = fadeev_case(bin);
     const LineSliceFrame f = render_line_slice(c, {whole(c.grid)});
     const ContourFigures m = contour_figures(f, c);
-    std::printf("  bin %d: %lld px drawn, offset from the analytic contour beyond the half width: max %.2f px, mean "
-                "%.3f px; analytic contour pixels drawn %lld / %lld (%lld px near the X/O points not judged)\n",
-                bin, static_cast<long long>(m.drawn), m.max_offset, m.mean_offset,
+    std::printf("  bin %d: %lld px drawn, 95%% within %.2f px of the analytic contour, offset beyond the half width: "
+                "max %.2f px, mean %.3f px; analytic contour pixels drawn %lld / %lld (%lld px near the X/O points not "
+                "judged)\n",
+                bin, static_cast<long long>(m.drawn), m.p95_distance, m.max_offset, m.mean_offset,
                 static_cast<long long>(m.on_contour - m.missed), static_cast<long long>(m.on_contour),
                 static_cast<long long>(m.excluded));
     EXPECT_GT(m.drawn, 2000);
@@ -118,10 +127,13 @@ TEST(FieldLinesSlice, FadeevContoursLieOnTheAnalyticLevels) {
       EXPECT_LE(m.missed, m.on_contour / 100);
     } else {
       // bin 4 averages each island over 16 x 16 coarse cells: the smoothing moves the
-      // contours where |B| is weak (next to the O-points) by a few pixels; the mean stays small.
-      EXPECT_LE(m.max_offset, 4.0);
-      EXPECT_LE(m.mean_offset, 0.1);
-      EXPECT_LE(m.missed, m.on_contour / 10);
+      // contours where |B| is weak (next to the O-points) by a few pixels; the mean stays
+      // small. With the bicubic psi 95% of the drawn pixels lie within a pixel of the exact
+      // level and more than 95% of the exact contour is drawn (bilinear: 93%, max 3.4 px).
+      EXPECT_LE(m.max_offset, 3.0);
+      EXPECT_LE(m.mean_offset, 0.05);
+      EXPECT_LE(m.p95_distance, 1.0);
+      EXPECT_LE(m.missed, m.on_contour / 20);
     }
     if (bin == 2) save_artifact(f.frame, "fieldlines_fadeev_contours");
   }

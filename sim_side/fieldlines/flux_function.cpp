@@ -12,10 +12,29 @@ namespace {
 
 }  // namespace
 
+namespace {
+
+// Catmull-Rom weights of nodes c - 1 .. c + 2 at fraction f of [c, c + 1].
+std::array<double, 4> catmull_rom(double f) {
+  const double f2 = f * f, f3 = f2 * f;
+  return {0.5 * (-f3 + 2.0 * f2 - f), 0.5 * (3.0 * f3 - 5.0 * f2 + 2.0), 0.5 * (-3.0 * f3 + 4.0 * f2 + f),
+          0.5 * (f3 - f2)};
+}
+
+}  // namespace
+
 double FluxFunction::sample(double c0, double c1) const {
   const NodeWeight w0 = node_weight(grid, 0, c0), w1 = node_weight(grid, 1, c1);
-  return (1.0 - w1.f) * ((1.0 - w0.f) * at(w0.c0, w1.c0) + w0.f * at(w0.c1, w1.c0)) +
-         w1.f * ((1.0 - w0.f) * at(w0.c0, w1.c1) + w0.f * at(w0.c1, w1.c1));
+  const std::array<double, 4> a = catmull_rom(w0.f), b = catmull_rom(w1.f);
+  const auto clamped = [](std::int64_t c, std::int64_t n) { return std::clamp<std::int64_t>(c, 0, n - 1); };
+  double v = 0.0;
+  for (int m = 0; m < 4; ++m) {
+    const std::int64_t j = clamped(w1.c0 - 1 + m, grid.n[1]);
+    double row = 0.0;
+    for (int l = 0; l < 4; ++l) row += a[static_cast<std::size_t>(l)] * at(clamped(w0.c0 - 1 + l, grid.n[0]), j);
+    v += b[static_cast<std::size_t>(m)] * row;
+  }
+  return v;
 }
 
 FluxFunction flux_function(const CoarseField& field, const MetricGeometry& g, int levels) {

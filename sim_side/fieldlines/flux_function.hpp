@@ -37,7 +37,9 @@ struct FluxFunction {
   double spacing() const { return levels > 0 ? (max - min) / levels : 0.0; }
   double level(int k) const { return min + (k + 0.5) * spacing(); }
   double at(std::int64_t i, std::int64_t j) const { return psi[static_cast<std::size_t>(i + grid.n[0] * j)]; }
-  // Bilinear between nodes at code point (c0, c1), clamped at the outer nodes.
+  // Bicubic (Catmull-Rom) between nodes at code point (c0, c1), clamped at the outer nodes:
+  // its gradient is continuous, so the contours bend smoothly where a bilinear psi would
+  // kink at every node line (and their width, d psi / |grad psi|, would jump there).
   double sample(double c0, double c1) const;
 };
 
