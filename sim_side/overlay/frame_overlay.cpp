@@ -3,11 +3,38 @@
 #include "sim_side/overlay/annotation_style.hpp"
 #include "sim_side/overlay/colorbar.hpp"
 #include "sim_side/overlay/frame_axes.hpp"
+#include "sim_side/overlay/overlay_extent.hpp"
 #include "sim_side/overlay/time_label.hpp"
 #include "sim_side/color/colormap.hpp"
 #include "sim_side/render/transfer_function.hpp"
 
 namespace helio {
+
+namespace {
+
+// A fixed 3D view's axes, drawn on a canvas without margins: how far past each side of the
+// region they reach (the box's projection often leaves them room inside it), so the canvas
+// grows by that and no more. `fallback` where the frame cannot be resolved.
+AxesMargins measured_volume_margins(const Config& config, CanvasOptions co, const AxesMargins& fallback) {
+  const RenderConfig& r = config.render;
+  co.margin_left = co.margin_right = co.margin_top = co.margin_bottom = 0;
+  const CanvasLayout bare = layout_canvas(r.width, r.height, co);
+  const FrameSetupResult frame = resolve_frame_setup(config, 0.0);
+  if (frame.error) return fallback;
+  proto::DisplayList axes;
+  append_frame_axes(axes, bare, frame.setup, r);
+  const BoxF e = overlay_extent(axes);
+  if (!(e.x0 <= e.x1)) return {};
+  const PixelRect& g = bare.region;
+  const float pad = bare.style.gap_px;
+  const auto need = [&](float beyond, int most) {
+    return beyond > 0.0f ? std::min(most, static_cast<int>(std::ceil(beyond + pad))) : 0;
+  };
+  return {need(static_cast<float>(g.x) - e.x0, fallback.left), need(e.x1 - static_cast<float>(g.right()), fallback.right),
+          need(static_cast<float>(g.y) - e.y0, fallback.top), need(e.y1 - static_cast<float>(g.bottom()), fallback.bottom)};
+}
+
+}  // namespace
 
 CanvasLayout frame_canvas_layout(const Config& config) {
   const RenderConfig& r = config.render;
@@ -17,7 +44,10 @@ CanvasLayout frame_canvas_layout(const Config& config) {
   co.colorbar_outside = kind.colorbar_outside;
   co.colorbar_in_corner = kind.dome;  // a dome master's corners carry no data
   co.background = r.background;
-  const AxesMargins m = frame_axes_margins(kind, r, annotation_style(r.height, r.background));
+  AxesMargins m = frame_axes_margins(kind, r, annotation_style(r.height, r.background));
+  // A moving view's axes move with it: they keep the margins that hold any frame's.
+  if (kind.mode == RenderMode::volume && kind.axes && r.moving_view.velocity.empty())
+    m = measured_volume_margins(config, co, m);
   co.margin_left = m.left;
   co.margin_right = m.right;
   co.margin_top = m.top;

@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include "sim_side/overlay/overlay_extent.hpp"
+
 #include <string>
 #include <vector>
 
@@ -79,6 +81,44 @@ TEST(FrameOverlay, ColouredLinesGetASecondColorbarBelowTheScenes) {
   EXPECT_FALSE(lines_colorbar(plain, c.render.fieldlines, 0.25, 2.5, 64).has_value());
   // A lines-only scene's own colorbar is the lines'.
   EXPECT_FALSE(lines_colorbar(c.render.scenes[1], c.render.fieldlines, 0.25, 2.5, 64).has_value());
+}
+
+}  // namespace
+}  // namespace helio
+
+namespace helio {
+namespace {
+
+// A fixed 3D view's canvas grows by what its axes reach past the region, no more: less than
+// the uniform margins a moving view keeps, and still holding every label.
+TEST(FrameOverlay, AFixedVolumeCanvasIsSizedToItsAxes) {
+  const std::string base = R"([grid]
+resolution = [16, 16, 16]
+extent = [[0.0, 10.0], [0.0, 10.0], [0.0, 10.0]]
+[render]
+width = 512
+height = 512
+axes = true
+[[render.scene]]
+field = "N"
+min = 0.0
+max = 1.0
+)";
+  const LoadResult still = load_config_string(base);
+  const LoadResult moving = load_config_string(base + "[render.moving_view]\nvelocity = [0.1, 0.0, 0.0]\n");
+  ASSERT_TRUE(still.ok() && moving.ok());
+  const CanvasLayout a = frame_canvas_layout(still.config), b = frame_canvas_layout(moving.config);
+  EXPECT_LT(a.width, b.width);
+  EXPECT_LT(a.height, b.height);
+  const FrameSetupResult f = resolve_frame_setup(still.config, 0.0);
+  ASSERT_FALSE(f.error.has_value());
+  const FrameOverlayBuild o = build_frame_overlay(f.setup, still.config.render, a, still.config.render.scenes[0],
+                                                  colorbar_colors(still.config.render.scenes[0], 64));
+  const BoxF e = overlay_extent(o.list);
+  EXPECT_GE(e.x0, 0.0f);
+  EXPECT_GE(e.y0, 0.0f);
+  EXPECT_LE(e.x1, static_cast<float>(a.width));
+  EXPECT_LE(e.y1, static_cast<float>(a.height));
 }
 
 }  // namespace
