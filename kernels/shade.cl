@@ -6,22 +6,39 @@
 // half vector is the light: with c = |G . d| / |G| (two-sided, world units),
 //   rgb' = min(1, rgb (ambient + diffuse c) + specular c^shininess).
 // A zero or non-finite gradient (a flat or broken neighbourhood) counts as facing the light.
+// A sample that rounding put an ulp outside its block (or on its upper face) is moved just
+// inside first: its half-cell reads would otherwise reach past the ghost layer, where the
+// clamped index reads the wrong cells.
+inline float helio_inside(float x, int lo, int n) {
+  return clamp(x, (float)lo, nextafter((float)(lo + n), -INFINITY));
+}
+
 __attribute__((always_inline)) inline float3 helio_shade(__global const float* f, int3 blo, int3 bn, float x,
                                                          float y, float z, const float dc[3], const float inv_h[3],
                                                          float ambient, float diffuse, float specular,
                                                          float shininess, float3 rgb) {
+  x = helio_inside(x, blo.x, bn.x);
+  y = helio_inside(y, blo.y, bn.y);
+  z = helio_inside(z, blo.z, bn.z);
   float gx = trilinear_at(f, blo.x, blo.y, blo.z, bn.x, bn.y, bn.z, x + 0.5f, y, z) -
              trilinear_at(f, blo.x, blo.y, blo.z, bn.x, bn.y, bn.z, x - 0.5f, y, z);
   float gy = trilinear_at(f, blo.x, blo.y, blo.z, bn.x, bn.y, bn.z, x, y + 0.5f, z) -
              trilinear_at(f, blo.x, blo.y, blo.z, bn.x, bn.y, bn.z, x, y - 0.5f, z);
   float gz = trilinear_at(f, blo.x, blo.y, blo.z, bn.x, bn.y, bn.z, x, y, z + 0.5f) -
              trilinear_at(f, blo.x, blo.y, blo.z, bn.x, bn.y, bn.z, x, y, z - 0.5f);
-  // World gradient: per cell times cells per world unit. The code direction dc is d * inv_h,
-  // so G . d = sum g_a inv_h_a d_a = sum g_a dc_a.
+  // World gradient: per cell times cells per world unit, scaled by its largest component
+  // before squaring (only its direction counts, and a field in cgs units would overflow or
+  // underflow the squares), against the world direction d = dc / inv_h.
   float wx = gx * inv_h[0], wy = gy * inv_h[1], wz = gz * inv_h[2];
-  float g2 = wx * wx + wy * wy + wz * wz;
+  float m = fmax(fabs(wx), fmax(fabs(wy), fabs(wz)));
   float c = 1.0f;
-  if (g2 > 0.0f && isfinite(g2)) c = fmin(1.0f, fabs(gx * dc[0] + gy * dc[1] + gz * dc[2]) / sqrt(g2));
+  if (m > 0.0f && isfinite(m)) {
+    wx /= m;
+    wy /= m;
+    wz /= m;
+    float along = wx * (dc[0] / inv_h[0]) + wy * (dc[1] / inv_h[1]) + wz * (dc[2] / inv_h[2]);
+    c = fmin(1.0f, fabs(along) / sqrt(wx * wx + wy * wy + wz * wz));
+  }
   float k = ambient + diffuse * c;
   float s = specular * pow(c, shininess);
   return fmin((float3)(1.0f), rgb * k + (float3)(s));
