@@ -551,7 +551,12 @@ struct Renderer::Impl {
         as_scene.auto_min = as_scene.auto_max = true;
         as_scene.log = fl.log;
         as_scene.range_policy = fl.range_policy;
-        const ValueRange r = resolve_range(as_scene, ValueRange{f.color_min, f.color_max}, lines_range);
+        // The strengths' own span, not the stand-in an empty or uniform set gets: a frame
+        // without lines must not widen a grown range, nor fix a first one.
+        std::optional<ValueRange> data;
+        if (f.data_min <= f.data_max)
+          data = ValueRange{fl.log ? std::max<double>(f.data_min, 1e-6 * f.data_max) : f.data_min, f.data_max};
+        const ValueRange r = resolve_range(as_scene, data, lines_range);
         if (r.lo != f.color_min || r.hi != f.color_max) recolor_fieldlines(f, fl, r.lo, r.hi, config.render.n_lut);
       }
       lines_frame = std::make_shared<const FieldLineFrame>(std::move(f));
@@ -681,7 +686,7 @@ struct Renderer::Impl {
     if (plan.lines_only && lf) {
       job.colorbar = fieldline_colorbar_scene(plan.config, fl, lf->color_min, lf->color_max);
       job.no_colorbar = !job.colorbar;
-    } else if (lf) {
+    } else if (lf && lf->error.empty()) {
       job.lines_colorbar = lines_colorbar(plan.config, fl, lf->color_min, lf->color_max, r.n_lut);
     }
     const std::uint64_t non_finite = f.non_finite;

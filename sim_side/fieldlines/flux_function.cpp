@@ -9,11 +9,6 @@
 namespace helio {
 namespace {
 
-
-}  // namespace
-
-namespace {
-
 // Catmull-Rom weights of nodes c - 1 .. c + 2 at fraction f of [c, c + 1].
 std::array<double, 4> catmull_rom(double f) {
   const double f2 = f * f, f3 = f2 * f;

@@ -38,8 +38,9 @@ struct FluxFunction {
   double level(int k) const { return min + (k + 0.5) * spacing(); }
   double at(std::int64_t i, std::int64_t j) const { return psi[static_cast<std::size_t>(i + grid.n[0] * j)]; }
   // Bicubic (Catmull-Rom) between nodes at code point (c0, c1), clamped at the outer nodes:
-  // its gradient is continuous, so the contours bend smoothly where a bilinear psi would
-  // kink at every node line (and their width, d psi / |grad psi|, would jump there).
+  // its gradient is continuous across the evenly spaced node lines (all but the last, shorter
+  // interval's), so the contours bend smoothly where a bilinear psi would kink at every node
+  // line (and their width, d psi / |grad psi|, would jump there).
   double sample(double c0, double c1) const;
 };
 

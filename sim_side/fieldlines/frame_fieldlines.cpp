@@ -48,6 +48,10 @@ FieldLineFrame build_volume_fieldlines(const CoarseField& coarse, const MetricGe
   const auto range = line_color_range(config, f.volume_lines.set);
   f.color_min = range.first;
   f.color_max = range.second;
+  if (!f.volume_lines.set.lines.empty()) {
+    f.data_min = f.volume_lines.set.strength_min;
+    f.data_max = f.volume_lines.set.strength_max;
+  }
   f.style = make_line_style(config, f.color_min, f.color_max, n_lut, &f.error);
   note_lines(f.volume_lines, config, f.notes);
   return f;
@@ -59,6 +63,8 @@ FieldLineFrame build_slice_fieldlines(const CoarseField& coarse, const MetricGeo
   f.slice = build_slice_lines(coarse, grid, view, region, config, n_lut);
   f.color_min = f.slice.color_min;
   f.color_max = f.slice.color_max;
+  f.data_min = f.slice.data_min;
+  f.data_max = f.slice.data_max;
   f.style = f.slice.overlay.style;
   f.error = f.slice.error;
   if (f.slice.overlay.kind == SliceLineKind::segments) note_lines(f.slice.lines, config, f.notes);

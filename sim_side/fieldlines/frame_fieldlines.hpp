@@ -40,6 +40,9 @@ struct FieldLineFrame {
   SliceLinesFrame slice;          // 2D: contours or streamlines, with style
   LineStyle style;                // 3D style (2D: slice.overlay.style)
   double color_min = 0.0, color_max = 1.0;
+  // What the lines' strength spans (lo > hi: no lines, or none finite), before the stand-in
+  // range a uniform or empty set gets: what an automatic range's policy may take as data.
+  double data_min = 1.0, data_max = 0.0;
   std::vector<std::string> notes;  // one-time log lines (seed cap, point budget), may be empty
   std::string error;
 };

@@ -19,6 +19,10 @@ SliceLinesFrame build_slice_lines(const CoarseField& field, const MetricGeometry
     const auto range = line_color_range(config, out.lines.set);
     out.color_min = range.first;
     out.color_max = range.second;
+    if (!out.lines.set.lines.empty()) {
+      out.data_min = out.lines.set.strength_min;
+      out.data_max = out.lines.set.strength_max;
+    }
   } else {
     auto flux = std::make_shared<FluxFunction>(flux_function(field, grid, config.levels));
     out.overlay.kind = SliceLineKind::contours;
@@ -37,6 +41,10 @@ SliceLinesFrame build_slice_lines(const CoarseField& field, const MetricGeometry
     const auto range = line_color_range(config, nodes);
     out.color_min = range.first;
     out.color_max = range.second;
+    if (any && out.flux->levels > 0) {
+      out.data_min = nodes.strength_min;
+      out.data_max = nodes.strength_max;
+    }
   }
   out.overlay.style = make_line_style(config, out.color_min, out.color_max, n_lut, &out.error);
   return out;

@@ -24,6 +24,7 @@ struct SliceLinesFrame {
   FrameLines lines;                          // meridional
   SliceLineOverlay overlay;                  // style, flux / segments; strength left to the caller
   double color_min = 0.0, color_max = 1.0;
+  double data_min = 1.0, data_max = 0.0;  // the strengths' own span (FieldLineFrame's)
   std::string error;                         // e.g. an unknown colormap; nothing to draw then
 };
 
