@@ -95,17 +95,7 @@ TEST(Preintegrated, SplitsEqualTheSingleBlock) {
       sc.camera.position = std::array<double, 3>{-3.0, 2.2, 1.3};
     }
     sc.early_term_alpha = 1.0;  // a block stops on its own alpha only
-    const KernelImage one = render_kernel_whole(sc, WireFormat::rgba16f);
-    ASSERT_TRUE(one.error.empty()) << one.error;
-    for (const auto& cuts : {std::array<std::vector<std::int64_t>, 3>{{{20}, {}, {}}},
-                             std::array<std::vector<std::int64_t>, 3>{{{11, 30}, {16, 33}, {7, 29}}}}) {
-      const KernelImage n = render_kernel(sc, split_at(sc.field.box, cuts), WireFormat::rgba16f);
-      ASSERT_TRUE(n.error.empty()) << n.error;
-      const ImageDiff d = compare(n.frame, one.frame);
-      std::printf("[preintegrated seamless] %s, %zu blocks: %s\n", perspective ? "persp" : "ortho",
-                  n.tiles.size(), d.summary().c_str());
-      EXPECT_LE(d.max_lsb, 1) << d.summary();
-    }
+    expect_splits_match_one_block(sc, perspective ? "preintegrated seamless, persp" : "preintegrated seamless, ortho");
   }
 }
 

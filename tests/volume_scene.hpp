@@ -162,6 +162,21 @@ inline reference::VolumeRefImage render_reference(const VolumeScene& sc) {
   return reference::render_volume_reference(ref_camera(sc.resolved_camera()), rs);
 }
 
+// The scene over 2 and 27 blocks against the single block, on the float wire: within an LSB.
+// The caller sets early_term_alpha = 1 (a block stops on its own alpha only).
+inline void expect_splits_match_one_block(const VolumeScene& sc, const std::string& tag) {
+  const KernelImage one = render_kernel_whole(sc, WireFormat::rgba16f);
+  ASSERT_TRUE(one.error.empty()) << one.error;
+  for (const auto& cuts : {std::array<std::vector<std::int64_t>, 3>{{{20}, {}, {}}},
+                           std::array<std::vector<std::int64_t>, 3>{{{11, 30}, {16, 33}, {7, 29}}}}) {
+    const KernelImage n = render_kernel(sc, split_at(sc.field.box, cuts), WireFormat::rgba16f);
+    ASSERT_TRUE(n.error.empty()) << n.error;
+    const ImageDiff d = compare(n.frame, one.frame);
+    std::printf("[%s] %zu blocks: %s\n", tag.c_str(), n.tiles.size(), d.summary().c_str());
+    EXPECT_LE(d.max_lsb, 1) << tag << ": " << d.summary();
+  }
+}
+
 inline RefDiff compare_to_reference(const Rgb8Image& k, const reference::VolumeRefImage& r) {
   EXPECT_EQ(k.width, r.width);
   EXPECT_EQ(k.height, r.height);

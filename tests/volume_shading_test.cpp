@@ -62,17 +62,7 @@ TEST(Shading, SplitsEqualTheSingleBlock) {
       sc.camera.fov = 45.0;
     }
     sc.early_term_alpha = 1.0;  // a block stops on its own alpha only
-    const KernelImage one = render_kernel_whole(sc, WireFormat::rgba16f);
-    ASSERT_TRUE(one.error.empty()) << one.error;
-    for (const auto& cuts : {std::array<std::vector<std::int64_t>, 3>{{{20}, {}, {}}},
-                             std::array<std::vector<std::int64_t>, 3>{{{11, 30}, {16, 33}, {7, 29}}}}) {
-      const KernelImage n = render_kernel(sc, split_at(sc.field.box, cuts), WireFormat::rgba16f);
-      ASSERT_TRUE(n.error.empty()) << n.error;
-      const ImageDiff d = compare(n.frame, one.frame);
-      std::printf("[shaded seamless] %s, %zu blocks: %s\n", perspective ? "persp" : "ortho", n.tiles.size(),
-                  d.summary().c_str());
-      EXPECT_LE(d.max_lsb, 1) << d.summary();
-    }
+    expect_splits_match_one_block(sc, perspective ? "shaded seamless, persp" : "shaded seamless, ortho");
   }
 }
 

@@ -255,7 +255,8 @@ std::vector<Key> make_keys() {
                   "cameras): steep transfer functions need fewer samples"},
       {.table = "render.volume", .name = "shading", .ref = HELIO_CFG(render.volume.shading),
        .meaning = "light the volume from the camera (Blinn-Phong on the field's gradient, from central "
-                  "differences): surfaces and shells get depth; orthographic and perspective cameras"},
+                  "differences): surfaces and shells get depth; orthographic and perspective cameras "
+                  "(ignored by the dome and with preintegrate)"},
       {.table = "render.volume", .name = "ambient", .ref = HELIO_CFG(render.volume.ambient),
        .meaning = "shading: light every sample gets", .range = closed(0, 1)},
       {.table = "render.volume", .name = "diffuse", .ref = HELIO_CFG(render.volume.diffuse),

@@ -117,6 +117,11 @@ FrameOverlayBuild build_frame_overlay(const FrameSetup& frame, const RenderConfi
   FrameOverlayBuild out;
   append_frame_axes(out.list, layout, frame, r);
   if (layout.colorbar) {
+    // Two bars only where each keeps room for its five labels (a dome's corner bar may not):
+    // else the scene's alone.
+    const BoxF& bar = layout.colorbar_place.bar;
+    if (lines && (bar.y1 - bar.y0 - 2.5f * layout.style.tick_font_px) / 2 < 6.0f * layout.style.tick_font_px)
+      lines = nullptr;
     const int parts = lines ? 2 : 1;
     out.warning = append_colorbar(out.list, colorbar_part(layout, 0, parts), colorbar_spec(scene, colorbar, r));
     if (lines) {

@@ -35,6 +35,7 @@ struct FrameOverlayBuild {
 // `lines` (optional): what the field lines drawn over the scene are coloured by (their own
 // colormap and range, lines.label its title); its colorbar then shares the column, the
 // scene's in the upper part and the lines' below it, so each colour on the picture is told.
+// Where the column is too short for two bars of six tick fonts each, the scene's goes alone.
 struct LinesColorbar {
   SceneConfig scene;
   std::vector<proto::Rgba> colors;

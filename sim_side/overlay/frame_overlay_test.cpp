@@ -1,6 +1,7 @@
 // A scene with field lines coloured by strength gets a second colorbar for them, below its own
 // in the same column: two gradients that do not overlap, inside the one bar's span, each with
-// its title; monochrome lines, a lines-only scene and a scene without lines get one.
+// its title; monochrome lines, a lines-only scene and a scene without lines get one, and so
+// does a column too short for two.
 #include "sim_side/overlay/frame_overlay.hpp"
 
 #include <gtest/gtest.h>
@@ -18,8 +19,8 @@ Config islands(const std::string& lines) {
 resolution = [64, 32]
 extent = [[-2.0, 2.0], [-1.0, 1.0]]
 [render]
-width = 256
-height = 128
+width = 512
+height = 256
 [render.fieldlines]
 )" + lines + R"(
 [[render.scene]]
@@ -72,6 +73,14 @@ TEST(FrameOverlay, ColouredLinesGetASecondColorbarBelowTheScenes) {
   EXPECT_TRUE(has_text(two.list, "N"));
   EXPECT_TRUE(has_text(two.list, "|B| (lines)"));
   EXPECT_TRUE(has_text(two.list, "2.5")) << "the lines' range ends as ticks";
+
+  // A frame too short for two bars of six tick fonts: the scene's alone.
+  Config small = c;
+  small.render.width = 128;
+  small.render.height = 64;
+  const CanvasLayout tight = frame_canvas_layout(small);
+  const FrameSetupResult fs = resolve_frame_setup(small, 0.0);
+  EXPECT_EQ(gradients(build_frame_overlay(fs.setup, small.render, tight, scene, colors, &*lines).list).size(), 1u);
 
   // One colour for all lines, or no lines over the scene: nothing to explain.
   const Config mono = islands("color = [1.0, 1.0, 1.0]");
