@@ -55,8 +55,7 @@ std::vector<std::optional<ValueRange>> global_ranges(std::span<const RangeReques
     for (double pct : *requests[clipped[c]].percentiles) {
       const double q = pct / 100.0;
       const QuantileBin at = locate_quantile(axes[c], all, q, total);
-      const double width = (axes[c].hi - axes[c].lo) / kBins;
-      const int bin = width > 0.0 ? std::clamp(static_cast<int>(std::llround((at.lo - axes[c].lo) / width)), 0, kBins - 1) : 0;
+      const int bin = static_cast<int>(std::min<std::size_t>(at.bin, kBins - 1));
       ends_at.push_back({HistogramAxis{at.lo, std::max(at.lo, at.hi), requests[clipped[c]].log, kBins}, bin, at.below,
                          total, q});
     }

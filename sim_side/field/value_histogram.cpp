@@ -46,20 +46,16 @@ void add_to_histogram(const ScalarBlock& b, const HistogramAxis& axis, std::span
     throw std::invalid_argument("add_to_histogram: counts do not match the axis' bins");
   const Binner bin_of(axis);
   const std::optional<Binner> coarse = within ? std::optional<Binner>(*within) : std::nullopt;
-  const auto e = b.extent();
-  const std::int64_t g[3] = {b.ghost(0), b.ghost(1), b.ghost(2)};
-  for (std::int64_t k = g[2]; k < e[2] - g[2]; ++k)
-    for (std::int64_t j = g[1]; j < e[1] - g[1]; ++j) {
-      const float* row = b.data.data() + static_cast<std::size_t>(e[0] * (j + e[1] * k) + g[0]);
-      for (std::int64_t i = 0; i < b.box.n[0]; ++i) {
-        const float v = row[i];
-        if (!std::isfinite(v) || (axis.positive_only && !(v > 0.0f))) continue;
-        const double x = histogram_x(v);
-        if (coarse && (*coarse)(x) != within_bin) continue;
-        const std::int64_t bin = bin_of(x);
-        if (bin >= 0) ++counts[static_cast<std::size_t>(bin)];
-      }
+  for_each_active_row(b, [&](const float* row, std::int64_t n) {
+    for (std::int64_t i = 0; i < n; ++i) {
+      const float v = row[i];
+      if (!std::isfinite(v) || (axis.positive_only && !(v > 0.0f))) continue;
+      const double x = histogram_x(v);
+      if (coarse && (*coarse)(x) != within_bin) continue;
+      const std::int64_t bin = bin_of(x);
+      if (bin >= 0) ++counts[static_cast<std::size_t>(bin)];
     }
+  });
 }
 
 QuantileBin locate_quantile(const HistogramAxis& axis, std::span<const std::uint64_t> counts, double q,
@@ -69,10 +65,10 @@ QuantileBin locate_quantile(const HistogramAxis& axis, std::span<const std::uint
   std::uint64_t below = below_axis;
   for (std::size_t b = 0; b < counts.size(); ++b) {
     if (counts[b] > 0 && static_cast<double>(below + counts[b]) >= target)
-      return {axis.lo + static_cast<double>(b) * width, axis.lo + static_cast<double>(b + 1) * width, below};
+      return {b, axis.lo + static_cast<double>(b) * width, axis.lo + static_cast<double>(b + 1) * width, below};
     below += counts[b];
   }
-  return {axis.hi, axis.hi, below};
+  return {counts.size(), axis.hi, axis.hi, below};
 }
 
 float histogram_quantile(const HistogramAxis& axis, std::span<const std::uint64_t> counts, double q,
@@ -80,8 +76,7 @@ float histogram_quantile(const HistogramAxis& axis, std::span<const std::uint64_
   if (total == 0 || q <= 0.0) return histogram_value(axis.lo);
   if (q >= 1.0) return histogram_value(axis.hi);
   const QuantileBin at = locate_quantile(axis, counts, q, total, below_axis);
-  const std::size_t b =
-      at.hi > at.lo ? static_cast<std::size_t>(std::llround((at.lo - axis.lo) / (at.hi - at.lo))) : counts.size();
+  const std::size_t b = at.bin;
   if (b >= counts.size() || counts[b] == 0) return histogram_value(at.lo);
   const double target = q * static_cast<double>(total);
   const double f = std::clamp((target - static_cast<double>(at.below)) / static_cast<double>(counts[b]), 0.0, 1.0);

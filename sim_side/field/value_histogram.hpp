@@ -33,10 +33,11 @@ HistogramAxis histogram_axis(float lo, float hi, bool positive_only, int bins = 
 void add_to_histogram(const ScalarBlock& block, const HistogramAxis& axis, std::span<std::uint64_t> counts,
                       const HistogramAxis* within = nullptr, int within_bin = 0);
 
-// Where the value below which a fraction q of `total` values lie falls: its bin's ordinals,
-// and the values counted below that bin (`total`: the whole count, of which these bins may
-// hold a part).
+// Where the value below which a fraction q of `total` values lie falls: its bin (counts.size()
+// when past the last) and that bin's ordinals, and the values counted below it (`total`: the
+// whole count, of which these bins may hold a part).
 struct QuantileBin {
+  std::size_t bin = 0;
   double lo = 0.0, hi = 0.0;
   std::uint64_t below = 0;
 };
