@@ -91,13 +91,9 @@ __attribute__((target_clones("avx2", "default"))) BlockScan scan_block(const Sca
 
 __attribute__((target_clones("avx2", "default"))) BlockScan scan_active(const ScalarBlock& b, bool positive_only) {
   BlockScan s;
-  const auto e = b.extent();
-  const std::int64_t g[3] = {b.ghost(0), b.ghost(1), b.ghost(2)};
-  for (std::int64_t k = g[2]; k < e[2] - g[2]; ++k)
-    for (std::int64_t j = g[1]; j < e[1] - g[1]; ++j) {
-      const float* row = b.data.data() + static_cast<std::size_t>(e[0] * (j + e[1] * k) + g[0]);
-      s.non_finite += positive_only ? scan_row<true>(row, b.box.n[0], s) : scan_row(row, b.box.n[0], s);
-    }
+  for_each_active_row(b, [&](const float* row, std::int64_t n) {
+    s.non_finite += positive_only ? scan_row<true>(row, n, s) : scan_row(row, n, s);
+  });
   return s;
 }
 

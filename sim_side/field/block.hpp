@@ -65,6 +65,17 @@ struct ScalarBlock {
   BlockView active();  // the view a FieldSource fills
 };
 
+// row(first, n) for every row of the block's active cells, x1 fastest: `first` points at
+// the row's first active value, n = box.n[0] values follow.
+template <class Row>
+void for_each_active_row(const ScalarBlock& b, Row&& row) {
+  const auto e = b.extent();
+  const std::int64_t g[3] = {b.ghost(0), b.ghost(1), b.ghost(2)};
+  for (std::int64_t k = g[2]; k < e[2] - g[2]; ++k)
+    for (std::int64_t j = g[1]; j < e[1] - g[1]; ++j)
+      row(b.data.data() + static_cast<std::size_t>(e[0] * (j + e[1] * k) + g[0]), b.box.n[0]);
+}
+
 // One pass over a block: the NaN / Inf values among its active cells (drawn transparent and
 // counted), and the range of the finite values of all its cells, ghosts included (what a
 // sample can interpolate from); lo > hi when no cell is finite.
