@@ -547,16 +547,12 @@ struct Renderer::Impl {
       // traces the same lines from the replicated coarse field.
       const FieldLinesConfig& fl = config.render.fieldlines;
       if (!(fl.min < fl.max) && !fl.color && f.error.empty()) {
-        SceneConfig as_scene;
-        as_scene.auto_min = as_scene.auto_max = true;
-        as_scene.log = fl.log;
-        as_scene.range_policy = fl.range_policy;
         // The strengths' own span, not the stand-in an empty or uniform set gets: a frame
         // without lines must not widen a grown range, nor fix a first one.
         std::optional<ValueRange> data;
         if (f.data_min <= f.data_max)
           data = ValueRange{fl.log ? std::max<double>(f.data_min, 1e-6 * f.data_max) : f.data_min, f.data_max};
-        const ValueRange r = resolve_range(as_scene, data, lines_range);
+        const ValueRange r = resolve_range(line_range_scene(fl), data, lines_range);
         if (r.lo != f.color_min || r.hi != f.color_max) recolor_fieldlines(f, fl, r.lo, r.hi, config.render.n_lut);
       }
       lines_frame = std::make_shared<const FieldLineFrame>(std::move(f));

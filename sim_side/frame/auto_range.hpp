@@ -29,6 +29,16 @@ RangeNeed range_need(const SceneConfig& scene, const AutoRangeState& state);
 // log scenes keep min > 0, and the policy's state is updated.
 ValueRange resolve_range(const SceneConfig& scene, const std::optional<ValueRange>& data, AutoRangeState& state);
 
+// The field lines' automatic colour range (render.fieldlines min >= max) in a scene's terms,
+// for range_need / resolve_range.
+inline SceneConfig line_range_scene(const FieldLinesConfig& lines) {
+  SceneConfig s;
+  s.auto_min = s.auto_max = true;
+  s.log = lines.log;
+  s.range_policy = lines.range_policy;
+  return s;
+}
+
 // The scene as a frame that maps `range` shows it (its colorbar, its PNG's min and max).
 inline SceneConfig with_range(SceneConfig scene, const ValueRange& range) {
   scene.min = range.lo;

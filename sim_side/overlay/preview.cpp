@@ -341,12 +341,12 @@ Preview build_preview(const Config& config, std::size_t scene, double time) {
     }
     // The lines' colorbar too, over their fixed range or the stand-in a run starts from.
     const FieldLinesConfig& fl = r.fieldlines;
-    const bool fixed = fl.min < fl.max;
+    AutoRangeState no_lines;
+    const ValueRange line_range =
+        fl.min < fl.max ? ValueRange{fl.min, fl.max} : resolve_range(line_range_scene(fl), std::nullopt, no_lines);
     const bool draws_lines = !(p.mode.mode == RenderMode::volume && frame.kind.dome);  // the 3D dome draws none
     const std::optional<LinesColorbar> lines =
-        draws_lines ? lines_colorbar(shown, fl, fixed ? fl.min : (fl.log ? 1.0 : 0.0), fixed ? fl.max : (fl.log ? 10.0 : 1.0),
-                                     r.n_lut)
-                    : std::nullopt;
+        draws_lines ? lines_colorbar(shown, fl, line_range.lo, line_range.hi, r.n_lut) : std::nullopt;
     FrameOverlayBuild o =
         build_frame_overlay(frame, r, p.layout, shown, colorbar_colors(shown, r.n_lut), lines ? &*lines : nullptr);
     if (!o.warning.empty())
