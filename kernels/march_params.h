@@ -36,9 +36,11 @@ typedef struct {
   helio_i32 brick_n[3];     // bricks per axis
   helio_i32 brick_shift;    // cells per brick edge = 1 << brick_shift
   helio_i32 perspective, spine_on, skip_empty;
-  // Field-line tubes (tubes.cl): radius = max(tube_min, tube_radius + tube_per_t t), world.
+  // Field-line tubes (tubes.cl): radius = max(tube_min, tube_radius + tube_per_t t), world;
+  // a pixel's width there is tube_px0 + tube_px_per_t t (the anti-aliased silhouette).
   helio_i32 tubes_on, volume_on, tube_mono;
   helio_f32 tube_radius, tube_per_t, tube_min;
+  helio_f32 tube_px0, tube_px_per_t;
   helio_f32 tube_rgb[3];  // tube_mono: the colour of every tube
   // Pre-integrated builds (preintegrate.cl): 1 / ds0 (world units) turns a cut segment's
   // length into its opacity exponent.

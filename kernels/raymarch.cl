@@ -164,7 +164,7 @@ __attribute__((always_inline)) inline int march_part(__global const float* field
 __kernel void raymarch(MarchParams p, Normalization norm, __global const float* field,
                        __global const float4* lut, __global const uchar* bricks,
                        __global float4* out,
-                       __global const float4* tube_segs,   // a, b per segment (local world)
+                       __global const float4* tube_segs,   // 4 per segment (tubes.cl), local world
                        __global const uint* tube_offsets,  // per brick + 1
                        __global const uint* tube_items,
                        __global const float* tube_strength,  // |field|, the block with ghosts
@@ -299,7 +299,7 @@ __kernel void raymarch(MarchParams p, Normalization norm, __global const float* 
     // brick's samples are transparent whichever side they fall. Consecutive visible bricks
     // form one span and consecutive transparent ones one jump, so the sample index is worked
     // out only where the kind changes. A brick with tubes ends the stretch before it: its
-    // samples up to the first tube hit, then the tube, which ends the ray.
+    // samples and tube events in order; an opaque tube event ends the ray.
     if (!(p.skip_empty || p.tubes_on)) {
       MARCH(k, max(first_sample(t_stop, ds), k));
     } else if (t_begin < t_end) {
@@ -336,28 +336,39 @@ __kernel void raymarch(MarchParams p, Normalization norm, __global const float* 
           k = k_end;
         }
         if (kind == 3) {
+          // The brick's tube events in (t, segment) order, each after the samples before it;
+          // an opaque one ends the ray.
           int k_end = max(first_sample(fmin(t_out, t_end), ds), k);
-          float tube_q = 0.0f;
-          int tube_k = helio_tube_hit(o, d, tube_segs, tube_items, i0, i1, ds, k, k_end, p.tube_radius,
-                                      p.tube_per_t, p.tube_min, &tube_q);
-          if (visible)
-            alive = MARCH(k, tube_k >= 0 ? tube_k : k_end);
-          if (!alive) break;
-          if (tube_k >= 0) {
-            // The tube: opaque, coloured by |field| at its sample (inside the block, so every
-            // decomposition reads the same value), shaded by how far off its axis the ray passes.
+          TubeEvent ev;
+          ev.t = -INFINITY;
+          ev.id = 0;
+          for (;;) {
+            int tube_k = helio_tube_event(o, d, tube_segs, tube_items, i0, i1, ds, k, k_end, p.tube_radius,
+                                          p.tube_per_t, p.tube_min, p.tube_px0, p.tube_px_per_t, ev.t, ev.id, &ev);
+            if (tube_k < 0) break;
+            if (visible) alive = MARCH(k, tube_k);
+            if (!alive) break;
+            k = tube_k;
+            // Coloured by |field| at its sample (inside the block, so every decomposition
+            // reads the same value).
             float tk = (float)tube_k * ds;
             float3 xk = (float3)(oc[0] + tk * dc[0], oc[1] + tk * dc[1], oc[2] + tk * dc[2]);
             float3 rgb = (float3)(p.tube_rgb[0], p.tube_rgb[1], p.tube_rgb[2]);
             if (!p.tube_mono)
               rgb = helio_lookup(tube_lut, tube_norm.n_lut,
                                  helio_normalize(tube_norm, trilinear(tube_strength, blo, bn, xk))).xyz;
-            float shade = 0.45f + 0.55f * sqrt(fmax(0.0f, 1.0f - tube_q * tube_q));
-            C += (1.0f - A) * shade * rgb;
-            A = 1.0f;
-            alive = 0;
-            break;
+            float w = (1.0f - A) * ev.alpha;
+            C += w * ev.shade * rgb;
+            if (ev.alpha >= 1.0f) {
+              A = 1.0f;
+              alive = 0;
+              break;
+            }
+            A += w;
           }
+          if (!alive) break;
+          if (visible) alive = MARCH(k, k_end);
+          if (!alive) break;
           k = k_end;
         } else {
           pending = kind;

@@ -343,9 +343,68 @@ TEST(FieldLinesTubes, TubesHideAndAreHiddenByTheVolume) {
   }
 }
 
+// Tubes are surfaces, not strings of beads: along a straight line of short segments tilted
+// towards the camera the brightness on the axis is constant (the segments' joints show no
+// bands, no holes, no speckles), and across a line lying square to the view every pixel holds
+// the analytic coverage clamp(1/2 + (R - d) / px) times the headlight shading of a cylinder, so
+// the silhouette is anti-aliased rather than stair-stepped.
+TEST(FieldLinesTubes, TubesAreSmoothAlongAndAntiAliasedAcross) {
+  TubeCase c = base_case(nullptr);
+  c.scene.camera.position = std::array<double, 3>{0.0, 0.0, 5.0};
+  c.scene.camera.look_at = std::array<double, 3>{0.0, 0.0, 0.0};
+  c.scene.camera.up = std::array<double, 3>{0.0, 1.0, 0.0};
+  c.scene.camera.ortho_height = 2.2;
+  c.lines.tube_px = 2.5;
+  FieldLine square, tilted;
+  for (int i = 0; i <= 32; ++i) square.points.push_back({-0.8 + i * 0.05, 0.3, 0.0});
+  for (int i = 0; i <= 70; ++i) tilted.points.push_back({-0.7 + i * 0.02, -0.4, -0.7 + i * 0.02});
+  square.strength.assign(square.points.size(), 1.0f);
+  tilted.strength.assign(tilted.points.size(), 1.0f);
+  const std::vector<FieldLine> lines{square, tilted};
+  const TubeFrame f = render_tubes(c, {c.scene.field.box}, &lines);
+  ASSERT_TRUE(f.error.empty());
+  const Camera& cam = f.view.camera;
+  const double px = cam.ortho_height / cam.height, R = c.lines.tube_px;  // R in pixels
+  ASSERT_GT(R * px, 0.5 * volume_step(f.view));                      // not widened to ds / 2
+  auto value = [&](int x, int y) { return int(f.frame.pixels[3 * (static_cast<std::size_t>(y) * f.frame.width + x)]); };
+  // Along the tilted line: the row of pixels nearest its projected axis, clear of its ends.
+  const Projection t0 = project(cam, tilted.points.front()), t1 = project(cam, tilted.points.back());
+  int lo = 255, hi = 0, along = 0;
+  for (int y = 0; y < cam.height; ++y)
+    for (int x = 0; x < cam.width; ++x) {
+      const double cx = x + 0.5, cy = y + 0.5;
+      if (std::abs(cy - t0.py) > 0.5 || cx < std::min(t0.px, t1.px) + 3 * R || cx > std::max(t0.px, t1.px) - 3 * R)
+        continue;
+      lo = std::min(lo, value(x, y)), hi = std::max(hi, value(x, y));
+      ++along;
+    }
+  // Across the square line: coverage times shading, from the pixel's distance to the axis.
+  const Projection s0 = project(cam, square.points.front()), s1 = project(cam, square.points.back());
+  int worst = 0, fringe = 0;
+  for (int y = 0; y < cam.height; ++y)
+    for (int x = 0; x < cam.width; ++x) {
+      const double cx = x + 0.5, cy = y + 0.5;
+      const double dist = std::abs(cy - s0.py);
+      if (dist > R + 1.0 || cx < s0.px + 2 * R || cx > s1.px - 2 * R) continue;
+      const double alpha = std::clamp(0.5 + (R - dist), 0.0, 1.0);
+      const double q = dist / R;
+      const double shade = 0.45 + 0.55 * (q < 1.0 ? std::sqrt(1.0 - q * q) : 0.0);
+      const int expect = static_cast<int>(std::lround(255.0 * alpha * shade));
+      worst = std::max(worst, std::abs(value(x, y) - expect));
+      fringe += value(x, y) > 0 && value(x, y) < 115;  // partly covered, dimmer than any full pixel
+    }
+  std::printf("[fieldlines tubes] tilted line: %d px on its axis span %d..%d; square line: worst %d LSB from the "
+              "analytic coverage x shading, %d fringe px\n",
+              along, lo, hi, worst, fringe);
+  EXPECT_GT(along, 50);
+  EXPECT_LE(hi - lo, 2);
+  EXPECT_LE(worst, 2);
+  EXPECT_GT(fringe, 100);
+}
+
 // The volume renderer's contract (tests/volume_seamless_test.cpp): <= 1 LSB on the rgba16f
-// wire; on rgba8 each tile along a ray adds up to 1 LSB (M + 2 for M tiles). Opaque tubes
-// alone are exact on either wire. early_term_alpha = 1 keeps every block's march to the
+// wire; on rgba8 each tile along a ray adds up to 1 LSB (M + 2 for M tiles). Tubes alone
+// follow the same rule: their anti-aliased fringes are translucent. early_term_alpha = 1 keeps every block's march to the
 // single-block rule (a block only sees its own alpha).
 void expect_tubes_seamless(TubeCase c, const std::string& name) {
   c.scene.early_term_alpha = 1.0;
@@ -364,7 +423,7 @@ void expect_tubes_seamless(TubeCase c, const std::string& name) {
     std::printf("[fieldlines seamless] %-34s %zu blocks vs 1: rgba16f %s | rgba8 %s\n", name.c_str(), splits[s].size(),
                 d.summary().c_str(), d8.summary().c_str());
     EXPECT_LE(d.max_lsb, 1) << name;
-    EXPECT_LE(d8.max_lsb, c.volume ? crossing[s] + 2 : 1) << name;
+    EXPECT_LE(d8.max_lsb, crossing[s] + 2) << name;
   }
 }
 

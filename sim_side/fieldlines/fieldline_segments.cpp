@@ -20,9 +20,10 @@ bool bucket_range(const BucketGrid& g, int axis, double a, double b, double m, i
 }  // namespace
 
 SegmentBuckets bucket_segments(std::span<const LineSegment> segments, const BucketGrid& grid, const Vec3& margin,
-                               bool* truncated) {
+                               bool* truncated, SegmentLayout layout) {
   SegmentBuckets out;
   out.grid = grid;
+  out.layout = layout;
   if (truncated) *truncated = false;
   const std::int64_t nb = grid.buckets();
   out.offsets.assign(static_cast<std::size_t>(std::max<std::int64_t>(nb, 0) + 1), 0);
@@ -62,13 +63,23 @@ SegmentBuckets bucket_segments(std::span<const LineSegment> segments, const Buck
                                                    static_cast<std::uint32_t>(count[static_cast<std::size_t>(b)]);
   out.items.resize(static_cast<std::size_t>(total));
   std::vector<std::uint32_t> fill(out.offsets.begin(), out.offsets.end() - 1);
-  out.segments.reserve(8 * kept.size());
+  out.segments.reserve(out.floats_per_segment() * kept.size());
+  const bool neighbours = layout == SegmentLayout::ends_and_neighbours;
+  auto finite = [](const Vec3& p) { return std::isfinite(p[0]) && std::isfinite(p[1]) && std::isfinite(p[2]); };
+  auto push = [&](const Vec3& p, float w) {
+    for (int a = 0; a < 3; ++a) out.segments.push_back(static_cast<float>(p[a]));
+    out.segments.push_back(w);
+  };
   for (std::size_t id = 0; id < kept.size(); ++id) {
     const LineSegment& seg = segments[kept[id]];
-    for (int a = 0; a < 3; ++a) out.segments.push_back(static_cast<float>(seg.a[a]));
-    out.segments.push_back(0.0f);
-    for (int a = 0; a < 3; ++a) out.segments.push_back(static_cast<float>(seg.b[a]));
-    out.segments.push_back(0.0f);
+    const bool prev = neighbours && seg.has_prev && finite(seg.prev);
+    const bool next = neighbours && seg.has_next && finite(seg.next);
+    push(seg.a, prev ? 1.0f : 0.0f);
+    push(seg.b, next ? 1.0f : 0.0f);
+    if (neighbours) {
+      push(prev ? seg.prev : seg.a, 0.0f);
+      push(next ? seg.next : seg.b, 0.0f);
+    }
     const Range& r = ranges[id];
     for (int k = r.lo[2]; k <= r.hi[2]; ++k)
       for (int j = r.lo[1]; j <= r.hi[1]; ++j)

@@ -19,7 +19,15 @@ namespace helio {
 
 struct LineSegment {
   Vec3 a, b;
+  // The line's points either side (the previous segment's start, the next one's end), for
+  // renderers that draw a line as one surface (kernels/tubes.cl); set by line_segments.
+  Vec3 prev{0.0, 0.0, 0.0}, next{0.0, 0.0, 0.0};
+  bool has_prev = false, has_next = false;
 };
+
+// What bucket_segments stores per segment: the ends (8 floats: a.xyz, 0, b.xyz, 0), or the
+// ends and the neighbours (16: a.xyz, has_prev, b.xyz, has_next, prev.xyz, 0, next.xyz, 0).
+enum class SegmentLayout { ends, ends_and_neighbours };
 
 struct BucketGrid {
   Vec3 origin{0.0, 0.0, 0.0};
@@ -30,10 +38,12 @@ struct BucketGrid {
 
 struct SegmentBuckets {
   BucketGrid grid;
-  std::vector<float> segments;        // 8 floats per segment: a.xyz, 0, b.xyz, 0
+  SegmentLayout layout = SegmentLayout::ends;
+  std::vector<float> segments;        // floats_per_segment() per segment, in the layout
   std::vector<std::uint32_t> offsets; // buckets() + 1
   std::vector<std::uint32_t> items;
-  std::size_t segment_count() const { return segments.size() / 8; }
+  std::size_t floats_per_segment() const { return layout == SegmentLayout::ends ? 8 : 16; }
+  std::size_t segment_count() const { return segments.size() / floats_per_segment(); }
   bool empty() const { return items.empty(); }
 };
 
@@ -41,14 +51,22 @@ struct SegmentBuckets {
 template <class Map>
 std::vector<LineSegment> line_segments(std::span<const FieldLine> lines, Map to_frame) {
   std::vector<LineSegment> out;
-  for (const FieldLine& l : lines)
-    for (std::size_t i = 0; i + 1 < l.points.size(); ++i) out.push_back({to_frame(l.points[i]), to_frame(l.points[i + 1])});
+  for (const FieldLine& l : lines) {
+    const std::size_t n = l.points.size();
+    for (std::size_t i = 0; i + 1 < n; ++i) {
+      LineSegment s{to_frame(l.points[i]), to_frame(l.points[i + 1])};
+      if (i > 0) s.prev = to_frame(l.points[i - 1]), s.has_prev = true;
+      if (i + 2 < n) s.next = to_frame(l.points[i + 2]), s.has_next = true;
+      out.push_back(s);
+    }
+  }
   return out;
 }
 
 // Buckets `segments` into `grid` with `margin` per axis. Segments with non-finite ends are
-// left out. At most 2^32 - 1 entries (items beyond are dropped and `truncated` set).
+// left out (and a neighbour that is not finite counts as none). At most 2^32 - 1 entries
+// (items beyond are dropped and `truncated` set).
 SegmentBuckets bucket_segments(std::span<const LineSegment> segments, const BucketGrid& grid, const Vec3& margin,
-                               bool* truncated = nullptr);
+                               bool* truncated = nullptr, SegmentLayout layout = SegmentLayout::ends);
 
 }  // namespace helio

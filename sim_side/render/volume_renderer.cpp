@@ -138,6 +138,8 @@ VolumeFrame VolumeRenderer::render(const VolumeView& view, const MetricGeometry&
     if (p.perspective) p.tube_per_t = static_cast<cl_float>(tubes->radius_px * 2.0 * cam.tan_half_fov / cam.height);
     else p.tube_radius = static_cast<cl_float>(tubes->radius_px * cam.ortho_height / cam.height);
     p.tube_min = static_cast<cl_float>(0.5 * ds);
+    if (p.perspective) p.tube_px_per_t = static_cast<cl_float>(2.0 * cam.tan_half_fov / cam.height);
+    else p.tube_px0 = static_cast<cl_float>(cam.ortho_height / cam.height);
     tube_segments = line_segments(tubes->lines, [&](const Vec3& q) { return q - centre; });
   }
   std::vector<float> tube_lut_floats;
@@ -275,11 +277,12 @@ VolumeFrame VolumeRenderer::render(const VolumeView& view, const MetricGeometry&
         g.n[a] = p.brick_n[a];
         slop = std::min(slop, 0.01 * h);
       }
-      // Every segment that can be hit in the window of a sample of a brick: within the largest
-      // radius of the block plus half a step of it (and a hair for rounding).
+      // Every segment that can have an event in the window of a sample of a brick: within the
+      // largest radius of the block and half a pixel (the silhouette's fringe), plus half a
+      // step (and a hair for rounding).
       const double r_max = std::max(static_cast<double>(p.tube_min), p.tube_radius + p.tube_per_t * far);
-      const double m = r_max + 0.5 * ds + slop;
-      buckets = bucket_segments(tube_segments, g, {m, m, m});
+      const double m = r_max + 0.5 * (p.tube_px0 + p.tube_px_per_t * far) + 0.5 * ds + slop;
+      buckets = bucket_segments(tube_segments, g, {m, m, m}, nullptr, SegmentLayout::ends_and_neighbours);
     }
     p.tubes_on = !buckets.empty() ? 1 : 0;
     march.setArg(0, sizeof(p), &p);

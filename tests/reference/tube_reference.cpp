@@ -11,8 +11,9 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
 // Closest approach of the half-line o + t d to the segment [a, b]: squared distance is convex
-// in the segment parameter; solve the 2x2 system, clamp, and fall back to the ends.
-double approach(const Vec3& o, const Vec3& d, const Vec3& a, const Vec3& b, double& t_out) {
+// in the segment parameter; solve the 2x2 system, clamp, and fall back to the ends. s_out is
+// the segment parameter there.
+double approach(const Vec3& o, const Vec3& d, const Vec3& a, const Vec3& b, double& t_out, double& s_out) {
   const Vec3 u = b - a, w = o - a;
   const double uu = dot(u, u), du = dot(d, u), dw = dot(d, w), uw = dot(u, w);
   double best = kInf;
@@ -21,7 +22,7 @@ double approach(const Vec3& o, const Vec3& d, const Vec3& a, const Vec3& b, doub
     const Vec3 q = a + s * u;
     const double t = std::max(0.0, dot(q - o, d));
     const double dist = norm(o + t * d - q);
-    if (dist < best) best = dist, t_out = t;
+    if (dist < best) best = dist, t_out = t, s_out = s;
   };
   const double denom = uu - du * du;
   if (denom > 1e-14 * uu) consider((uw - du * dw) / denom);
@@ -30,6 +31,41 @@ double approach(const Vec3& o, const Vec3& d, const Vec3& a, const Vec3& b, doub
   consider(1.0);
   return best;
 }
+
+Vec3 unit(const Vec3& v) {
+  const double l = norm(v);
+  return l > 0.0 ? (1.0 / l) * v : v;
+}
+
+// The normal's cosine with -d where o + t d enters the tube of radius r about segment i of the
+// polyline p, the ray's closest approach (within r) at t_c and segment parameter s: the
+// cylinder through that point along the tangent blended from the joints' (the mean of the two
+// segments' directions) by s, or the ball at the line's own ends.
+double tube_facing(const Vec3& o, const Vec3& d, const std::vector<Vec3>& p, std::size_t i, double r, double t_c,
+                   double s) {
+  const Vec3 &a = p[i], &b = p[i + 1];
+  const Vec3 u = unit(b - a);
+  const Vec3 w = o + t_c * d - (a + s * (b - a));
+  const bool has_prev = i > 0, has_next = i + 2 < p.size();
+  Vec3 n = w, dp = d;
+  if (!((s <= 0.0 && !has_prev) || (s >= 1.0 && !has_next))) {
+    const Vec3 ta = has_prev ? unit(unit(a - p[i - 1]) + u) : u;
+    const Vec3 tb = has_next ? unit(u + unit(p[i + 2] - b)) : u;
+    const Vec3 ax = unit(ta + s * (tb - ta));
+    n = w - dot(w, ax) * ax;
+    dp = d - dot(d, ax) * ax;
+  }
+  const double qa = dot(dp, dp), qb = dot(n, dp), qc = dot(n, n) - r * r, h = qb * qb - qa * qc;
+  const double t = qa > 0.0 && h >= 0.0 ? (-qb - std::sqrt(h)) / qa : 0.0;  // h < 0: unreachable
+  const Vec3 ne = n + t * dp;
+  const double nn = norm(ne);
+  return nn > 0.0 ? std::clamp(-dot(ne, d) / nn, 0.0, 1.0) : 1.0;
+}
+
+struct Event {
+  double t, k, alpha, shade;
+  std::size_t id;
+};
 
 }  // namespace
 
@@ -44,6 +80,8 @@ TubeRefImage render_tube_reference(const VolumeRefCamera& cam, const TubeRefScen
   im.depth.assign(n, kInf);
   const double tan_half = std::tan(cam.fov_deg * std::numbers::pi / 360.0);
   const double px_world = cam.perspective ? 2.0 * tan_half / cam.height : cam.ortho_height / cam.height;
+  std::vector<Event> events;
+  std::vector<double> dist, tc, seg_s;
   for (int j = 0; j < cam.height; ++j)
     for (int i = 0; i < cam.width; ++i) {
       const RefRay ray = camera_ray(cam, tan_half, i, j);
@@ -55,43 +93,65 @@ TubeRefImage render_tube_reference(const VolumeRefCamera& cam, const TubeRefScen
       double rgb[3] = {sc.background[0], sc.background[1], sc.background[2]};
       if (in) {
         const double k_lo = std::ceil(t0 / sc.ds), k_hi = std::ceil(t1 / sc.ds);  // samples k_lo .. k_hi - 1
-        double best = kInf, best_q = 0.0, best_k = 0.0;
+        events.clear();
         bool tie = false;
-        for (const FieldLine& l : sc.lines)
-          for (std::size_t s = 0; s + 1 < l.points.size(); ++s) {
-            double t = 0.0;
-            const double dist = approach(o, d, l.points[s], l.points[s + 1], t);
-            const double r = std::max(0.5 * sc.ds, sc.radius_px * px_world * (cam.perspective ? t : 1.0));
+        std::size_t id = 0;  // the segment's place in one global order (the kernel's ties)
+        for (const FieldLine& l : sc.lines) {
+          const std::size_t ns = l.points.size() < 2 ? 0 : l.points.size() - 1;
+          dist.assign(ns, 0.0);
+          tc.assign(ns, 0.0);
+          seg_s.assign(ns, 0.0);
+          for (std::size_t s = 0; s < ns; ++s) dist[s] = approach(o, d, l.points[s], l.points[s + 1], tc[s], seg_s[s]);
+          for (std::size_t s = 0; s < ns; ++s, ++id) {
+            const double t = tc[s];
+            const double pw = cam.perspective ? px_world * t : px_world;
+            const double r = std::max(0.5 * sc.ds, sc.radius_px * pw);
+            if (dist[s] > r + 0.5 * pw) continue;
+            // A local minimum along the line (the earlier segment keeps a tie); within rounding
+            // of a neighbour's distance a float renderer may pick the other one.
+            tie = tie || (s > 0 && std::abs(dist[s - 1] - dist[s]) < 1e-4 * r) ||
+                  (s + 1 < ns && std::abs(dist[s + 1] - dist[s]) < 1e-4 * r);
+            if ((s > 0 && dist[s - 1] <= dist[s]) || (s + 1 < ns && dist[s + 1] < dist[s])) continue;
+            // Within rounding of a window edge or of the region's ends, either sample may own it.
+            tie = tie || std::abs(t / sc.ds - std::floor(t / sc.ds) - 0.5) < 1e-4 || std::abs(t - t0) < 1e-4 * sc.ds ||
+                  std::abs(t - t1) < 1e-4 * sc.ds;
             const double k = std::floor(t / sc.ds + 0.5);
-            // Within rounding of the radius, of a window edge or of the region's ends: a float
-            // renderer may decide either way.
-            const bool near_edge = std::abs(dist - r) < 1e-4 * r ||
-                                   std::abs(t / sc.ds - std::floor(t / sc.ds) - 0.5) < 1e-4 ||
-                                   std::abs(t - t0) < 1e-4 * sc.ds || std::abs(t - t1) < 1e-4 * sc.ds;
-            if (dist > r || k < k_lo || k >= k_hi) {
-              tie = tie || (near_edge && dist < 1.01 * r);
-              continue;
+            if (k < k_lo || k >= k_hi) continue;
+            double facing = 0.0;  // in the fringe: the silhouette's
+            if (dist[s] < r) {
+              facing = tube_facing(o, d, l.points, s, r, t, seg_s[s]);
+              // Where the closest approach crosses a line's own end the shading changes from
+              // the tube to the end's ball: within rounding of that, either may be taken.
+              const Vec3 u = l.points[s + 1] - l.points[s];
+              const double along = dot(o + t * d - l.points[s], u) / dot(u, u);
+              tie = tie || (s == 0 && std::abs(along) < 1e-4) || (s + 1 == ns && std::abs(along - 1.0) < 1e-4);
             }
-            tie = tie || near_edge;
-            if (t < best) {
-              if (best - t < 1e-4 * sc.ds) tie = true;
-              best = t, best_q = dist / r, best_k = k;
-            } else if (t - best < 1e-4 * sc.ds) {
-              tie = true;
-            }
+            const double alpha = std::clamp(0.5 + (r - dist[s]) / pw, 0.0, 1.0);
+            events.push_back({t, k, alpha, 0.45 + 0.55 * facing, id});
           }
-        if (best < kInf) {
+        }
+        std::sort(events.begin(), events.end(),
+                  [](const Event& x, const Event& y) { return x.t < y.t || (x.t == y.t && x.id < y.id); });
+        for (std::size_t e = 1; e < events.size(); ++e) tie = tie || events[e].t - events[e - 1].t < 1e-4 * sc.ds;
+        // Front to back, premultiplied; an opaque event ends the ray.
+        double C[3] = {0.0, 0.0, 0.0}, A = 0.0;
+        for (const Event& e : events) {
           double col[3] = {sc.mono[0], sc.mono[1], sc.mono[2]};
           if (sc.colormap) {
-            double s;  // |B| is finite: the sum is used as it is
-            trilinear(sc.strength, sc.cells, code_point(sc.domain, sc.cells, o + (best_k * sc.ds) * d), s);
-            const Rgb c = evaluate(*sc.colormap, normalize(sc.norm, s));
+            double v;  // |B| is finite: the sum is used as it is
+            trilinear(sc.strength, sc.cells, code_point(sc.domain, sc.cells, o + (e.k * sc.ds) * d), v);
+            const Rgb c = evaluate(*sc.colormap, normalize(sc.norm, v));
             col[0] = c.r, col[1] = c.g, col[2] = c.b;
           }
-          const double shade = 0.45 + 0.55 * std::sqrt(std::max(0.0, 1.0 - best_q * best_q));
-          for (int c = 0; c < 3; ++c) rgb[c] = shade * col[c];
+          const double w = (1.0 - A) * e.alpha;
+          for (int c = 0; c < 3; ++c) C[c] += w * e.shade * col[c];
+          A += w;
+          if (e.alpha >= 1.0) break;
+        }
+        if (!events.empty()) {
+          for (int c = 0; c < 3; ++c) rgb[c] = C[c] + (1.0 - A) * rgb[c];
           im.hit[at] = 1;
-          im.depth[at] = best;
+          im.depth[at] = events.front().t;
         }
         im.ambiguous[at] = tie;
       }

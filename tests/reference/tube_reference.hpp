@@ -2,9 +2,11 @@
 // CPU reference for field-line tubes drawn alone (no volume; sim_side/render/volume_tubes.hpp is the
 // definition), in double precision, over every segment (no buckets) and the GLOBAL strength
 // field: own camera rays, own slab test on the region, the closest approach of each ray to
-// each segment, the hit owned by the lattice sample round(t / ds) when that sample lies in
-// the region's [t_enter, t_exit), the nearest such hit, its colour from the exact colormap at
-// the trilinear strength of that sample (or the mono colour), the shading, over the background.
+// each segment, the local minima along each line within the fringe, each event at its exact
+// capsule entry and owned by the lattice sample round(t / ds) when that sample lies in the
+// region's [t_enter, t_exit), its coverage, its colour from the exact colormap at the
+// trilinear strength of that sample (or the mono colour) and its shading, composited front to
+// back in (t, segment) order over the background.
 #include <array>
 #include <cstdint>
 #include <optional>
@@ -35,9 +37,9 @@ struct TubeRefScene {
 struct TubeRefImage {
   int width = 0, height = 0;
   std::vector<std::uint8_t> rgb8;       // 3 per pixel
-  std::vector<std::uint8_t> hit;        // 1 where a tube is drawn
+  std::vector<std::uint8_t> hit;        // 1 where a tube is drawn (any coverage) (any coverage)
   std::vector<std::uint8_t> ambiguous;  // 1 where a float renderer may decide otherwise
-  std::vector<double> depth;            // hit t (infinity where none)
+  std::vector<double> depth;            // the first event's t (infinity where none)
 };
 
 TubeRefImage render_tube_reference(const VolumeRefCamera& camera, const TubeRefScene& scene);
