@@ -178,8 +178,9 @@ struct Renderer::Impl {
   }
 
   void setup(std::vector<CellBox> boxes) {
-    const RenderConfig& r = config.render;
-    if (!r.enable) return;
+    if (!config.render.enable) return;
+    std::string fit_note;
+    config = with_fitted_frame(std::move(config), &fit_note);
     // What keeps this run from drawing what its table asks for, said once by rank 0; on a
     // mistake the checker fails, rendering does not start (the simulation goes on).
     const std::vector<Diagnostic> problems = startup_problems(config);
@@ -189,6 +190,7 @@ struct Renderer::Impl {
                                       "(helio-config check FILE lists them with their lines); the simulation goes on");
       return;
     }
+    if (!fit_note.empty()) log_collective(Severity::info, fit_note);
     kind = frame_kind(config);
     if (kind.mode == RenderMode::none) {
       log(Severity::info, "rendering is off for this grid: " + kind.inactive);

@@ -177,6 +177,9 @@ struct RenderConfig {
   bool colorbar_nice_ticks = false;  // linear colorbars: round 1-2-5 ticks instead of five even ones
   int n_lut = 256;
   bool mirror = true;
+  // 2D slices: shrink the frame to the data window's aspect (within width x height) instead
+  // of widening the window to the frame's, so no canvas is left empty.
+  bool fit_frame = false;
   bool axes = false;
   std::array<std::string, 3> axis_labels{"x", "y", "z"};
   int axis_ticks = 5;

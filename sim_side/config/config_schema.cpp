@@ -199,6 +199,8 @@ std::vector<Key> make_keys() {
        .range = closed(2, proto::kMaxLutEntries)},
       {.table = "render", .name = "mirror", .ref = HELIO_CFG(render.mirror),
        .meaning = "meridional slices: reflect the half plane into a full disk"},
+      {.table = "render", .name = "fit_frame", .ref = HELIO_CFG(render.fit_frame),
+       .meaning = "2D slices: shrink the frame to the data's aspect (within width x height) rather than widen the view"},
       {.table = "render", .name = "axes", .ref = HELIO_CFG(render.axes),
        .meaning = "draw a frame with ticks and axis names around the region"},
       {.table = "render", .name = "axis_labels", .ref = HELIO_CFG(render.axis_labels),

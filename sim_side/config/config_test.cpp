@@ -1104,9 +1104,9 @@ TEST(ConfigReference, EveryDocumentedKeyIsParsed) {
   // fieldlines 15 + dome 5 + scene 10), the issues' additions (render.device, render.wire,
   // render.device_threads, render.volume.preintegrate, render.colorbar_nice_ticks, compositor
   // 5, the scene's range, range_policy, range_percentiles and alpha_peaks, the volume's
-  // shading and its 4 terms, the field lines' range_policy) and the simulation keys read
-  // (simulation 2, grid 2, grid.metric 4, output 2).
-  EXPECT_EQ(keys, 16u + 3 + 2 + 3 + 8 + 15 + 5 + 10 + 5 + 5 + 4 + 5 + 1 + 2 + 2 + 4 + 2);
+  // shading and its 4 terms, the field lines' range_policy, render.fit_frame) and the
+  // simulation keys read (simulation 2, grid 2, grid.metric 4, output 2).
+  EXPECT_EQ(keys, 16u + 3 + 2 + 3 + 8 + 15 + 5 + 10 + 5 + 5 + 4 + 5 + 1 + 1 + 2 + 2 + 4 + 2);
 }
 
 TEST(ConfigReference, EntriesCarryTypeDefaultAndRange) {

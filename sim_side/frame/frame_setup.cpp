@@ -1,5 +1,6 @@
 #include "sim_side/frame/frame_setup.hpp"
 
+#include <string>
 #include <utility>
 
 #include "sim_side/geometry/camera.hpp"
@@ -23,6 +24,25 @@ FrameKind frame_kind(const Config& config) {
   k.axes = r.axes && !k.dome;
   k.colorbar_outside = r.colorbar_outside && !k.dome;
   return k;
+}
+
+Config with_fitted_frame(Config config, std::string* note) {
+  RenderConfig& r = config.render;
+  if (!r.fit_frame || r.dome.enable) return config;
+  const RenderMode mode = choose_render_mode(config.simulation.grid).mode;
+  if (mode != RenderMode::flat_slice && mode != RenderMode::meridional_slice) return config;
+  const MetricBuild mb = make_metric_geometry(config.simulation.grid);
+  if (mb.error) return config;
+  const RegionResult region = resolve_region(r.extent, domain_box(mb.geometry), mb.geometry.dim);
+  if (region.error) return config;
+  const std::array<int, 2> wh = fit_frame_to(data_window(mode, region.box, r.mirror), r.width, r.height);
+  if (note && (wh[0] != r.width || wh[1] != r.height))
+    *note = "render.fit_frame: frames are " + std::to_string(wh[0]) + " x " + std::to_string(wh[1]) +
+            " pixels, the aspect of what the slice draws (render.width x height = " + std::to_string(r.width) +
+            " x " + std::to_string(r.height) + " bound it)";
+  r.width = wh[0];
+  r.height = wh[1];
+  return config;
 }
 
 FrameSetupResult resolve_frame_setup(const Config& config, double time) {

@@ -61,4 +61,10 @@ struct FrameSetupResult {
 // The frame at sim time `time`. Mode none is no error: setup.kind.inactive says why.
 FrameSetupResult resolve_frame_setup(const Config& config, double time);
 
+// The run's config with render.fit_frame applied: a 2D slice's frame (not a dome master's)
+// shrunk within width x height to the aspect of what it draws, so the window is not widened
+// into empty canvas. Anything else, or a region that does not resolve (reported later by
+// resolve_frame_setup), comes back as it was. *note says what changed, if anything.
+Config with_fitted_frame(Config config, std::string* note = nullptr);
+
 }  // namespace helio

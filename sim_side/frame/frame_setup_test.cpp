@@ -93,5 +93,52 @@ TEST(FrameSetup, OrderIsVisibilityForVolumesAndIndexOtherwise) {
   EXPECT_EQ(frame_order(d.setup, boxes).position, (std::vector<std::uint32_t>{0, 1}));
 }
 
+// render.fit_frame shrinks a 2D frame to what the slice draws and leaves everything else.
+TEST(FrameSetup, FitFrameShrinksTwoDFramesToWhatTheyDraw) {
+  std::string note;
+  // The 2 x 1 plane in a 64 x 64 frame: 64 x 32, and the view then needs no widening.
+  const Config flat = with_fitted_frame(config_of(false, "fit_frame = true"), &note);
+  EXPECT_EQ(flat.render.width, 64);
+  EXPECT_EQ(flat.render.height, 32);
+  EXPECT_NE(note.find("64 x 32"), std::string::npos) << note;
+  const FrameSetupResult fs = resolve_frame_setup(flat, 0.0);
+  ASSERT_FALSE(fs.error);
+  ASSERT_TRUE(fs.setup.slice);
+  EXPECT_DOUBLE_EQ(fs.setup.slice->window.lo[1], 0.0);
+  EXPECT_DOUBLE_EQ(fs.setup.slice->window.hi[1], 1.0);
+  // A crop narrower than tall shrinks the width instead.
+  const Config tall = with_fitted_frame(config_of(false, "fit_frame = true\n[render.extent]\nx1 = [0.0, 0.25]"));
+  EXPECT_EQ(tall.render.width, 16);
+  EXPECT_EQ(tall.render.height, 64);
+  // Off, a dome master, a 3D box: unchanged and nothing said.
+  for (const Config& c : {config_of(false, ""), config_of(false, "fit_frame = true\n[render.dome]\nenable = true"),
+                          config_of(true, "fit_frame = true")}) {
+    note.clear();
+    const Config f = with_fitted_frame(c, &note);
+    EXPECT_EQ(f.render.width, 64);
+    EXPECT_EQ(f.render.height, 64);
+    EXPECT_TRUE(note.empty()) << note;
+  }
+}
+
+// The half disk of a meridional slice is half as wide as tall.
+TEST(FrameSetup, FitFrameMakesAHalfDiskHalfAsWide) {
+  const std::string text =
+      "[grid]\nresolution = [32, 32]\nextent = [[1.0, 20.0], [0.0, 3.141592653589793]]\n"
+      "[grid.metric]\nmetric = \"qspherical\"\n"
+      "[render]\nenable = true\ninterval = 1\nwidth = 200\nheight = 300\nmirror = false\nfit_frame = true\n"
+      "[[render.scene]]\nfield = \"N\"\n";
+  const LoadResult r = load_config_string(text, "frame_setup_test");
+  for (const Diagnostic& d : r.diagnostics) ASSERT_NE(d.severity, Severity::error) << format(d, "frame_setup_test");
+  const Config f = with_fitted_frame(r.config);
+  EXPECT_EQ(f.render.width, 150);
+  EXPECT_EQ(f.render.height, 300);
+  Config mirrored = r.config;
+  mirrored.render.mirror = true;  // the full disk: square, within 200 x 300
+  const Config g = with_fitted_frame(mirrored);
+  EXPECT_EQ(g.render.width, 200);
+  EXPECT_EQ(g.render.height, 200);
+}
+
 }  // namespace
 }  // namespace helio

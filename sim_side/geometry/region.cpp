@@ -113,14 +113,27 @@ Window widen_to_aspect(const Window& w, int width, int height) {
   return out;
 }
 
-Window slice_window(RenderMode mode, const Box& region, bool mirror, const Vec3& pan, int width, int height) {
+Window data_window(RenderMode mode, const Box& region, bool mirror) {
+  if (mode == RenderMode::meridional_slice)
+    return wedge_bounding_box(region.lo[0], region.hi[0], region.lo[1], region.hi[1], mirror);
   Window w;
-  if (mode == RenderMode::meridional_slice) {
-    w = wedge_bounding_box(region.lo[0], region.hi[0], region.lo[1], region.hi[1], mirror);
-  } else {
-    w.lo = {region.lo[0], region.lo[1]};
-    w.hi = {region.hi[0], region.hi[1]};
-  }
+  w.lo = {region.lo[0], region.lo[1]};
+  w.hi = {region.hi[0], region.hi[1]};
+  return w;
+}
+
+std::array<int, 2> fit_frame_to(const Window& w, int width, int height) {
+  const double sx = w.hi[0] - w.lo[0], sy = w.hi[1] - w.lo[1];
+  std::array<int, 2> out{std::max(width, 1), std::max(height, 1)};
+  if (!(sx > 0.0 && sy > 0.0) || !std::isfinite(sx / sy)) return out;
+  const double aspect = sx / sy;
+  if (aspect * out[1] < out[0]) out[0] = static_cast<int>(std::clamp(std::lround(aspect * out[1]), 1L, long{out[0]}));
+  else out[1] = static_cast<int>(std::clamp(std::lround(out[0] / aspect), 1L, long{out[1]}));
+  return out;
+}
+
+Window slice_window(RenderMode mode, const Box& region, bool mirror, const Vec3& pan, int width, int height) {
+  Window w = data_window(mode, region, mirror);
   for (int i = 0; i < 2; ++i) {
     w.lo[i] += pan[i];
     w.hi[i] += pan[i];

@@ -66,8 +66,15 @@ Window wedge_bounding_box(double r_lo, double r_hi, double th_lo, double th_hi, 
 // square (the other axis is kept): the region always stays fully inside.
 Window widen_to_aspect(const Window& w, int width, int height);
 
-// The 2D image window of a slice mode at pan offset `pan` (axes 0 and 1 used): the flat region
-// or the wedge's bounding box, shifted, then widened to the image aspect.
+// What a slice mode draws (axes 0 and 1 used): the flat region or the wedge's bounding box.
+Window data_window(RenderMode mode, const Box& region, bool mirror);
+
+// The 2D image window of a slice mode at pan offset `pan`: data_window shifted, then widened
+// to the image aspect.
 Window slice_window(RenderMode mode, const Box& region, bool mirror, const Vec3& pan, int width, int height);
+
+// The largest frame within width x height (at least 1 x 1) with the window's aspect: the
+// long side keeps its pixels, the other shrinks to the nearest whole pixel.
+std::array<int, 2> fit_frame_to(const Window& w, int width, int height);
 
 }  // namespace helio

@@ -287,8 +287,9 @@ void append_preview_axes(proto::DisplayList&, const Preview&, const RenderConfig
 
 void append_preview_seeds(proto::DisplayList&, const Preview&, const RenderConfig&) {}
 
-Preview build_preview(const Config& config, std::size_t scene, double time) {
+Preview build_preview(const Config& given, std::size_t scene, double time) {
   Preview p;
+  const Config config = with_fitted_frame(given);  // the frame the run draws
   const RenderConfig& r = config.render;
   const GridConfig& grid = config.simulation.grid;
   p.mode = choose_render_mode(grid);
