@@ -47,8 +47,9 @@ inline float3 helio_unit(float3 v) {
 // (segs[4 id ..]) whose closest approach (within r) is at tc, s. The tube's axis there runs
 // through that closest point along the line's tangent, blended from the joints' tangents (the
 // mean of the two segments' directions) as s goes from 0 to 1, so the shading is continuous
-// along a line and across its joints; at a line's own ends the tube closes in a ball. Solved
-// about the closest approach point, whose offsets are small, so the float terms do not cancel.
+// along a line and across its joints. A line's rounded end is shaded as that cylinder too: a
+// ball's normal would face the headlight and leave a bright speck at every end. Solved about
+// the closest approach point, whose offsets are small, so the float terms do not cancel.
 inline float helio_tube_facing(const float o[3], const float d[3], __global const float4* seg, float r, float tc,
                                float s) {
   float4 a = seg[0], b = seg[1];
@@ -57,18 +58,11 @@ inline float helio_tube_facing(const float o[3], const float d[3], __global cons
   float3 u = helio_unit(pb - pa);
   float3 c = pa + s * (pb - pa);
   float3 w = (float3)(o[0], o[1], o[2]) + tc * dir - c;
-  float3 n, dp;
-  int end_a = s <= 0.0f && a.w == 0.0f, end_b = s >= 1.0f && b.w == 0.0f;
-  if (end_a || end_b) {  // the ball about the line's end
-    n = w;
-    dp = dir;
-  } else {
-    float3 ta = a.w != 0.0f ? helio_unit(helio_unit(pa - seg[2].xyz) + u) : u;
-    float3 tb = b.w != 0.0f ? helio_unit(u + helio_unit(seg[3].xyz - pb)) : u;
-    float3 ax = helio_unit(ta + s * (tb - ta));
-    n = w - dot(w, ax) * ax;
-    dp = dir - dot(dir, ax) * ax;
-  }
+  float3 ta = a.w != 0.0f ? helio_unit(helio_unit(pa - seg[2].xyz) + u) : u;
+  float3 tb = b.w != 0.0f ? helio_unit(u + helio_unit(seg[3].xyz - pb)) : u;
+  float3 ax = helio_unit(ta + s * (tb - ta));
+  float3 n = w - dot(w, ax) * ax;
+  float3 dp = dir - dot(dir, ax) * ax;
   float qa = dot(dp, dp), qb = dot(n, dp), qc = dot(n, n) - r * r;
   float h = qb * qb - qa * qc;
   float dt = qa > 1e-12f && h >= 0.0f ? (-qb - sqrt(h)) / qa : 0.0f;

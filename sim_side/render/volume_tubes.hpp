@@ -8,14 +8,15 @@
 //    along the line (neither neighbour nearer; the earlier one keeps a tie) and at most
 //    R + half a pixel: consecutive capsules neither double the fringe nor bead the joints;
 //  - the event covers alpha = clamp(1/2 + (R - d) / pixel, 0, 1) of the pixel (an analytic
-//    anti-aliased silhouette), lies at the ray's entry into that capsule (at the closest
-//    approach when d >= R) and belongs to the lattice sample k = round(t / ds), so to the block
-//    that owns that sample;
+//    anti-aliased silhouette), lies at the ray's closest approach t and belongs to the lattice
+//    sample k = round(t / ds), so to the block that owns that sample;
 //  - the march composites its samples and events front to back in (t, segment) order; an event
 //    with alpha = 1 is opaque and ends the ray: a tube hides what lies behind it and is hidden
 //    (partly) by the volume in front of it, and the usual ordered composite joins the blocks;
 //  - colour: the line colormap at the fine |field| at the event's sample, or one colour;
-//    shaded by 0.45 + 0.55 n . (-d), n the capsule's normal at the entry (0.45 in the fringe);
+//    shaded by 0.45 + 0.55 n . (-d), n the normal where the ray enters the cylinder of radius
+//    R about the line's local tangent (blended between the joints' tangents, so continuous
+//    along the line and at its ends); 0.45 in the fringe;
 //  - the march tests a sample only against the segments bucketed in its brick (8^3 cells),
 //    with a margin of R_max + pixel / 2 + ds / 2, so a bucket holds every segment with an event
 //    there;

@@ -40,21 +40,17 @@ Vec3 unit(const Vec3& v) {
 // The normal's cosine with -d where o + t d enters the tube of radius r about segment i of the
 // polyline p, the ray's closest approach (within r) at t_c and segment parameter s: the
 // cylinder through that point along the tangent blended from the joints' (the mean of the two
-// segments' directions) by s, or the ball at the line's own ends.
+// segments' directions) by s, at a line's rounded ends too.
 double tube_facing(const Vec3& o, const Vec3& d, const std::vector<Vec3>& p, std::size_t i, double r, double t_c,
                    double s) {
   const Vec3 &a = p[i], &b = p[i + 1];
   const Vec3 u = unit(b - a);
   const Vec3 w = o + t_c * d - (a + s * (b - a));
   const bool has_prev = i > 0, has_next = i + 2 < p.size();
-  Vec3 n = w, dp = d;
-  if (!((s <= 0.0 && !has_prev) || (s >= 1.0 && !has_next))) {
-    const Vec3 ta = has_prev ? unit(unit(a - p[i - 1]) + u) : u;
-    const Vec3 tb = has_next ? unit(u + unit(p[i + 2] - b)) : u;
-    const Vec3 ax = unit(ta + s * (tb - ta));
-    n = w - dot(w, ax) * ax;
-    dp = d - dot(d, ax) * ax;
-  }
+  const Vec3 ta = has_prev ? unit(unit(a - p[i - 1]) + u) : u;
+  const Vec3 tb = has_next ? unit(u + unit(p[i + 2] - b)) : u;
+  const Vec3 ax = unit(ta + s * (tb - ta));
+  const Vec3 n = w - dot(w, ax) * ax, dp = d - dot(d, ax) * ax;
   const double qa = dot(dp, dp), qb = dot(n, dp), qc = dot(n, n) - r * r, h = qb * qb - qa * qc;
   const double t = qa > 0.0 && h >= 0.0 ? (-qb - std::sqrt(h)) / qa : 0.0;  // h < 0: unreachable
   const Vec3 ne = n + t * dp;
@@ -118,14 +114,7 @@ TubeRefImage render_tube_reference(const VolumeRefCamera& cam, const TubeRefScen
             const double k = std::floor(t / sc.ds + 0.5);
             if (k < k_lo || k >= k_hi) continue;
             double facing = 0.0;  // in the fringe: the silhouette's
-            if (dist[s] < r) {
-              facing = tube_facing(o, d, l.points, s, r, t, seg_s[s]);
-              // Where the closest approach crosses a line's own end the shading changes from
-              // the tube to the end's ball: within rounding of that, either may be taken.
-              const Vec3 u = l.points[s + 1] - l.points[s];
-              const double along = dot(o + t * d - l.points[s], u) / dot(u, u);
-              tie = tie || (s == 0 && std::abs(along) < 1e-4) || (s + 1 == ns && std::abs(along - 1.0) < 1e-4);
-            }
+            if (dist[s] < r) facing = tube_facing(o, d, l.points, s, r, t, seg_s[s]);
             const double alpha = std::clamp(0.5 + (r - dist[s]) / pw, 0.0, 1.0);
             events.push_back({t, k, alpha, 0.45 + 0.55 * facing, id});
           }

@@ -2,11 +2,11 @@
 // CPU reference for field-line tubes drawn alone (no volume; sim_side/render/volume_tubes.hpp is the
 // definition), in double precision, over every segment (no buckets) and the GLOBAL strength
 // field: own camera rays, own slab test on the region, the closest approach of each ray to
-// each segment, the local minima along each line within the fringe, each event at its exact
-// capsule entry and owned by the lattice sample round(t / ds) when that sample lies in the
-// region's [t_enter, t_exit), its coverage, its colour from the exact colormap at the
-// trilinear strength of that sample (or the mono colour) and its shading, composited front to
-// back in (t, segment) order over the background.
+// each segment, the local minima along each line within the fringe, each event at its closest
+// approach and owned by the lattice sample round(t / ds) when that sample lies in the region's
+// [t_enter, t_exit), its coverage, its colour from the exact colormap at the trilinear strength
+// of that sample (or the mono colour), its shading where the ray enters the cylinder about the
+// line's local tangent, composited front to back in (t, segment) order over the background.
 #include <array>
 #include <cstdint>
 #include <optional>
