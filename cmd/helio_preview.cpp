@@ -24,7 +24,7 @@ constexpr const char* kUsage =
     "usage: helio-preview [-h] [-o OUT] [-t TIME] [-s SCENE] FILE.toml\n"
     "  -o, --out OUT      output PNG (default: <toml_dir>/<simulation.name>_preview.png)\n"
     "  -t, --time TIME    sim time for the moving view (default 0)\n"
-    "  -s, --scene SCENE  scene whose colorbar and label are drawn (default 0)\n";
+    "  -s, --scene SCENE  scene whose colorbar and label are drawn (default 0; past the last: none)\n";
 
 struct Args {
   std::string toml, out;
@@ -151,7 +151,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "helio-preview: cannot load the overlay font: %s\n", font.error().c_str());
     return 1;
   }
-  for (const helio::proto::DisplayList* list : {&p.context, &p.outline, &p.seeds, &p.axes, &p.overlay}) {
+  for (const helio::proto::DisplayList* list : {&p.context, &p.outline, &p.seeds, &p.overlay}) {
     if (const std::string e = helio::draw_display_list(canvas, *list, font); !e.empty()) {
       std::fprintf(stderr, "helio-preview: internal error, a display list was rejected: %s\n", e.c_str());
       return 1;
@@ -171,6 +171,16 @@ int main(int argc, char** argv) {
     line += " ortho_height=" + g6(c.ortho_height);
     if (c.mode == helio::CameraMode::perspective) line += " fov=" + g6(c.fov_deg);
   }
+  if (p.dome_camera) {
+    const helio::DomeCamera& c = *p.dome_camera;
+    line += " eye=(" + g6(c.eye[0]) + ", " + g6(c.eye[1]) + ", " + g6(c.eye[2]) + ")";
+    line += " zenith=(" + g6(c.zenith[0]) + ", " + g6(c.zenith[1]) + ", " + g6(c.zenith[2]) + ")";
+    line += " dome_fov=" + g6(c.fov_deg) + " dome_radius=" + g6(c.clip_radius);
+  }
+  const auto& scenes = config.render.scenes;
+  const std::string label = args.scene < scenes.size() ? scenes[args.scene].label : std::string("(none)");
+  line += " scene=" + std::to_string(args.scene) + " label=\"" + label + "\"";
+  if (p.seed_count > 0) line += " seeds=" + std::to_string(p.seed_count);
   line += " region=" + region_text(p.region, p.dim) + " out=" + out;
   std::printf("%s\n", line.c_str());
   return 0;

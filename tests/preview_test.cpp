@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <memory>
 #include <string>
 #include <vector>
@@ -488,12 +489,17 @@ TEST(Preview, InactiveGridsDrawNothing) {
   }
 }
 
-TEST(Preview, BadSceneIndexAndBadCameraNameTheirKeys) {
+TEST(Preview, SceneIndexPastTheLastIsAcceptedAndBadCameraNamesItsKey) {
   const Config cfg = load(kBox3d);
+  // Past the last scene: accepted for parity with render.py, the geometry and the axes drawn,
+  // a warning naming the key, no colorbar.
   const Preview far = build_preview(cfg, 1, 0.0);
-  ASSERT_FALSE(far.ok());
-  EXPECT_EQ(far.error->key, "render.scene");
-  EXPECT_NE(far.error->message.find("1 scene"), std::string::npos) << far.error->message;
+  ASSERT_TRUE(far.ok());
+  EXPECT_FALSE(far.outline.items.empty());
+  ASSERT_FALSE(far.warnings.empty());
+  EXPECT_EQ(far.warnings.front().key, "render.scene");
+  EXPECT_NE(far.warnings.front().message.find("0 to 0"), std::string::npos) << far.warnings.front().message;
+  for (const proto::Primitive& item : far.overlay.items) EXPECT_FALSE(std::holds_alternative<proto::Gradient>(item));
   const Config bad = load(std::string(kBox3d) + "[render.camera]\nposition = [0.0, 0.0, 0.0]\nlook_at = [0.0, 0.0, 0.0]\n");
   const Preview p = build_preview(bad, 0, 0.0);
   ASSERT_FALSE(p.ok());
@@ -513,6 +519,92 @@ TEST(Preview, AnEyeInsideTheBoxDrawsOnlyWhatIsInFront) {
     for (const Pt& q : {s.a, s.b}) {
       EXPECT_TRUE(std::isfinite(q.x) && std::isfinite(q.y));
     }
+}
+
+// The 3D dome: the region's edges through the fisheye frame what the dome renderer draws. An
+// eye below an opaque box sees its near face's edges as the silhouette: every pixel on the
+// rim of the rendered blob lies within 1.5 pixels of a preview line (the silhouette passes
+// within a pixel of a rim pixel's centre; a ray that grazes the box may also miss its samples
+// there).
+TEST(Preview, DomeEdgesFrameTheBoxTheDomeDraws) {
+  const Config cfg = load(R"(
+[simulation]
+name = "dome3d"
+[grid]
+resolution = [20, 16, 12]
+extent = [[-1.0, 1.0], [-0.8, 0.8], [-0.6, 0.6]]
+[render]
+enable = true
+interval = 1
+resolution = 160
+[render.camera]
+mode = "dome"
+position = [0.2, -0.1, -2.5]
+look_at = [0.2, -0.1, 0.0]
+dome_radius = 0.0
+[render.volume]
+samples = 100
+[[render.scene]]
+field = "N"
+min = 0.0
+max = 1.0
+alpha = [[0.0, 1.0], [1.0, 1.0]]
+)");
+  const Preview p = build_preview(cfg, 0, 0.0);
+  ASSERT_TRUE(p.ok()) << (p.error ? p.error->message : "");
+  ASSERT_TRUE(p.dome_camera);
+  const std::vector<Segment> edges = segments_of(p.outline, static_cast<float>(p.layout.region.x),
+                                                 static_cast<float>(p.layout.region.y));
+  ASSERT_GT(edges.size(), 12u * 8);  // 12 edges of many chords each
+  EXPECT_FALSE(p.context.items.empty());  // the rim and the zenith cross
+  const Rgb8Image img = render_frame(cfg, 0.0);
+  save_artifact(img, "preview_dome3d");
+  auto lit = [&](int x, int y) {
+    return x >= 0 && y >= 0 && x < img.width && y < img.height && luminance(img, x, y) > 0.2;
+  };
+  int rim = 0, stray = 0;
+  double worst = 0;
+  for (int y = 0; y < img.height; ++y)
+    for (int x = 0; x < img.width; ++x) {
+      if (!lit(x, y) || (lit(x - 1, y) && lit(x + 1, y) && lit(x, y - 1) && lit(x, y + 1))) continue;
+      ++rim;
+      double d = 1e9;
+      for (const Segment& s : edges) d = std::min(d, segment_distance({x + 0.5, y + 0.5}, s.a, s.b));
+      worst = std::max(worst, d);
+      stray += d > 1.5;
+    }
+  std::printf("[preview vs dome] %d rim px of the rendered box, farthest %.2f px from a preview edge\n", rim, worst);
+  EXPECT_GT(rim, 150);
+  EXPECT_EQ(stray, 0);
+}
+
+// Every example previews: every camera, the seed lattice where a scene draws lines, and a
+// field = "fieldlines" scene with its colorbar rather than a warning.
+TEST(Preview, EveryExamplePreviews) {
+  int examples = 0;
+  for (const auto& e : std::filesystem::directory_iterator(std::string(HELIO_SOURCE_DIR) + "/examples")) {
+    if (e.path().extension() != ".toml") continue;
+    ++examples;
+    const LoadResult r = load_config_file(e.path().string());
+    for (const Diagnostic& d : r.diagnostics) ASSERT_NE(d.severity, Severity::error) << format(d, e.path().string());
+    for (std::size_t s = 0; s < r.config.render.scenes.size(); ++s) {
+      const Preview p = build_preview(r.config, s, 0.0);
+      ASSERT_TRUE(p.ok()) << e.path() << ": " << (p.error ? p.error->key + ": " + p.error->message : "");
+      EXPECT_FALSE(p.outline.items.empty()) << e.path();
+      for (const Diagnostic& d : p.warnings) EXPECT_EQ(d.message.find("not rendered"), std::string::npos) << d.message;
+      const bool lines = r.config.render.fieldlines_needed();
+      const bool traced = p.mode.mode == RenderMode::meridional_slice ||
+                          (p.mode.mode == RenderMode::volume && !p.dome_camera);  // 2D flat: contours
+      EXPECT_EQ(p.seed_count > 0, lines && traced) << e.path() << " scene " << s;
+      const bool lines_alone = r.config.render.scenes[s].request.quantity == Quantity::FieldLines;
+      if (lines_alone && !r.config.render.fieldlines.color) {
+        bool bar = false;
+        for (const proto::Primitive& item : p.overlay.items) bar = bar || std::holds_alternative<proto::Gradient>(item);
+        EXPECT_TRUE(bar) << e.path() << ": the lines' colorbar";
+      }
+    }
+  }
+  EXPECT_GE(examples, 9);
 }
 
 }  // namespace

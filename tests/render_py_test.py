@@ -266,7 +266,11 @@ label = "|B|"
         self.assertEqual(len(lines), 1, stdout)
         m = re.match(r"^helio-preview: mode=(?P<mode>volume|flat slice|meridional slice|none) "
                      r"metric=(?P<metric>\S+)"
-                     r"(?: eye=\((?P<eye>[^)]*)\) ortho_height=(?P<oh>\S+))? "
+                     r"(?: eye=\((?P<eye>[^)]*)\) ortho_height=(?P<oh>\S+)(?: fov=(?P<fov>\S+))?)?"
+                     r"(?: eye=\((?P<dome_eye>[^)]*)\) zenith=\((?P<zenith>[^)]*)\) dome_fov=(?P<dome_fov>\S+)"
+                     r" dome_radius=(?P<dome_radius>\S+))?"
+                     r"(?: scene=(?P<scene>\d+) label=\"(?P<label>[^\"]*)\")?"
+                     r"(?: seeds=(?P<seeds>\d+))? "
                      r"region=(?P<region>\S+) out=(?P<out>.+)$", lines[0])
         self.assertIsNotNone(m, lines[0])
         return m
@@ -353,9 +357,14 @@ field = "N"
         self.assertEqual(r.returncode, 1)
         self.assertRegex(r.stderr, re.escape(path) + ":%d: error: render\\.width" % line)
         self.assertEqual(r.stdout, "")
-        r = run(["preview", "-s", "4", self.toml("box.toml", self.VOLUME)], env=self.env)
-        self.assertEqual(r.returncode, 1)
+        # A scene index past the last is accepted for parity (the geometry is the same for
+        # every scene): a warning, and the summary names no scene.
+        r = run(["preview", "-s", "4", "-o", os.path.join(self.tmp, "s4.png"), self.toml("box.toml", self.VOLUME)],
+                env=self.env)
+        self.assertEqual(r.returncode, 0, r.stderr)
         self.assertIn("scene 4 does not exist", r.stderr)
+        m = self.summary(r.stdout)
+        self.assertEqual((m["scene"], m["label"]), ("4", "(none)"))
 
     def test_missing_helio_preview(self):
         empty = os.path.join(self.tmp, "no-bin")

@@ -17,12 +17,29 @@ double camera_pixel_world(const Camera& cam, const Box& region) {
   return cam.ortho_height / cam.height;
 }
 
+SeedLattice volume_seed_lattice(const Box& region, const Camera& camera, const FieldLinesConfig& config) {
+  const double spacing = config.seed_px * camera_pixel_world(camera, region);
+  return make_seed_lattice(region.lo, region.hi, 3, spacing, config.seed_max);
+}
+
+SeedLattice meridional_seed_lattice(const SliceView& view, const FieldLinesConfig& config) {
+  Window w = view.window;
+  if (view.kind == SliceKind::meridional_dome) w = {{-view.rim_radius, -view.rim_radius}, {view.rim_radius, view.rim_radius}};
+  const Vec3 lo{std::max(0.0, w.lo[0]), w.lo[1], 0.0}, hi{std::max(0.0, w.hi[0]), w.hi[1], 0.0};
+  const double spacing = config.seed_px * slice_pixel_world(view);
+  return make_seed_lattice(lo, hi, 2, spacing, config.seed_max);
+}
+
+bool in_meridional_region(const Vec3& p, const Box& region) {
+  const double r = std::hypot(p[0], p[1]), th = std::atan2(p[0], p[1]);
+  return r >= region.lo[0] && r <= region.hi[0] && th >= region.lo[1] && th <= region.hi[1];
+}
+
 FrameLines trace_volume_lines(const CoarseField& field, const MetricGeometry& grid, const Box& region,
                               const Camera& camera, const FieldLinesConfig& config) {
   FrameLines out;
   const CartesianLineField lf(field, grid, config.step_frac);
-  const double spacing = config.seed_px * camera_pixel_world(camera, region);
-  out.lattice = make_seed_lattice(region.lo, region.hi, 3, spacing, config.seed_max);
+  out.lattice = volume_seed_lattice(region, camera, config);
   TraceLimits lim;
   lim.max_steps = config.max_steps;
   lim.max_length = config.max_length * box_diagonal(domain_box(grid));
@@ -35,21 +52,13 @@ FrameLines trace_meridional_lines(const CoarseField& field, const MetricGeometry
                                   const Box& region, const FieldLinesConfig& config) {
   FrameLines out;
   const MeridionalLineField lf(field, grid, config.step_frac);
-  Window w = view.window;
-  if (view.kind == SliceKind::meridional_dome) w = {{-view.rim_radius, -view.rim_radius}, {view.rim_radius, view.rim_radius}};
-  const Vec3 lo{std::max(0.0, w.lo[0]), w.lo[1], 0.0}, hi{std::max(0.0, w.hi[0]), w.hi[1], 0.0};
-  const double spacing = config.seed_px * slice_pixel_world(view);
-  out.lattice = make_seed_lattice(lo, hi, 2, spacing, config.seed_max);
+  out.lattice = meridional_seed_lattice(view, config);
   const Window wedge = wedge_bounding_box(std::max(0.0, grid.lo[0]), grid.hi[0], grid.lo[1], grid.hi[1], false);
   TraceLimits lim;
   lim.max_steps = config.max_steps;
   lim.max_length = config.max_length * std::hypot(wedge.hi[0] - wedge.lo[0], wedge.hi[1] - wedge.lo[1]);
   lim.null_level = kNullFraction * field.max_magnitude;
-  auto accept = [&](const Vec3& p) {
-    if (!lf.inside(p)) return false;
-    const double r = std::hypot(p[0], p[1]), th = std::atan2(p[0], p[1]);
-    return r >= region.lo[0] && r <= region.hi[0] && th >= region.lo[1] && th <= region.hi[1];
-  };
+  auto accept = [&](const Vec3& p) { return lf.inside(p) && in_meridional_region(p, region); };
   out.set = trace_lines(lf, out.lattice, lim, kMaxLinePoints, accept);
   return out;
 }

@@ -44,6 +44,13 @@ FrameLines trace_meridional_lines(const CoarseField& field, const MetricGeometry
 // World size of one pixel at the region centre.
 double camera_pixel_world(const Camera& camera, const Box& region);
 
+// The seed lattices the two trace from (helio-preview draws them without a field): over the
+// 3D region, and over the meridional frame's X >= 0 half, where a point seeds only inside the
+// region crop (in_meridional_region; the tracer also needs it inside the grid's wedge).
+SeedLattice volume_seed_lattice(const Box& region, const Camera& camera, const FieldLinesConfig& config);
+SeedLattice meridional_seed_lattice(const SliceView& view, const FieldLinesConfig& config);
+bool in_meridional_region(const Vec3& p, const Box& region);
+
 // The colour range of the lines: [min, max] from the config, or when min >= max the range of
 // |field| along the lines (log: its lower end kept above zero). Never empty.
 std::pair<double, double> line_color_range(const FieldLinesConfig& config, const LineSet& set);

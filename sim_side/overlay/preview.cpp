@@ -8,6 +8,8 @@
 #include <utility>
 
 #include "sim_side/frame/auto_range.hpp"
+#include "sim_side/fieldlines/fieldline_geometry.hpp"
+#include "sim_side/fieldlines/frame_fieldlines.hpp"
 #include "sim_side/frame/frame_setup.hpp"
 #include "sim_side/geometry/region.hpp"
 #include "sim_side/geometry/volume_view.hpp"
@@ -215,12 +217,61 @@ bool same_box(const Box& a, const Box& b, int dim) {
   return true;
 }
 
-void preview_volume(Preview& p, const RenderConfig& r, const FrameSetup& f) {
-  if (!f.volume) {
-    // The 3D dome camera: not previewed by this version.
-    p.error = error_at("render.camera.mode", "\"dome\" is not an orthographic or perspective camera");
-    return;
+// A world segment through the fisheye: chords short enough to look round, broken where the
+// edge leaves the field of view (or, at a 360 degree dome's nadir, jumps across the rim).
+void add_dome_edge(proto::DisplayList& out, const DomeCamera& cam, const Vec3& a, const Vec3& b, double ox, double oy,
+                   const LineStyle& s, const ClipRect& clip) {
+  constexpr int kChords = 256;
+  const double jump = 0.25 * cam.width;
+  std::vector<P2> run;
+  auto flush = [&] {
+    if (run.size() >= 2) add_polyline(out, run, false, s, clip);
+    run.clear();
+  };
+  for (int i = 0; i <= kChords; ++i) {
+    const std::optional<DomePoint> q = dome_project(cam, a + (static_cast<double>(i) / kChords) * (b - a));
+    if (!q || q->zenith_angle > cam.half_fov) {
+      flush();
+      continue;
+    }
+    const P2 pt{ox + q->px, oy + q->py};
+    if (!run.empty() && std::hypot(pt.x - run.back().x, pt.y - run.back().y) > jump) flush();
+    run.push_back(pt);
   }
+  flush();
+}
+
+void add_dome_box(proto::DisplayList& out, const DomeCamera& cam, const Box& box, double ox, double oy,
+                  const LineStyle& s, const ClipRect& clip) {
+  const std::vector<Vec3> c = box_corners(box);
+  for (int axis = 0; axis < 3; ++axis)
+    for (int k = 0; k < 8; ++k)
+      if (!(k & (1 << axis)))
+        add_dome_edge(out, cam, c[static_cast<std::size_t>(k)], c[static_cast<std::size_t>(k | (1 << axis))], ox, oy, s,
+                      clip);
+}
+
+// The 3D dome: the region (and the domain, when it differs) through the fisheye, the rim of
+// the disk and a cross at the zenith.
+void preview_dome(Preview& p, const RenderConfig& r, const FrameSetup& f) {
+  const DomeCamera& cam = f.dome->camera;
+  p.dome_camera = cam;
+  p.region = f.dome->region;
+  const ClipRect clip = clip_rect(p.layout);
+  const double ox = p.layout.region.x, oy = p.layout.region.y;
+  const LineStyle ctx = context_style(r);
+  WindowMap disk{{{-1.0, -1.0}, {1.0, 1.0}}, cam.width, cam.height, ox, oy};
+  add_wedge(p.context, disk, 0.0, std::max(0.0, 1.0 - ctx.width / cam.width), 0.0, 2 * std::numbers::pi, 0.0, 0.0,
+            ctx, clip);
+  const double arm = 0.02;  // of the disk's radius
+  add_polyline(p.context, {disk(-arm, 0.0), disk(arm, 0.0)}, false, ctx, clip);
+  add_polyline(p.context, {disk(0.0, -arm), disk(0.0, arm)}, false, ctx, clip);
+  if (!same_box(p.region, f.domain, 3)) add_dome_box(p.context, cam, f.domain, ox, oy, ctx, clip);
+  add_dome_box(p.outline, cam, p.region, ox, oy, outline_style(r), clip);
+}
+
+void preview_volume(Preview& p, const RenderConfig& r, const FrameSetup& f) {
+  if (!f.volume) return preview_dome(p, r, f);
   const Camera& cam = f.volume->camera;
   p.camera = cam;
   p.region = f.volume->region;
@@ -273,6 +324,56 @@ void preview_slice(Preview& p, const RenderConfig& r, const FrameSetup& f) {
                  outline_style(r), clip);
 }
 
+// --- seeds ---------------------------------------------------------------------------------
+
+void add_seed(proto::DisplayList& out, const P2& q, const ClipRect& clip) {
+  constexpr float kHalf = 1.5f;  // a 3 x 3 pixel dot
+  if (!clip.inside(q)) return;
+  const float x = static_cast<float>(q.x), y = static_cast<float>(q.y);
+  out.items.push_back(proto::FilledRect{x - kHalf, y - kHalf, x + kHalf, y + kHalf, {0.3f, 0.85f, 1.0f, 0.85f}});
+}
+
+// The lattice the run's tracer starts from, a dot per seed (the tracer skips seeds a line
+// already covers, which only the data decides). At most kMaxSeedDots, so the display list
+// stays within its limit.
+void add_seeds(Preview& p, const RenderConfig& r, const FrameSetup& f) {
+  constexpr std::int64_t kMaxSeedDots = 50000;
+  if (!r.fieldlines_needed()) return;
+  const ClipRect clip = clip_rect(p.layout);
+  const double ox = p.layout.region.x, oy = p.layout.region.y;
+  if (f.volume) {
+    const SeedLattice l = volume_seed_lattice(f.volume->region, f.volume->camera, r.fieldlines);
+    for (int k = 0; k < l.n[2]; ++k)
+      for (int j = 0; j < l.n[1]; ++j)
+        for (int i = 0; i < l.n[0] && p.seed_count < kMaxSeedDots; ++i) {
+          const Vec3 w = l.seed(i, j, k);
+          if (f.volume->camera.mode == CameraMode::perspective && dot(w - f.volume->camera.eye, f.volume->camera.forward) <= 0.0)
+            continue;  // behind the eye: not on screen
+          const Projection q = project(f.volume->camera, w);
+          add_seed(p.seeds, {ox + q.px, oy + q.py}, clip);
+          ++p.seed_count;
+        }
+    return;
+  }
+  if (!f.slice || (f.slice->kind != SliceKind::meridional && f.slice->kind != SliceKind::meridional_dome)) return;
+  const SliceView& v = *f.slice;
+  const SeedLattice l = meridional_seed_lattice(v, r.fieldlines);
+  for (int j = 0; j < l.n[1]; ++j)
+    for (int i = 0; i < l.n[0] && p.seed_count < kMaxSeedDots; ++i) {
+      const Vec3 w = l.seed(i, j, 0);
+      if (!in_meridional_region(w, f.region)) continue;
+      std::optional<P2> q;
+      if (v.kind == SliceKind::meridional) {
+        q = WindowMap{v.window, v.width, v.height, ox, oy}(w[0], w[1]);
+      } else {  // the meridional dome master: the rim at rim_radius
+        const double rr = v.rim_radius;
+        q = WindowMap{{{-rr, -rr}, {rr, rr}}, v.width, v.height, ox, oy}(w[0], w[1]);
+      }
+      add_seed(p.seeds, *q, clip);
+      ++p.seed_count;
+    }
+}
+
 }  // namespace
 
 std::vector<Vec3> box_corners(const Box& b) {
@@ -282,10 +383,6 @@ std::vector<Vec3> box_corners(const Box& b) {
                                       (k & 4) ? b.hi[2] : b.lo[2]};
   return c;
 }
-
-void append_preview_axes(proto::DisplayList&, const Preview&, const RenderConfig&) {}
-
-void append_preview_seeds(proto::DisplayList&, const Preview&, const RenderConfig&) {}
 
 Preview build_preview(const Config& given, std::size_t scene, double time) {
   Preview p;
@@ -302,12 +399,13 @@ Preview build_preview(const Config& given, std::size_t scene, double time) {
   if (!r.enable)
     p.warnings.push_back(make_diagnostic(Severity::warning, "render.enable",
                                    "is false: the run renders nothing; previewing its geometry anyway"));
-  if (!r.scenes.empty() && scene >= r.scenes.size()) {
-    p.error = make_diagnostic(Severity::error, "render.scene",
-                        "scene " + std::to_string(scene) + " does not exist: the file has " +
-                            std::to_string(r.scenes.size()) + " scene(s), 0 to " + std::to_string(r.scenes.size() - 1));
-    return p;
-  }
+  const bool no_scene = scene >= r.scenes.size();
+  if (!r.scenes.empty() && no_scene)
+    p.warnings.push_back(make_diagnostic(Severity::warning, "render.scene",
+                                         "scene " + std::to_string(scene) + " does not exist (the file has " +
+                                             std::to_string(r.scenes.size()) + ", 0 to " +
+                                             std::to_string(r.scenes.size() - 1) +
+                                             "): the geometry is the same for every scene; no colorbar"));
   p.layout = frame_canvas_layout(config);
   FrameSetupResult fs = resolve_frame_setup(config, time);
   for (Diagnostic& d : fs.setup.warnings) p.warnings.push_back(std::move(d));
@@ -319,41 +417,55 @@ Preview build_preview(const Config& given, std::size_t scene, double time) {
   if (p.mode.mode == RenderMode::volume) preview_volume(p, r, frame);
   else preview_slice(p, r, frame);
   if (p.error) return p;
-  append_preview_seeds(p.seeds, p, r);
-  append_preview_axes(p.axes, p, r);
-  if (r.scenes.empty()) {
-    p.warnings.push_back(make_diagnostic(Severity::warning, "render.scene", "no scene to render: no colorbar or time label"));
+  add_seeds(p, r, frame);
+  if (r.scenes.empty())
+    p.warnings.push_back(make_diagnostic(Severity::warning, "render.scene", "no scene to render: no colorbar"));
+  // Without data an automatic range has nothing to come from: the colorbars show what a run
+  // maps before its first usable value, and the preview says so.
+  const FieldLinesConfig& fl = r.fieldlines;
+  AutoRangeState no_lines;
+  const bool lines_auto = !(fl.min < fl.max);
+  const ValueRange line_range = lines_auto ? resolve_range(line_range_scene(fl), std::nullopt, no_lines)
+                                           : ValueRange{fl.min, fl.max};
+  const std::string at = "render.scene[" + std::to_string(scene) + "]";
+  auto stand_in = [&](const ValueRange& v, const std::string& what) {
+    char range[96];
+    std::snprintf(range, sizeof range, "[%g, %g]", v.lo, v.hi);
+    p.warnings.push_back(make_diagnostic(Severity::warning, at, what + " comes from the data each frame; the "
+                                                                       "preview's colorbar shows a stand-in " + range));
+  };
+  CanvasLayout layout = p.layout;
+  SceneConfig shown;  // no scene: an empty one, for the axes and labels alone
+  std::vector<proto::Rgba> colors;
+  std::optional<LinesColorbar> lines;
+  if (no_scene) {
+    layout.colorbar = false;
   } else if (r.scenes[scene].request.quantity == Quantity::FieldLines) {
-    // The Renderer skips such scenes (no field lines yet), so their frames have no overlay.
-    p.warnings.push_back(make_diagnostic(Severity::warning, "render.scene[" + std::to_string(scene) + "].field",
-                                   "\"fieldlines\" scenes are not rendered by this version: no colorbar or time label"));
-  } else {
-    // Without data an automatic range has nothing to come from: the colorbar shows what a run
-    // maps before its first usable value, and the preview says so.
-    AutoRangeState none;
-    const ValueRange stand_in = resolve_range(r.scenes[scene], std::nullopt, none);
-    const SceneConfig shown = with_range(r.scenes[scene], stand_in);
-    if (shown.auto_min || shown.auto_max) {
-      char range[96];
-      std::snprintf(range, sizeof range, "[%g, %g]", stand_in.lo, stand_in.hi);
-      p.warnings.push_back(make_diagnostic(Severity::warning, "render.scene[" + std::to_string(scene) + "]",
-                                           std::string("its range comes from the data each frame; the preview's "
-                                                       "colorbar shows a stand-in ") + range));
+    // The lines alone: their colorbar is the scene's, in the line colormap (none for one colour).
+    const std::optional<SceneConfig> s =
+        fieldline_colorbar_scene(r.scenes[scene], fl, line_range.lo, line_range.hi);
+    if (s) {
+      shown = *s;
+      colors = colorbar_colors(shown, r.n_lut);
+      if (lines_auto) stand_in(line_range, "the lines' colour range");
+    } else {
+      shown = r.scenes[scene];
+      layout.colorbar = false;
     }
+  } else {
+    AutoRangeState none;
+    const ValueRange v = resolve_range(r.scenes[scene], std::nullopt, none);
+    shown = with_range(r.scenes[scene], v);
+    if (shown.auto_min || shown.auto_max) stand_in(v, "its range");
+    colors = colorbar_colors(shown, r.n_lut);
     // The lines' colorbar too, over their fixed range or the stand-in a run starts from.
-    const FieldLinesConfig& fl = r.fieldlines;
-    AutoRangeState no_lines;
-    const ValueRange line_range =
-        fl.min < fl.max ? ValueRange{fl.min, fl.max} : resolve_range(line_range_scene(fl), std::nullopt, no_lines);
     const bool draws_lines = !(p.mode.mode == RenderMode::volume && frame.kind.dome);  // the 3D dome draws none
-    const std::optional<LinesColorbar> lines =
-        draws_lines ? lines_colorbar(shown, fl, line_range.lo, line_range.hi, r.n_lut) : std::nullopt;
-    FrameOverlayBuild o =
-        build_frame_overlay(frame, r, p.layout, shown, colorbar_colors(shown, r.n_lut), lines ? &*lines : nullptr);
-    if (!o.warning.empty())
-      p.warnings.push_back(make_diagnostic(Severity::warning, "render.scene[" + std::to_string(scene) + "]", o.warning));
-    p.overlay = std::move(o.list);
+    if (draws_lines) lines = lines_colorbar(shown, fl, line_range.lo, line_range.hi, r.n_lut);
+    if (lines && lines_auto) stand_in(line_range, "the lines' colour range");
   }
+  FrameOverlayBuild o = build_frame_overlay(frame, r, layout, shown, colors, lines ? &*lines : nullptr);
+  if (!o.warning.empty()) p.warnings.push_back(make_diagnostic(Severity::warning, at, o.warning));
+  p.overlay = std::move(o.list);
   return p;
 }
 

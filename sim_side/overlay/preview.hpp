@@ -4,9 +4,11 @@
 //
 // Everything is a display list in canvas pixels (proto/display_list.hpp), drawn over the
 // background in this order: `context` (the whole domain, thin and dimmed, only when the framed
-// region differs from it; the Kerr-Schild horizon), `outline` (the framed region), `seeds`,
-// `axes`, then `overlay` (the run's own per-frame overlay, frame_overlay.hpp). Lines are clipped
-// to a band around the canvas, so every coordinate stays in the range a display list allows.
+// region differs from it; the Kerr-Schild horizon; the 3D dome's rim and zenith), `outline`
+// (the framed region), `seeds` (the field-line seed lattice, when a scene draws lines), then
+// `overlay` (the run's own per-frame overlay, frame_overlay.hpp: its axes, colorbars and
+// labels). Lines are clipped to a band around the canvas, so every coordinate stays in the
+// range a display list allows.
 //  - volume: the 12 edges of the region box (moved by the moving view) projected with the
 //    ray-march camera (camera.hpp project); each edge is one two-point Polyline in the spine's
 //    colour and width, clipped to what the camera draws (t >= 0 orthographic, in front of the
@@ -20,8 +22,15 @@
 //    horizon circle.
 //  - 2D dome: the disk the dome master fills (the frame's inscribed circle), drawn just inside
 //    its rim.
+//  - 3D dome: the region's 12 edges through the fisheye (dome_camera.hpp dome_project), as
+//    polylines of short chords, broken where an edge leaves the field of view; the rim and a
+//    cross at the zenith as context. The eye and zenith are reported (dome_camera).
+//  - seeds: a dot at every lattice point the tracer starts from (fieldline_geometry.hpp): the
+//    3D region's lattice through the camera, the meridional lattice inside the region crop.
+//    2D Cartesian flux contours have levels, not seeds; the 3D dome draws no lines.
 //  - none (1D, 3D non-Cartesian): nothing; `inactive` says why.
 #include <cstddef>
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
@@ -29,6 +38,7 @@
 #include "proto/display_list.hpp"
 #include "sim_side/geometry/box.hpp"
 #include "sim_side/geometry/camera.hpp"
+#include "sim_side/geometry/dome_camera.hpp"
 #include "sim_side/overlay/canvas_layout.hpp"
 #include "sim_side/config/config.hpp"
 #include "sim_side/geometry/metric.hpp"
@@ -44,8 +54,10 @@ struct Preview {
   CanvasLayout layout;
   Box region;                   // the framed region at the preview's time (moved), physical coords
   std::optional<Camera> camera;     // volume mode
+  std::optional<DomeCamera> dome_camera;  // volume mode, dome camera
   std::optional<SliceView> slice;   // slice modes
-  proto::DisplayList context, outline, seeds, axes, overlay;
+  proto::DisplayList context, outline, seeds, overlay;
+  std::int64_t seed_count = 0;      // seeds drawn
   std::string inactive;             // mode none: why nothing is rendered
   std::vector<Diagnostic> warnings;
   std::optional<Diagnostic> error;  // names the key at fault; nothing is drawn then
@@ -54,16 +66,9 @@ struct Preview {
 
 // The preview of `config` at sim time `time` for scene `scene` (an index into
 // config.render.scenes; it picks the colorbar, the geometry does not depend on it). With no
-// scenes the overlay is left empty (and a warning says so); an index past the end is an error.
+// scenes, or an index past the last one (accepted, as the spec's render.py does, with a
+// warning), the overlay has the axes and labels but no colorbar.
 Preview build_preview(const Config& config, std::size_t scene, double time);
-
-// The run's axes (ticks, tick labels, axis names) are part of its per-frame overlay
-// (build_frame_overlay, frame_axes.hpp), so the preview draws them with `overlay`, item for item;
-// this extension point for preview-only guides appends nothing.
-void append_preview_axes(proto::DisplayList& out, const Preview& preview, const RenderConfig& render);
-
-// Extension point for the field-line seed lattice (3D): nothing until field lines exist.
-void append_preview_seeds(proto::DisplayList& out, const Preview& preview, const RenderConfig& render);
 
 // The 8 corners of a box, corner c taking hi on axis a when bit a of c is set.
 std::vector<Vec3> box_corners(const Box& b);
