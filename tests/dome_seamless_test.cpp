@@ -22,6 +22,7 @@
 #include <ostream>
 #include <string>
 
+#include "sim_side/geometry/early_termination.hpp"
 #include "tests/dome_scene.hpp"
 
 namespace helio::test {
@@ -46,6 +47,7 @@ struct DomeCase {
   double fov;
   std::optional<double> radius;  // unset: default (half the shortest side)
   std::optional<std::array<double, 3>> position, look_at, up;
+  bool run_early_term = false;  // stop where a run with the default early_term_alpha does
 };
 
 void PrintTo(const DomeCase& c, std::ostream* os) { *os << c.name; }
@@ -58,6 +60,10 @@ DomeScene scene_for(const DomeCase& c) {
   sc.camera.position = c.position;
   sc.camera.look_at = c.look_at;
   sc.camera.up = c.up;
+  if (c.run_early_term) {
+    sc.early_term_alpha = early_term_threshold(RenderConfig{}.volume.early_term_alpha);
+    sc.ramp = {{0.0, 0.0}, {0.45, 0.0}, {1.0, 0.2}};  // dense enough that most rays stop early
+  }
   return sc;
 }
 
@@ -115,7 +121,12 @@ INSTANTIATE_TEST_SUITE_P(
                       DomeCase{"fov 180, no clip", 180.0, 0.0, {}, {}, {}},
                       DomeCase{"fov 360, no clip, eye off-centre tilted", 360.0, 0.0,
                                std::array<double, 3>{0.23, -0.31, 0.12}, std::array<double, 3>{0.9, 0.2, 0.8},
-                               std::array<double, 3>{0.0, 0.0, 1.0}}),
+                               std::array<double, 3>{0.0, 0.0, 1.0}},
+                      // The same with early termination as a run has it by default: the rays
+                      // of an opaque shell stop, and the splits still agree within 1 LSB.
+                      DomeCase{"fov 360, no clip, off-centre, run early-term", 360.0, 0.0,
+                               std::array<double, 3>{0.23, -0.31, 0.12}, std::array<double, 3>{0.9, 0.2, 0.8},
+                               std::array<double, 3>{0.0, 0.0, 1.0}, true}),
     [](const ::testing::TestParamInfo<DomeCase>& i) { return "case" + std::to_string(i.index); });
 
 }  // namespace

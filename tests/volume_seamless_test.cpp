@@ -17,7 +17,9 @@
 //    A >= early_term_alpha, leaving a transmittance of at most 1 - early_term_alpha; blocks
 //    further back keep marching, which can change the pixel by at most that transmittance
 //    times a colour-or-background in [0, 1]: (1 - early_term_alpha) * 255 LSB, plus one LSB
-//    of rgba16f rounding and the final rounding.
+//    of rgba16f rounding and the final rounding. A run never stops that early: it marches on
+//    until the transmittance is below half an 8-bit step (early_termination.hpp), within
+//    1 LSB like early_term_alpha = 1.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -27,6 +29,7 @@
 #include <string>
 
 #include "compositor/tile_decode.hpp"
+#include "sim_side/geometry/early_termination.hpp"
 #include "tests/volume_scene.hpp"
 
 namespace helio::test {
@@ -213,6 +216,16 @@ TEST(VolumeSeamless, EarlyTerminationAtDefaultAlphaIsBounded) {
   }
   const int bound = static_cast<int>(std::ceil((1.0 - sc.early_term_alpha) * 255.0 + 1.0)) + 1;
   EXPECT_LE(worst, bound);
+  // What a run marches with at that default (early_termination.hpp): the rays stop only where
+  // the light behind is under half an 8-bit step, so the splits stay within 1 LSB.
+  sc.early_term_alpha = early_term_threshold(0.99);
+  const KernelImage whole = render_kernel_whole(sc, WireFormat::rgba16f);
+  for (const Split& s : splits()) {
+    const KernelImage n = render_kernel(sc, split_at(sc.field.box, s.cuts), WireFormat::rgba16f);
+    const ImageDiff d = compare(n.frame, whole.frame);
+    std::printf("[volume early-term run default %.4f] %-22s %s\n", sc.early_term_alpha, s.name, d.summary().c_str());
+    EXPECT_LE(d.max_lsb, 1) << s.name;
+  }
 }
 
 }  // namespace

@@ -251,7 +251,7 @@ std::vector<Key> make_keys() {
        .meaning = "fixed world-space step; 0 derives it from samples", .range = ge(0)},
       {.table = "render.volume", .name = "early_term_alpha",
        .ref = HELIO_CFG(render.volume.early_term_alpha),
-       .meaning = "a ray stops once this opaque (speed only)", .range = closed(0, 1)},
+       .meaning = "a ray stops once this opaque and within half an 8-bit step of opaque (1 - 1/510), so the image does not change: speed only", .range = closed(0, 1)},
       {.table = "render.volume", .name = "preintegrate", .ref = HELIO_CFG(render.volume.preintegrate),
        .meaning = "composite each step as a segment from a pre-integrated transfer function table (3D "
                   "cameras): steep transfer functions need fewer samples"},

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "proto/tile.hpp"
+#include "sim_side/geometry/early_termination.hpp"
 #include "sim_side/geometry/lattice_limit.hpp"
 
 namespace helio {
@@ -41,7 +42,7 @@ DomeView make_dome_view(const RenderConfig& render, const DomeCamera& camera, co
   v.domain = domain;
   v.samples = render.volume.samples;
   v.step_size = render.volume.step_size;
-  v.early_term_alpha = render.volume.early_term_alpha;
+  v.early_term_alpha = early_term_threshold(render.volume.early_term_alpha);
   v.preintegrate = render.volume.preintegrate;
   return v;
 }

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "proto/tile.hpp"
+#include "sim_side/geometry/early_termination.hpp"
 #include "sim_side/geometry/lattice_limit.hpp"
 
 namespace helio {
@@ -16,7 +17,7 @@ VolumeView make_volume_view(const RenderConfig& render, const Camera& camera, co
   v.domain = domain;
   v.samples = render.volume.samples;
   v.step_size = render.volume.step_size;
-  v.early_term_alpha = render.volume.early_term_alpha;
+  v.early_term_alpha = early_term_threshold(render.volume.early_term_alpha);
   v.preintegrate = render.volume.preintegrate;
   v.shading = render.volume.shading && !v.preintegrate;
   v.ambient = render.volume.ambient;

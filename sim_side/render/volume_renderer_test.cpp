@@ -36,7 +36,10 @@ TEST(VolumeView, FromTheConfig) {
   EXPECT_EQ(v.background, rc.background);
   EXPECT_EQ(v.samples, 123);
   EXPECT_EQ(v.step_size, 0.25);
-  EXPECT_EQ(v.early_term_alpha, 0.9);
+  // Below 1 - 1/510 the light behind a stop would show: the march goes on to there.
+  EXPECT_DOUBLE_EQ(v.early_term_alpha, 1.0 - 1.0 / 510.0);
+  rc.volume.early_term_alpha = 0.9995;  // above it: as configured
+  EXPECT_EQ(make_volume_view(rc, cam, region, domain).early_term_alpha, 0.9995);
   EXPECT_EQ(v.region, region);
   EXPECT_EQ(v.domain, domain);
   EXPECT_EQ(v.camera.width, 64);
