@@ -7,6 +7,10 @@
 // need no common visibility order.
 // The host side is sim_side/render/dome_renderer.cpp; both include DomeParams from
 // dome_params.h.
+// Field-line tubes (sim_side/render/volume_tubes.hpp) are events at lattice samples, as in the
+// volume march: found in the bucket of the brick that holds the event's sample, composited
+// before that sample in (t, segment) order; an opaque one ends the ray. Their fragments merge
+// like any other.
 //
 // Frames, as in the volume ray-march: local world (relative to the region centre) for the
 // camera, code coordinates (cell units) for the slab tests and sampling.
@@ -21,6 +25,7 @@
 #include "trilinear.cl"
 
 #include "dome_params.h"
+#include "tubes.cl"
 
 // Pre-integrated segments instead of point samples: a build of its own, as in raymarch.cl.
 #ifndef HELIO_PREINTEGRATE
@@ -31,7 +36,12 @@
 __kernel void dome(DomeParams p, Normalization norm, __global const float* field,
                    __global const float4* lut, __global float4* out, __global float* depth,
                    __global const float4* pi_table, __global const float4* pi_lut,
-                   __global const float* pi_interval_log) {
+                   __global const float* pi_interval_log,
+                   __global const float4* tube_segs,     // 4 per segment (tubes.cl), local world
+                   __global const uint* tube_offsets,    // per brick + 1
+                   __global const uint* tube_items,
+                   __global const float* tube_strength,  // |field|, the block with ghosts
+                   __global const float4* tube_lut, Normalization tube_norm) {
   int gx = get_global_id(0), gy = get_global_id(1);
   if (gx >= p.fw || gy >= p.fh) return;
   float px = (float)(p.fx0 + gx) + 0.5f;
@@ -47,11 +57,11 @@ __kernel void dome(DomeParams p, Normalization norm, __global const float* field
     float theta = q * p.half_fov;
     float ct = cos(theta);
     float sq = q > 0.0f ? sin(theta) / q : p.half_fov;  // sin(theta) / q -> half_fov at q = 0
-    float oc[3], dc[3];
+    float oc[3], dc[3], dw[3];
     for (int a = 0; a < 3; ++a) {
-      float d = ct * p.zenith[a] + sq * (u * p.right[a] + v * p.up[a]);
+      dw[a] = ct * p.zenith[a] + sq * (u * p.right[a] + v * p.up[a]);
       oc[a] = p.eye[a] * p.inv_h[a] + p.centre_code[a];
-      dc[a] = d * p.inv_h[a];
+      dc[a] = dw[a] * p.inv_h[a];
     }
     float b0, b1;
     if (slab(oc, dc, p.march_lo, p.march_hi, &b0, &b1) && b0 < p.t_clip) {
@@ -62,27 +72,90 @@ __kernel void dome(DomeParams p, Normalization norm, __global const float* field
       float ds = p.ds;
       int k = first_sample(b0, ds);
       float t = (float)k * ds;
-      if (HELIO_PREINTEGRATE) {
-        // Segments over [b0, min(b1, clip radius)): the clip cuts the last step as a face does.
-        float t_hi = fmin(t_stop, p.t_clip);
-        int b_next = k;
-        march_segments(field, blo, bn, oc, dc, ds, b0, t_hi, pi_table, pi_lut, pi_interval_log, norm, p.inv_ds0,
-                       p.early_term, k, max(first_sample(t_hi, ds), k), &b_next, &C, &A);
+      // Pre-integrated segments over [b0, min(b1, clip radius)): the clip cuts the last step as
+      // a face does. With tubes they run in pieces between the tubes' samples.
+      float t_hi = fmin(t_stop, p.t_clip);
+      int k_end = max(first_sample(t_hi, ds), k);
+      int b_next = k;
+      int alive = 1;
+      if (HELIO_PREINTEGRATE && !p.tubes_on) {
+        if (p.volume_on)
+          march_segments(field, blo, bn, oc, dc, ds, b0, t_hi, pi_table, pi_lut, pi_interval_log, norm, p.inv_ds0,
+                         p.early_term, k, k_end, &b_next, &C, &A);
         t = t_stop;  // done: the point loop below does not run
       }
-      while (t < t_stop && k < p.k_clip) {
+      int k_seg = k;  // pre-integrated with tubes: the first sample not composited yet
+      int k_hi = min(max(first_sample(t_stop, ds), k), p.k_clip);  // the block's samples end here
+      // Tubes: a brick's bucket is searched when the ray enters the brick (its samples there are
+      // contiguous) for the next event whose sample lies in it, and again after each event.
+      TubeBrickFilter in_brick;
+      in_brick.on = 1;
+      in_brick.brick = -1;
+      in_brick.shift = p.brick_shift;
+      in_brick.blo = blo;
+      in_brick.nbr = (int3)(p.brick_n[0], p.brick_n[1], p.brick_n[2]);
+      for (int a = 0; a < 3; ++a) {
+        in_brick.oc[a] = oc[a];
+        in_brick.dc[a] = dc[a];
+      }
+      TubeEvent ev;
+      int next_k = -1;
+      uint i0 = 0, i1 = 0;
+      while (alive && t < t_stop && k < p.k_clip) {
         float3 x = (float3)(oc[0] + t * dc[0], oc[1] + t * dc[1], oc[2] + t * dc[2]);
-        float s = trilinear(field, blo, bn, x);
-        if (isfinite(s)) {
-          float4 c = helio_lookup(lut, norm.n_lut, helio_normalize(norm, s));
-          float w = (1.0f - A) * c.w;
-          C += w * c.xyz;
-          A += w;
-          if (A >= p.early_term) break;
+        if (p.tubes_on) {
+          int brick = helio_sample_brick(&in_brick, t);
+          if (brick != in_brick.brick) {
+            in_brick.brick = brick;
+            i0 = tube_offsets[brick];
+            i1 = tube_offsets[brick + 1];
+            ev.t = -INFINITY;
+            ev.id = 0;
+            next_k = i0 < i1 ? helio_tube_event(p.eye, dw, tube_segs, tube_items, i0, i1, ds, k, k_hi, 0.0f,
+                                                p.tube_per_t, p.tube_min, 0.0f, p.tube_px_per_t, ev.t, ev.id,
+                                                &in_brick, &ev)
+                             : -1;
+          }
+          while (next_k == k) {
+            if (HELIO_PREINTEGRATE && p.volume_on) {
+              alive = march_segments(field, blo, bn, oc, dc, ds, b0, t_hi, pi_table, pi_lut, pi_interval_log, norm,
+                                     p.inv_ds0, p.early_term, k_seg, k, &b_next, &C, &A);
+              k_seg = k;
+              if (!alive) break;
+            }
+            float3 rgb = (float3)(p.tube_rgb[0], p.tube_rgb[1], p.tube_rgb[2]);
+            if (!p.tube_mono)
+              rgb = helio_lookup(tube_lut, tube_norm.n_lut,
+                                 helio_normalize(tube_norm, trilinear(tube_strength, blo, bn, x))).xyz;
+            float w = (1.0f - A) * ev.alpha;
+            C += w * ev.shade * rgb;
+            if (ev.alpha >= 1.0f) {
+              A = 1.0f;
+              alive = 0;
+              break;
+            }
+            A += w;
+            next_k = helio_tube_event(p.eye, dw, tube_segs, tube_items, i0, i1, ds, k, k_hi, 0.0f, p.tube_per_t,
+                                      p.tube_min, 0.0f, p.tube_px_per_t, ev.t, ev.id, &in_brick, &ev);
+          }
+          if (!alive) break;
+        }
+        if (!HELIO_PREINTEGRATE && p.volume_on) {
+          float s = trilinear(field, blo, bn, x);
+          if (isfinite(s)) {
+            float4 c = helio_lookup(lut, norm.n_lut, helio_normalize(norm, s));
+            float w = (1.0f - A) * c.w;
+            C += w * c.xyz;
+            A += w;
+            if (A >= p.early_term) break;
+          }
         }
         ++k;
         t = (float)k * ds;
       }
+      if (HELIO_PREINTEGRATE && p.tubes_on && p.volume_on && alive)
+        march_segments(field, blo, bn, oc, dc, ds, b0, t_hi, pi_table, pi_lut, pi_interval_log, norm, p.inv_ds0,
+                       p.early_term, k_seg, k_end, &b_next, &C, &A);
     }
   }
   out[gx + p.fw * gy] = (float4)(C, A);

@@ -19,6 +19,13 @@ typedef struct {
   helio_i32 fx0, fy0, fw, fh;  // footprint: first pixel and size
   helio_i32 block_lo[3], block_n[3];  // the block's active cells (global index, count)
   helio_f32 inv_ds0;           // pre-integrated builds: 1 / ds0, world units
+  // Field-line tubes (tubes.cl), as in the volume march: radius max(tube_min, tube_per_t t)
+  // and a pixel's width tube_px_per_t t (the fisheye's radial pixel); buckets per brick of
+  // 1 << brick_shift cells, brick_n per axis.
+  helio_i32 tubes_on, volume_on, tube_mono;
+  helio_f32 tube_per_t, tube_min, tube_px_per_t;
+  helio_f32 tube_rgb[3];
+  helio_i32 brick_shift, brick_n[3];
 } DomeParams;
 
 HELIO_ABI_END

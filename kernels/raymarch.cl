@@ -342,9 +342,12 @@ __kernel void raymarch(MarchParams p, Normalization norm, __global const float* 
           TubeEvent ev;
           ev.t = -INFINITY;
           ev.id = 0;
+          TubeBrickFilter any;  // the brick's samples are [k, k_end) already
+          any.on = 0;
           for (;;) {
             int tube_k = helio_tube_event(o, d, tube_segs, tube_items, i0, i1, ds, k, k_end, p.tube_radius,
-                                          p.tube_per_t, p.tube_min, p.tube_px0, p.tube_px_per_t, ev.t, ev.id, &ev);
+                                          p.tube_per_t, p.tube_min, p.tube_px0, p.tube_px_per_t, ev.t, ev.id,
+                                          &any, &ev);
             if (tube_k < 0) break;
             if (visible) alive = MARCH(k, tube_k);
             if (!alive) break;

@@ -79,11 +79,26 @@ typedef struct {
 } TubeEvent;
 
 // The first tube event after (after_t, after_id) in (t, id) order among the bucket's segments
-// items[i0 .. i1) whose sample lies in [k_lo, k_hi). Returns that sample's k, or -1.
+// items[i0 .. i1) whose sample lies in [k_lo, k_hi) (and, with in_brick.on, in that brick).
+// Returns that sample's k, or -1.
+typedef struct {
+  int on;          // 0: any sample in [k_lo, k_hi)
+  int brick;       // the brick (x fastest) the sample must lie in
+  int shift;       // cells per brick edge = 1 << shift
+  int3 blo, nbr;   // the block's first cell, bricks per axis
+  float oc[3], dc[3];  // the ray in code coordinates
+} TubeBrickFilter;
+
+inline int helio_sample_brick(const TubeBrickFilter* f, float t) {
+  float3 x = (float3)(f->oc[0] + t * f->dc[0], f->oc[1] + t * f->dc[1], f->oc[2] + t * f->dc[2]);
+  int3 bi = clamp(convert_int3(floor(x - convert_float3(f->blo))) >> f->shift, (int3)(0), f->nbr - 1);
+  return bi.x + f->nbr.x * (bi.y + f->nbr.y * bi.z);
+}
+
 inline int helio_tube_event(const float o[3], const float d[3], __global const float4* segs,
                             __global const uint* items, uint i0, uint i1, float ds, int k_lo, int k_hi,
                             float radius, float radius_per_t, float min_radius, float px0, float px_per_t,
-                            float after_t, uint after_id, TubeEvent* ev) {
+                            float after_t, uint after_id, const TubeBrickFilter* in_brick, TubeEvent* ev) {
   int best_k = -1;
   ev->t = INFINITY;
   for (uint it = i0; it < i1; ++it) {
@@ -105,6 +120,7 @@ inline int helio_tube_event(const float o[3], const float d[3], __global const f
     if (!(t < ev->t)) continue;  // the first segment keeps a tie
     int k = (int)floor(t / ds + 0.5f);
     if (k < k_lo || k >= k_hi) continue;
+    if (in_brick->on && helio_sample_brick(in_brick, (float)k * ds) != in_brick->brick) continue;
     best_k = k;
     ev->t = t;
     ev->id = id;

@@ -42,7 +42,7 @@ Traced3D trace3d(const std::function<Vec3(const Vec3&)>& f, FieldLinesConfig cfg
   t.field = cb.field;
   const Box box = domain_box(t.grid);
   const CameraBuild cam = make_camera(CameraConfig{}, box, 128, 128);
-  t.lines = trace_volume_lines(*cb.field, t.grid, box, cam.camera, cfg);
+  t.lines = trace_volume_lines(*cb.field, t.grid, box, camera_pixel_world(cam.camera, box), cfg);
   t.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
   t.step = CartesianLineField(*cb.field, t.grid, cfg.step_frac).step({});
   return t;

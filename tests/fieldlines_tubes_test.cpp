@@ -19,6 +19,8 @@
 #include "sim_side/fieldlines/line_style.hpp"
 #include "tests/reference/tube_reference.hpp"
 #include "tests/vector_source.hpp"
+#include "sim_side/render/scene_renderer.hpp"
+#include "tests/dome_scene.hpp"
 #include "tests/volume_scene.hpp"
 
 namespace helio::test {
@@ -52,7 +54,8 @@ TubeFrame render_tubes(const TubeCase& c, const std::vector<CellBox>& boxes,
   const CoarseBuild cb = build_coarse_field(src, VectorField::B, out.grid, c.lines.bin, boxes, MPI_COMM_NULL);
   EXPECT_TRUE(cb.field) << cb.error;
   if (given_lines) out.lines.set.lines = *given_lines;
-  else out.lines = trace_volume_lines(*cb.field, out.grid, out.view.region, out.view.camera, c.lines);
+  else out.lines = trace_volume_lines(*cb.field, out.grid, out.view.region,
+                                   camera_pixel_world(out.view.camera, out.view.region), c.lines);
   HaloExchange halo(boxes, sc.field.box, 3, MPI_COMM_NULL);
   std::vector<ScalarBlock> strength;
   std::string err;
@@ -441,6 +444,172 @@ TEST(FieldLinesTubes, SeamlessOverBlocks) {
   // up to it, then the tube.
   in.scene.preintegrate = true;
   expect_tubes_seamless(in, "tubes in a pre-integrated volume, persp");
+}
+
+// --- under the 3D dome camera ------------------------------------------------------------
+
+// The tubes of `c` under a dome camera, rendered over `boxes` by the dome renderer and merged
+// by depth as the compositor does (early termination off, as for the seams above).
+struct DomeTubeFrame {
+  Rgb8Image frame;
+  FrameLines lines;
+  std::vector<float> strength;  // global fine |B|
+  DomeView view;
+  LineStyle style;
+};
+
+DomeTubeFrame render_dome_tubes(const TubeCase& c, const CameraConfig& camera, const std::vector<CellBox>& boxes,
+                                WireFormat wire = WireFormat::rgba16f) {
+  DomeTubeFrame out;
+  const VolumeScene& sc = c.scene;
+  const MetricGeometry grid = sc.grid();
+  const DomeCameraBuild cb = make_dome_camera(camera, sc.domain(), sc.width, sc.width);
+  EXPECT_FALSE(cb.error.has_value()) << (cb.error ? cb.error->message : "");
+  out.view.camera = cb.camera;
+  set_march_view(out.view, sc);
+  out.view.early_term_alpha = 1.0;
+  AnalyticVectorSource src(grid, c.field);
+  const CoarseBuild coarse = build_coarse_field(src, VectorField::B, grid, c.lines.bin, boxes, MPI_COMM_NULL);
+  EXPECT_TRUE(coarse.field) << coarse.error;
+  out.lines = trace_volume_lines(*coarse.field, grid, out.view.region, dome_pixel_world(cb.camera, out.view.region),
+                                 c.lines);
+  HaloExchange halo(boxes, sc.field.box, 3, MPI_COMM_NULL);
+  std::vector<ScalarBlock> strength;
+  std::string err;
+  EXPECT_TRUE(prepare_line_strength(VectorField::B, src, halo, 3, strength, &err)) << err;
+  out.strength = make_field(sc.field.box, 3, [&](double x, double y, double z) {
+                   return norm(src.field(physical_from_code(grid, Vec3{x, y, z})));
+                 }).values;
+  const auto range = line_color_range(c.lines, out.lines.set);
+  out.style = make_line_style(c.lines, range.first, range.second, 256, &err);
+  VolumeTubes tubes;
+  tubes.lines = out.lines.set.lines;
+  tubes.style = out.style;
+  tubes.radius_px = c.lines.tube_px;
+  tubes.volume = c.volume;
+  const std::vector<ScalarBlock> vol = c.volume ? make_blocks(sc.field, boxes) : std::vector<ScalarBlock>{};
+  std::vector<const ScalarBlock*> ptrs;
+  for (std::size_t i = 0; i < boxes.size(); ++i) {
+    tubes.strength.push_back(&strength[i]);
+    ptrs.push_back(c.volume ? &vol[i] : &strength[i]);
+  }
+  DomeRenderer renderer(volume_runtime());
+  DomeFrame f = renderer.render(out.view, grid, ptrs, build_lut(*find_colormap(sc.colormap), sc.ramp, sc.n_lut),
+                                make_normalization(sc.min, sc.max, sc.log), wire, &tubes);
+  EXPECT_TRUE(f.ok()) << f.error;
+  const std::array<float, 3> bg{static_cast<float>(sc.background[0]), static_cast<float>(sc.background[1]),
+                                static_cast<float>(sc.background[2])};
+  out.frame = composite(f.tiles, static_cast<std::uint32_t>(sc.width), static_cast<std::uint32_t>(sc.width), bg);
+  return out;
+}
+
+CameraConfig dome_camera(double fov, double radius, std::array<double, 3> eye, std::array<double, 3> look_at) {
+  CameraConfig cam;
+  cam.mode = CameraMode::dome;
+  cam.dome_fov = fov;
+  cam.dome_radius = radius;
+  cam.position = eye;
+  cam.look_at = look_at;
+  return cam;
+}
+
+// Under the dome the tubes are what the double reference draws with the fisheye's rays and
+// pixel: the hemisphere from inside the box with a clip radius, and the full sphere from an
+// eye off-centre without one.
+TEST(FieldLinesTubes, DomeTubesMatchTheReference) {
+  TubeCase c = base_case([](const Vec3& p) { return Vec3{-p[1] + 0.2, p[0], 0.4 + 0.3 * p[2] * p[2]}; });
+  c.lines.color.reset();
+  c.lines.colormap = "inferno";
+  c.lines.seed_px = 20;
+  c.scene.width = 128;
+  c.scene.samples = 200;
+  c.scene.background = {0.1, 0.1, 0.2};
+  // (seed_px: the full sphere's pixel is wider, so its seeds are spaced wider)
+  for (const auto& [cam, seed_px] : {std::pair{dome_camera(180.0, 0.9, {0.05, -0.1, 0.0}, {0.05, -0.1, 1.0}), 20.0},
+                                     std::pair{dome_camera(360.0, 0.0, {0.23, -0.31, 0.12}, {0.9, 0.2, 0.8}), 8.0}}) {
+    c.lines.seed_px = seed_px;
+    const DomeTubeFrame f = render_dome_tubes(c, cam, {c.scene.field.box});
+    reference::TubeRefScene rs;
+    rs.lines = f.lines.set.lines;
+    rs.strength = f.strength;
+    rs.cells = c.scene.field.box.n;
+    rs.domain = c.scene.domain();
+    rs.region = f.view.region;
+    rs.ds = dome_step(f.view);
+    rs.radius_px = c.lines.tube_px;
+    rs.colormap = find_colormap(c.lines.colormap);
+    rs.norm = f.style.norm;
+    rs.background = c.scene.background;
+    reference::DomeRefCamera rc;
+    rc.eye = f.view.camera.eye;
+    rc.zenith = f.view.camera.zenith;
+    rc.right = f.view.camera.right;
+    rc.up = f.view.camera.up;
+    rc.fov_deg = f.view.camera.fov_deg;
+    rc.clip_radius = f.view.camera.clip_radius;
+    rc.size = c.scene.width;
+    reference::MarchRefScene ms;
+    set_march_reference(ms, c.scene);
+    const reference::TubeRefImage r = reference::render_tube_reference(rc, rs, reference::dome_ref_lattice(rc, ms).k_clip);
+    int worst = 0;
+    std::int64_t hits = 0, ties = 0;
+    for (std::size_t p = 0; p < r.hit.size(); ++p) {
+      hits += r.hit[p];
+      if (r.ambiguous[p]) {
+        ++ties;
+        continue;
+      }
+      for (int ch = 0; ch < 3; ++ch)
+        worst = std::max(worst, std::abs(int(f.frame.pixels[3 * p + ch]) - int(r.rgb8[3 * p + ch])));
+    }
+    std::printf("[fieldlines dome tubes] fov %.0f, clip %.2f: %zu lines, %lld tube px, max %d LSB against the "
+                "reference, %lld tie px left out\n",
+                cam.dome_fov, f.view.camera.clip_radius, f.lines.set.lines.size(), static_cast<long long>(hits), worst,
+                static_cast<long long>(ties));
+    EXPECT_GT(hits, 1500);
+    EXPECT_LE(worst, 1);
+    EXPECT_LT(ties, hits / 20);
+    save_artifact(f.frame, std::string("fieldlines_dome_tubes_") + (cam.dome_fov > 180 ? "360" : "180"));
+  }
+}
+
+// Split into 8 and 27 blocks, merged by depth, the dome's tubes (alone, inside a volume, and
+// in a pre-integrated one) equal the one-block dome within 1 LSB on the default wire.
+TEST(FieldLinesTubes, DomeTubesSeamlessOverBlocks) {
+  TubeCase alone = base_case([](const Vec3& p) { return Vec3{-p[1] + 0.2, p[0], 0.4 + 0.3 * p[2] * p[2]}; });
+  alone.lines.color.reset();
+  alone.lines.seed_px = 14;
+  alone.scene.width = 128;
+  alone.scene.samples = 200;
+  TubeCase in = alone;
+  in.scene.field = gaussian_blobs(48);
+  in.volume = true;
+  TubeCase pre = in;
+  pre.scene.preintegrate = true;
+  const CameraConfig cam = dome_camera(360.0, 0.0, {0.23, -0.31, 0.12}, {0.9, 0.2, 0.8});
+  const CellBox g = alone.scene.field.box;
+  const std::vector<std::vector<CellBox>> splits{split_at(g, {{{29}, {17}, {26}}}),
+                                                 split_at(g, {{{11, 30}, {16, 33}, {7, 29}}})};
+  for (const auto& [name, c] : {std::pair{"alone", alone}, std::pair{"inside a volume", in},
+                                std::pair{"in a pre-integrated volume", pre}}) {
+    const DomeTubeFrame one = render_dome_tubes(c, cam, {g});
+    for (const auto& boxes : splits) {
+      const DomeTubeFrame many = render_dome_tubes(c, cam, boxes);
+      const ImageDiff d = compare(one.frame, many.frame);
+      std::printf("[fieldlines dome seamless] tubes %-26s %zu blocks vs 1: %s\n", name, boxes.size(),
+                  d.summary().c_str());
+      EXPECT_LE(d.max_lsb, 1) << name << ", " << boxes.size() << " blocks";
+    }
+  }
+}
+
+// The run's dome scenes trace and draw the lines (they drew none before, silently).
+TEST(FieldLinesTubes, TheDomeScenesDrawLines) {
+  FrameKind kind;
+  kind.mode = RenderMode::volume;
+  kind.dome = true;
+  kind.composite = proto::CompositeMode::abuffer;
+  EXPECT_TRUE(make_scene_renderer(kind, volume_runtime())->draws_lines());
 }
 
 }  // namespace

@@ -593,8 +593,7 @@ TEST(Preview, EveryExamplePreviews) {
       EXPECT_FALSE(p.outline.items.empty()) << e.path();
       for (const Diagnostic& d : p.warnings) EXPECT_EQ(d.message.find("not rendered"), std::string::npos) << d.message;
       const bool lines = r.config.render.fieldlines_needed();
-      const bool traced = p.mode.mode == RenderMode::meridional_slice ||
-                          (p.mode.mode == RenderMode::volume && !p.dome_camera);  // 2D flat: contours
+      const bool traced = p.mode.mode == RenderMode::meridional_slice || p.mode.mode == RenderMode::volume;  // 2D flat: contours
       EXPECT_EQ(p.seed_count > 0, lines && traced) << e.path() << " scene " << s;
       const bool lines_alone = r.config.render.scenes[s].request.quantity == Quantity::FieldLines;
       if (lines_alone && !r.config.render.fieldlines.color) {

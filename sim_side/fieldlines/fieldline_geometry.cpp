@@ -17,8 +17,14 @@ double camera_pixel_world(const Camera& cam, const Box& region) {
   return cam.ortho_height / cam.height;
 }
 
-SeedLattice volume_seed_lattice(const Box& region, const Camera& camera, const FieldLinesConfig& config) {
-  const double spacing = config.seed_px * camera_pixel_world(camera, region);
+double dome_pixel_world(const DomeCamera& cam, const Box& region) {
+  const double reach = cam.clip_radius > 0.0 ? cam.clip_radius : 0.5 * box_diagonal(region);
+  const double dist = std::max(norm(box_center(region) - cam.eye), 0.5 * reach);
+  return 2.0 * cam.half_fov / cam.width * dist;
+}
+
+SeedLattice volume_seed_lattice(const Box& region, double pixel_world, const FieldLinesConfig& config) {
+  const double spacing = config.seed_px * pixel_world;
   return make_seed_lattice(region.lo, region.hi, 3, spacing, config.seed_max);
 }
 
@@ -36,10 +42,10 @@ bool in_meridional_region(const Vec3& p, const Box& region) {
 }
 
 FrameLines trace_volume_lines(const CoarseField& field, const MetricGeometry& grid, const Box& region,
-                              const Camera& camera, const FieldLinesConfig& config) {
+                              double pixel_world, const FieldLinesConfig& config) {
   FrameLines out;
   const CartesianLineField lf(field, grid, config.step_frac);
-  out.lattice = volume_seed_lattice(region, camera, config);
+  out.lattice = volume_seed_lattice(region, pixel_world, config);
   TraceLimits lim;
   lim.max_steps = config.max_steps;
   lim.max_length = config.max_length * box_diagonal(domain_box(grid));

@@ -16,6 +16,7 @@
 
 #include "sim_side/geometry/box.hpp"
 #include "sim_side/geometry/camera.hpp"
+#include "sim_side/geometry/dome_camera.hpp"
 #include "sim_side/fieldlines/coarse_field.hpp"
 #include "sim_side/config/config.hpp"
 #include "sim_side/fieldlines/fieldline_tracer.hpp"
@@ -32,9 +33,10 @@ struct FrameLines {
   SeedLattice lattice;
 };
 
-// 3D minkowski: lines in world coordinates.
+// 3D minkowski: lines in world coordinates; `pixel_world` is the world size of a pixel the
+// seed spacing is measured in (camera_pixel_world, dome_pixel_world).
 FrameLines trace_volume_lines(const CoarseField& field, const MetricGeometry& grid, const Box& region,
-                              const Camera& camera, const FieldLinesConfig& config);
+                              double pixel_world, const FieldLinesConfig& config);
 
 // 2D spherical-type: lines in the meridional plane (X, Z, 0), X >= 0. `region` is the
 // resolved render region in (r, theta) (seeds outside it are not used).
@@ -43,11 +45,15 @@ FrameLines trace_meridional_lines(const CoarseField& field, const MetricGeometry
 
 // World size of one pixel at the region centre.
 double camera_pixel_world(const Camera& camera, const Box& region);
+// The same for the dome's fisheye (a pixel spans 2 half_fov / width radians): at the region
+// centre, or half-way out along the rays (half the clip radius, else a quarter of the region's
+// diagonal) when the eye sits nearer the centre than that.
+double dome_pixel_world(const DomeCamera& camera, const Box& region);
 
 // The seed lattices the two trace from (helio-preview draws them without a field): over the
 // 3D region, and over the meridional frame's X >= 0 half, where a point seeds only inside the
 // region crop (in_meridional_region; the tracer also needs it inside the grid's wedge).
-SeedLattice volume_seed_lattice(const Box& region, const Camera& camera, const FieldLinesConfig& config);
+SeedLattice volume_seed_lattice(const Box& region, double pixel_world, const FieldLinesConfig& config);
 SeedLattice meridional_seed_lattice(const SliceView& view, const FieldLinesConfig& config);
 bool in_meridional_region(const Vec3& p, const Box& region);
 

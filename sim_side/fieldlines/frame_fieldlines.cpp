@@ -42,9 +42,9 @@ bool prepare_fieldline_inputs(const FieldLinesConfig& config, FieldSource& sourc
 }
 
 FieldLineFrame build_volume_fieldlines(const CoarseField& coarse, const MetricGeometry& grid, const Box& region,
-                                       const Camera& camera, const FieldLinesConfig& config, int n_lut) {
+                                       double pixel_world, const FieldLinesConfig& config, int n_lut) {
   FieldLineFrame f;
-  f.volume_lines = trace_volume_lines(coarse, grid, region, camera, config);
+  f.volume_lines = trace_volume_lines(coarse, grid, region, pixel_world, config);
   const auto range = line_color_range(config, f.volume_lines.set);
   f.color_min = range.first;
   f.color_max = range.second;

@@ -47,8 +47,9 @@ struct FieldLineFrame {
   std::string error;
 };
 
+// 3D: `pixel_world` as for trace_volume_lines (the orthographic, perspective or dome camera's).
 FieldLineFrame build_volume_fieldlines(const CoarseField& coarse, const MetricGeometry& grid, const Box& region,
-                                       const Camera& camera, const FieldLinesConfig& config, int n_lut);
+                                       double pixel_world, const FieldLinesConfig& config, int n_lut);
 FieldLineFrame build_slice_fieldlines(const CoarseField& coarse, const MetricGeometry& grid, const SliceView& view,
                                       const Box& region, const FieldLinesConfig& config, int n_lut);
 

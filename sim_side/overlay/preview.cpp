@@ -341,8 +341,22 @@ void add_seeds(Preview& p, const RenderConfig& r, const FrameSetup& f) {
   if (!r.fieldlines_needed()) return;
   const ClipRect clip = clip_rect(p.layout);
   const double ox = p.layout.region.x, oy = p.layout.region.y;
+  if (f.dome) {
+    const DomeCamera& cam = f.dome->camera;
+    const SeedLattice l = volume_seed_lattice(f.dome->region, dome_pixel_world(cam, f.dome->region), r.fieldlines);
+    for (int k = 0; k < l.n[2]; ++k)
+      for (int j = 0; j < l.n[1]; ++j)
+        for (int i = 0; i < l.n[0] && p.seed_count < kMaxSeedDots; ++i) {
+          const std::optional<DomePoint> q = dome_project(cam, l.seed(i, j, k));
+          if (!q || q->zenith_angle > cam.half_fov || (cam.clip_radius > 0.0 && q->distance > cam.clip_radius)) continue;
+          add_seed(p.seeds, {ox + q->px, oy + q->py}, clip);
+          ++p.seed_count;
+        }
+    return;
+  }
   if (f.volume) {
-    const SeedLattice l = volume_seed_lattice(f.volume->region, f.volume->camera, r.fieldlines);
+    const SeedLattice l =
+        volume_seed_lattice(f.volume->region, camera_pixel_world(f.volume->camera, f.volume->region), r.fieldlines);
     for (int k = 0; k < l.n[2]; ++k)
       for (int j = 0; j < l.n[1]; ++j)
         for (int i = 0; i < l.n[0] && p.seed_count < kMaxSeedDots; ++i) {
@@ -459,8 +473,7 @@ Preview build_preview(const Config& given, std::size_t scene, double time) {
     if (shown.auto_min || shown.auto_max) stand_in(v, "its range");
     colors = colorbar_colors(shown, r.n_lut);
     // The lines' colorbar too, over their fixed range or the stand-in a run starts from.
-    const bool draws_lines = !(p.mode.mode == RenderMode::volume && frame.kind.dome);  // the 3D dome draws none
-    if (draws_lines) lines = lines_colorbar(shown, fl, line_range.lo, line_range.hi, r.n_lut);
+    lines = lines_colorbar(shown, fl, line_range.lo, line_range.hi, r.n_lut);
     if (lines && lines_auto) stand_in(line_range, "the lines' colour range");
   }
   FrameOverlayBuild o = build_frame_overlay(frame, r, layout, shown, colors, lines ? &*lines : nullptr);

@@ -26,8 +26,9 @@
 //    polylines of short chords, broken where an edge leaves the field of view; the rim and a
 //    cross at the zenith as context. The eye and zenith are reported (dome_camera).
 //  - seeds: a dot at every lattice point the tracer starts from (fieldline_geometry.hpp): the
-//    3D region's lattice through the camera, the meridional lattice inside the region crop.
-//    2D Cartesian flux contours have levels, not seeds; the 3D dome draws no lines.
+//    3D region's lattice through the camera (the dome's: those in its field of view and clip
+//    radius), the meridional lattice inside the region crop. 2D Cartesian flux contours have
+//    levels, not seeds.
 //  - none (1D, 3D non-Cartesian): nothing; `inactive` says why.
 #include <cstddef>
 #include <cstdint>

@@ -9,6 +9,7 @@
 #include "sim_side/render/device/kernel_args.hpp"
 #include "sim_side/render/march_frame.hpp"
 #include "sim_side/render/tile_builder.hpp"
+#include "sim_side/render/tube_buckets.hpp"
 
 namespace helio {
 
@@ -18,7 +19,8 @@ DomeRenderer::DomeRenderer(OpenClRuntime& runtime) : rt_(&runtime), march_(runti
 
 DomeFrame DomeRenderer::render(const DomeView& view, const MetricGeometry& grid,
                                std::span<const ScalarBlock* const> blocks, std::span<const Rgba> reference_lut,
-                               const ValueNormalization& normalization, WireFormat wire) {
+                               const ValueNormalization& normalization, WireFormat wire,
+                               const VolumeTubes* tubes) {
   DomeFrame frame;
   const DomeCamera& cam = view.camera;
   if (const auto e = dome_view_error(view, grid)) {
@@ -27,6 +29,10 @@ DomeFrame DomeRenderer::render(const DomeView& view, const MetricGeometry& grid,
   }
   frame.error = lut_error(reference_lut);
   if (!frame.error.empty()) return frame;
+  if (tubes && !tubes->style.mono && (tubes->strength.size() != blocks.size() || tubes->style.lut.size() < 2)) {
+    frame.error = "dome renderer: tubes coloured by |field| need one strength block per block and a LUT";
+    return frame;
+  }
   const double ds = dome_step(view);
   const std::vector<Rgba> lut = frame_lut(reference_lut, ds, view.domain, view.preintegrate);
 
@@ -47,6 +53,27 @@ DomeFrame DomeRenderer::render(const DomeView& view, const MetricGeometry& grid,
   p.early_term = static_cast<cl_float>(view.early_term_alpha);
   p.width = cam.width;
   p.height = cam.height;
+  // Tubes: the world radius of radius_px fisheye pixels at the depth t, never under half a step.
+  p.volume_on = !tubes || tubes->volume ? 1 : 0;
+  p.brick_shift = kTubeBrickShift;
+  std::vector<LineSegment> tube_segments;
+  const double px_per_t = 2.0 * cam.half_fov / cam.width;
+  if (tubes) {
+    p.tube_mono = tubes->style.mono ? 1 : 0;
+    if (tubes->style.mono)
+      for (int a = 0; a < 3; ++a) p.tube_rgb[a] = (*tubes->style.mono)[a];
+    p.tube_per_t = static_cast<cl_float>(tubes->radius_px * px_per_t);
+    p.tube_min = static_cast<cl_float>(0.5 * ds);
+    p.tube_px_per_t = static_cast<cl_float>(px_per_t);
+    tube_segments = line_segments(tubes->lines, [&](const Vec3& q) { return q - region.centre; });
+  }
+  const TubeScale tube_scale{0.0, p.tube_per_t, p.tube_min, 0.0, p.tube_px_per_t};
+  std::vector<float> tube_lut_floats;
+  if (tubes && !tubes->style.mono) tube_lut_floats = lut_floats(tubes->style.lut, /*opaque=*/true);
+  if (tube_lut_floats.empty()) tube_lut_floats.assign(8, 0.0f);
+  const kernel_abi::Normalization tube_norm =
+      normalization_arg(tubes ? tubes->style.norm : ValueNormalization{false, 0.0, 0.0}, tube_lut_floats.size() / 4);
+  const cl::Buffer& tube_lut_buf = upload(*rt_, tube_lut_, tube_lut_floats);
 
   const kernel_abi::Normalization norm = normalization_arg(normalization, lut.size());
   const cl::Buffer& lut_buf = upload(*rt_, lut_, lut);
@@ -97,6 +124,31 @@ DomeFrame DomeRenderer::render(const DomeView& view, const MetricGeometry& grid,
     march.setArg(4, out_buf);
     march.setArg(5, depth_buf);
     pi.set_args(march, 6, lut_buf);
+    // The block's tube buckets, one per brick, in the local world frame: segments within reach
+    // of the block's farthest sample (its far corner, or the clip radius).
+    SegmentBuckets buckets;
+    const std::array<int, 3> bricks = tube_bricks(block.box);
+    if (tubes) {
+      double far = 0.0;
+      for (int c = 0; c < 8; ++c) {
+        const Vec3 q{(c & 1) ? span.world.hi[0] : span.world.lo[0], (c & 2) ? span.world.hi[1] : span.world.lo[1],
+                     (c & 4) ? span.world.hi[2] : span.world.lo[2]};
+        far = std::max(far, helio::norm(q - cam.eye));
+      }
+      if (cam.clip_radius > 0.0) far = std::min(far, cam.clip_radius);
+      buckets = bucket_block_tubes(tube_segments, grid, block.box, region.centre, tube_scale, far, ds);
+    }
+    p.tubes_on = !buckets.empty() ? 1 : 0;
+    for (int a = 0; a < 3; ++a) p.brick_n[a] = bricks[a];
+    if (buckets.offsets.empty()) buckets.offsets.assign(2, 0);
+    march.setArg(0, sizeof(p), &p);
+    march.setArg(9, upload(*rt_, tube_segs_, buckets.segments));
+    march.setArg(10, upload(*rt_, tube_offsets_, buckets.offsets));
+    march.setArg(11, upload(*rt_, tube_items_, buckets.items));
+    if (p.tubes_on && !p.tube_mono) march.setArg(12, upload(*rt_, tube_strength_, tubes->strength[bi]->data));
+    else march.setArg(12, grow(*rt_, tube_strength_, 16, CL_MEM_READ_ONLY));
+    march.setArg(13, tube_lut_buf);
+    march.setArg(14, sizeof(tube_norm), &tube_norm);
     rt_->queue.enqueueNDRangeKernel(march, cl::NullRange, group_.global(fp.width, fp.height), group_.local());
     rgba.resize(4 * n);
     depth.resize(n);

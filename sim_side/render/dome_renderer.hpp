@@ -21,7 +21,9 @@
 // are not transparent. Blocks never overlap, so along a ray their intervals are disjoint and
 // sorting fragments by entry depth gives the front-to-back order: the compositor merges them
 // per pixel (compositor/abuffer_merge.hpp) and no visibility order between ranks is needed.
-// The dome draws no spine (the box surrounds the eye).
+// Field-line tubes are events at the lattice samples as in the volume march
+// (volume_tubes.hpp), their pixel the fisheye's radial one. The dome draws no spine (the box
+// surrounds the eye).
 #include <cstdint>
 #include <span>
 #include <string>
@@ -37,6 +39,7 @@
 #include "sim_side/render/device/work_groups.hpp"
 #include "sim_side/render/preintegration_cache.hpp"
 #include "sim_side/render/transfer_function.hpp"
+#include "sim_side/render/volume_tubes.hpp"
 
 namespace helio {
 
@@ -58,13 +61,16 @@ class DomeRenderer {
   // The tiles carry canvas, box, encoding and pixels, order position 0; the caller fills the
   // frame and sender fields. A view dome_view_error refuses, or a LUT of fewer than 2
   // entries, gives `error`; OpenCL failures throw.
+  // `tubes`: field-line tubes drawn in the march as in the volume renderer (volume_tubes.hpp),
+  // their radius and fringe in the fisheye's radial pixels (2 half_fov / width radians).
   DomeFrame render(const DomeView& view, const MetricGeometry& grid, std::span<const ScalarBlock* const> blocks,
                    std::span<const Rgba> reference_lut, const ValueNormalization& normalization,
-                   WireFormat wire = WireFormat::rgba8);
+                   WireFormat wire = WireFormat::rgba8, const VolumeTubes* tubes = nullptr);
 
   // Bytes of the OpenCL buffers kept for the next frame (each grown to the largest size used).
   std::size_t device_bytes() const {
-    return field_.bytes + lut_.bytes + out_.bytes + depth_.bytes + preintegration_.device_bytes();
+    return field_.bytes + lut_.bytes + out_.bytes + depth_.bytes + tube_segs_.bytes + tube_offsets_.bytes +
+           tube_items_.bytes + tube_strength_.bytes + tube_lut_.bytes + preintegration_.device_bytes();
   }
 
  private:
@@ -72,6 +78,7 @@ class DomeRenderer {
   MarchBuilds march_;  // point-sampled and pre-integrated
   WorkGroup2D group_;
   DeviceBuffer field_, lut_, out_, depth_;
+  DeviceBuffer tube_segs_, tube_offsets_, tube_items_, tube_strength_, tube_lut_;
   PreintegrationCache preintegration_;
 };
 

@@ -9,23 +9,29 @@
 namespace helio {
 namespace {
 
+// The frame's traced lines as the 3D marches draw them (none when the scene draws no lines).
+VolumeTubes volume_tubes(const SceneInput& in) {
+  VolumeTubes tubes;
+  if (!in.lines) return tubes;
+  tubes.lines = in.lines->volume_lines.set.lines;
+  tubes.style = in.lines->style;
+  tubes.radius_px = in.tube_px;
+  tubes.volume = !in.lines_only;
+  if (!in.lines->style.mono) tubes.strength.assign(in.strength.begin(), in.strength.end());
+  return tubes;
+}
+
 class VolumeScenes final : public SceneRenderer {
  public:
   explicit VolumeScenes(OpenClRuntime& rt) : march_(rt) {}
   bool draws_lines() const override { return true; }
   FieldLineFrame build_lines(const FrameSetup& f, const CoarseField& coarse, const FieldLinesConfig& config,
                              int n_lut) const override {
-    return build_volume_fieldlines(coarse, f.geometry, f.volume->region, f.volume->camera, config, n_lut);
+    return build_volume_fieldlines(coarse, f.geometry, f.volume->region,
+                                   camera_pixel_world(f.volume->camera, f.volume->region), config, n_lut);
   }
   SceneOutput render(const SceneInput& in) override {
-    VolumeTubes tubes;
-    if (in.lines) {
-      tubes.lines = in.lines->volume_lines.set.lines;
-      tubes.style = in.lines->style;
-      tubes.radius_px = in.tube_px;
-      tubes.volume = !in.lines_only;
-      if (!in.lines->style.mono) tubes.strength.assign(in.strength.begin(), in.strength.end());
-    }
+    const VolumeTubes tubes = volume_tubes(in);
     VolumeFrame f = march_.render(*in.frame.volume, in.frame.geometry, in.blocks, in.lut, in.norm, in.wire, in.order,
                                   in.lines ? &tubes : nullptr);
     if (!f.ok()) throw std::runtime_error(f.error);
@@ -37,16 +43,20 @@ class VolumeScenes final : public SceneRenderer {
   VolumeRenderer march_;
 };
 
-// Field lines are not drawn under the 3D dome camera yet: its scenes render their scalar only.
+// The same tubes under the fisheye: traced from the seed lattice of the dome's pixel.
 class DomeScenes final : public SceneRenderer {
  public:
   explicit DomeScenes(OpenClRuntime& rt) : march_(rt) {}
-  bool draws_lines() const override { return false; }
-  FieldLineFrame build_lines(const FrameSetup&, const CoarseField&, const FieldLinesConfig&, int) const override {
-    return {};
+  bool draws_lines() const override { return true; }
+  FieldLineFrame build_lines(const FrameSetup& f, const CoarseField& coarse, const FieldLinesConfig& config,
+                             int n_lut) const override {
+    return build_volume_fieldlines(coarse, f.geometry, f.dome->region, dome_pixel_world(f.dome->camera, f.dome->region),
+                                   config, n_lut);
   }
   SceneOutput render(const SceneInput& in) override {
-    DomeFrame f = march_.render(*in.frame.dome, in.frame.geometry, in.blocks, in.lut, in.norm, in.wire);
+    const VolumeTubes tubes = volume_tubes(in);
+    DomeFrame f = march_.render(*in.frame.dome, in.frame.geometry, in.blocks, in.lut, in.norm, in.wire,
+                                in.lines ? &tubes : nullptr);
     if (!f.ok()) throw std::runtime_error(f.error);
     // Fragments need no order; the position only breaks depth ties.
     for (std::size_t i = 0; i < f.tiles.size() && i < in.order.size(); ++i) f.tiles[i].order_position = in.order[i];

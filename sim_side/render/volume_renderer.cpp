@@ -12,12 +12,13 @@
 #include "sim_side/render/device/kernel_args.hpp"
 #include "sim_side/render/march_frame.hpp"
 #include "sim_side/render/tile_builder.hpp"
+#include "sim_side/render/tube_buckets.hpp"
 
 namespace helio {
 namespace {
 
-constexpr int kBrickShift = 3;
-constexpr int kBrick = 1 << kBrickShift;  // cells per brick edge
+constexpr int kBrickShift = kTubeBrickShift;  // the classification's bricks are the buckets'
+constexpr int kBrick = 1 << kBrickShift;     // cells per brick edge
 // Extra footprint margin for the spine: a tube reaches spine_width / 2 px beyond the box
 // silhouette on axis, a little more off axis in perspective.
 int spine_margin(const VolumeView& v) { return v.spine ? static_cast<int>(std::ceil(v.spine_width)) + 1 : 0; }
@@ -142,6 +143,7 @@ VolumeFrame VolumeRenderer::render(const VolumeView& view, const MetricGeometry&
     else p.tube_px0 = static_cast<cl_float>(cam.ortho_height / cam.height);
     tube_segments = line_segments(tubes->lines, [&](const Vec3& q) { return q - centre; });
   }
+  const TubeScale tube_scale{p.tube_radius, p.tube_per_t, p.tube_min, p.tube_px0, p.tube_px_per_t};
   std::vector<float> tube_lut_floats;
   if (tubes && !tubes->style.mono) tube_lut_floats = lut_floats(tubes->style.lut, /*opaque=*/true);
   if (tube_lut_floats.empty()) tube_lut_floats.assign(8, 0.0f);
@@ -262,27 +264,13 @@ VolumeFrame VolumeRenderer::render(const VolumeView& view, const MetricGeometry&
     // The block's tube buckets: one per brick, in the local world frame.
     SegmentBuckets buckets;
     if (tubes) {
-      BucketGrid g;
       double far = 0.0;
       for (int c = 0; c < 8; ++c) {
         const Vec3 q{(c & 1) ? march_world.hi[0] : march_world.lo[0], (c & 2) ? march_world.hi[1] : march_world.lo[1],
                      (c & 4) ? march_world.hi[2] : march_world.lo[2]};
         far = std::max(far, helio::norm(q - cam.eye));
       }
-      double slop = 1e300;
-      for (int a = 0; a < 3; ++a) {
-        const double h = (grid.hi[a] - grid.lo[a]) / grid.cells[a];
-        g.origin[a] = physical_from_code(grid, a, static_cast<double>(block.box.lo[a])) - centre[a];
-        g.cell[a] = kBrick * h;
-        g.n[a] = p.brick_n[a];
-        slop = std::min(slop, 0.01 * h);
-      }
-      // Every segment that can have an event in the window of a sample of a brick: within the
-      // largest radius of the block and half a pixel (the silhouette's fringe), plus half a
-      // step (and a hair for rounding).
-      const double r_max = std::max(static_cast<double>(p.tube_min), p.tube_radius + p.tube_per_t * far);
-      const double m = r_max + 0.5 * (p.tube_px0 + p.tube_px_per_t * far) + 0.5 * ds + slop;
-      buckets = bucket_segments(tube_segments, g, {m, m, m}, nullptr, SegmentLayout::ends_and_neighbours);
+      buckets = bucket_block_tubes(tube_segments, grid, block.box, centre, tube_scale, far, ds);
     }
     p.tubes_on = !buckets.empty() ? 1 : 0;
     march.setArg(0, sizeof(p), &p);

@@ -27,17 +27,14 @@ struct Tracer {
 
   void pixel(int i, int j, DomeRefImage& img) const {
     const std::size_t p = static_cast<std::size_t>(j) * cam.size + i;
-    const double x = 2.0 * (i + 0.5) / cam.size - 1.0, y = 1.0 - 2.0 * (j + 0.5) / cam.size;
-    const double radius = std::hypot(x, y);
     std::uint8_t flags = 0;
-    if (std::abs(radius - 1.0) < 1e-6) flags |= kDomeRim;
+    bool rim = false;
+    const std::optional<Vec3> dir = dome_ref_direction(cam, i, j, &rim);
+    if (rim) flags |= kDomeRim;
     double C[3] = {0, 0, 0}, A = 0;
-    if (radius <= 1.0) {
+    if (dir) {
       img.in_disk[p] = 1;
-      const double zen = radius * cam.fov_deg * std::numbers::pi / 360.0;  // zenith angle
-      const double az = std::atan2(y, x);
-      const Vec3 d = std::cos(zen) * cam.zenith +
-                     std::sin(zen) * (std::cos(az) * cam.right + std::sin(az) * cam.up);
+      const Vec3 d = *dir;
       double t0, t1;
       if (clip(RefRay{cam.eye, d}, sc.region, t0, t1)) {
         std::int64_t k = first_lattice_index(t0, ds);
@@ -80,17 +77,31 @@ struct Tracer {
 
 }  // namespace
 
+std::optional<Vec3> dome_ref_direction(const DomeRefCamera& cam, int i, int j, bool* rim) {
+  const double x = 2.0 * (i + 0.5) / cam.size - 1.0, y = 1.0 - 2.0 * (j + 0.5) / cam.size;
+  const double radius = std::hypot(x, y);
+  if (rim) *rim = std::abs(radius - 1.0) < 1e-6;
+  if (radius > 1.0) return std::nullopt;
+  const double zen = radius * cam.fov_deg * std::numbers::pi / 360.0;  // zenith angle
+  const double az = std::atan2(y, x);
+  return std::cos(zen) * cam.zenith + std::sin(zen) * (std::cos(az) * cam.right + std::sin(az) * cam.up);
+}
+
+DomeRefLattice dome_ref_lattice(const DomeRefCamera& camera, const MarchRefScene& scene) {
+  DomeRefLattice l;
+  const double across = camera.clip_radius > 0.0 ? camera.clip_radius : norm(scene.region.hi - scene.region.lo);
+  l.ds = scene.step_size > 0 ? scene.step_size : across / scene.samples;
+  l.k_clip = std::numeric_limits<std::int64_t>::max();
+  if (camera.clip_radius > 0.0)  // samples steps across the clip radius, or the step's count up to it
+    l.k_clip = scene.step_size > 0 ? first_lattice_index(camera.clip_radius, l.ds) : scene.samples;
+  return l;
+}
+
 DomeRefImage render_dome_reference(const DomeRefCamera& camera, const DomeRefScene& scene) {
   Tracer T{camera, scene, make_normalization(scene.min, scene.max, scene.log)};
-  const double across = camera.clip_radius > 0.0 ? camera.clip_radius : norm(scene.region.hi - scene.region.lo);
-  T.ds = scene.step_size > 0 ? scene.step_size : across / scene.samples;
-  if (camera.clip_radius > 0.0) {
-    if (!(scene.step_size > 0)) {
-      T.k_clip = scene.samples;  // samples steps across the clip radius
-    } else {
-      T.k_clip = first_lattice_index(camera.clip_radius, T.ds);
-    }
-  }
+  const DomeRefLattice lattice = dome_ref_lattice(camera, scene);
+  T.ds = lattice.ds;
+  T.k_clip = lattice.k_clip;
   T.r_step = opacity_exponent(scene, T.ds);
   // Float rounding of ray parameters scales with the scene's size.
   T.tol = 2e-6 * (norm(scene.domain.hi - scene.domain.lo) + norm(camera.eye));

@@ -14,6 +14,7 @@
 // With `preintegrate`, segments over [t_enter, min(t_exit, R)) instead (march_reference.hpp).
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <vector>
 
 #include "sim_side/geometry/vec3.hpp"
@@ -48,5 +49,17 @@ struct DomeRefImage : MarchRefPixels {
 };
 
 DomeRefImage render_dome_reference(const DomeRefCamera& camera, const DomeRefScene& scene);
+
+// The fisheye direction through pixel (i, j)'s centre; empty outside the disk. *rim: the
+// centre lies within rounding of the rim.
+std::optional<Vec3> dome_ref_direction(const DomeRefCamera& camera, int i, int j, bool* rim = nullptr);
+
+// The lattice a dome ray takes: step ds and the clip index (k < k_clip; no limit without a
+// clip radius).
+struct DomeRefLattice {
+  double ds = 0.0;
+  std::int64_t k_clip = 0;
+};
+DomeRefLattice dome_ref_lattice(const DomeRefCamera& camera, const MarchRefScene& scene);
 
 }  // namespace helio::reference

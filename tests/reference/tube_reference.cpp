@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
+#include <optional>
 #include <limits>
 #include <numbers>
 
@@ -63,32 +65,38 @@ struct Event {
   std::size_t id;
 };
 
-}  // namespace
 
-TubeRefImage render_tube_reference(const VolumeRefCamera& cam, const TubeRefScene& sc) {
+// Every pixel's ray (none outside a dome's disk), a pixel's world width at depth t
+// (px0 + px_per_t t) and the clip index, whichever camera gives them.
+struct TubeRays {
+  int width = 0, height = 0;
+  std::function<std::optional<RefRay>(int, int)> ray;
+  double px0 = 0.0, px_per_t = 0.0;
+  std::int64_t k_clip = std::numeric_limits<std::int64_t>::max();
+};
+
+TubeRefImage render_tubes(const TubeRays& rays, const TubeRefScene& sc) {
   TubeRefImage im;
-  im.width = cam.width;
-  im.height = cam.height;
-  const std::size_t n = static_cast<std::size_t>(cam.width) * cam.height;
+  im.width = rays.width;
+  im.height = rays.height;
+  const std::size_t n = static_cast<std::size_t>(rays.width) * rays.height;
   im.rgb8.resize(3 * n);
   im.hit.assign(n, 0);
   im.ambiguous.assign(n, 0);
   im.depth.assign(n, kInf);
-  const double tan_half = std::tan(cam.fov_deg * std::numbers::pi / 360.0);
-  const double px_world = cam.perspective ? 2.0 * tan_half / cam.height : cam.ortho_height / cam.height;
   std::vector<Event> events;
   std::vector<double> dist, tc, seg_s;
-  for (int j = 0; j < cam.height; ++j)
-    for (int i = 0; i < cam.width; ++i) {
-      const RefRay ray = camera_ray(cam, tan_half, i, j);
-      const Vec3 &o = ray.o, &d = ray.d;
-      // Samples exist for t in [t0, t1) of the region (t >= 0).
-      double t0, t1;
-      const bool in = clip(ray, sc.region, t0, t1);
-      const std::size_t at = static_cast<std::size_t>(j) * cam.width + i;
+  for (int j = 0; j < rays.height; ++j)
+    for (int i = 0; i < rays.width; ++i) {
+      const std::optional<RefRay> ray = rays.ray(i, j);
+      const std::size_t at = static_cast<std::size_t>(j) * rays.width + i;
       double rgb[3] = {sc.background[0], sc.background[1], sc.background[2]};
-      if (in) {
-        const double k_lo = std::ceil(t0 / sc.ds), k_hi = std::ceil(t1 / sc.ds);  // samples k_lo .. k_hi - 1
+      // Samples exist for t in [t0, t1) of the region (t >= 0) and below the clip index.
+      double t0 = 0.0, t1 = 0.0;
+      if (ray && clip(*ray, sc.region, t0, t1)) {
+        const Vec3 &o = ray->o, &d = ray->d;
+        const double k_lo = std::ceil(t0 / sc.ds);
+        const double k_hi = std::min(std::ceil(t1 / sc.ds), static_cast<double>(rays.k_clip));  // k_lo .. k_hi - 1
         events.clear();
         bool tie = false;
         std::size_t id = 0;  // the segment's place in one global order (the kernel's ties)
@@ -100,13 +108,16 @@ TubeRefImage render_tube_reference(const VolumeRefCamera& cam, const TubeRefScen
           for (std::size_t s = 0; s < ns; ++s) dist[s] = approach(o, d, l.points[s], l.points[s + 1], tc[s], seg_s[s]);
           for (std::size_t s = 0; s < ns; ++s, ++id) {
             const double t = tc[s];
-            const double pw = cam.perspective ? px_world * t : px_world;
+            const double pw = rays.px0 + rays.px_per_t * t;
             const double r = std::max(0.5 * sc.ds, sc.radius_px * pw);
             if (dist[s] > r + 0.5 * pw) continue;
             // A local minimum along the line (the earlier segment keeps a tie); within rounding
-            // of a neighbour's distance a float renderer may pick the other one.
-            tie = tie || (s > 0 && std::abs(dist[s - 1] - dist[s]) < 1e-4 * r) ||
-                  (s + 1 < ns && std::abs(dist[s + 1] - dist[s]) < 1e-4 * r);
+            // of a neighbour's distance a float renderer may pick the other one, which matters
+            // unless both are nearest at their shared joint (the same point, depth and tangent).
+            const bool joint_prev = s > 0 && seg_s[s - 1] >= 1.0 && seg_s[s] <= 0.0;
+            const bool joint_next = s + 1 < ns && seg_s[s] >= 1.0 && seg_s[s + 1] <= 0.0;
+            tie = tie || (s > 0 && !joint_prev && std::abs(dist[s - 1] - dist[s]) < 1e-4 * r) ||
+                  (s + 1 < ns && !joint_next && std::abs(dist[s + 1] - dist[s]) < 1e-4 * r);
             if ((s > 0 && dist[s - 1] <= dist[s]) || (s + 1 < ns && dist[s + 1] < dist[s])) continue;
             // Within rounding of a window edge or of the region's ends, either sample may own it.
             tie = tie || std::abs(t / sc.ds - std::floor(t / sc.ds) - 0.5) < 1e-4 || std::abs(t - t0) < 1e-4 * sc.ds ||
@@ -147,6 +158,33 @@ TubeRefImage render_tube_reference(const VolumeRefCamera& cam, const TubeRefScen
       for (int c = 0; c < 3; ++c) im.rgb8[3 * at + c] = to8(rgb[c]);
     }
   return im;
+}
+
+
+}  // namespace
+
+TubeRefImage render_tube_reference(const VolumeRefCamera& cam, const TubeRefScene& sc) {
+  const double tan_half = std::tan(cam.fov_deg * std::numbers::pi / 360.0);
+  TubeRays rays;
+  rays.width = cam.width;
+  rays.height = cam.height;
+  rays.ray = [&](int i, int j) { return std::optional<RefRay>(camera_ray(cam, tan_half, i, j)); };
+  if (cam.perspective) rays.px_per_t = 2.0 * tan_half / cam.height;
+  else rays.px0 = cam.ortho_height / cam.height;
+  return render_tubes(rays, sc);
+}
+
+TubeRefImage render_tube_reference(const DomeRefCamera& cam, const TubeRefScene& sc, std::int64_t k_clip) {
+  TubeRays rays;
+  rays.width = rays.height = cam.size;
+  rays.ray = [&](int i, int j) -> std::optional<RefRay> {
+    const std::optional<Vec3> d = dome_ref_direction(cam, i, j);
+    if (!d) return std::nullopt;
+    return RefRay{cam.eye, *d};
+  };
+  rays.px_per_t = cam.fov_deg * std::numbers::pi / 180.0 / cam.size;
+  rays.k_clip = k_clip;
+  return render_tubes(rays, sc);
 }
 
 }  // namespace helio::reference

@@ -17,6 +17,7 @@
 #include "sim_side/color/colormap.hpp"
 #include "sim_side/fieldlines/fieldline_tracer.hpp"
 #include "sim_side/render/transfer_function.hpp"
+#include "tests/reference/dome_reference.hpp"
 #include "tests/reference/volume_reference.hpp"
 
 namespace helio::reference {
@@ -43,5 +44,9 @@ struct TubeRefImage {
 };
 
 TubeRefImage render_tube_reference(const VolumeRefCamera& camera, const TubeRefScene& scene);
+
+// The same under the dome's fisheye (dome_reference.hpp's rays and clip index; a pixel spans
+// fov / size radians, so its world width at depth t is t fov / size).
+TubeRefImage render_tube_reference(const DomeRefCamera& camera, const TubeRefScene& scene, std::int64_t k_clip);
 
 }  // namespace helio::reference
