@@ -69,6 +69,20 @@ bool place_in_corner(CanvasLayout& out, int w, int h, int ml, int mr, int mt, co
 
 }  // namespace
 
+ColorbarPlacement mirrored_corner(const CanvasLayout& layout) {
+  ColorbarPlacement c = layout.colorbar_place;
+  // Shift the whole block (bar, labels, title keep their order) so its span mirrors about the
+  // region's vertical centre line.
+  const float dx = static_cast<float>(layout.region.x + layout.region.right()) - c.block.x1 - c.block.x0;
+  c.bar.x0 += dx;
+  c.bar.x1 += dx;
+  c.tick_label_x += dx;
+  c.title_x += dx;
+  c.block.x0 += dx;
+  c.block.x1 += dx;
+  return c;
+}
+
 CanvasLayout layout_canvas(int region_width, int region_height, const CanvasOptions& options) {
   CanvasLayout out;
   const int w = std::max(region_width, 1), h = std::max(region_height, 1);
@@ -91,8 +105,9 @@ CanvasLayout layout_canvas(int region_width, int region_height, const CanvasOpti
   ColorbarPlacement& c = out.colorbar_place;
   place_colorbar(out, w, h, ml, mr, mt);
   out.time_band_y1 = c.bar.y0;
-  if (out.colorbar && !out.colorbar_outside && options.colorbar_in_corner &&
-      !place_in_corner(out, w, h, ml, mr, mt, options.background)) {
+  out.colorbar_in_corner = out.colorbar && !out.colorbar_outside && options.colorbar_in_corner &&
+                           place_in_corner(out, w, h, ml, mr, mt, options.background);
+  if (out.colorbar && !out.colorbar_outside && options.colorbar_in_corner && !out.colorbar_in_corner) {
     // Too small a frame (below about 490 px) for a readable bar in the corner: over the
     // region's right edge, as on any other frame.
     out.style = annotation_style(h, options.background);

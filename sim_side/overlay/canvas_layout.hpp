@@ -54,6 +54,7 @@ struct CanvasLayout {
   AnnotationStyle style;
   bool colorbar = false;
   bool colorbar_outside = false;
+  bool colorbar_in_corner = false;  // a dome master's bottom-right corner, outside the disk
   // Computed even without a colorbar.
   ColorbarPlacement colorbar_place;
   float time_band_y1 = 0;  // the time label centres in [region.y, time_band_y1] (bar.y0 but in a corner)
@@ -61,5 +62,9 @@ struct CanvasLayout {
 
 // region_width, region_height: the rendered image in pixels (values below 1 count as 1).
 CanvasLayout layout_canvas(int region_width, int region_height, const CanvasOptions& options);
+
+// A corner placement mirrored into the bottom-left corner (the disk is symmetric, so it clears
+// it alike): for a second colorbar on a dome master.
+ColorbarPlacement mirrored_corner(const CanvasLayout& layout);
 
 }  // namespace helio

@@ -63,6 +63,15 @@ TEST(CanvasLayout, DomeColorbarFitsTheCornerOutsideTheDisk) {
     EXPECT_LE(c.block.y1, size) << size;
     EXPECT_GE(l.style.tick_font_px, 9.0f) << size;
     EXPECT_GE(c.bar.y1 - c.bar.y0, 5.0f * l.style.tick_font_px) << size;
+    EXPECT_TRUE(l.colorbar_in_corner) << size;
+    // A second bar (the field lines') mirrors into the bottom-left corner, as clear of the disk.
+    const ColorbarPlacement m = mirrored_corner(l);
+    EXPECT_FLOAT_EQ(m.block.x0, size - c.block.x1) << size;
+    EXPECT_FLOAT_EQ(m.bar.y0, c.bar.y0) << size;
+    EXPECT_GE(m.block.x0, 0.0f) << size;
+    EXPECT_LT(m.bar.x0, m.tick_label_x) << size;  // the labels still on the bar's right
+    const double mx = r - m.block.x1, my = m.block.y0 - r;
+    EXPECT_GE(mx * mx + my * my, r * r) << size << ": the second colorbar reaches into the disk";
     // The time label: its band's bottom at or above the disk's edge below its left end.
     const double left = size - 0.8 * l.style.tick_font_px - 5.2 * l.style.label_font_px - r;
     EXPECT_LE(l.time_band_y1, r - std::sqrt(r * r - left * left) + 1e-3) << size;
@@ -81,6 +90,7 @@ TEST(CanvasLayout, DomeColorbarFitsTheCornerOutsideTheDisk) {
   EXPECT_EQ(s256.colorbar_place.bar.y0, p256.colorbar_place.bar.y0);
   EXPECT_EQ(s256.colorbar_place.bar.x0, p256.colorbar_place.bar.x0);
   EXPECT_EQ(s256.style.tick_font_px, p256.style.tick_font_px);
+  EXPECT_FALSE(s256.colorbar_in_corner);
 }
 
 TEST(CanvasLayout, NoColorbarNoMargin) {

@@ -116,9 +116,15 @@ FrameOverlayBuild build_frame_overlay(const FrameSetup& frame, const RenderConfi
                                       const LinesColorbar* lines) {
   FrameOverlayBuild out;
   append_frame_axes(out.list, layout, frame, r);
-  if (layout.colorbar) {
-    // Two bars only where each keeps room for its five labels (a dome's corner bar may not):
-    // else the scene's alone.
+  if (layout.colorbar && lines && layout.colorbar_in_corner) {
+    // A dome master: the lines' bar in the other bottom corner, each at full height.
+    out.warning = append_colorbar(out.list, layout, colorbar_spec(scene, colorbar, r));
+    CanvasLayout left = layout;
+    left.colorbar_place = mirrored_corner(layout);
+    const std::string w = append_colorbar(out.list, left, colorbar_spec(lines->scene, lines->colors, r));
+    if (out.warning.empty()) out.warning = w;
+  } else if (layout.colorbar) {
+    // Two bars only where each keeps room for its five labels: else the scene's alone.
     const BoxF& bar = layout.colorbar_place.bar;
     if (lines && (bar.y1 - bar.y0 - 2.5f * layout.style.tick_font_px) / 2 < 6.0f * layout.style.tick_font_px)
       lines = nullptr;

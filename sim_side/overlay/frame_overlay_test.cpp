@@ -92,6 +92,40 @@ TEST(FrameOverlay, ColouredLinesGetASecondColorbarBelowTheScenes) {
   EXPECT_FALSE(lines_colorbar(c.render.scenes[1], c.render.fieldlines, 0.25, 2.5, 64).has_value());
 }
 
+// On a dome master the lines' bar takes the other bottom corner, at the scene bar's height.
+TEST(FrameOverlay, ADomeMastersLinesColorbarTakesTheOtherCorner) {
+  const LoadResult r = load_config_string(R"([grid]
+resolution = [32, 32, 32]
+extent = [[0.0, 1.0], [0.0, 1.0], [0.0, 1.0]]
+[render]
+resolution = 512
+[render.camera]
+mode = "dome"
+[[render.scene]]
+field = "N"
+label = "N"
+fieldlines = true
+)");
+  ASSERT_TRUE(r.ok());
+  const Config& c = r.config;
+  const FrameSetupResult f = resolve_frame_setup(c, 0.0);
+  ASSERT_FALSE(f.error.has_value());
+  const CanvasLayout layout = frame_canvas_layout(c);
+  ASSERT_TRUE(layout.colorbar_in_corner);
+  const SceneConfig& scene = c.render.scenes[0];
+  const std::optional<LinesColorbar> lines = lines_colorbar(scene, c.render.fieldlines, 0.25, 2.5, 64);
+  ASSERT_TRUE(lines.has_value());
+  const FrameOverlayBuild o = build_frame_overlay(f.setup, c.render, layout, scene, colorbar_colors(scene, 64), &*lines);
+  EXPECT_TRUE(o.warning.empty()) << o.warning;
+  const std::vector<proto::Gradient> g = gradients(o.list);
+  ASSERT_EQ(g.size(), 2u);
+  EXPECT_GT(g[0].x0, 256.0f) << "the scene's bar on the right";
+  EXPECT_LT(g[1].x1, 256.0f) << "the lines' bar on the left";
+  EXPECT_FLOAT_EQ(g[0].y0, g[1].y0);
+  EXPECT_FLOAT_EQ(g[0].y1, g[1].y1);
+  EXPECT_TRUE(has_text(o.list, "|B| (lines)"));
+}
+
 }  // namespace
 }  // namespace helio
 
