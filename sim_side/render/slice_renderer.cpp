@@ -12,6 +12,7 @@
 #include "kernels/slice_params.h"
 #include "sim_side/render/device/device_buffer.hpp"
 #include "sim_side/render/device/kernel_args.hpp"
+#include "sim_side/render/device_tile_builder.hpp"
 #include "sim_side/render/tile_builder.hpp"
 
 namespace helio {
@@ -313,6 +314,7 @@ SliceRenderResult render_slice(OpenClRuntime& cl, const SliceView& view, const M
     buffers.field.resize(blocks.size());
     buffers.out.resize(blocks.size());
     buffers.flags.resize(blocks.size());
+    buffers.encoded.resize(blocks.size());
   }
   if (any) {
     const cl::Program& program = cl.program("slice2d");
@@ -413,8 +415,8 @@ SliceRenderResult render_slice(OpenClRuntime& cl, const SliceView& view, const M
         const Mapped<cl_uchar> flags(cl.queue, buffers.flags[i].buffer, area);  // non-finite painted pixels
         for (cl_uchar x : flags.values()) result.non_finite += x;
       }
-      const MappedFloats out(cl.queue, buffers.out[i].buffer, 4 * area);
-      result.tiles[i] = build_tile(out.values(), footprints[i], width, height, encoding);
+      result.tiles[i] =
+          build_tile_on_device(cl, buffers.out[i].buffer, footprints[i], width, height, encoding, buffers.encoded[i]);
     }
     result.tiles[i].order_position = order_positions[i];
   }
@@ -423,7 +425,7 @@ SliceRenderResult render_slice(OpenClRuntime& cl, const SliceView& view, const M
 
 std::size_t device_bytes(const SliceBuffers& b) {
   std::size_t n = 0;
-  for (const auto* v : {&b.field, &b.out, &b.flags})
+  for (const auto* v : {&b.field, &b.out, &b.flags, &b.encoded})
     for (const DeviceBuffer& d : *v) n += d.bytes;
   return n;
 }

@@ -27,7 +27,7 @@ namespace helio {
 // reads the block in place), its footprint image and its non-finite flags. Each only grows
 // (device_buffer.hpp), so a run allocates once.
 struct SliceBuffers {
-  std::vector<DeviceBuffer> field, out, flags;
+  std::vector<DeviceBuffer> field, out, flags, encoded;  // encoded: the wire's bytes (device_tile_builder.hpp)
 };
 std::size_t device_bytes(const SliceBuffers& b);
 

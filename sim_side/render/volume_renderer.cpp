@@ -9,6 +9,7 @@
 #include "sim_side/fieldlines/fieldline_segments.hpp"
 #include "sim_side/render/brick_classification.hpp"
 #include "sim_side/render/depth_tiles.hpp"
+#include "sim_side/render/device_tile_builder.hpp"
 #include "sim_side/render/device/kernel_args.hpp"
 #include "sim_side/render/march_frame.hpp"
 #include "sim_side/render/tile_builder.hpp"
@@ -61,7 +62,7 @@ VolumeRenderer::VolumeRenderer(OpenClRuntime& runtime) : rt_(&runtime), march_(r
 
 std::size_t VolumeRenderer::device_bytes() const {
   std::size_t n = 0;
-  for (const DeviceBuffer* b : {&field_, &lut_, &bricks_, &out_, &depth_tiles_, &tube_segs_, &tube_offsets_,
+  for (const DeviceBuffer* b : {&field_, &lut_, &bricks_, &out_, &encoded_, &depth_tiles_, &tube_segs_, &tube_offsets_,
                                 &tube_items_, &tube_strength_, &tube_lut_})
     n += b->bytes;
   return n + helio::device_bytes(classify_) + preintegration_.device_bytes();
@@ -285,10 +286,8 @@ VolumeFrame VolumeRenderer::render(const VolumeView& view, const MetricGeometry&
     pi.set_args(march, 12, lut_buf);
     march.setArg(15, p.depth_tiles_x > 0 ? depth_tiles_.buffer : lut_buf);  // unread without tiles
     rt_->queue.enqueueNDRangeKernel(march, cl::NullRange, group_.global(fp.width, fp.height), group_.local());
-    // The tile is built from the mapped output: on a host-memory device that is the kernel's
-    // own buffer, no float copy of the footprint.
-    const MappedFloats out(rt_->queue, out_buf, static_cast<std::size_t>(fp.area()) * 4);
-    proto::Tile built = build_tile(out.values(), fp, tile.canvas_width, tile.canvas_height, encoding);
+    // Encoded on the device: only the wire's bytes come back.
+    proto::Tile built = build_tile_on_device(*rt_, out_buf, fp, tile.canvas_width, tile.canvas_height, encoding, encoded_);
     built.order_position = tile.order_position;
     frame.tiles.push_back(std::move(built));
   }

@@ -88,6 +88,7 @@ class VolumeRenderer {
   WorkGroup2D group_;  // the march's work-group shape, from the device (work_groups.hpp)
   DeviceBuffer field_, lut_, bricks_, out_, depth_tiles_;
   DeviceBuffer tube_segs_, tube_offsets_, tube_items_, tube_strength_, tube_lut_;
+  DeviceBuffer encoded_;  // the wire's bytes of a footprint (device_tile_builder.hpp)
   PreintegrationCache preintegration_;
   // Per block: its last host classification found no transparent brick. Then the next frame
   // scans first and classifies only if the range says it could skip something, so a dense
