@@ -6,6 +6,7 @@
 #include <string>
 
 #include "proto/pixel_codec.hpp"
+#include "sim_side/render/tile_builder.hpp"
 
 namespace helio {
 namespace {
@@ -25,13 +26,15 @@ proto::Tile build_tile_on_device(OpenClRuntime& rt, const cl::Buffer& rgba, cons
   if (encoding != proto::PixelEncoding::rgba8 && encoding != proto::PixelEncoding::rgba16f)
     throw std::invalid_argument(std::string("build_tile_on_device: encoding ") + proto::to_string(encoding) +
                                 " is not a colour encoding");
-  if (!rt.device.getInfo<CL_DEVICE_ENDIAN_LITTLE>())
-    throw std::invalid_argument("build_tile_on_device: the device is not little-endian");
+  const std::size_t n = footprint.area();
+  if (!rt.device.getInfo<CL_DEVICE_ENDIAN_LITTLE>()) {  // its halves would come back byte-swapped
+    const MappedFloats floats(rt.queue, rgba, 4 * n);
+    return build_tile(floats.values(), footprint, canvas_width, canvas_height, encoding);
+  }
   proto::Tile tile;
   tile.canvas_width = canvas_width;
   tile.canvas_height = canvas_height;
   tile.encoding = encoding;
-  const std::size_t n = footprint.area();
   if (n == 0) return tile;
   const std::size_t bpp = proto::bytes_per_pixel(encoding);
   cl::Buffer& out = grow(rt, scratch, n * bpp, CL_MEM_READ_WRITE);

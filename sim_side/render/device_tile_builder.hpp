@@ -15,8 +15,9 @@
 namespace helio {
 
 // `rgba`: 4 floats per pixel, row-major over `footprint`; `scratch` holds the encoded bytes
-// (grown as needed, kept for the next call). A device that is not little-endian, or an
-// encoding that is not rgba8 or rgba16f, throws std::invalid_argument (build_tile's rules).
+// (grown as needed, kept for the next call). A device that is not little-endian gets the
+// host path (the floats mapped, build_tile); an encoding that is not rgba8 or rgba16f throws
+// std::invalid_argument (build_tile's rules).
 proto::Tile build_tile_on_device(OpenClRuntime& rt, const cl::Buffer& rgba, const proto::PixelBox& footprint,
                                  std::uint32_t canvas_width, std::uint32_t canvas_height,
                                  proto::PixelEncoding encoding, DeviceBuffer& scratch);
