@@ -8,6 +8,7 @@
 
 #include "sim_side/config/cadence.hpp"
 #include "sim_side/config/config.hpp"
+#include "sim_side/frame/frame_setup.hpp"
 #include "sim_side/frame/startup_check.hpp"
 
 namespace {
@@ -48,7 +49,8 @@ std::vector<helio::Diagnostic> check_diagnostics(const helio::LoadResult& result
   for (const helio::Diagnostic& d : result.diagnostics)
     if (d.impact == helio::RenderImpact::none || !result.ok()) all.push_back(d);
   if (result.ok())
-    for (const helio::Diagnostic& d : helio::startup_problems(result.config)) all.push_back(d);
+    for (const helio::Diagnostic& d : helio::startup_problems(helio::with_fitted_frame(result.config)))
+      all.push_back(d);  // as the renderer checks it
   for (helio::Diagnostic& d : all)
     if (d.impact != helio::RenderImpact::none) d.severity = helio::Severity::error;
   helio::sort_by_line(all);

@@ -73,7 +73,7 @@ inline float helio_tube_facing(const float o[3], const float d[3], __global cons
 
 typedef struct {
   float t;      // the event's depth
-  uint id;      // its segment (the bucketed order, one global order for every block)
+  uint id;      // its segment: the block's index, in the lines' global order (ties break alike)
   float alpha;  // pixel coverage
   float shade;  // 0.45 + 0.55 n . (-d)
 } TubeEvent;

@@ -4,7 +4,9 @@
 //    drawn);
 //  - the kernel equals the double-precision tube reference within 1 LSB;
 //  - tubes hide and are hidden by the volume (an opaque slab between two lines);
-//  - rendered over 1, 4 and 8 blocks, alone and inside a volume, the frames agree within 1 LSB.
+//  - rendered over 1, 4 and 8 blocks, alone and inside a volume, the frames agree within 1 LSB
+//    on the rgba16f wire (rgba8: M + 2 for M tiles along a ray, the fringes being translucent);
+//  - under the dome camera, the same against the reference and over 8 and 27 blocks.
 #include <gtest/gtest.h>
 
 #include <cmath>

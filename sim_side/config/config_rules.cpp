@@ -185,6 +185,10 @@ void resolve_render(Config& config, const KeyLines& lines, std::vector<Diagnosti
   }
   if (r.camera.mode == CameraMode::dome && (dim == 0 || dim == 3))
     check_square(r, "render.camera.mode", lines.at("render.camera.mode"), sink);
+  if (r.fit_frame && (dim == 3 || (dim == 2 && r.dome.enable)))
+    sink.warning("render.fit_frame", lines.at("render.fit_frame"),
+                 dim == 3 ? "applies to 2D slices only; a 3D frame is render.width x height"
+                          : "is ignored with render.dome.enable: a dome master stays square");
 
   const auto& velocity = r.moving_view.velocity;
   if (!velocity.empty() && dim >= 2 && static_cast<int>(velocity.size()) != dim)

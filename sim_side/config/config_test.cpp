@@ -790,6 +790,13 @@ resolution = [8, 8, 8]
       "[render]\nwidth = 800\n[render.dome]\nenable = true\n[grid]\nresolution = [8, 8, 8]\n");
   EXPECT_TRUE(dome3d.ok()) << dump(dome3d);
   expect_warning(dome3d, "render.dome.enable", 4, {"3D"});
+  // fit_frame shapes 2D slices only: in 3D and on a dome master it warns that it does nothing.
+  expect_warning(load("[render]\nfit_frame = true\n[grid]\nresolution = [8, 8, 8]\n"), "render.fit_frame", 2,
+                 {"2D"});
+  expect_warning(load("[render]\nresolution = 64\nfit_frame = true\n[render.dome]\nenable = true\n"
+                      "[grid]\nresolution = [8, 8]\n"),
+                 "render.fit_frame", 3, {"dome"});
+  expect_clean(load("[render]\nfit_frame = true\n[grid]\nresolution = [8, 4]\n"));
 }
 
 TEST(ConfigRules, MovingViewAndExtent) {

@@ -18,7 +18,7 @@ struct VolumeView {
   Box domain;     // the global box: ds0 = its diagonal / 400
   int samples = 400;
   double step_size = 0.0;
-  double early_term_alpha = 0.99;
+  double early_term_alpha = 1.0 - 1.0 / 510.0;  // early_term_threshold(0.99), as a run marches
   bool preintegrate = false;  // segments from a pre-integrated table (volume_renderer.hpp)
   // Headlight shading (kernels/shade.cl); never with preintegrate (the loader warns).
   bool shading = false;

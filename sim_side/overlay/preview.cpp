@@ -326,11 +326,13 @@ void preview_slice(Preview& p, const RenderConfig& r, const FrameSetup& f) {
 
 // --- seeds ---------------------------------------------------------------------------------
 
-void add_seed(proto::DisplayList& out, const P2& q, const ClipRect& clip) {
+// Whether the dot was drawn (inside the band around the canvas).
+bool add_seed(proto::DisplayList& out, const P2& q, const ClipRect& clip) {
   constexpr float kHalf = 1.5f;  // a 3 x 3 pixel dot
-  if (!clip.inside(q)) return;
+  if (!clip.inside(q)) return false;
   const float x = static_cast<float>(q.x), y = static_cast<float>(q.y);
   out.items.push_back(proto::FilledRect{x - kHalf, y - kHalf, x + kHalf, y + kHalf, {0.3f, 0.85f, 1.0f, 0.85f}});
+  return true;
 }
 
 // The lattice the run's tracer starts from, a dot per seed (the tracer skips seeds a line
@@ -349,8 +351,7 @@ void add_seeds(Preview& p, const RenderConfig& r, const FrameSetup& f) {
         for (int i = 0; i < l.n[0] && p.seed_count < kMaxSeedDots; ++i) {
           const std::optional<DomePoint> q = dome_project(cam, l.seed(i, j, k));
           if (!q || q->zenith_angle > cam.half_fov || (cam.clip_radius > 0.0 && q->distance > cam.clip_radius)) continue;
-          add_seed(p.seeds, {ox + q->px, oy + q->py}, clip);
-          ++p.seed_count;
+          p.seed_count += add_seed(p.seeds, {ox + q->px, oy + q->py}, clip);
         }
     return;
   }
@@ -364,8 +365,7 @@ void add_seeds(Preview& p, const RenderConfig& r, const FrameSetup& f) {
           if (f.volume->camera.mode == CameraMode::perspective && dot(w - f.volume->camera.eye, f.volume->camera.forward) <= 0.0)
             continue;  // behind the eye: not on screen
           const Projection q = project(f.volume->camera, w);
-          add_seed(p.seeds, {ox + q.px, oy + q.py}, clip);
-          ++p.seed_count;
+          p.seed_count += add_seed(p.seeds, {ox + q.px, oy + q.py}, clip);
         }
     return;
   }
@@ -383,8 +383,7 @@ void add_seeds(Preview& p, const RenderConfig& r, const FrameSetup& f) {
         const double rr = v.rim_radius;
         q = WindowMap{{{-rr, -rr}, {rr, rr}}, v.width, v.height, ox, oy}(w[0], w[1]);
       }
-      add_seed(p.seeds, *q, clip);
-      ++p.seed_count;
+      p.seed_count += add_seed(p.seeds, *q, clip);
     }
 }
 

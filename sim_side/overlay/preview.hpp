@@ -58,7 +58,7 @@ struct Preview {
   std::optional<DomeCamera> dome_camera;  // volume mode, dome camera
   std::optional<SliceView> slice;   // slice modes
   proto::DisplayList context, outline, seeds, overlay;
-  std::int64_t seed_count = 0;      // seeds drawn
+  std::int64_t seed_count = 0;      // seed dots drawn
   std::string inactive;             // mode none: why nothing is rendered
   std::vector<Diagnostic> warnings;
   std::optional<Diagnostic> error;  // names the key at fault; nothing is drawn then

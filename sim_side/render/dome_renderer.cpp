@@ -94,7 +94,7 @@ DomeFrame DomeRenderer::render(const DomeView& view, const MetricGeometry& grid,
       frame.tiles.clear();
       return frame;
     }
-    frame.non_finite_cells += scan_block(block).non_finite;
+    if (p.volume_on) frame.non_finite_cells += scan_block(block).non_finite;  // lines alone: |B| is not drawn
 
     const BlockSpan span = block_span(grid, region, block.box);
     for (int a = 0; a < 3; ++a) {

@@ -24,8 +24,10 @@ SegmentBuckets bucket_block_tubes(std::span<const LineSegment> segments, const M
     g.n[a] = n[a];
     slop = std::min(slop, 0.01 * h);
   }
-  const double r_max = std::max(s.min_radius, s.radius + s.radius_per_t * far);
-  const double m = r_max + 0.5 * (s.px0 + s.px_per_t * far) + 0.5 * ds + slop;
+  // An event's closest approach lies within half a step of its sample, so up to far + ds / 2.
+  const double deepest = far + 0.5 * ds;
+  const double r_max = std::max(s.min_radius, s.radius + s.radius_per_t * deepest);
+  const double m = r_max + 0.5 * (s.px0 + s.px_per_t * deepest) + 0.5 * ds + slop;
   return bucket_segments(segments, g, {m, m, m}, nullptr, SegmentLayout::ends_and_neighbours);
 }
 

@@ -24,9 +24,9 @@ struct TubeScale {
 
 // The bricks of `block` (kTubeBrickShift cells a side) as a bucket grid in the local world
 // frame (world minus `centre`), each bucket every segment that can have an event in the window
-// of a sample inside it: within the largest radius at depth `far` (the block's farthest point
-// from the eye) and half a pixel there (the silhouette's fringe), plus half a step `ds` (and a
-// hair for rounding). Segments in the same local frame, with their neighbours.
+// of a sample inside it: within the largest radius at depth `far` + ds / 2 (`far` the block's
+// farthest point from the eye; an event lies within half a step of its sample) and half a
+// pixel there (the silhouette's fringe), plus half a step `ds` (and a hair for rounding). Segments in the same local frame, with their neighbours.
 SegmentBuckets bucket_block_tubes(std::span<const LineSegment> segments, const MetricGeometry& grid,
                                   const CellBox& block, const Vec3& centre, const TubeScale& scale, double far,
                                   double ds);

@@ -13,8 +13,8 @@
 //    LUT with its opacity corrected for ds (done once per frame on the LUT, never per sample),
 //    premultiplied front-to-back "over": C += (1 - A) a c, A += (1 - A) a. A sample touching
 //    a non-finite cell is skipped (transparent). The march stops once the block's own alpha
-//    reaches early_term_alpha (tested after visible samples, so 0 means "at the first
-//    visible sample").
+//    reaches early_term_alpha (tested after visible samples; a run's views never ask for less
+//    than early_termination.hpp's threshold).
 //  - the spine (optional, [render] axes): the 12 edges of the region as opaque tubes of
 //    spine_width pixels (measured at the hit depth), white over a dark background and black
 //    over a light one. The nearest tube hit t_spine ends the ray: samples with t_k < t_spine,

@@ -38,7 +38,7 @@ struct TubeRefScene {
 struct TubeRefImage {
   int width = 0, height = 0;
   std::vector<std::uint8_t> rgb8;       // 3 per pixel
-  std::vector<std::uint8_t> hit;        // 1 where a tube is drawn (any coverage) (any coverage)
+  std::vector<std::uint8_t> hit;        // 1 where a tube is drawn (any coverage)
   std::vector<std::uint8_t> ambiguous;  // 1 where a float renderer may decide otherwise
   std::vector<double> depth;            // the first event's t (infinity where none)
 };
