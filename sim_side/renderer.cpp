@@ -324,6 +324,7 @@ struct Renderer::Impl {
   bool build_session() {
     const RenderConfig& r = config.render;
     layout = frame_canvas_layout(config);
+    if (const std::string note = dropped_colorbar_note(layout); !note.empty()) log_collective(Severity::warning, note);
     std::uint64_t id = 0;
     if (rank == 0) id = std::random_device{}() * 0x100000001ull ^ static_cast<std::uint64_t>(::getpid());
     MPI_Bcast(&id, 1, MPI_UINT64_T, 0, comm.comm);

@@ -1,5 +1,7 @@
 #include "sim_side/overlay/canvas_layout.hpp"
 
+#include <string>
+
 #include <algorithm>
 #include <cmath>
 
@@ -69,6 +71,13 @@ bool place_in_corner(CanvasLayout& out, int w, int h, int ml, int mr, int mt, co
 
 }  // namespace
 
+std::string dropped_colorbar_note(const CanvasLayout& layout) {
+  if (!layout.colorbar_dropped) return "";
+  return "render.colorbar: a " + std::to_string(layout.region.width) + " x " + std::to_string(layout.region.height) +
+         " dome master has no room outside its disk for a readable colorbar, and one inside would cover the data: "
+         "none is drawn (the corners hold one from about 490 pixels)";
+}
+
 ColorbarPlacement mirrored_corner(const CanvasLayout& layout) {
   ColorbarPlacement c = layout.colorbar_place;
   // Shift the whole block (bar, labels, title keep their order) so its span mirrors about the
@@ -108,10 +117,12 @@ CanvasLayout layout_canvas(int region_width, int region_height, const CanvasOpti
   out.colorbar_in_corner = out.colorbar && !out.colorbar_outside && options.colorbar_in_corner &&
                            place_in_corner(out, w, h, ml, mr, mt, options.background);
   if (out.colorbar && !out.colorbar_outside && options.colorbar_in_corner && !out.colorbar_in_corner) {
-    // Too small a frame (below about 490 px) for a readable bar in the corner: over the
-    // region's right edge, as on any other frame.
+    // Too small a frame (below about 490 px) for a readable bar in the corner: none, since
+    // anywhere else it would cover the disk's data.
     out.style = annotation_style(h, options.background);
     place_colorbar(out, w, h, ml, mr, mt);
+    out.colorbar = false;
+    out.colorbar_dropped = true;
   }
   return out;
 }

@@ -9,6 +9,7 @@
 // rotated to read upwards, and 0.8 em before the canvas edge. The bar spans 10%..90% of the
 // region's height (but see colorbar_in_corner); the time label sits in the band above it.
 #include <array>
+#include <string>
 
 #include "sim_side/overlay/annotation_style.hpp"
 
@@ -55,6 +56,9 @@ struct CanvasLayout {
   bool colorbar = false;
   bool colorbar_outside = false;
   bool colorbar_in_corner = false;  // a dome master's bottom-right corner, outside the disk
+  // A dome master too small for a readable bar outside its disk: none is drawn (rather than
+  // one over the data), and the caller says so.
+  bool colorbar_dropped = false;
   // Computed even without a colorbar.
   ColorbarPlacement colorbar_place;
   float time_band_y1 = 0;  // the time label centres in [region.y, time_band_y1] (bar.y0 but in a corner)
@@ -62,6 +66,9 @@ struct CanvasLayout {
 
 // region_width, region_height: the rendered image in pixels (values below 1 count as 1).
 CanvasLayout layout_canvas(int region_width, int region_height, const CanvasOptions& options);
+
+// What to tell the user when layout.colorbar_dropped: the frame and why; "" otherwise.
+std::string dropped_colorbar_note(const CanvasLayout& layout);
 
 // A corner placement mirrored into the bottom-left corner (the disk is symmetric, so it clears
 // it alike): for a second colorbar on a dome master.

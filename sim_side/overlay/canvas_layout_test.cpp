@@ -77,8 +77,8 @@ TEST(CanvasLayout, DomeColorbarFitsTheCornerOutsideTheDisk) {
     EXPECT_LE(l.time_band_y1, r - std::sqrt(r * r - left * left) + 1e-3) << size;
     EXPECT_GT(l.time_band_y1, 0.05 * size) << size;
   }
-  // Elsewhere the bar spans 10%..90% of the height and the time band ends at its top; so it
-  // does on a dome master too small for the corner.
+  // Elsewhere the bar spans 10%..90% of the height and the time band ends at its top; a dome
+  // master too small for the corner draws none (it would cover the disk), with the same band.
   CanvasOptions inside;
   inside.colorbar_outside = false;
   const CanvasLayout l = layout_canvas(512, 512, inside);
@@ -87,10 +87,13 @@ TEST(CanvasLayout, DomeColorbarFitsTheCornerOutsideTheDisk) {
   CanvasOptions small = inside;
   small.colorbar_in_corner = true;
   const CanvasLayout s256 = layout_canvas(256, 256, small), p256 = layout_canvas(256, 256, inside);
-  EXPECT_EQ(s256.colorbar_place.bar.y0, p256.colorbar_place.bar.y0);
-  EXPECT_EQ(s256.colorbar_place.bar.x0, p256.colorbar_place.bar.x0);
+  EXPECT_EQ(s256.time_band_y1, p256.time_band_y1);
   EXPECT_EQ(s256.style.tick_font_px, p256.style.tick_font_px);
   EXPECT_FALSE(s256.colorbar_in_corner);
+  EXPECT_FALSE(s256.colorbar);
+  EXPECT_TRUE(s256.colorbar_dropped);
+  EXPECT_TRUE(p256.colorbar);
+  EXPECT_FALSE(p256.colorbar_dropped);
 }
 
 TEST(CanvasLayout, NoColorbarNoMargin) {

@@ -420,6 +420,8 @@ Preview build_preview(const Config& given, std::size_t scene, double time) {
                                              std::to_string(r.scenes.size() - 1) +
                                              "): the geometry is the same for every scene; no colorbar"));
   p.layout = frame_canvas_layout(config);
+  if (const std::string note = dropped_colorbar_note(p.layout); !note.empty())
+    p.warnings.push_back(make_diagnostic(Severity::warning, "render.colorbar", note.substr(note.find(": ") + 2)));
   FrameSetupResult fs = resolve_frame_setup(config, time);
   for (Diagnostic& d : fs.setup.warnings) p.warnings.push_back(std::move(d));
   if (fs.error) {

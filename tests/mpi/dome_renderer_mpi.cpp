@@ -54,6 +54,7 @@ extent = [[-1.0, 1.0], [-1.0, 1.0], [-1.0, 1.0]]
 enable = true
 interval = 1
 resolution = 96
+colorbar = false  # a 96^2 dome has no corner room for one (it would warn)
 wire = "rgba16f"
 axes = true
 time_label = true
