@@ -123,18 +123,9 @@ __kernel void dome(DomeParams p, Normalization norm, __global const float* field
               k_seg = k;
               if (!alive) break;
             }
-            float3 rgb = (float3)(p.tube_rgb[0], p.tube_rgb[1], p.tube_rgb[2]);
-            if (!p.tube_mono)
-              rgb = helio_lookup(tube_lut, tube_norm.n_lut,
-                                 helio_normalize(tube_norm, trilinear(tube_strength, blo, bn, x))).xyz;
-            float w = (1.0f - A) * ev.alpha;
-            C += w * ev.shade * rgb;
-            if (ev.alpha >= 1.0f) {
-              A = 1.0f;
-              alive = 0;
-              break;
-            }
-            A += w;
+            alive = helio_composite_tube(
+                &ev, helio_tube_rgb(p.tube_mono, p.tube_rgb, tube_lut, tube_norm, tube_strength, blo, bn, x), &C, &A);
+            if (!alive) break;
             next_k = helio_tube_event(p.eye, dw, tube_segs, tube_items, i0, i1, ds, k, k_hi, 0.0f, p.tube_per_t,
                                       p.tube_min, 0.0f, p.tube_px_per_t, ev.t, ev.id, &in_brick, &ev);
           }

@@ -17,7 +17,6 @@
 
 #include "lut.cl"
 #include "preintegrate.cl"
-#include "tubes.cl"
 
 // Pre-integrated segments instead of point samples: a build of its own (the host passes
 // -DHELIO_PREINTEGRATE=1), so the point-sampled march carries none of its code (with it
@@ -37,6 +36,7 @@
 // The slab test, the lattice rule and trilinear sampling are shared with the dome kernel.
 #include "slab.cl"
 #include "trilinear.cl"
+#include "tubes.cl"
 #include "bricks.cl"
 #include "segments.cl"
 #include "shade.cl"
@@ -352,22 +352,11 @@ __kernel void raymarch(MarchParams p, Normalization norm, __global const float* 
             if (visible) alive = MARCH(k, tube_k);
             if (!alive) break;
             k = tube_k;
-            // Coloured by |field| at its sample (inside the block, so every decomposition
-            // reads the same value).
             float tk = (float)tube_k * ds;
             float3 xk = (float3)(oc[0] + tk * dc[0], oc[1] + tk * dc[1], oc[2] + tk * dc[2]);
-            float3 rgb = (float3)(p.tube_rgb[0], p.tube_rgb[1], p.tube_rgb[2]);
-            if (!p.tube_mono)
-              rgb = helio_lookup(tube_lut, tube_norm.n_lut,
-                                 helio_normalize(tube_norm, trilinear(tube_strength, blo, bn, xk))).xyz;
-            float w = (1.0f - A) * ev.alpha;
-            C += w * ev.shade * rgb;
-            if (ev.alpha >= 1.0f) {
-              A = 1.0f;
-              alive = 0;
-              break;
-            }
-            A += w;
+            alive = helio_composite_tube(
+                &ev, helio_tube_rgb(p.tube_mono, p.tube_rgb, tube_lut, tube_norm, tube_strength, blo, bn, xk), &C, &A);
+            if (!alive) break;
           }
           if (!alive) break;
           if (visible) alive = MARCH(k, k_end);

@@ -12,6 +12,7 @@
 // have an event in the window of a sample inside it, so the march tests only that bucket.
 // A segment is four float4: a (w = 1: a previous segment exists), b (w = 1: a next one), the
 // previous segment's start and the next one's end.
+// Include after lut.cl and trilinear.cl.
 
 // Closest approach of the ray o + t d (|d| = 1, t >= 0) to the segment a + s (b - a),
 // s in [0, 1]: returns the squared distance, *t the ray parameter, *s_out the segment's.
@@ -128,4 +129,24 @@ inline int helio_tube_event(const float o[3], const float d[3], __global const f
     ev->shade = 0.45f + 0.55f * (dist < r ? helio_tube_facing(o, d, segs + 4 * id, r, tc, sc) : 0.0f);
   }
   return best_k;
+}
+
+// The event's colour, from its sample at code point x: the line colormap at the fine |field|
+// there (inside the block, so every decomposition reads the same value), or the one colour.
+inline float3 helio_tube_rgb(int mono, const float mono_rgb[3], __global const float4* lut, Normalization norm,
+                             __global const float* strength, int3 blo, int3 bn, float3 x) {
+  if (mono) return (float3)(mono_rgb[0], mono_rgb[1], mono_rgb[2]);
+  return helio_lookup(lut, norm.n_lut, helio_normalize(norm, trilinear(strength, blo, bn, x))).xyz;
+}
+
+// Composites the event over (C, A), front to back; returns 0 when it is opaque (the ray ends).
+inline int helio_composite_tube(const TubeEvent* ev, float3 rgb, float3* C, float* A) {
+  float w = (1.0f - *A) * ev->alpha;
+  *C += w * ev->shade * rgb;
+  if (ev->alpha >= 1.0f) {
+    *A = 1.0f;
+    return 0;
+  }
+  *A += w;
+  return 1;
 }

@@ -46,49 +46,70 @@ struct TubeFrame {
   std::string error;
 };
 
+// What both marches take for the tubes of `c` over `boxes`: the lines traced (or given), the
+// fine |B| per block and globally, the style, and the blocks marched (the volume's, or |B| for
+// the tubes alone). Filled in place: `tubes` and `blocks` point into it.
+struct TubeInputs {
+  FrameLines lines;
+  std::vector<ScalarBlock> strength, volume;
+  std::vector<float> global_strength;
+  LineStyle style;
+  VolumeTubes tubes;
+  std::vector<const ScalarBlock*> blocks;
+};
+
+void prepare_tubes(TubeInputs& in, const TubeCase& c, const MetricGeometry& grid, const std::vector<CellBox>& boxes,
+                   const Box& region, double pixel_world, const std::vector<FieldLine>* given_lines = nullptr) {
+  const VolumeScene& sc = c.scene;
+  AnalyticVectorSource src(grid, c.field ? c.field : [](const Vec3&) { return Vec3{1.0, 0.0, 0.0}; });
+  const CoarseBuild cb = build_coarse_field(src, VectorField::B, grid, c.lines.bin, boxes, MPI_COMM_NULL);
+  EXPECT_TRUE(cb.field) << cb.error;
+  if (given_lines) in.lines.set.lines = *given_lines;
+  else in.lines = trace_volume_lines(*cb.field, grid, region, pixel_world, c.lines);
+  HaloExchange halo(boxes, sc.field.box, 3, MPI_COMM_NULL);
+  std::string err;
+  EXPECT_TRUE(prepare_line_strength(VectorField::B, src, halo, 3, in.strength, &err)) << err;
+  in.global_strength = make_field(sc.field.box, 3, [&](double x, double y, double z) {
+                         return norm(src.field(physical_from_code(grid, Vec3{x, y, z})));
+                       }).values;
+  const auto range = line_color_range(c.lines, in.lines.set);
+  in.style = make_line_style(c.lines, range.first, range.second, 256, &err);
+  in.tubes.lines = in.lines.set.lines;
+  in.tubes.style = in.style;
+  in.tubes.radius_px = c.lines.tube_px;
+  in.tubes.volume = c.volume;
+  if (c.volume) in.volume = make_blocks(sc.field, boxes);
+  for (std::size_t i = 0; i < boxes.size(); ++i) {
+    in.tubes.strength.push_back(&in.strength[i]);
+    in.blocks.push_back(c.volume ? &in.volume[i] : &in.strength[i]);
+  }
+}
+
+std::array<float, 3> background_of(const VolumeScene& sc) {
+  return {static_cast<float>(sc.background[0]), static_cast<float>(sc.background[1]),
+          static_cast<float>(sc.background[2])};
+}
+
 TubeFrame render_tubes(const TubeCase& c, const std::vector<CellBox>& boxes,
                        const std::vector<FieldLine>* given_lines = nullptr, WireFormat wire = WireFormat::rgba8) {
   TubeFrame out;
   const VolumeScene& sc = c.scene;
   out.grid = sc.grid();
   out.view = sc.view();
-  AnalyticVectorSource src(out.grid, c.field ? c.field : [](const Vec3&) { return Vec3{1.0, 0.0, 0.0}; });
-  const CoarseBuild cb = build_coarse_field(src, VectorField::B, out.grid, c.lines.bin, boxes, MPI_COMM_NULL);
-  EXPECT_TRUE(cb.field) << cb.error;
-  if (given_lines) out.lines.set.lines = *given_lines;
-  else out.lines = trace_volume_lines(*cb.field, out.grid, out.view.region,
-                                   camera_pixel_world(out.view.camera, out.view.region), c.lines);
-  HaloExchange halo(boxes, sc.field.box, 3, MPI_COMM_NULL);
-  std::vector<ScalarBlock> strength;
-  std::string err;
-  EXPECT_TRUE(prepare_line_strength(VectorField::B, src, halo, 3, strength, &err)) << err;
-  const GlobalField sf = make_field(sc.field.box, 3, [&](double x, double y, double z) {
-    return norm(src.field(physical_from_code(out.grid, Vec3{x, y, z})));
-  });
-  out.strength = sf.values;
-  const auto range = line_color_range(c.lines, out.lines.set);
-  out.style = make_line_style(c.lines, range.first, range.second, 256, &err);
-  VolumeTubes tubes;
-  tubes.lines = out.lines.set.lines;
-  tubes.style = out.style;
-  tubes.radius_px = c.lines.tube_px;
-  tubes.volume = c.volume;
-  const std::vector<ScalarBlock> vol = c.volume ? make_blocks(sc.field, boxes) : std::vector<ScalarBlock>{};
-  std::vector<const ScalarBlock*> ptrs;
-  for (std::size_t i = 0; i < boxes.size(); ++i) {
-    tubes.strength.push_back(&strength[i]);
-    ptrs.push_back(c.volume ? &vol[i] : &strength[i]);
-  }
-  const Colormap* map = find_colormap(sc.colormap);
-  const std::vector<Rgba> lut = build_lut(*map, sc.ramp, sc.n_lut);
+  TubeInputs in;
+  prepare_tubes(in, c, out.grid, boxes, out.view.region, camera_pixel_world(out.view.camera, out.view.region),
+                given_lines);
+  out.lines = in.lines;
+  out.strength = in.global_strength;
+  out.style = in.style;
+  const std::vector<Rgba> lut = build_lut(*find_colormap(sc.colormap), sc.ramp, sc.n_lut);
   VolumeRenderer renderer(volume_runtime());
-  VolumeFrame f = renderer.render(out.view, out.grid, ptrs, lut, make_normalization(sc.min, sc.max, sc.log),
-                                  wire, visibility(sc, boxes, out.view.camera), &tubes);
+  VolumeFrame f = renderer.render(out.view, out.grid, in.blocks, lut, make_normalization(sc.min, sc.max, sc.log), wire,
+                                  visibility(sc, boxes, out.view.camera), &in.tubes);
   out.error = f.error;
   EXPECT_TRUE(f.ok()) << f.error;
-  const std::array<float, 3> bg{static_cast<float>(sc.background[0]), static_cast<float>(sc.background[1]),
-                                static_cast<float>(sc.background[2])};
-  out.frame = composite(f.tiles, static_cast<std::uint32_t>(sc.width), static_cast<std::uint32_t>(sc.height), bg);
+  out.frame = composite(f.tiles, static_cast<std::uint32_t>(sc.width), static_cast<std::uint32_t>(sc.height),
+                        background_of(sc));
   return out;
 }
 
@@ -470,38 +491,17 @@ DomeTubeFrame render_dome_tubes(const TubeCase& c, const CameraConfig& camera, c
   out.view.camera = cb.camera;
   set_march_view(out.view, sc);
   out.view.early_term_alpha = 1.0;
-  AnalyticVectorSource src(grid, c.field);
-  const CoarseBuild coarse = build_coarse_field(src, VectorField::B, grid, c.lines.bin, boxes, MPI_COMM_NULL);
-  EXPECT_TRUE(coarse.field) << coarse.error;
-  out.lines = trace_volume_lines(*coarse.field, grid, out.view.region, dome_pixel_world(cb.camera, out.view.region),
-                                 c.lines);
-  HaloExchange halo(boxes, sc.field.box, 3, MPI_COMM_NULL);
-  std::vector<ScalarBlock> strength;
-  std::string err;
-  EXPECT_TRUE(prepare_line_strength(VectorField::B, src, halo, 3, strength, &err)) << err;
-  out.strength = make_field(sc.field.box, 3, [&](double x, double y, double z) {
-                   return norm(src.field(physical_from_code(grid, Vec3{x, y, z})));
-                 }).values;
-  const auto range = line_color_range(c.lines, out.lines.set);
-  out.style = make_line_style(c.lines, range.first, range.second, 256, &err);
-  VolumeTubes tubes;
-  tubes.lines = out.lines.set.lines;
-  tubes.style = out.style;
-  tubes.radius_px = c.lines.tube_px;
-  tubes.volume = c.volume;
-  const std::vector<ScalarBlock> vol = c.volume ? make_blocks(sc.field, boxes) : std::vector<ScalarBlock>{};
-  std::vector<const ScalarBlock*> ptrs;
-  for (std::size_t i = 0; i < boxes.size(); ++i) {
-    tubes.strength.push_back(&strength[i]);
-    ptrs.push_back(c.volume ? &vol[i] : &strength[i]);
-  }
+  TubeInputs in;
+  prepare_tubes(in, c, grid, boxes, out.view.region, dome_pixel_world(cb.camera, out.view.region));
+  out.lines = in.lines;
+  out.strength = in.global_strength;
+  out.style = in.style;
   DomeRenderer renderer(volume_runtime());
-  DomeFrame f = renderer.render(out.view, grid, ptrs, build_lut(*find_colormap(sc.colormap), sc.ramp, sc.n_lut),
-                                make_normalization(sc.min, sc.max, sc.log), wire, &tubes);
+  DomeFrame f = renderer.render(out.view, grid, in.blocks, build_lut(*find_colormap(sc.colormap), sc.ramp, sc.n_lut),
+                                make_normalization(sc.min, sc.max, sc.log), wire, &in.tubes);
   EXPECT_TRUE(f.ok()) << f.error;
-  const std::array<float, 3> bg{static_cast<float>(sc.background[0]), static_cast<float>(sc.background[1]),
-                                static_cast<float>(sc.background[2])};
-  out.frame = composite(f.tiles, static_cast<std::uint32_t>(sc.width), static_cast<std::uint32_t>(sc.width), bg);
+  out.frame = composite(f.tiles, static_cast<std::uint32_t>(sc.width), static_cast<std::uint32_t>(sc.width),
+                        background_of(sc));
   return out;
 }
 

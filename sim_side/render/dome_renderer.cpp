@@ -68,12 +68,9 @@ DomeFrame DomeRenderer::render(const DomeView& view, const MetricGeometry& grid,
     tube_segments = line_segments(tubes->lines, [&](const Vec3& q) { return q - region.centre; });
   }
   const TubeScale tube_scale{0.0, p.tube_per_t, p.tube_min, 0.0, p.tube_px_per_t};
-  std::vector<float> tube_lut_floats;
-  if (tubes && !tubes->style.mono) tube_lut_floats = lut_floats(tubes->style.lut, /*opaque=*/true);
-  if (tube_lut_floats.empty()) tube_lut_floats.assign(8, 0.0f);
-  const kernel_abi::Normalization tube_norm =
-      normalization_arg(tubes ? tubes->style.norm : ValueNormalization{false, 0.0, 0.0}, tube_lut_floats.size() / 4);
-  const cl::Buffer& tube_lut_buf = upload(*rt_, tube_lut_, tube_lut_floats);
+  const TubeColours tube_colour = tube_colours(tubes);
+  const kernel_abi::Normalization tube_norm = tube_colour.norm;
+  const cl::Buffer& tube_lut_buf = upload(*rt_, tube_lut_, tube_colour.lut);
 
   const kernel_abi::Normalization norm = normalization_arg(normalization, lut.size());
   const cl::Buffer& lut_buf = upload(*rt_, lut_, lut);

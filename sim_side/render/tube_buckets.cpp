@@ -4,6 +4,14 @@
 
 namespace helio {
 
+TubeColours tube_colours(const VolumeTubes* tubes) {
+  TubeColours out;
+  if (tubes && !tubes->style.mono) out.lut = lut_floats(tubes->style.lut, /*opaque=*/true);
+  if (out.lut.empty()) out.lut.assign(8, 0.0f);
+  out.norm = normalization_arg(tubes ? tubes->style.norm : ValueNormalization{false, 0.0, 0.0}, out.lut.size() / 4);
+  return out;
+}
+
 std::array<int, 3> tube_bricks(const CellBox& block) {
   constexpr std::int64_t brick = std::int64_t{1} << kTubeBrickShift;
   std::array<int, 3> n{};

@@ -4,11 +4,14 @@
 // definition both follow.
 #include <array>
 #include <span>
+#include <vector>
 
 #include "sim_side/field/block.hpp"
 #include "sim_side/fieldlines/fieldline_segments.hpp"
 #include "sim_side/geometry/metric.hpp"
 #include "sim_side/geometry/vec3.hpp"
+#include "sim_side/render/device/kernel_args.hpp"
+#include "sim_side/render/volume_tubes.hpp"
 
 namespace helio {
 
@@ -33,5 +36,13 @@ SegmentBuckets bucket_block_tubes(std::span<const LineSegment> segments, const M
 
 // Bricks per axis of a block of n cells.
 std::array<int, 3> tube_bricks(const CellBox& block);
+
+// The tubes' colour lookup as the marches take it: the line LUT (opaque) and its normalization,
+// or a placeholder when there are no tubes or they have one colour.
+struct TubeColours {
+  std::vector<float> lut;
+  kernel_abi::Normalization norm{};
+};
+TubeColours tube_colours(const VolumeTubes* tubes);
 
 }  // namespace helio
