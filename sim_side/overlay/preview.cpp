@@ -4,7 +4,9 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <numbers>
+#include <optional>
 #include <utility>
 
 #include "sim_side/frame/auto_range.hpp"
@@ -343,48 +345,43 @@ void add_seeds(Preview& p, const RenderConfig& r, const FrameSetup& f) {
   if (!r.fieldlines_needed()) return;
   const ClipRect clip = clip_rect(p.layout);
   const double ox = p.layout.region.x, oy = p.layout.region.y;
+  // The lattice and where a seed lands on the canvas (none: not seen, or not a seed).
+  SeedLattice l;
+  std::function<std::optional<P2>(const Vec3&)> to_canvas;
   if (f.dome) {
     const DomeCamera& cam = f.dome->camera;
-    const SeedLattice l = volume_seed_lattice(f.dome->region, dome_pixel_world(cam, f.dome->region), r.fieldlines);
-    for (int k = 0; k < l.n[2]; ++k)
-      for (int j = 0; j < l.n[1]; ++j)
-        for (int i = 0; i < l.n[0] && p.seed_count < kMaxSeedDots; ++i) {
-          const std::optional<DomePoint> q = dome_project(cam, l.seed(i, j, k));
-          if (!q || q->zenith_angle > cam.half_fov || (cam.clip_radius > 0.0 && q->distance > cam.clip_radius)) continue;
-          p.seed_count += add_seed(p.seeds, {ox + q->px, oy + q->py}, clip);
-        }
-    return;
+    l = volume_seed_lattice(f.dome->region, dome_pixel_world(cam, f.dome->region), r.fieldlines);
+    to_canvas = [&](const Vec3& w) -> std::optional<P2> {
+      const std::optional<DomePoint> q = dome_project(cam, w);
+      if (!q || q->zenith_angle > cam.half_fov || (cam.clip_radius > 0.0 && q->distance > cam.clip_radius))
+        return std::nullopt;
+      return P2{ox + q->px, oy + q->py};
+    };
+  } else if (f.volume) {
+    const Camera& cam = f.volume->camera;
+    l = volume_seed_lattice(f.volume->region, camera_pixel_world(cam, f.volume->region), r.fieldlines);
+    to_canvas = [&](const Vec3& w) -> std::optional<P2> {
+      if (cam.mode == CameraMode::perspective && dot(w - cam.eye, cam.forward) <= 0.0) return std::nullopt;  // behind
+      const Projection q = project(cam, w);
+      return P2{ox + q.px, oy + q.py};
+    };
+  } else if (f.slice && (f.slice->kind == SliceKind::meridional || f.slice->kind == SliceKind::meridional_dome)) {
+    const SliceView& v = *f.slice;
+    l = meridional_seed_lattice(v, r.fieldlines);
+    const double rr = v.rim_radius;  // the meridional dome master: the rim at rim_radius
+    const WindowMap m{v.kind == SliceKind::meridional ? v.window : Window{{-rr, -rr}, {rr, rr}}, v.width, v.height, ox,
+                      oy};
+    to_canvas = [&, m](const Vec3& w) -> std::optional<P2> {
+      if (!in_meridional_region(w, f.region)) return std::nullopt;
+      return m(w[0], w[1]);
+    };
+  } else {
+    return;  // 2D Cartesian contours have levels, not seeds
   }
-  if (f.volume) {
-    const SeedLattice l =
-        volume_seed_lattice(f.volume->region, camera_pixel_world(f.volume->camera, f.volume->region), r.fieldlines);
-    for (int k = 0; k < l.n[2]; ++k)
-      for (int j = 0; j < l.n[1]; ++j)
-        for (int i = 0; i < l.n[0] && p.seed_count < kMaxSeedDots; ++i) {
-          const Vec3 w = l.seed(i, j, k);
-          if (f.volume->camera.mode == CameraMode::perspective && dot(w - f.volume->camera.eye, f.volume->camera.forward) <= 0.0)
-            continue;  // behind the eye: not on screen
-          const Projection q = project(f.volume->camera, w);
-          p.seed_count += add_seed(p.seeds, {ox + q.px, oy + q.py}, clip);
-        }
-    return;
-  }
-  if (!f.slice || (f.slice->kind != SliceKind::meridional && f.slice->kind != SliceKind::meridional_dome)) return;
-  const SliceView& v = *f.slice;
-  const SeedLattice l = meridional_seed_lattice(v, r.fieldlines);
-  for (int j = 0; j < l.n[1]; ++j)
-    for (int i = 0; i < l.n[0] && p.seed_count < kMaxSeedDots; ++i) {
-      const Vec3 w = l.seed(i, j, 0);
-      if (!in_meridional_region(w, f.region)) continue;
-      std::optional<P2> q;
-      if (v.kind == SliceKind::meridional) {
-        q = WindowMap{v.window, v.width, v.height, ox, oy}(w[0], w[1]);
-      } else {  // the meridional dome master: the rim at rim_radius
-        const double rr = v.rim_radius;
-        q = WindowMap{{{-rr, -rr}, {rr, rr}}, v.width, v.height, ox, oy}(w[0], w[1]);
-      }
-      p.seed_count += add_seed(p.seeds, *q, clip);
-    }
+  for (int k = 0; k < l.n[2]; ++k)
+    for (int j = 0; j < l.n[1]; ++j)
+      for (int i = 0; i < l.n[0] && p.seed_count < kMaxSeedDots; ++i)
+        if (const std::optional<P2> q = to_canvas(l.seed(i, j, k))) p.seed_count += add_seed(p.seeds, *q, clip);
 }
 
 }  // namespace

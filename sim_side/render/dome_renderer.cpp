@@ -114,7 +114,6 @@ DomeFrame DomeRenderer::render(const DomeView& view, const MetricGeometry& grid,
     const std::size_t n = static_cast<std::size_t>(fp.area());
     cl::Buffer& out_buf = grow(*rt_, out_, n * 4 * sizeof(float), CL_MEM_WRITE_ONLY);
     cl::Buffer& depth_buf = grow(*rt_, depth_, n * sizeof(float), CL_MEM_WRITE_ONLY);
-    march.setArg(0, sizeof(p), &p);
     march.setArg(1, sizeof(norm), &norm);
     march.setArg(2, field_buf);
     march.setArg(3, lut_buf);
@@ -126,12 +125,7 @@ DomeFrame DomeRenderer::render(const DomeView& view, const MetricGeometry& grid,
     SegmentBuckets buckets;
     const std::array<int, 3> bricks = tube_bricks(block.box);
     if (tubes) {
-      double far = 0.0;
-      for (int c = 0; c < 8; ++c) {
-        const Vec3 q{(c & 1) ? span.world.hi[0] : span.world.lo[0], (c & 2) ? span.world.hi[1] : span.world.lo[1],
-                     (c & 4) ? span.world.hi[2] : span.world.lo[2]};
-        far = std::max(far, helio::norm(q - cam.eye));
-      }
+      double far = farthest_corner(span.world, cam.eye);
       if (cam.clip_radius > 0.0) far = std::min(far, cam.clip_radius);
       buckets = bucket_block_tubes(tube_segments, grid, block.box, region.centre, tube_scale, far, ds);
     }

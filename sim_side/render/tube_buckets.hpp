@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "sim_side/field/block.hpp"
+#include "sim_side/geometry/box.hpp"
 #include "sim_side/fieldlines/fieldline_segments.hpp"
 #include "sim_side/geometry/metric.hpp"
 #include "sim_side/geometry/vec3.hpp"
@@ -33,6 +34,9 @@ struct TubeScale {
 SegmentBuckets bucket_block_tubes(std::span<const LineSegment> segments, const MetricGeometry& grid,
                                   const CellBox& block, const Vec3& centre, const TubeScale& scale, double far,
                                   double ds);
+
+// The distance from `eye` to the farthest corner of `box` (the deepest a block's samples go).
+double farthest_corner(const Box& box, const Vec3& eye);
 
 // Bricks per axis of a block of n cells.
 std::array<int, 3> tube_bricks(const CellBox& block);

@@ -261,15 +261,9 @@ VolumeFrame VolumeRenderer::render(const VolumeView& view, const MetricGeometry&
     march.setArg(5, out_buf);
     // The block's tube buckets: one per brick, in the local world frame.
     SegmentBuckets buckets;
-    if (tubes) {
-      double far = 0.0;
-      for (int c = 0; c < 8; ++c) {
-        const Vec3 q{(c & 1) ? march_world.hi[0] : march_world.lo[0], (c & 2) ? march_world.hi[1] : march_world.lo[1],
-                     (c & 4) ? march_world.hi[2] : march_world.lo[2]};
-        far = std::max(far, helio::norm(q - cam.eye));
-      }
-      buckets = bucket_block_tubes(tube_segments, grid, block.box, centre, tube_scale, far, ds);
-    }
+    if (tubes)
+      buckets = bucket_block_tubes(tube_segments, grid, block.box, centre, tube_scale,
+                                   farthest_corner(march_world, cam.eye), ds);
     p.tubes_on = !buckets.empty() ? 1 : 0;
     march.setArg(0, sizeof(p), &p);
     march.setArg(6, upload(*rt_, tube_segs_, buckets.segments));
