@@ -23,6 +23,12 @@ if(HELIO_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
 endif()
 
 option(HELIO_BUILD_TESTS "Build the GoogleTest suites" ON)
+# The heliograph Fortran module (api/heliograph.f90) and the Fortran example need gfortran.
+option(HELIO_FORTRAN "Build the Fortran module and its example" ON)
+if(HELIO_FORTRAN)
+  enable_language(Fortran)
+  set(HELIO_FORTRAN_MODULES ${CMAKE_BINARY_DIR}/fortran-modules)  # heliograph.mod, built and installed
+endif()
 option(HELIO_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
@@ -32,7 +38,10 @@ endif()
 
 find_package(Threads REQUIRED)
 find_package(OpenCL 1.2 REQUIRED)
-find_package(MPI REQUIRED COMPONENTS CXX)
+find_package(MPI REQUIRED COMPONENTS C CXX)
+if(HELIO_FORTRAN)
+  find_package(MPI REQUIRED COMPONENTS Fortran)
+endif()
 find_package(cppzmq REQUIRED)
 find_package(PNG REQUIRED)
 find_package(toml11 REQUIRED)
@@ -66,6 +75,7 @@ add_subdirectory(sim_side)
 add_subdirectory(compositor)
 add_subdirectory(tap)
 add_subdirectory(embedded)
+add_subdirectory(api)
 add_subdirectory(cmd)
 add_subdirectory(examples)
 if(HELIO_BUILD_TESTS)
@@ -73,21 +83,44 @@ if(HELIO_BUILD_TESTS)
 endif()
 add_subdirectory(bench)
 
-# Installation: headers keep their folder (#include "sim_side/renderer.hpp"), libraries and
-# programs go to the usual places, and a CMake package lets a simulation code say
-# find_package(heliograph) and link heliograph::heliograph.
+# Installation: libheliograph.so (and the Fortran module's library), the headers of the public
+# API only (keeping their folders: #include "sim_side/renderer.hpp"; the C header beside them),
+# every program the documentation has users run, and a CMake package and pkg-config files so
+# that a simulation says find_package(heliograph) or pkg-config heliograph.
 include(CMakePackageConfigHelpers)
 set(HELIO_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/heliograph)
-# (tap/ is helio-tap's alone and in no installed library.)
-foreach(dir proto io sim_side compositor kernels embedded)
-  install(DIRECTORY ${dir}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/heliograph/${dir}
-          FILES_MATCHING PATTERN "*.hpp" PATTERN "*.h" PATTERN "*_test*" EXCLUDE PATTERN "fuzz" EXCLUDE)
+set(HELIO_INSTALL_INCLUDEDIR ${CMAKE_INSTALL_INCLUDEDIR}/heliograph)
+# renderer.hpp and embedded_compositor.hpp with what they include (tests/install_test.sh
+# compiles a consumer against exactly this set).
+set(HELIO_PUBLIC_HEADERS
+  sim_side/renderer.hpp sim_side/field/block.hpp sim_side/field/field_source.hpp
+  sim_side/config/config.hpp sim_side/config/field_request.hpp sim_side/transport/message_sink.hpp
+  proto/answer.hpp proto/messages.hpp proto/display_list.hpp proto/tile.hpp
+  embedded/embedded_compositor.hpp)
+foreach(h ${HELIO_PUBLIC_HEADERS})
+  get_filename_component(dir ${h} DIRECTORY)
+  install(FILES ${h} DESTINATION ${HELIO_INSTALL_INCLUDEDIR}/${dir})
 endforeach()
-install(DIRECTORY kernels/ DESTINATION ${CMAKE_INSTALL_DATADIR}/heliograph/kernels FILES_MATCHING PATTERN "*.cl")
-install(TARGETS heliograph helio_proto helio_io helio_kernels helio_compositor helio_embedded EXPORT heliographTargets
-        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
-        INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/heliograph)
-install(TARGETS helio-compositor helio-config helio-colormaps RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(FILES include/heliograph.h DESTINATION ${HELIO_INSTALL_INCLUDEDIR})
+install(TARGETS heliograph EXPORT heliographTargets
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        INCLUDES DESTINATION ${HELIO_INSTALL_INCLUDEDIR})
+if(HELIO_FORTRAN)
+  install(TARGETS heliograph_fortran EXPORT heliographTargets LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+  # The .mod file is gfortran's; other compilers build api/heliograph.f90 (installed beside it).
+  install(FILES ${HELIO_FORTRAN_MODULES}/heliograph.mod api/heliograph.f90 DESTINATION ${HELIO_INSTALL_INCLUDEDIR})
+endif()
+install(TARGETS helio-compositor helio-tap helio-preview helio-config helio-colormaps helio-demo
+        RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(PROGRAMS scripts/render.py DESTINATION ${CMAKE_INSTALL_BINDIR})
+file(RELATIVE_PATH HELIO_PC_TO_PREFIX /${CMAKE_INSTALL_LIBDIR}/pkgconfig /)
+foreach(pc heliograph heliograph-fortran)
+  if(pc STREQUAL "heliograph-fortran" AND NOT HELIO_FORTRAN)
+    continue()
+  endif()
+  configure_file(cmake/${pc}.pc.in ${CMAKE_BINARY_DIR}/${pc}.pc @ONLY)
+  install(FILES ${CMAKE_BINARY_DIR}/${pc}.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
+endforeach()
 install(EXPORT heliographTargets NAMESPACE heliograph:: DESTINATION ${HELIO_INSTALL_CMAKEDIR})
 configure_package_config_file(cmake/heliographConfig.cmake.in ${CMAKE_BINARY_DIR}/heliographConfig.cmake
                               INSTALL_DESTINATION ${HELIO_INSTALL_CMAKEDIR})

@@ -2,4 +2,4 @@
 # one library that links both sim_side and compositor (ARCHITECTURE.md).
 add_library(helio_embedded STATIC embedded_compositor.cpp)
 helio_include_root(helio_embedded embedded)
-target_link_libraries(helio_embedded PUBLIC heliograph helio_compositor PRIVATE cppzmq Threads::Threads)
+target_link_libraries(helio_embedded PUBLIC helio_sim_side helio_compositor PRIVATE cppzmq Threads::Threads)

@@ -6,7 +6,7 @@
 helio_library_sources(HELIO_DEMO_SOURCES ${CMAKE_CURRENT_SOURCE_DIR})
 add_library(helio_demo_core STATIC ${HELIO_DEMO_SOURCES})
 helio_include_root(helio_demo_core examples)
-target_link_libraries(helio_demo_core PUBLIC heliograph MPI::MPI_CXX PRIVATE toml11::toml11)
+target_link_libraries(helio_demo_core PUBLIC helio_sim_side MPI::MPI_CXX PRIVATE toml11::toml11)
 
 helio_unit_tests(demo_tests ${CMAKE_CURRENT_SOURCE_DIR} helio_demo_core)
 
@@ -48,4 +48,15 @@ endif()
 # libFuzzer target for the demo's .npy reader (cmake/HelioFuzz.cmake).
 if(HELIO_FUZZ)
   helio_fuzzer(npy_fuzzer fuzz/npy_fuzzer.cpp SOURCES npy_reader.cpp)
+endif()
+
+# The C and Fortran examples (examples/api/): a C and a Fortran code linking libheliograph the
+# way such codes do, through heliograph.h and the heliograph module. tests/api_examples_test.sh
+# runs them embedded and against helio-compositor and compares their frames with helio-demo's.
+add_executable(islands_c api/islands.c)
+set_target_properties(islands_c PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
+target_link_libraries(islands_c PRIVATE heliograph m)
+if(HELIO_FORTRAN)
+  add_executable(islands_fortran api/islands.f90)
+  target_link_libraries(islands_fortran PRIVATE heliograph_fortran MPI::MPI_Fortran)
 endif()

@@ -1,7 +1,7 @@
 # Sourced by test.sh and demo.sh: installs the Debian packages heliograph needs, once.
 # Quiet when everything is already there.
 HELIO_DEBIAN_PACKAGES=(
-  build-essential cmake pkg-config
+  build-essential gfortran cmake pkg-config
   ocl-icd-opencl-dev opencl-headers opencl-clhpp-headers pocl-opencl-icd clinfo
   libopenmpi-dev openmpi-bin
   libzmq3-dev cppzmq-dev

@@ -5,7 +5,8 @@
       Runs helio-preview: draws the frame geometry a run would produce (domain and region
       outline, colorbar, time label) from the TOML alone and prints a one-line summary.
       helio-preview is looked up in $HELIO_BIN (a folder, or the program itself) when that is
-      set, else in ../build/bin next to this script, else on PATH.
+      set, else beside this script (an installed bin/), else in ../build/bin next to it, else
+      on PATH.
 
   render.py movie [-p PREFIX] [-c COLS] [-m] [-r FRAMERATE] [-z COMPRESSION] folder
       Encodes the frames <prefix><cycle, 8 digits>.png found in the folder into an H.264 MP4
@@ -57,10 +58,11 @@ def find_helio_preview():
         looked.append(candidate + " ($HELIO_BIN)")
         return (candidate if os.path.isfile(candidate) and os.access(candidate, os.X_OK) else None), looked
     here = os.path.dirname(os.path.realpath(__file__))
-    candidate = os.path.normpath(os.path.join(here, "..", "build", "bin", "helio-preview"))
-    looked.append(candidate)
-    if os.path.isfile(candidate) and os.access(candidate, os.X_OK):
-        return candidate, looked
+    for candidate in (os.path.join(here, "helio-preview"),
+                      os.path.normpath(os.path.join(here, "..", "build", "bin", "helio-preview"))):
+        looked.append(candidate)
+        if os.path.isfile(candidate) and os.access(candidate, os.X_OK):
+            return candidate, looked
     looked.append("PATH")
     return shutil.which("helio-preview"), looked
 

@@ -5,7 +5,7 @@ file(GLOB HELIO_REFERENCE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/
 if(HELIO_CROSS_TESTS)
   add_executable(cross_tests ${HELIO_CROSS_TESTS} ${HELIO_REFERENCE_SOURCES})
   target_include_directories(cross_tests PRIVATE ${PROJECT_SOURCE_DIR})
-  target_link_libraries(cross_tests PRIVATE heliograph helio_compositor GTest::gtest GTest::gtest_main)
+  target_link_libraries(cross_tests PRIVATE helio_sim_side helio_compositor GTest::gtest GTest::gtest_main)
   target_compile_definitions(cross_tests PRIVATE
     HELIO_SOURCE_DIR="${PROJECT_SOURCE_DIR}" HELIO_BINARY_DIR="${CMAKE_BINARY_DIR}")
   add_dependencies(cross_tests helio-colormaps)
@@ -19,7 +19,7 @@ foreach(src ${HELIO_MPI_TESTS})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src} ${CMAKE_CURRENT_SOURCE_DIR}/mpi/mpi_main.cpp ${HELIO_REFERENCE_SOURCES})
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
-  target_link_libraries(${name} PRIVATE heliograph helio_compositor GTest::gtest)
+  target_link_libraries(${name} PRIVATE helio_sim_side helio_compositor GTest::gtest)
   target_compile_definitions(${name} PRIVATE
     HELIO_SOURCE_DIR="${PROJECT_SOURCE_DIR}" HELIO_BINARY_DIR="${CMAKE_BINARY_DIR}")
   foreach(n 2 4)
@@ -32,7 +32,7 @@ foreach(src ${HELIO_MPI_TESTS})
 endforeach()
 
 # find_package(heliograph) from an installed tree, in an outside project.
-add_test(NAME install_and_find_package COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${CMAKE_BINARY_DIR})
+add_test(NAME install_and_find_package COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${CMAKE_BINARY_DIR} ${HELIO_FORTRAN})
 set_tests_properties(install_and_find_package PROPERTIES TIMEOUT 300 PROCESSORS 2)
 
 # docs/CONFIG.md is generated from the key table; it must not drift from the code.
@@ -63,7 +63,7 @@ gtest_discover_tests(compositor_e2e DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 180 
 # path it names in its output.
 add_executable(fault_sim ${CMAKE_CURRENT_SOURCE_DIR}/daemon/fault_sim.cpp)
 target_include_directories(fault_sim PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(fault_sim PRIVATE heliograph MPI::MPI_CXX)
+target_link_libraries(fault_sim PRIVATE helio_sim_side MPI::MPI_CXX)
 add_executable(faults_e2e ${CMAKE_CURRENT_SOURCE_DIR}/daemon/faults_e2e.cpp)
 target_include_directories(faults_e2e PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(faults_e2e PRIVATE helio_compositor PNG::PNG GTest::gtest GTest::gtest_main)
@@ -94,7 +94,7 @@ add_test(NAME docs_gallery_matches_examples COMMAND ${HELIO_SYSTEM_PYTHON3} ${CM
 # tap, then the embedded mode (tests/pipeline_e2e.sh drives it).
 add_executable(pipeline_driver ${CMAKE_CURRENT_SOURCE_DIR}/mpi/pipeline_driver.cpp ${HELIO_REFERENCE_SOURCES})
 target_include_directories(pipeline_driver PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(pipeline_driver PRIVATE helio_embedded heliograph helio_compositor GTest::gtest)
+target_link_libraries(pipeline_driver PRIVATE helio_embedded helio_sim_side helio_compositor GTest::gtest)
 target_compile_definitions(pipeline_driver PRIVATE
   HELIO_SOURCE_DIR="${PROJECT_SOURCE_DIR}" HELIO_BINARY_DIR="${CMAKE_BINARY_DIR}")
 add_dependencies(pipeline_driver helio-compositor helio-tap)
@@ -117,7 +117,7 @@ set_tests_properties(two_hosts_e2e PROPERTIES TIMEOUT 240 PROCESSORS 2 SKIP_RETU
 # bench suite bench/suite_soak.sh runs it for 2000 frames).
 add_executable(soak_driver ${CMAKE_CURRENT_SOURCE_DIR}/mpi/soak_driver.cpp)
 target_include_directories(soak_driver PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(soak_driver PRIVATE heliograph)
+target_link_libraries(soak_driver PRIVATE helio_sim_side)
 add_dependencies(soak_driver helio-compositor)
 add_test(NAME soak_short COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/soak_e2e.sh ${CMAKE_BINARY_DIR}/bin 200)
 set_tests_properties(soak_short PROPERTIES TIMEOUT 120 PROCESSORS 2)
@@ -132,3 +132,26 @@ set_tests_properties(live_page_e2e PROPERTIES TIMEOUT 300 PROCESSORS 2)
 if(TARGET demo_mpi AND TARGET helio_demo_core)
   target_link_libraries(demo_mpi PRIVATE helio_demo_core)
 endif()
+
+# The C and Fortran API (api/): what libheliograph.so exports, and a host with toml11 symbols of
+# its own linking it safely (api/symbols_test.sh); the C and Fortran examples drawing
+# helio-demo's frames, embedded and through helio-compositor (api/api_examples_test.sh).
+add_executable(png_diff ${CMAKE_CURRENT_SOURCE_DIR}/api/png_diff.cpp)
+target_include_directories(png_diff PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(png_diff PRIVATE helio_compositor)
+add_executable(host_conflict_shared ${CMAKE_CURRENT_SOURCE_DIR}/api/host_conflict.cpp)
+target_include_directories(host_conflict_shared PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(host_conflict_shared PRIVATE heliograph)
+add_executable(host_conflict_static ${CMAKE_CURRENT_SOURCE_DIR}/api/host_conflict.cpp)
+target_include_directories(host_conflict_static PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(host_conflict_static PRIVATE helio_sim_side)
+add_test(NAME api_symbols COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/api/symbols_test.sh $<TARGET_FILE:heliograph>
+         $<TARGET_FILE:host_conflict_shared> $<TARGET_FILE:host_conflict_static>)
+set(HELIO_API_EXAMPLES islands_c)
+if(HELIO_FORTRAN)
+  list(APPEND HELIO_API_EXAMPLES islands_fortran)
+endif()
+string(REPLACE ";" " " HELIO_API_EXAMPLES "${HELIO_API_EXAMPLES}")
+add_test(NAME api_examples COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/api/api_examples_test.sh ${CMAKE_BINARY_DIR}/bin
+         ${PROJECT_SOURCE_DIR} "${HELIO_API_EXAMPLES}")
+set_tests_properties(api_examples PROPERTIES TIMEOUT 400 PROCESSORS 2)

@@ -27,10 +27,11 @@ const std::map<std::string, std::set<std::string>> kAllowed = {
     {"compositor", {"proto", "io"}},
     {"tap", {"proto", "io"}},
     {"embedded", {"proto", "io", "kernels", "sim_side", "compositor"}},
+    {"api", {"proto", "kernels", "sim_side", "embedded"}},
     {"examples", {"proto", "kernels", "sim_side", "embedded"}},
-    {"cmd", {"proto", "io", "kernels", "sim_side", "compositor", "tap", "embedded", "examples"}},
-    {"bench", {"proto", "io", "kernels", "sim_side", "compositor", "tap", "embedded", "examples", "tests"}},
-    {"tests", {"proto", "io", "kernels", "sim_side", "compositor", "tap", "embedded", "examples"}},
+    {"cmd", {"proto", "io", "kernels", "sim_side", "compositor", "tap", "embedded", "api", "examples"}},
+    {"bench", {"proto", "io", "kernels", "sim_side", "compositor", "tap", "embedded", "api", "examples", "tests"}},
+    {"tests", {"proto", "io", "kernels", "sim_side", "compositor", "tap", "embedded", "api", "examples"}},
 };
 const std::set<std::string> kPrograms = {"cmd", "bench"};
 

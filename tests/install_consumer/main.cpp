@@ -1,9 +1,11 @@
 // Links the installed heliograph the way a simulation would: loads a configuration and
-// constructs the Renderer (which pulls in the OpenCL, ZeroMQ and MPI parts of the library).
+// constructs the Renderer with the embedded compositor (the OpenCL, ZeroMQ and MPI parts of
+// libheliograph.so).
 #include <mpi.h>
 
 #include <cstdio>
 
+#include "embedded/embedded_compositor.hpp"
 #include "sim_side/config/config.hpp"
 #include "sim_side/renderer.hpp"
 
@@ -17,7 +19,7 @@ int main(int argc, char** argv) {
   {
     helio::CellBox box;
     box.n = {8, 8, 1};
-    helio::Renderer renderer(r.config, {box}, MPI_COMM_WORLD);
+    helio::Renderer renderer(r.config, {box}, MPI_COMM_WORLD, helio::with_embedded_compositor());
     if (renderer.active()) rc = 1;  // enable = false: nothing to do
   }
   std::printf("consumer: config ok=%d, renderer constructed\n", r.ok());
