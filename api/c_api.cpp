@@ -24,9 +24,12 @@ struct helio_config {
 
 struct helio_renderer {
   std::unique_ptr<helio::Renderer> renderer;  // null when creation failed
-  std::vector<helio::CellBox> boxes;
+  // This rank's blocks, shared with the sources made for the renderer (which may outlive it).
+  std::shared_ptr<helio::api::SourceLayout> layout = std::make_shared<helio::api::SourceLayout>();
   int dim = 3;
   helio::Engine engine = helio::Engine::srpic;
+  helio::GridConfig grid;                   // to check the boxes of a relayout
+  MPI_Comm comm = MPI_COMM_NULL;            // the caller's, for the agreements of the C API
   std::string message;
   bool finished = false;
   // The caller's log callback is called by the renderer's threads and by helio_render; this
@@ -114,6 +117,19 @@ std::string check_boxes(const helio::GridConfig& grid, const helio_box* boxes, i
   return "";
 }
 
+std::vector<helio::CellBox> cell_boxes(const helio_box* boxes, int n_boxes) {
+  std::vector<helio::CellBox> out;
+  for (int b = 0; b < n_boxes; ++b) {
+    helio::CellBox box;
+    for (std::size_t a = 0; a < 3; ++a) {
+      box.lo[a] = boxes[b].lo[a];
+      box.n[a] = boxes[b].n[a];
+    }
+    out.push_back(box);
+  }
+  return out;
+}
+
 // Why this rank cannot make its renderer (with the status), or HELIO_OK.
 int check_arguments(const helio_config* config, const helio_box* boxes, int n_boxes, const helio_renderer_options& opt,
                     std::string* message) {
@@ -157,15 +173,10 @@ int create(const helio_config* config, MPI_Comm comm, const helio_box* boxes, in
   }
   const helio::Config& cfg = config->load.config;
   return guarded(&h->message, [&] {
-    for (int b = 0; b < n_boxes; ++b) {
-      helio::CellBox box;
-      for (int a = 0; a < 3; ++a) {
-        box.lo[static_cast<std::size_t>(a)] = boxes[b].lo[a];
-        box.n[static_cast<std::size_t>(a)] = boxes[b].n[a];
-      }
-      h->boxes.push_back(box);
-    }
+    h->layout->boxes = cell_boxes(boxes, n_boxes);
     h->dim = cfg.simulation.grid.dim();
+    h->grid = cfg.simulation.grid;
+    h->comm = comm;
     h->engine = cfg.simulation.engine;
     h->log = opt.log;
     h->log_user = opt.log_user;
@@ -178,7 +189,7 @@ int create(const helio_config* config, MPI_Comm comm, const helio_box* boxes, in
         fn(user, severity_code(s), line.c_str());
       };
     }
-    h->renderer = std::make_unique<helio::Renderer>(cfg, h->boxes, comm, std::move(ro));
+    h->renderer = std::make_unique<helio::Renderer>(cfg, h->layout->boxes, comm, std::move(ro));
     return HELIO_OK;
   });
 }
@@ -309,7 +320,7 @@ int helio_render(helio_renderer* renderer, uint64_t step, double time, helio_sou
     renderer->message = "helio_render after helio_finish";
     return HELIO_ERROR_STATE;
   }
-  helio::api::CSource none(renderer->boxes, renderer->dim, renderer->engine);
+  helio::api::CSource none(renderer->layout, renderer->dim, renderer->engine);
   helio::api::CSource& src = source ? source->source : none;
   const int rc = guarded(&renderer->message, [&] {
     renderer->renderer->render(step, time, src);
@@ -324,6 +335,35 @@ int helio_render(helio_renderer* renderer, uint64_t step, double time, helio_sou
     source->message += p + "\n";
   }
   return problems.empty() ? HELIO_OK : HELIO_ERROR_ARGUMENT;
+}
+
+int helio_relayout(helio_renderer* renderer, const helio_box* boxes, int n_boxes) {
+  if (!renderer) return HELIO_ERROR_ARGUMENT;
+  if (!renderer->renderer) return HELIO_ERROR_STATE;
+  if (renderer->finished) {
+    renderer->message = "helio_relayout after helio_finish";
+    return HELIO_ERROR_STATE;
+  }
+  MPI_Comm comm = renderer->comm;
+  std::string why = check_boxes(renderer->grid, boxes, n_boxes);
+  // Collective like the creation: every rank learns whether any rank's boxes are wrong.
+  const int mine = why.empty() ? HELIO_OK : HELIO_ERROR_ARGUMENT;
+  int worst = mine;
+  MPI_Allreduce(&mine, &worst, 1, MPI_INT, MPI_MAX, comm);
+  if (worst != HELIO_OK) {
+    renderer->message = mine == HELIO_OK ? "another rank's boxes are wrong (its message says which)" : why;
+    return worst;
+  }
+  return guarded(&renderer->message, [&] {
+    std::vector<helio::CellBox> next = cell_boxes(boxes, n_boxes);
+    if (!renderer->renderer->relayout(next)) {
+      renderer->message = "the blocks of all ranks do not tile the grid (the log says how); the old blocks stay";
+      return HELIO_ERROR_ARGUMENT;
+    }
+    renderer->layout->boxes = std::move(next);
+    ++renderer->layout->generation;
+    return HELIO_OK;
+  });
 }
 
 int helio_finish(helio_renderer* renderer) {
@@ -373,7 +413,7 @@ int helio_source_create(helio_renderer* renderer, helio_source** out) {
   if (!renderer) return HELIO_ERROR_ARGUMENT;
   std::string message;
   return guarded(&message, [&] {
-    *out = new helio_source{helio::api::CSource(renderer->boxes, renderer->dim, renderer->engine), {}};
+    *out = new helio_source{helio::api::CSource(renderer->layout, renderer->dim, renderer->engine), {}};
     return HELIO_OK;
   });
 }

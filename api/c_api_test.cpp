@@ -117,6 +117,57 @@ TEST(CApi, BoxesOutsideTheGridAreRefused) {
   helio_config_destroy(c);
 }
 
+// One rank's grid split into two blocks and back, as a rebalancing code would: arrays for
+// the old blocks are not read after it, a relayout that leaves a gap is refused.
+TEST(CApi, RelayoutTakesNewBlocksAndRetiresTheirOldArrays) {
+  helio::testing::TempDir dir;
+  ASSERT_TRUE(dir.ok());
+  helio_config* c = nullptr;
+  ASSERT_EQ(helio_config_load_string(kSlice, "run.toml", &c), HELIO_OK);
+  helio_renderer_options opt;
+  helio_renderer_options_init(&opt);
+  opt.output_folder = dir.path().c_str();
+  opt.log = [](void*, int, const char*) {};
+  helio_box whole{{0, 0, 0}, {16, 12, 1}};
+  helio_renderer* r = nullptr;
+  ASSERT_EQ(helio_renderer_create(c, MPI_COMM_WORLD, &whole, 1, &opt, &r), HELIO_OK);
+  helio_config_destroy(c);
+  helio_source* src = nullptr;
+  ASSERT_EQ(helio_source_create(r, &src), HELIO_OK);
+  std::vector<float> n(16 * 12, 1.0f);
+  const helio_array a{n.data(), HELIO_FLOAT32, HELIO_ORDER_FORTRAN, {16, 12, 1}, {0, 0, 0}, {0, 0, 0}};
+  ASSERT_EQ(helio_source_add_array(src, 0, "N", &a), HELIO_OK);
+  EXPECT_EQ(helio_render(r, 0, 0.0, src), HELIO_OK);
+
+  const helio_box halves[2] = {{{0, 0, 0}, {16, 5, 1}}, {{0, 5, 0}, {16, 7, 1}}};
+  ASSERT_EQ(helio_relayout(r, halves, 2), HELIO_OK) << text(r, helio_renderer_message);
+  EXPECT_EQ(helio_render(r, 1, 1.0, src), HELIO_ERROR_ARGUMENT);  // the whole-grid array is retired
+  EXPECT_NE(text(src, helio_source_message).find("handed over before helio_relayout"), std::string::npos);
+  // The scene was skipped for want of its field; a relayout gives it another try.
+  ASSERT_EQ(helio_relayout(r, halves, 2), HELIO_OK) << text(r, helio_renderer_message);
+  const helio_array top{n.data(), HELIO_FLOAT32, HELIO_ORDER_FORTRAN, {16, 5, 1}, {0, 0, 0}, {0, 0, 0}};
+  const helio_array bottom{n.data(), HELIO_FLOAT32, HELIO_ORDER_FORTRAN, {16, 7, 1}, {0, 0, 0}, {0, 0, 0}};
+  // Checked against the new blocks: block 0 has 5 rows now, so a 7-row array is fine too, but
+  // the top half's 5-row array would not fit block 1.
+  EXPECT_EQ(helio_source_add_array(src, 1, "N", &top), HELIO_ERROR_ARGUMENT);
+  ASSERT_EQ(helio_source_add_array(src, 0, "N", &top), HELIO_OK) << text(src, helio_source_message);
+  ASSERT_EQ(helio_source_add_array(src, 1, "N", &bottom), HELIO_OK) << text(src, helio_source_message);
+  EXPECT_EQ(helio_render(r, 2, 2.0, src), HELIO_OK) << text(src, helio_source_message);
+
+  EXPECT_EQ(helio_relayout(r, halves, 1), HELIO_ERROR_ARGUMENT);  // a gap: refused, the halves stay
+  EXPECT_EQ(helio_render(r, 3, 3.0, src), HELIO_OK) << text(src, helio_source_message);
+  const helio_box outside{{0, 10, 0}, {16, 5, 1}};
+  EXPECT_EQ(helio_relayout(r, &outside, 1), HELIO_ERROR_ARGUMENT);
+  EXPECT_NE(text(r, helio_renderer_message).find("box 0 axis 2"), std::string::npos) << text(r, helio_renderer_message);
+  ASSERT_EQ(helio_finish(r), HELIO_OK);
+  helio_stats s;
+  ASSERT_EQ(helio_stats_get(r, &s), HELIO_OK);
+  EXPECT_EQ(s.frames_rendered, 3);  // steps 0, 2, 3 (step 1's only scene was skipped)
+  EXPECT_EQ(helio_relayout(r, halves, 2), HELIO_ERROR_STATE);
+  helio_source_destroy(src);
+  helio_renderer_destroy(r);
+}
+
 struct Log {
   std::vector<std::string> lines;
 };

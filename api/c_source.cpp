@@ -25,12 +25,13 @@ int quantity_code(Quantity q) {
 
 }  // namespace
 
-CSource::CSource(std::vector<CellBox> boxes, int dim, Engine engine)
-    : boxes_(std::move(boxes)), dim_(dim), engine_(engine) {}
+CSource::CSource(std::shared_ptr<const SourceLayout> layout, int dim, Engine engine)
+    : layout_(std::move(layout)), dim_(dim), engine_(engine) {}
 
 std::string CSource::add_array(int block, const char* field, const helio_array& array) {
-  if (block < 0 || block >= static_cast<int>(boxes_.size()))
-    return "block " + std::to_string(block) + " is not one of the renderer's " + std::to_string(boxes_.size()) +
+  const std::vector<CellBox>& boxes = layout_->boxes;
+  if (block < 0 || block >= static_cast<int>(boxes.size()))
+    return "block " + std::to_string(block) + " is not one of the renderer's " + std::to_string(boxes.size()) +
            " block(s) (0-based)";
   if (!field) return "the field name is NULL";
   const FieldParse parsed = parse_field(field, engine_);
@@ -41,14 +42,15 @@ std::string CSource::add_array(int block, const char* field, const helio_array& 
            "\" is not a scalar a source provides (heliograph builds magnitudes from the components)";
   if (r.is_vector()) r.species.clear();
   ArrayLayout layout;
-  const std::string why = resolve_layout(array, boxes_[static_cast<std::size_t>(block)], dim_, &layout);
+  const std::string why = resolve_layout(array, boxes[static_cast<std::size_t>(block)], dim_, &layout);
   if (!why.empty()) return "field \"" + std::string(field) + "\" of block " + std::to_string(block) + ": " + why;
   for (Entry& e : arrays_)
     if (e.block == block && e.field == r) {
       e.layout = layout;
+      e.generation = layout_->generation;
       return "";
     }
-  arrays_.push_back(Entry{block, std::move(r), layout});
+  arrays_.push_back(Entry{block, std::move(r), layout, layout_->generation});
   return "";
 }
 
@@ -59,21 +61,27 @@ void CSource::set_callbacks(helio_moment_fn moment, helio_vector_fn vector, void
 }
 
 int CSource::block_of(const CellBox& box) const {
-  for (std::size_t b = 0; b < boxes_.size(); ++b)
-    if (intersect(boxes_[b], box) == box) return static_cast<int>(b);
+  const std::vector<CellBox>& boxes = layout_->boxes;
+  for (std::size_t b = 0; b < boxes.size(); ++b)
+    if (intersect(boxes[b], box) == box) return static_cast<int>(b);
   return -1;
 }
 
-const CSource::Entry* CSource::find(int block, const FieldRequest& field) const {
-  for (const Entry& e : arrays_)
-    if (e.block == block && e.field == field) return &e;
+const CSource::Entry* CSource::find(int block, const FieldRequest& field) {
+  for (const Entry& e : arrays_) {
+    if (e.block != block || !(e.field == field)) continue;
+    if (e.generation == layout_->generation) return &e;
+    problems_.push_back("the array \"" + to_string(field) + "\" of block " + std::to_string(block) +
+                        " was handed over before helio_relayout: hand it over again for the new blocks");
+    return nullptr;
+  }
   return nullptr;
 }
 
 bool CSource::from_arrays(const FieldRequest& field, const BlockView& out) {
   const int block = block_of(out.box);
   if (block < 0) return false;
-  const CellBox& box = boxes_[static_cast<std::size_t>(block)];
+  const CellBox& box = layout_->boxes[static_cast<std::size_t>(block)];
   if (const Entry* e = find(block, field)) {
     copy_block(e->layout, box, out, false);
     return true;

@@ -2,6 +2,8 @@
 // The FieldSource behind a helio_source: answers each request from the arrays the caller
 // handed over for that block, else from its callbacks. Problems met while answering (an
 // array or a callback that could not provide a field) are kept for the caller to read.
+#include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -12,9 +14,16 @@
 
 namespace helio::api {
 
+// The renderer's blocks as its sources see them: helio_relayout replaces them and counts up
+// the generation, which retires the arrays handed over for the old blocks.
+struct SourceLayout {
+  std::vector<CellBox> boxes;
+  std::uint64_t generation = 0;
+};
+
 class CSource final : public FieldSource {
  public:
-  CSource(std::vector<CellBox> boxes, int dim, Engine engine);
+  CSource(std::shared_ptr<const SourceLayout> layout, int dim, Engine engine);
 
   // Why the array cannot be used ("" when it was taken).
   std::string add_array(int block, const char* field, const helio_array& array);
@@ -32,13 +41,14 @@ class CSource final : public FieldSource {
     int block = 0;
     FieldRequest field;
     ArrayLayout layout;
+    std::uint64_t generation = 0;  // the layout it was checked against
   };
   int block_of(const CellBox& box) const;
-  const Entry* find(int block, const FieldRequest& field) const;
+  const Entry* find(int block, const FieldRequest& field);
   bool from_arrays(const FieldRequest& field, const BlockView& out);
   static helio_view view_of(const BlockView& out, int block);
 
-  std::vector<CellBox> boxes_;
+  std::shared_ptr<const SourceLayout> layout_;
   int dim_;
   Engine engine_;
   std::vector<Entry> arrays_;

@@ -20,8 +20,14 @@ helio_array array_of(const std::vector<double>& v) {
 
 FieldRequest request(const char* field) { return *parse_field(field, Engine::srpic).request; }
 
+std::shared_ptr<SourceLayout> layout_of(std::vector<CellBox> boxes) {
+  auto l = std::make_shared<SourceLayout>();
+  l->boxes = std::move(boxes);
+  return l;
+}
+
 TEST(CSource, SpeciesAreSummedWhenNoArrayHoldsTheSum) {
-  CSource src({kBox}, 2, Engine::srpic);
+  CSource src(layout_of({kBox}), 2, Engine::srpic);
   const std::vector<double> n1(6, 1.0), n2(6, 2.5), n12(6, 7.0);
   ASSERT_EQ(src.add_array(0, "N_1", array_of(n1)), "");
   ASSERT_EQ(src.add_array(0, "N_2", array_of(n2)), "");
@@ -42,7 +48,7 @@ TEST(CSource, SpeciesAreSummedWhenNoArrayHoldsTheSum) {
 }
 
 TEST(CSource, VectorNamesTakeLettersOrDigits) {
-  CSource src({kBox}, 2, Engine::srpic);
+  CSource src(layout_of({kBox}), 2, Engine::srpic);
   const std::vector<double> bx(6, 4.0), by(6, 5.0);
   ASSERT_EQ(src.add_array(0, "Bx", array_of(bx)), "");
   ASSERT_EQ(src.add_array(0, "B2", array_of(by)), "");
@@ -57,7 +63,7 @@ TEST(CSource, VectorNamesTakeLettersOrDigits) {
 }
 
 TEST(CSource, CallbacksAnswerWhatNoArrayHolds) {
-  CSource src({kBox, CellBox{{3, 0, 0}, {3, 2, 1}}}, 2, Engine::srpic);
+  CSource src(layout_of({kBox, CellBox{{3, 0, 0}, {3, 2, 1}}}), 2, Engine::srpic);
   struct Seen {
     int moments = 0, vectors = 0, block = -1, quantity = -1, n_species = -1;
     std::string name;
@@ -93,7 +99,7 @@ TEST(CSource, CallbacksAnswerWhatNoArrayHolds) {
 }
 
 TEST(CSource, BadArraysAreRefusedWithTheReason) {
-  CSource src({kBox}, 2, Engine::srpic);
+  CSource src(layout_of({kBox}), 2, Engine::srpic);
   const std::vector<double> v(6, 0.0);
   EXPECT_EQ(src.add_array(1, "N", array_of(v)), "block 1 is not one of the renderer's 1 block(s) (0-based)");
   EXPECT_NE(src.add_array(0, "Q", array_of(v)).find("field \"Q\""), std::string::npos);
@@ -103,6 +109,22 @@ TEST(CSource, BadArraysAreRefusedWithTheReason) {
   EXPECT_EQ(src.add_array(0, "N", small),
             "field \"N\" of block 0: dims[1] = 1 is smaller than ghost[1] + the block's 2 cells = 2");
   EXPECT_EQ(src.add_array(0, "N", array_of(v)), "");
+}
+
+TEST(CSource, ArraysOfTheBlocksBeforeARelayoutAreNotRead) {
+  auto layout = layout_of({kBox});
+  CSource src(layout, 2, Engine::srpic);
+  const std::vector<double> n(6, 1.0);
+  ASSERT_EQ(src.add_array(0, "N", array_of(n)), "");
+  layout->boxes = {kBox};  // the same box, but a new layout: the code said its blocks changed
+  ++layout->generation;
+  Out o;
+  EXPECT_FALSE(src.moment(request("N"), o.view()));
+  EXPECT_EQ(src.take_problems().at(0),
+            "the array \"N\" of block 0 was handed over before helio_relayout: hand it over again for the new blocks");
+  ASSERT_EQ(src.add_array(0, "N", array_of(n)), "");
+  EXPECT_TRUE(src.moment(request("N"), o.view()));
+  EXPECT_EQ(o.data, std::vector<float>(6, 1.0f));
 }
 
 }  // namespace

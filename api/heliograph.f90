@@ -176,6 +176,12 @@ module heliograph
       real(c_double), value :: time
       type(c_ptr), value :: src
     end function
+    integer(c_int) function c_relayout(h, boxes, n_boxes) bind(c, name='helio_relayout')
+      import :: c_ptr, c_int, helio_box_t
+      type(c_ptr), value :: h
+      type(helio_box_t), intent(in) :: boxes(*)
+      integer(c_int), value :: n_boxes
+    end function
     integer(c_int) function c_finish(h) bind(c, name='helio_finish')
       import :: c_ptr, c_int
       type(c_ptr), value :: h
@@ -226,7 +232,7 @@ module heliograph
 
   public :: helio_load_config, helio_load_config_string, helio_config_text, helio_config_grid
   public :: helio_box, helio_renderer_create, helio_renderer_text, helio_active, helio_due, helio_render
-  public :: helio_finish, helio_stats
+  public :: helio_relayout, helio_finish, helio_stats
   public :: helio_source_create, helio_source_add, helio_source_clear, helio_source_set_callbacks
   public :: helio_source_text, helio_view_array, helio_destroy
 
@@ -376,6 +382,14 @@ contains
     real(c_double), intent(in) :: time
     type(helio_source_t), intent(in) :: src
     rc = c_render(r%ptr, int(step, c_int64_t), time, src%ptr)
+  end function
+
+  ! Collective: this rank's blocks after the code rebalanced. Arrays handed over for the old
+  ! blocks are not read again: add them anew.
+  integer function helio_relayout(r, boxes) result(rc)
+    type(helio_renderer_t), intent(in) :: r
+    type(helio_box_t), intent(in) :: boxes(:)
+    rc = c_relayout(r%ptr, boxes, int(size(boxes), c_int))
   end function
 
   integer function helio_finish(r) result(rc)

@@ -16,8 +16,8 @@
  *    for HELIO_ERROR_MEMORY or a NULL `out`), so the text can be read; destroy it after.
  *  - A rendering problem never stops the simulation: a bad scene is skipped with a warning,
  *    an unreachable compositor drops frames, a device error leaves the renderer inactive.
- *  - helio_renderer_create, helio_render and helio_finish are collective over the
- *    communicator: every rank calls them, in the same order.
+ *  - helio_renderer_create, helio_render, helio_relayout and helio_finish are collective over
+ *    the communicator: every rank calls them, in the same order.
  *  - Threads: one renderer and its sources are used from one thread at a time (the thread
  *    that makes MPI calls; MPI_THREAD_FUNNELED is enough). The field callbacks run on that
  *    thread, inside helio_render. The log callback may also run on heliograph's background
@@ -121,6 +121,13 @@ int helio_due(helio_renderer* renderer, uint64_t step, double time, int* due);
  * skipped because of the source (an array too small for its block, a callback that failed):
  * the other scenes still rendered, and helio_source_message says which and why. */
 int helio_render(helio_renderer* renderer, uint64_t step, double time, helio_source* source);
+/* Collective: this rank's blocks after the code rebalanced (load balancing, a moving window).
+ * The frames already captured are rendered on the old blocks; later ones on the new, alike
+ * seamless. Sources made for the renderer follow the new blocks: arrays handed over for the
+ * old ones are not read again (hand them over anew). HELIO_ERROR_ARGUMENT on every rank,
+ * the old blocks kept, when some rank's boxes are outside the grid or all of them together
+ * do not tile it. */
+int helio_relayout(helio_renderer* renderer, const helio_box* boxes, int n_boxes);
 /* Collective and idempotent: drains the background render and ends the session (with the
  * embedded compositor: once the last frames are written). */
 int helio_finish(helio_renderer* renderer);

@@ -19,6 +19,7 @@
 #include "sim_side/config/cadence.hpp"
 #include "sim_side/field/field_preparation.hpp"
 #include "sim_side/field/global_range.hpp"
+#include "sim_side/field/decomposition.hpp"
 #include "sim_side/field/halo_exchange.hpp"
 #include "sim_side/field/timed_source.hpp"
 #include "sim_side/fieldlines/frame_fieldlines.hpp"
@@ -137,6 +138,9 @@ struct Renderer::Impl {
   std::vector<std::vector<float>> spare;
   RendererStats stats;
   std::uint64_t last_cycle = 0, frames_sent = 0, undelivered = 0;
+  struct {
+    std::uint64_t sent = 0, dropped = 0;
+  } session_start;  // frames_sent and the drops when the current session began (relayout)
   std::uint64_t sent_on_connection = 0;  // worker: frames sent since the sink last (re)connected
   std::atomic<std::uint32_t> refusal{0};  // this rank's sink's refusal bits, set by the worker
   std::atomic<bool> accepted_heard{false};  // its sink heard `accepted` on its connection
@@ -325,10 +329,7 @@ struct Renderer::Impl {
     const RenderConfig& r = config.render;
     layout = frame_canvas_layout(config);
     if (const std::string note = dropped_colorbar_note(layout); !note.empty()) log_collective(Severity::warning, note);
-    std::uint64_t id = 0;
-    if (rank == 0) id = std::random_device{}() * 0x100000001ull ^ static_cast<std::uint64_t>(::getpid());
-    MPI_Bcast(&id, 1, MPI_UINT64_T, 0, comm.comm);
-    session.session_id = id;
+    new_session_id();
     session.simulation_name = config.simulation.name;
     session.output_folder = options.output_folder.empty() ? std::filesystem::current_path().string() : options.output_folder;
     session.sim_ranks = static_cast<std::uint32_t>(halo->boxes().size());
@@ -813,6 +814,62 @@ struct Renderer::Impl {
     return std::move(o.list);
   }
 
+  // Rank 0 tells the compositor the session is over (its frames and drops since it began).
+  void end_session() {
+    if (rank != 0 || !sink || !session_announced) return;
+    proto::SessionEnd end;
+    end.session_id = session.session_id;
+    end.last_cycle = last_cycle;
+    end.frames_sent = frames_sent - session_start.sent;
+    end.frames_dropped = stats.frames_dropped + queue.dropped() - session_start.dropped;
+    const proto::EncodeResult e = proto::encode(end, sink->token());
+    if (e.ok())
+      for (int c = 0; c < sink->compositor_ranks(); ++c) sink->send(c, e.bytes);
+  }
+
+  // A new session id, the same on every rank (collective).
+  void new_session_id() {
+    std::uint64_t id = 0;
+    if (rank == 0) id = std::random_device{}() * 0x100000001ull ^ static_cast<std::uint64_t>(::getpid());
+    MPI_Bcast(&id, 1, MPI_UINT64_T, 0, comm.comm);
+    session.session_id = id;
+  }
+
+  bool relayout(std::vector<CellBox> boxes) {
+    if (finished) {
+      log(Severity::warning, "relayout after finish(): ignored");
+      return false;
+    }
+    if (!active) return true;
+    queue.wait_idle();  // the frames captured on the old layout use its halo and block order
+    auto next = std::make_unique<HaloExchange>(std::move(boxes), global_cells(), geometry.dim, comm.comm);
+    // Every rank holds the same list of blocks, so every rank decides alike.
+    if (const std::string why = decomposition_error(next->boxes(), global_cells()); !why.empty()) {
+      log_collective(Severity::error, "relayout refused: " + why + "; the blocks stay as they were");
+      return false;
+    }
+    const std::size_t before = halo->boxes().size();
+    halo = std::move(next);
+    // Scenes skipped because some rank's source could not provide their field get another
+    // try: with new blocks the source may well (its arrays were for the old ones).
+    scene_failed.assign(scenes.size(), false);
+    const std::size_t after = halo->boxes().size();
+    if (after != before) {
+      // The compositor counts a frame's tiles by its session: end this one once every rank
+      // has sent what it captured (the halo's construction above was the meeting point) and
+      // begin another with the new count on the next frame.
+      end_session();
+      new_session_id();
+      session.sim_ranks = static_cast<std::uint32_t>(after);
+      session_announced = false;
+      session_start = {frames_sent, stats.frames_dropped + queue.dropped()};
+    }
+    log_collective(Severity::info, "relayout: " + std::to_string(after) + " block(s) over " + std::to_string(size) +
+                                       " rank(s)" + (after != before ? " (was " + std::to_string(before) +
+                                                                           "; a new compositor session)" : ""));
+    return true;
+  }
+
   void finish() {
     if (finished) return;
     finished = true;
@@ -838,16 +895,7 @@ struct Renderer::Impl {
     const std::uint32_t heard = halo->any_bits(refusal.load());
     if ((heard & kRefusalBits) && !refusal_logged) log_collective(Severity::error, explain_refusals(heard, sink->contact()));
     // Ended even when refused: a compositor rank that did take the session frees its place.
-    if (rank == 0 && sink && session_announced) {
-      proto::SessionEnd end;
-      end.session_id = session.session_id;
-      end.last_cycle = last_cycle;
-      end.frames_sent = frames_sent;
-      end.frames_dropped = stats.frames_dropped + queue.dropped();
-      const proto::EncodeResult e = proto::encode(end, sink->token());
-      if (e.ok())
-        for (int c = 0; c < sink->compositor_ranks(); ++c) sink->send(c, e.bytes);
-    }
+    end_session();
     if (sink) sink->close();  // collective: an embedded compositor writes what is in flight
     const std::uint64_t dropped = stats.frames_dropped + queue.dropped();
     if (dropped) log(Severity::warning, std::to_string(dropped) + " frame(s) dropped on this rank");
@@ -866,6 +914,8 @@ bool Renderer::active() const { return impl_->active; }
 bool Renderer::due(std::uint64_t step, double time) { return impl_->active && impl_->clock.due(step, time); }
 
 void Renderer::render(std::uint64_t step, double time, FieldSource& source) { impl_->render(step, time, source); }
+
+bool Renderer::relayout(std::vector<CellBox> local_boxes) { return impl_->relayout(std::move(local_boxes)); }
 
 void Renderer::finish() { impl_->finish(); }
 

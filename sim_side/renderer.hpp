@@ -76,6 +76,14 @@ class Renderer {
   bool active() const;  // false when nothing will ever be drawn (disabled, no scene, no device)
   bool due(std::uint64_t step, double time);
   void render(std::uint64_t step, double time, FieldSource& source);  // collective
+  // Collective: this rank's blocks after the code rebalanced (load balancing, a moving
+  // window). Waits for the frames already captured, then rebuilds the halo exchange and the
+  // block order; when the number of blocks changed, the compositor gets a new session. The
+  // frames before and after are alike seamless. Scenes skipped because the source could not
+  // provide their field are tried again. Refused (false on every rank, the old
+  // layout kept, an error logged) when the blocks do not tile the grid. True and nothing
+  // done on an inactive renderer.
+  bool relayout(std::vector<CellBox> local_boxes);
   void finish();  // drains the background thread and ends the session; idempotent
   RendererStats stats() const;
 

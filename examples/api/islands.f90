@@ -6,7 +6,10 @@
 ! N, B1 and B3 go over as arrays; B2 is answered by a callback writing into heliograph's own
 ! buffer, to show both ways.
 !
-!   mpiexec -n 2 islands_fortran examples/api/islands_3d.toml [steps] [dt]
+!   mpiexec -n 2 islands_fortran examples/api/islands_3d.toml [steps] [dt] [rebalance]
+!
+! With `rebalance`, the slab boundaries move by a cell after every render, as a code that
+! balances its load does, and the program tells heliograph (helio_relayout).
 module islands_physics
   use, intrinsic :: iso_c_binding
   use heliograph
@@ -91,6 +94,7 @@ program islands_fortran
   real(c_double), allocatable, target :: n(:, :, :), b1(:, :, :), b3(:, :, :)
   real(c_double) :: dt, t
   integer :: dim, ierr, rank, nranks, steps, step, i0, ni, nj, nk, g(3)
+  logical :: rebalance
   character(len=256) :: path, arg
   character(:), allocatable :: messages
 
@@ -98,7 +102,7 @@ program islands_fortran
   call mpi_comm_rank(MPI_COMM_WORLD, rank, ierr)
   call mpi_comm_size(MPI_COMM_WORLD, nranks, ierr)
   if (command_argument_count() < 1) then
-    if (rank == 0) write (*, '(a)') 'usage: islands_fortran CONFIG.toml [steps=2] [dt=2.0]'
+    if (rank == 0) write (*, '(a)') 'usage: islands_fortran CONFIG.toml [steps=2] [dt=2.0] [rebalance]'
     call mpi_finalize(ierr)
     stop 2
   end if
@@ -113,6 +117,11 @@ program islands_fortran
     call get_command_argument(3, arg)
     read (arg, *) dt
   end if
+  rebalance = .false.
+  if (command_argument_count() >= 4) then
+    call get_command_argument(4, arg)
+    rebalance = trim(arg) == 'rebalance'
+  end if
 
   ierr = helio_load_config(cfg, trim(path))
   messages = helio_config_text(cfg)
@@ -125,19 +134,11 @@ program islands_fortran
     stop 1
   end if
 
-  ! This rank's slab along x1 (0-based global cells i0 .. i0 + ni - 1).
-  i0 = res(1) * rank / nranks
-  ni = res(1) * (rank + 1) / nranks - i0
   nj = res(2)
   nk = res(3)
   g = 0
   g(1:dim) = ng
-  allocate (n(1 - g(1):ni + g(1), 1 - g(2):nj + g(2), 1 - g(3):nk + g(3)))
-  allocate (b1, b3, mold=n)
-  n = -1.0d30   ! the ghost cells keep this: heliograph must never read them
-  b1 = -1.0d30
-  b3 = 0.0d0
-
+  call take_slab(0)
   ierr = helio_renderer_create(r, cfg, MPI_COMM_WORLD, [helio_box([i0, 0, 0], [ni, nj, nk])], queue_frames=8)
   call helio_destroy(cfg)
   if (ierr /= HELIO_OK) then
@@ -147,11 +148,8 @@ program islands_fortran
     stop 1
   end if
   ierr = helio_source_create(src, r)
-  ierr = max(ierr, helio_source_add(src, 1, 'N', n, ghost=g))
-  ierr = max(ierr, helio_source_add(src, 1, 'B1', b1, ghost=g))
-  ierr = max(ierr, helio_source_add(src, 1, 'B3', b3, ghost=g))
-  ierr = max(ierr, helio_source_set_callbacks(src, c_null_funptr, c_funloc(vector_field)))
-  if (ierr /= HELIO_OK) write (*, '(a)') 'islands_fortran: ' // helio_source_text(src)
+  call hand_over()
+  ierr = helio_source_set_callbacks(src, c_null_funptr, c_funloc(vector_field))
 
   do step = 0, steps
     t = step * dt
@@ -159,6 +157,13 @@ program islands_fortran
     call islands(t)
     ierr = helio_render(r, step, t, src)
     if (ierr /= HELIO_OK) write (*, '(a, i0, a)') 'islands_fortran: step ', step, ': ' // helio_source_text(src)
+    if (rebalance) then
+      ! The cuts move by a cell: new arrays for the new slab, and heliograph is told.
+      call take_slab(step + 1)
+      ierr = helio_relayout(r, [helio_box([i0, 0, 0], [ni, nj, nk])])
+      if (ierr /= HELIO_OK) write (*, '(a)') 'islands_fortran: relayout: ' // helio_renderer_text(r)
+      call hand_over()
+    end if
   end do
   ierr = helio_finish(r)
   ierr = helio_stats(r, stats)
@@ -169,6 +174,35 @@ program islands_fortran
   call mpi_finalize(ierr)
 
 contains
+
+  ! This rank's slab along x1, 0-based global cells i0 .. i0 + ni - 1, the cuts between ranks
+  ! moved by `shift` cells, in freshly allocated arrays with their ghost cells.
+  subroutine take_slab(shift)
+    integer, intent(in) :: shift
+    integer :: cut_lo, cut_hi
+    cut_lo = res(1) * rank / nranks
+    cut_hi = res(1) * (rank + 1) / nranks
+    if (rank > 0) cut_lo = cut_lo + shift
+    if (rank < nranks - 1) cut_hi = cut_hi + shift
+    i0 = cut_lo
+    ni = cut_hi - cut_lo
+    if (allocated(n)) deallocate (n, b1, b3)
+    allocate (n(1 - g(1):ni + g(1), 1 - g(2):nj + g(2), 1 - g(3):nk + g(3)))
+    allocate (b1, b3, mold=n)
+    n = -1.0d30   ! the ghost cells keep this: heliograph must never read them
+    b1 = -1.0d30
+    b3 = 0.0d0
+  end subroutine
+
+  ! The arrays to heliograph (again after a relayout: the old ones are gone).
+  subroutine hand_over()
+    integer :: rc
+    rc = helio_source_clear(src)
+    rc = max(rc, helio_source_add(src, 1, 'N', n, ghost=g))
+    rc = max(rc, helio_source_add(src, 1, 'B1', b1, ghost=g))
+    rc = max(rc, helio_source_add(src, 1, 'B3', b3, ghost=g))
+    if (rc /= HELIO_OK) write (*, '(a)') 'islands_fortran: ' // helio_source_text(src)
+  end subroutine
 
   ! The island chain at time t into the active cells of the arrays.
   subroutine islands(t)

@@ -28,4 +28,23 @@ std::vector<CellBox> split_even(const CellBox& global, const std::array<int, 3>&
   return split_at(global, cuts);
 }
 
+std::string decomposition_error(const std::vector<CellBox>& boxes, const CellBox& global) {
+  std::int64_t cells = 0;
+  for (std::size_t b = 0; b < boxes.size(); ++b) {
+    const CellBox& x = boxes[b];
+    for (int a = 0; a < 3; ++a) {
+      const auto u = static_cast<std::size_t>(a);
+      if (x.n[u] < 1 || x.lo[u] < global.lo[u] || x.lo[u] + x.n[u] > global.lo[u] + global.n[u])
+        return "block " + std::to_string(b) + " axis " + std::to_string(a + 1) + ": cells " + std::to_string(x.lo[u]) +
+               ".." + std::to_string(x.lo[u] + x.n[u] - 1) + " are not inside the grid's " +
+               std::to_string(global.lo[u]) + ".." + std::to_string(global.lo[u] + global.n[u] - 1);
+    }
+    cells += x.cells();
+  }
+  if (cells != global.cells())
+    return "the " + std::to_string(boxes.size()) + " blocks hold " + std::to_string(cells) + " cells, the grid " +
+           std::to_string(global.cells()) + " (blocks overlap or leave a gap)";
+  return "";
+}
+
 }  // namespace helio

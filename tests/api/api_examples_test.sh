@@ -44,6 +44,15 @@ for case in islands_2d islands_3d; do
   done
 done
 
+# A Fortran code that rebalances: its slab cuts move by a cell after every frame
+# (helio_relayout); its frames still match helio-demo's.
+if [[ " $programs " == *" islands_fortran "* ]]; then
+  run "islands_fortran islands_3d (rebalancing)" "$work/rebalance" "$bin/islands_fortran" \
+    "$src/examples/api/islands_3d.toml" 2 2.0 rebalance
+  grep -q "relayout" "$work/rebalance/run.log" || { echo "no relayout was logged:"; cat "$work/rebalance/run.log"; exit 1; }
+  same_frames "islands_fortran islands_3d rebalancing" "$work/demo/islands_3d" "$work/rebalance"
+fi
+
 # An external compositor group of 2 ranks; the Fortran and the C program send to it in turn.
 # It writes each session's frames where the simulation runs (the folder the session names).
 start_compositor "$bin" 2 "$work/compositor.log"

@@ -11,6 +11,8 @@
 
 #include <chrono>
 #include <map>
+#include <optional>
+#include <set>
 #include <functional>
 #include <cmath>
 #include <thread>
@@ -605,6 +607,132 @@ field = "N"
   EXPECT_NE(warnings[1].find("50 frame(s)"), std::string::npos) << warnings[1];
   EXPECT_NE(warnings[3].find("100 frame(s) dropped"), std::string::npos) << warnings[3];
   EXPECT_LT(s, 60.0);  // never a hang
+}
+
+// A code that rebalances between frames: first its blocks move between ranks (the same
+// blocks, each on another rank), then their number changes (P + 1 blocks in the other
+// direction, two of them on rank 0). Every frame equals the one-block image within 1 LSB;
+// the compositor keeps the session while the count holds and gets a new one with the new
+// count; blocks that do not tile the grid are refused on every rank, the layout kept.
+TEST(RendererMpi, RelayoutMovesBlocksBetweenRanksAndFramesStaySeamless) {
+  const Config cfg = load(R"(
+[simulation]
+name = "relayout"
+[grid]
+resolution = [24, 20, 16]
+extent = [[0.0, 3.0], [0.0, 2.5], [0.0, 2.0]]
+[render]
+enable = true
+interval = 2
+width = 96
+height = 96
+wire = "rgba16f"
+[render.volume]
+samples = 120
+early_term_alpha = 1.0
+[[render.scene]]
+field = "N"
+min = 0.2
+max = 1.0
+alpha = [[0.0, 0.0], [1.0, 0.4]]
+colormap = "inferno"
+)");
+  const int p = world_size(), me = world_rank();
+  CellBox global;
+  global.n = {24, 20, 16};
+  const auto slabs = split_even(global, {p, 1, 1});
+  const auto bars = split_even(global, {1, p + 1, 1});
+  auto sink = std::make_shared<CollectingSink>(2, 7);
+  RendererOptions opt;
+  opt.sink = sink;
+  opt.output_folder = "/tmp";
+  opt.queue_frames = 8;
+  std::vector<std::string> errors;
+  opt.log = [&](Severity s, const std::string& m) {
+    if (s != Severity::info) errors.push_back(m);
+  };
+  Renderer r(cfg, {slabs[static_cast<std::size_t>(me)]}, MPI_COMM_WORLD, opt);
+  ASSERT_TRUE(r.active());
+  struct Asked : AnalyticSource {  // which blocks the renderer asks this rank for
+    std::vector<CellBox> boxes;
+    bool moment(const FieldRequest& q, const BlockView& out) override {
+      boxes.push_back(out.box);
+      return AnalyticSource::moment(q, out);
+    }
+  } src;
+  r.render(0, 0.0, src);
+  ASSERT_TRUE(r.relayout({slabs[static_cast<std::size_t>((me + 1) % p)]}));  // moved, same count
+  r.render(2, 1.0, src);
+  std::vector<CellBox> mine{bars[static_cast<std::size_t>(me + 1)]};
+  if (me == 0) mine.push_back(bars[0]);
+  ASSERT_TRUE(r.relayout(mine));  // P + 1 blocks
+  // A gap: rank 0 forgets its second block. Refused everywhere; the P + 1 blocks stay.
+  std::vector<CellBox> gap{bars[static_cast<std::size_t>(me + 1)]};
+  EXPECT_FALSE(r.relayout(gap));
+  r.render(4, 2.0, src);
+  r.finish();
+  std::vector<CellBox> expected{slabs[static_cast<std::size_t>(me)], slabs[static_cast<std::size_t>((me + 1) % p)]};
+  expected.insert(expected.end(), mine.begin(), mine.end());
+  EXPECT_EQ(src.boxes, expected);
+  if (me == 0) {
+    ASSERT_EQ(errors.size(), 1u);
+    EXPECT_NE(errors[0].find("relayout refused: the " + std::to_string(p) + " blocks hold"), std::string::npos) << errors[0];
+  } else {
+    EXPECT_TRUE(errors.empty()) << errors.front();
+  }
+  EXPECT_EQ(r.stats().frames_rendered, 3u);
+
+  std::map<std::uint64_t, std::vector<proto::Tile>> by_cycle;
+  std::vector<std::uint32_t> session_ranks;
+  std::set<std::uint64_t> session_ids;
+  int ends = 0;
+  for (auto& [k, bytes] : sink->sent) {
+    proto::DecodeResult d = proto::decode(bytes, sink->tok);
+    ASSERT_FALSE(std::holds_alternative<proto::DecodeError>(d));
+    if (auto* t = std::get_if<proto::Tile>(&d)) {
+      by_cycle[t->cycle].push_back(*t);
+      session_ids.insert(t->session_id);
+    }
+    if (auto* b = std::get_if<proto::SessionBegin>(&d))
+      if (k == 0) session_ranks.push_back(b->sim_ranks);
+    ends += std::holds_alternative<proto::SessionEnd>(d);
+  }
+  ASSERT_EQ(by_cycle.size(), 3u);
+  EXPECT_EQ(by_cycle[0].size(), 1u);
+  EXPECT_EQ(by_cycle[2].size(), 1u);
+  EXPECT_EQ(by_cycle[4].size(), me == 0 ? 2u : 1u);
+  EXPECT_EQ(session_ids.size(), 2u);  // the count changed once
+  if (me == 0) {
+    EXPECT_EQ(session_ranks, (std::vector<std::uint32_t>{static_cast<std::uint32_t>(p), static_cast<std::uint32_t>(p + 1)}));
+    EXPECT_EQ(ends, 4);  // each session ended on both compositor ranks
+  }
+
+  // The one-block image, in this process only, against each frame.
+  std::optional<Rgb8Image> ref;
+  if (me == 0) {
+    auto one_sink = std::make_shared<CollectingSink>(2, 7);
+    RendererOptions one = opt;
+    one.sink = one_sink;
+    one.log = nullptr;
+    Renderer single(cfg, {global}, MPI_COMM_SELF, one);
+    AnalyticSource src1;
+    single.render(0, 0.0, src1);
+    single.finish();
+    std::vector<proto::Tile> whole;
+    for (auto& [k, bytes] : one_sink->sent) {
+      proto::DecodeResult d = proto::decode(bytes, one_sink->tok);
+      if (auto* t = std::get_if<proto::Tile>(&d)) whole.push_back(*t);
+    }
+    ASSERT_EQ(whole.size(), 1u);
+    ref = composite(whole, 96, 96, {0, 0, 0});
+  }
+  for (std::uint64_t cycle : {0, 2, 4}) {
+    const auto all = gather_tiles(by_cycle[cycle], MPI_COMM_WORLD);
+    if (me != 0) continue;
+    const ImageDiff d = compare(composite(all, 96, 96, {0, 0, 0}), *ref);
+    std::printf("[relayout %d ranks] cycle %llu: %s\n", p, static_cast<unsigned long long>(cycle), d.summary().c_str());
+    EXPECT_LE(d.max_lsb, 1) << "cycle " << cycle;
+  }
 }
 
 }  // namespace
