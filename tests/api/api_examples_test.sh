@@ -53,18 +53,23 @@ if [[ " $programs " == *" islands_fortran "* ]]; then
   same_frames "islands_fortran islands_3d rebalancing" "$work/demo/islands_3d" "$work/rebalance"
 fi
 
-# An external compositor group of 2 ranks; the Fortran and the C program send to it in turn.
-# It writes each session's frames where the simulation runs (the folder the session names).
+# An external compositor group of 2 ranks; the programs send to it in turn, 2D and 3D. It
+# writes each session's frames where the simulation runs (the folder the session names).
 start_compositor "$bin" 2 "$work/compositor.log"
-for program in $programs; do
-  out="$work/external/$program"
-  mkdir -p "$out"
-  (cd "$out" && HELIO_COMPOSITOR="$work/compositor.contact" mpiexec -n 2 --oversubscribe \
-     "$bin/$program" "$src/examples/api/islands_3d.toml" 2 2.0 > run.log 2>&1) ||
-    { echo "$program (external) failed:"; cat "$out/run.log"; exit 1; }
-  grep -q "compositor: external" "$out/run.log" || { echo "$program: not through the external compositor:"; cat "$out/run.log"; exit 1; }
+for case in islands_2d islands_3d; do
+  for program in $programs; do
+    out="$work/external/$program/$case"
+    mkdir -p "$out"
+    (cd "$out" && HELIO_COMPOSITOR="$work/compositor.contact" mpiexec -n 2 --oversubscribe \
+       "$bin/$program" "$src/examples/api/$case.toml" 2 2.0 > run.log 2>&1) ||
+      { echo "$program $case (external) failed:"; cat "$out/run.log"; exit 1; }
+    grep -q "compositor: external" "$out/run.log" ||
+      { echo "$program $case: not through the external compositor:"; cat "$out/run.log"; exit 1; }
+  done
 done
 stop_compositor "external" "$work/compositor.log" 20
-for program in $programs; do
-  same_frames "$program islands_3d external" "$work/demo/islands_3d" "$work/external/$program"
+for case in islands_2d islands_3d; do
+  for program in $programs; do
+    same_frames "$program $case external" "$work/demo/$case" "$work/external/$program/$case"
+  done
 done
