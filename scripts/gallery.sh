@@ -45,6 +45,8 @@ doc="$root/docs/GALLERY.md"
       echo "![$name, ${prefix%_} (cycle $(basename "$last" .png | grep -o '[0-9]\{8\}$'))]($img)"
     done
   done
+  # Entity's frames (integrations/entity/run.sh makes them; docs/gallery-entity/ is kept).
+  cat "$root/integrations/entity/gallery.md"
 } > "$doc.tmp"
 mv "$doc.tmp" "$doc"
 echo "gallery: wrote $doc and $(ls "$root/docs/gallery" | wc -l) image(s)"

@@ -1,7 +1,8 @@
 #!/usr/bin/python3
 """docs/GALLERY.md against the examples it shows (standard library only): a section for every
 examples/*.toml and none for an example that is gone, and every image it shows committed in
-docs/gallery/ as a PNG 480 pixels wide, with no image left over. The images themselves come
+docs/gallery/ (or, for Entity's frames, docs/gallery-entity/) as a PNG 480 pixels wide, with
+no image left over. The images themselves come
 from scripts/gallery.sh, which renders the examples (too slow for every test run)."""
 
 import os
@@ -19,7 +20,7 @@ def main():
     problems = []
     if sorted(sections) != examples:
         problems.append("sections %s, examples %s: run scripts/gallery.sh" % (sorted(sections), examples))
-    shown = re.findall(r"!\[[^\]]*\]\((gallery/[^)]+\.png)\)", doc)
+    shown = re.findall(r"!\[[^\]]*\]\((gallery(?:-entity)?/[^)]+\.png)\)", doc)
     for section in sections:
         body = doc.split("## `%s`" % section, 1)[1].split("\n## ", 1)[0]
         if not re.search(r"!\[[^\]]*\]\(gallery/", body):
@@ -34,7 +35,8 @@ def main():
             continue
         if head[:8] != b"\x89PNG\r\n\x1a\n" or struct.unpack(">I", head[16:20])[0] != 480:
             problems.append("%s is not a PNG 480 pixels wide" % rel)
-    on_disk = {"gallery/" + n for n in os.listdir(os.path.join(ROOT, "docs", "gallery"))}
+    on_disk = {folder + "/" + n for folder in ("gallery", "gallery-entity")
+               for n in os.listdir(os.path.join(ROOT, "docs", folder))}
     for extra in sorted(on_disk - set(shown)):
         problems.append("%s is committed but not shown" % extra)
     for p in problems:
