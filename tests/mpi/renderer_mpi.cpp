@@ -60,6 +60,25 @@ Config load(const std::string& text) {
   return r.config;
 }
 
+// The frame one renderer draws of `global` as a single block, in this process only (the
+// reference the ranks' composite must match).
+Rgb8Image one_block_image(const Config& cfg, const CellBox& global, RendererOptions opt, std::uint64_t step, double time) {
+  auto sink = std::make_shared<CollectingSink>(2, 7);
+  opt.sink = sink;
+  opt.log = nullptr;
+  Renderer single(cfg, {global}, MPI_COMM_SELF, opt);
+  AnalyticSource src;
+  single.render(step, time, src);
+  single.finish();
+  std::vector<proto::Tile> whole;
+  for (auto& [k, bytes] : sink->sent) {
+    proto::DecodeResult d = proto::decode(bytes, sink->tok);
+    if (auto* t = std::get_if<proto::Tile>(&d)) whole.push_back(*t);
+  }
+  EXPECT_EQ(whole.size(), 1u);
+  return composite(whole, cfg.render.width, cfg.render.height, {0, 0, 0});
+}
+
 // Runs three due steps and checks the messages; returns rank 0's composite of the last frame.
 void run_case(const std::string& toml, const std::array<int, 3>& parts2, const std::array<int, 3>& parts4,
               const std::string& name) {
@@ -148,20 +167,7 @@ void run_case(const std::string& toml, const std::array<int, 3>& parts2, const s
   const Rgb8Image split = composite(all, cfg.render.width, cfg.render.height, {0, 0, 0});
 
   // The same run on one block, in this process only.
-  auto one_sink = std::make_shared<CollectingSink>(2, 7);
-  RendererOptions one = opt;
-  one.sink = one_sink;
-  Renderer single(cfg, {global}, MPI_COMM_SELF, one);
-  AnalyticSource src1;
-  single.render(4, 2.0, src1);
-  single.finish();
-  std::vector<proto::Tile> whole;
-  for (auto& [k, bytes] : one_sink->sent) {
-    proto::DecodeResult d = proto::decode(bytes, one_sink->tok);
-    if (auto* t = std::get_if<proto::Tile>(&d)) whole.push_back(*t);
-  }
-  ASSERT_EQ(whole.size(), 1u);
-  const Rgb8Image ref = composite(whole, cfg.render.width, cfg.render.height, {0, 0, 0});
+  const Rgb8Image ref = one_block_image(cfg, global, opt, 4, 2.0);
   const ImageDiff d = compare(split, ref);
   std::printf("[renderer %d ranks] %s: %s\n", world_size(), name.c_str(), d.summary().c_str());
   EXPECT_LE(d.max_lsb, 1) << name;
@@ -188,8 +194,8 @@ max = 1.0
            {2, 1, 1}, {2, 2, 1}, "flat");
 }
 
-TEST(RendererMpi, VolumeAcrossRanks) {
-  run_case(R"(
+// A 24 x 20 x 16 volume under the default camera, one scene.
+const char* const kVolumeScene = R"(
 [simulation]
 name = "volume"
 [grid]
@@ -210,7 +216,10 @@ min = 0.2
 max = 1.0
 alpha = [[0.0, 0.0], [1.0, 0.4]]
 colormap = "inferno"
-)",
+)";
+
+TEST(RendererMpi, VolumeAcrossRanks) {
+  run_case(kVolumeScene,
            {2, 1, 1}, {2, 1, 2}, "volume");
 }
 
@@ -615,28 +624,7 @@ field = "N"
 // the compositor keeps the session while the count holds and gets a new one with the new
 // count; blocks that do not tile the grid are refused on every rank, the layout kept.
 TEST(RendererMpi, RelayoutMovesBlocksBetweenRanksAndFramesStaySeamless) {
-  const Config cfg = load(R"(
-[simulation]
-name = "relayout"
-[grid]
-resolution = [24, 20, 16]
-extent = [[0.0, 3.0], [0.0, 2.5], [0.0, 2.0]]
-[render]
-enable = true
-interval = 2
-width = 96
-height = 96
-wire = "rgba16f"
-[render.volume]
-samples = 120
-early_term_alpha = 1.0
-[[render.scene]]
-field = "N"
-min = 0.2
-max = 1.0
-alpha = [[0.0, 0.0], [1.0, 0.4]]
-colormap = "inferno"
-)");
+  const Config cfg = load(kVolumeScene);
   const int p = world_size(), me = world_rank();
   CellBox global;
   global.n = {24, 20, 16};
@@ -709,23 +697,7 @@ colormap = "inferno"
 
   // The one-block image, in this process only, against each frame.
   std::optional<Rgb8Image> ref;
-  if (me == 0) {
-    auto one_sink = std::make_shared<CollectingSink>(2, 7);
-    RendererOptions one = opt;
-    one.sink = one_sink;
-    one.log = nullptr;
-    Renderer single(cfg, {global}, MPI_COMM_SELF, one);
-    AnalyticSource src1;
-    single.render(0, 0.0, src1);
-    single.finish();
-    std::vector<proto::Tile> whole;
-    for (auto& [k, bytes] : one_sink->sent) {
-      proto::DecodeResult d = proto::decode(bytes, one_sink->tok);
-      if (auto* t = std::get_if<proto::Tile>(&d)) whole.push_back(*t);
-    }
-    ASSERT_EQ(whole.size(), 1u);
-    ref = composite(whole, 96, 96, {0, 0, 0});
-  }
+  if (me == 0) ref = one_block_image(cfg, global, opt, 0, 0.0);
   for (std::uint64_t cycle : {0, 2, 4}) {
     const auto all = gather_tiles(by_cycle[cycle], MPI_COMM_WORLD);
     if (me != 0) continue;
