@@ -29,7 +29,7 @@ struct helio_renderer {
   int dim = 3;
   helio::Engine engine = helio::Engine::srpic;
   helio::GridConfig grid;                   // to check the boxes of a relayout
-  MPI_Comm comm = MPI_COMM_NULL;            // the caller's, for the agreements of the C API
+  MPI_Comm comm = MPI_COMM_NULL;            // a duplicate of the caller's, for the C API's own agreements
   std::string message;
   bool finished = false;
   // The caller's log callback is called by the renderer's threads and by helio_render; this
@@ -176,7 +176,7 @@ int create(const helio_config* config, MPI_Comm comm, const helio_box* boxes, in
     h->layout->boxes = cell_boxes(boxes, n_boxes);
     h->dim = cfg.simulation.grid.dim();
     h->grid = cfg.simulation.grid;
-    h->comm = comm;
+    MPI_Comm_dup(comm, &h->comm);  // collective, as the Renderer's constructor below
     h->engine = cfg.simulation.engine;
     h->log = opt.log;
     h->log_user = opt.log_user;
@@ -404,6 +404,9 @@ void helio_renderer_destroy(helio_renderer* renderer) {
     renderer->renderer.reset();
     return HELIO_OK;
   });
+  int finalized = 0;
+  MPI_Finalized(&finalized);
+  if (renderer->comm != MPI_COMM_NULL && !finalized) MPI_Comm_free(&renderer->comm);
   delete renderer;
 }
 

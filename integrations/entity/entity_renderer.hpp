@@ -6,6 +6,7 @@
 // errors is reported and leaves the run without rendering.
 #include <mpi.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <memory>
