@@ -8,8 +8,9 @@
 !
 !   mpiexec -n 2 islands_fortran examples/api/islands_3d.toml [steps] [dt] [rebalance]
 !
-! With `rebalance`, the slab boundaries move by a cell after every render, as a code that
-! balances its load does, and the program tells heliograph (helio_relayout).
+! With `rebalance`, the slab boundaries move by a cell after every render (0 to 3 cells from
+! the even split, over and over), as a code that balances its load does, and the program
+! tells heliograph (helio_relayout).
 module islands_physics
   use, intrinsic :: iso_c_binding
   use heliograph
@@ -158,8 +159,9 @@ program islands_fortran
     ierr = helio_render(r, step, t, src)
     if (ierr /= HELIO_OK) write (*, '(a, i0, a)') 'islands_fortran: step ', step, ': ' // helio_source_text(src)
     if (rebalance) then
-      ! The cuts move by a cell: new arrays for the new slab, and heliograph is told.
-      call take_slab(step + 1)
+      ! The cuts move by a cell, back and forth over 0..3 cells: new arrays for the new
+      ! slab, and heliograph is told.
+      call take_slab(mod(step + 1, 4))
       ierr = helio_relayout(r, [helio_box([i0, 0, 0], [ni, nj, nk])])
       if (ierr /= HELIO_OK) write (*, '(a)') 'islands_fortran: relayout: ' // helio_renderer_text(r)
       call hand_over()
