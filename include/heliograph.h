@@ -118,8 +118,9 @@ int helio_active(const helio_renderer* renderer, int* active);
 int helio_due(helio_renderer* renderer, uint64_t step, double time, int* due);
 /* Collective. Asks `source` for the fields the due scenes need and returns once they are
  * copied; the rendering runs in the background. HELIO_ERROR_ARGUMENT when a field had to be
- * skipped because of the source (an array too small for its block, a callback that failed):
- * the other scenes still rendered, and helio_source_message says which and why. */
+ * skipped because of the source (no array or callback provides it, its array was handed over
+ * before a relayout, a callback returned 0): the other scenes still rendered, and
+ * helio_source_message says which and why. */
 int helio_render(helio_renderer* renderer, uint64_t step, double time, helio_source* source);
 /* Collective: this rank's blocks after the code rebalanced (load balancing, a moving window).
  * The frames already captured are rendered on the old blocks; later ones on the new, alike
