@@ -7,6 +7,7 @@
 #include <memory>
 #include <mutex>
 #include <new>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -320,8 +321,9 @@ int helio_render(helio_renderer* renderer, uint64_t step, double time, helio_sou
     renderer->message = "helio_render after helio_finish";
     return HELIO_ERROR_STATE;
   }
-  helio::api::CSource none(renderer->layout, renderer->dim, renderer->engine);
-  helio::api::CSource& src = source ? source->source : none;
+  std::optional<helio::api::CSource> none;
+  if (!source) none.emplace(renderer->layout, renderer->dim, renderer->engine);
+  helio::api::CSource& src = source ? source->source : *none;
   const int rc = guarded(&renderer->message, [&] {
     renderer->renderer->render(step, time, src);
     return HELIO_OK;

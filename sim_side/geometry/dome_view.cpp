@@ -10,20 +10,6 @@
 #include "sim_side/geometry/lattice_limit.hpp"
 
 namespace helio {
-namespace {
-
-// Farthest distance from the eye to the region (a corner), bounding every ray's reach.
-double farthest_corner(const Vec3& eye, const Box& r) {
-  double t = 0.0;
-  for (int c = 0; c < 8; ++c) {
-    const Vec3 p{(c & 1) ? r.hi[0] : r.lo[0], (c & 2) ? r.hi[1] : r.lo[1], (c & 4) ? r.hi[2] : r.lo[2]};
-    t = std::max(t, norm(p - eye));
-  }
-  return t;
-}
-
-}  // namespace
-
 std::int64_t clip_steps(const DomeView& view, double ds) {
   const double r = view.camera.clip_radius;
   if (!(r > 0.0)) return std::numeric_limits<std::int32_t>::max();
@@ -64,7 +50,7 @@ std::optional<Diagnostic> dome_view_error(const DomeView& view, const MetricGeom
   for (int a = 0; a < 3; ++a)
     if (!(view.region.hi[a] > view.region.lo[a]))
       return error_at("render.extent.x" + std::to_string(a + 1), "the region is empty");
-  const double far = farthest_corner(cam.eye, view.region);
+  const double far = farthest_corner(view.region, cam.eye);
   const double reach = cam.clip_radius > 0.0 ? std::min(cam.clip_radius, far) : far;
   return lattice_error(dome_step(view), reach, view.step_size, "along a ray");
 }

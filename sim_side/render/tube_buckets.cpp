@@ -12,15 +12,6 @@ TubeColours tube_colours(const VolumeTubes* tubes) {
   return out;
 }
 
-double farthest_corner(const Box& b, const Vec3& eye) {
-  double far = 0.0;
-  for (int c = 0; c < 8; ++c) {
-    const Vec3 q{(c & 1) ? b.hi[0] : b.lo[0], (c & 2) ? b.hi[1] : b.lo[1], (c & 4) ? b.hi[2] : b.lo[2]};
-    far = std::max(far, norm(q - eye));
-  }
-  return far;
-}
-
 std::array<int, 3> tube_bricks(const CellBox& block) {
   constexpr std::int64_t brick = std::int64_t{1} << kTubeBrickShift;
   std::array<int, 3> n{};

@@ -35,14 +35,12 @@ SegmentBuckets bucket_block_tubes(std::span<const LineSegment> segments, const M
                                   const CellBox& block, const Vec3& centre, const TubeScale& scale, double far,
                                   double ds);
 
-// The distance from `eye` to the farthest corner of `box` (the deepest a block's samples go).
-double farthest_corner(const Box& box, const Vec3& eye);
-
 // Bricks per axis of a block of n cells.
 std::array<int, 3> tube_bricks(const CellBox& block);
 
 // The tubes' colour lookup as the marches take it: the line LUT (opaque) and its normalization,
-// or a placeholder when there are no tubes or they have one colour.
+// or, when there are no tubes or they have one colour, a two-entry table the kernels take as
+// an argument but do not read.
 struct TubeColours {
   std::vector<float> lut;
   kernel_abi::Normalization norm{};
