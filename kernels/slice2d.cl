@@ -6,6 +6,7 @@
 // per footprint pixel, counted on the host), so no work-item needs an atomic.
 #include "lut.cl"
 #include "slice_map.cl"
+#include "wire_codes.cl"
 
 // Pixel centre relative to the frame centre: exact in float, and exactly antisymmetric, so a
 // mirrored frame samples X and -X alike and an odd frame's middle column sits on X = 0.
@@ -45,23 +46,19 @@ __kernel void slice2d(SliceParams p, SliceBlock b, int box_x0, int box_y0, int b
 // Pixels per work-item of slice2d_flat: a run along the row.
 #define HELIO_SLICE_RUN 16
 
-// The same for the flat map (kind 0, slice_view.hpp) on a linear scale, written so that PoCL
-// runs it on vector lanes: each work-item takes a run of HELIO_SLICE_RUN pixels of one row
-// (global size: ceil(box_w / HELIO_SLICE_RUN) x box_h), computes their colours in scalar
-// arithmetic into separate arrays (the loop the compiler vectorizes), then stores them. The
-// code point is helio_slice_code's flat expression; the bilinear read is helio_slice_bilinear,
-// whose clamped indices make it safe for a point the block does not own (then dropped).
-__kernel void slice2d_flat(SliceParams p, SliceBlock b, int box_x0, int box_y0, int box_w, int box_h,
-                           __global const float* field, __global const float4* lut, Normalization norm,
-                           __global float4* out, __global uchar* non_finite) {
-  int lx0 = get_global_id(0) * HELIO_SLICE_RUN, ly = get_global_id(1);
-  if (lx0 >= box_w || ly >= box_h) return;
+// The colours of one run of the flat map on a linear scale (kind 0, slice_view.hpp), written
+// so that PoCL puts the run on vector lanes: scalar arithmetic into separate arrays (the loop
+// the compiler vectorizes). The code point is helio_slice_code's flat expression; the
+// bilinear read is helio_slice_bilinear, whose clamped indices make it safe for a point the
+// block does not own (then dropped). Returns the run's length.
+__attribute__((always_inline)) inline int helio_slice_flat_run(SliceParams p, SliceBlock b, int box_x0, int box_y0,
+                                                                int box_w, __global const float* field,
+                                                                __global const float* lutf, Normalization norm, int lx0,
+                                                                int ly, float* vr, float* vg, float* vb, float* va,
+                                                                uchar* bad) {
   int m = min(HELIO_SLICE_RUN, box_w - lx0);
   float c1 = p.mid1 - helio_pixel_offset(box_y0 + ly, p.canvas_h) * p.step1;
   int owned1 = helio_owns(c1, b.lo1, b.n1, p.cells1);
-  __global const float* lutf = (__global const float*)lut;
-  float vr[HELIO_SLICE_RUN], vg[HELIO_SLICE_RUN], vb[HELIO_SLICE_RUN], va[HELIO_SLICE_RUN];
-  uchar bad[HELIO_SLICE_RUN];
   for (int j = 0; j < m; ++j) {
     float c0 = p.mid0 + helio_pixel_offset(box_x0 + lx0 + j, p.canvas_w) * p.step0;
     int owned = owned1 && helio_owns(c0, b.lo0, b.n0, p.cells0);
@@ -75,9 +72,71 @@ __kernel void slice2d_flat(SliceParams p, SliceBlock b, int box_x0, int box_y0, 
     va[j] = ok ? a : 0.0f;
     bad[j] = owned && !ok;
   }
+  return m;
+}
+
+// The flat map on a linear scale into float colours, for a frame that draws lines over them
+// (fieldlines2d.cl). Global size: ceil(box_w / HELIO_SLICE_RUN) x box_h.
+__kernel void slice2d_flat(SliceParams p, SliceBlock b, int box_x0, int box_y0, int box_w, int box_h,
+                           __global const float* field, __global const float4* lut, Normalization norm,
+                           __global float4* out, __global uchar* non_finite) {
+  int lx0 = get_global_id(0) * HELIO_SLICE_RUN, ly = get_global_id(1);
+  if (lx0 >= box_w || ly >= box_h) return;
+  float vr[HELIO_SLICE_RUN], vg[HELIO_SLICE_RUN], vb[HELIO_SLICE_RUN], va[HELIO_SLICE_RUN];
+  uchar bad[HELIO_SLICE_RUN];
+  int m = helio_slice_flat_run(p, b, box_x0, box_y0, box_w, field, (__global const float*)lut, norm, lx0, ly, vr, vg,
+                               vb, va, bad);
   int i0 = ly * box_w + lx0;
   for (int j = 0; j < m; ++j) {
     out[i0 + j] = (float4)(vr[j], vg[j], vb[j], va[j]);
     non_finite[i0 + j] = bad[j];
   }
+}
+
+// The same, written straight in the wire's codes (wire_codes.cl), the bytes encode.cl would
+// give for slice2d_flat's floats: a frame without lines never holds 16 bytes a pixel. Each
+// pixel's code is packed into one integer in the vectorized loop (little-endian, which the
+// host checks), so the stores are a plain copy. `non_finite` has one count per run.
+__kernel void slice2d_flat_rgba8(SliceParams p, SliceBlock b, int box_x0, int box_y0, int box_w, int box_h,
+                                 __global const float* field, __global const float4* lut, Normalization norm,
+                                 __global uint* out, __global uchar* non_finite) {
+  int run = get_global_id(0), lx0 = run * HELIO_SLICE_RUN, ly = get_global_id(1);
+  if (lx0 >= box_w || ly >= box_h) return;
+  float vr[HELIO_SLICE_RUN], vg[HELIO_SLICE_RUN], vb[HELIO_SLICE_RUN], va[HELIO_SLICE_RUN];
+  uchar bad[HELIO_SLICE_RUN];
+  uint code[HELIO_SLICE_RUN];
+  int m = helio_slice_flat_run(p, b, box_x0, box_y0, box_w, field, (__global const float*)lut, norm, lx0, ly, vr, vg,
+                               vb, va, bad);
+  int n_bad = 0;
+  for (int j = 0; j < m; ++j) {
+    uint a = (uint)helio_code8_1(va[j]);
+    code[j] = (uint)min(helio_code8_1(vr[j]), (int)a) | ((uint)min(helio_code8_1(vg[j]), (int)a) << 8) |
+              ((uint)min(helio_code8_1(vb[j]), (int)a) << 16) | (a << 24);
+    n_bad += bad[j];
+  }
+  int i0 = ly * box_w + lx0;
+  for (int j = 0; j < m; ++j) out[i0 + j] = code[j];
+  non_finite[ly * get_global_size(0) + run] = (uchar)n_bad;
+}
+
+__kernel void slice2d_flat_rgba16f(SliceParams p, SliceBlock b, int box_x0, int box_y0, int box_w, int box_h,
+                                   __global const float* field, __global const float4* lut, Normalization norm,
+                                   __global ulong* out, __global uchar* non_finite) {
+  int run = get_global_id(0), lx0 = run * HELIO_SLICE_RUN, ly = get_global_id(1);
+  if (lx0 >= box_w || ly >= box_h) return;
+  float vr[HELIO_SLICE_RUN], vg[HELIO_SLICE_RUN], vb[HELIO_SLICE_RUN], va[HELIO_SLICE_RUN];
+  uchar bad[HELIO_SLICE_RUN];
+  ulong code[HELIO_SLICE_RUN];
+  int m = helio_slice_flat_run(p, b, box_x0, box_y0, box_w, field, (__global const float*)lut, norm, lx0, ly, vr, vg,
+                               vb, va, bad);
+  int n_bad = 0;
+  for (int j = 0; j < m; ++j) {
+    ushort a = helio_code16_1(va[j]);  // non-negative halves order like their bit patterns
+    code[j] = (ulong)min(helio_code16_1(vr[j]), a) | ((ulong)min(helio_code16_1(vg[j]), a) << 16) |
+              ((ulong)min(helio_code16_1(vb[j]), a) << 32) | ((ulong)a << 48);
+    n_bad += bad[j];
+  }
+  int i0 = ly * box_w + lx0;
+  for (int j = 0; j < m; ++j) out[i0 + j] = code[j];
+  non_finite[ly * get_global_size(0) + run] = (uchar)n_bad;
 }

@@ -8,6 +8,8 @@
 #include <numbers>
 
 #include "compositor/tile_decode.hpp"
+#include "proto/tile.hpp"
+#include "sim_side/render/tile_builder.hpp"
 #include "tests/slice_support.hpp"
 
 namespace helio::test {
@@ -88,8 +90,52 @@ TEST(SliceFailure, KeptBuffersGiveTheSameTilesAndStopGrowing) {
     bytes[frame] = device_bytes(kept);
   }
   EXPECT_GT(fresh.non_finite, 0u);
-  EXPECT_GE(bytes[0], 2u * 64 * 128 * 4 * sizeof(float)) << "two footprints of half the 128^2 image";
+  // The flat slice without lines is written in the wire's codes: no float image is kept.
+  const std::size_t codes = 2u * 64 * 128 * proto::bytes_per_pixel(wire_encoding(c.render.wire));
+  EXPECT_GE(bytes[0], codes) << "two footprints of half the 128^2 image";
+  EXPECT_LT(bytes[0], codes + 2u * 64 * 128 * 4 * sizeof(float)) << "a float image kept as well";
   EXPECT_EQ(bytes[1], bytes[0]);
+}
+
+// A flat slice without lines is written in the wire's codes by the slice kernel itself; with
+// a line overlay the kernel writes floats that are encoded afterwards (encode.cl). An overlay
+// without a line draws nothing, so both paths must give the same bytes, on both wires, for
+// values below, inside and above the range, half-way points of the 8-bit codes and cells that
+// are not finite; on a 3 x 1 split whose middle block's footprint is not a multiple of the
+// kernel's run of pixels.
+TEST(SliceFailure, WireCodesWrittenByTheKernelEqualTheEncodedFloats) {
+  SliceCase c = square_flat();
+  c.render.width = 125;
+  c.render.height = 96;
+  c.min = 0.2;
+  c.max = 0.8;
+  Prepared p = prepare(c);
+  const float nan = std::numeric_limits<float>::quiet_NaN(), inf = std::numeric_limits<float>::infinity();
+  for (std::size_t i = 0; i < p.field.values.size(); i += 97) p.field.values[i] = static_cast<float>(i % 5) * 0.25f;
+  p.field.values[40 * 64 + 20] = nan;
+  p.field.values[10 * 64 + 45] = inf;
+  p.field.values[33 * 64 + 31] = -inf;
+  const CellBox global{{0, 0, 0}, {64, 64, 1}};
+  std::vector<ScalarBlock> blocks = make_blocks(p.field, split_even(global, {3, 1, 1}));
+  const std::vector<const ScalarBlock*> ptrs{&blocks[0], &blocks[1], &blocks[2]};
+  const std::vector<std::uint32_t> order{0, 1, 2};
+  SliceLineOverlay none;
+  none.kind = SliceLineKind::segments;
+  none.style.mono = std::array<float, 3>{1.0f, 1.0f, 1.0f};
+  for (const WireFormat wire : {WireFormat::rgba8, WireFormat::rgba16f}) {
+    const SliceRenderResult direct = render_slice(slice_runtime(), p.view, p.geometry, ptrs, p.lut, p.norm, wire, order);
+    const SliceRenderResult floats =
+        render_slice(slice_runtime(), p.view, p.geometry, ptrs, p.lut, p.norm, wire, order, &none);
+    ASSERT_EQ(direct.tiles.size(), 3u);
+    for (std::size_t i = 0; i < 3; ++i) {
+      EXPECT_EQ(direct.tiles[i].encoding, wire_encoding(wire));
+      EXPECT_EQ(direct.tiles[i].box, floats.tiles[i].box) << "tile " << i;
+      EXPECT_TRUE(direct.tiles[i].pixels == floats.tiles[i].pixels) << "tile " << i;
+      EXPECT_FALSE(direct.tiles[i].pixels.empty()) << "tile " << i;
+    }
+    EXPECT_EQ(direct.non_finite, floats.non_finite);
+    EXPECT_GT(direct.non_finite, 0u);
+  }
 }
 
 TEST(SliceFailure, LogSceneDrawsValuesAtOrBelowZeroInTheMinimumColour) {

@@ -31,11 +31,7 @@ proto::Tile build_tile_on_device(OpenClRuntime& rt, const cl::Buffer& rgba, cons
     const MappedFloats floats(rt.queue, rgba, 4 * n);
     return build_tile(floats.values(), footprint, canvas_width, canvas_height, encoding);
   }
-  proto::Tile tile;
-  tile.canvas_width = canvas_width;
-  tile.canvas_height = canvas_height;
-  tile.encoding = encoding;
-  if (n == 0) return tile;
+  if (n == 0) return tile_from_codes(nullptr, footprint, canvas_width, canvas_height, encoding);
   const std::size_t bpp = proto::bytes_per_pixel(encoding);
   cl::Buffer& out = grow(rt, scratch, n * bpp, CL_MEM_READ_WRITE);
   cl::Kernel k(rt.program("encode"), encoding == proto::PixelEncoding::rgba8 ? "encode_rgba8" : "encode_rgba16f");
@@ -45,7 +41,16 @@ proto::Tile build_tile_on_device(OpenClRuntime& rt, const cl::Buffer& rgba, cons
   constexpr std::size_t kGroup = 64;
   rt.queue.enqueueNDRangeKernel(k, cl::NullRange, cl::NDRange((n + kGroup - 1) / kGroup * kGroup), cl::NullRange);
   const Mapped<std::uint8_t> bytes(rt.queue, out, n * bpp);
-  const std::uint8_t* px = bytes.values().data();
+  return tile_from_codes(bytes.values().data(), footprint, canvas_width, canvas_height, encoding);
+}
+
+proto::Tile tile_from_codes(const std::uint8_t* px, const proto::PixelBox& footprint, std::uint32_t canvas_width,
+                            std::uint32_t canvas_height, proto::PixelEncoding encoding) {
+  proto::Tile tile;
+  tile.canvas_width = canvas_width;
+  tile.canvas_height = canvas_height;
+  tile.encoding = encoding;
+  const std::size_t bpp = proto::bytes_per_pixel(encoding);
   const std::uint32_t w = footprint.width, h = footprint.height;
   std::uint32_t x_lo = w, x_hi = 0, y_lo = h, y_hi = 0;
   for (std::uint32_t y = 0; y < h; ++y) {
@@ -63,9 +68,11 @@ proto::Tile build_tile_on_device(OpenClRuntime& rt, const cl::Buffer& rgba, cons
   if (x_hi == 0) return tile;
   tile.box = {footprint.x0 + x_lo, footprint.y0 + y_lo, x_hi - x_lo, y_hi - y_lo};
   const std::size_t row_bytes = std::size_t{tile.box.width} * bpp;
-  tile.pixels.resize(row_bytes * tile.box.height);
-  for (std::uint32_t y = 0; y < tile.box.height; ++y)
-    std::memcpy(tile.pixels.data() + row_bytes * y, px + ((std::size_t{y_lo + y} * w) + x_lo) * bpp, row_bytes);
+  tile.pixels.reserve(row_bytes * tile.box.height);  // appended row by row: no zero fill first
+  for (std::uint32_t y = 0; y < tile.box.height; ++y) {
+    const std::uint8_t* row = px + ((std::size_t{y_lo + y} * w) + x_lo) * bpp;
+    tile.pixels.insert(tile.pixels.end(), row, row + row_bytes);
+  }
   return tile;
 }
 

@@ -22,4 +22,10 @@ proto::Tile build_tile_on_device(OpenClRuntime& rt, const cl::Buffer& rgba, cons
                                  std::uint32_t canvas_width, std::uint32_t canvas_height,
                                  proto::PixelEncoding encoding, DeviceBuffer& scratch);
 
+// The tile of a footprint already in the wire's codes (`px`: footprint.area() pixels of
+// bytes_per_pixel(encoding), row-major), its box tightened as above; for kernels that write
+// the codes themselves.
+proto::Tile tile_from_codes(const std::uint8_t* px, const proto::PixelBox& footprint, std::uint32_t canvas_width,
+                            std::uint32_t canvas_height, proto::PixelEncoding encoding);
+
 }  // namespace helio

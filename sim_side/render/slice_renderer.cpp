@@ -251,6 +251,11 @@ void check_inputs(const SliceView& view, const MetricGeometry& grid, std::span<c
 }
 
 // The arguments the slice and the field-line kernels share: the frame, the block, the footprint.
+// Non-finite flags of a footprint: a byte per pixel, or a count per run of the direct kernels.
+std::size_t flag_count(const proto::PixelBox& fp, std::size_t runs_per_row, bool direct) {
+  return (direct ? runs_per_row : std::size_t{fp.width}) * fp.height;
+}
+
 void set_frame_args(cl::Kernel& k, const kernel_abi::SliceParams& params, const kernel_abi::SliceBlock& block,
                     const proto::PixelBox& fp) {
   k.setArg(0, sizeof(params), &params);
@@ -308,6 +313,14 @@ SliceRenderResult render_slice(OpenClRuntime& cl, const SliceView& view, const M
     footprints[i] = slice_footprint(view, grid, blocks[i]->box);
     any = any || !footprints[i].empty();
   }
+  // The wire's codes straight from the slice kernel (no float image, no encoding pass): a
+  // flat map on a linear scale with nothing drawn over it, on a device whose halves come
+  // back in the host's byte order.
+  const bool flat = view.kind == SliceKind::flat && !norm.log;
+  const bool direct = heatmap && !lines && flat &&
+                      (encoding == proto::PixelEncoding::rgba8 || encoding == proto::PixelEncoding::rgba16f) &&
+                      cl.device.getInfo<CL_DEVICE_ENDIAN_LITTLE>();
+  const std::size_t bpp = proto::bytes_per_pixel(encoding);
   SliceBuffers local;
   SliceBuffers& buffers = kept ? *kept : local;
   if (buffers.out.size() < blocks.size()) {
@@ -319,9 +332,12 @@ SliceRenderResult render_slice(OpenClRuntime& cl, const SliceView& view, const M
   if (any) {
     const cl::Program& program = cl.program("slice2d");
     // The flat map on a linear scale has a kernel of its own that PoCL vectorizes; a
-    // work-item of it paints a run of kSliceRun pixels along a row.
-    const bool flat = view.kind == SliceKind::flat && !norm.log;
-    cl::Kernel kernel(program, flat ? "slice2d_flat" : "slice2d");
+    // work-item of it paints a run of kSliceRun pixels along a row. Without lines to draw
+    // over the colours it writes the wire's codes itself (`direct`).
+    cl::Kernel kernel(program, !flat    ? "slice2d"
+                               : direct ? (encoding == proto::PixelEncoding::rgba8 ? "slice2d_flat_rgba8"
+                                                                                   : "slice2d_flat_rgba16f")
+                                        : "slice2d_flat");
     std::optional<cl::Kernel> line_kernel;
     cl::Buffer lut_buffer = upload_once(cl, lut_floats(lut));
     kernel_abi::LineParams lp{};
@@ -347,8 +363,8 @@ SliceRenderResult render_slice(OpenClRuntime& cl, const SliceView& view, const M
       const ScalarBlock& block = *blocks[i];
       const kernel_abi::SliceBlock barg{static_cast<cl_int>(block.box.lo[0]), static_cast<cl_int>(block.box.lo[1]),
                                static_cast<cl_int>(block.box.n[0]), static_cast<cl_int>(block.box.n[1])};
-      const std::size_t out_bytes = 4 * sizeof(float) * static_cast<std::size_t>(fp.area());
-      cl::Buffer& out = grow(cl, buffers.out[i], out_bytes, CL_MEM_READ_WRITE);
+      const std::size_t out_bytes = (direct ? bpp : 4 * sizeof(float)) * static_cast<std::size_t>(fp.area());
+      cl::Buffer& out = grow(cl, direct ? buffers.encoded[i] : buffers.out[i], out_bytes, CL_MEM_READ_WRITE);
       if (heatmap) {
         cl::Buffer in_place;
         const cl::Buffer& field = block_input(cl, buffers.field[i], block.data, in_place);
@@ -357,9 +373,9 @@ SliceRenderResult render_slice(OpenClRuntime& cl, const SliceView& view, const M
         kernel.setArg(7, lut_buffer);
         kernel.setArg(8, sizeof(narg), &narg);
         kernel.setArg(9, out);
-        cl::Buffer& flag_buffer = grow(cl, buffers.flags[i], static_cast<std::size_t>(fp.area()), CL_MEM_READ_WRITE);
-        kernel.setArg(10, flag_buffer);
         const std::size_t range_x = flat ? (fp.width + kSliceRun - 1) / kSliceRun : fp.width;
+        cl::Buffer& flag_buffer = grow(cl, buffers.flags[i], flag_count(fp, range_x, direct), CL_MEM_READ_WRITE);
+        kernel.setArg(10, flag_buffer);
         cl.queue.enqueueNDRangeKernel(kernel, cl::NullRange, cl::NDRange(range_x, fp.height));
         if (in_place()) keep.push_back(std::move(in_place));
       } else {
@@ -410,13 +426,19 @@ SliceRenderResult render_slice(OpenClRuntime& cl, const SliceView& view, const M
       result.tiles[i].encoding = encoding;
     } else {
       // Read in place where the device works in host memory (a copy elsewhere).
-      const std::size_t area = static_cast<std::size_t>(footprints[i].area());
-      if (heatmap) {
-        const Mapped<cl_uchar> flags(cl.queue, buffers.flags[i].buffer, area);  // non-finite painted pixels
+      const proto::PixelBox& fp = footprints[i];
+      if (heatmap) {  // non-finite painted pixels
+        const std::size_t runs = flat ? (fp.width + kSliceRun - 1) / kSliceRun : fp.width;
+        const Mapped<cl_uchar> flags(cl.queue, buffers.flags[i].buffer, flag_count(fp, runs, direct));
         for (cl_uchar x : flags.values()) result.non_finite += x;
       }
-      result.tiles[i] =
-          build_tile_on_device(cl, buffers.out[i].buffer, footprints[i], width, height, encoding, buffers.encoded[i]);
+      if (direct) {
+        const Mapped<std::uint8_t> codes(cl.queue, buffers.encoded[i].buffer, bpp * fp.area());
+        result.tiles[i] = tile_from_codes(codes.values().data(), fp, width, height, encoding);
+      } else {
+        result.tiles[i] = build_tile_on_device(cl, buffers.out[i].buffer, fp, width, height, encoding,
+                                               buffers.encoded[i]);
+      }
     }
     result.tiles[i].order_position = order_positions[i];
   }
