@@ -32,6 +32,8 @@
 #define HELIO_PREINTEGRATE 0
 #endif
 #include "segments.cl"
+#include "shade.cl"
+#include "march_span.cl"
 
 __kernel void dome(DomeParams p, Normalization norm, __global const float* field,
                    __global const float4* lut, __global float4* out, __global float* depth,
@@ -86,6 +88,15 @@ __kernel void dome(DomeParams p, Normalization norm, __global const float* field
       }
       int k_seg = k;  // pre-integrated with tubes: the first sample not composited yet
       int k_hi = min(max(first_sample(t_stop, ds), k), p.k_clip);  // the block's samples end here
+      // Point samples without tubes: the volume march's chunked span over the same samples
+      // (t_k < t_stop and k below the clip index), which the compiler vectorizes.
+      if (!HELIO_PREINTEGRATE && !p.tubes_on) {
+        if (p.volume_on) {
+          const float no_shading[3] = {0.0f, 0.0f, 0.0f};
+          march_span(field, blo, bn, oc, dc, ds, lut, norm, p.early_term, k, k_hi, &C, &A, no_shading, (float4)(0.0f));
+        }
+        t = t_stop;  // done: the loop below does not run
+      }
       // Tubes: a brick's bucket is searched when the ray enters the brick (its samples there are
       // contiguous) for the next event whose sample lies in it, and again after each event.
       TubeBrickFilter in_brick;

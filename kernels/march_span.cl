@@ -1,0 +1,74 @@
+// The point-sampled march of a stretch of a ray, in chunks that the compiler vectorizes
+// (shared by the volume and dome marches). Include after `#pragma OPENCL FP_CONTRACT OFF`,
+// lut.cl, trilinear.cl, segments.cl (HELIO_MARCH_CHUNK) and shade.cl.
+
+// The shaded build (raymarch.cl, -DHELIO_SHADE=1) lights each visible sample; other builds
+// carry none of it.
+#ifndef HELIO_SHADE
+#define HELIO_SHADE 0
+#endif
+
+// Sample k of the ray: straight RGBA from the LUT, zero for a non-finite value. `log_scale`
+// is a constant at each call, so the branch folds away (log10 is a call that would keep the
+// loop around it scalar).
+__attribute__((always_inline)) inline void march_sample(__global const float* field, int3 blo, int3 bn,
+                                                        const float oc[3], const float dc[3], float ds,
+                                                        __global const float* lutf, Normalization norm,
+                                                        int log_scale, int k, float* r, float* g, float* b,
+                                                        float* a) {
+  float t = (float)k * ds;
+  float v = trilinear_at(field, blo.x, blo.y, blo.z, bn.x, bn.y, bn.z, oc[0] + t * dc[0], oc[1] + t * dc[1],
+                         oc[2] + t * dc[2]);
+  helio_lookup_rgba(lutf, norm.n_lut, log_scale ? helio_normalize(norm, v) : helio_normalize_f(norm, v), r, g, b, a);
+  if (!isfinite(v)) *r = *g = *b = *a = 0.0f;
+}
+
+// Composites the lattice samples k_from .. k_to - 1 of the ray onto (C, A), front to back.
+// Returns 0 once the ray has ended early (alpha reached early_term on a visible sample).
+// In chunks: first the chunk's values and LUT entries, independent of each other (a loop the
+// compiler vectorizes, in scalar arithmetic), then the compositing in ray order. A non-finite
+// sample gets zero colour and alpha, which composites to exactly nothing, as skipping it
+// would; samples past an early end are computed and dropped.
+// Shaded builds light each visible sample (shade.cl) as it is composited; `inv_h` and `light`
+// (ambient, diffuse, specular, shininess) are unused otherwise.
+__attribute__((always_inline)) inline int march_span(__global const float* field, int3 blo, int3 bn,
+                                                     const float oc[3], const float dc[3], float ds,
+                                                     __global const float4* lut, Normalization norm,
+                                                     float early_term, int k_from, int k_to, float3* C_io,
+                                                     float* A_io, const float inv_h[3], float4 light) {
+  __global const float* lutf = (__global const float*)lut;
+  float3 C = *C_io;
+  float A = *A_io;
+  int alive = 1;
+  for (int k0 = k_from; alive && k0 < k_to; k0 += HELIO_MARCH_CHUNK) {
+    int m = min(HELIO_MARCH_CHUNK, k_to - k0);
+    float sr[HELIO_MARCH_CHUNK], sg[HELIO_MARCH_CHUNK], sb[HELIO_MARCH_CHUNK], sa[HELIO_MARCH_CHUNK];
+    if (norm.log_scale)
+      for (int j = 0; j < m; ++j) march_sample(field, blo, bn, oc, dc, ds, lutf, norm, 1, k0 + j, &sr[j], &sg[j], &sb[j], &sa[j]);
+    else
+      for (int j = 0; j < m; ++j) march_sample(field, blo, bn, oc, dc, ds, lutf, norm, 0, k0 + j, &sr[j], &sg[j], &sb[j], &sa[j]);
+
+    for (int j = 0; j < m; ++j) {
+      float w = (1.0f - A) * sa[j];
+      float3 rgb = (float3)(sr[j], sg[j], sb[j]);
+      // The shaded build lights the visible samples only, as they are composited (a loop of
+      // its own over the whole chunk ran 1.5x slower: most of a dense field's samples count).
+      if (HELIO_SHADE && w > 0.0f) {
+        float t = (float)(k0 + j) * ds;
+        rgb = helio_shade(field, blo, bn, oc[0] + t * dc[0], oc[1] + t * dc[1], oc[2] + t * dc[2], dc, inv_h,
+                          light.x, light.y, light.z, light.w, rgb);
+      }
+      C += w * rgb;
+      A += w;
+      // Only a visible sample can end the ray: with early_term_alpha = 0 a transparent one
+      // must not, or skipping it would change the result.
+      if (w > 0.0f && A >= early_term) {
+        alive = 0;
+        break;
+      }
+    }
+  }
+  *C_io = C;
+  *A_io = A;
+  return alive;
+}
