@@ -127,7 +127,8 @@ def demo_chart(rows, out):
 def goals(rates):
     """Issue #15's goal 1, case by case, from CPU-time rates (the wall rates move with the load
     of a shared machine): the march without skipping against a plain loop doing the same work,
-    and skipping against no skipping on the dense and the three-quarters transparent field."""
+    and skipping against no skipping on the dense and the three-quarters transparent field;
+    and goal 4's slices against the plain bilinear + LUT loop."""
     for data, image in cases(rates, "march"):
         mine = {r["method"]: r["rate_per_cpu_s"] for r in rates if r["kind"] == "march" and (r["data"], r["image"]) == (data, image)}
         on, off = mine.get("heliograph (default: skip_empty on)"), mine.get("heliograph (skip_empty off)")
@@ -143,6 +144,26 @@ def goals(rates):
             # the goal is reported as such, not as met.
             verdict = "met" if ratio >= goal else "within 3% (noise), not met" if ratio >= 0.97 * goal else "not met"
             yield (f"goal: {what} ({data} -> {image})", f"{ratio:.3f}", "x", f"goal >= {goal:g}x per CPU-s: {verdict}")
+    # Goal 4's slices: the whole render_slice (tile included) against the plain loop.
+    for data, image in cases(rates, "slice"):
+        mine = {r["method"]: r["rate_per_cpu_s"] for r in rates if r["kind"] == "slice" and (r["data"], r["image"]) == (data, image)}
+        ours, plain = mine.get("heliograph"), mine.get(PLAIN["slice"])
+        if not (ours and plain):
+            continue
+        ratio = ours / plain
+        verdict = "met" if ratio >= 0.9 else "within 3% (noise), not met" if ratio >= 0.97 * 0.9 else "not met"
+        yield (f"goal: slices / plain loop ({data} -> {image})", f"{ratio:.3f}", "x",
+               f"goal >= 0.9x per CPU-s: {verdict}")
+    # Goal 4's dome: its CPU time per sample against the perspective camera's, same field.
+    for data, image in cases(rates, "camera"):
+        mine = {r["method"]: r["rate_per_cpu_s"] for r in rates if r["kind"] == "camera" and (r["data"], r["image"]) == (data, image)}
+        persp, dome = mine.get("heliograph perspective"), mine.get("heliograph dome")
+        if not (persp and dome):
+            continue
+        ratio = persp / dome
+        verdict = "met" if ratio <= 1.5 else "within 3% (noise), not met" if ratio <= 1.03 * 1.5 else "not met"
+        yield (f"goal: dome / perspective, CPU time per sample ({data} -> {image})", f"{ratio:.2f}", "x",
+               f"goal <= 1.5x: {verdict}; {dome:.1f} vs {persp:.1f} Msamples per CPU-s")
 
 
 def headline(rates, demo):

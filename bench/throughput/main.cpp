@@ -9,8 +9,9 @@
 //          transparent (the plain loops and the naive kernel skip nothing, so their work is
 //          the same on both);
 //   slice: pixels/s of render_slice against a plain bilinear + LUT loop.
-//   bench-throughput [--quick] [--frames N] [--device SPEC] [--csv PATH] [--only march|slice]
+//   bench-throughput [--quick] [--frames N] [--device SPEC] [--csv PATH] [--only march|slice|camera]
 //                    [--march N:SIZE]  (one march case only: an N^3 field, a SIZE^2 image)
+//                    [--slice N:SIZE]  (one slice case only: an N^2 field, a SIZE^2 image)
 //                    [--field dense|sparse]  (one of the two fields only, to profile it)
 // Best of N rounds after a warm-up round, the methods taking turns in each round. The dense
 // field is smooth structure everywhere with a faint transfer function, so no ray ends early
@@ -36,6 +37,9 @@
 #include "bench/throughput/plain_loops.hpp"
 #include "sim_side/field/block.hpp"
 #include "sim_side/geometry/camera.hpp"
+#include "sim_side/geometry/dome_camera.hpp"
+#include "sim_side/geometry/dome_view.hpp"
+#include "sim_side/render/dome_renderer.hpp"
 #include "sim_side/color/colormap.hpp"
 #include "sim_side/config/config.hpp"
 #include "sim_side/field/halo_exchange.hpp"
@@ -67,13 +71,24 @@ struct Timing {
 // Best wall and CPU time of each method over `frames` rounds after one warm-up round. The
 // methods take turns within a round, so a change in the machine's load (it is shared)
 // reaches all of them alike; CPU time, summed over the threads, moves less with the load.
-// HELIO_BENCH_METHOD=i runs method i alone (to profile one of them; the others report 0).
+// HELIO_BENCH_METHOD=i[,j...] runs those methods only (to profile one of them, or to compare
+// two without the others between them; the others are not reported).
 std::vector<Timing> best_of(int frames, const std::vector<std::function<void()>>& methods) {
   std::vector<Timing> best(methods.size());
-  const char* only = std::getenv("HELIO_BENCH_METHOD");
+  std::vector<bool> run(methods.size(), true);
+  if (const char* only = std::getenv("HELIO_BENCH_METHOD"); only && *only) {
+    run.assign(methods.size(), false);
+    for (const char* c = only; *c;) {
+      char* end = nullptr;
+      const long m = std::strtol(c, &end, 10);
+      if (end == c) break;
+      if (m >= 0 && m < static_cast<long>(methods.size())) run[static_cast<std::size_t>(m)] = true;
+      c = *end == ',' ? end + 1 : end;
+    }
+  }
   for (int round = 0; round <= frames; ++round)
     for (std::size_t m = 0; m < methods.size(); ++m) {
-      if (only && *only && std::atoi(only) != static_cast<int>(m)) continue;
+      if (!run[m]) continue;
       const auto t0 = Clock::now();
       const double c0 = cpu_seconds();
       methods[m]();
@@ -218,6 +233,83 @@ int march(OpenClRuntime& rt, std::int64_t n, int size, bool sparse, int frames, 
   return 0;
 }
 
+// Goal 4's cameras: the same dense field (faint, so no ray ends early) through the perspective
+// camera from outside the box and through the 3D dome from its centre (180 degrees, clipped at
+// half the box side, `samples` steps across that radius), each the whole renderer's frame.
+// The work is the lattice samples the rays take (from the host's ray and box code), so the
+// rates compare the cost per sample; the dome takes more per ray by design.
+int cameras(OpenClRuntime& rt, std::int64_t n, int size, int frames, Csv& csv) {
+  const ScalarBlock block = smooth_field(n, 3);
+  GridConfig gc;
+  gc.resolution = {n, n, n};
+  gc.extent = {{-1.0, 1.0}, {-1.0, 1.0}, {-1.0, 1.0}};
+  const MetricGeometry grid = make_metric_geometry(gc).geometry;
+  const Box domain = domain_box(grid);
+  const std::vector<AlphaPoint> ramp{{0.0, 0.0}, {1.0, 0.004}};
+  const std::vector<Rgba> lut = build_lut(*find_colormap("viridis"), ramp, 256);
+  const ValueNormalization norm = make_normalization(0.0, 1.0, false);
+  const ScalarBlock* ptr = &block;
+  const std::uint32_t pos = 0;
+
+  CameraConfig persp;
+  persp.mode = CameraMode::perspective;
+  VolumeView view;
+  view.camera = make_camera(persp, domain, size, size).camera;
+  view.region = domain;
+  view.domain = domain;
+  view.samples = 400;
+  const double ds = volume_step(view);
+  double persp_samples = 0.0;
+  for (int j = 0; j < size; ++j)
+    for (int i = 0; i < size; ++i) {
+      const SampleRange r = sample_range(intersect_ray_box(pixel_ray(view.camera, i, j), domain), ds);
+      persp_samples += static_cast<double>(std::max<std::int64_t>(0, r.k_end - r.k_begin));
+    }
+
+  CameraConfig dome_cfg;
+  dome_cfg.mode = CameraMode::dome;
+  const DomeCameraBuild cam = make_dome_camera(dome_cfg, domain, size, size);
+  if (cam.error) {
+    std::fprintf(stderr, "bench-throughput: dome camera: %s\n", cam.error->message.c_str());
+    return 1;
+  }
+  DomeView dome;
+  dome.camera = cam.camera;
+  dome.region = domain;
+  dome.domain = domain;
+  dome.samples = 400;
+  const double dome_ds = dome_step(dome);
+  const std::int64_t clip = clip_steps(dome, dome_ds);
+  double dome_samples = 0.0;
+  for (int j = 0; j < size; ++j)
+    for (int i = 0; i < size; ++i)
+      if (const std::optional<Ray> ray = dome_pixel_ray(dome.camera, i, j)) {
+        const SampleRange r = sample_range(intersect_ray_box(*ray, domain), dome_ds);
+        dome_samples += static_cast<double>(std::max<std::int64_t>(0, std::min(r.k_end, clip) - r.k_begin));
+      }
+
+  VolumeRenderer volume(rt);
+  DomeRenderer dome_renderer(rt);
+  std::string error;
+  const std::vector<Timing> t = best_of(
+      frames, {[&] {
+                 const VolumeFrame fr = volume.render(view, grid, {&ptr, 1}, lut, norm, WireFormat::rgba8, {&pos, 1});
+                 if (!fr.ok()) error = fr.error;
+               },
+               [&] {
+                 const DomeFrame fr = dome_renderer.render(dome, grid, {&ptr, 1}, lut, norm);
+                 if (!fr.ok()) error = fr.error;
+               }});
+  if (!error.empty()) {
+    std::fprintf(stderr, "bench-throughput: camera render failed: %s\n", error.c_str());
+    return 1;
+  }
+  const std::string data = std::to_string(n) + "^3", image = std::to_string(size) + "^2";
+  csv.row("camera", data, image, persp_samples, "samples", "heliograph perspective", t[0]);
+  csv.row("camera", data, image, dome_samples, "samples", "heliograph dome", t[1]);
+  return 0;
+}
+
 int slice(OpenClRuntime& rt, std::int64_t n, int size, int frames, Csv& csv) {
   const std::string toml = "[simulation]\nname = \"bench\"\n[grid]\nresolution = [" + std::to_string(n) + ", " +
                            std::to_string(n) + "]\nextent = [[-1.0, 1.0], [-1.0, 1.0]]\n[grid.metric]\n"
@@ -278,8 +370,8 @@ int main(int argc, char** argv) {
   int frames = 4;
   bool quick = false;
   std::string device = "auto", csv_path, only, field_kind;
-  long march_n = 0;
-  int march_size = 0;
+  long march_n = 0, slice_n = 0;
+  int march_size = 0, slice_size = 0;
   for (int i = 1; i < argc; ++i) {
     const bool more = i + 1 < argc;
     if (!std::strcmp(argv[i], "--frames") && more) frames = std::max(1, std::atoi(argv[++i]));
@@ -289,9 +381,11 @@ int main(int argc, char** argv) {
     else if (!std::strcmp(argv[i], "--field") && more) field_kind = argv[++i];
     else if (!std::strcmp(argv[i], "--march") && more &&
              std::sscanf(argv[++i], "%ld:%d", &march_n, &march_size) == 2 && march_n > 0 && march_size > 0) {
+    } else if (!std::strcmp(argv[i], "--slice") && more &&
+               std::sscanf(argv[++i], "%ld:%d", &slice_n, &slice_size) == 2 && slice_n > 0 && slice_size > 0) {
     } else if (!std::strcmp(argv[i], "--quick")) quick = true;
     else {
-      std::fprintf(stderr, "usage: bench-throughput [--quick] [--frames N] [--device SPEC] [--csv PATH] [--only march|slice] [--march N:SIZE] [--field dense|sparse]\n");
+      std::fprintf(stderr, "usage: bench-throughput [--quick] [--frames N] [--device SPEC] [--csv PATH] [--only march|slice|camera] [--march N:SIZE] [--slice N:SIZE] [--field dense|sparse]\n");
       return 2;
     }
   }
@@ -317,13 +411,19 @@ int main(int argc, char** argv) {
     // The sparse case first: the charts' headline takes the last case, the dense largest one.
     for (const auto& [n, size] : volumes)
       for (const bool sparse : {true, false})
-        if (rc == 0 && only != "slice" && field_kind != (sparse ? "dense" : "sparse"))
+        if (rc == 0 && (only.empty() || only == "march") && field_kind != (sparse ? "dense" : "sparse"))
           rc = march(*rt, n, size, sparse, frames, csv);
     const std::vector<std::pair<std::int64_t, int>> slices =
-        quick ? std::vector<std::pair<std::int64_t, int>>{{512, 512}}
-              : std::vector<std::pair<std::int64_t, int>>{{512, 1024}, {2048, 1024}};
+        slice_n ? std::vector<std::pair<std::int64_t, int>>{{slice_n, slice_size}}
+        : quick ? std::vector<std::pair<std::int64_t, int>>{{512, 512}}
+                : std::vector<std::pair<std::int64_t, int>>{{512, 1024}, {2048, 1024}};
     for (const auto& [n, size] : slices)
-      if (rc == 0 && only != "march" && (rc = slice(*rt, n, size, frames, csv)) != 0) break;
+      if (rc == 0 && (only.empty() || only == "slice") && (rc = slice(*rt, n, size, frames, csv)) != 0) break;
+    const std::vector<std::pair<std::int64_t, int>> camera_cases =
+        quick ? std::vector<std::pair<std::int64_t, int>>{{64, 128}}
+              : std::vector<std::pair<std::int64_t, int>>{{128, 512}};
+    for (const auto& [n, size] : camera_cases)
+      if (rc == 0 && (only.empty() || only == "camera") && (rc = cameras(*rt, n, size, frames, csv)) != 0) break;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "bench-throughput: %s\n", e.what());
     rc = 1;
