@@ -27,16 +27,26 @@ inline float4 helio_lookup(__global const float4* lut, int n, float t) {
   return a + (b - a) * f;
 }
 
-// The same lookup channel by channel from the LUT read as floats (4 per entry): scalar
-// arithmetic a loop over samples can vectorize, with the same bits as helio_lookup.
-__attribute__((always_inline)) inline void helio_lookup_rgba(__global const float* lut, int n, float t, float* r, float* g, float* b, float* a) {
+// helio_lookup's entry for t: the offset of entry i in the LUT read as floats (4 * i) and
+// the weight of entry i + 1.
+__attribute__((always_inline)) inline int helio_lut_entry(int n, float t, float* f) {
   float x = t * (float)(n - 1);
   int i = min((int)floor(x), n - 2);
   i = max(i, 0);
-  float f = x - (float)i;
-  __global const float* e = lut + 4 * i;
-  *r = e[0] + (e[4] - e[0]) * f;
-  *g = e[1] + (e[5] - e[1]) * f;
-  *b = e[2] + (e[6] - e[2]) * f;
-  *a = e[3] + (e[7] - e[3]) * f;
+  *f = x - (float)i;
+  return 4 * i;
+}
+
+// The same lookup channel by channel from the LUT read as floats (4 per entry): scalar
+// arithmetic a loop over samples can vectorize, with the same bits as helio_lookup. Loops
+// that read the entries in a loop of their own mix them with helio_lut_mix.
+__attribute__((always_inline)) inline float helio_lut_mix(float lo, float hi, float f) { return lo + (hi - lo) * f; }
+
+__attribute__((always_inline)) inline void helio_lookup_rgba(__global const float* lut, int n, float t, float* r, float* g, float* b, float* a) {
+  float f;
+  __global const float* e = lut + helio_lut_entry(n, t, &f);
+  *r = helio_lut_mix(e[0], e[4], f);
+  *g = helio_lut_mix(e[1], e[5], f);
+  *b = helio_lut_mix(e[2], e[6], f);
+  *a = helio_lut_mix(e[3], e[7], f);
 }

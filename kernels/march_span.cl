@@ -1,6 +1,8 @@
 // The point-sampled march of a stretch of a ray, in chunks that the compiler vectorizes
 // (shared by the volume and dome marches). Include after `#pragma OPENCL FP_CONTRACT OFF`,
-// lut.cl, trilinear.cl, segments.cl (HELIO_MARCH_CHUNK) and shade.cl.
+// lut.cl, trilinear.cl and shade.cl.
+
+#include "sample_chunk.cl"
 
 // The shaded build (raymarch.cl, -DHELIO_SHADE=1) lights each visible sample; other builds
 // carry none of it.
@@ -8,19 +10,37 @@
 #define HELIO_SHADE 0
 #endif
 
-// Sample k of the ray: straight RGBA from the LUT, zero for a non-finite value. `log_scale`
-// is a constant at each call, so the branch folds away (log10 is a call that would keep the
-// loop around it scalar).
-__attribute__((always_inline)) inline void march_sample(__global const float* field, int3 blo, int3 bn,
-                                                        const float oc[3], const float dc[3], float ds,
-                                                        __global const float* lutf, Normalization norm,
-                                                        int log_scale, int k, float* r, float* g, float* b,
-                                                        float* a) {
-  float t = (float)k * ds;
-  float v = trilinear_at(field, blo.x, blo.y, blo.z, bn.x, bn.y, bn.z, oc[0] + t * dc[0], oc[1] + t * dc[1],
-                         oc[2] + t * dc[2]);
-  helio_lookup_rgba(lutf, norm.n_lut, log_scale ? helio_normalize(norm, v) : helio_normalize_f(norm, v), r, g, b, a);
-  if (!isfinite(v)) *r = *g = *b = *a = 0.0f;
+// Samples k0 .. k0 + m - 1 of the ray: straight RGBA from the LUT, zero for a non-finite
+// value (trilinear_at, helio_lookup_rgba, in loops of their own: trilinear_chunk); the two
+// LUT entries of each sample (eight neighbouring floats) are copied in a loop the compiler
+// does not vectorize, as the corners are. `norm.log_scale` picks a loop of its own (log10 is
+// a call that would keep the others scalar).
+__attribute__((always_inline)) inline void march_chunk(__global const float* field, int3 blo, int3 bn,
+                                                       const float oc[3], const float dc[3], float ds,
+                                                       __global const float* lutf, Normalization norm, int k0, int m,
+                                                       float* sr, float* sg, float* sb, float* sa) {
+  float t[HELIO_MARCH_CHUNK], v[HELIO_MARCH_CHUNK];
+  for (int j = 0; j < m; ++j) t[j] = (float)(k0 + j) * ds;
+  trilinear_chunk(field, blo, bn, oc, dc, t, m, v);
+  float lw[HELIO_MARCH_CHUNK];
+  int le[HELIO_MARCH_CHUNK];
+  if (norm.log_scale)
+    for (int j = 0; j < m; ++j) le[j] = helio_lut_entry(norm.n_lut, helio_normalize(norm, v[j]), &lw[j]);
+  else
+    for (int j = 0; j < m; ++j) le[j] = helio_lut_entry(norm.n_lut, helio_normalize_f(norm, v[j]), &lw[j]);
+  // A plain copy of eight floats (faster here than vload8).
+  float e[HELIO_MARCH_CHUNK][8];
+#pragma clang loop vectorize(disable)
+  for (int j = 0; j < m; ++j)
+    for (int c = 0; c < 8; ++c) e[j][c] = lutf[le[j] + c];
+  for (int j = 0; j < m; ++j) {
+    float f = lw[j];
+    int ok = isfinite(v[j]);
+    sr[j] = ok ? helio_lut_mix(e[j][0], e[j][4], f) : 0.0f;
+    sg[j] = ok ? helio_lut_mix(e[j][1], e[j][5], f) : 0.0f;
+    sb[j] = ok ? helio_lut_mix(e[j][2], e[j][6], f) : 0.0f;
+    sa[j] = ok ? helio_lut_mix(e[j][3], e[j][7], f) : 0.0f;
+  }
 }
 
 // Composites the lattice samples k_from .. k_to - 1 of the ray onto (C, A), front to back.
@@ -43,10 +63,7 @@ __attribute__((always_inline)) inline int march_span(__global const float* field
   for (int k0 = k_from; alive && k0 < k_to; k0 += HELIO_MARCH_CHUNK) {
     int m = min(HELIO_MARCH_CHUNK, k_to - k0);
     float sr[HELIO_MARCH_CHUNK], sg[HELIO_MARCH_CHUNK], sb[HELIO_MARCH_CHUNK], sa[HELIO_MARCH_CHUNK];
-    if (norm.log_scale)
-      for (int j = 0; j < m; ++j) march_sample(field, blo, bn, oc, dc, ds, lutf, norm, 1, k0 + j, &sr[j], &sg[j], &sb[j], &sa[j]);
-    else
-      for (int j = 0; j < m; ++j) march_sample(field, blo, bn, oc, dc, ds, lutf, norm, 0, k0 + j, &sr[j], &sg[j], &sb[j], &sa[j]);
+    march_chunk(field, blo, bn, oc, dc, ds, lutf, norm, k0, m, sr, sg, sb, sa);
 
     for (int j = 0; j < m; ++j) {
       float w = (1.0f - A) * sa[j];

@@ -8,16 +8,22 @@
 // integrated piece by piece (pi_cut_segment).
 #define HELIO_PI_THIN 0.05f
 
-// Premultiplied colour and alpha of a full step from LUT position xf to xb (in [0, 1]),
-// bilinear between the table's nodes (front fastest), channel by channel from the table read
-// as floats: scalar arithmetic a loop over segments can vectorize.
-__attribute__((always_inline)) inline void pi_table_rgba(__global const float* table, int n, float xf, float xb,
-                                                         float* r, float* g, float* b, float* a) {
+// The table's cell of a full step from LUT position xf to xb (in [0, 1]): the offset of node
+// (i, k) in the table read as floats, and the weights of i + 1 and k + 1.
+__attribute__((always_inline)) inline int pi_table_entry(int n, float xf, float xb, float* fx, float* fy) {
   float x = xf * (float)(n - 1), y = xb * (float)(n - 1);
   int i = max(min((int)floor(x), n - 2), 0), k = max(min((int)floor(y), n - 2), 0);
-  float fx = x - (float)i, fy = y - (float)k;
-  __global const float* lo = table + 4 * (i + n * k);
-  __global const float* hi = lo + 4 * n;
+  *fx = x - (float)i;
+  *fy = y - (float)k;
+  return 4 * (i + n * k);
+}
+
+// Bilinear between the cell's nodes: e[0..7] nodes (i, k) and (i + 1, k), e[8..15] the same at
+// k + 1, four floats each.
+__attribute__((always_inline)) inline void pi_table_mix(const float* e, float fx, float fy, float* r, float* g,
+                                                        float* b, float* a) {
+  const float* lo = e;
+  const float* hi = e + 8;
   float l0 = lo[0] + (lo[4] - lo[0]) * fx, h0 = hi[0] + (hi[4] - hi[0]) * fx;
   float l1 = lo[1] + (lo[5] - lo[1]) * fx, h1 = hi[1] + (hi[5] - hi[1]) * fx;
   float l2 = lo[2] + (lo[6] - lo[2]) * fx, h2 = hi[2] + (hi[6] - hi[2]) * fx;

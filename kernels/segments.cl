@@ -2,10 +2,7 @@
 // volume and dome marches; sim_side/render/preintegration.hpp is the rule). Include after
 // lut.cl, preintegrate.cl and trilinear.cl.
 
-// Samples computed together before they are composited (march_span in raymarch.cl uses it too).
-#ifndef HELIO_MARCH_CHUNK
-#define HELIO_MARCH_CHUNK 16
-#endif
+#include "sample_chunk.cl"
 
 // The LUT position of the field at ray parameter t, or -1 where the value is not finite.
 __attribute__((always_inline)) inline float march_position(__global const float* field, int3 blo, int3 bn,
@@ -47,19 +44,32 @@ __attribute__((always_inline)) inline int march_segments(__global const float* f
   float inv_r_step = 1.0f / (ds * inv_ds0);  // 1 / (the table's step in units of ds0)
   for (int c0 = b_from; alive && c0 <= b_to; c0 += HELIO_MARCH_CHUNK) {
     int m = min(HELIO_MARCH_CHUNK, b_to - c0 + 1);
+    // march_position at each segment's back, the field read by trilinear_chunk.
     float xs[HELIO_MARCH_CHUNK + 1];  // xs[j], xs[j + 1]: the ends of segment c0 + j
+    float ts[HELIO_MARCH_CHUNK], v[HELIO_MARCH_CHUNK];
     xs[0] = x_front;
+    for (int j = 0; j < m; ++j) ts[j] = fmin((float)(c0 + j) * ds, t_hi);
+    trilinear_chunk(field, blo, bn, oc, dc, ts, m, v);
     if (norm.log_scale)
-      for (int j = 0; j < m; ++j)
-        xs[j + 1] = march_position(field, blo, bn, oc, dc, norm, 1, fmin((float)(c0 + j) * ds, t_hi));
+      for (int j = 0; j < m; ++j) xs[j + 1] = isfinite(v[j]) ? helio_normalize(norm, v[j]) : -1.0f;
     else
-      for (int j = 0; j < m; ++j)
-        xs[j + 1] = march_position(field, blo, bn, oc, dc, norm, 0, fmin((float)(c0 + j) * ds, t_hi));
-    // The table for every segment of the chunk, independent of each other (a loop the
-    // compiler vectorizes); a non-finite end gives 0, a cut segment is redone below.
+      for (int j = 0; j < m; ++j) xs[j + 1] = isfinite(v[j]) ? helio_normalize_f(norm, v[j]) : -1.0f;
+    // The table for every segment of the chunk, independent of each other (its cell's two
+    // rows of eight floats copied in a loop of their own, as the corners are, then mixed); a
+    // non-finite end gives 0, a cut segment is redone below.
+    float fx[HELIO_MARCH_CHUNK], fy[HELIO_MARCH_CHUNK];
+    int at[HELIO_MARCH_CHUNK];
+    for (int j = 0; j < m; ++j) at[j] = pi_table_entry(n, xs[j], xs[j + 1], &fx[j], &fy[j]);
+    float e[HELIO_MARCH_CHUNK][16];
+#pragma clang loop vectorize(disable)
+    for (int j = 0; j < m; ++j)
+      for (int c = 0; c < 8; ++c) {
+        e[j][c] = tf[at[j] + c];
+        e[j][8 + c] = tf[at[j] + 4 * n + c];
+      }
     float sr[HELIO_MARCH_CHUNK], sg[HELIO_MARCH_CHUNK], sb[HELIO_MARCH_CHUNK], sa[HELIO_MARCH_CHUNK];
     for (int j = 0; j < m; ++j) {
-      pi_table_rgba(tf, n, xs[j], xs[j + 1], &sr[j], &sg[j], &sb[j], &sa[j]);
+      pi_table_mix(e[j], fx[j], fy[j], &sr[j], &sg[j], &sb[j], &sa[j]);
       if (!(xs[j] >= 0.0f && xs[j + 1] >= 0.0f)) sr[j] = sg[j] = sb[j] = sa[j] = 0.0f;
     }
     for (int j = 0; j < m; ++j) {

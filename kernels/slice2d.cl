@@ -46,11 +46,14 @@ __kernel void slice2d(SliceParams p, SliceBlock b, int box_x0, int box_y0, int b
 // Pixels per work-item of slice2d_flat: a run along the row.
 #define HELIO_SLICE_RUN 16
 
-// The colours of one run of the flat map on a linear scale (kind 0, slice_view.hpp), written
-// so that PoCL puts the run on vector lanes: scalar arithmetic into separate arrays (the loop
-// the compiler vectorizes). The code point is helio_slice_code's flat expression; the
-// bilinear read is helio_slice_bilinear, whose clamped indices make it safe for a point the
-// block does not own (then dropped). Returns the run's length.
+// The colours of one run of the flat map on a linear scale (kind 0, slice_view.hpp): the code
+// point is helio_slice_code's flat expression, the value helio_slice_bilinear's and the colour
+// helio_lookup_rgba's, operation for operation (the clamped indices make it safe for a point
+// the block does not own, then dropped). The arithmetic runs in loops the compiler puts on
+// vector lanes; the field's corners (one pair of rows for the whole run) and the LUT entries
+// are read in loops of their own that it does not vectorize, as gathers cost more than the
+// loads they replace (here, PoCL on AMD EPYC: 2048^2 field 0.87 -> 1.47 of the plain loop).
+// Returns the run's length.
 __attribute__((always_inline)) inline int helio_slice_flat_run(SliceParams p, SliceBlock b, int box_x0, int box_y0,
                                                                 int box_w, __global const float* field,
                                                                 __global const float* lutf, Normalization norm, int lx0,
@@ -59,13 +62,46 @@ __attribute__((always_inline)) inline int helio_slice_flat_run(SliceParams p, Sl
   int m = min(HELIO_SLICE_RUN, box_w - lx0);
   float c1 = p.mid1 - helio_pixel_offset(box_y0 + ly, p.canvas_h) * p.step1;
   int owned1 = helio_owns(c1, b.lo1, b.n1, p.cells1);
+  float g1 = c1 - 0.5f;
+  float fl1 = floor(g1);
+  float f1 = g1 - fl1;
+  int stride = b.n0 + 2;
+  __global const float* row0 = field + clamp((int)fl1 - (b.lo1 - 1), 0, b.n1) * stride;
+  __global const float* row1 = row0 + stride;
+  float c0[HELIO_SLICE_RUN], f0[HELIO_SLICE_RUN];
+  int i0[HELIO_SLICE_RUN];
   for (int j = 0; j < m; ++j) {
-    float c0 = p.mid0 + helio_pixel_offset(box_x0 + lx0 + j, p.canvas_w) * p.step0;
-    int owned = owned1 && helio_owns(c0, b.lo0, b.n0, p.cells0);
-    float v = helio_slice_bilinear(field, b, (float2)(c0, c1));
-    float r, g, bl, a;
-    helio_lookup_rgba(lutf, norm.n_lut, helio_normalize_f(norm, v), &r, &g, &bl, &a);
-    int ok = owned && isfinite(v);
+    c0[j] = p.mid0 + helio_pixel_offset(box_x0 + lx0 + j, p.canvas_w) * p.step0;
+    float g0 = c0[j] - 0.5f;
+    float fl0 = floor(g0);
+    f0[j] = g0 - fl0;
+    i0[j] = clamp((int)fl0 - (b.lo0 - 1), 0, b.n0);
+  }
+  // Each pair of corners along x is one 8-byte load.
+  float q[HELIO_SLICE_RUN][4];
+#pragma clang loop vectorize(disable)
+  for (int j = 0; j < m; ++j) {
+    vstore2(vload2(0, row0 + i0[j]), 0, &q[j][0]);
+    vstore2(vload2(0, row1 + i0[j]), 0, &q[j][2]);
+  }
+  float v[HELIO_SLICE_RUN], lw[HELIO_SLICE_RUN];
+  int le[HELIO_SLICE_RUN];
+  for (int j = 0; j < m; ++j) {
+    float w = f0[j];
+    v[j] = (1.0f - f1) * ((1.0f - w) * q[j][0] + w * q[j][1]) + f1 * ((1.0f - w) * q[j][2] + w * q[j][3]);
+    le[j] = helio_lut_entry(norm.n_lut, helio_normalize_f(norm, v[j]), &lw[j]);
+  }
+  // Entries i and i + 1 are eight neighbouring floats, copied as one (faster here than vload8).
+  float e[HELIO_SLICE_RUN][8];
+#pragma clang loop vectorize(disable)
+  for (int j = 0; j < m; ++j)
+    for (int c = 0; c < 8; ++c) e[j][c] = lutf[le[j] + c];
+  for (int j = 0; j < m; ++j) {
+    int owned = owned1 && helio_owns(c0[j], b.lo0, b.n0, p.cells0);
+    float f = lw[j];
+    float r = helio_lut_mix(e[j][0], e[j][4], f), g = helio_lut_mix(e[j][1], e[j][5], f);
+    float bl = helio_lut_mix(e[j][2], e[j][6], f), a = helio_lut_mix(e[j][3], e[j][7], f);
+    int ok = owned && isfinite(v[j]);
     vr[j] = ok ? r * a : 0.0f;
     vg[j] = ok ? g * a : 0.0f;
     vb[j] = ok ? bl * a : 0.0f;
