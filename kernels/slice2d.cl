@@ -129,50 +129,43 @@ __kernel void slice2d_flat(SliceParams p, SliceBlock b, int box_x0, int box_y0, 
   }
 }
 
-// The same, written straight in the wire's codes (wire_codes.cl), the bytes encode.cl would
-// give for slice2d_flat's floats: a frame without lines never holds 16 bytes a pixel. Each
-// pixel's code is packed into one integer in the vectorized loop (little-endian, which the
-// host checks), so the stores are a plain copy. `non_finite` has one count per run.
-__kernel void slice2d_flat_rgba8(SliceParams p, SliceBlock b, int box_x0, int box_y0, int box_w, int box_h,
-                                 __global const float* field, __global const float4* lut, Normalization norm,
-                                 __global uint* out, __global uchar* non_finite) {
-  int run = get_global_id(0), lx0 = run * HELIO_SLICE_RUN, ly = get_global_id(1);
-  if (lx0 >= box_w || ly >= box_h) return;
-  float vr[HELIO_SLICE_RUN], vg[HELIO_SLICE_RUN], vb[HELIO_SLICE_RUN], va[HELIO_SLICE_RUN];
-  uchar bad[HELIO_SLICE_RUN];
-  uint code[HELIO_SLICE_RUN];
-  int m = helio_slice_flat_run(p, b, box_x0, box_y0, box_w, field, (__global const float*)lut, norm, lx0, ly, vr, vg,
-                               vb, va, bad);
-  int n_bad = 0;
-  for (int j = 0; j < m; ++j) {
-    uint a = (uint)helio_code8_1(va[j]);
-    code[j] = (uint)min(helio_code8_1(vr[j]), (int)a) | ((uint)min(helio_code8_1(vg[j]), (int)a) << 8) |
-              ((uint)min(helio_code8_1(vb[j]), (int)a) << 16) | (a << 24);
-    n_bad += bad[j];
-  }
-  int i0 = ly * box_w + lx0;
-  for (int j = 0; j < m; ++j) out[i0 + j] = code[j];
-  non_finite[ly * get_global_size(0) + run] = (uchar)n_bad;
+// One pixel's wire code packed into an integer (little-endian, which the host checks), so
+// that a run's stores are a plain copy: rgba8 in a uint, rgba16f in a ulong.
+inline uint helio_pack_rgba8(float r, float g, float b, float a) {
+  int ca = helio_code8_1(a);
+  return (uint)min(helio_code8_1(r), ca) | ((uint)min(helio_code8_1(g), ca) << 8) |
+         ((uint)min(helio_code8_1(b), ca) << 16) | ((uint)ca << 24);
 }
 
-__kernel void slice2d_flat_rgba16f(SliceParams p, SliceBlock b, int box_x0, int box_y0, int box_w, int box_h,
-                                   __global const float* field, __global const float4* lut, Normalization norm,
-                                   __global ulong* out, __global uchar* non_finite) {
-  int run = get_global_id(0), lx0 = run * HELIO_SLICE_RUN, ly = get_global_id(1);
-  if (lx0 >= box_w || ly >= box_h) return;
-  float vr[HELIO_SLICE_RUN], vg[HELIO_SLICE_RUN], vb[HELIO_SLICE_RUN], va[HELIO_SLICE_RUN];
-  uchar bad[HELIO_SLICE_RUN];
-  ulong code[HELIO_SLICE_RUN];
-  int m = helio_slice_flat_run(p, b, box_x0, box_y0, box_w, field, (__global const float*)lut, norm, lx0, ly, vr, vg,
-                               vb, va, bad);
-  int n_bad = 0;
-  for (int j = 0; j < m; ++j) {
-    ushort a = helio_code16_1(va[j]);  // non-negative halves order like their bit patterns
-    code[j] = (ulong)min(helio_code16_1(vr[j]), a) | ((ulong)min(helio_code16_1(vg[j]), a) << 16) |
-              ((ulong)min(helio_code16_1(vb[j]), a) << 32) | ((ulong)a << 48);
-    n_bad += bad[j];
-  }
-  int i0 = ly * box_w + lx0;
-  for (int j = 0; j < m; ++j) out[i0 + j] = code[j];
-  non_finite[ly * get_global_size(0) + run] = (uchar)n_bad;
+inline ulong helio_pack_rgba16f(float r, float g, float b, float a) {
+  ushort ca = helio_code16_1(a);  // non-negative halves order like their bit patterns
+  return (ulong)min(helio_code16_1(r), ca) | ((ulong)min(helio_code16_1(g), ca) << 16) |
+         ((ulong)min(helio_code16_1(b), ca) << 32) | ((ulong)ca << 48);
 }
+
+// The same, written straight in the wire's codes (wire_codes.cl), the bytes encode.cl would
+// give for slice2d_flat's floats: a frame without lines never holds 16 bytes a pixel.
+// `non_finite` has one count per run.
+#define HELIO_SLICE_FLAT_CODES(NAME, CODE, PACK)                                                                    \
+  __kernel void NAME(SliceParams p, SliceBlock b, int box_x0, int box_y0, int box_w, int box_h,                     \
+                     __global const float* field, __global const float4* lut, Normalization norm,                 \
+                     __global CODE* out, __global uchar* non_finite) {                                             \
+    int run = get_global_id(0), lx0 = run * HELIO_SLICE_RUN, ly = get_global_id(1);                                \
+    if (lx0 >= box_w || ly >= box_h) return;                                                                       \
+    float vr[HELIO_SLICE_RUN], vg[HELIO_SLICE_RUN], vb[HELIO_SLICE_RUN], va[HELIO_SLICE_RUN];                      \
+    uchar bad[HELIO_SLICE_RUN];                                                                                    \
+    CODE code[HELIO_SLICE_RUN];                                                                                    \
+    int m = helio_slice_flat_run(p, b, box_x0, box_y0, box_w, field, (__global const float*)lut, norm, lx0, ly,    \
+                                 vr, vg, vb, va, bad);                                                             \
+    int n_bad = 0;                                                                                                 \
+    for (int j = 0; j < m; ++j) {                                                                                  \
+      code[j] = PACK(vr[j], vg[j], vb[j], va[j]);                                                                  \
+      n_bad += bad[j];                                                                                             \
+    }                                                                                                              \
+    int i0 = ly * box_w + lx0;                                                                                     \
+    for (int j = 0; j < m; ++j) out[i0 + j] = code[j];                                                             \
+    non_finite[ly * get_global_size(0) + run] = (uchar)n_bad;                                                      \
+  }
+
+HELIO_SLICE_FLAT_CODES(slice2d_flat_rgba8, uint, helio_pack_rgba8)
+HELIO_SLICE_FLAT_CODES(slice2d_flat_rgba16f, ulong, helio_pack_rgba16f)
