@@ -149,7 +149,7 @@ __kernel void dome(DomeParams p, Normalization norm, __global const float* field
             float w = (1.0f - A) * c.w;
             C += w * c.xyz;
             A += w;
-            if (A >= p.early_term) break;
+            if (w > 0.0f && A >= p.early_term) break;  // march_span's rule: a visible sample ends the ray
           }
         }
         ++k;

@@ -2,8 +2,9 @@
 // pixel -> world -> code map this follows). One launch per local block over the block's
 // footprint; a block paints only the pixels whose sample lies in its half-open code range,
 // so the tiles of all blocks are disjoint and cover the domain exactly once. A painted pixel
-// whose sample is NaN or infinite is left transparent and flagged in `non_finite` (one byte
-// per footprint pixel, counted on the host), so no work-item needs an atomic.
+// whose sample is NaN or infinite is left transparent and flagged in `non_finite` (a byte per
+// footprint pixel, or a count per run for the kernels that write the wire's codes; summed on
+// the host), so no work-item needs an atomic.
 #include "lut.cl"
 #include "slice_map.cl"
 #include "wire_codes.cl"
@@ -164,7 +165,7 @@ inline ulong helio_pack_rgba16f(float r, float g, float b, float a) {
     }                                                                                                              \
     int i0 = ly * box_w + lx0;                                                                                     \
     for (int j = 0; j < m; ++j) out[i0 + j] = code[j];                                                             \
-    non_finite[ly * get_global_size(0) + run] = (uchar)n_bad;                                                      \
+    non_finite[ly * ((box_w + HELIO_SLICE_RUN - 1) / HELIO_SLICE_RUN) + run] = (uchar)n_bad;                      \
   }
 
 HELIO_SLICE_FLAT_CODES(slice2d_flat_rgba8, uint, helio_pack_rgba8)

@@ -39,7 +39,7 @@ __attribute__((always_inline)) inline float trilinear_mix(float c000, float c100
 // Value at code point (x, y, z). A non-finite corner makes the result non-finite (Inf * 0 is
 // NaN), which callers treat as a transparent sample. Scalar arithmetic only, so a loop over
 // samples can be vectorized (the compiler widens scalars, not float3); trilinear() below is
-// the same operations on vector arguments, bit for bit, and a chunked march (march_span.cl)
+// the same operations on vector arguments, bit for bit, and trilinear_chunk (sample_chunk.cl)
 // the same operations with the corners read in a loop of their own.
 __attribute__((always_inline)) inline float trilinear_at(__global const float* f, int lox, int loy, int loz, int nx, int ny, int nz,
                           float x, float y, float z) {

@@ -8,7 +8,9 @@
 //          what PoCL makes of a simple march); on a dense field and on one three-quarters
 //          transparent (the plain loops and the naive kernel skip nothing, so their work is
 //          the same on both);
-//   slice: pixels/s of render_slice against a plain bilinear + LUT loop.
+//   slice: pixels/s of render_slice against a plain bilinear + LUT loop;
+//   camera: samples/s of the perspective camera and of the 3D dome on the same dense field
+//           (the whole renderer's frame; lattice samples counted on the host).
 //   bench-throughput [--quick] [--frames N] [--device SPEC] [--csv PATH] [--only march|slice|camera]
 //                    [--march N:SIZE]  (one march case only: an N^3 field, a SIZE^2 image)
 //                    [--slice N:SIZE]  (one slice case only: an N^2 field, a SIZE^2 image)
@@ -388,6 +390,10 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "usage: bench-throughput [--quick] [--frames N] [--device SPEC] [--csv PATH] [--only march|slice|camera] [--march N:SIZE] [--slice N:SIZE] [--field dense|sparse]\n");
       return 2;
     }
+  }
+  if (!only.empty() && only != "march" && only != "slice" && only != "camera") {
+    std::fprintf(stderr, "bench-throughput: --only takes march, slice or camera, not \"%s\"\n", only.c_str());
+    return 2;
   }
   Csv csv;
   if (!csv_path.empty()) {

@@ -1,7 +1,6 @@
 #include "sim_side/render/device_tile_builder.hpp"
 
 #include <algorithm>
-#include <cstring>
 #include <stdexcept>
 #include <string>
 

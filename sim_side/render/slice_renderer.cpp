@@ -250,12 +250,12 @@ void check_inputs(const SliceView& view, const MetricGeometry& grid, std::span<c
   }
 }
 
-// The arguments the slice and the field-line kernels share: the frame, the block, the footprint.
 // Non-finite flags of a footprint: a byte per pixel, or a count per run of the direct kernels.
 std::size_t flag_count(const proto::PixelBox& fp, std::size_t runs_per_row, bool direct) {
   return (direct ? runs_per_row : std::size_t{fp.width}) * fp.height;
 }
 
+// The arguments the slice and the field-line kernels share: the frame, the block, the footprint.
 void set_frame_args(cl::Kernel& k, const kernel_abi::SliceParams& params, const kernel_abi::SliceBlock& block,
                     const proto::PixelBox& fp) {
   k.setArg(0, sizeof(params), &params);
@@ -314,8 +314,8 @@ SliceRenderResult render_slice(OpenClRuntime& cl, const SliceView& view, const M
     any = any || !footprints[i].empty();
   }
   // The wire's codes straight from the slice kernel (no float image, no encoding pass): a
-  // flat map on a linear scale with nothing drawn over it, on a device whose halves come
-  // back in the host's byte order.
+  // flat map on a linear scale with nothing drawn over it, on a little-endian device (the
+  // kernels pack each pixel's code into one integer).
   const bool flat = view.kind == SliceKind::flat && !norm.log;
   const bool direct = heatmap && !lines && flat &&
                       (encoding == proto::PixelEncoding::rgba8 || encoding == proto::PixelEncoding::rgba16f) &&
