@@ -3,7 +3,7 @@
 
 // Samples computed together before they are composited.
 #ifndef HELIO_MARCH_CHUNK
-#define HELIO_MARCH_CHUNK 16
+#define HELIO_MARCH_CHUNK 32
 #endif
 
 // trilinear_at at oc + t[j] dc, j < m <= HELIO_MARCH_CHUNK, into v[j]: the same operations
