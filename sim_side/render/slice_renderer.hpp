@@ -24,10 +24,12 @@
 namespace helio {
 
 // Per block of a frame: its field copy (on a device of its own memory; a host-memory device
-// reads the block in place), its footprint image and its non-finite flags. Each only grows
-// (device_buffer.hpp), so a run allocates once.
+// reads the block in place), its float footprint image (frames with lines), its non-finite
+// flags and the wire's bytes (written by the kernel itself for a flat slice without lines,
+// else by device_tile_builder.hpp). Each only grows (device_buffer.hpp), so a run allocates
+// once.
 struct SliceBuffers {
-  std::vector<DeviceBuffer> field, out, flags, encoded;  // encoded: the wire's bytes (device_tile_builder.hpp)
+  std::vector<DeviceBuffer> field, out, flags, encoded;
 };
 std::size_t device_bytes(const SliceBuffers& b);
 
