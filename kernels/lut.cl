@@ -37,11 +37,12 @@ __attribute__((always_inline)) inline int helio_lut_entry(int n, float t, float*
   return 4 * i;
 }
 
-// The same lookup channel by channel from the LUT read as floats (4 per entry): scalar
-// arithmetic a loop over samples can vectorize, with the same bits as helio_lookup. Loops
-// that read the entries in a loop of their own mix them with helio_lut_mix.
+// One channel between entries i (lo) and i + 1 (hi); for loops that read the entries in a
+// loop of their own (march_span.cl, slice2d.cl).
 __attribute__((always_inline)) inline float helio_lut_mix(float lo, float hi, float f) { return lo + (hi - lo) * f; }
 
+// The same lookup channel by channel from the LUT read as floats (4 per entry): scalar
+// arithmetic a loop over samples can vectorize, with the same bits as helio_lookup.
 __attribute__((always_inline)) inline void helio_lookup_rgba(__global const float* lut, int n, float t, float* r, float* g, float* b, float* a) {
   float f;
   __global const float* e = lut + helio_lut_entry(n, t, &f);
