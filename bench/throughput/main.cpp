@@ -151,12 +151,17 @@ struct Csv {
   }
 };
 
-int march(OpenClRuntime& rt, std::int64_t n, int size, bool sparse, int frames, Csv& csv) {
-  const ScalarBlock block = smooth_field(n, 3, sparse);
+// An n^3 minkowski grid on [-1, 1]^3, the march and camera cases' grid.
+MetricGeometry cube_grid(std::int64_t n) {
   GridConfig gc;
   gc.resolution = {n, n, n};
   gc.extent = {{-1.0, 1.0}, {-1.0, 1.0}, {-1.0, 1.0}};
-  const MetricGeometry grid = make_metric_geometry(gc).geometry;
+  return make_metric_geometry(gc).geometry;
+}
+
+int march(OpenClRuntime& rt, std::int64_t n, int size, bool sparse, int frames, Csv& csv) {
+  const ScalarBlock block = smooth_field(n, 3, sparse);
+  const MetricGeometry grid = cube_grid(n);
   const Box domain = domain_box(grid);
   VolumeView view;
   view.camera = make_camera(CameraConfig{}, domain, size, size).camera;
@@ -242,10 +247,7 @@ int march(OpenClRuntime& rt, std::int64_t n, int size, bool sparse, int frames, 
 // rates compare the cost per sample; the dome takes more per ray by design.
 int cameras(OpenClRuntime& rt, std::int64_t n, int size, int frames, Csv& csv) {
   const ScalarBlock block = smooth_field(n, 3);
-  GridConfig gc;
-  gc.resolution = {n, n, n};
-  gc.extent = {{-1.0, 1.0}, {-1.0, 1.0}, {-1.0, 1.0}};
-  const MetricGeometry grid = make_metric_geometry(gc).geometry;
+  const MetricGeometry grid = cube_grid(n);
   const Box domain = domain_box(grid);
   const std::vector<AlphaPoint> ramp{{0.0, 0.0}, {1.0, 0.004}};
   const std::vector<Rgba> lut = build_lut(*find_colormap("viridis"), ramp, 256);

@@ -250,9 +250,15 @@ void check_inputs(const SliceView& view, const MetricGeometry& grid, std::span<c
   }
 }
 
+// Work-items per footprint row: a run of kSliceRun pixels each for the flat kernels, else one
+// per pixel.
+std::size_t items_per_row(const proto::PixelBox& fp, bool flat) {
+  return flat ? (fp.width + kSliceRun - 1) / kSliceRun : fp.width;
+}
+
 // Non-finite flags of a footprint: a byte per pixel, or a count per run of the direct kernels.
-std::size_t flag_count(const proto::PixelBox& fp, std::size_t runs_per_row, bool direct) {
-  return (direct ? runs_per_row : std::size_t{fp.width}) * fp.height;
+std::size_t flag_count(const proto::PixelBox& fp, bool flat, bool direct) {
+  return (direct ? items_per_row(fp, flat) : std::size_t{fp.width}) * fp.height;
 }
 
 // The arguments the slice and the field-line kernels share: the frame, the block, the footprint.
@@ -373,10 +379,9 @@ SliceRenderResult render_slice(OpenClRuntime& cl, const SliceView& view, const M
         kernel.setArg(7, lut_buffer);
         kernel.setArg(8, sizeof(narg), &narg);
         kernel.setArg(9, out);
-        const std::size_t range_x = flat ? (fp.width + kSliceRun - 1) / kSliceRun : fp.width;
-        cl::Buffer& flag_buffer = grow(cl, buffers.flags[i], flag_count(fp, range_x, direct), CL_MEM_READ_WRITE);
+        cl::Buffer& flag_buffer = grow(cl, buffers.flags[i], flag_count(fp, flat, direct), CL_MEM_READ_WRITE);
         kernel.setArg(10, flag_buffer);
-        cl.queue.enqueueNDRangeKernel(kernel, cl::NullRange, cl::NDRange(range_x, fp.height));
+        cl.queue.enqueueNDRangeKernel(kernel, cl::NullRange, cl::NDRange(items_per_row(fp, flat), fp.height));
         if (in_place()) keep.push_back(std::move(in_place));
       } else {
         cl.queue.enqueueFillBuffer(out, 0.0f, 0, out_bytes);
@@ -428,8 +433,7 @@ SliceRenderResult render_slice(OpenClRuntime& cl, const SliceView& view, const M
       // Read in place where the device works in host memory (a copy elsewhere).
       const proto::PixelBox& fp = footprints[i];
       if (heatmap) {  // non-finite painted pixels
-        const std::size_t runs = flat ? (fp.width + kSliceRun - 1) / kSliceRun : fp.width;
-        const Mapped<cl_uchar> flags(cl.queue, buffers.flags[i].buffer, flag_count(fp, runs, direct));
+        const Mapped<cl_uchar> flags(cl.queue, buffers.flags[i].buffer, flag_count(fp, flat, direct));
         for (cl_uchar x : flags.values()) result.non_finite += x;
       }
       if (direct) {
