@@ -62,6 +62,30 @@ bool footprint_transparent(float lo, float hi, std::span<const Rgba> lut, const 
   return true;
 }
 
+// Folds one storage row into the accumulators of the NT brick rows whose footprints hold it
+// (minima of its finite values into lo[t], maxima into hi[t]) and returns how many of its
+// cells are not finite. One pass, the row's value kept in a register for every target: the
+// scan is bound by reading the block, and this keeps the work per loaded row small.
+template <int NT>
+[[gnu::always_inline]] inline int fold_row(const float* __restrict row, std::size_t len, float* const* lo,
+                                           float* const* hi) {
+  constexpr float kInf = std::numeric_limits<float>::infinity();
+  constexpr float kMax = std::numeric_limits<float>::max();
+  int bad = 0;
+#pragma GCC ivdep
+  for (std::size_t i = 0; i < len; ++i) {
+    const float v = row[i];
+    const bool ok = std::fabs(v) <= kMax;  // false for NaN and Inf
+    const float l = ok ? v : kInf, h = ok ? v : -kInf;
+    bad += ok ? 0 : 1;
+    for (int t = 0; t < NT; ++t) {
+      lo[t][i] = std::min(lo[t][i], l);
+      hi[t][i] = std::max(hi[t][i], h);
+    }
+  }
+  return bad;
+}
+
 // The bricks of layers bz0 .. bz1 - 1 (their flags into `flags`), and the scan of the storage
 // rows k0 .. k1 - 1 (each row counted by one slab), the block's range from these bricks.
 // Built for AVX2 beside the baseline, picked at load time where the CPU has it: the pass is
@@ -82,7 +106,6 @@ __attribute__((target_clones("avx2", "default"))) BlockScan classify_slab(
   // time: a layer is finished along x as soon as its footprint's last row is in.
   const std::size_t slot_len = row_len * nb[1];
   std::vector<float> acc_lo(2 * slot_len, kInf), acc_hi(2 * slot_len, -kInf);
-  std::vector<float> row_lo(row_len), row_hi(row_len);  // the row's finite values, +inf / -inf elsewhere
   BlockScan scan;
   // Along x, over each brick's footprint of storage cells bx * brick .. bx * brick + brick + 1
   // (clipped to the row), and the LUT test; then the slot is cleared for layer bz + 2. Every
@@ -117,32 +140,31 @@ __attribute__((target_clones("avx2", "default"))) BlockScan classify_slab(
     const int lz0 = std::max(z >= 2 ? (z - 2) / brick : 0, bz0), lz1 = std::min(bz1 - 1, z / brick);
     for (std::int64_t j = 0; j < e[1]; ++j) {
       const float* row = block.data.data() + row_len * static_cast<std::size_t>(j + e[1] * k);
+      // Storage row j is local cell j - 1, in the footprints of bricks (j - 2) / brick .. j / brick.
+      const int y = static_cast<int>(j);
+      const int by0 = y >= 2 ? (y - 2) / brick : 0, by1 = std::min(nb[1] - 1, y / brick);
+      float* lo[4];
+      float* hi[4];
+      int targets = 0;
+      for (int bz = lz0; bz <= lz1; ++bz)
+        for (int by = by0; by <= by1; ++by) {
+          const std::size_t at = (bz % 2) * slot_len + row_len * by;
+          lo[targets] = acc_lo.data() + at;
+          hi[targets] = acc_hi.data() + at;
+          ++targets;
+        }
       int bad = 0;
-      for (std::size_t i = 0; i < row_len; ++i) {
-        const float v = row[i];
-        const bool ok = std::fabs(v) <= kMax;  // false for NaN and Inf
-        row_lo[i] = ok ? v : kInf;
-        row_hi[i] = ok ? v : -kInf;
-        bad += ok ? 0 : 1;
+      switch (targets) {  // 1, 2 or 4 brick rows
+        case 1: bad = fold_row<1>(row, row_len, lo, hi); break;
+        case 2: bad = fold_row<2>(row, row_len, lo, hi); break;
+        case 4: bad = fold_row<4>(row, row_len, lo, hi); break;
+        default: bad = fold_row<0>(row, row_len, lo, hi); break;  // none: count only
       }
       if (bad > 0 && k >= k0 && k < k1 && j >= 1 && j < e[1] - 1 && k >= 1 && k < e[2] - 1) {  // active cells only
         bad -= std::fabs(row[0]) <= kMax ? 0 : 1;
         bad -= std::fabs(row[row_len - 1]) <= kMax ? 0 : 1;
         scan.non_finite += bad;
       }
-      // Storage row j is local cell j - 1, in the footprints of bricks (j - 2) / brick .. j / brick.
-      const int y = static_cast<int>(j);
-      const int by0 = y >= 2 ? (y - 2) / brick : 0, by1 = std::min(nb[1] - 1, y / brick);
-      for (int bz = lz0; bz <= lz1; ++bz)
-        for (int by = by0; by <= by1; ++by) {
-          const std::size_t at = (bz % 2) * slot_len + row_len * by;
-          float* lo = acc_lo.data() + at;
-          float* hi = acc_hi.data() + at;
-          for (std::size_t i = 0; i < row_len; ++i) {
-            lo[i] = std::min(lo[i], row_lo[i]);
-            hi[i] = std::max(hi[i], row_hi[i]);
-          }
-        }
     }
     for (int bz = lz0; bz <= lz1; ++bz)
       if (k == last_row(bz)) finish_layer(bz);
