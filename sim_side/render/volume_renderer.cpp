@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <thread>
 
 #include "kernels/march_params.h"
 #include "sim_side/fieldlines/fieldline_segments.hpp"
@@ -236,14 +237,24 @@ VolumeFrame VolumeRenderer::render(const VolumeView& view, const MetricGeometry&
       // time rather than brick by brick.
       p.skip_empty = std::any_of(flags.begin(), flags.end(), [](std::uint8_t f) { return f != 0; }) ? 1 : 0;
       if (p.skip_empty && !tubes) {  // tubes: every brick is walked, to meet their buckets
-        const std::vector<std::uint8_t> reach =
-            brick_octant_reach(flags, {p.brick_n[0], p.brick_n[1], p.brick_n[2]}, ray_octants(p));
-        rt_->queue.enqueueWriteBuffer(brick_buf, CL_TRUE, 0, reach.size(), reach.data());
-        p.brick_plane = static_cast<cl_int>(n_bricks);
         // Pre-integrated segments are cut at the block's faces, so their rays keep the block's
-        // whole interval.
+        // whole interval. The depth tiles and the reaches both read only the flags: with a
+        // second host thread allowed they are built side by side (each took about 0.5 ms of
+        // a 256^3 block's fixed per-frame cost, docs/PERFORMANCE.md).
+        DepthTiles tiles;
+        {
+          std::jthread beside;
+          if (!view.preintegrate) {
+            const auto build = [&tiles, &p, &flags] { tiles = depth_tiles(p, flags); };
+            if (host_threads_ > 1) beside = std::jthread(build);
+            else build();
+          }
+          const std::vector<std::uint8_t> reach =
+              brick_octant_reach(flags, {p.brick_n[0], p.brick_n[1], p.brick_n[2]}, ray_octants(p));
+          rt_->queue.enqueueWriteBuffer(brick_buf, CL_TRUE, 0, reach.size(), reach.data());
+        }  // joined here
+        p.brick_plane = static_cast<cl_int>(n_bricks);
         if (!view.preintegrate) {
-          const DepthTiles tiles = depth_tiles(p, flags);
           upload(*rt_, depth_tiles_, tiles.bounds);
           p.depth_tiles_x = tiles.nx;
         }
