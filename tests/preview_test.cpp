@@ -578,6 +578,68 @@ alpha = [[0.0, 1.0], [1.0, 1.0]]
   EXPECT_EQ(stray, 0);
 }
 
+// With a far clip the dome samples the box only within dome_radius of the eye, so the outline
+// is the box's edges inside that ball and the arcs where its sphere cuts the box's faces. The
+// eye sits inside the box, where every direction leaves the box at one point: each outline
+// vertex, turned back into its direction, must leave the box no farther than the clip, and
+// the arcs must lie on the sphere. A clip sphere that fits inside the box (examples/dome_3d)
+// leaves the disk's rim as the outline.
+TEST(Preview, DomeOutlineStopsAtTheFarClip) {
+  const std::string head = R"(
+[simulation]
+name = "dome_clip"
+[grid]
+resolution = [20, 16, 12]
+extent = [[-1.0, 1.0], [-0.8, 0.8], [-0.6, 0.6]]
+[render]
+enable = true
+interval = 1
+resolution = 160
+[render.camera]
+mode = "dome"
+position = [0.2, -0.1, 0.0]
+look_at = [0.2, -0.1, 1.0]
+)";
+  const std::string tail = R"(
+[[render.scene]]
+field = "N"
+)";
+  for (const double R : {1.05, 0.5}) {
+    const Config cfg = load(head + "dome_radius = " + std::to_string(R) + "\n" + tail);
+    const Preview p = build_preview(cfg, 0, 0.0);
+    ASSERT_TRUE(p.ok()) << (p.error ? p.error->message : "");
+    ASSERT_TRUE(p.dome_camera);
+    const DomeCamera& cam = *p.dome_camera;
+    const Box box{{-1.0, -0.8, -0.6}, {1.0, 0.8, 0.6}};
+    int vertices = 0, on_sphere = 0, inside = 0;
+    double farthest = 0.0;
+    for (const Segment& sg : segments_of(p.outline, static_cast<float>(p.layout.region.x),
+                                         static_cast<float>(p.layout.region.y)))
+      for (const auto& q : {sg.a, sg.b}) {
+        const std::optional<Vec3> d = dome_direction(cam, q.x, q.y);
+        if (!d) continue;  // on the rim, a float's width outside the disk
+        double t_exit = 1e300;
+        for (int a = 0; a < 3; ++a)
+          if ((*d)[a] != 0.0)
+            t_exit = std::min(t_exit, (((*d)[a] > 0.0 ? box.hi[a] : box.lo[a]) - cam.eye[a]) / (*d)[a]);
+        ++vertices;
+        farthest = std::max(farthest, t_exit / R);
+        on_sphere += std::abs(t_exit / R - 1.0) < 0.01;
+        inside += t_exit < 0.92 * R;
+      }
+    std::printf("[preview dome clip] radius %.2f: %d vertices, %d on the sphere, %d well inside, farthest %.4f R\n", R,
+                vertices, on_sphere, inside, farthest);
+    ASSERT_GT(vertices, 0);
+    if (R > 1.0) {
+      EXPECT_LE(farthest, 1.01);  // nothing drawn beyond the clip
+      EXPECT_GT(on_sphere, 50);   // the arcs on the faces
+      EXPECT_GT(inside, 10);      // and parts of the edges that pass within the clip
+    } else {
+      EXPECT_EQ(p.outline.items.size(), 1u);  // a ball within the box: the disk's rim alone
+    }
+  }
+}
+
 // Every example previews: every camera, the seed lattice where a scene draws lines, and a
 // field = "fieldlines" scene with its colorbar rather than a warning.
 TEST(Preview, EveryExamplePreviews) {

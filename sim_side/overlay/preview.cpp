@@ -219,19 +219,19 @@ bool same_box(const Box& a, const Box& b, int dim) {
   return true;
 }
 
-// A world segment through the fisheye: chords short enough to look round, broken where the
-// edge leaves the field of view (or, at a 360 degree dome's nadir, jumps across the rim).
-void add_dome_edge(proto::DisplayList& out, const DomeCamera& cam, const Vec3& a, const Vec3& b, double ox, double oy,
-                   const LineStyle& s, const ClipRect& clip) {
-  constexpr int kChords = 256;
+// A world curve point(u), u in [0, 1], through the fisheye: `chords` chords, short enough to
+// look round, broken where it leaves the field of view (or, at a 360 degree dome's nadir,
+// jumps across the rim).
+void add_dome_curve(proto::DisplayList& out, const DomeCamera& cam, const std::function<Vec3(double)>& point,
+                    int chords, double ox, double oy, const LineStyle& s, const ClipRect& clip) {
   const double jump = 0.25 * cam.width;
   std::vector<P2> run;
   auto flush = [&] {
     if (run.size() >= 2) add_polyline(out, run, false, s, clip);
     run.clear();
   };
-  for (int i = 0; i <= kChords; ++i) {
-    const std::optional<DomePoint> q = dome_project(cam, a + (static_cast<double>(i) / kChords) * (b - a));
+  for (int i = 0; i <= chords; ++i) {
+    const std::optional<DomePoint> q = dome_project(cam, point(static_cast<double>(i) / chords));
     if (!q || q->zenith_angle > cam.half_fov) {
       flush();
       continue;
@@ -243,6 +243,76 @@ void add_dome_edge(proto::DisplayList& out, const DomeCamera& cam, const Vec3& a
   flush();
 }
 
+// A box edge from a to b, only its part within the far clip (clip_radius > 0): the dome
+// samples nothing beyond it.
+void add_dome_edge(proto::DisplayList& out, const DomeCamera& cam, const Vec3& a, const Vec3& b, double ox, double oy,
+                   const LineStyle& s, const ClipRect& clip) {
+  double s0 = 0.0, s1 = 1.0;
+  const Vec3 d = b - a;
+  if (cam.clip_radius > 0.0) {  // |a + u d - eye| <= R: a quadratic in u
+    const Vec3 f = a - cam.eye;
+    const double A = dot(d, d), B = 2.0 * dot(f, d), C = dot(f, f) - cam.clip_radius * cam.clip_radius;
+    const double disc = B * B - 4.0 * A * C;
+    if (!(A > 0.0) || !(disc > 0.0)) return;
+    const double root = std::sqrt(disc);
+    s0 = std::max(0.0, (-B - root) / (2.0 * A));
+    s1 = std::min(1.0, (-B + root) / (2.0 * A));
+    if (!(s1 > s0)) return;
+  }
+  const Vec3 from = a + s0 * d, along = (s1 - s0) * d;
+  add_dome_curve(out, cam, [&](double u) { return from + u * along; },
+                 std::max(2, static_cast<int>(std::ceil(256.0 * (s1 - s0)))), ox, oy, s, clip);
+}
+
+// Where the far clip's sphere cuts the box's faces: on each face plane closer to the eye
+// than clip_radius, the arcs of its circle that lie on the face. Together with the clipped
+// edges they outline what the dome draws, the box within the clip.
+void add_dome_clip_arcs(proto::DisplayList& out, const DomeCamera& cam, const Box& box, double ox, double oy,
+                        const LineStyle& s, const ClipRect& clip) {
+  const double R = cam.clip_radius;
+  if (!(R > 0.0)) return;
+  constexpr double kTwoPi = 2.0 * std::numbers::pi;
+  for (int a = 0; a < 3; ++a)
+    for (const double plane : {box.lo[a], box.hi[a]}) {
+      const double h = plane - cam.eye[a];
+      if (!(std::abs(h) < R)) continue;
+      const double rho = std::sqrt(R * R - h * h);
+      const int u = (a + 1) % 3, v = (a + 2) % 3;
+      auto at = [&](double th) {
+        Vec3 p = cam.eye;
+        p[a] = plane;
+        p[u] += rho * std::cos(th);
+        p[v] += rho * std::sin(th);
+        return p;
+      };
+      auto on_face = [&](double th) {
+        const Vec3 p = at(th);
+        return p[u] >= box.lo[u] && p[u] <= box.hi[u] && p[v] >= box.lo[v] && p[v] <= box.hi[v];
+      };
+      // The circle crosses the face's sides at these angles; between two of them it is on the
+      // face throughout or off it throughout.
+      std::vector<double> cuts{0.0, kTwoPi};
+      for (const double side : {box.lo[u], box.hi[u]}) {
+        const double c = (side - cam.eye[u]) / rho;
+        if (std::abs(c) <= 1.0)
+          for (const double th : {std::acos(c), kTwoPi - std::acos(c)}) cuts.push_back(th);
+      }
+      for (const double side : {box.lo[v], box.hi[v]}) {
+        const double c = (side - cam.eye[v]) / rho;
+        if (std::abs(c) <= 1.0)
+          for (const double th : {std::asin(c), std::numbers::pi - std::asin(c)})
+            cuts.push_back(th < 0.0 ? th + kTwoPi : th);
+      }
+      std::sort(cuts.begin(), cuts.end());
+      for (std::size_t i = 0; i + 1 < cuts.size(); ++i) {
+        const double t0 = cuts[i], t1 = cuts[i + 1];
+        if (!(t1 > t0) || !on_face(0.5 * (t0 + t1))) continue;
+        add_dome_curve(out, cam, [&](double w) { return at(t0 + w * (t1 - t0)); },
+                       std::max(2, static_cast<int>(std::ceil(256.0 * (t1 - t0) / kTwoPi))), ox, oy, s, clip);
+      }
+    }
+}
+
 void add_dome_box(proto::DisplayList& out, const DomeCamera& cam, const Box& box, double ox, double oy,
                   const LineStyle& s, const ClipRect& clip) {
   const std::vector<Vec3> c = box_corners(box);
@@ -251,6 +321,7 @@ void add_dome_box(proto::DisplayList& out, const DomeCamera& cam, const Box& box
       if (!(k & (1 << axis)))
         add_dome_edge(out, cam, c[static_cast<std::size_t>(k)], c[static_cast<std::size_t>(k | (1 << axis))], ox, oy, s,
                       clip);
+  add_dome_clip_arcs(out, cam, box, ox, oy, s, clip);
 }
 
 // The 3D dome: the region (and the domain, when it differs) through the fisheye, the rim of
@@ -270,6 +341,11 @@ void preview_dome(Preview& p, const RenderConfig& r, const FrameSetup& f) {
   add_polyline(p.context, {disk(0.0, -arm), disk(0.0, arm)}, false, ctx, clip);
   if (!same_box(p.region, f.domain, 3)) add_dome_box(p.context, cam, f.domain, ox, oy, ctx, clip);
   add_dome_box(p.outline, cam, p.region, ox, oy, outline_style(r), clip);
+  // A clip sphere inside the region (no edge or face within reach): the dome draws its
+  // whole disk, and the disk's rim is the outline.
+  if (p.outline.items.empty())
+    add_wedge(p.outline, disk, 0.0, std::max(0.0, 1.0 - outline_style(r).width / cam.width), 0.0,
+              2 * std::numbers::pi, 0.0, 0.0, outline_style(r), clip);
 }
 
 void preview_volume(Preview& p, const RenderConfig& r, const FrameSetup& f) {

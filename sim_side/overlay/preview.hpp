@@ -23,8 +23,11 @@
 //  - 2D dome: the disk the dome master fills (the frame's inscribed circle), drawn just inside
 //    its rim.
 //  - 3D dome: the region's 12 edges through the fisheye (dome_camera.hpp dome_project), as
-//    polylines of short chords, broken where an edge leaves the field of view; the rim and a
-//    cross at the zenith as context. The eye and zenith are reported (dome_camera).
+//    polylines of short chords, broken where an edge leaves the field of view. With a far
+//    clip, only what the dome samples: the edges within dome_radius of the eye and the arcs
+//    where the clip's sphere cuts the faces, or the disk's rim when the sphere lies inside
+//    the region. The rim and a cross at the zenith as context. The eye and zenith are
+//    reported (dome_camera).
 //  - seeds: a dot at every lattice point the tracer starts from (fieldline_geometry.hpp): the
 //    3D region's lattice through the camera (the dome's: those in its field of view and clip
 //    radius), the meridional lattice inside the region crop. 2D Cartesian flux contours have
