@@ -582,8 +582,9 @@ alpha = [[0.0, 1.0], [1.0, 1.0]]
 // is the box's edges inside that ball and the arcs where its sphere cuts the box's faces. The
 // eye sits inside the box, where every direction leaves the box at one point: each outline
 // vertex, turned back into its direction, must leave the box no farther than the clip, and
-// the arcs must lie on the sphere. A clip sphere that fits inside the box (examples/dome_3d)
-// leaves the disk's rim as the outline.
+// the arcs must lie on the sphere. A clip sphere that fits inside the box (as in
+// examples/dome_3d) leaves the disk's rim as the outline; with the clip off, a box behind
+// the eye leaves no outline at all.
 TEST(Preview, DomeOutlineStopsAtTheFarClip) {
   const std::string head = R"(
 [simulation]
@@ -638,6 +639,13 @@ field = "N"
       EXPECT_EQ(p.outline.items.size(), 1u);  // a ball within the box: the disk's rim alone
     }
   }
+  // The eye above the box looking up, no clip: nothing of the region is in view.
+  std::string away = head;
+  away.replace(away.find("position = [0.2, -0.1, 0.0]"), 27, "position = [0.2, -0.1, 3.0]");
+  away.replace(away.find("look_at = [0.2, -0.1, 1.0]"), 26, "look_at = [0.2, -0.1, 4.0]");
+  const Preview behind = build_preview(load(away + "dome_radius = 0.0\n" + tail), 0, 0.0);
+  ASSERT_TRUE(behind.ok()) << (behind.error ? behind.error->message : "");
+  EXPECT_TRUE(behind.outline.items.empty());
 }
 
 // Every example previews: every camera, the seed lattice where a scene draws lines, and a

@@ -343,7 +343,11 @@ void preview_dome(Preview& p, const RenderConfig& r, const FrameSetup& f) {
   add_dome_box(p.outline, cam, p.region, ox, oy, outline_style(r), clip);
   // A clip sphere inside the region (no edge or face within reach): the dome draws its
   // whole disk, and the disk's rim is the outline.
-  if (p.outline.items.empty())
+  bool ball_inside = cam.clip_radius > 0.0;
+  for (int a = 0; a < 3; ++a)
+    ball_inside = ball_inside && cam.eye[a] - cam.clip_radius >= p.region.lo[a] &&
+                  cam.eye[a] + cam.clip_radius <= p.region.hi[a];
+  if (ball_inside)
     add_wedge(p.outline, disk, 0.0, std::max(0.0, 1.0 - outline_style(r).width / cam.width), 0.0,
               2 * std::numbers::pi, 0.0, 0.0, outline_style(r), clip);
 }
