@@ -73,7 +73,6 @@ __kernel void dome(DomeParams p, Normalization norm, __global const float* field
       float t_stop = b1;
       float ds = p.ds;
       int k = first_sample(b0, ds);
-      float t = (float)k * ds;
       // Pre-integrated segments over [b0, min(b1, clip radius)): the clip cuts the last step as
       // a face does. With tubes they run in pieces between the tubes' samples.
       float t_hi = fmin(t_stop, p.t_clip);
@@ -84,19 +83,14 @@ __kernel void dome(DomeParams p, Normalization norm, __global const float* field
         if (p.volume_on)
           march_segments(field, blo, bn, oc, dc, ds, b0, t_hi, pi_table, pi_lut, pi_interval_log, norm, p.inv_ds0,
                          p.early_term, k, k_end, &b_next, &C, &A);
-        t = t_stop;  // done: the point loop below does not run
       }
       int k_seg = k;  // pre-integrated with tubes: the first sample not composited yet
       int k_hi = min(max(first_sample(t_stop, ds), k), p.k_clip);  // the block's samples end here
       // Point samples without tubes: the volume march's chunked span over the same samples
       // (t_k < t_stop and k below the clip index), which the compiler vectorizes.
-      if (!HELIO_PREINTEGRATE && !p.tubes_on) {
-        if (p.volume_on) {
-          const float no_shading[3] = {0.0f, 0.0f, 0.0f};
-          march_span(field, blo, bn, oc, dc, ds, lut, norm, p.early_term, k, k_hi, &C, &A, no_shading, (float4)(0.0f));
-        }
-        t = t_stop;  // done: the loop below does not run
-      }
+      const float no_shading[3] = {0.0f, 0.0f, 0.0f};
+      if (!HELIO_PREINTEGRATE && !p.tubes_on && p.volume_on)
+        march_span(field, blo, bn, oc, dc, ds, lut, norm, p.early_term, k, k_hi, &C, &A, no_shading, (float4)(0.0f));
       // Tubes: a brick's bucket is searched when the ray enters the brick (its samples there are
       // contiguous) for the next event whose sample lies in it, and again after each event.
       TubeBrickFilter in_brick;
@@ -112,48 +106,44 @@ __kernel void dome(DomeParams p, Normalization norm, __global const float* field
       TubeEvent ev;
       int next_k = -1;
       uint i0 = 0, i1 = 0;
-      while (alive && t < t_stop && k < p.k_clip) {
-        float3 x = (float3)(oc[0] + t * dc[0], oc[1] + t * dc[1], oc[2] + t * dc[2]);
-        if (p.tubes_on) {
-          int brick = helio_sample_brick(&in_brick, t);
-          if (brick != in_brick.brick) {
-            in_brick.brick = brick;
-            i0 = tube_offsets[brick];
-            i1 = tube_offsets[brick + 1];
-            ev.t = -INFINITY;
-            ev.id = 0;
-            next_k = i0 < i1 ? helio_tube_event(p.eye, dw, tube_segs, tube_items, i0, i1, ds, k, k_hi, 0.0f,
-                                                p.tube_per_t, p.tube_min, 0.0f, p.tube_px_per_t, ev.t, ev.id,
-                                                &in_brick, &ev)
-                             : -1;
-          }
-          while (next_k == k) {
-            if (HELIO_PREINTEGRATE && p.volume_on) {
-              alive = march_segments(field, blo, bn, oc, dc, ds, b0, t_hi, pi_table, pi_lut, pi_interval_log, norm,
-                                     p.inv_ds0, p.early_term, k_seg, k, &b_next, &C, &A);
-              k_seg = k;
-              if (!alive) break;
-            }
-            alive = helio_composite_tube(
-                &ev, helio_tube_rgb(p.tube_mono, p.tube_rgb, tube_lut, tube_norm, tube_strength, blo, bn, x), &C, &A);
+      // With tubes, the samples in runs: from k on, those in k's brick and before its next
+      // event, marched as one span as without tubes; the events between runs, at their samples.
+      while (p.tubes_on && alive && k < k_hi) {
+        float t = (float)k * ds;
+        int brick = helio_sample_brick(&in_brick, t);
+        if (brick != in_brick.brick) {
+          in_brick.brick = brick;
+          i0 = tube_offsets[brick];
+          i1 = tube_offsets[brick + 1];
+          ev.t = -INFINITY;
+          ev.id = 0;
+          next_k = i0 < i1 ? helio_tube_event(p.eye, dw, tube_segs, tube_items, i0, i1, ds, k, k_hi, 0.0f,
+                                              p.tube_per_t, p.tube_min, 0.0f, p.tube_px_per_t, ev.t, ev.id,
+                                              &in_brick, &ev)
+                           : -1;
+        }
+        while (next_k == k) {
+          if (HELIO_PREINTEGRATE && p.volume_on) {
+            alive = march_segments(field, blo, bn, oc, dc, ds, b0, t_hi, pi_table, pi_lut, pi_interval_log, norm,
+                                   p.inv_ds0, p.early_term, k_seg, k, &b_next, &C, &A);
+            k_seg = k;
             if (!alive) break;
-            next_k = helio_tube_event(p.eye, dw, tube_segs, tube_items, i0, i1, ds, k, k_hi, 0.0f, p.tube_per_t,
-                                      p.tube_min, 0.0f, p.tube_px_per_t, ev.t, ev.id, &in_brick, &ev);
           }
+          float3 x = (float3)(oc[0] + t * dc[0], oc[1] + t * dc[1], oc[2] + t * dc[2]);
+          alive = helio_composite_tube(
+              &ev, helio_tube_rgb(p.tube_mono, p.tube_rgb, tube_lut, tube_norm, tube_strength, blo, bn, x), &C, &A);
           if (!alive) break;
+          next_k = helio_tube_event(p.eye, dw, tube_segs, tube_items, i0, i1, ds, k, k_hi, 0.0f, p.tube_per_t,
+                                    p.tube_min, 0.0f, p.tube_px_per_t, ev.t, ev.id, &in_brick, &ev);
         }
-        if (!HELIO_PREINTEGRATE && p.volume_on) {
-          float s = trilinear(field, blo, bn, x);
-          if (isfinite(s)) {
-            float4 c = helio_lookup(lut, norm.n_lut, helio_normalize(norm, s));
-            float w = (1.0f - A) * c.w;
-            C += w * c.xyz;
-            A += w;
-            if (w > 0.0f && A >= p.early_term) break;  // march_span's rule: a visible sample ends the ray
-          }
-        }
-        ++k;
-        t = (float)k * ds;
+        if (!alive) break;
+        int k_last = next_k > k ? min(next_k, k_hi) : k_hi;
+        int k_run = k + 1;
+        while (k_run < k_last && helio_sample_brick(&in_brick, (float)k_run * ds) == in_brick.brick) ++k_run;
+        if (!HELIO_PREINTEGRATE && p.volume_on)
+          alive = march_span(field, blo, bn, oc, dc, ds, lut, norm, p.early_term, k, k_run, &C, &A, no_shading,
+                             (float4)(0.0f));
+        k = k_run;
       }
       if (HELIO_PREINTEGRATE && p.tubes_on && p.volume_on && alive)
         march_segments(field, blo, bn, oc, dc, ds, b0, t_hi, pi_table, pi_lut, pi_interval_log, norm, p.inv_ds0,
