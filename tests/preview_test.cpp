@@ -526,8 +526,10 @@ TEST(Preview, AnEyeInsideTheBoxDrawsOnlyWhatIsInFront) {
 // rim of the rendered blob lies within 1.5 pixels of a preview line (the silhouette passes
 // within a pixel of a rim pixel's centre; a ray that grazes the box may also miss its samples
 // there).
-TEST(Preview, DomeEdgesFrameTheBoxTheDomeDraws) {
-  const Config cfg = load(R"(
+// A 3D dome run over the box [-1, 1] x [-0.8, 0.8] x [-0.6, 0.6], 160² frames; `camera` goes
+// on under [render.camera] (mode = "dome") and holds the rest of the file.
+std::string dome_box_toml(const std::string& camera) {
+  return R"(
 [simulation]
 name = "dome3d"
 [grid]
@@ -539,7 +541,11 @@ interval = 1
 resolution = 160
 [render.camera]
 mode = "dome"
-position = [0.2, -0.1, -2.5]
+)" + camera;
+}
+
+TEST(Preview, DomeEdgesFrameTheBoxTheDomeDraws) {
+  const Config cfg = load(dome_box_toml(R"(position = [0.2, -0.1, -2.5]
 look_at = [0.2, -0.1, 0.0]
 dome_radius = 0.0
 [render.volume]
@@ -549,7 +555,7 @@ field = "N"
 min = 0.0
 max = 1.0
 alpha = [[0.0, 1.0], [1.0, 1.0]]
-)");
+)"));
   const Preview p = build_preview(cfg, 0, 0.0);
   ASSERT_TRUE(p.ok()) << (p.error ? p.error->message : "");
   ASSERT_TRUE(p.dome_camera);
@@ -586,21 +592,9 @@ alpha = [[0.0, 1.0], [1.0, 1.0]]
 // examples/dome_3d) leaves the disk's rim as the outline; with the clip off, a box behind
 // the eye leaves no outline at all.
 TEST(Preview, DomeOutlineStopsAtTheFarClip) {
-  const std::string head = R"(
-[simulation]
-name = "dome_clip"
-[grid]
-resolution = [20, 16, 12]
-extent = [[-1.0, 1.0], [-0.8, 0.8], [-0.6, 0.6]]
-[render]
-enable = true
-interval = 1
-resolution = 160
-[render.camera]
-mode = "dome"
-position = [0.2, -0.1, 0.0]
+  const std::string head = dome_box_toml(R"(position = [0.2, -0.1, 0.0]
 look_at = [0.2, -0.1, 1.0]
-)";
+)");
   const std::string tail = R"(
 [[render.scene]]
 field = "N"
