@@ -16,6 +16,17 @@
 inline int brick_lo(int b, int brick) { return b * brick - 1; }
 inline int brick_hi(int b, int brick, int n) { return min((b + 1) * brick, n); }
 
+// Where the ray leaves, along one axis, the bricks b - r .. b + r of the block (lo, n: its
+// first cell and cell count on that axis; brick b alone for r = 0); INFINITY when it does not
+// move along the axis. One expression for every step of the
+// brick walk (raymarch.cl, dome.cl), so its times agree to the bit wherever they are compared.
+__attribute__((always_inline)) inline float bricks_exit(int b, int r, int shift, int lo, int n, float oc, float dc,
+                                                        float inv_dc) {
+  if (dc == 0.0f) return INFINITY;
+  int face = dc > 0.0f ? min((b + r + 1) << shift, n) : max((b - r) << shift, 0);
+  return ((float)(lo + face) - oc) * inv_dc;
+}
+
 // Pass 1: the range of the finite values over the y and z footprint of brick (by, bz), for the
 // columns x .. x + 15 (x over [-1, n], ghosts included; fewer at the row's end). No finite cell
 // gives (inf, -inf).

@@ -70,17 +70,6 @@ __attribute__((always_inline)) inline float ray_segment(const float o[3], const 
   return r[0] * r[0] + r[1] * r[1] + r[2] * r[2];
 }
 
-// Where the ray leaves, along one axis, the bricks b - r .. b + r of the block (lo, n: its
-// first cell and cell count on that axis; brick b alone for r = 0); INFINITY when it does not
-// move along the axis. One expression for every step of the
-// brick walk, so its times agree to the bit wherever they are compared.
-__attribute__((always_inline)) inline float bricks_exit(int b, int r, int shift, int lo, int n, float oc, float dc,
-                                                        float inv_dc) {
-  if (dc == 0.0f) return INFINITY;
-  int face = dc > 0.0f ? min((b + r + 1) << shift, n) : max((b - r) << shift, 0);
-  return ((float)(lo + face) - oc) * inv_dc;
-}
-
 // Samples k_from .. k_to - 1 of the stretch, or with pre-integration its segments k_from ..
 // k_to (those already composited excepted): the walk below asks for either in the same terms.
 __attribute__((always_inline)) inline int march_part(__global const float* field, int3 blo, int3 bn,

@@ -273,4 +273,37 @@ bool may_hold_transparent_bricks(const BlockScan& scan, std::span<const Rgba> lu
   return false;
 }
 
+bool scan_block_for_skipping(const ScalarBlock& block, bool on_host, std::uint8_t& all_visible, int brick,
+                             std::span<const Rgba> lut, const ValueNormalization& norm, int threads, BlockScan& scan,
+                             std::vector<std::uint8_t>& flags) {
+  bool scanned = false;
+  if (on_host && all_visible) {
+    scan = scan_block(block);
+    scanned = true;
+    on_host = may_hold_transparent_bricks(scan, lut, norm);
+  }
+  if (!on_host) {
+    if (!scanned) scan = scan_block(block);
+    return false;
+  }
+  scan = scan_and_classify_bricks(block, brick, lut, norm, flags, threads);
+  all_visible = std::none_of(flags.begin(), flags.end(), [](std::uint8_t f) { return f != 0; }) ? 1 : 0;
+  return true;
+}
+
+bool block_skips(OpenClRuntime& rt, BrickClassifier& c, const cl::Buffer& field, std::array<int, 3> n, int brick,
+                 const kernel_abi::Normalization& norm_arg, const cl::Buffer& lut_buf, const cl::Buffer& device_flags,
+                 const BlockScan& scan, bool classified, std::span<const Rgba> lut, const ValueNormalization& norm,
+                 std::vector<std::uint8_t>& flags) {
+  if (!classified) {
+    if (!may_hold_transparent_bricks(scan, lut, norm)) return false;
+    enqueue_brick_classification(rt, c, field, n, brick, norm_arg, lut_buf, device_flags);
+    std::size_t bricks = 1;
+    for (int a = 0; a < 3; ++a) bricks *= static_cast<std::size_t>((n[a] + brick - 1) / brick);
+    flags.resize(bricks);
+    rt.queue.enqueueReadBuffer(device_flags, CL_TRUE, 0, bricks, flags.data());
+  }
+  return std::any_of(flags.begin(), flags.end(), [](std::uint8_t f) { return f != 0; });
+}
+
 }  // namespace helio

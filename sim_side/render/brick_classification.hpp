@@ -71,6 +71,25 @@ std::uint8_t ray_octants(const kernel_abi::MarchParams& p);
 // The LUT test takes one more entry on each side than bricks.cl's, for the host's rounding.
 bool may_hold_transparent_bricks(const BlockScan& scan, std::span<const Rgba> lut, const ValueNormalization& norm);
 
+// The two steps a renderer that skips takes per block (the volume and dome marches).
+// First the block's scan, and with `on_host` (a host-memory device, skipping, a block that
+// draws) its brick flags from the same pass (scan_and_classify_bricks). `all_visible` is the
+// block's memory between frames: set when its last classification found no transparent brick,
+// in which case the block is scanned alone first and classified only when its range allows a
+// transparent brick. Returns whether `flags` were filled.
+bool scan_block_for_skipping(const ScalarBlock& block, bool on_host, std::uint8_t& all_visible, int brick,
+                             std::span<const Rgba> lut, const ValueNormalization& norm, int threads, BlockScan& scan,
+                             std::vector<std::uint8_t>& flags);
+
+// Then, once the block is on the device, whether its march skips: false when no brick can be
+// transparent (may_hold_transparent_bricks) or none is; otherwise `flags` hold the
+// classification, the host's (`classified`) or the device's passes over `field` into
+// `device_flags`, read back.
+bool block_skips(OpenClRuntime& rt, BrickClassifier& c, const cl::Buffer& field, std::array<int, 3> n, int brick,
+                 const kernel_abi::Normalization& norm_arg, const cl::Buffer& lut_buf, const cl::Buffer& device_flags,
+                 const BlockScan& scan, bool classified, std::span<const Rgba> lut, const ValueNormalization& norm,
+                 std::vector<std::uint8_t>& flags);
+
 inline std::size_t device_bytes(const BrickClassifier& c) { return c.range_yz_buf.bytes; }
 
 }  // namespace helio

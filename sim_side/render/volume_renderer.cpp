@@ -187,21 +187,12 @@ VolumeFrame VolumeRenderer::render(const VolumeView& view, const MetricGeometry&
     // On a host-memory device the brick flags come from the host, in the pass that scans the
     // block; otherwise the block is scanned here and classified by the device below. A block
     // that draws nothing is only scanned (its non-finite cells are counted all the same).
-    bool classify_here = volume_on && view.skip_empty && rt_->host_memory && !fp.empty();
     if (all_visible_.size() < blocks.size()) all_visible_.resize(blocks.size(), 0);
     std::vector<std::uint8_t> flags;
     BlockScan scan;
-    if (classify_here && all_visible_[bi]) {
-      scan = scan_block(block);
-      classify_here = may_hold_transparent_bricks(scan, lut, normalization);
-      if (classify_here) scan = scan_and_classify_bricks(block, kBrick, lut, normalization, flags, host_threads_);
-    } else if (classify_here) {
-      scan = scan_and_classify_bricks(block, kBrick, lut, normalization, flags, host_threads_);
-    } else if (volume_on) {
-      scan = scan_block(block);
-    }
-    if (classify_here)
-      all_visible_[bi] = std::none_of(flags.begin(), flags.end(), [](std::uint8_t f) { return f != 0; }) ? 1 : 0;
+    const bool classified =
+        volume_on && scan_block_for_skipping(block, view.skip_empty && rt_->host_memory && !fp.empty(),
+                                             all_visible_[bi], kBrick, lut, normalization, host_threads_, scan, flags);
     frame.non_finite_cells += scan.non_finite;
     if (fp.empty()) {
       frame.tiles.push_back(std::move(tile));  // outside the region or the image: header only
@@ -220,22 +211,17 @@ VolumeFrame VolumeRenderer::render(const VolumeView& view, const MetricGeometry&
     p.depth_tiles_x = 0;
     if (!volume_on) {
       rt_->queue.enqueueFillBuffer(brick_buf, cl_uchar{HELIO_BRICK_TRANSPARENT}, 0, n_bricks);
-    } else if (view.skip_empty && !classify_here && !may_hold_transparent_bricks(scan, lut, normalization)) {
-      p.skip_empty = 0;  // the whole block is visible: one span per ray, nothing to classify
     } else if (view.skip_empty) {
-      if (!classify_here) {
-        enqueue_brick_classification(*rt_, classify_, field_buf, {p.block_n[0], p.block_n[1], p.block_n[2]}, kBrick,
-                                     norm, lut_buf, brick_buf);
-        flags.resize(n_bricks);
-        rt_->queue.enqueueReadBuffer(brick_buf, CL_TRUE, 0, n_bricks, flags.data());
-      }
       // A block with no transparent brick is marched as one span, without the brick walk:
       // the walk cost about 40% of the march on a dense field (docs/PERFORMANCE.md, "Skipping
       // on dense fields"), and skipping changes no bit, so the tile is the same either way.
       // Otherwise the flags get jump reaches, one plane per octant of ray directions
       // (brick_octant_reach), so the walk crosses a stretch of one kind a cube of bricks at a
       // time rather than brick by brick.
-      p.skip_empty = std::any_of(flags.begin(), flags.end(), [](std::uint8_t f) { return f != 0; }) ? 1 : 0;
+      p.skip_empty = block_skips(*rt_, classify_, field_buf, {p.block_n[0], p.block_n[1], p.block_n[2]}, kBrick, norm,
+                                 lut_buf, brick_buf, scan, classified, lut, normalization, flags)
+                         ? 1
+                         : 0;
       if (p.skip_empty && !tubes) {  // tubes: every brick is walked, to meet their buckets
         // Pre-integrated segments are cut at the block's faces, so their rays keep the block's
         // whole interval. The depth tiles and the reaches both read only the flags: with a
@@ -258,7 +244,7 @@ VolumeFrame VolumeRenderer::render(const VolumeView& view, const MetricGeometry&
           upload(*rt_, depth_tiles_, tiles.bounds);
           p.depth_tiles_x = tiles.nx;
         }
-      } else if (p.skip_empty && classify_here) {
+      } else if (p.skip_empty && classified) {
         rt_->queue.enqueueWriteBuffer(brick_buf, CL_TRUE, 0, n_bricks, flags.data());
       }
     }
