@@ -27,6 +27,45 @@ __attribute__((always_inline)) inline float bricks_exit(int b, int r, int shift,
   return ((float)(lo + face) - oc) * inv_dc;
 }
 
+// A jump across the cube of q + 1 bricks a side that starts at brick b and extends the ray's
+// way (its reach, brick_octant_reach): returns the time the ray leaves the cube, and moves b
+// to the brick it enters there (across the exit face on the axes that reach it, from the
+// position on the others, kept inside the cube, which the ray has not left; an ulp across a
+// face stays within a brick's one-cell footprint margin), with that brick's exits in t_next.
+// *stop when the cube's exit is not before t_end or the next brick lies beyond the block (b
+// and t_next are then left part-way).
+__attribute__((always_inline)) inline float bricks_jump(int b[3], const int nb[3], int q, int shift, const int lo[3],
+                                                        const int n[3], const float oc[3], const float dc[3],
+                                                        const float inv_dc[3], float t_end, float t_next[3],
+                                                        int* stop) {
+  float t_face[3];
+  int far[3];  // the cube's last brick on each axis, within the block
+  float t_cube = INFINITY;
+  for (int a = 0; a < 3; ++a) {
+    far[a] = clamp(b[a] + (dc[a] < 0.0f ? -q : q), 0, nb[a] - 1);
+    t_face[a] = bricks_exit(far[a], 0, shift, lo[a], n[a], oc[a], dc[a], inv_dc[a]);
+    t_cube = fmin(t_cube, t_face[a]);
+  }
+  *stop = !(t_cube < t_end);
+  if (*stop) return t_cube;
+  int outside = 0;
+  for (int a = 0; a < 3; ++a) {
+    int nxt;
+    if (t_face[a] == t_cube) {
+      nxt = far[a] + (dc[a] > 0.0f ? 1 : -1);
+    } else {
+      float x = oc[a] + t_cube * dc[a];
+      nxt = clamp(((int)floor(x - (float)lo[a])) >> shift, min(b[a], far[a]), max(b[a], far[a]));
+    }
+    outside = outside || nxt < 0 || nxt >= nb[a];
+    b[a] = nxt;
+  }
+  *stop = outside;
+  if (outside) return t_cube;
+  for (int a = 0; a < 3; ++a) t_next[a] = bricks_exit(b[a], 0, shift, lo[a], n[a], oc[a], dc[a], inv_dc[a]);
+  return t_cube;
+}
+
 // Pass 1: the range of the finite values over the y and z footprint of brick (by, bz), for the
 // columns x .. x + 15 (x over [-1, n], ghosts included; fewer at the row's end). No finite cell
 // gives (inf, -inf).

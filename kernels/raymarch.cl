@@ -295,33 +295,10 @@ __kernel void raymarch(MarchParams p, Normalization norm, __global const float* 
         // open stretch of that kind.
         int q = p.brick_plane ? flag & HELIO_BRICK_RADIUS : 0;
         if (q > 0) {
-          float t_face[3];
-          int far[3];  // the cube's last brick on each axis, within the block
-          float t_cube = INFINITY;
-          for (int a = 0; a < 3; ++a) {
-            far[a] = clamp(b[a] + (dc[a] < 0.0f ? -q : q), 0, nb[a] - 1);
-            t_face[a] = bricks_exit(far[a], 0, p.brick_shift, p.block_lo[a], p.block_n[a], oc[a], dc[a], inv_dc[a]);
-            t_cube = fmin(t_cube, t_face[a]);
-          }
-          if (!(t_cube < t_end)) break;
-          // The brick the ray enters there: across the exit face on the axes that reach it,
-          // from the position on the others (kept inside the cube, which the ray has not
-          // left; an ulp across a face stays within a brick's one-cell footprint margin).
-          int outside = 0;
-          for (int a = 0; a < 3; ++a) {
-            int nxt;
-            if (t_face[a] == t_cube) {
-              nxt = far[a] + (dc[a] > 0.0f ? 1 : -1);
-            } else {
-              float x = oc[a] + t_cube * dc[a];
-              nxt = clamp(((int)floor(x - (float)p.block_lo[a])) >> p.brick_shift, min(b[a], far[a]), max(b[a], far[a]));
-            }
-            outside = outside || nxt < 0 || nxt >= nb[a];
-            b[a] = nxt;
-          }
-          if (outside) break;
-          for (int a = 0; a < 3; ++a)
-            t_next[a] = bricks_exit(b[a], 0, p.brick_shift, p.block_lo[a], p.block_n[a], oc[a], dc[a], inv_dc[a]);
+          int stop;
+          float t_cube = bricks_jump(b, nb, q, p.brick_shift, p.block_lo, p.block_n, oc, dc, inv_dc, t_end, t_next,
+                                     &stop);
+          if (stop) break;
           t_in = t_cube;
           continue;
         }
