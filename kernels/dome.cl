@@ -25,7 +25,9 @@
 #include "trilinear.cl"
 
 #include "dome_params.h"
+#include "march_params.h"
 #include "tubes.cl"
+#include "bricks.cl"
 
 // Pre-integrated segments instead of point samples: a build of its own, as in raymarch.cl.
 #ifndef HELIO_PREINTEGRATE
@@ -43,7 +45,9 @@ __kernel void dome(DomeParams p, Normalization norm, __global const float* field
                    __global const uint* tube_offsets,    // per brick + 1
                    __global const uint* tube_items,
                    __global const float* tube_strength,  // |field|, the block with ghosts
-                   __global const float4* tube_lut, Normalization tube_norm) {
+                   __global const float4* tube_lut, Normalization tube_norm,
+                   __global const uchar* bricks) {  // HELIO_BRICK_TRANSPARENT flags, p.skip_empty
+
   int gx = get_global_id(0), gy = get_global_id(1);
   if (gx >= p.fw || gy >= p.fh) return;
   float px = (float)(p.fx0 + gx) + 0.5f;
@@ -79,18 +83,73 @@ __kernel void dome(DomeParams p, Normalization norm, __global const float* field
       int k_end = max(first_sample(t_hi, ds), k);
       int b_next = k;
       int alive = 1;
-      if (HELIO_PREINTEGRATE && !p.tubes_on) {
-        if (p.volume_on)
-          march_segments(field, blo, bn, oc, dc, ds, b0, t_hi, pi_table, pi_lut, pi_interval_log, norm, p.inv_ds0,
-                         p.early_term, k, k_end, &b_next, &C, &A);
-      }
-      int k_seg = k;  // pre-integrated with tubes: the first sample not composited yet
       int k_hi = min(max(first_sample(t_stop, ds), k), p.k_clip);  // the block's samples end here
-      // Point samples without tubes: the volume march's chunked span over the same samples
-      // (t_k < t_stop and k below the clip index), which the compiler vectorizes.
       const float no_shading[3] = {0.0f, 0.0f, 0.0f};
-      if (!HELIO_PREINTEGRATE && !p.tubes_on && p.volume_on)
-        march_span(field, blo, bn, oc, dc, ds, lut, norm, p.early_term, k, k_hi, &C, &A, no_shading, (float4)(0.0f));
+      // Without tubes: point samples k .. k_hi - 1 (t_k < t_stop, k below the clip index) in the
+      // volume march's chunked span, or pre-integrated segments k .. k_end, over the whole
+      // block or, with skipping, over its visible bricks only.
+#define DOME_MARCH(k_from, k_to)                                                                                  \
+  (HELIO_PREINTEGRATE ? march_segments(field, blo, bn, oc, dc, ds, b0, t_hi, pi_table, pi_lut, pi_interval_log, norm, \
+                                       p.inv_ds0, p.early_term, k_from, k_to, &b_next, &C, &A)                   \
+                      : march_span(field, blo, bn, oc, dc, ds, lut, norm, p.early_term, k_from, k_to, &C, &A,      \
+                                   no_shading, (float4)(0.0f)))
+      int k_last = HELIO_PREINTEGRATE ? k_end : k_hi;
+      if (!p.tubes_on && p.volume_on && !p.skip_empty) DOME_MARCH(k, k_last);
+      // (A pre-integrated block with no lattice sample inside still has segment k, from its
+      // entry to its exit.)
+      if (!p.tubes_on && p.volume_on && p.skip_empty && (HELIO_PREINTEGRATE ? k <= k_last : k < k_last)) {
+        // The bricks in ray order (a 3D DDA with raymarch.cl's face times, crossing a cube of
+        // bricks of one kind in one step where the reaches allow): a run of visible bricks is
+        // one span, the samples of transparent ones are skipped, so the image is the same bit
+        // for bit (a sample an ulp across a face stays within the brick's one-cell footprint
+        // margin). The walk ends past the last sample or segment (t_lim) or at the block's edge.
+        float t_lim = HELIO_PREINTEGRATE ? t_hi : fmin(t_stop, (float)p.k_clip * ds);
+        float t = (float)k * ds;
+        int b[3], nb[3] = {p.brick_n[0], p.brick_n[1], p.brick_n[2]};
+        float t_next[3], inv_dc[3];
+        for (int a = 0; a < 3; ++a) {
+          // The brick of the first sample (an arithmetic shift floors; clamped for a point a
+          // rounding error outside the block).
+          b[a] = clamp(((int)floor(oc[a] + t * dc[a] - (float)p.block_lo[a])) >> p.brick_shift, 0, nb[a] - 1);
+          inv_dc[a] = 1.0f / dc[a];
+          t_next[a] = bricks_exit(b[a], 0, p.brick_shift, p.block_lo[a], p.block_n[a], oc[a], dc[a], inv_dc[a]);
+        }
+        // The reaches of the ray's octant (brick_octant_reach): negative on the axes of the set bits.
+        int plane = ((dc[0] < 0.0f ? 1 : 0) | (dc[1] < 0.0f ? 2 : 0) | (dc[2] < 0.0f ? 4 : 0)) * p.brick_plane;
+        float t_in = t;  // the current brick's entry
+        int open = -1;   // the first sample (segment) of the open visible run, -1 for none
+        for (;;) {
+          int flag = bricks[plane + b[0] + nb[0] * (b[1] + nb[1] * b[2])];
+          int visible = !(flag & HELIO_BRICK_TRANSPARENT);
+          if (visible && open < 0) {
+            open = max(first_sample(t_in, ds), k);
+          } else if (!visible && open >= 0) {
+            alive = DOME_MARCH(open, min(max(first_sample(t_in, ds), open), k_last));
+            open = -1;
+            if (!alive) break;
+          }
+          int q = p.brick_plane ? flag & HELIO_BRICK_RADIUS : 0;
+          if (q > 0) {
+            int stop;
+            float t_cube = bricks_jump(b, nb, q, p.brick_shift, p.block_lo, p.block_n, oc, dc, inv_dc, t_lim, t_next,
+                                       &stop);
+            if (stop) break;
+            t_in = t_cube;
+            continue;
+          }
+          float t_out = fmin(fmin(t_next[0], t_next[1]), t_next[2]);
+          if (!(t_out < t_lim)) break;
+          int a = t_next[0] == t_out ? 0 : (t_next[1] == t_out ? 1 : 2);
+          int nxt = b[a] + (dc[a] > 0.0f ? 1 : -1);
+          if (nxt < 0 || nxt >= nb[a]) break;
+          b[a] = nxt;
+          t_next[a] = bricks_exit(nxt, 0, p.brick_shift, p.block_lo[a], p.block_n[a], oc[a], dc[a], inv_dc[a]);
+          t_in = t_out;
+        }
+        if (alive && open >= 0) DOME_MARCH(open, k_last);
+      }
+#undef DOME_MARCH
+      int k_seg = k;  // pre-integrated with tubes: the first sample not composited yet
       // Tubes: a brick's bucket is searched when the ray enters the brick (its samples there are
       // contiguous) for the next event whose sample lies in it, and again after each event.
       TubeBrickFilter in_brick;

@@ -40,6 +40,7 @@ struct DomeScene : SceneGrid {
   double step_size = 0.0;
   double early_term_alpha = 1.0;
   bool preintegrate = false;
+  bool skip_empty = true;
   std::array<double, 3> background{0.05, 0.05, 0.1};
   std::string colormap = "plasma";
   std::vector<AlphaPoint> ramp{{0.0, 0.0}, {0.45, 0.0}, {1.0, 0.05}};
@@ -54,6 +55,7 @@ struct DomeScene : SceneGrid {
     DomeView v;
     v.camera = resolved_camera();
     set_march_view(v, *this);
+    v.skip_empty = skip_empty;
     return v;
   }
   std::array<float, 3> bg() const {

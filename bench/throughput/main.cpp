@@ -10,7 +10,8 @@
 //          the same on both);
 //   slice: pixels/s of render_slice against a plain bilinear + LUT loop;
 //   camera: samples/s of the perspective camera and of the 3D dome on the same dense field
-//           (the whole renderer's frame; lattice samples counted on the host).
+//           (the whole renderer's frame; lattice samples counted on the host), and of the
+//           dome with skipping on and off on the three-quarters transparent field.
 //   bench-throughput [--quick] [--frames N] [--device SPEC] [--csv PATH] [--only march|slice|camera]
 //                    [--march N:SIZE]  (one march case only: an N^3 field, a SIZE^2 image)
 //                    [--slice N:SIZE]  (one slice case only: an N^2 field, a SIZE^2 image)
@@ -295,15 +296,27 @@ int cameras(OpenClRuntime& rt, std::int64_t n, int size, int frames, Csv& csv) {
   VolumeRenderer volume(rt);
   DomeRenderer dome_renderer(rt);
   std::string error;
+  // The dome also on the three-quarters transparent field, skipping on and off: the same
+  // lattice samples, of which the visible quarter's lie over a quarter of the disk.
+  // (The march case's sparse ramp: the zeros and the LUT entries next to them at alpha 0.)
+  const ScalarBlock sparse = smooth_field(n, 3, true);
+  const ScalarBlock* sparse_ptr = &sparse;
+  const std::vector<Rgba> sparse_lut =
+      build_lut(*find_colormap("viridis"), std::vector<AlphaPoint>{{0.0, 0.0}, {0.05, 0.0}, {1.0, 0.004}}, 256);
+  const auto dome_frame = [&](const ScalarBlock* const* b, bool skip) {
+    return [&, b, skip] {
+      DomeView v = dome;
+      v.skip_empty = skip;
+      const DomeFrame fr = dome_renderer.render(v, grid, {b, 1}, b == &sparse_ptr ? sparse_lut : lut, norm);
+      if (!fr.ok()) error = fr.error;
+    };
+  };
   const std::vector<Timing> t = best_of(
       frames, {[&] {
                  const VolumeFrame fr = volume.render(view, grid, {&ptr, 1}, lut, norm, WireFormat::rgba8, {&pos, 1});
                  if (!fr.ok()) error = fr.error;
                },
-               [&] {
-                 const DomeFrame fr = dome_renderer.render(dome, grid, {&ptr, 1}, lut, norm);
-                 if (!fr.ok()) error = fr.error;
-               }});
+               dome_frame(&ptr, true), dome_frame(&sparse_ptr, true), dome_frame(&sparse_ptr, false)});
   if (!error.empty()) {
     std::fprintf(stderr, "bench-throughput: camera render failed: %s\n", error.c_str());
     return 1;
@@ -311,6 +324,8 @@ int cameras(OpenClRuntime& rt, std::int64_t n, int size, int frames, Csv& csv) {
   const std::string data = std::to_string(n) + "^3", image = std::to_string(size) + "^2";
   csv.row("camera", data, image, persp_samples, "samples", "heliograph perspective", t[0]);
   csv.row("camera", data, image, dome_samples, "samples", "heliograph dome", t[1]);
+  csv.row("camera", data + " 1/4", image, dome_samples, "samples", "heliograph dome (default: skip_empty on)", t[2]);
+  csv.row("camera", data + " 1/4", image, dome_samples, "samples", "heliograph dome (skip_empty off)", t[3]);
   return 0;
 }
 

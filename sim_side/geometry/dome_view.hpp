@@ -19,6 +19,7 @@ struct DomeView {
   double step_size = 0.0;
   double early_term_alpha = 1.0 - 1.0 / 510.0;  // early_term_threshold(0.99), as a run marches
   bool preintegrate = false;  // segments from a pre-integrated table (dome_renderer.hpp)
+  bool skip_empty = true;     // empty-space skipping (the result does not depend on it)
 };
 
 DomeView make_dome_view(const RenderConfig& render, const DomeCamera& camera, const Box& region, const Box& domain);

@@ -5,6 +5,8 @@
 #include <limits>
 
 #include "kernels/dome_params.h"
+#include "kernels/march_params.h"
+#include "sim_side/render/brick_classification.hpp"
 #include "sim_side/geometry/dome_footprint.hpp"
 #include "sim_side/render/device/kernel_args.hpp"
 #include "sim_side/render/march_frame.hpp"
@@ -13,8 +15,15 @@
 
 namespace helio {
 
+namespace {
+constexpr int kBrick = 1 << kTubeBrickShift;  // the classification's bricks are the buckets'
+}  // namespace
+
 DomeRenderer::DomeRenderer(OpenClRuntime& runtime) : rt_(&runtime), march_(runtime, "dome", "dome") {
+  classify_ = make_brick_classifier(rt_->program("dome", exact_division_options(rt_->device)));
   group_ = image_work_group(march_.point(), rt_->device);
+  // As in the volume renderer: the host classification may take the device's threads.
+  host_threads_ = static_cast<int>(std::clamp<cl_uint>(rt_->device.getInfo<CL_DEVICE_MAX_COMPUTE_UNITS>(), 1, 16));
 }
 
 DomeFrame DomeRenderer::render(const DomeView& view, const MetricGeometry& grid,
@@ -91,8 +100,6 @@ DomeFrame DomeRenderer::render(const DomeView& view, const MetricGeometry& grid,
       frame.tiles.clear();
       return frame;
     }
-    if (p.volume_on) frame.non_finite_cells += scan_block(block).non_finite;  // lines alone: |B| is not drawn
-
     const BlockSpan span = block_span(grid, region, block.box);
     for (int a = 0; a < 3; ++a) {
       p.march_lo[a] = span.lo[a];
@@ -101,6 +108,25 @@ DomeFrame DomeRenderer::render(const DomeView& view, const MetricGeometry& grid,
       p.block_n[a] = static_cast<cl_int>(block.box.n[a]);
     }
     const proto::PixelBox fp = span.inside ? dome_footprint(cam, span.world) : proto::PixelBox{};
+    // The block's tube buckets, one per brick, in the local world frame: segments within reach
+    // of the block's farthest sample (its far corner, or the clip radius).
+    SegmentBuckets buckets;
+    if (tubes && !fp.empty()) {
+      double far = farthest_corner(span.world, cam.eye);
+      if (cam.clip_radius > 0.0) far = std::min(far, cam.clip_radius);
+      buckets = bucket_block_tubes(tube_segments, grid, block.box, region.centre, tube_scale, far, ds);
+    }
+    // Skipping as in the volume renderer, for a block without tubes (whose march runs between
+    // their events instead); a block that draws nothing is only scanned. Lines alone: |B| is
+    // not drawn, nothing is scanned.
+    const bool skip = view.skip_empty && p.volume_on && buckets.empty();
+    if (all_visible_.size() < blocks.size()) all_visible_.resize(blocks.size(), 0);
+    std::vector<std::uint8_t> flags;
+    BlockScan scan;
+    const bool classified =
+        p.volume_on && scan_block_for_skipping(block, skip && rt_->host_memory && !fp.empty(), all_visible_[bi], kBrick,
+                                               lut, normalization, host_threads_, scan, flags);
+    frame.non_finite_cells += scan.non_finite;
     if (fp.empty()) {
       frame.tiles.push_back(std::move(empty));
       continue;
@@ -110,7 +136,8 @@ DomeFrame DomeRenderer::render(const DomeView& view, const MetricGeometry& grid,
     p.fw = static_cast<cl_int>(fp.width);
     p.fh = static_cast<cl_int>(fp.height);
 
-    const cl::Buffer& field_buf = upload(*rt_, field_, block.data);
+    cl::Buffer field_in_place;
+    const cl::Buffer& field_buf = block_input(*rt_, field_, block.data, field_in_place);
     const std::size_t n = static_cast<std::size_t>(fp.area());
     cl::Buffer& out_buf = grow(*rt_, out_, n * 4 * sizeof(float), CL_MEM_WRITE_ONLY);
     cl::Buffer& depth_buf = grow(*rt_, depth_, n * sizeof(float), CL_MEM_WRITE_ONLY);
@@ -120,23 +147,31 @@ DomeFrame DomeRenderer::render(const DomeView& view, const MetricGeometry& grid,
     march.setArg(4, out_buf);
     march.setArg(5, depth_buf);
     pi.set_args(march, 6, lut_buf);
-    // The block's tube buckets, one per brick, in the local world frame: segments within reach
-    // of the block's farthest sample (its far corner, or the clip radius).
-    SegmentBuckets buckets;
     const std::array<int, 3> bricks = tube_bricks(block.box);
-    if (tubes) {
-      double far = farthest_corner(span.world, cam.eye);
-      if (cam.clip_radius > 0.0) far = std::min(far, cam.clip_radius);
-      buckets = bucket_block_tubes(tube_segments, grid, block.box, region.centre, tube_scale, far, ds);
-    }
-    p.tubes_on = !buckets.empty() ? 1 : 0;
     for (int a = 0; a < 3; ++a) p.brick_n[a] = bricks[a];
+    const std::size_t n_bricks = static_cast<std::size_t>(bricks[0]) * bricks[1] * bricks[2];
+    cl::Buffer& brick_buf = grow(*rt_, bricks_, n_bricks * HELIO_BRICK_OCTANTS, CL_MEM_READ_WRITE);
+    p.skip_empty = skip && block_skips(*rt_, classify_, field_buf, {p.block_n[0], p.block_n[1], p.block_n[2]}, kBrick,
+                                       norm, lut_buf, brick_buf, scan, classified, lut, normalization, flags)
+                       ? 1
+                       : 0;
+    p.brick_plane = 0;
+    if (p.skip_empty) {
+      // Jump reaches for every octant: the rays from an eye inside the box take all of them.
+      const std::vector<std::uint8_t> reach = brick_octant_reach(flags, bricks);
+      rt_->queue.enqueueWriteBuffer(brick_buf, CL_TRUE, 0, reach.size(), reach.data());
+      p.brick_plane = static_cast<cl_int>(n_bricks);
+    }
+    march.setArg(15, brick_buf);
+    p.tubes_on = !buckets.empty() ? 1 : 0;
     if (buckets.offsets.empty()) buckets.offsets.assign(2, 0);
     march.setArg(0, sizeof(p), &p);
     march.setArg(9, upload(*rt_, tube_segs_, buckets.segments));
     march.setArg(10, upload(*rt_, tube_offsets_, buckets.offsets));
     march.setArg(11, upload(*rt_, tube_items_, buckets.items));
-    if (p.tubes_on && !p.tube_mono) march.setArg(12, upload(*rt_, tube_strength_, tubes->strength[bi]->data));
+    cl::Buffer strength_in_place;
+    if (p.tubes_on && !p.tube_mono)
+      march.setArg(12, block_input(*rt_, tube_strength_, tubes->strength[bi]->data, strength_in_place));
     else march.setArg(12, grow(*rt_, tube_strength_, 16, CL_MEM_READ_ONLY));
     march.setArg(13, tube_lut_buf);
     march.setArg(14, sizeof(tube_norm), &tube_norm);

@@ -16,6 +16,9 @@
 //  - pre-integration (optional, [render.volume] preintegrate): segments between the samples
 //    from a (front, back) table instead of one LUT lookup per sample, as in the volume
 //    march (volume_renderer.hpp), over [t_enter, min(t_exit, clip radius));
+//  - empty-space skipping (DomeView::skip_empty, blocks without tubes): the bricks whose
+//    footprint maps to alpha 0 (brick_classification.hpp, as in the volume march) are crossed
+//    without sampling, a cube of them at a time; the fragment does not change by a bit;
 //  - the fragment: the block's premultiplied RGBA and its entry depth t_enter.
 // One proto::Tile per block in a fragment encoding (abuffer or abuffer16f), cropped to the footprint's pixels that
 // are not transparent. Blocks never overlap, so along a ray their intervals are disjoint and
@@ -34,6 +37,7 @@
 #include "sim_side/field/block.hpp"
 #include "sim_side/geometry/dome_view.hpp"
 #include "sim_side/geometry/metric.hpp"
+#include "sim_side/render/brick_classification.hpp"
 #include "sim_side/render/device/device_buffer.hpp"
 #include "sim_side/render/device/opencl_runtime.hpp"
 #include "sim_side/render/device/work_groups.hpp"
@@ -69,15 +73,19 @@ class DomeRenderer {
 
   // Bytes of the OpenCL buffers kept for the next frame (each grown to the largest size used).
   std::size_t device_bytes() const {
-    return field_.bytes + lut_.bytes + out_.bytes + depth_.bytes + tube_segs_.bytes + tube_offsets_.bytes +
-           tube_items_.bytes + tube_strength_.bytes + tube_lut_.bytes + preintegration_.device_bytes();
+    return field_.bytes + lut_.bytes + out_.bytes + depth_.bytes + bricks_.bytes + tube_segs_.bytes +
+           tube_offsets_.bytes + tube_items_.bytes + tube_strength_.bytes + tube_lut_.bytes +
+           preintegration_.device_bytes() + helio::device_bytes(classify_);
   }
 
  private:
   OpenClRuntime* rt_;
   MarchBuilds march_;  // point-sampled and pre-integrated
   WorkGroup2D group_;
-  DeviceBuffer field_, lut_, out_, depth_;
+  BrickClassifier classify_;  // the device's classification passes, where the host does not classify
+  std::vector<std::uint8_t> all_visible_;  // per block: its last classification found no transparent brick
+  int host_threads_ = 1;                   // threads of the host classification (the device's compute units)
+  DeviceBuffer field_, lut_, out_, depth_, bricks_;
   DeviceBuffer tube_segs_, tube_offsets_, tube_items_, tube_strength_, tube_lut_;
   PreintegrationCache preintegration_;
 };
