@@ -13,32 +13,10 @@
 #include <string>
 
 #include "tests/dome_scene.hpp"
+#include "tests/support/transparent_bricks.hpp"
 
 namespace helio::test {
 namespace {
-
-// Bricks (8 cells a side) whose whole trilinear footprint maps to alpha 0, counted on the
-// host in double, so a scene that could not exercise the walk fails instead of passing.
-int transparent_bricks(const DomeScene& sc) {
-  const auto& n = sc.field.box.n;
-  int count = 0;
-  for (std::int64_t bz = 0; bz < n[2]; bz += 8)
-    for (std::int64_t by = 0; by < n[1]; by += 8)
-      for (std::int64_t bx = 0; bx < n[0]; bx += 8) {
-        double lo = 1e300, hi = -1e300;
-        for (std::int64_t k = std::max<std::int64_t>(bz - 1, 0); k <= std::min(bz + 8, n[2] - 1); ++k)
-          for (std::int64_t j = std::max<std::int64_t>(by - 1, 0); j <= std::min(by + 8, n[1] - 1); ++j)
-            for (std::int64_t i = std::max<std::int64_t>(bx - 1, 0); i <= std::min(bx + 8, n[0] - 1); ++i) {
-              const double v = sc.field.at(i, j, k);
-              if (std::isfinite(v)) lo = std::min(lo, v), hi = std::max(hi, v);
-            }
-        bool clear = true;
-        for (double v = lo; v <= hi && clear; v += 1e-3 * (sc.max - sc.min))
-          clear = ramp_alpha(sc.ramp, (v - sc.min) / (sc.max - sc.min)) == 0.0;
-        count += clear;
-      }
-  return count;
-}
 
 // Two small blobs in an empty 96^3 box (world [-1, 1]^3).
 DomeScene sparse_scene() {
@@ -125,7 +103,7 @@ TEST(DomeSkipping, ChangesNoBit) {
     }
   }
   for (Case& c : cases) {
-    const int clear = transparent_bricks(c.sc);
+    const int clear = transparent_bricks(c.sc.field, c.sc.ramp, make_normalization(c.sc.min, c.sc.max, false));
     EXPECT_GT(clear, 0) << c.name << ": the scene has nothing to skip";
     const std::vector<CellBox> boxes = split_at(c.sc.field.box, c.cuts);
     for (WireFormat wire : {WireFormat::rgba8, WireFormat::rgba16f}) {

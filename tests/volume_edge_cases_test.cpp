@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <limits>
 
+#include "tests/support/transparent_bricks.hpp"
 #include "tests/volume_scene.hpp"
 
 namespace helio::test {
@@ -165,29 +166,6 @@ TEST(VolumeEdgeCases, OneSampleAndStepsLargerThanTheBox) {
   EXPECT_NE(fine.error.find("render.volume.step_size"), std::string::npos) << fine.error;
 }
 
-// Bricks whose whole value range maps to alpha 0, counted independently (double precision).
-int transparent_bricks(const VolumeScene& sc) {
-  const auto& n = sc.field.box.n;
-  const ValueNormalization norm = make_normalization(sc.min, sc.max, sc.log);
-  int count = 0;
-  for (std::int64_t bz = 0; bz < n[2]; bz += 8)
-    for (std::int64_t by = 0; by < n[1]; by += 8)
-      for (std::int64_t bx = 0; bx < n[0]; bx += 8) {
-        double lo = 1e300, hi = -1e300;
-        for (std::int64_t k = std::max<std::int64_t>(bz - 1, 0); k <= std::min(bz + 8, n[2] - 1); ++k)
-          for (std::int64_t j = std::max<std::int64_t>(by - 1, 0); j <= std::min(by + 8, n[1] - 1); ++j)
-            for (std::int64_t i = std::max<std::int64_t>(bx - 1, 0); i <= std::min(bx + 8, n[0] - 1); ++i) {
-              const double v = sc.field.at(i, j, k);
-              if (std::isfinite(v)) lo = std::min(lo, v), hi = std::max(hi, v);
-            }
-        bool clear = true;
-        for (double t = normalize(norm, lo); t <= normalize(norm, hi) && clear; t += 1e-3)
-          clear = ramp_alpha(sc.ramp, t) == 0.0;
-        count += clear;
-      }
-  return count;
-}
-
 TEST(VolumeEdgeCases, EmptySpaceSkippingIsBitwiseIdentical) {
   struct Case {
     const char* name;
@@ -263,7 +241,7 @@ TEST(VolumeEdgeCases, EmptySpaceSkippingIsBitwiseIdentical) {
     cases.push_back(c);
   }
   for (const Case& c : cases) {
-    const int clear = transparent_bricks(c.sc);
+    const int clear = transparent_bricks(c.sc.field, c.sc.ramp, make_normalization(c.sc.min, c.sc.max, c.sc.log));
     EXPECT_GT(clear, 0) << c.name << ": the scene has nothing to skip";
     const auto boxes = split_at(c.sc.field.box, c.cuts);
     for (WireFormat wire : {WireFormat::rgba8, WireFormat::rgba16f}) {
