@@ -93,11 +93,11 @@ __kernel void dome(DomeParams p, Normalization norm, __global const float* field
                                        p.inv_ds0, p.early_term, k_from, k_to, &b_next, &C, &A)                   \
                       : march_span(field, blo, bn, oc, dc, ds, lut, norm, p.early_term, k_from, k_to, &C, &A,      \
                                    no_shading, (float4)(0.0f)))
-      int k_last = HELIO_PREINTEGRATE ? k_end : k_hi;
-      if (!p.tubes_on && p.volume_on && !p.skip_empty) DOME_MARCH(k, k_last);
+      int k_lim = HELIO_PREINTEGRATE ? k_end : k_hi;
+      if (!p.tubes_on && p.volume_on && !p.skip_empty) DOME_MARCH(k, k_lim);
       // (A pre-integrated block with no lattice sample inside still has segment k, from its
       // entry to its exit.)
-      if (!p.tubes_on && p.volume_on && p.skip_empty && (HELIO_PREINTEGRATE ? k <= k_last : k < k_last)) {
+      if (!p.tubes_on && p.volume_on && p.skip_empty && (HELIO_PREINTEGRATE ? k <= k_lim : k < k_lim)) {
         // The bricks in ray order (a 3D DDA with raymarch.cl's face times, crossing a cube of
         // bricks of one kind in one step where the reaches allow): a run of visible bricks is
         // one span, the samples of transparent ones are skipped, so the image is the same bit
@@ -124,7 +124,7 @@ __kernel void dome(DomeParams p, Normalization norm, __global const float* field
           if (visible && open < 0) {
             open = max(first_sample(t_in, ds), k);
           } else if (!visible && open >= 0) {
-            alive = DOME_MARCH(open, min(max(first_sample(t_in, ds), open), k_last));
+            alive = DOME_MARCH(open, min(max(first_sample(t_in, ds), open), k_lim));
             open = -1;
             if (!alive) break;
           }
@@ -146,7 +146,7 @@ __kernel void dome(DomeParams p, Normalization norm, __global const float* field
           t_next[a] = bricks_exit(nxt, 0, p.brick_shift, p.block_lo[a], p.block_n[a], oc[a], dc[a], inv_dc[a]);
           t_in = t_out;
         }
-        if (alive && open >= 0) DOME_MARCH(open, k_last);
+        if (alive && open >= 0) DOME_MARCH(open, k_lim);
       }
 #undef DOME_MARCH
       int k_seg = k;  // pre-integrated with tubes: the first sample not composited yet
@@ -199,7 +199,9 @@ __kernel void dome(DomeParams p, Normalization norm, __global const float* field
         int k_last = next_k > k ? min(next_k, k_hi) : k_hi;
         int k_run = k + 1;
         while (k_run < k_last && helio_sample_brick(&in_brick, (float)k_run * ds) == in_brick.brick) ++k_run;
-        if (!HELIO_PREINTEGRATE && p.volume_on)
+        // Skipping: the run's samples all lie in its brick (by position, as its events' do), so
+        // a transparent brick's are transparent and are left out.
+        if (!HELIO_PREINTEGRATE && p.volume_on && !(p.skip_empty && (bricks[in_brick.brick] & HELIO_BRICK_TRANSPARENT)))
           alive = march_span(field, blo, bn, oc, dc, ds, lut, norm, p.early_term, k, k_run, &C, &A, no_shading,
                              (float4)(0.0f));
         k = k_run;

@@ -23,6 +23,7 @@
 #include "tests/vector_source.hpp"
 #include "sim_side/render/scene_renderer.hpp"
 #include "tests/dome_scene.hpp"
+#include "tests/support/transparent_bricks.hpp"
 #include "tests/volume_scene.hpp"
 
 namespace helio::test {
@@ -475,6 +476,7 @@ TEST(FieldLinesTubes, SeamlessOverBlocks) {
 // by depth as the compositor does (early termination off, as for the seams above).
 struct DomeTubeFrame {
   Rgb8Image frame;
+  std::vector<proto::Tile> tiles;  // the blocks' fragments
   FrameLines lines;
   std::vector<float> strength;  // global fine |B|
   DomeView view;
@@ -482,7 +484,7 @@ struct DomeTubeFrame {
 };
 
 DomeTubeFrame render_dome_tubes(const TubeCase& c, const CameraConfig& camera, const std::vector<CellBox>& boxes,
-                                WireFormat wire = WireFormat::rgba16f) {
+                                WireFormat wire = WireFormat::rgba16f, bool skip_empty = true) {
   DomeTubeFrame out;
   const VolumeScene& sc = c.scene;
   const MetricGeometry grid = sc.grid();
@@ -491,6 +493,7 @@ DomeTubeFrame render_dome_tubes(const TubeCase& c, const CameraConfig& camera, c
   out.view.camera = cb.camera;
   set_march_view(out.view, sc);
   out.view.early_term_alpha = 1.0;
+  out.view.skip_empty = skip_empty;
   TubeInputs in;
   prepare_tubes(in, c, grid, boxes, out.view.region, dome_pixel_world(cb.camera, out.view.region));
   out.lines = in.lines;
@@ -502,6 +505,7 @@ DomeTubeFrame render_dome_tubes(const TubeCase& c, const CameraConfig& camera, c
   EXPECT_TRUE(f.ok()) << f.error;
   out.frame = composite(f.tiles, static_cast<std::uint32_t>(sc.width), static_cast<std::uint32_t>(sc.width),
                         background_of(sc));
+  out.tiles = std::move(f.tiles);
   return out;
 }
 
@@ -603,6 +607,35 @@ TEST(FieldLinesTubes, DomeTubesSeamlessOverBlocks) {
       EXPECT_LE(d.max_lsb, 1) << name << ", " << boxes.size() << " blocks";
     }
   }
+}
+
+// With tubes the dome's point samples run between the tubes' events; skipping leaves out the
+// runs in transparent bricks, and the fragments stay the same bytes (both wires, 1 and 27
+// blocks, tubes inside a volume of blobs with empty space around them).
+TEST(FieldLinesTubes, DomeTubesSkippingChangesNoBit) {
+  TubeCase c = base_case([](const Vec3& p) { return Vec3{-p[1] + 0.2, p[0], 0.4 + 0.3 * p[2] * p[2]}; });
+  c.lines.color.reset();
+  c.lines.seed_px = 14;
+  c.scene.width = 96;
+  c.scene.samples = 200;
+  c.scene.field = gaussian_blobs(48);
+  c.volume = true;
+  const VolumeScene& sc = c.scene;
+  EXPECT_GT(transparent_bricks(sc.field, sc.ramp, make_normalization(sc.min, sc.max, sc.log)), 0)
+      << "the scene has nothing to skip";
+  const CameraConfig cam = dome_camera(360.0, 0.0, {0.23, -0.31, 0.12}, {0.9, 0.2, 0.8});
+  const CellBox g = sc.field.box;
+  for (const auto& boxes : {std::vector<CellBox>{g}, split_at(g, {{{11, 30}, {16, 33}, {7, 29}}})})
+    for (WireFormat wire : {WireFormat::rgba8, WireFormat::rgba16f}) {
+      const DomeTubeFrame on = render_dome_tubes(c, cam, boxes, wire, true);
+      const DomeTubeFrame off = render_dome_tubes(c, cam, boxes, wire, false);
+      ASSERT_EQ(on.tiles.size(), off.tiles.size());
+      EXPECT_GT(on.lines.set.lines.size(), 0u);
+      for (std::size_t t = 0; t < on.tiles.size(); ++t) {
+        EXPECT_EQ(on.tiles[t].box, off.tiles[t].box) << boxes.size() << " blocks, tile " << t;
+        EXPECT_TRUE(on.tiles[t].pixels == off.tiles[t].pixels) << boxes.size() << " blocks, tile " << t;
+      }
+    }
 }
 
 // The run's dome scenes trace and draw the lines (they drew none before, silently).

@@ -116,10 +116,10 @@ DomeFrame DomeRenderer::render(const DomeView& view, const MetricGeometry& grid,
       if (cam.clip_radius > 0.0) far = std::min(far, cam.clip_radius);
       buckets = bucket_block_tubes(tube_segments, grid, block.box, region.centre, tube_scale, far, ds);
     }
-    // Skipping as in the volume renderer, for a block without tubes (whose march runs between
-    // their events instead); a block that draws nothing is only scanned. Lines alone: |B| is
-    // not drawn, nothing is scanned.
-    const bool skip = view.skip_empty && p.volume_on && buckets.empty();
+    // Skipping as in the volume renderer; with tubes only for point samples, whose runs between
+    // the tubes' events leave out those in transparent bricks. A block that draws nothing is
+    // only scanned. Lines alone: |B| is not drawn, nothing is scanned.
+    const bool skip = view.skip_empty && p.volume_on && (buckets.empty() || !view.preintegrate);
     if (all_visible_.size() < blocks.size()) all_visible_.resize(blocks.size(), 0);
     std::vector<std::uint8_t> flags;
     BlockScan scan;
@@ -156,11 +156,13 @@ DomeFrame DomeRenderer::render(const DomeView& view, const MetricGeometry& grid,
                        ? 1
                        : 0;
     p.brick_plane = 0;
-    if (p.skip_empty) {
+    if (p.skip_empty && buckets.empty()) {
       // Jump reaches for every octant: the rays from an eye inside the box take all of them.
       const std::vector<std::uint8_t> reach = brick_octant_reach(flags, bricks);
       rt_->queue.enqueueWriteBuffer(brick_buf, CL_TRUE, 0, reach.size(), reach.data());
       p.brick_plane = static_cast<cl_int>(n_bricks);
+    } else if (p.skip_empty && classified) {  // tubes: the runs read the flags alone
+      rt_->queue.enqueueWriteBuffer(brick_buf, CL_TRUE, 0, n_bricks, flags.data());
     }
     march.setArg(15, brick_buf);
     p.tubes_on = !buckets.empty() ? 1 : 0;
