@@ -164,6 +164,16 @@ def goals(rates):
         verdict = "met" if ratio <= 1.5 else "within 3% (noise), not met" if ratio <= 1.03 * 1.5 else "not met"
         yield (f"goal: dome / perspective, CPU time per sample ({data} -> {image})", f"{ratio:.2f}", "x",
                f"goal <= 1.5x: {verdict}; {dome:.1f} vs {persp:.1f} Msamples per CPU-s")
+    # The dome's skipping on the three-quarters transparent field (no goal of its own: seen from
+    # the box centre, on the visible quarter's edge, about half the lattice samples lie in
+    # visible bricks, so skipping can give about 2x).
+    for data, image in cases(rates, "camera"):
+        mine = {r["method"]: r["rate_per_cpu_s"] for r in rates if r["kind"] == "camera" and (r["data"], r["image"]) == (data, image)}
+        on, off = mine.get("heliograph dome (default: skip_empty on)"), mine.get("heliograph dome (skip_empty off)")
+        if on and off:
+            yield (f"dome: skipping / no skipping ({data} -> {image})", f"{on / off:.2f}", "x",
+                   "per CPU-s; from the box centre, on the visible quarter's edge: about half the samples "
+                   "lie in visible bricks")
 
 
 def headline(rates, demo):

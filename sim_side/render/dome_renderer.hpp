@@ -16,9 +16,11 @@
 //  - pre-integration (optional, [render.volume] preintegrate): segments between the samples
 //    from a (front, back) table instead of one LUT lookup per sample, as in the volume
 //    march (volume_renderer.hpp), over [t_enter, min(t_exit, clip radius));
-//  - empty-space skipping (DomeView::skip_empty, blocks without tubes): the bricks whose
-//    footprint maps to alpha 0 (brick_classification.hpp, as in the volume march) are crossed
-//    without sampling, a cube of them at a time; the fragment does not change by a bit;
+//  - empty-space skipping (DomeView::skip_empty): the bricks whose footprint maps to alpha 0
+//    (brick_classification.hpp, as in the volume march) are crossed without sampling, a cube
+//    of them at a time (with tubes, the runs between their events in such bricks are left
+//    out; pre-integrated segments with tubes are all marched); the fragment does not change
+//    by a bit;
 //  - the fragment: the block's premultiplied RGBA and its entry depth t_enter.
 // One proto::Tile per block in a fragment encoding (abuffer or abuffer16f), cropped to the footprint's pixels that
 // are not transparent. Blocks never overlap, so along a ray their intervals are disjoint and
