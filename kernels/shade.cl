@@ -40,6 +40,8 @@ __attribute__((always_inline)) inline float3 helio_shade(__global const float* f
     c = fmin(1.0f, fabs(along) / sqrt(wx * wx + wy * wy + wz * wz));
   }
   float k = ambient + diffuse * c;
-  float s = specular * pow(c, shininess);
+  // c^shininess as exp2(shininess log2 c): PoCL's pow takes an extended-precision path that
+  // was 62% of a shaded frame; shininess >= 1 and c in [0, 1], so c = 0 gives exp2(-inf) = 0.
+  float s = specular * exp2(shininess * log2(c));
   return fmin((float3)(1.0f), rgb * k + (float3)(s));
 }
