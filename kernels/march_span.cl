@@ -43,6 +43,36 @@ __attribute__((always_inline)) inline void march_chunk(__global const float* fie
   }
 }
 
+// The shaded build's lit colours of a chunk's samples k0 .. k0 + m - 1 (sr, sg, sb in place):
+// each sample moved inside its block (helio_inside), the central differences half a cell
+// either side on each axis, then the light, every step a loop of its own over the chunk.
+__attribute__((always_inline)) inline void shade_chunk(__global const float* field, int3 blo, int3 bn,
+                                                       const float oc[3], const float dc[3], float ds, int k0, int m,
+                                                       const float inv_h[3], float4 light, float* sr, float* sg,
+                                                       float* sb) {
+  float x[HELIO_MARCH_CHUNK], y[HELIO_MARCH_CHUNK], z[HELIO_MARCH_CHUNK];
+  for (int j = 0; j < m; ++j) {
+    float t = (float)(k0 + j) * ds;
+    x[j] = helio_inside(oc[0] + t * dc[0], blo.x, bn.x);
+    y[j] = helio_inside(oc[1] + t * dc[1], blo.y, bn.y);
+    z[j] = helio_inside(oc[2] + t * dc[2], blo.z, bn.z);
+  }
+  float g[3][HELIO_MARCH_CHUNK];
+  const float* at[3] = {x, y, z};
+  for (int a = 0; a < 3; ++a) {
+    float hi[HELIO_MARCH_CHUNK], lo[HELIO_MARCH_CHUNK], moved[HELIO_MARCH_CHUNK];
+    const float* p[3] = {x, y, z};
+    p[a] = moved;  // the points half a cell up, then down, along axis a
+    for (int j = 0; j < m; ++j) moved[j] = at[a][j] + 0.5f;
+    trilinear_points(field, blo, bn, p[0], p[1], p[2], m, hi);
+    for (int j = 0; j < m; ++j) moved[j] = at[a][j] - 0.5f;
+    trilinear_points(field, blo, bn, p[0], p[1], p[2], m, lo);
+    for (int j = 0; j < m; ++j) g[a][j] = hi[j] - lo[j];
+  }
+  for (int j = 0; j < m; ++j)
+    helio_light(g[0][j], g[1][j], g[2][j], dc, inv_h, light.x, light.y, light.z, light.w, &sr[j], &sg[j], &sb[j]);
+}
+
 // Composites the lattice samples k_from .. k_to - 1 of the ray onto (C, A), front to back.
 // Returns 0 once the ray has ended early (alpha reached early_term on a visible sample).
 // In chunks: first the chunk's values and LUT entries, independent of each other (a loop the
@@ -64,17 +94,13 @@ __attribute__((always_inline)) inline int march_span(__global const float* field
     int m = min(HELIO_MARCH_CHUNK, k_to - k0);
     float sr[HELIO_MARCH_CHUNK], sg[HELIO_MARCH_CHUNK], sb[HELIO_MARCH_CHUNK], sa[HELIO_MARCH_CHUNK];
     march_chunk(field, blo, bn, oc, dc, ds, lutf, norm, k0, m, sr, sg, sb, sa);
+    // The shaded build lights every sample of the chunk, in loops that vectorize; only the
+    // visible ones count.
+    if (HELIO_SHADE) shade_chunk(field, blo, bn, oc, dc, ds, k0, m, inv_h, light, sr, sg, sb);
 
     for (int j = 0; j < m; ++j) {
       float w = (1.0f - A) * sa[j];
       float3 rgb = (float3)(sr[j], sg[j], sb[j]);
-      // The shaded build lights the visible samples only, as they are composited (a loop of
-      // its own over the whole chunk ran 1.5x slower: most of a dense field's samples count).
-      if (HELIO_SHADE && w > 0.0f) {
-        float t = (float)(k0 + j) * ds;
-        rgb = helio_shade(field, blo, bn, oc[0] + t * dc[0], oc[1] + t * dc[1], oc[2] + t * dc[2], dc, inv_h,
-                          light.x, light.y, light.z, light.w, rgb);
-      }
       C += w * rgb;
       A += w;
       // Only a visible sample can end the ray: with early_term_alpha = 0 a transparent one

@@ -8,40 +8,34 @@
 // A zero or non-finite gradient (a flat or broken neighbourhood) counts as facing the light.
 // A sample that rounding put an ulp outside its block (or on its upper face) is moved just
 // inside first: its half-cell reads would otherwise reach past the ghost layer, where the
-// clamped index reads the wrong cells.
+// clamped index reads the wrong cells. The march lights a chunk of samples at a time
+// (shade_chunk, march_span.cl).
 inline float helio_inside(float x, int lo, int n) {
   return clamp(x, (float)lo, nextafter((float)(lo + n), -INFINITY));
 }
 
-__attribute__((always_inline)) inline float3 helio_shade(__global const float* f, int3 blo, int3 bn, float x,
-                                                         float y, float z, const float dc[3], const float inv_h[3],
-                                                         float ambient, float diffuse, float specular,
-                                                         float shininess, float3 rgb) {
-  x = helio_inside(x, blo.x, bn.x);
-  y = helio_inside(y, blo.y, bn.y);
-  z = helio_inside(z, blo.z, bn.z);
-  float gx = trilinear_at(f, blo.x, blo.y, blo.z, bn.x, bn.y, bn.z, x + 0.5f, y, z) -
-             trilinear_at(f, blo.x, blo.y, blo.z, bn.x, bn.y, bn.z, x - 0.5f, y, z);
-  float gy = trilinear_at(f, blo.x, blo.y, blo.z, bn.x, bn.y, bn.z, x, y + 0.5f, z) -
-             trilinear_at(f, blo.x, blo.y, blo.z, bn.x, bn.y, bn.z, x, y - 0.5f, z);
-  float gz = trilinear_at(f, blo.x, blo.y, blo.z, bn.x, bn.y, bn.z, x, y, z + 0.5f) -
-             trilinear_at(f, blo.x, blo.y, blo.z, bn.x, bn.y, bn.z, x, y, z - 0.5f);
+// The lit colour of a sample from its gradient (gx, gy, gz: per cell along each axis) and its
+// straight colour rgb (r, g, b), in scalars so that a loop over a chunk's samples vectorizes.
+__attribute__((always_inline)) inline void helio_light(float gx, float gy, float gz, const float dc[3],
+                                                       const float inv_h[3], float ambient, float diffuse,
+                                                       float specular, float shininess, float* r, float* g,
+                                                       float* b) {
   // World gradient: per cell times cells per world unit, scaled by its largest component
   // before squaring (only its direction counts, and a field in cgs units would overflow or
   // underflow the squares), against the world direction d = dc / inv_h.
   float wx = gx * inv_h[0], wy = gy * inv_h[1], wz = gz * inv_h[2];
   float m = fmax(fabs(wx), fmax(fabs(wy), fabs(wz)));
-  float c = 1.0f;
-  if (m > 0.0f && isfinite(m)) {
-    wx /= m;
-    wy /= m;
-    wz /= m;
-    float along = wx * (dc[0] / inv_h[0]) + wy * (dc[1] / inv_h[1]) + wz * (dc[2] / inv_h[2]);
-    c = fmin(1.0f, fabs(along) / sqrt(wx * wx + wy * wy + wz * wz));
-  }
+  int lit = m > 0.0f && isfinite(m);
+  wx /= m;
+  wy /= m;
+  wz /= m;
+  float along = wx * (dc[0] / inv_h[0]) + wy * (dc[1] / inv_h[1]) + wz * (dc[2] / inv_h[2]);
+  float c = lit ? fmin(1.0f, fabs(along) / sqrt(wx * wx + wy * wy + wz * wz)) : 1.0f;
   float k = ambient + diffuse * c;
   // c^shininess as exp2(shininess log2 c): PoCL's pow takes an extended-precision path that
   // was 62% of a shaded frame; shininess >= 1 and c in [0, 1], so c = 0 gives exp2(-inf) = 0.
   float s = specular * exp2(shininess * log2(c));
-  return fmin((float3)(1.0f), rgb * k + (float3)(s));
+  *r = fmin(1.0f, *r * k + s);
+  *g = fmin(1.0f, *g * k + s);
+  *b = fmin(1.0f, *b * k + s);
 }
