@@ -69,8 +69,24 @@ __attribute__((always_inline)) inline void shade_chunk(__global const float* fie
     trilinear_points(field, blo, bn, p[0], p[1], p[2], m, lo);
     for (int j = 0; j < m; ++j) g[a][j] = hi[j] - lo[j];
   }
-  for (int j = 0; j < m; ++j)
-    helio_light(g[0][j], g[1][j], g[2][j], dc, inv_h, light.x, light.y, light.z, light.w, &sr[j], &sg[j], &sb[j]);
+  // The light: rgb' = min(1, rgb (ambient + diffuse c) + specular c^shininess).
+  float c[HELIO_MARCH_CHUNK], h[HELIO_MARCH_CHUNK];
+  for (int j = 0; j < m; ++j) c[j] = helio_facing(g[0][j], g[1][j], g[2][j], dc, inv_h);
+  int n = (int)light.w;
+  if ((float)n == light.w) {  // a whole shininess (the default 10): by squaring
+    for (int j = 0; j < m; ++j) h[j] = helio_powi(c[j], n);
+  } else {
+    // exp2(shininess log2 c): PoCL's pow takes an extended-precision path (62% of a shaded
+    // frame); shininess >= 1 and c in [0, 1], so c = 0 gives exp2(-inf) = 0.
+    for (int j = 0; j < m; ++j) h[j] = exp2(light.w * log2(c[j]));
+  }
+  for (int j = 0; j < m; ++j) {
+    float k = light.x + light.y * c[j];
+    float s = light.z * h[j];
+    sr[j] = fmin(1.0f, sr[j] * k + s);
+    sg[j] = fmin(1.0f, sg[j] * k + s);
+    sb[j] = fmin(1.0f, sb[j] * k + s);
+  }
 }
 
 // Composites the lattice samples k_from .. k_to - 1 of the ray onto (C, A), front to back.

@@ -14,12 +14,10 @@ inline float helio_inside(float x, int lo, int n) {
   return clamp(x, (float)lo, nextafter((float)(lo + n), -INFINITY));
 }
 
-// The lit colour of a sample from its gradient (gx, gy, gz: per cell along each axis) and its
-// straight colour rgb (r, g, b), in scalars so that a loop over a chunk's samples vectorizes.
-__attribute__((always_inline)) inline void helio_light(float gx, float gy, float gz, const float dc[3],
-                                                       const float inv_h[3], float ambient, float diffuse,
-                                                       float specular, float shininess, float* r, float* g,
-                                                       float* b) {
+// How much a sample faces the light, c in [0, 1], from its gradient (gx, gy, gz: per cell
+// along each axis), in scalars so that a loop over a chunk's samples vectorizes.
+__attribute__((always_inline)) inline float helio_facing(float gx, float gy, float gz, const float dc[3],
+                                                         const float inv_h[3]) {
   // World gradient: per cell times cells per world unit, scaled by its largest component
   // before squaring (only its direction counts, and a field in cgs units would overflow or
   // underflow the squares), against the world direction d = dc / inv_h.
@@ -30,12 +28,17 @@ __attribute__((always_inline)) inline void helio_light(float gx, float gy, float
   wy /= m;
   wz /= m;
   float along = wx * (dc[0] / inv_h[0]) + wy * (dc[1] / inv_h[1]) + wz * (dc[2] / inv_h[2]);
-  float c = lit ? fmin(1.0f, fabs(along) / sqrt(wx * wx + wy * wy + wz * wz)) : 1.0f;
-  float k = ambient + diffuse * c;
-  // c^shininess as exp2(shininess log2 c): PoCL's pow takes an extended-precision path that
-  // was 62% of a shaded frame; shininess >= 1 and c in [0, 1], so c = 0 gives exp2(-inf) = 0.
-  float s = specular * exp2(shininess * log2(c));
-  *r = fmin(1.0f, *r * k + s);
-  *g = fmin(1.0f, *g * k + s);
-  *b = fmin(1.0f, *b * k + s);
+  return lit ? fmin(1.0f, fabs(along) / sqrt(wx * wx + wy * wy + wz * wz)) : 1.0f;
+}
+
+// c^n for a whole exponent 1 <= n <= 255 by squaring, unrolled over n's bits so that a loop
+// over samples vectorizes (PoCL's pow, and its exp2 and log2, stay scalar calls there).
+__attribute__((always_inline)) inline float helio_powi(float c, int n) {
+  float r = 1.0f;
+#pragma unroll
+  for (int bit = 0; bit < 8; ++bit) {
+    r = (n >> bit) & 1 ? r * c : r;
+    c *= c;
+  }
+  return r;
 }

@@ -51,6 +51,12 @@ TEST(Shading, MatchesTheDoubleReference) {
   sc.specular = 0.6;
   sc.shininess = 40.0;
   expect_matches_reference(sc, "bright highlights");
+  // The kernel takes a whole shininess by squaring (every bit of 128 among them) and any
+  // other through exp2 and log2.
+  sc.shininess = 128.0;
+  expect_matches_reference(sc, "bright highlights, shininess 128");
+  sc.shininess = 12.5;
+  expect_matches_reference(sc, "bright highlights, shininess 12.5");
 }
 
 TEST(Shading, SplitsEqualTheSingleBlock) {
