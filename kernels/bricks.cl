@@ -66,6 +66,29 @@ __attribute__((always_inline)) inline float bricks_jump(int b[3], const int nb[3
   return t_cube;
 }
 
+// One step of the brick walk from brick b, whose byte is `flag`: across the cube of its kind
+// that its reach gives (reaches: whether the bytes carry them), else into the neighbour across
+// the nearest face. Returns the time the ray enters the next brick, moving b there with its
+// exits in t_next; *stop when the walk ends first: the step would not start before t_end, or
+// it leaves the block (t_end lies at or within rounding of the block's face there).
+__attribute__((always_inline)) inline float bricks_step(int b[3], const int nb[3], int flag, int reaches, int shift,
+                                                        const int lo[3], const int n[3], const float oc[3],
+                                                        const float dc[3], const float inv_dc[3], float t_end,
+                                                        float t_next[3], int* stop) {
+  int q = reaches ? flag & HELIO_BRICK_RADIUS : 0;
+  if (q > 0) return bricks_jump(b, nb, q, shift, lo, n, oc, dc, inv_dc, t_end, t_next, stop);
+  float t_out = fmin(fmin(t_next[0], t_next[1]), t_next[2]);
+  *stop = 1;
+  if (!(t_out < t_end)) return t_out;
+  int a = t_next[0] == t_out ? 0 : (t_next[1] == t_out ? 1 : 2);
+  int nxt = b[a] + (dc[a] > 0.0f ? 1 : -1);
+  if (nxt < 0 || nxt >= nb[a]) return t_out;
+  *stop = 0;
+  b[a] = nxt;
+  t_next[a] = bricks_exit(nxt, 0, shift, lo[a], n[a], oc[a], dc[a], inv_dc[a]);
+  return t_out;
+}
+
 // Pass 1: the range of the finite values over the y and z footprint of brick (by, bz), for the
 // columns x .. x + 15 (x over [-1, n], ghosts included; fewer at the row's end). No finite cell
 // gives (inf, -inf).

@@ -128,23 +128,10 @@ __kernel void dome(DomeParams p, Normalization norm, __global const float* field
             open = -1;
             if (!alive) break;
           }
-          int q = p.brick_plane ? flag & HELIO_BRICK_RADIUS : 0;
-          if (q > 0) {
-            int stop;
-            float t_cube = bricks_jump(b, nb, q, p.brick_shift, p.block_lo, p.block_n, oc, dc, inv_dc, t_lim, t_next,
-                                       &stop);
-            if (stop) break;
-            t_in = t_cube;
-            continue;
-          }
-          float t_out = fmin(fmin(t_next[0], t_next[1]), t_next[2]);
-          if (!(t_out < t_lim)) break;
-          int a = t_next[0] == t_out ? 0 : (t_next[1] == t_out ? 1 : 2);
-          int nxt = b[a] + (dc[a] > 0.0f ? 1 : -1);
-          if (nxt < 0 || nxt >= nb[a]) break;
-          b[a] = nxt;
-          t_next[a] = bricks_exit(nxt, 0, p.brick_shift, p.block_lo[a], p.block_n[a], oc[a], dc[a], inv_dc[a]);
-          t_in = t_out;
+          int stop;
+          t_in = bricks_step(b, nb, flag, p.brick_plane, p.brick_shift, p.block_lo, p.block_n, oc, dc, inv_dc, t_lim,
+                             t_next, &stop);
+          if (stop) break;
         }
         if (alive && open >= 0) DOME_MARCH(open, k_lim);
       }

@@ -292,7 +292,8 @@ __kernel void raymarch(MarchParams p, Normalization norm, __global const float* 
         }
         // Reach q: the cube of q + 1 bricks a side from this one the ray's way is all of its
         // kind (without tubes only), so the ray's stretch up to its exit from that cube joins the
-        // open stretch of that kind.
+        // open stretch of that kind. (bricks_step, which the dome's walk takes, is these lines;
+        // here it measured 3% slower on the 3/4-transparent field, so they stay inline.)
         int q = p.brick_plane ? flag & HELIO_BRICK_RADIUS : 0;
         if (q > 0) {
           int stop;
