@@ -21,13 +21,7 @@ namespace {
 // Two small blobs in an empty 96^3 box (world [-1, 1]^3).
 DomeScene sparse_scene() {
   DomeScene sc;
-  sc.field = make_field(CellBox{{0, 0, 0}, {96, 96, 96}}, 3, [](double x, double y, double z) {
-    const auto blob = [&](double cx, double cy, double cz) {
-      const double d2 = (x - cx) * (x - cx) + (y - cy) * (y - cy) + (z - cz) * (z - cz);
-      return d2 < 49.0 ? std::exp(-d2 / 8.0) : 0.0;
-    };
-    return blob(20, 22, 18) + blob(70, 61, 44);
-  });
+  sc.field = clipped_blobs(96, {20, 22, 18}, {70, 61, 44}, 49.0, 8.0);
   sc.min = 0.0;
   sc.max = 1.0;
   sc.ramp = {{0.0, 0.0}, {0.05, 0.0}, {1.0, 0.3}};

@@ -579,17 +579,26 @@ TEST(FieldLinesTubes, DomeTubesMatchTheReference) {
   }
 }
 
+// The dome's tube scenes: the lines of a swirling field, seeds 14 pixels apart, 200 samples;
+// alone or inside a volume of blobs.
+TubeCase dome_tube_case(int width, bool volume) {
+  TubeCase c = base_case([](const Vec3& p) { return Vec3{-p[1] + 0.2, p[0], 0.4 + 0.3 * p[2] * p[2]}; });
+  c.lines.color.reset();
+  c.lines.seed_px = 14;
+  c.scene.width = width;
+  c.scene.samples = 200;
+  if (volume) {
+    c.scene.field = gaussian_blobs(48);
+    c.volume = true;
+  }
+  return c;
+}
+
 // Split into 8 and 27 blocks, merged by depth, the dome's tubes (alone, inside a volume, and
 // in a pre-integrated one) equal the one-block dome within 1 LSB on the default wire.
 TEST(FieldLinesTubes, DomeTubesSeamlessOverBlocks) {
-  TubeCase alone = base_case([](const Vec3& p) { return Vec3{-p[1] + 0.2, p[0], 0.4 + 0.3 * p[2] * p[2]}; });
-  alone.lines.color.reset();
-  alone.lines.seed_px = 14;
-  alone.scene.width = 128;
-  alone.scene.samples = 200;
-  TubeCase in = alone;
-  in.scene.field = gaussian_blobs(48);
-  in.volume = true;
+  const TubeCase alone = dome_tube_case(128, false);
+  const TubeCase in = dome_tube_case(128, true);
   TubeCase pre = in;
   pre.scene.preintegrate = true;
   const CameraConfig cam = dome_camera(360.0, 0.0, {0.23, -0.31, 0.12}, {0.9, 0.2, 0.8});
@@ -613,13 +622,7 @@ TEST(FieldLinesTubes, DomeTubesSeamlessOverBlocks) {
 // runs in transparent bricks, and the fragments stay the same bytes (both wires, 1 and 27
 // blocks, tubes inside a volume of blobs with empty space around them).
 TEST(FieldLinesTubes, DomeTubesSkippingChangesNoBit) {
-  TubeCase c = base_case([](const Vec3& p) { return Vec3{-p[1] + 0.2, p[0], 0.4 + 0.3 * p[2] * p[2]}; });
-  c.lines.color.reset();
-  c.lines.seed_px = 14;
-  c.scene.width = 96;
-  c.scene.samples = 200;
-  c.scene.field = gaussian_blobs(48);
-  c.volume = true;
+  const TubeCase c = dome_tube_case(96, true);
   const VolumeScene& sc = c.scene;
   EXPECT_GT(transparent_bricks(sc.field, sc.ramp, make_normalization(sc.min, sc.max, sc.log)), 0)
       << "the scene has nothing to skip";

@@ -215,13 +215,7 @@ TEST(VolumeEdgeCases, EmptySpaceSkippingIsBitwiseIdentical) {
     // Two small blobs in a large empty box: transparent cubes of several bricks a side, which
     // the march crosses in jumps (brick_octant_reach), seen from outside and from within.
     Case c{inside ? "sparse 96^3, eye inside, 4 blocks" : "sparse 96^3, eye outside, 4 blocks", {}, {{{48}, {}, {30}}}};
-    c.sc.field = make_field(CellBox{{0, 0, 0}, {96, 96, 96}}, 3, [](double x, double y, double z) {
-      const auto blob = [&](double cx, double cy, double cz) {
-        const double d2 = (x - cx) * (x - cx) + (y - cy) * (y - cy) + (z - cz) * (z - cz);
-        return d2 < 49.0 ? std::exp(-d2 / 8.0) : 0.0;
-      };
-      return blob(20, 22, 18) + blob(70, 61, 44);
-    });
+    c.sc.field = clipped_blobs(96, {20, 22, 18}, {70, 61, 44}, 49.0, 8.0);
     c.sc.ramp = {{0.0, 0.0}, {0.05, 0.0}, {1.0, 0.3}};
     c.sc.width = c.sc.height = 96;
     c.sc.camera.mode = CameraMode::perspective;

@@ -104,13 +104,7 @@ TEST(Preintegrated, SplitsEqualTheSingleBlock) {
 // same bits with skipping and without.
 TEST(Preintegrated, SkippingChangesNoBit) {
   VolumeScene sc;
-  sc.field = make_field(CellBox{{0, 0, 0}, {64, 64, 64}}, 3, [](double x, double y, double z) {
-    const auto blob = [&](double cx, double cy, double cz) {
-      const double d2 = (x - cx) * (x - cx) + (y - cy) * (y - cy) + (z - cz) * (z - cz);
-      return d2 < 64.0 ? std::exp(-d2 / 10.0) : 0.0;
-    };
-    return blob(18, 22, 20) + blob(45, 40, 36);
-  });
+  sc.field = clipped_blobs(64, {18, 22, 20}, {45, 40, 36}, 64.0, 10.0);
   sc.ramp = {{0.0, 0.0}, {0.3, 0.0}, {0.35, 0.5}, {0.4, 0.0}, {1.0, 0.2}};
   sc.preintegrate = true;
   sc.samples = 120;  // steps longer than a cell: a step can cross a visible brick unsampled

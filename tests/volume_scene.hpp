@@ -80,6 +80,19 @@ inline GlobalField gaussian_blobs(std::int64_t n) {
   });
 }
 
+// Two Gaussian blobs (centres a and b in cells, width^2 w2) cut to 0 beyond squared radius r2,
+// in an n^3 box that is empty elsewhere: transparent cubes of several bricks a side.
+inline GlobalField clipped_blobs(std::int64_t n, std::array<double, 3> a, std::array<double, 3> b, double r2,
+                                 double w2) {
+  return make_field(CellBox{{0, 0, 0}, {n, n, n}}, 3, [=](double x, double y, double z) {
+    const auto blob = [&](const std::array<double, 3>& c) {
+      const double d2 = (x - c[0]) * (x - c[0]) + (y - c[1]) * (y - c[1]) + (z - c[2]) * (z - c[2]);
+      return d2 < r2 ? std::exp(-d2 / w2) : 0.0;
+    };
+    return blob(a) + blob(b);
+  });
+}
+
 // A smooth field filling the whole box, values in [-1, 1].
 inline GlobalField fourier_field(std::int64_t n) {
   const double s = static_cast<double>(n);
