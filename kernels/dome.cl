@@ -47,7 +47,6 @@ __kernel void dome(DomeParams p, Normalization norm, __global const float* field
                    __global const float* tube_strength,  // |field|, the block with ghosts
                    __global const float4* tube_lut, Normalization tube_norm,
                    __global const uchar* bricks) {  // HELIO_BRICK_TRANSPARENT flags, p.skip_empty
-
   int gx = get_global_id(0), gy = get_global_id(1);
   if (gx >= p.fw || gy >= p.fh) return;
   float px = (float)(p.fx0 + gx) + 0.5f;

@@ -26,10 +26,10 @@ typedef struct {
   helio_f32 tube_per_t, tube_min, tube_px_per_t;
   helio_f32 tube_rgb[3];
   helio_i32 brick_shift, brick_n[3];
-  // Empty-space skipping (without tubes): the march reads the bricks' flags
-  // (brick_classification.hpp, bricks of the tubes' size) and skips the transparent ones;
-  // with brick_plane > 0 the flags carry jump reaches, one plane of brick_plane bytes per
-  // octant of ray directions (brick_octant_reach).
+  // Empty-space skipping: the march reads the bricks' flags (brick_classification.hpp, bricks
+  // of the tubes' size) and skips the transparent ones (with tubes, the runs between their
+  // events that lie in them); with brick_plane > 0 the flags carry jump reaches, one plane of
+  // brick_plane bytes per octant of ray directions (brick_octant_reach).
   helio_i32 skip_empty, brick_plane;
 } DomeParams;
 

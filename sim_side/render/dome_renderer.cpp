@@ -6,8 +6,8 @@
 
 #include "kernels/dome_params.h"
 #include "kernels/march_params.h"
-#include "sim_side/render/brick_classification.hpp"
 #include "sim_side/geometry/dome_footprint.hpp"
+#include "sim_side/render/brick_classification.hpp"
 #include "sim_side/render/device/kernel_args.hpp"
 #include "sim_side/render/march_frame.hpp"
 #include "sim_side/render/tile_builder.hpp"
