@@ -12,7 +12,7 @@
 // frames, each frame uploading the field, marching, reading back the tile and finishing it
 // over the background to 8 bits as the compositor does; for the reference its one run; and
 // heliograph-fixed: the same frames at 8 x 8 pixels, i.e. what a frame costs whatever the
-// image size (field upload, brick classification, launches, read-back).
+// image size (field upload, brick classification, launches, read-back), best of max(K, 10).
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -193,9 +193,9 @@ int main(int argc, char** argv) {
     const ScalarBlock* ptr = &block;
     const std::uint32_t pos = 0;
     // Best of K warm frames of `v`; false on a render or tile error (reported).
-    auto time_frames = [&](const VolumeView& v, double& best, std::vector<std::uint8_t>& image) {
+    auto time_frames = [&](const VolumeView& v, double& best, std::vector<std::uint8_t>& image, int frames) {
       best = 1e300;
-      for (int f = 0; f < a.frames + 1; ++f) {  // the first frame warms up (kernel build, allocations)
+      for (int f = 0; f < frames + 1; ++f) {  // the first frame warms up (kernel build, allocations)
         const auto t0 = Clock::now();
         const VolumeFrame fr = renderer.render(v, grid, {&ptr, 1}, lut, norm_v, WireFormat::rgba8, {&pos, 1});
         if (!fr.ok()) {
@@ -218,18 +218,20 @@ int main(int argc, char** argv) {
       view.samples = s;
       double best = 0.0;
       std::vector<std::uint8_t> image;
-      if (!time_frames(view, best, image)) return 1;
+      if (!time_frames(view, best, image, a.frames)) return 1;
       if (!bench::write_npy(a.dir + "/heliograph_" + std::to_string(s) + ".npy", image_shape, image)) return 1;
       std::printf("heliograph,%d,%.1f,%.2f\n", s, depth / volume_step(view), best);
       std::fflush(stdout);
     }
+    // The fixed cost is a few milliseconds, where the machine's noise weighs most, and cheap
+    // to repeat: the best of at least 10 frames.
     VolumeView tiny = view;
     tiny.camera = make_camera(cc, domain, 8, 8).camera;
     for (int s : a.samples) {
       tiny.samples = s;
       double fixed = 0.0;
       std::vector<std::uint8_t> unused;
-      if (!time_frames(tiny, fixed, unused)) return 1;
+      if (!time_frames(tiny, fixed, unused, std::max(a.frames, 10))) return 1;
       std::printf("heliograph-fixed,%d,%.1f,%.2f\n", s, depth / volume_step(tiny), fixed);
     }
   } catch (const std::exception& e) {
