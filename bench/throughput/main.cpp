@@ -303,11 +303,16 @@ int cameras(OpenClRuntime& rt, std::int64_t n, int size, int frames, Csv& csv) {
   const ScalarBlock* sparse_ptr = &sparse;
   const std::vector<Rgba> sparse_lut =
       build_lut(*find_colormap("viridis"), std::vector<AlphaPoint>{{0.0, 0.0}, {0.05, 0.0}, {1.0, 0.004}}, 256);
+  // A renderer of its own: a renderer remembers per block whether its last classification
+  // found nothing transparent, which the two fields taking turns would reset every frame.
+  DomeRenderer sparse_renderer(rt);
   const auto dome_frame = [&](const ScalarBlock* const* b, bool skip) {
     return [&, b, skip] {
       DomeView v = dome;
       v.skip_empty = skip;
-      const DomeFrame fr = dome_renderer.render(v, grid, {b, 1}, b == &sparse_ptr ? sparse_lut : lut, norm);
+      const bool on_sparse = b == &sparse_ptr;
+      const DomeFrame fr =
+          (on_sparse ? sparse_renderer : dome_renderer).render(v, grid, {b, 1}, on_sparse ? sparse_lut : lut, norm);
       if (!fr.ok()) error = fr.error;
     };
   };
