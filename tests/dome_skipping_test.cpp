@@ -120,5 +120,28 @@ TEST(DomeSkipping, ChangesNoBit) {
   }
 }
 
+// A device without host memory (a discrete GPU) takes the other path of every step: the block
+// copied to the device, its bricks classified by bricks.cl's kernels and the flags read back.
+// The same runtime told it has no host memory must give the same fragment bytes.
+TEST(DomeSkipping, TheDevicePathGivesTheSameBytes) {
+  OpenClRuntime& rt = volume_runtime();
+  const bool host_memory = rt.host_memory;
+  for (const bool preintegrate : {false, true}) {
+    DomeScene sc = sparse_scene();
+    sc.preintegrate = preintegrate;
+    const std::vector<CellBox> boxes = split_at(sc.field.box, {{{48}, {}, {30}}});
+    std::string error_host, error_device;
+    rt.host_memory = true;
+    const std::vector<proto::Tile> on_host = render_dome_tiles(sc, boxes, &error_host, WireFormat::rgba16f);
+    rt.host_memory = false;
+    const std::vector<proto::Tile> on_device = render_dome_tiles(sc, boxes, &error_device, WireFormat::rgba16f);
+    rt.host_memory = host_memory;
+    ASSERT_TRUE(error_host.empty() && error_device.empty()) << error_host << error_device;
+    ASSERT_EQ(on_host.size(), on_device.size());
+    for (std::size_t t = 0; t < on_host.size(); ++t)
+      EXPECT_TRUE(on_host[t].pixels == on_device[t].pixels) << (preintegrate ? "pre-integrated" : "point") << " tile " << t;
+  }
+}
+
 }  // namespace
 }  // namespace helio::test

@@ -254,5 +254,32 @@ TEST(VolumeEdgeCases, EmptySpaceSkippingIsBitwiseIdentical) {
   }
 }
 
+// A device without host memory (a discrete GPU) takes the other path: the block copied to the
+// device, its bricks classified by bricks.cl's kernels and the flags read back. The same
+// runtime told it has no host memory must give the same tile bytes, skipping on (with the
+// reaches and depth tiles) and with pre-integration.
+TEST(VolumeEdgeCases, TheDevicePathGivesTheSameBytes) {
+  OpenClRuntime& rt = volume_runtime();
+  const bool host_memory = rt.host_memory;
+  for (const bool preintegrate : {false, true}) {
+    VolumeScene sc;
+    sc.field = clipped_blobs(96, {20, 22, 18}, {70, 61, 44}, 49.0, 8.0);
+    sc.ramp = {{0.0, 0.0}, {0.05, 0.0}, {1.0, 0.3}};
+    sc.width = sc.height = 96;
+    sc.preintegrate = preintegrate;
+    const auto boxes = split_at(sc.field.box, {{{48}, {}, {30}}});
+    rt.host_memory = true;
+    const KernelImage on_host = render_kernel(sc, boxes, WireFormat::rgba16f);
+    rt.host_memory = false;
+    const KernelImage on_device = render_kernel(sc, boxes, WireFormat::rgba16f);
+    rt.host_memory = host_memory;
+    ASSERT_TRUE(on_host.error.empty() && on_device.error.empty()) << on_host.error << on_device.error;
+    ASSERT_EQ(on_host.tiles.size(), on_device.tiles.size());
+    for (std::size_t t = 0; t < on_host.tiles.size(); ++t)
+      EXPECT_TRUE(on_host.tiles[t].pixels == on_device.tiles[t].pixels)
+          << (preintegrate ? "pre-integrated" : "point") << " tile " << t;
+  }
+}
+
 }  // namespace
 }  // namespace helio::test
