@@ -273,21 +273,21 @@ bool may_hold_transparent_bricks(const BlockScan& scan, std::span<const Rgba> lu
   return false;
 }
 
-bool scan_block_for_skipping(const ScalarBlock& block, bool on_host, std::uint8_t& all_visible, int brick,
+bool scan_block_for_skipping(const ScalarBlock& block, bool on_host, std::uint8_t& scan_first, int brick,
                              std::span<const Rgba> lut, const ValueNormalization& norm, int threads, BlockScan& scan,
                              std::vector<std::uint8_t>& flags) {
-  bool scanned = false;
-  if (on_host && all_visible) {
-    scan = scan_block(block);
-    scanned = true;
-    on_host = may_hold_transparent_bricks(scan, lut, norm);
-  }
   if (!on_host) {
-    if (!scanned) scan = scan_block(block);
+    scan = scan_block(block);
     return false;
   }
+  if (scan_first) {
+    scan = scan_block(block);
+    if (!may_hold_transparent_bricks(scan, lut, norm)) return false;
+  }
+  // Classifying costs about what the scan alone does, so once a block's range allows a
+  // transparent brick the next frame takes the one pass, not a scan and then the classification.
   scan = scan_and_classify_bricks(block, brick, lut, norm, flags, threads);
-  all_visible = std::none_of(flags.begin(), flags.end(), [](std::uint8_t f) { return f != 0; }) ? 1 : 0;
+  scan_first = may_hold_transparent_bricks(scan, lut, norm) ? 0 : 1;
   return true;
 }
 

@@ -73,11 +73,11 @@ bool may_hold_transparent_bricks(const BlockScan& scan, std::span<const Rgba> lu
 
 // The two steps a renderer that skips takes per block (the volume and dome marches).
 // First the block's scan, and with `on_host` (a host-memory device, skipping, a block that
-// draws) its brick flags from the same pass (scan_and_classify_bricks). `all_visible` is the
-// block's memory between frames: set when its last classification found no transparent brick,
-// in which case the block is scanned alone first and classified only when its range allows a
-// transparent brick. Returns whether `flags` were filled.
-bool scan_block_for_skipping(const ScalarBlock& block, bool on_host, std::uint8_t& all_visible, int brick,
+// draws) its brick flags from the same pass (scan_and_classify_bricks). `scan_first` is the
+// block's memory between frames: set when its last range allowed no transparent brick, in
+// which case the block is scanned alone first and classified only when its range now allows
+// one. Returns whether `flags` were filled.
+bool scan_block_for_skipping(const ScalarBlock& block, bool on_host, std::uint8_t& scan_first, int brick,
                              std::span<const Rgba> lut, const ValueNormalization& norm, int threads, BlockScan& scan,
                              std::vector<std::uint8_t>& flags);
 

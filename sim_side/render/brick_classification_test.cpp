@@ -292,5 +292,64 @@ TEST(BrickClassification, BlocksWithNothingTransparentAreKnownFromTheirRange) {
   EXPECT_FALSE(may_hold_transparent_bricks(scan(0.5f, 2.0f), lut, lg));  // t 0.42 .. 0.58
 }
 
+// The block's memory between frames picks the passes, never the flags: a block whose range
+// allowed no transparent brick is scanned alone next time (and classified only when its new
+// range allows one); a block whose range allowed one takes the single scan-and-classify pass
+// again, even when that found nothing transparent (a dense field), rather than a scan and
+// then the classification.
+TEST(BrickClassification, TheBlocksMemoryPicksThePassesNotTheFlags) {
+  const Colormap* map = find_colormap("viridis");
+  ASSERT_NE(map, nullptr);
+  const AlphaPoint ramp[] = {{0.0, 0.0}, {0.3, 0.0}, {1.0, 0.5}};  // alpha 0 up to 0.3
+  const auto lut = build_volume_lut(*map, ramp, 256, 1.0);
+  const ValueNormalization lin = make_normalization(0.0, 1.0, false);
+  ScalarBlock block(CellBox{{0, 0, 0}, {20, 12, 9}}, 3);  // storage 22 x 14 x 11
+  const auto fill = [&block](float base, float wave) {
+    for (std::size_t i = 0; i < block.data.size(); ++i)
+      block.data[i] = base + wave * static_cast<float>((i * 7919) % 101) / 100.0f;
+  };
+  const auto frame = [&](std::uint8_t& memory, BlockScan& scan, std::vector<std::uint8_t>& flags) {
+    flags.clear();
+    return scan_block_for_skipping(block, true, memory, 8, lut, lin, 2, scan, flags);
+  };
+  const auto direct = [&](std::vector<std::uint8_t>& flags) { return scan_and_classify_bricks(block, 8, lut, lin, flags, 1); };
+  std::uint8_t memory = 0;
+  BlockScan scan, want;
+  std::vector<std::uint8_t> flags, want_flags;
+
+  fill(0.6f, 0.3f);  // 0.6 .. 0.9: no brick can be transparent
+  EXPECT_TRUE(frame(memory, scan, flags)) << "the first frame classifies";
+  EXPECT_EQ(memory, 1);
+  EXPECT_TRUE(std::none_of(flags.begin(), flags.end(), [](std::uint8_t f) { return f != 0; }));
+  EXPECT_FALSE(frame(memory, scan, flags)) << "then a scan alone";
+  EXPECT_TRUE(flags.empty());
+  want = direct(want_flags);
+  EXPECT_EQ(scan.lo, want.lo);
+  EXPECT_EQ(scan.hi, want.hi);
+  EXPECT_EQ(memory, 1);
+
+  fill(0.25f, 0.6f);  // 0.25 .. 0.85: the range now allows a transparent brick, none is
+  EXPECT_TRUE(frame(memory, scan, flags)) << "scanned, then classified";
+  want = direct(want_flags);
+  EXPECT_EQ(flags, want_flags);
+  EXPECT_TRUE(std::none_of(flags.begin(), flags.end(), [](std::uint8_t f) { return f != 0; }));
+  EXPECT_EQ(memory, 0) << "the next frame takes the one pass";
+  EXPECT_TRUE(frame(memory, scan, flags));
+  EXPECT_EQ(flags, want_flags);
+  EXPECT_EQ(memory, 0);
+
+  // A transparent corner (the first brick's footprint, storage cells 0 .. 9 on each axis):
+  // flagged as the direct pass flags it.
+  for (std::int64_t k = 0; k < 11; ++k)
+    for (std::int64_t j = 0; j < 11; ++j)
+      for (std::int64_t i = 0; i < 11; ++i) block.data[static_cast<std::size_t>(i + 22 * (j + 14 * k))] = 0.1f;
+  EXPECT_TRUE(frame(memory, scan, flags));
+  want = direct(want_flags);
+  EXPECT_EQ(flags, want_flags);
+  EXPECT_TRUE(std::any_of(flags.begin(), flags.end(), [](std::uint8_t f) { return f != 0; }));
+  EXPECT_EQ(scan.lo, want.lo);
+  EXPECT_EQ(scan.non_finite, want.non_finite);
+}
+
 }  // namespace
 }  // namespace helio

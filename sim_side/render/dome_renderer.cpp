@@ -120,11 +120,11 @@ DomeFrame DomeRenderer::render(const DomeView& view, const MetricGeometry& grid,
     // the tubes' events leave out those in transparent bricks. A block that draws nothing is
     // only scanned. Lines alone: |B| is not drawn, nothing is scanned.
     const bool skip = view.skip_empty && p.volume_on && (buckets.empty() || !view.preintegrate);
-    if (all_visible_.size() < blocks.size()) all_visible_.resize(blocks.size(), 0);
+    if (scan_first_.size() < blocks.size()) scan_first_.resize(blocks.size(), 0);
     std::vector<std::uint8_t> flags;
     BlockScan scan;
     const bool classified =
-        p.volume_on && scan_block_for_skipping(block, skip && rt_->host_memory && !fp.empty(), all_visible_[bi], kBrick,
+        p.volume_on && scan_block_for_skipping(block, skip && rt_->host_memory && !fp.empty(), scan_first_[bi], kBrick,
                                                lut, normalization, host_threads_, scan, flags);
     frame.non_finite_cells += scan.non_finite;
     if (fp.empty()) {

@@ -187,12 +187,12 @@ VolumeFrame VolumeRenderer::render(const VolumeView& view, const MetricGeometry&
     // On a host-memory device the brick flags come from the host, in the pass that scans the
     // block; otherwise the block is scanned here and classified by the device below. A block
     // that draws nothing is only scanned (its non-finite cells are counted all the same).
-    if (all_visible_.size() < blocks.size()) all_visible_.resize(blocks.size(), 0);
+    if (scan_first_.size() < blocks.size()) scan_first_.resize(blocks.size(), 0);
     std::vector<std::uint8_t> flags;
     BlockScan scan;
     const bool classified =
         volume_on && scan_block_for_skipping(block, view.skip_empty && rt_->host_memory && !fp.empty(),
-                                             all_visible_[bi], kBrick, lut, normalization, host_threads_, scan, flags);
+                                             scan_first_[bi], kBrick, lut, normalization, host_threads_, scan, flags);
     frame.non_finite_cells += scan.non_finite;
     if (fp.empty()) {
       frame.tiles.push_back(std::move(tile));  // outside the region or the image: header only

@@ -90,11 +90,11 @@ class VolumeRenderer {
   DeviceBuffer tube_segs_, tube_offsets_, tube_items_, tube_strength_, tube_lut_;
   DeviceBuffer encoded_;  // the wire's bytes of a footprint (device_tile_builder.hpp)
   PreintegrationCache preintegration_;
-  // Per block: its last host classification found no transparent brick. Then the next frame
-  // scans first and classifies only if the range says it could skip something, so a dense
-  // field pays scan_block alone, as without skipping. (A hint for speed; the flags, and so
-  // the image, do not depend on it.)
-  std::vector<std::uint8_t> all_visible_;
+  // Per block: its last range allowed no transparent brick. Then the next frame scans first
+  // and classifies only if the range now says it could skip something, so such a field pays
+  // scan_block alone, as without skipping; otherwise it takes the one pass that scans and
+  // classifies. (A hint for speed; the flags, and so the image, do not depend on it.)
+  std::vector<std::uint8_t> scan_first_;
   int host_threads_ = 1;  // threads of the host classification (the device's compute units)
 };
 
