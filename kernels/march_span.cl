@@ -11,10 +11,12 @@
 #endif
 
 // Samples k0 .. k0 + m - 1 of the ray: straight RGBA from the LUT, zero for a non-finite
-// value (trilinear_at, helio_lookup_rgba, in loops of their own: trilinear_chunk); the two
-// LUT entries of each sample (eight neighbouring floats) are copied in a loop the compiler
-// does not vectorize, as the corners are. `norm.log_scale` picks a loop of its own (log10 is
-// a call that would keep the others scalar).
+// value (trilinear_at, helio_lookup_rgba, in loops of their own: trilinear_chunk). The two
+// LUT entries of each sample are read by the vector loop that mixes them: the LUT (4 KiB at
+// 256 entries) stays in L1, and a copy into a private array first, as the corners are
+// copied, only added the stores that the loop's gathers then read back (2-5% of the frame,
+// docs/PERFORMANCE.md). `norm.log_scale` picks a loop of its own (log10 is a call that would
+// keep the others scalar).
 __attribute__((always_inline)) inline void march_chunk(__global const float* field, int3 blo, int3 bn,
                                                        const float oc[3], const float dc[3], float ds,
                                                        __global const float* lutf, Normalization norm, int k0, int m,
@@ -28,18 +30,14 @@ __attribute__((always_inline)) inline void march_chunk(__global const float* fie
     for (int j = 0; j < m; ++j) le[j] = helio_lut_entry(norm.n_lut, helio_normalize(norm, v[j]), &lw[j]);
   else
     for (int j = 0; j < m; ++j) le[j] = helio_lut_entry(norm.n_lut, helio_normalize_f(norm, v[j]), &lw[j]);
-  // A plain copy of eight floats (faster here than vload8).
-  float e[HELIO_MARCH_CHUNK][8];
-#pragma clang loop vectorize(disable)
-  for (int j = 0; j < m; ++j)
-    for (int c = 0; c < 8; ++c) e[j][c] = lutf[le[j] + c];
   for (int j = 0; j < m; ++j) {
     float f = lw[j];
     int ok = isfinite(v[j]);
-    sr[j] = ok ? helio_lut_mix(e[j][0], e[j][4], f) : 0.0f;
-    sg[j] = ok ? helio_lut_mix(e[j][1], e[j][5], f) : 0.0f;
-    sb[j] = ok ? helio_lut_mix(e[j][2], e[j][6], f) : 0.0f;
-    sa[j] = ok ? helio_lut_mix(e[j][3], e[j][7], f) : 0.0f;
+    __global const float* e = lutf + le[j];
+    sr[j] = ok ? helio_lut_mix(e[0], e[4], f) : 0.0f;
+    sg[j] = ok ? helio_lut_mix(e[1], e[5], f) : 0.0f;
+    sb[j] = ok ? helio_lut_mix(e[2], e[6], f) : 0.0f;
+    sa[j] = ok ? helio_lut_mix(e[3], e[7], f) : 0.0f;
   }
 }
 
