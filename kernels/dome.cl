@@ -55,7 +55,7 @@ __kernel void dome(DomeParams p, Normalization norm, __global const float* field
   float v = 1.0f - 2.0f * py / (float)p.height;
   float q = sqrt(u * u + v * v);
 
-  float A = 0.0f;
+  float T = 1.0f;  // the transmittance: alpha is 1 - T (march_span)
   float3 C = (float3)(0.0f);
   float entry = INFINITY;
   if (q <= 1.0f) {
@@ -89,8 +89,8 @@ __kernel void dome(DomeParams p, Normalization norm, __global const float* field
       // block or, with skipping, over its visible bricks only.
 #define DOME_MARCH(k_from, k_to)                                                                                  \
   (HELIO_PREINTEGRATE ? march_segments(field, blo, bn, oc, dc, ds, b0, t_hi, pi_table, pi_lut, pi_interval_log, norm, \
-                                       p.inv_ds0, p.early_term, k_from, k_to, &b_next, &C, &A)                   \
-                      : march_span(field, blo, bn, oc, dc, ds, lut, norm, p.early_term, k_from, k_to, &C, &A,      \
+                                       p.inv_ds0, p.early_term, k_from, k_to, &b_next, &C, &T)                   \
+                      : march_span(field, blo, bn, oc, dc, ds, lut, norm, p.early_term, k_from, k_to, &C, &T,      \
                                    no_shading, (float4)(0.0f)))
       int k_lim = HELIO_PREINTEGRATE ? k_end : k_hi;
       if (!p.tubes_on && p.volume_on && !p.skip_empty) DOME_MARCH(k, k_lim);
@@ -170,13 +170,13 @@ __kernel void dome(DomeParams p, Normalization norm, __global const float* field
         while (next_k == k) {
           if (HELIO_PREINTEGRATE && p.volume_on) {
             alive = march_segments(field, blo, bn, oc, dc, ds, b0, t_hi, pi_table, pi_lut, pi_interval_log, norm,
-                                   p.inv_ds0, p.early_term, k_seg, k, &b_next, &C, &A);
+                                   p.inv_ds0, p.early_term, k_seg, k, &b_next, &C, &T);
             k_seg = k;
             if (!alive) break;
           }
           float3 x = (float3)(oc[0] + t * dc[0], oc[1] + t * dc[1], oc[2] + t * dc[2]);
           alive = helio_composite_tube(
-              &ev, helio_tube_rgb(p.tube_mono, p.tube_rgb, tube_lut, tube_norm, tube_strength, blo, bn, x), &C, &A);
+              &ev, helio_tube_rgb(p.tube_mono, p.tube_rgb, tube_lut, tube_norm, tube_strength, blo, bn, x), &C, &T);
           if (!alive) break;
           next_k = helio_tube_event(p.eye, dw, tube_segs, tube_items, i0, i1, ds, k, k_hi, 0.0f, p.tube_per_t,
                                     p.tube_min, 0.0f, p.tube_px_per_t, ev.t, ev.id, &in_brick, &ev);
@@ -188,15 +188,15 @@ __kernel void dome(DomeParams p, Normalization norm, __global const float* field
         // Skipping: the run's samples all lie in its brick (by position, as its events' do), so
         // a transparent brick's are transparent and are left out.
         if (!HELIO_PREINTEGRATE && p.volume_on && !(p.skip_empty && (bricks[in_brick.brick] & HELIO_BRICK_TRANSPARENT)))
-          alive = march_span(field, blo, bn, oc, dc, ds, lut, norm, p.early_term, k, k_run, &C, &A, no_shading,
+          alive = march_span(field, blo, bn, oc, dc, ds, lut, norm, p.early_term, k, k_run, &C, &T, no_shading,
                              (float4)(0.0f));
         k = k_run;
       }
       if (HELIO_PREINTEGRATE && p.tubes_on && p.volume_on && alive)
         march_segments(field, blo, bn, oc, dc, ds, b0, t_hi, pi_table, pi_lut, pi_interval_log, norm, p.inv_ds0,
-                       p.early_term, k_seg, k_end, &b_next, &C, &A);
+                       p.early_term, k_seg, k_end, &b_next, &C, &T);
     }
   }
-  out[gx + p.fw * gy] = (float4)(C, A);
+  out[gx + p.fw * gy] = (float4)(C, 1.0f - T);
   depth[gx + p.fw * gy] = entry;
 }

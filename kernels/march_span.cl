@@ -87,8 +87,11 @@ __attribute__((always_inline)) inline void shade_chunk(__global const float* fie
   }
 }
 
-// Composites the lattice samples k_from .. k_to - 1 of the ray onto (C, A), front to back.
-// Returns 0 once the ray has ended early (alpha reached early_term on a visible sample).
+// Composites the lattice samples k_from .. k_to - 1 of the ray onto (C, T), front to back:
+// premultiplied colour and the transmittance T = 1 - alpha, which the whole ray carries, so
+// that each sample adds one multiply to the loop's chain (T *= 1 - a) rather than a subtract,
+// a multiply and an add (A += (1 - A) a; docs/PERFORMANCE.md). Returns 0 once the ray has
+// ended early (alpha reached early_term, T fell to 1 - early_term, on a visible sample).
 // In chunks: first the chunk's values and LUT entries, independent of each other (a loop the
 // compiler vectorizes, in scalar arithmetic), then the compositing in ray order. A non-finite
 // sample gets zero colour and alpha, which composites to exactly nothing, as skipping it
@@ -99,10 +102,11 @@ __attribute__((always_inline)) inline int march_span(__global const float* field
                                                      const float oc[3], const float dc[3], float ds,
                                                      __global const float4* lut, Normalization norm,
                                                      float early_term, int k_from, int k_to, float3* C_io,
-                                                     float* A_io, const float inv_h[3], float4 light) {
+                                                     float* T_io, const float inv_h[3], float4 light) {
   __global const float* lutf = (__global const float*)lut;
   float3 C = *C_io;
-  float A = *A_io;
+  float T = *T_io;
+  const float t_end = 1.0f - early_term;
   int alive = 1;
   for (int k0 = k_from; alive && k0 < k_to; k0 += HELIO_MARCH_CHUNK) {
     int m = min(HELIO_MARCH_CHUNK, k_to - k0);
@@ -113,19 +117,19 @@ __attribute__((always_inline)) inline int march_span(__global const float* field
     if (HELIO_SHADE) shade_chunk(field, blo, bn, oc, dc, ds, k0, m, inv_h, light, sr, sg, sb);
 
     for (int j = 0; j < m; ++j) {
-      float w = (1.0f - A) * sa[j];
+      float w = T * sa[j];
       float3 rgb = (float3)(sr[j], sg[j], sb[j]);
       C += w * rgb;
-      A += w;
+      T *= 1.0f - sa[j];
       // Only a visible sample can end the ray: with early_term_alpha = 0 a transparent one
       // must not, or skipping it would change the result.
-      if (w > 0.0f && A >= early_term) {
+      if (w > 0.0f && T <= t_end) {
         alive = 0;
         break;
       }
     }
   }
   *C_io = C;
-  *A_io = A;
+  *T_io = T;
   return alive;
 }

@@ -78,12 +78,12 @@ __attribute__((always_inline)) inline int march_part(__global const float* field
                                                      __global const float4* table, __global const float4* ref_lut,
                                                      __global const float* interval_log,
                                                      Normalization norm, float inv_ds0, float early_term, int k_from,
-                                                     int k_to, int* b_next, float3* C, float* A, const float inv_h[3],
+                                                     int k_to, int* b_next, float3* C, float* T, const float inv_h[3],
                                                      float4 light) {
   if (HELIO_PREINTEGRATE)
     return march_segments(field, blo, bn, oc, dc, ds, t_lo, t_hi, table, ref_lut, interval_log, norm, inv_ds0,
-                          early_term, k_from, k_to, b_next, C, A);
-  return march_span(field, blo, bn, oc, dc, ds, lut, norm, early_term, k_from, k_to, C, A, inv_h, light);
+                          early_term, k_from, k_to, b_next, C, T);
+  return march_span(field, blo, bn, oc, dc, ds, lut, norm, early_term, k_from, k_to, C, T, inv_h, light);
 }
 
 __kernel void raymarch(MarchParams p, Normalization norm, __global const float* field,
@@ -187,7 +187,7 @@ __kernel void raymarch(MarchParams p, Normalization norm, __global const float* 
     }
   }
 
-  float A = 0.0f;
+  float T = 1.0f;  // the transmittance: alpha is 1 - T (march_span)
   float3 C = (float3)(0.0f);
   if (hit_block) {
     int3 blo = (int3)(p.block_lo[0], p.block_lo[1], p.block_lo[2]);
@@ -213,7 +213,7 @@ __kernel void raymarch(MarchParams p, Normalization norm, __global const float* 
     const float4 light = (float4)(p.ambient, p.diffuse, p.specular, p.shininess);
 #define MARCH(k_from, k_to)                                                                                       \
   march_part(field, blo, bn, oc, dc, ds, b0, t_stop, lut, pi_table, pi_lut, pi_interval_log, norm, p.inv_ds0,      \
-             p.early_term, k_from, k_to, &b_next, &C, &A, p.inv_h, light)
+             p.early_term, k_from, k_to, &b_next, &C, &T, p.inv_h, light)
     // The samples composited are the lattice samples with t < t_stop outside transparent
     // bricks, in ray order, so skipping changes no bit. Without skipping or tubes that is one
     // span. Otherwise the ray walks the bricks in order (a 3D DDA: each brick's exit is its
@@ -280,7 +280,7 @@ __kernel void raymarch(MarchParams p, Normalization norm, __global const float* 
             float tk = (float)tube_k * ds;
             float3 xk = (float3)(oc[0] + tk * dc[0], oc[1] + tk * dc[1], oc[2] + tk * dc[2]);
             alive = helio_composite_tube(
-                &ev, helio_tube_rgb(p.tube_mono, p.tube_rgb, tube_lut, tube_norm, tube_strength, blo, bn, xk), &C, &A);
+                &ev, helio_tube_rgb(p.tube_mono, p.tube_rgb, tube_lut, tube_norm, tube_strength, blo, bn, xk), &C, &T);
             if (!alive) break;
           }
           if (!alive) break;
@@ -318,10 +318,9 @@ __kernel void raymarch(MarchParams p, Normalization norm, __global const float* 
     }
 #undef MARCH
   }
-  if (owns_spine) {
-    float w = 1.0f - A;
-    C += w * (float3)(p.spine_rgb[0], p.spine_rgb[1], p.spine_rgb[2]);
-    A += w;
+  if (owns_spine) {  // opaque: what light is left takes its colour
+    C += T * (float3)(p.spine_rgb[0], p.spine_rgb[1], p.spine_rgb[2]);
+    T = 0.0f;
   }
-  out[gx + p.fw * gy] = (float4)(C, A);
+  out[gx + p.fw * gy] = (float4)(C, 1.0f - T);
 }

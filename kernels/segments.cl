@@ -28,13 +28,14 @@ __attribute__((always_inline)) inline int march_segments(__global const float* f
                                                          __global const float4* ref_lut,
                                                          __global const float* interval_log, Normalization norm,
                                                          float inv_ds0, float early_term, int b_from, int b_to,
-                                                         int* b_next, float3* C_io, float* A_io) {
+                                                         int* b_next, float3* C_io, float* T_io) {
   b_from = max(b_from, *b_next);
   if (b_from > b_to) return 1;
   *b_next = b_to + 1;
   int n = norm.n_lut;
   float3 C = *C_io;
-  float A = *A_io;
+  float T = *T_io;  // the transmittance, as march_span carries it
+  const float t_end = 1.0f - early_term;
   float t_front = (float)(b_from - 1) * ds;
   int front_cut = !(t_front >= t_lo);
   t_front = front_cut ? t_lo : t_front;
@@ -94,10 +95,10 @@ __attribute__((always_inline)) inline int march_segments(__global const float* f
         sb[j] = s.z;
         sa[j] = s.w;
       }
-      float w = (1.0f - A) * sa[j];
-      C += (1.0f - A) * (float3)(sr[j], sg[j], sb[j]);
-      A += w;
-      if (w > 0.0f && A >= early_term) {
+      float w = T * sa[j];
+      C += T * (float3)(sr[j], sg[j], sb[j]);
+      T *= 1.0f - sa[j];
+      if (w > 0.0f && T <= t_end) {
         alive = 0;
         break;
       }
@@ -105,7 +106,7 @@ __attribute__((always_inline)) inline int march_segments(__global const float* f
     x_front = xs[m];
   }
   *C_io = C;
-  *A_io = A;
+  *T_io = T;
   return alive;
 }
 

@@ -139,14 +139,15 @@ inline float3 helio_tube_rgb(int mono, const float mono_rgb[3], __global const f
   return helio_lookup(lut, norm.n_lut, helio_normalize(norm, trilinear(strength, blo, bn, x))).xyz;
 }
 
-// Composites the event over (C, A), front to back; returns 0 when it is opaque (the ray ends).
-inline int helio_composite_tube(const TubeEvent* ev, float3 rgb, float3* C, float* A) {
-  float w = (1.0f - *A) * ev->alpha;
+// Composites the event over (C, T), front to back (T the transmittance, as march_span
+// carries it); returns 0 when it is opaque (the ray ends).
+inline int helio_composite_tube(const TubeEvent* ev, float3 rgb, float3* C, float* T) {
+  float w = *T * ev->alpha;
   *C += w * ev->shade * rgb;
   if (ev->alpha >= 1.0f) {
-    *A = 1.0f;
+    *T = 0.0f;
     return 0;
   }
-  *A += w;
+  *T *= 1.0f - ev->alpha;
   return 1;
 }
