@@ -18,12 +18,10 @@ __attribute__((always_inline)) inline int pi_table_entry(int n, float xf, float 
   return 4 * (i + n * k);
 }
 
-// Bilinear between the cell's nodes: e[0..7] nodes (i, k) and (i + 1, k), e[8..15] the same at
-// k + 1, four floats each.
-__attribute__((always_inline)) inline void pi_table_mix(const float* e, float fx, float fy, float* r, float* g,
-                                                        float* b, float* a) {
-  const float* lo = e;
-  const float* hi = e + 8;
+// Bilinear between the cell's nodes: lo[0..7] nodes (i, k) and (i + 1, k), hi[0..7] the same
+// at k + 1, four floats each.
+__attribute__((always_inline)) inline void pi_table_mix(__global const float* lo, __global const float* hi, float fx,
+                                                        float fy, float* r, float* g, float* b, float* a) {
   float l0 = lo[0] + (lo[4] - lo[0]) * fx, h0 = hi[0] + (hi[4] - hi[0]) * fx;
   float l1 = lo[1] + (lo[5] - lo[1]) * fx, h1 = hi[1] + (hi[5] - hi[1]) * fx;
   float l2 = lo[2] + (lo[6] - lo[2]) * fx, h2 = hi[2] + (hi[6] - hi[2]) * fx;

@@ -55,22 +55,16 @@ __attribute__((always_inline)) inline int march_segments(__global const float* f
       for (int j = 0; j < m; ++j) xs[j + 1] = isfinite(v[j]) ? helio_normalize(norm, v[j]) : -1.0f;
     else
       for (int j = 0; j < m; ++j) xs[j + 1] = isfinite(v[j]) ? helio_normalize_f(norm, v[j]) : -1.0f;
-    // The table for every segment of the chunk, independent of each other (its cell's two
-    // rows of eight floats copied in a loop of their own, as the corners are, then mixed); a
-    // non-finite end gives 0, a cut segment is redone below.
+    // The table for every segment of the chunk, independent of each other: its cell's two
+    // rows of eight floats read by the loop that mixes them (copied first into a private
+    // array, as the corners are, the loop gathered them back from it: 10% slower at 400
+    // samples, docs/PERFORMANCE.md); a non-finite end gives 0, a cut segment is redone below.
     float fx[HELIO_MARCH_CHUNK], fy[HELIO_MARCH_CHUNK];
     int at[HELIO_MARCH_CHUNK];
     for (int j = 0; j < m; ++j) at[j] = pi_table_entry(n, xs[j], xs[j + 1], &fx[j], &fy[j]);
-    float e[HELIO_MARCH_CHUNK][16];
-#pragma clang loop vectorize(disable)
-    for (int j = 0; j < m; ++j)
-      for (int c = 0; c < 8; ++c) {
-        e[j][c] = tf[at[j] + c];
-        e[j][8 + c] = tf[at[j] + 4 * n + c];
-      }
     float sr[HELIO_MARCH_CHUNK], sg[HELIO_MARCH_CHUNK], sb[HELIO_MARCH_CHUNK], sa[HELIO_MARCH_CHUNK];
     for (int j = 0; j < m; ++j) {
-      pi_table_mix(e[j], fx[j], fy[j], &sr[j], &sg[j], &sb[j], &sa[j]);
+      pi_table_mix(tf + at[j], tf + at[j] + 4 * n, fx[j], fy[j], &sr[j], &sg[j], &sb[j], &sa[j]);
       if (!(xs[j] >= 0.0f && xs[j + 1] >= 0.0f)) sr[j] = sg[j] = sb[j] = sa[j] = 0.0f;
     }
     for (int j = 0; j < m; ++j) {
