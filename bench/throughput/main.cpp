@@ -74,6 +74,8 @@ struct Timing {
 // Best wall and CPU time of each method over `frames` rounds after one warm-up round. The
 // methods take turns within a round, so a change in the machine's load (it is shared)
 // reaches all of them alike; CPU time, summed over the threads, moves less with the load.
+// Every other round runs them in reverse order, so no method always follows the same one
+// (whose caches, threads and clocks it would inherit).
 // HELIO_BENCH_METHOD=i[,j...] runs those methods only (to profile one of them, or to compare
 // two without the others between them; the others are not reported).
 std::vector<Timing> best_of(int frames, const std::vector<std::function<void()>>& methods) {
@@ -90,7 +92,8 @@ std::vector<Timing> best_of(int frames, const std::vector<std::function<void()>>
     }
   }
   for (int round = 0; round <= frames; ++round)
-    for (std::size_t m = 0; m < methods.size(); ++m) {
+    for (std::size_t i = 0; i < methods.size(); ++i) {
+      const std::size_t m = round % 2 ? methods.size() - 1 - i : i;
       if (!run[m]) continue;
       const auto t0 = Clock::now();
       const double c0 = cpu_seconds();
