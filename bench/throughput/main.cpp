@@ -306,8 +306,9 @@ int cameras(OpenClRuntime& rt, std::int64_t n, int size, int frames, Csv& csv) {
   const ScalarBlock* sparse_ptr = &sparse;
   const std::vector<Rgba> sparse_lut =
       build_lut(*find_colormap("viridis"), std::vector<AlphaPoint>{{0.0, 0.0}, {0.05, 0.0}, {1.0, 0.004}}, 256);
-  // A renderer of its own: a renderer remembers per block whether its last classification
-  // found nothing transparent, which the two fields taking turns would reset every frame.
+  // A renderer of its own: a renderer remembers per block whether its last range allowed a
+  // transparent brick (which passes the next frame takes), and the two fields taking turns
+  // would flip that every frame.
   DomeRenderer sparse_renderer(rt);
   const auto dome_frame = [&](const ScalarBlock* const* b, bool skip) {
     return [&, b, skip] {
