@@ -12,8 +12,10 @@ HELIO_ABI_BEGIN
 #define HELIO_BRICK_TRANSPARENT 0x80
 #define HELIO_BRICK_RADIUS 0x7f
 #define HELIO_BRICK_OCTANTS 8
-// Pixels per side of a depth tile (sim_side/render/depth_tiles.hpp).
+// Pixels per side of a depth tile, and the most stretches of depth it keeps
+// (sim_side/render/depth_tiles.hpp).
 #define HELIO_DEPTH_TILE 8
+#define HELIO_DEPTH_SPANS 4
 // Cells of a row per work-item of the classification's first pass (bricks.cl, whose float16
 // vectors are this wide).
 #define HELIO_RANGE_VEC 16
@@ -49,8 +51,10 @@ typedef struct {
   // brick_plane); 0 when the flags hold the kind alone (tubes, no volume): no jumps then.
   helio_i32 brick_plane;
   // Depth tiles across the footprint (depth_tiles.hpp); 0: none, every ray walks its whole
-  // block interval.
+  // block interval. With them, the box of the block's visible bricks (code coordinates,
+  // grown by a cell), which clips each ray's stretches.
   helio_i32 depth_tiles_x;
+  helio_f32 visible_lo[3], visible_hi[3];
   // Shaded builds (-DHELIO_SHADE=1, shade.cl): headlight Blinn-Phong terms.
   helio_f32 ambient, diffuse, specular, shininess;
 } MarchParams;

@@ -194,14 +194,30 @@ __kernel void raymarch(MarchParams p, Normalization norm, __global const float* 
     int3 bn = (int3)(p.block_n[0], p.block_n[1], p.block_n[2]);
     int3 nbr = (int3)(p.brick_n[0], p.brick_n[1], p.brick_n[2]);
     float t_stop = fmin(b1, t_spine);
-    // The stretch of the ray where its tile sees visible bricks (depth_tiles.hpp): the brick
-    // walk starts and ends there, and a ray whose tile sees none is not walked.
+    // With depth tiles (depth_tiles.hpp), the ray's stretch inside the box of the visible
+    // bricks (which holds every stretch of the tiles).
     float t_begin = b0, t_end = t_stop;
+    __global const float2* spans = depth_tiles;
+    int n_spans = 0, s0 = 0;
     if (p.depth_tiles_x > 0) {
-      float2 tb = depth_tiles[gx / HELIO_DEPTH_TILE + p.depth_tiles_x * (gy / HELIO_DEPTH_TILE)];
-      t_begin = fmax(b0, tb.x);
-      t_end = fmin(t_stop, tb.y);
-      if (!(t_begin < t_end)) t_begin = t_end = b0;  // nothing to walk (and no infinite t_begin)
+      float v0, v1;
+      if (slab(oc, dc, p.visible_lo, p.visible_hi, &v0, &v1)) {
+        t_begin = fmax(b0, v0);
+        t_end = fmin(t_stop, v1);
+      }
+      // Then from the first of its tile's stretches that the ray reaches to the last, which
+      // gives the first sample; a ray that reaches none takes no sample.
+      spans = depth_tiles + HELIO_DEPTH_SPANS * (gx / HELIO_DEPTH_TILE + p.depth_tiles_x * (gy / HELIO_DEPTH_TILE));
+      while (n_spans < HELIO_DEPTH_SPANS && spans[n_spans].x < t_end) ++n_spans;
+      s0 = 0;
+      while (s0 < n_spans && !(spans[s0].y > t_begin)) ++s0;
+      if (s0 < n_spans) {
+        t_begin = fmax(t_begin, spans[s0].x);
+        t_end = fmin(t_end, spans[n_spans - 1].y);
+      } else {
+        t_end = t_begin;
+      }
+      if (!(t_begin < t_end)) t_begin = t_end = b0;  // nothing to march (and no infinite t_begin)
     }
     float ds = p.ds;
     float inv_dc[3];
@@ -215,8 +231,10 @@ __kernel void raymarch(MarchParams p, Normalization norm, __global const float* 
   march_part(field, blo, bn, oc, dc, ds, b0, t_stop, lut, pi_table, pi_lut, pi_interval_log, norm, p.inv_ds0,      \
              p.early_term, k_from, k_to, &b_next, &C, &T, p.inv_h, light)
     // The samples composited are the lattice samples with t < t_stop outside transparent
-    // bricks, in ray order, so skipping changes no bit. Without skipping or tubes that is one
-    // span. Otherwise the ray walks the bricks in order (a 3D DDA: each brick's exit is its
+    // bricks, in ray order, and maybe some inside them, which composite to exactly nothing
+    // (alpha 0: T and C keep their bits), so skipping changes no bit. Without skipping or
+    // tubes that is one span; with depth tiles, the tile's stretches. Otherwise (tubes,
+    // pre-integration) the ray walks the bricks in order (a 3D DDA: each brick's exit is its
     // nearest face crossing, (face - oc) / dc as a product with the reciprocal, the same
     // times the slab test gives to rounding), reading each flag and bucket once. A brick owns
     // the samples with t in [its entry, its exit); rounding can move a sample across a face by
@@ -227,6 +245,24 @@ __kernel void raymarch(MarchParams p, Normalization norm, __global const float* 
     // samples and tube events in order; an opaque tube event ends the ray.
     if (!(p.skip_empty || p.tubes_on)) {
       MARCH(k, max(first_sample(t_stop, ds), k));
+    } else if (p.depth_tiles_x > 0) {
+      // The samples in the tile's stretches (in order, disjoint up to rounding, which the
+      // running k absorbs), without walking the bricks: a step of the walk cost about as much
+      // as ten samples (docs/PERFORMANCE.md, "Stretches instead of the walk"). Never with
+      // tubes, whose buckets only the walk meets. One stretch is marched like a span without
+      // skipping, its first sample found above: the loop over stretches, taken for a single
+      // one, cost the peers' frame 2 ms.
+      if (n_spans - s0 <= 1) {
+        MARCH(k, max(first_sample(t_end, ds), k));
+      } else {
+        for (int s = s0; alive && s < n_spans; ++s) {
+          float lo = fmax(t_begin, spans[s].x), hi = fmin(t_end, spans[s].y);
+          if (!(lo < hi)) continue;
+          int k_from = max(first_sample(lo, ds), k), k_to = max(first_sample(hi, ds), k_from);
+          alive = MARCH(k_from, k_to);
+          k = k_to;
+        }
+      }
     } else if (t_begin < t_end) {
       // The brick of the first sample. (An arithmetic shift floors, so a point a rounding
       // error below the block lands on brick -1 and is clamped to 0.)

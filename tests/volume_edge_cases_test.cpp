@@ -234,6 +234,24 @@ TEST(VolumeEdgeCases, EmptySpaceSkippingIsBitwiseIdentical) {
     c.sc.camera.up = std::array<double, 3>{0.0, 1.0, 0.0};
     cases.push_back(c);
   }
+  for (const bool perspective : {false, true}) {
+    // Three nested shells: a ray through the middle crosses six walls with empty space
+    // between them, more stretches than a depth tile keeps (HELIO_DEPTH_SPANS), so the tiles
+    // both skip gaps and march the gaps they had to join; the eye inside the innermost.
+    Case c{perspective ? "nested shells, perspective, eye inside, 2 blocks" : "nested shells, ortho, 2 blocks", {},
+           {{{}, {27}, {}}}};
+    c.sc.field = make_field(CellBox{{0, 0, 0}, {64, 64, 64}}, 3, [](double x, double y, double z) {
+      const double r = std::sqrt((x - 32) * (x - 32) + (y - 32) * (y - 32) + (z - 32) * (z - 32)) / 32;
+      for (const double wall : {0.3, 0.6, 0.9})
+        if (std::fabs(r - wall) < 0.04) return 0.5 + 0.4 * std::cos(0.3 * x + 0.2 * y);
+      return 0.0;
+    });
+    c.sc.ramp = {{0.0, 0.0}, {0.05, 0.0}, {1.0, 0.2}};
+    c.sc.width = c.sc.height = 96;
+    c.sc.camera.mode = perspective ? CameraMode::perspective : CameraMode::orthographic;
+    if (perspective) c.sc.camera.position = std::array<double, 3>{0.52, 0.47, 0.55};
+    cases.push_back(c);
+  }
   for (const Case& c : cases) {
     const int clear = transparent_bricks(c.sc.field, c.sc.ramp, make_normalization(c.sc.min, c.sc.max, c.sc.log));
     EXPECT_GT(clear, 0) << c.name << ": the scene has nothing to skip";

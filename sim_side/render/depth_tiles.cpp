@@ -22,6 +22,41 @@ float float_above(double v) {
   return static_cast<double>(f) < v ? std::nextafter(f, std::numeric_limits<float>::infinity()) : f;
 }
 
+// A tile's stretches while they are gathered: disjoint, in increasing order. A new stretch
+// joins every one it overlaps; when it overlaps none and all are taken, the two neighbours
+// with the smallest gap between them become one (the gap's samples are then marched, and
+// they are transparent).
+struct Spans {
+  static constexpr int kMax = HELIO_DEPTH_SPANS;
+  double lo[kMax + 1], hi[kMax + 1];
+  int n = 0;
+
+  void add(double t0, double t1) {
+    int i = 0;
+    while (i < n && hi[i] < t0) ++i;  // the first that ends at or after t0
+    int j = i;
+    for (; j < n && lo[j] <= t1; ++j) t0 = std::min(t0, lo[j]), t1 = std::max(t1, hi[j]);
+    if (j > i) {  // joins i .. j - 1
+      lo[i] = t0, hi[i] = t1;
+      std::copy(lo + j, lo + n, lo + i + 1);
+      std::copy(hi + j, hi + n, hi + i + 1);
+      n -= j - i - 1;
+      return;
+    }
+    std::copy_backward(lo + i, lo + n, lo + n + 1);
+    std::copy_backward(hi + i, hi + n, hi + n + 1);
+    lo[i] = t0, hi[i] = t1;
+    if (++n <= kMax) return;
+    int g = 0;
+    for (int k = 1; k + 1 < n; ++k)
+      if (lo[k + 1] - hi[k] < lo[g + 1] - hi[g]) g = k;
+    hi[g] = hi[g + 1];
+    std::copy(lo + g + 2, lo + n, lo + g + 1);
+    std::copy(hi + g + 2, hi + n, hi + g + 1);
+    --n;
+  }
+};
+
 }  // namespace
 
 DepthTiles depth_tiles(const kernel_abi::MarchParams& p, std::span<const std::uint8_t> flags) {
@@ -30,17 +65,14 @@ DepthTiles depth_tiles(const kernel_abi::MarchParams& p, std::span<const std::ui
   DepthTiles d;
   d.nx = (p.fw + kTile - 1) / kTile;
   d.ny = (p.fh + kTile - 1) / kTile;
-  std::vector<double> lo(static_cast<std::size_t>(d.nx) * d.ny, kInf), hi(lo.size(), -kInf);
+  std::vector<Spans> spans(static_cast<std::size_t>(d.nx) * d.ny);
   const auto mark = [&](int tx0, int tx1, int ty0, int ty1, double t0, double t1) {
     for (int ty = ty0; ty <= ty1; ++ty)
-      for (int tx = tx0; tx <= tx1; ++tx) {
-        const std::size_t i = static_cast<std::size_t>(tx) + static_cast<std::size_t>(d.nx) * ty;
-        lo[i] = std::min(lo[i], t0);
-        hi[i] = std::max(hi[i], t1);
-      }
+      for (int tx = tx0; tx <= tx1; ++tx) spans[static_cast<std::size_t>(tx) + static_cast<std::size_t>(d.nx) * ty].add(t0, t1);
   };
   const int nb[3] = {p.brick_n[0], p.brick_n[1], p.brick_n[2]};
   const V3 eye{p.eye[0], p.eye[1], p.eye[2]};
+  int first[3] = {nb[0], nb[1], nb[2]}, last[3] = {-1, -1, -1};  // the visible bricks' box
   for (int bz = 0; bz < nb[2]; ++bz)
     for (int by = 0; by < nb[1]; ++by)
       for (int bx = 0; bx < nb[0]; ++bx) {
@@ -52,6 +84,8 @@ DepthTiles depth_tiles(const kernel_abi::MarchParams& p, std::span<const std::ui
         const int b[3] = {bx, by, bz};
         V3 box_lo, box_hi;
         for (int a = 0; a < 3; ++a) {
+          first[a] = std::min(first[a], b[a]);
+          last[a] = std::max(last[a], b[a]);
           const double c0 = p.block_lo[a] + (b[a] << p.brick_shift) - 1.0;
           const double c1 = p.block_lo[a] + std::min((b[a] + 1) << p.brick_shift, p.block_n[a]) + 1.0;
           box_lo[a] = (c0 - p.centre_code[a]) / p.inv_h[a];
@@ -100,13 +134,60 @@ DepthTiles depth_tiles(const kernel_abi::MarchParams& p, std::span<const std::ui
         const double gy0 = std::floor(py0 - 0.5) - 1.0 - p.fy0, gy1 = std::ceil(py1 - 0.5) + 1.0 - p.fy0;
         if (gx1 < 0 || gy1 < 0 || gx0 >= p.fw || gy0 >= p.fh) continue;
         const auto tile = [](double g, int n) { return static_cast<int>(std::clamp(g, 0.0, n - 1.0)) / kTile; };
-        mark(tile(gx0, p.fw), tile(gx1, p.fw), tile(gy0, p.fh), tile(gy1, p.fh), t0, t1);
+        const int tx0 = tile(gx0, p.fw), tx1 = tile(gx1, p.fw), ty0 = tile(gy0, p.fh), ty1 = tile(gy1, p.fh);
+        if (p.perspective) {
+          mark(tx0, tx1, ty0, ty1, t0, t1);
+          continue;
+        }
+        // Orthographic: a ray of the tile is eye + u right + v up + t fwd, with (u, v) over its
+        // pixels' centres. On each axis the times the ray enters and leaves the brick's slab
+        // are linear in (u, v), so over the tile the least entry and the greatest exit lie at
+        // its corners; every ray of the tile meets the brick within [the greatest of the least
+        // entries, the least of the greatest exits], and none does when that is empty.
+        double e0[3], eu[3], ev[3], x0[3];  // entry = e0 + eu u + ev v; exit = x0 + eu u + ev v
+        bool bound[3];
+        for (int a = 0; a < 3; ++a) {
+          const double f = p.fwd[a];
+          bound[a] = std::fabs(f) > 1e-12;
+          if (!bound[a]) continue;
+          e0[a] = ((f > 0 ? box_lo[a] : box_hi[a]) - eye[a]) / f;
+          x0[a] = ((f > 0 ? box_hi[a] : box_lo[a]) - eye[a]) / f;
+          eu[a] = -p.right[a] / f;
+          ev[a] = -p.up[a] / f;
+        }
+        const double su = p.ortho_height * static_cast<double>(p.aspect) / p.width, sv = p.ortho_height / p.height;
+        for (int ty = ty0; ty <= ty1; ++ty) {
+          // v falls as py grows: the tile's first row has the greatest.
+          const double va = (0.5 * p.height - (p.fy0 + ty * kTile + 0.5)) * sv;
+          const double vb = (0.5 * p.height - (p.fy0 + std::min(ty * kTile + kTile, p.fh) - 0.5)) * sv;
+          for (int tx = tx0; tx <= tx1; ++tx) {
+            const double ua = (p.fx0 + tx * kTile + 0.5 - 0.5 * p.width) * su;
+            const double ub = (p.fx0 + std::min(tx * kTile + kTile, p.fw) - 0.5 - 0.5 * p.width) * su;
+            double lo = t0, hi = t1;  // the corners' depths already bound it
+            for (int a = 0; a < 3; ++a) {
+              if (!bound[a]) continue;
+              const double du0 = eu[a] * ua, du1 = eu[a] * ub, dv0 = ev[a] * va, dv1 = ev[a] * vb;
+              lo = std::max(lo, e0[a] + std::min(du0, du1) + std::min(dv0, dv1));
+              hi = std::min(hi, x0[a] + std::max(du0, du1) + std::max(dv0, dv1));
+            }
+            if (lo <= hi) spans[static_cast<std::size_t>(tx) + static_cast<std::size_t>(d.nx) * ty].add(lo, hi);
+          }
+        }
       }
-  d.bounds.resize(2 * lo.size());
-  for (std::size_t i = 0; i < lo.size(); ++i) {
-    const bool seen = lo[i] <= hi[i];
-    d.bounds[2 * i] = seen ? float_below(lo[i]) : std::numeric_limits<float>::infinity();
-    d.bounds[2 * i + 1] = seen ? float_above(hi[i]) : -std::numeric_limits<float>::infinity();
+  // Rounded outwards to floats, a stretch may touch the next one: that keeps both.
+  constexpr float kFloatInf = std::numeric_limits<float>::infinity();
+  d.bounds.assign(2 * HELIO_DEPTH_SPANS * spans.size(), kFloatInf);
+  for (std::size_t i = 0; i < spans.size(); ++i)
+    for (int s = 0; s < HELIO_DEPTH_SPANS; ++s) {
+      const bool used = s < spans[i].n;
+      float* out = d.bounds.data() + 2 * (HELIO_DEPTH_SPANS * i + s);
+      out[0] = used ? float_below(spans[i].lo[s]) : kFloatInf;
+      out[1] = used ? float_above(spans[i].hi[s]) : -kFloatInf;
+    }
+  // The box in code coordinates, the bricks grown by a cell as above (whole cells: exact).
+  for (int a = 0; a < 3 && last[0] >= 0; ++a) {
+    d.box_lo[a] = static_cast<float>(p.block_lo[a] + (first[a] << p.brick_shift) - 1);
+    d.box_hi[a] = static_cast<float>(p.block_lo[a] + std::min((last[a] + 1) << p.brick_shift, p.block_n[a]) + 1);
   }
   return d;
 }

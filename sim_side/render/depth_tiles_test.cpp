@@ -1,6 +1,9 @@
-// Depth tiles must hold, for every ray of a tile, every stretch of it inside a visible brick:
-// checked ray by ray against each visible brick's box for random bricks, orthographic and
-// perspective cameras, eyes far, near and inside the block, and cut footprints.
+// Depth tiles must hold, for every ray of a tile, every stretch of it inside a visible brick,
+// in one of the tile's stretches and inside the visible bricks' box: checked ray by ray
+// against each visible brick's box for random bricks, orthographic and perspective cameras,
+// eyes far, near and inside the block, and cut footprints. And they must leave out what they
+// can: the gap between two bricks one behind the other, and, for orthographic views, most of
+// what lies around the rays' own stretches.
 #include "sim_side/render/depth_tiles.hpp"
 
 #include <gtest/gtest.h>
@@ -101,17 +104,27 @@ TEST(DepthTiles, HoldEveryVisibleStretchOfEveryRay) {
     const DepthTiles dt = depth_tiles(p, flags);
     ASSERT_EQ(dt.nx, (p.fw + HELIO_DEPTH_TILE - 1) / HELIO_DEPTH_TILE);
     ASSERT_EQ(dt.ny, (p.fh + HELIO_DEPTH_TILE - 1) / HELIO_DEPTH_TILE);
-    ASSERT_EQ(dt.bounds.size(), 2u * dt.nx * dt.ny);
+    ASSERT_EQ(dt.bounds.size(), 2u * HELIO_DEPTH_SPANS * dt.nx * dt.ny);
     for (int ty = 0; ty < dt.ny; ++ty)
       for (int tx = 0; tx < dt.nx; ++tx) {
         ++tiles;
-        empty_tiles += dt.bounds[2 * (tx + dt.nx * ty)] > dt.bounds[2 * (tx + dt.nx * ty) + 1];
+        const float* sp = &dt.bounds[2 * HELIO_DEPTH_SPANS * (tx + dt.nx * ty)];
+        empty_tiles += sp[0] > sp[1];
+        // In increasing order, the unused ones last.
+        for (int k = 1; k < HELIO_DEPTH_SPANS; ++k) {
+          if (sp[2 * k] > sp[2 * k + 1]) {
+            EXPECT_TRUE(sp[2 * k] == INFINITY && sp[2 * k + 1] == -INFINITY);
+            continue;
+          }
+          EXPECT_LE(sp[2 * k - 2], sp[2 * k - 1]) << "a used stretch after an unused one";
+          EXPECT_LE(sp[2 * k - 1], sp[2 * k]) << "stretches out of order or overlapping";
+        }
       }
     for (int gy = 0; gy < p.fh; ++gy)
       for (int gx = 0; gx < p.fw; ++gx) {
         const Ray r = camera_ray(p, p.fx0 + gx + 0.5, p.fy0 + gy + 0.5);
         const std::size_t t = static_cast<std::size_t>(gx / HELIO_DEPTH_TILE + dt.nx * (gy / HELIO_DEPTH_TILE));
-        const double lo = dt.bounds[2 * t], hi = dt.bounds[2 * t + 1];
+        const float* sp = &dt.bounds[2 * HELIO_DEPTH_SPANS * t];
         for (int bz = 0; bz < p.brick_n[2]; ++bz)
           for (int by = 0; by < p.brick_n[1]; ++by)
             for (int bx = 0; bx < p.brick_n[0]; ++bx) {
@@ -133,15 +146,99 @@ TEST(DepthTiles, HoldEveryVisibleStretchOfEveryRay) {
               }
               if (!(t0 < t1)) continue;
               ++checked;
-              ASSERT_LE(lo, t0) << "trial " << trial << " pixel " << gx << "," << gy << " brick " << bx << "," << by
-                                << "," << bz;
-              ASSERT_GE(hi, t1) << "trial " << trial << " pixel " << gx << "," << gy << " brick " << bx << "," << by
-                                << "," << bz;
+              bool held = false;
+              for (int k = 0; k < HELIO_DEPTH_SPANS; ++k) held = held || (sp[2 * k] <= t0 && sp[2 * k + 1] >= t1);
+              ASSERT_TRUE(held) << "trial " << trial << " pixel " << gx << "," << gy << " brick " << bx << "," << by
+                                << "," << bz << ": its stretch " << t0 << ".." << t1 << " in no stretch of the tile";
+              // The brick, grown by a cell, lies in the box.
+              for (int a = 0; a < 3; ++a) {
+                ASSERT_LE(dt.box_lo[a], p.block_lo[a] + 8.0 * b[a] - 1.0) << "trial " << trial << " axis " << a;
+                ASSERT_GE(dt.box_hi[a], p.block_lo[a] + std::min(8 * (b[a] + 1), n[a]) + 1.0) << "trial " << trial << " axis " << a;
+              }
             }
       }
   }
   EXPECT_GT(checked, 10000);
   EXPECT_GT(empty_tiles, tiles / 20) << "the tiles should leave out much of the sparse views";
+}
+
+// An orthographic view along `dir` at the centre of a block of n cells (cell size 1, the
+// local world origin at the block's centre), the whole image its footprint.
+kernel_abi::MarchParams ortho_view(const int n[3], const float dir[3], int image) {
+  kernel_abi::MarchParams p{};
+  float fwd[3] = {dir[0], dir[1], dir[2]};
+  normalize3(fwd);
+  float helper[3] = {0.0f, 1.0f, 0.0f}, right[3], up[3];
+  if (std::fabs(fwd[1]) > 0.9f) helper[1] = 0.0f, helper[2] = 1.0f;
+  cross(fwd, helper, right);
+  normalize3(right);
+  cross(right, fwd, up);
+  const float back = static_cast<float>(n[0] + n[1] + n[2]);  // outside the block
+  for (int a = 0; a < 3; ++a) {
+    p.block_n[a] = n[a];
+    p.brick_n[a] = (n[a] + 7) / 8;
+    p.inv_h[a] = 1.0f;
+    p.centre_code[a] = 0.5f * static_cast<float>(n[a]);
+    p.eye[a] = -back * fwd[a], p.fwd[a] = fwd[a], p.right[a] = right[a], p.up[a] = up[a];
+  }
+  p.brick_shift = 3;
+  p.width = p.height = p.fw = p.fh = image;
+  p.aspect = 1.0f;
+  p.ortho_height = 1.8f * static_cast<float>(std::max({n[0], n[1], n[2]}));
+  return p;
+}
+
+TEST(DepthTiles, LeaveOutTheGapsBetweenBricksOneBehindAnother) {
+  // One column of 11 bricks seen straight down it, every other one visible: six stretches
+  // along each ray, five gaps of a brick less the grown cells. A tile keeps
+  // HELIO_DEPTH_SPANS of them, joining the closest, and leaves the other gaps out.
+  const int n[3] = {8, 8, 88};
+  const float down[3] = {0.0f, 0.0f, -1.0f};
+  const kernel_abi::MarchParams p = ortho_view(n, down, 16);
+  std::vector<std::uint8_t> flags(11, HELIO_BRICK_TRANSPARENT);
+  for (int bz = 0; bz < 11; bz += 2) flags[static_cast<std::size_t>(bz)] = 0;
+  const DepthTiles dt = depth_tiles(p, flags);
+  int seen = 0;
+  for (int t = 0; t < dt.nx * dt.ny; ++t) {
+    const float* sp = &dt.bounds[2 * HELIO_DEPTH_SPANS * t];
+    if (!(sp[0] <= sp[1])) continue;  // beside the column
+    ++seen;
+    double length = 0.0;
+    int used = 0;
+    for (int k = 0; k < HELIO_DEPTH_SPANS; ++k)
+      if (sp[2 * k] <= sp[2 * k + 1]) length += sp[2 * k + 1] - sp[2 * k], ++used;
+    EXPECT_EQ(used, std::min(6, HELIO_DEPTH_SPANS)) << "tile " << t;
+    // Each gap is 8 - 2 cells; those not joined are left out.
+    const int left_out = std::min(6, HELIO_DEPTH_SPANS) - 1;
+    EXPECT_LE(length, 90.0 - 6.0 * left_out + 0.01) << "tile " << t;
+  }
+  EXPECT_GT(seen, 0);
+}
+
+TEST(DepthTiles, OrthographicStretchesFollowEachTilesRays) {
+  // One visible brick seen along a diagonal: a tile's stretch is where its own rays cross the
+  // brick, not the brick's whole depth (its 8 + 2 cells a side span 10 sqrt(3) along the
+  // diagonal, which only the rays through its middle come near).
+  const int n[3] = {24, 24, 24};
+  const float diagonal[3] = {-1.0f, -0.8f, -0.6f};
+  const kernel_abi::MarchParams p = ortho_view(n, diagonal, 64);
+  std::vector<std::uint8_t> flags(27, HELIO_BRICK_TRANSPARENT);
+  flags[13] = 0;  // the middle brick
+  const DepthTiles dt = depth_tiles(p, flags);
+  double full = 0.0;  // the grown brick's depth along fwd
+  for (int a = 0; a < 3; ++a) full += 10.0 * std::fabs(p.fwd[a]);
+  double sum = 0.0;
+  int seen = 0;
+  for (int t = 0; t < dt.nx * dt.ny; ++t) {
+    const float* sp = &dt.bounds[2 * HELIO_DEPTH_SPANS * t];
+    if (!(sp[0] <= sp[1])) continue;
+    ++seen;
+    sum += (sp[1] - sp[0]) / full;
+  }
+  ASSERT_GT(seen, 0);
+  std::printf("[depth tiles] one brick along a diagonal: %d tiles, mean stretch %.2f of the brick's depth\n", seen,
+              sum / seen);
+  EXPECT_LT(sum / seen, 0.7);
 }
 
 }  // namespace

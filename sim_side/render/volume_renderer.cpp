@@ -4,7 +4,6 @@
 #include <cmath>
 #include <limits>
 #include <stdexcept>
-#include <thread>
 
 #include "kernels/march_params.h"
 #include "sim_side/fieldlines/fieldline_segments.hpp"
@@ -215,36 +214,31 @@ VolumeFrame VolumeRenderer::render(const VolumeView& view, const MetricGeometry&
       // A block with no transparent brick is marched as one span, without the brick walk:
       // the walk cost about 40% of the march on a dense field (docs/PERFORMANCE.md, "Skipping
       // on dense fields"), and skipping changes no bit, so the tile is the same either way.
-      // Otherwise the flags get jump reaches, one plane per octant of ray directions
-      // (brick_octant_reach), so the walk crosses a stretch of one kind a cube of bricks at a
-      // time rather than brick by brick.
       p.skip_empty = block_skips(*rt_, classify_, field_buf, {p.block_n[0], p.block_n[1], p.block_n[2]}, kBrick, norm,
                                  lut_buf, brick_buf, scan, classified, lut, normalization, flags)
                          ? 1
                          : 0;
-      if (p.skip_empty && !tubes) {  // tubes: every brick is walked, to meet their buckets
-        // Pre-integrated segments are cut at the block's faces, so their rays keep the block's
-        // whole interval. The depth tiles and the reaches both read only the flags: with a
-        // second host thread allowed they are built side by side (each took about 0.5 ms of
-        // a 256^3 block's fixed per-frame cost, docs/PERFORMANCE.md).
-        DepthTiles tiles;
-        {
-          std::jthread beside;
-          if (!view.preintegrate) {
-            const auto build = [&tiles, &p, &flags] { tiles = depth_tiles(p, flags); };
-            if (host_threads_ > 1) beside = std::jthread(build);
-            else build();
-          }
-          const std::vector<std::uint8_t> reach =
-              brick_octant_reach(flags, {p.brick_n[0], p.brick_n[1], p.brick_n[2]}, ray_octants(p));
-          rt_->queue.enqueueWriteBuffer(brick_buf, CL_TRUE, 0, reach.size(), reach.data());
-        }  // joined here
-        p.brick_plane = static_cast<cl_int>(n_bricks);
-        if (!view.preintegrate) {
-          upload(*rt_, depth_tiles_, tiles.bounds);
-          p.depth_tiles_x = tiles.nx;
+      if (p.skip_empty && !tubes && !view.preintegrate) {
+        // Point samples: each ray takes its tile's stretches (depth_tiles.hpp) and walks no
+        // brick, so the kernel reads no flag.
+        const DepthTiles tiles = depth_tiles(p, flags);
+        upload(*rt_, depth_tiles_, tiles.bounds);
+        p.depth_tiles_x = tiles.nx;
+        for (int a = 0; a < 3; ++a) {
+          p.visible_lo[a] = tiles.box_lo[a];
+          p.visible_hi[a] = tiles.box_hi[a];
         }
-      } else if (p.skip_empty && classified) {
+      } else if (p.skip_empty && !tubes) {
+        // Pre-integrated segments are cut at the block's faces, so their rays walk the block's
+        // whole interval (a segment that ends in a visible brick starts in the brick before).
+        // The flags get jump reaches, one plane per octant of ray directions
+        // (brick_octant_reach), so the walk crosses a stretch of one kind a cube of bricks at a
+        // time rather than brick by brick.
+        const std::vector<std::uint8_t> reach =
+            brick_octant_reach(flags, {p.brick_n[0], p.brick_n[1], p.brick_n[2]}, ray_octants(p));
+        rt_->queue.enqueueWriteBuffer(brick_buf, CL_TRUE, 0, reach.size(), reach.data());
+        p.brick_plane = static_cast<cl_int>(n_bricks);
+      } else if (p.skip_empty && classified) {  // tubes: every brick is walked, to meet their buckets
         rt_->queue.enqueueWriteBuffer(brick_buf, CL_TRUE, 0, n_bricks, flags.data());
       }
     }
