@@ -27,6 +27,15 @@
 
 #include "march_params.h"
 
+// The brick walk, the point march's way through the bricks when the frame has tubes (their
+// buckets are met brick by brick), and the pre-integrated march's: a build of its own too
+// (-DHELIO_BRICK_WALK=1, always with pre-integration). Without tubes the point march takes
+// its depth tiles' stretches, and with the walk's code compiled in beside them, never run,
+// the peers' frame took 5% longer.
+#ifndef HELIO_BRICK_WALK
+#define HELIO_BRICK_WALK HELIO_PREINTEGRATE
+#endif
+
 // Headlight shading: a build of its own too (the host passes -DHELIO_SHADE=1), so the unshaded
 // march carries none of its code. Never together with pre-integration.
 #ifndef HELIO_SHADE
@@ -263,7 +272,7 @@ __kernel void raymarch(MarchParams p, Normalization norm, __global const float* 
           k = k_to;
         }
       }
-    } else if (t_begin < t_end) {
+    } else if (HELIO_BRICK_WALK && t_begin < t_end) {
       // The brick of the first sample. (An arithmetic shift floors, so a point a rounding
       // error below the block lands on brick -1 and is clamped to 0.)
       float3 x = (float3)(oc[0] + t * dc[0], oc[1] + t * dc[1], oc[2] + t * dc[2]);

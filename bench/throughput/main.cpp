@@ -15,7 +15,8 @@
 //   bench-throughput [--quick] [--frames N] [--device SPEC] [--csv PATH] [--only march|slice|camera]
 //                    [--march N:SIZE]  (one march case only: an N^3 field, a SIZE^2 image)
 //                    [--slice N:SIZE]  (one slice case only: an N^2 field, a SIZE^2 image)
-//                    [--field dense|sparse]  (one of the two fields only, to profile it)
+//                    [--field dense|sparse|shell]  (one field only, to profile it; the shell
+//                                                   only this way)
 // Best of N rounds after a warm-up round, the methods taking turns in each round. The dense
 // field is smooth structure everywhere with a faint transfer function, so no ray ends early
 // and every lattice sample is taken; the sparse one ("N^3 1/4") keeps that structure in the
@@ -107,9 +108,25 @@ std::vector<Timing> best_of(int frames, const std::vector<std::function<void()>>
   return best;
 }
 
-// Smooth structure in every cell, values in [0.1, 0.9], ghosts filled; `quarter`: only in
-// x, y < n/2, exactly 0 elsewhere.
-ScalarBlock smooth_field(std::int64_t n, int dim, bool quarter = false) {
+// The march case's fields: smooth structure everywhere; only in the quarter x, y < n/2; only
+// in a spherical shell (0.7 to 0.85 of the half side from the centre), which a ray through
+// the middle crosses twice with empty space between.
+enum class MarchField { dense, quarter, shell };
+
+bool inside(MarchField where, std::int64_t n, std::int64_t x, std::int64_t y, std::int64_t z) {
+  if (where == MarchField::quarter) return 2 * x < n && 2 * y < n;
+  if (where == MarchField::shell) {
+    const double c = 0.5 * static_cast<double>(n);
+    const double r = std::hypot(static_cast<double>(x) + 0.5 - c, static_cast<double>(y) + 0.5 - c,
+                                static_cast<double>(z) + 0.5 - c) / c;
+    return r >= 0.7 && r <= 0.85;
+  }
+  return true;
+}
+
+// Smooth structure in every cell of `where`, values in [0.1, 0.9], exactly 0 elsewhere, ghosts
+// filled.
+ScalarBlock smooth_field(std::int64_t n, int dim, MarchField where = MarchField::dense) {
   CellBox box;
   for (int a = 0; a < dim; ++a) box.n[a] = n;
   ScalarBlock b(box, dim);
@@ -119,7 +136,7 @@ ScalarBlock smooth_field(std::int64_t n, int dim, bool quarter = false) {
   for (std::int64_t z = 0; z < nz; ++z)
     for (std::int64_t y = 0; y < n; ++y)
       for (std::int64_t x = 0; x < n; ++x)
-        v.at(x, y, z) = quarter && (2 * x >= n || 2 * y >= n)
+        v.at(x, y, z) = !inside(where, n, x, y, z)
                             ? 0.0f
                             : static_cast<float>(0.5 + 0.4 * std::sin(3 * k * x + 0.3) * std::cos(2 * k * y + 0.5) *
                                                            std::sin(2 * k * z + 1.0));
@@ -163,8 +180,9 @@ MetricGeometry cube_grid(std::int64_t n) {
   return make_metric_geometry(gc).geometry;
 }
 
-int march(OpenClRuntime& rt, std::int64_t n, int size, bool sparse, int frames, Csv& csv) {
-  const ScalarBlock block = smooth_field(n, 3, sparse);
+int march(OpenClRuntime& rt, std::int64_t n, int size, MarchField where, int frames, Csv& csv) {
+  const ScalarBlock block = smooth_field(n, 3, where);
+  const bool sparse = where != MarchField::dense;
   const MetricGeometry grid = cube_grid(n);
   const Box domain = domain_box(grid);
   VolumeView view;
@@ -201,7 +219,8 @@ int march(OpenClRuntime& rt, std::int64_t n, int size, bool sparse, int frames, 
       nominal += static_cast<double>(s.k_end - s.k_begin);
       rays.push_back(p);
     }
-  const std::string data = std::to_string(n) + (sparse ? "^3 1/4" : "^3"), image = std::to_string(size) + "^2";
+  const std::string data = std::to_string(n) + (where == MarchField::quarter ? "^3 1/4" : where == MarchField::shell ? "^3 shell" : "^3"),
+                    image = std::to_string(size) + "^2";
 
   VolumeRenderer renderer(rt);
   const ScalarBlock* ptr = &block;
@@ -302,7 +321,7 @@ int cameras(OpenClRuntime& rt, std::int64_t n, int size, int frames, Csv& csv) {
   // The dome also on the three-quarters transparent field, skipping on and off: the same
   // lattice samples, of which the visible quarter's lie over a quarter of the disk.
   // (The march case's sparse ramp: the zeros and the LUT entries next to them at alpha 0.)
-  const ScalarBlock sparse = smooth_field(n, 3, true);
+  const ScalarBlock sparse = smooth_field(n, 3, MarchField::quarter);
   const ScalarBlock* sparse_ptr = &sparse;
   const std::vector<Rgba> sparse_lut =
       build_lut(*find_colormap("viridis"), std::vector<AlphaPoint>{{0.0, 0.0}, {0.05, 0.0}, {1.0, 0.004}}, 256);
@@ -413,7 +432,7 @@ int main(int argc, char** argv) {
                std::sscanf(argv[++i], "%ld:%d", &slice_n, &slice_size) == 2 && slice_n > 0 && slice_size > 0) {
     } else if (!std::strcmp(argv[i], "--quick")) quick = true;
     else {
-      std::fprintf(stderr, "usage: bench-throughput [--quick] [--frames N] [--device SPEC] [--csv PATH] [--only march|slice|camera] [--march N:SIZE] [--slice N:SIZE] [--field dense|sparse]\n");
+      std::fprintf(stderr, "usage: bench-throughput [--quick] [--frames N] [--device SPEC] [--csv PATH] [--only march|slice|camera] [--march N:SIZE] [--slice N:SIZE] [--field dense|sparse|shell]\n");
       return 2;
     }
   }
@@ -441,10 +460,16 @@ int main(int argc, char** argv) {
         : quick ? std::vector<std::pair<std::int64_t, int>>{{128, 256}}
                 : std::vector<std::pair<std::int64_t, int>>{{128, 512}, {256, 512}};
     // The sparse case first: the charts' headline takes the last case, the dense largest one.
+    // The shell only when asked for (--field shell): the case where the depth tiles' stretches
+    // hold gaps, beside the suite's two.
+    const std::vector<std::pair<MarchField, const char*>> fields =
+        field_kind == "shell" ? std::vector<std::pair<MarchField, const char*>>{{MarchField::shell, "shell"}}
+                              : std::vector<std::pair<MarchField, const char*>>{{MarchField::quarter, "sparse"},
+                                                                                {MarchField::dense, "dense"}};
     for (const auto& [n, size] : volumes)
-      for (const bool sparse : {true, false})
-        if (rc == 0 && (only.empty() || only == "march") && field_kind != (sparse ? "dense" : "sparse"))
-          rc = march(*rt, n, size, sparse, frames, csv);
+      for (const auto& [where, name] : fields)
+        if (rc == 0 && (only.empty() || only == "march") && (field_kind.empty() || field_kind == name))
+          rc = march(*rt, n, size, where, frames, csv);
     const std::vector<std::pair<std::int64_t, int>> slices =
         slice_n ? std::vector<std::pair<std::int64_t, int>>{{slice_n, slice_size}}
         : quick ? std::vector<std::pair<std::int64_t, int>>{{512, 512}}

@@ -35,20 +35,21 @@ PreintegrationArgs PreintegrationCache::bind(OpenClRuntime& rt, std::span<const 
 }
 
 MarchBuilds::MarchBuilds(OpenClRuntime& rt, const char* program, const char* kernel)
-    : rt_(&rt), program_(program), kernel_(kernel),
-      point_(rt.program(program, exact_division_options(rt.device)), kernel) {}
+    : rt_(&rt), program_(program), kernel_(kernel) {
+  builds_[0] = cl::Kernel(rt.program(program, exact_division_options(rt.device)), kernel);
+}
 
-cl::Kernel& MarchBuilds::get(bool preintegrate, bool shade) {
-  if (shade && !preintegrate) {
-    if (!shaded_)
-      shaded_ = cl::Kernel(rt_->program(program_, exact_division_options(rt_->device) + " -DHELIO_SHADE=1"), kernel_);
-    return *shaded_;
+cl::Kernel& MarchBuilds::get(bool preintegrate, bool shade, bool walk) {
+  shade = shade && !preintegrate;
+  std::optional<cl::Kernel>& build = builds_[(preintegrate ? 1 : 0) | (shade ? 2 : 0) | (walk ? 4 : 0)];
+  if (!build) {
+    std::string options = exact_division_options(rt_->device);
+    if (preintegrate) options += " -DHELIO_PREINTEGRATE=1";
+    if (shade) options += " -DHELIO_SHADE=1";
+    if (walk) options += " -DHELIO_BRICK_WALK=1";
+    build = cl::Kernel(rt_->program(program_, options), kernel_);
   }
-  if (!preintegrate) return point_;
-  if (!preintegrated_)
-    preintegrated_ =
-        cl::Kernel(rt_->program(program_, exact_division_options(rt_->device) + " -DHELIO_PREINTEGRATE=1"), kernel_);
-  return *preintegrated_;
+  return *build;
 }
 
 }  // namespace helio

@@ -4,6 +4,7 @@
 // a table costs tens of ms to build), the device buffers holding the one in use, and the
 // kernel's two builds, point-sampled and pre-integrated (compiled on first use, so a run
 // without pre-integration never compiles it).
+#include <array>
 #include <cstddef>
 #include <optional>
 #include <span>
@@ -40,21 +41,21 @@ class PreintegrationCache {
   DeviceBuffer table_, lut_, interval_log_;
 };
 
-// Kernel `kernel` of program `program`: the point-sampled build, the one with
-// -DHELIO_PREINTEGRATE=1, or the shaded one (-DHELIO_SHADE=1; the raymarch only), each built
-// at its first use.
+// Kernel `kernel` of program `program` in the builds a frame can ask for, each built at its
+// first use: point-sampled (built at once), pre-integrated (-DHELIO_PREINTEGRATE=1), shaded
+// (-DHELIO_SHADE=1; the raymarch only, never with pre-integration), and with the brick walk
+// (-DHELIO_BRICK_WALK=1; the raymarch's point march with tubes: raymarch.cl).
 class MarchBuilds {
  public:
   MarchBuilds(OpenClRuntime& rt, const char* program, const char* kernel);
-  cl::Kernel& get(bool preintegrate, bool shade = false);
-  cl::Kernel& point() { return point_; }
+  cl::Kernel& get(bool preintegrate, bool shade = false, bool walk = false);
+  cl::Kernel& point() { return *builds_[0]; }
 
  private:
   OpenClRuntime* rt_;
   const char* program_;
   const char* kernel_;
-  cl::Kernel point_;
-  std::optional<cl::Kernel> preintegrated_, shaded_;
+  std::array<std::optional<cl::Kernel>, 8> builds_;  // by preintegrate | shade << 1 | walk << 2
 };
 
 }  // namespace helio

@@ -154,7 +154,8 @@ VolumeFrame VolumeRenderer::render(const VolumeView& view, const MetricGeometry&
   const PreintegrationArgs pi =
       view.preintegrate ? preintegration_.bind(*rt_, reference_lut, ds, view.domain) : PreintegrationArgs{};
   p.inv_ds0 = pi.inv_ds0;
-  cl::Kernel& march = march_.get(view.preintegrate, view.shading);
+  // Tubes need the brick walk's build (raymarch.cl); a volume alone takes the one without it.
+  cl::Kernel& march = march_.get(view.preintegrate, view.shading, tubes != nullptr);
   p.ambient = static_cast<cl_float>(view.ambient);
   p.diffuse = static_cast<cl_float>(view.diffuse);
   p.specular = static_cast<cl_float>(view.specular);
