@@ -10,17 +10,18 @@
 #define HELIO_SHADE 0
 #endif
 
-// Samples k0 .. k0 + m - 1 of the ray: straight RGBA from the LUT, zero for a non-finite
-// value (trilinear_at, helio_lookup_rgba, in loops of their own: trilinear_chunk). The two
-// LUT entries of each sample are read by the vector loop that mixes them: the LUT (4 KiB at
-// 256 entries) stays in L1, and a copy into a private array first, as the corners are
-// copied, only added the stores that the loop's gathers then read back (2-5% of the frame,
-// docs/PERFORMANCE.md). `norm.log_scale` picks a loop of its own (log10 is a call that would
-// keep the others scalar).
+// Samples k0 .. k0 + m - 1 of the ray into s (premultiplied RGBA): straight from the LUT,
+// zero for a non-finite value (trilinear_at, helio_lookup_rgba, in loops of their own:
+// trilinear_chunk). A sample's two LUT entries are eight consecutive floats, read as one
+// vector load and mixed on its four lanes, one sample after another: spread across samples
+// on vector lanes, the loop read them with eight gathers, which on AMD EPYC cost more than
+// the whole trilinear step (the march 1.2-1.3x faster without them, docs/PERFORMANCE.md).
+// The LUT (4 KiB at 256 entries) stays in L1. `norm.log_scale` picks a loop of its own
+// (log10 is a call that would keep the others scalar).
 __attribute__((always_inline)) inline void march_chunk(__global const float* field, int3 blo, int3 bn,
                                                        const float oc[3], const float dc[3], float ds,
                                                        __global const float* lutf, Normalization norm, int k0, int m,
-                                                       float* sr, float* sg, float* sb, float* sa) {
+                                                       float4* s) {
   float t[HELIO_MARCH_CHUNK], v[HELIO_MARCH_CHUNK];
   for (int j = 0; j < m; ++j) t[j] = (float)(k0 + j) * ds;
   trilinear_chunk(field, blo, bn, oc, dc, t, m, v);
@@ -30,24 +31,20 @@ __attribute__((always_inline)) inline void march_chunk(__global const float* fie
     for (int j = 0; j < m; ++j) le[j] = helio_lut_entry(norm.n_lut, helio_normalize(norm, v[j]), &lw[j]);
   else
     for (int j = 0; j < m; ++j) le[j] = helio_lut_entry(norm.n_lut, helio_normalize_f(norm, v[j]), &lw[j]);
+#pragma clang loop vectorize(disable)
   for (int j = 0; j < m; ++j) {
-    float f = lw[j];
-    int ok = isfinite(v[j]);
-    __global const float* e = lutf + le[j];
-    sr[j] = ok ? helio_lut_mix(e[0], e[4], f) : 0.0f;
-    sg[j] = ok ? helio_lut_mix(e[1], e[5], f) : 0.0f;
-    sb[j] = ok ? helio_lut_mix(e[2], e[6], f) : 0.0f;
-    sa[j] = ok ? helio_lut_mix(e[3], e[7], f) : 0.0f;
+    float8 e = vload8(0, lutf + le[j]);
+    float4 c = e.lo + (e.hi - e.lo) * lw[j];
+    s[j] = isfinite(v[j]) ? c : (float4)(0.0f);
   }
 }
 
-// The shaded build's lit colours of a chunk's samples k0 .. k0 + m - 1 (sr, sg, sb in place):
+// The shaded build's lit colours of a chunk's samples k0 .. k0 + m - 1 (s's rgb in place):
 // each sample moved inside its block (helio_inside), the central differences half a cell
 // either side on each axis, then the light, every step a loop of its own over the chunk.
 __attribute__((always_inline)) inline void shade_chunk(__global const float* field, int3 blo, int3 bn,
                                                        const float oc[3], const float dc[3], float ds, int k0, int m,
-                                                       const float inv_h[3], float4 light, float* sr, float* sg,
-                                                       float* sb) {
+                                                       const float inv_h[3], float4 light, float4* s) {
   float x[HELIO_MARCH_CHUNK], y[HELIO_MARCH_CHUNK], z[HELIO_MARCH_CHUNK];
   for (int j = 0; j < m; ++j) {
     float t = (float)(k0 + j) * ds;
@@ -80,10 +77,8 @@ __attribute__((always_inline)) inline void shade_chunk(__global const float* fie
   }
   for (int j = 0; j < m; ++j) {
     float k = light.x + light.y * c[j];
-    float s = light.z * h[j];
-    sr[j] = fmin(1.0f, sr[j] * k + s);
-    sg[j] = fmin(1.0f, sg[j] * k + s);
-    sb[j] = fmin(1.0f, sb[j] * k + s);
+    float spec = light.z * h[j];
+    s[j].xyz = fmin(1.0f, s[j].xyz * k + spec);
   }
 }
 
@@ -110,17 +105,16 @@ __attribute__((always_inline)) inline int march_span(__global const float* field
   int alive = 1;
   for (int k0 = k_from; alive && k0 < k_to; k0 += HELIO_MARCH_CHUNK) {
     int m = min(HELIO_MARCH_CHUNK, k_to - k0);
-    float sr[HELIO_MARCH_CHUNK], sg[HELIO_MARCH_CHUNK], sb[HELIO_MARCH_CHUNK], sa[HELIO_MARCH_CHUNK];
-    march_chunk(field, blo, bn, oc, dc, ds, lutf, norm, k0, m, sr, sg, sb, sa);
+    float4 s[HELIO_MARCH_CHUNK];
+    march_chunk(field, blo, bn, oc, dc, ds, lutf, norm, k0, m, s);
     // The shaded build lights every sample of the chunk, in loops that vectorize; only the
     // visible ones count.
-    if (HELIO_SHADE) shade_chunk(field, blo, bn, oc, dc, ds, k0, m, inv_h, light, sr, sg, sb);
-
+    if (HELIO_SHADE) shade_chunk(field, blo, bn, oc, dc, ds, k0, m, inv_h, light, s);
     for (int j = 0; j < m; ++j) {
-      float w = T * sa[j];
-      float3 rgb = (float3)(sr[j], sg[j], sb[j]);
-      C += w * rgb;
-      T *= 1.0f - sa[j];
+      float4 sj = s[j];
+      float w = T * sj.w;
+      C += w * sj.xyz;
+      T *= 1.0f - sj.w;
       // Only a visible sample can end the ray: with early_term_alpha = 0 a transparent one
       // must not, or skipping it would change the result.
       if (w > 0.0f && T <= t_end) {
