@@ -18,18 +18,11 @@ __attribute__((always_inline)) inline int pi_table_entry(int n, float xf, float 
   return 4 * (i + n * k);
 }
 
-// Bilinear between the cell's nodes: lo[0..7] nodes (i, k) and (i + 1, k), hi[0..7] the same
-// at k + 1, four floats each.
-__attribute__((always_inline)) inline void pi_table_mix(__global const float* lo, __global const float* hi, float fx,
-                                                        float fy, float* r, float* g, float* b, float* a) {
-  float l0 = lo[0] + (lo[4] - lo[0]) * fx, h0 = hi[0] + (hi[4] - hi[0]) * fx;
-  float l1 = lo[1] + (lo[5] - lo[1]) * fx, h1 = hi[1] + (hi[5] - hi[1]) * fx;
-  float l2 = lo[2] + (lo[6] - lo[2]) * fx, h2 = hi[2] + (hi[6] - hi[2]) * fx;
-  float l3 = lo[3] + (lo[7] - lo[3]) * fx, h3 = hi[3] + (hi[7] - hi[3]) * fx;
-  *r = l0 + (h0 - l0) * fy;
-  *g = l1 + (h1 - l1) * fy;
-  *b = l2 + (h2 - l2) * fy;
-  *a = l3 + (h3 - l3) * fy;
+// Bilinear between the cell's nodes, on four lanes: lo holds nodes (i, k) and (i + 1, k),
+// hi the same at k + 1, four floats each, as one vector load reads them (segments.cl).
+__attribute__((always_inline)) inline float4 pi_table_mix(float8 lo, float8 hi, float fx, float fy) {
+  float4 l = lo.lo + (lo.hi - lo.lo) * fx, h = hi.lo + (hi.hi - hi.lo) * fx;
+  return l + (h - l) * fy;
 }
 
 // The mean of ln(1 - alpha) along a piece where alpha runs linearly from a0 to a1

@@ -56,16 +56,21 @@ __attribute__((always_inline)) inline int march_segments(__global const float* f
     else
       for (int j = 0; j < m; ++j) xs[j + 1] = isfinite(v[j]) ? helio_normalize_f(norm, v[j]) : -1.0f;
     // The table for every segment of the chunk, independent of each other: its cell's two
-    // rows of eight floats read by the loop that mixes them (copied first into a private
-    // array, as the corners are, the loop gathered them back from it: 10% slower at 400
-    // samples, docs/PERFORMANCE.md); a non-finite end gives 0, a cut segment is redone below.
+    // rows of eight floats, each one vector load, mixed on four lanes, one segment after
+    // another (as march_chunk reads the LUT: across segments on vector lanes the loop read
+    // them with sixteen gathers); a non-finite end gives 0, a cut segment is redone below.
     float fx[HELIO_MARCH_CHUNK], fy[HELIO_MARCH_CHUNK];
     int at[HELIO_MARCH_CHUNK];
     for (int j = 0; j < m; ++j) at[j] = pi_table_entry(n, xs[j], xs[j + 1], &fx[j], &fy[j]);
     float sr[HELIO_MARCH_CHUNK], sg[HELIO_MARCH_CHUNK], sb[HELIO_MARCH_CHUNK], sa[HELIO_MARCH_CHUNK];
+#pragma clang loop vectorize(disable)
     for (int j = 0; j < m; ++j) {
-      pi_table_mix(tf + at[j], tf + at[j] + 4 * n, fx[j], fy[j], &sr[j], &sg[j], &sb[j], &sa[j]);
-      if (!(xs[j] >= 0.0f && xs[j + 1] >= 0.0f)) sr[j] = sg[j] = sb[j] = sa[j] = 0.0f;
+      float4 c = pi_table_mix(vload8(0, tf + at[j]), vload8(0, tf + at[j] + 4 * n), fx[j], fy[j]);
+      if (!(xs[j] >= 0.0f && xs[j + 1] >= 0.0f)) c = (float4)(0.0f);
+      sr[j] = c.x;
+      sg[j] = c.y;
+      sb[j] = c.z;
+      sa[j] = c.w;
     }
     for (int j = 0; j < m; ++j) {
       // Only the call's first segment can start at the face, only the block's last end at it.
