@@ -15,9 +15,12 @@ work="$HELIO_BUILD/peers"
 if [ "$HELIO_QUICK" = 1 ]; then
   image=128; const_image=64; ours=400; vtk=400; yt=1; frames=1; vtk_new=(); yt_new=()
 else
-  image=512; const_image=256; ours=200,400,800,1600; vtk=200,400,800,1600; yt=1,2; frames=2
+  # Best of 6 frames for heliograph and VTK (best of 2 put one heliograph setting 15% high in
+  # a run); yt's frames take seconds, so best of 2 there.
+  image=512; const_image=256; ours=200,400,800,1600; vtk=200,400,800,1600; yt=1,2; frames=6; yt_frames=2
   vtk_new=(--newdata 400); yt_new=(--newdata 1)
 fi
+yt_frames=${yt_frames:-$frames}
 for m in vtk yt; do
   "$HELIO_PY" -c "import $m" 2>/dev/null || {
     echo "suite peers: $HELIO_PY cannot import $m (bench/lib.sh's HELIO_BENCH_PACKAGES installs it)" >&2; exit 1; }
@@ -38,7 +41,7 @@ mkdir -p "$work/constant" "$work/blobs"
 # the blobs field, at the comparable setting.
 "${xrun[@]}" "$HELIO_PY" bench/peers/vtk_peer.py "$work/constant" "$work/blobs" --samples "$vtk" \
   --frames "$frames" "${vtk_new[@]}" >/dev/null
-"$HELIO_PY" bench/peers/yt_peer.py "$work/constant" "$work/blobs" --samples "$yt" --frames "$frames" \
+"$HELIO_PY" bench/peers/yt_peer.py "$work/constant" "$work/blobs" --samples "$yt" --frames "$yt_frames" \
   "${yt_new[@]}" >/dev/null
 "$HELIO_PY" bench/peers/compare.py "$HELIO_RESULTS/peers_images.csv" "$HELIO_RESULTS/peers_times.csv" \
   "$work/constant" "$work/blobs"

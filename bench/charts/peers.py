@@ -143,6 +143,16 @@ def headlines(images, times, size):
         t = float(got[0]["ms"])
         lines.append(("goal: VTK with new data every frame / heliograph (256^3 field)", f"{t / ours:.2f}", "x",
                       f"goal >= 3x at lower error: {verdict(t / ours, 3.0)}; VTK {t:.0f} ms, heliograph {ours:.0f} ms"))
+    # The goal holds for a dense field too: the constant one is the suite's dense field (64^3,
+    # nothing to skip), timed warm only.
+    c_ours = float(one(times, field="constant", tool="heliograph", setting="400")["ms"])
+    c_vtk = float(one(times, field="constant", tool="vtk", setting="400")["ms"])
+    c_err = {t: float(one(images, field="constant", tool=t, setting=COMPARABLE[t])["rmse_lsb"]) for t in ("heliograph", "vtk")}
+    c_lower = "lower" if c_err["heliograph"] < c_err["vtk"] else "not lower"
+    lines.append(("goal: VTK warm / heliograph (64^3 constant field: dense)", f"{c_vtk / c_ours:.2f}", "x",
+                  f"goal >= 2x at lower error: {verdict(c_vtk / c_ours, 2.0)}; VTK {c_vtk:.1f} ms, heliograph "
+                  f"{c_ours:.1f} ms; RMSE {c_err['heliograph']:.3f} vs {c_err['vtk']:.3f} LSB ({c_lower}); "
+                  "new data every frame not timed on it"))
     # The goal is stated for a 512^2 frame; a quick run's smaller image only shows the share.
     judged = verdict(fixed / ours, 0.10, at_least=False) if size == 512 else f"not judged at {size}^2"
     lines.append((f"goal: fixed per-frame cost / a {size}^2 frame (256^3 block)", f"{fixed / ours:.3f}", "ratio",

@@ -28,7 +28,9 @@
 //    block's faces or the region's ends is integrated at its own length, so the blocks
 //    still split each ray's integral between them.
 //  - empty-space skipping (optional): bricks of 8^3 cells whose value range can only give
-//    alpha 0 are jumped over, landing back on the lattice; the image is bit-identical.
+//    alpha 0 are left out, the samples staying on the lattice; the image is bit-identical.
+//    The point march takes each ray's stretches of its depth tile (depth_tiles.hpp); with
+//    tubes or pre-integration the rays walk the bricks.
 // The output is one proto::Tile per block: premultiplied pixels over the footprint (projected
 // box ∩ region, 1 px margin, wider with the spine) tightened to its non-transparent pixels.
 #include <array>
