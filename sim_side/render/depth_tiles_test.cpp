@@ -57,6 +57,16 @@ void normalize3(float v[3]) {
   for (int a = 0; a < 3; ++a) v[a] /= l;
 }
 
+// fwd made a unit vector, and right and up completing the camera's frame.
+void camera_frame(float fwd[3], float right[3], float up[3]) {
+  normalize3(fwd);
+  float helper[3] = {0.0f, 1.0f, 0.0f};
+  if (std::fabs(fwd[1]) > 0.9f) helper[1] = 0.0f, helper[2] = 1.0f;
+  cross(fwd, helper, right);
+  normalize3(right);
+  cross(right, fwd, up);
+}
+
 TEST(DepthTiles, HoldEveryVisibleStretchOfEveryRay) {
   std::mt19937 rng(3);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
@@ -84,12 +94,8 @@ TEST(DepthTiles, HoldEveryVisibleStretchOfEveryRay) {
     for (int a = 0; a < 3; ++a) eye[a] = static_cast<float>(centre[a] + dist * u(rng));
     for (int a = 0; a < 3; ++a) fwd[a] = static_cast<float>(centre[a] - eye[a] + 0.2 * u(rng));
     if (trial % 7 == 3) fwd[0] = fwd[1] = 0.0f, fwd[2] = -1.0f;  // straight down an axis
-    normalize3(fwd);
-    float helper[3] = {0.0f, 1.0f, 0.0f}, right[3], up[3];
-    if (std::fabs(fwd[1]) > 0.9f) helper[1] = 0.0f, helper[2] = 1.0f;
-    cross(fwd, helper, right);
-    normalize3(right);
-    cross(right, fwd, up);
+    float right[3], up[3];
+    camera_frame(fwd, right, up);
     for (int a = 0; a < 3; ++a) p.eye[a] = eye[a], p.fwd[a] = fwd[a], p.right[a] = right[a], p.up[a] = up[a];
     p.perspective = trial % 2;
     p.width = 48 + trial % 17;
@@ -167,12 +173,8 @@ TEST(DepthTiles, HoldEveryVisibleStretchOfEveryRay) {
 kernel_abi::MarchParams ortho_view(const int n[3], const float dir[3], int image) {
   kernel_abi::MarchParams p{};
   float fwd[3] = {dir[0], dir[1], dir[2]};
-  normalize3(fwd);
-  float helper[3] = {0.0f, 1.0f, 0.0f}, right[3], up[3];
-  if (std::fabs(fwd[1]) > 0.9f) helper[1] = 0.0f, helper[2] = 1.0f;
-  cross(fwd, helper, right);
-  normalize3(right);
-  cross(right, fwd, up);
+  float right[3], up[3];
+  camera_frame(fwd, right, up);
   const float back = static_cast<float>(n[0] + n[1] + n[2]);  // outside the block
   for (int a = 0; a < 3; ++a) {
     p.block_n[a] = n[a];
