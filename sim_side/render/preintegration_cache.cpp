@@ -41,6 +41,7 @@ MarchBuilds::MarchBuilds(OpenClRuntime& rt, const char* program, const char* ker
 
 cl::Kernel& MarchBuilds::get(bool preintegrate, bool shade, bool walk) {
   shade = shade && !preintegrate;
+  walk = walk && !preintegrate;  // pre-integrated builds always walk
   std::optional<cl::Kernel>& build = builds_[(preintegrate ? 1 : 0) | (shade ? 2 : 0) | (walk ? 4 : 0)];
   if (!build) {
     std::string options = exact_division_options(rt_->device);

@@ -2,8 +2,8 @@
 // What a march renderer keeps for pre-integration (preintegration.hpp): the tables of the
 // last few transfer functions and steps (the scenes of a run take turns on one renderer, and
 // a table costs tens of ms to build), the device buffers holding the one in use, and the
-// kernel's two builds, point-sampled and pre-integrated (compiled on first use, so a run
-// without pre-integration never compiles it).
+// march kernel's builds (MarchBuilds: each compiled on first use, so a run without
+// pre-integration never compiles that one).
 #include <array>
 #include <cstddef>
 #include <optional>
@@ -44,7 +44,8 @@ class PreintegrationCache {
 // Kernel `kernel` of program `program` in the builds a frame can ask for, each built at its
 // first use: point-sampled (built at once), pre-integrated (-DHELIO_PREINTEGRATE=1), shaded
 // (-DHELIO_SHADE=1; the raymarch only, never with pre-integration), and with the brick walk
-// (-DHELIO_BRICK_WALK=1; the raymarch's point march with tubes: raymarch.cl).
+// (-DHELIO_BRICK_WALK=1; the raymarch's point march with tubes, raymarch.cl; pre-integrated
+// builds walk anyway, so `walk` adds nothing to them).
 class MarchBuilds {
  public:
   MarchBuilds(OpenClRuntime& rt, const char* program, const char* kernel);
