@@ -73,6 +73,34 @@ DepthTiles depth_tiles(const kernel_abi::MarchParams& p, std::span<const std::ui
   const int nb[3] = {p.brick_n[0], p.brick_n[1], p.brick_n[2]};
   const V3 eye{p.eye[0], p.eye[1], p.eye[2]};
   int first[3] = {nb[0], nb[1], nb[2]}, last[3] = {-1, -1, -1};  // the visible bricks' box
+  // Orthographic: a ray of a tile is eye + u right + v up + t fwd, with (u, v) over its
+  // pixels' centres. On each axis the times the ray enters and leaves a brick's slab are
+  // e0 + eu u + ev v and x0 + eu u + ev v (e0, x0 the brick's), linear in (u, v), so over the
+  // tile the least entry and the greatest exit lie at its corners. The camera's share, eu u
+  // and ev v at the tiles' extreme centres, is the same for every brick: worked out once.
+  bool bound[3] = {false, false, false};  // the axes the rays cross (fwd's component not 0)
+  std::vector<double> du_lo[3], du_hi[3], dv_lo[3], dv_hi[3];  // per tile column / row
+  if (!p.perspective) {
+    const double su = p.ortho_height * static_cast<double>(p.aspect) / p.width, sv = p.ortho_height / p.height;
+    for (int a = 0; a < 3; ++a) {
+      const double f = p.fwd[a];
+      bound[a] = std::fabs(f) > 1e-12;
+      if (!bound[a]) continue;
+      const double eu = -p.right[a] / f, ev = -p.up[a] / f;
+      for (int tx = 0; tx < d.nx; ++tx) {
+        const double ua = (p.fx0 + tx * kTile + 0.5 - 0.5 * p.width) * su;
+        const double ub = (p.fx0 + std::min(tx * kTile + kTile, p.fw) - 0.5 - 0.5 * p.width) * su;
+        du_lo[a].push_back(std::min(eu * ua, eu * ub));
+        du_hi[a].push_back(std::max(eu * ua, eu * ub));
+      }
+      for (int ty = 0; ty < d.ny; ++ty) {  // v falls as py grows: a tile's first row has the greatest
+        const double va = (0.5 * p.height - (p.fy0 + ty * kTile + 0.5)) * sv;
+        const double vb = (0.5 * p.height - (p.fy0 + std::min(ty * kTile + kTile, p.fh) - 0.5)) * sv;
+        dv_lo[a].push_back(std::min(ev * va, ev * vb));
+        dv_hi[a].push_back(std::max(ev * va, ev * vb));
+      }
+    }
+  }
   for (int bz = 0; bz < nb[2]; ++bz)
     for (int by = 0; by < nb[1]; ++by)
       for (int bx = 0; bx < nb[0]; ++bx) {
@@ -139,40 +167,25 @@ DepthTiles depth_tiles(const kernel_abi::MarchParams& p, std::span<const std::ui
           mark(tx0, tx1, ty0, ty1, t0, t1);
           continue;
         }
-        // Orthographic: a ray of the tile is eye + u right + v up + t fwd, with (u, v) over its
-        // pixels' centres. On each axis the times the ray enters and leaves the brick's slab
-        // are linear in (u, v), so over the tile the least entry and the greatest exit lie at
-        // its corners; every ray of the tile meets the brick within [the greatest of the least
-        // entries, the least of the greatest exits], and none does when that is empty.
-        double e0[3], eu[3], ev[3], x0[3];  // entry = e0 + eu u + ev v; exit = x0 + eu u + ev v
-        bool bound[3];
+        // Orthographic: every ray of the tile meets the brick within [the greatest of the least
+        // entries, the least of the greatest exits] (above), and none does when that is empty.
+        double e0[3], x0[3];
         for (int a = 0; a < 3; ++a) {
-          const double f = p.fwd[a];
-          bound[a] = std::fabs(f) > 1e-12;
           if (!bound[a]) continue;
+          const double f = p.fwd[a];
           e0[a] = ((f > 0 ? box_lo[a] : box_hi[a]) - eye[a]) / f;
           x0[a] = ((f > 0 ? box_hi[a] : box_lo[a]) - eye[a]) / f;
-          eu[a] = -p.right[a] / f;
-          ev[a] = -p.up[a] / f;
         }
-        const double su = p.ortho_height * static_cast<double>(p.aspect) / p.width, sv = p.ortho_height / p.height;
-        for (int ty = ty0; ty <= ty1; ++ty) {
-          // v falls as py grows: the tile's first row has the greatest.
-          const double va = (0.5 * p.height - (p.fy0 + ty * kTile + 0.5)) * sv;
-          const double vb = (0.5 * p.height - (p.fy0 + std::min(ty * kTile + kTile, p.fh) - 0.5)) * sv;
+        for (int ty = ty0; ty <= ty1; ++ty)
           for (int tx = tx0; tx <= tx1; ++tx) {
-            const double ua = (p.fx0 + tx * kTile + 0.5 - 0.5 * p.width) * su;
-            const double ub = (p.fx0 + std::min(tx * kTile + kTile, p.fw) - 0.5 - 0.5 * p.width) * su;
             double lo = t0, hi = t1;  // the corners' depths already bound it
             for (int a = 0; a < 3; ++a) {
               if (!bound[a]) continue;
-              const double du0 = eu[a] * ua, du1 = eu[a] * ub, dv0 = ev[a] * va, dv1 = ev[a] * vb;
-              lo = std::max(lo, e0[a] + std::min(du0, du1) + std::min(dv0, dv1));
-              hi = std::min(hi, x0[a] + std::max(du0, du1) + std::max(dv0, dv1));
+              lo = std::max(lo, e0[a] + du_lo[a][tx] + dv_lo[a][ty]);
+              hi = std::min(hi, x0[a] + du_hi[a][tx] + dv_hi[a][ty]);
             }
             if (lo <= hi) spans[static_cast<std::size_t>(tx) + static_cast<std::size_t>(d.nx) * ty].add(lo, hi);
           }
-        }
       }
   // Rounded outwards to floats, a stretch may touch the next one: that keeps both.
   constexpr float kFloatInf = std::numeric_limits<float>::infinity();
