@@ -18,25 +18,35 @@
 // the whole trilinear step (the march 1.2-1.3x faster without them, docs/PERFORMANCE.md).
 // The LUT (4 KiB at 256 entries) stays in L1. `norm.log_scale` picks a loop of its own
 // (log10 is a call that would keep the others scalar).
-__attribute__((always_inline)) inline void march_chunk(__global const float* field, int3 blo, int3 bn,
-                                                       const float oc[3], const float dc[3], float ds,
-                                                       __global const float* lutf, Normalization norm, int k0, int m,
-                                                       float4* s) {
-  float t[HELIO_MARCH_CHUNK], v[HELIO_MARCH_CHUNK];
+__attribute__((always_inline)) inline void march_entries(__global const float* field, int3 blo, int3 bn,
+                                                         const float oc[3], const float dc[3], float ds,
+                                                         Normalization norm, int k0, int m, float* v, int* le,
+                                                         float* lw) {
+  float t[HELIO_MARCH_CHUNK];
   for (int j = 0; j < m; ++j) t[j] = (float)(k0 + j) * ds;
   trilinear_chunk(field, blo, bn, oc, dc, t, m, v);
-  float lw[HELIO_MARCH_CHUNK];
-  int le[HELIO_MARCH_CHUNK];
   if (norm.log_scale)
     for (int j = 0; j < m; ++j) le[j] = helio_lut_entry(norm.n_lut, helio_normalize(norm, v[j]), &lw[j]);
   else
     for (int j = 0; j < m; ++j) le[j] = helio_lut_entry(norm.n_lut, helio_normalize_f(norm, v[j]), &lw[j]);
+}
+
+// One sample's colour from its LUT entry e and weight w (value v).
+__attribute__((always_inline)) inline float4 march_colour(__global const float* lutf, int e, float w, float v) {
+  float8 q = vload8(0, lutf + e);
+  float4 c = q.lo + (q.hi - q.lo) * w;
+  return isfinite(v) ? c : (float4)(0.0f);
+}
+
+__attribute__((always_inline)) inline void march_chunk(__global const float* field, int3 blo, int3 bn,
+                                                       const float oc[3], const float dc[3], float ds,
+                                                       __global const float* lutf, Normalization norm, int k0, int m,
+                                                       float4* s) {
+  float v[HELIO_MARCH_CHUNK], lw[HELIO_MARCH_CHUNK];
+  int le[HELIO_MARCH_CHUNK];
+  march_entries(field, blo, bn, oc, dc, ds, norm, k0, m, v, le, lw);
 #pragma clang loop vectorize(disable)
-  for (int j = 0; j < m; ++j) {
-    float8 e = vload8(0, lutf + le[j]);
-    float4 c = e.lo + (e.hi - e.lo) * lw[j];
-    s[j] = isfinite(v[j]) ? c : (float4)(0.0f);
-  }
+  for (int j = 0; j < m; ++j) s[j] = march_colour(lutf, le[j], lw[j], v[j]);
 }
 
 // The shaded build's lit colours of a chunk's samples k0 .. k0 + m - 1 (s's rgb in place):
@@ -105,13 +115,26 @@ __attribute__((always_inline)) inline int march_span(__global const float* field
   int alive = 1;
   for (int k0 = k_from; alive && k0 < k_to; k0 += HELIO_MARCH_CHUNK) {
     int m = min(HELIO_MARCH_CHUNK, k_to - k0);
-    float4 s[HELIO_MARCH_CHUNK];
-    march_chunk(field, blo, bn, oc, dc, ds, lutf, norm, k0, m, s);
+#if HELIO_SHADE
     // The shaded build lights every sample of the chunk, in loops that vectorize; only the
     // visible ones count.
-    if (HELIO_SHADE) shade_chunk(field, blo, bn, oc, dc, ds, k0, m, inv_h, light, s);
+    float4 s[HELIO_MARCH_CHUNK];
+    march_chunk(field, blo, bn, oc, dc, ds, lutf, norm, k0, m, s);
+    shade_chunk(field, blo, bn, oc, dc, ds, k0, m, inv_h, light, s);
+#else
+    float v[HELIO_MARCH_CHUNK], lw[HELIO_MARCH_CHUNK];
+    int le[HELIO_MARCH_CHUNK];
+    march_entries(field, blo, bn, oc, dc, ds, norm, k0, m, v, le, lw);
+#endif
+#pragma clang loop vectorize(disable)
     for (int j = 0; j < m; ++j) {
+#if HELIO_SHADE
       float4 sj = s[j];
+#else
+      // The colour read in the compositing loop: its loads and mix are off the loop's chain
+      // of dependent multiplies and adds, so they run in its shadow.
+      float4 sj = march_colour(lutf, le[j], lw[j], v[j]);
+#endif
       float w = T * sj.w;
       C += w * sj.xyz;
       T *= 1.0f - sj.w;
