@@ -413,6 +413,18 @@ std::vector<int> sent_cycles_agree(CollectingSink& sink, int steps) {
 TEST(RendererMpi, ALaggingLinkOnOneRankSkipsFramesOnEveryRankAndSendingResumes) {
   LoadResult lr = load_config_string(kOneScene32x24, "lagging_link");
   ASSERT_TRUE(lr.ok());
+  {
+    // One frame first, so the kernels are compiled (PoCL's cache) before the steps are timed:
+    // with a cold cache the first frames take seconds, the background falls behind, and it
+    // sees the lag only after frames of the lagging window were let in.
+    RendererOptions warm;
+    warm.sink = std::make_shared<CollectingSink>(1, 7);
+    warm.output_folder = "/tmp";
+    Renderer w(lr.config, {my_slab(32, 24)}, MPI_COMM_WORLD, warm);
+    AnalyticSource src;
+    w.render(0, 0.0, src);
+    w.finish();
+  }
   auto sink = std::make_shared<LaggingSink>(1, 7);
   RendererOptions opt;
   opt.sink = sink;
