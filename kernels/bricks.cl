@@ -55,7 +55,7 @@ __attribute__((always_inline)) inline float bricks_jump(int b[3], const int nb[3
       nxt = far[a] + (dc[a] > 0.0f ? 1 : -1);
     } else {
       float x = oc[a] + t_cube * dc[a];
-      nxt = clamp(((int)floor(x - (float)lo[a])) >> shift, min(b[a], far[a]), max(b[a], far[a]));
+      nxt = clamp(((int)helio_floor(x - (float)lo[a])) >> shift, min(b[a], far[a]), max(b[a], far[a]));
     }
     outside = outside || nxt < 0 || nxt >= nb[a];
     b[a] = nxt;
@@ -151,8 +151,8 @@ __kernel void classify_bricks(__global const float* range_yz, int nx, int ny, in
       t1 = s;
     }
     int last = norm.n_lut - 1;
-    int i0 = clamp((int)floor(t0 * (float)last), 0, last - 1) - 1;
-    int i1 = clamp((int)floor(t1 * (float)last), 0, last - 1) + 2;
+    int i0 = clamp((int)helio_floor(t0 * (float)last), 0, last - 1) - 1;
+    int i1 = clamp((int)helio_floor(t1 * (float)last), 0, last - 1) + 2;
     i0 = max(i0, 0);
     i1 = min(i1, last);
     for (int i = i0; i <= i1; ++i)

@@ -109,7 +109,7 @@ __kernel void dome(DomeParams p, Normalization norm, __global const float* field
         for (int a = 0; a < 3; ++a) {
           // The brick of the first sample (an arithmetic shift floors; clamped for a point a
           // rounding error outside the block).
-          b[a] = clamp(((int)floor(oc[a] + t * dc[a] - (float)p.block_lo[a])) >> p.brick_shift, 0, nb[a] - 1);
+          b[a] = clamp(((int)helio_floor(oc[a] + t * dc[a] - (float)p.block_lo[a])) >> p.brick_shift, 0, nb[a] - 1);
           inv_dc[a] = 1.0f / dc[a];
           t_next[a] = bricks_exit(b[a], 0, p.brick_shift, p.block_lo[a], p.block_n[a], oc[a], dc[a], inv_dc[a]);
         }

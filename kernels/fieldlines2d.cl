@@ -24,7 +24,7 @@ inline float helio_psi_axis(float code, int n, int bin, int fine, int* c0) {
     *c0 = 0;
     return 0.0f;
   }
-  float q = floor(code / (float)bin - 0.5f);
+  float q = helio_floor(code / (float)bin - 0.5f);
   int c = (int)clamp(q, 0.0f, (float)(n - 2));
   float x0 = helio_node(c, bin, fine), x1 = helio_node(c + 1, bin, fine);
   *c0 = c;
@@ -66,7 +66,7 @@ inline float helio_contour_distance(SliceParams p, LineParams lp, __global const
   float gy = helio_psi(lp, psi, helio_slice_code(p, cx, cy + 0.5f)) - helio_psi(lp, psi, helio_slice_code(p, cx, cy - 0.5f));
   float g = sqrt(gx * gx + gy * gy);
   if (!(g > 0.0f) || !isfinite(v)) return INFINITY;
-  float k = clamp(floor((v - lp.psi_min) / lp.psi_spacing), 0.0f, (float)(lp.levels - 1));
+  float k = clamp(helio_floor((v - lp.psi_min) / lp.psi_spacing), 0.0f, (float)(lp.levels - 1));
   float level = lp.psi_min + (k + 0.5f) * lp.psi_spacing;
   return fabs(v - level) / g;
 }

@@ -1,6 +1,7 @@
 // Transfer-function lookup shared by every kernel; the same definition as
 // sim_side/render/transfer_function.hpp (normalize, then linear interpolation between LUT entries).
 
+#include "floor.cl"
 #include "lut_params.h"
 
 // The linear part: t in [0, 1] from f = v or log10 v; NaN gives 0.
@@ -20,7 +21,7 @@ inline float helio_normalize(Normalization n, float v) {
 // Straight RGBA at t from a LUT of n entries, linear between entries.
 inline float4 helio_lookup(__global const float4* lut, int n, float t) {
   float x = t * (float)(n - 1);
-  int i = min((int)floor(x), n - 2);
+  int i = min((int)helio_floor(x), n - 2);
   i = max(i, 0);
   float f = x - (float)i;
   float4 a = lut[i], b = lut[i + 1];
@@ -31,7 +32,7 @@ inline float4 helio_lookup(__global const float4* lut, int n, float t) {
 // the weight of entry i + 1.
 __attribute__((always_inline)) inline int helio_lut_entry(int n, float t, float* f) {
   float x = t * (float)(n - 1);
-  int i = min((int)floor(x), n - 2);
+  int i = min((int)helio_floor(x), n - 2);
   i = max(i, 0);
   *f = x - (float)i;
   return 4 * i;

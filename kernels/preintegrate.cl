@@ -3,6 +3,8 @@
 // between its nodes; a step cut by a block face or the region's end integrated here, by the
 // table's own rule, at its length. Include after lut_params.h.
 
+#include "floor.cl"
+
 // A cut step whose full step's table alpha is at most this is scaled from the table entry:
 // the colour's error is of second order in the alpha, well under an LSB; a thicker one is
 // integrated piece by piece (pi_cut_segment).
@@ -12,7 +14,7 @@
 // (i, k) in the table read as floats, and the weights of i + 1 and k + 1.
 __attribute__((always_inline)) inline int pi_table_entry(int n, float xf, float xb, float* fx, float* fy) {
   float x = xf * (float)(n - 1), y = xb * (float)(n - 1);
-  int i = max(min((int)floor(x), n - 2), 0), k = max(min((int)floor(y), n - 2), 0);
+  int i = max(min((int)helio_floor(x), n - 2), 0), k = max(min((int)helio_floor(y), n - 2), 0);
   *fx = x - (float)i;
   *fy = y - (float)k;
   return 4 * (i + n * k);
@@ -39,7 +41,7 @@ inline float pi_mean_log_transmittance(float a0, float a1) {
 }
 
 inline float4 pi_lut_at(__global const float4* lut, int n, float x) {
-  int i = max(min((int)floor(x), n - 2), 0);
+  int i = max(min((int)helio_floor(x), n - 2), 0);
   float4 e = lut[i] + (lut[i + 1] - lut[i]) * (x - (float)i);
   e.w = clamp(e.w, 0.0f, 1.0f);
   return e;
@@ -58,12 +60,12 @@ inline float4 pi_cut_segment(__global const float4* ref_lut, __global const floa
   float3 C = (float3)(0.0f);
   float4 e0 = pi_lut_at(ref_lut, n, x);
   for (;;) {
-    float node = up ? floor(x) + 1.0f : ceil(x) - 1.0f;
+    float node = up ? helio_floor(x) + 1.0f : helio_ceil(x) - 1.0f;
     int last = up ? node >= x1 : node <= x1;
     float xe = last ? x1 : node;
     float4 e1 = pi_lut_at(ref_lut, n, xe);
     // Between two entries: the interval's own mean (x is an entry once past the first piece).
-    int whole = !last && x == floor(x);
+    int whole = !last && x == helio_floor(x);
     float l = whole ? interval_log[up ? (int)x : (int)x - 1] : pi_mean_log_transmittance(e0.w, e1.w);
     float rp = r * (span > 0.0f ? fabs(xe - x) / span : 1.0f);
     float a = isinf(l) ? 1.0f : -expm1(l * rp);

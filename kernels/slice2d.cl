@@ -64,7 +64,7 @@ __attribute__((always_inline)) inline int helio_slice_flat_run(SliceParams p, Sl
   float c1 = p.mid1 - helio_pixel_offset(box_y0 + ly, p.canvas_h) * p.step1;
   int owned1 = helio_owns(c1, b.lo1, b.n1, p.cells1);
   float g1 = c1 - 0.5f;
-  float fl1 = floor(g1);
+  float fl1 = helio_floor(g1);
   float f1 = g1 - fl1;
   int stride = b.n0 + 2;
   __global const float* row0 = field + clamp((int)fl1 - (b.lo1 - 1), 0, b.n1) * stride;
@@ -74,7 +74,7 @@ __attribute__((always_inline)) inline int helio_slice_flat_run(SliceParams p, Sl
   for (int j = 0; j < m; ++j) {
     c0[j] = p.mid0 + helio_pixel_offset(box_x0 + lx0 + j, p.canvas_w) * p.step0;
     float g0 = c0[j] - 0.5f;
-    float fl0 = floor(g0);
+    float fl0 = helio_floor(g0);
     f0[j] = g0 - fl0;
     i0[j] = clamp((int)fl0 - (b.lo0 - 1), 0, b.n0);
   }

@@ -1,6 +1,7 @@
 // The pixel -> code map of a 2D frame (sim_side/geometry/slice_view.hpp), block ownership and
 // bilinear sampling, shared by the slice rasterizer (slice2d.cl) and the field-line overlay
 // (fieldlines2d.cl), so that both agree on every pixel's sample point and owner.
+#include "floor.cl"
 #include "quasi_theta.cl"
 
 #include "slice_params.h"
@@ -78,7 +79,7 @@ inline int helio_block_owns(SliceParams p, SliceBlock b, float2 c) {
 // neighbours (and the clamped boundary values). For an owned point only.
 inline float helio_slice_bilinear(__global const float* field, SliceBlock b, float2 c) {
   float g0 = c.x - 0.5f, g1 = c.y - 0.5f;
-  float fl0 = floor(g0), fl1 = floor(g1);
+  float fl0 = helio_floor(g0), fl1 = helio_floor(g1);
   float f0 = g0 - fl0, f1 = g1 - fl1;
   int i = clamp((int)fl0 - (b.lo0 - 1), 0, b.n0);
   int j = clamp((int)fl1 - (b.lo1 - 1), 0, b.n1);

@@ -2,6 +2,8 @@
 // rule as the volume ray-march: the cell index and weights come from the global code
 // coordinate, so every block holding the same cells computes the same value.
 
+#include "floor.cl"
+
 inline int cell_index(int3 i, int3 n) {
   // Local cell i in [-1, n] per axis; storage has one ghost layer. (The host refuses blocks
   // whose storage does not fit an int.)
@@ -17,7 +19,7 @@ inline float lerp1(float a, float b, float f) { return a * (1.0f - f) + b * f; }
 __attribute__((always_inline)) inline int trilinear_cell(int lox, int loy, int loz, int nx, int ny, int nz, float x,
                                                          float y, float z, float* wx, float* wy, float* wz) {
   float gx = x - 0.5f, gy = y - 0.5f, gz = z - 0.5f;
-  float flx = floor(gx), fly = floor(gy), flz = floor(gz);
+  float flx = helio_floor(gx), fly = helio_floor(gy), flz = helio_floor(gz);
   int ix = clamp((int)flx - lox, -1, nx - 1);
   int iy = clamp((int)fly - loy, -1, ny - 1);
   int iz = clamp((int)flz - loz, -1, nz - 1);

@@ -119,7 +119,7 @@ inline int helio_tube_event(const float o[3], const float d[3], __global const f
     float t = tc;
     if (!(t > after_t || (t == after_t && id > after_id))) continue;
     if (!(t < ev->t)) continue;  // the first segment keeps a tie
-    int k = (int)floor(t / ds + 0.5f);
+    int k = (int)helio_floor(t / ds + 0.5f);
     if (k < k_lo || k >= k_hi) continue;
     if (in_brick->on && helio_sample_brick(in_brick, (float)k * ds) != in_brick->brick) continue;
     best_k = k;
