@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <thread>
 #include <utility>
@@ -62,34 +63,78 @@ bool footprint_transparent(float lo, float hi, std::span<const Rgba> lut, const 
   return true;
 }
 
-// Folds one storage row into the accumulators of the NT brick rows whose footprints hold it
-// (minima of its finite values into lo[t], maxima into hi[t]) and returns how many of its
-// cells are not finite. One pass, the row's value kept in a register for every target: the
-// scan is bound by reading the block, and this keeps the work per loaded row small.
-template <int NT>
-[[gnu::always_inline]] inline int fold_row(const float* __restrict row, std::size_t len, float* const* lo,
-                                           float* const* hi) {
+// Eight floats as one value (GCC's vector extension: 256-bit lanes in the AVX2 build, two
+// 128-bit halves in the baseline one), and the same width of int masks. Written out where
+// used, not in helpers: a function taking or returning one has no AVX-independent ABI.
+using F8 = float __attribute__((vector_size(32)));
+using I8 = int __attribute__((vector_size(32)));
+
+// Folds the nr consecutive storage rows of one brick row's y footprint in one plane (rows:
+// the first; row_len cells each) into the accumulators of the NZ brick layers whose z
+// footprints hold the plane (minima of the finite values into lo[z], maxima into hi[z]), and
+// returns whether any of the rows' cells is not finite. Strips of 16 cells run down the rows
+// with their minima and maxima in registers, so the accumulators are read and written once
+// per strip rather than once per row (storing them for every row bounded the pass); each row
+// of a strip asks for the cells `ahead` floats on (clipped at `last`, the block's last cell).
+template <int NZ>
+[[gnu::always_inline]] inline bool fold_footprint(const float* __restrict rows, std::size_t row_len, int nr,
+                                                  std::size_t ahead, const float* last, float* const* lo,
+                                                  float* const* hi) {
   constexpr float kInf = std::numeric_limits<float>::infinity();
   constexpr float kMax = std::numeric_limits<float>::max();
-  int bad = 0;
-#pragma GCC ivdep
-  for (std::size_t i = 0; i < len; ++i) {
-    const float v = row[i];
-    const bool ok = std::fabs(v) <= kMax;  // false for NaN and Inf
-    const float l = ok ? v : kInf, h = ok ? v : -kInf;
-    bad += ok ? 0 : 1;
-    for (int t = 0; t < NT; ++t) {
-      lo[t][i] = std::min(lo[t][i], l);
-      hi[t][i] = std::max(hi[t][i], h);
+  const F8 inf = F8{} + kInf, ninf = F8{} - kInf, fmax = F8{} + kMax;
+  const I8 abs_bits = I8{} + 0x7fffffff;
+  I8 bad{};
+  std::size_t i = 0;
+  for (; i + 16 <= row_len; i += 16) {
+    F8 l0 = inf, l1 = inf, h0 = ninf, h1 = ninf;
+    const float* p = rows + i;
+    for (int r = 0; r < nr; ++r, p += row_len) {
+      __builtin_prefetch(p + std::min(ahead, static_cast<std::size_t>(last - p)));
+      F8 v0, v1;
+      std::memcpy(&v0, p, sizeof v0);
+      std::memcpy(&v1, p + 8, sizeof v1);
+      const I8 ok0 = reinterpret_cast<F8>(reinterpret_cast<I8>(v0) & abs_bits) <= fmax;  // false: NaN, Inf
+      const I8 ok1 = reinterpret_cast<F8>(reinterpret_cast<I8>(v1) & abs_bits) <= fmax;
+      const F8 a0 = ok0 ? v0 : inf, b0 = ok0 ? v0 : ninf, a1 = ok1 ? v1 : inf, b1 = ok1 ? v1 : ninf;
+      // a < b ? a : b is x86's minps (and > maxps); none of these lanes is NaN.
+      l0 = a0 < l0 ? a0 : l0, h0 = b0 > h0 ? b0 : h0;
+      l1 = a1 < l1 ? a1 : l1, h1 = b1 > h1 ? b1 : h1;
+      bad |= ~(ok0 & ok1);
+    }
+    for (int z = 0; z < NZ; ++z) {
+      F8 acc[4];
+      std::memcpy(&acc[0], lo[z] + i, sizeof acc[0]);
+      std::memcpy(&acc[1], lo[z] + i + 8, sizeof acc[1]);
+      std::memcpy(&acc[2], hi[z] + i, sizeof acc[2]);
+      std::memcpy(&acc[3], hi[z] + i + 8, sizeof acc[3]);
+      acc[0] = l0 < acc[0] ? l0 : acc[0], acc[1] = l1 < acc[1] ? l1 : acc[1];
+      acc[2] = h0 > acc[2] ? h0 : acc[2], acc[3] = h1 > acc[3] ? h1 : acc[3];
+      std::memcpy(lo[z] + i, &acc[0], sizeof acc[0]);
+      std::memcpy(lo[z] + i + 8, &acc[1], sizeof acc[1]);
+      std::memcpy(hi[z] + i, &acc[2], sizeof acc[2]);
+      std::memcpy(hi[z] + i + 8, &acc[3], sizeof acc[3]);
     }
   }
-  return bad;
+  int any_bad = 0;
+  for (int t = 0; t < 8; ++t) any_bad |= bad[t];
+  for (; i < row_len; ++i) {  // the last cells of the row, one by one
+    float l = kInf, h = -kInf;
+    for (int r = 0; r < nr; ++r) {
+      const float v = rows[row_len * static_cast<std::size_t>(r) + i];
+      const bool ok = std::fabs(v) <= kMax;
+      l = std::min(l, ok ? v : kInf), h = std::max(h, ok ? v : -kInf);
+      any_bad |= ok ? 0 : 1;
+    }
+    for (int z = 0; z < NZ; ++z) lo[z][i] = std::min(lo[z][i], l), hi[z][i] = std::max(hi[z][i], h);
+  }
+  return any_bad != 0;
 }
 
 // The bricks of layers bz0 .. bz1 - 1 (their flags into `flags`), and the scan of the storage
 // rows k0 .. k1 - 1 (each row counted by one slab), the block's range from these bricks.
-// Built for AVX2 beside the baseline, picked at load time where the CPU has it: the pass is
-// bound by its compare-and-select lanes, which AVX2 doubles.
+// Built for AVX2 beside the baseline, picked at load time where the CPU has it: its lanes
+// fold a strip in half the instructions.
 __attribute__((target_clones("avx2", "default"))) BlockScan classify_slab(
     const ScalarBlock& block, int brick, std::span<const Rgba> lut, const ValueNormalization& norm, int bz0, int bz1,
     std::int64_t k0, std::int64_t k1, std::uint8_t* flags) {
@@ -100,10 +145,11 @@ __attribute__((target_clones("avx2", "default"))) BlockScan classify_slab(
   const int nb[3] = {(n[0] + brick - 1) / brick, (n[1] + brick - 1) / brick, (n[2] + brick - 1) / brick};
   const std::size_t row_len = static_cast<std::size_t>(e[0]);
   // First the ranges over the y and z footprints of every brick row (by, bz), cell by cell
-  // along x: each row of the storage is read once and folded into the one to four brick rows
-  // whose footprints hold it, elementwise, which the compiler vectorizes. A layer's footprint
+  // along x: plane by plane, the rows of each brick row's y footprint are folded together
+  // (fold_footprint; the two rows shared with the next brick row are read again, from cache)
+  // into the one or two brick layers whose z footprints hold the plane. A layer's footprint
   // overlaps only the next one's, so two layers of accumulators (slot bz % 2) are live at a
-  // time: a layer is finished along x as soon as its footprint's last row is in.
+  // time: a layer is finished along x as soon as its footprint's last plane is in.
   const std::size_t slot_len = row_len * nb[1];
   std::vector<float> acc_lo(2 * slot_len, kInf), acc_hi(2 * slot_len, -kInf);
   BlockScan scan;
@@ -135,35 +181,42 @@ __attribute__((target_clones("avx2", "default"))) BlockScan classify_slab(
   const auto last_row = [&](int bz) { return std::min<std::int64_t>(static_cast<std::int64_t>(bz) * brick + brick + 1, e[2] - 1); };
   const std::int64_t r0 = static_cast<std::int64_t>(bz0) * brick;
   const std::int64_t r1 = last_row(bz1 - 1) + 1;
+  // Each footprint's rows are read strip by strip, which the hardware prefetcher does not
+  // follow: the rows two brick rows ahead are asked for while these are folded.
+  const std::size_t ahead = row_len * 2 * static_cast<std::size_t>(brick);
+  const float* last = block.data.data() + (block.data.size() - 1);
   for (std::int64_t k = r0; k < r1; ++k) {
     const int z = static_cast<int>(k);
     const int lz0 = std::max(z >= 2 ? (z - 2) / brick : 0, bz0), lz1 = std::min(bz1 - 1, z / brick);
-    for (std::int64_t j = 0; j < e[1]; ++j) {
-      const float* row = block.data.data() + row_len * static_cast<std::size_t>(j + e[1] * k);
-      // Storage row j is local cell j - 1, in the footprints of bricks (j - 2) / brick .. j / brick.
-      const int y = static_cast<int>(j);
-      const int by0 = y >= 2 ? (y - 2) / brick : 0, by1 = std::min(nb[1] - 1, y / brick);
-      float* lo[4];
-      float* hi[4];
+    const bool counted = k >= k0 && k < k1 && k >= 1 && k < e[2] - 1;  // this slab's, active
+    for (int by = 0; by < nb[1]; ++by) {
+      // Brick row by's footprint: storage rows by * brick .. by * brick + brick + 1 (clipped).
+      const std::int64_t j0 = static_cast<std::int64_t>(by) * brick;
+      const std::int64_t j1 = std::min<std::int64_t>(j0 + brick + 1, e[1] - 1);
+      const float* rows = block.data.data() + row_len * static_cast<std::size_t>(j0 + e[1] * k);
+      const int nr = static_cast<int>(j1 - j0 + 1);
+      float* lo[2];
+      float* hi[2];
       int targets = 0;
-      for (int bz = lz0; bz <= lz1; ++bz)
-        for (int by = by0; by <= by1; ++by) {
-          const std::size_t at = (bz % 2) * slot_len + row_len * by;
-          lo[targets] = acc_lo.data() + at;
-          hi[targets] = acc_hi.data() + at;
-          ++targets;
-        }
-      int bad = 0;
-      switch (targets) {  // 1, 2 or 4 brick rows
-        case 1: bad = fold_row<1>(row, row_len, lo, hi); break;
-        case 2: bad = fold_row<2>(row, row_len, lo, hi); break;
-        case 4: bad = fold_row<4>(row, row_len, lo, hi); break;
-        default: bad = fold_row<0>(row, row_len, lo, hi); break;  // none: count only
+      for (int bz = lz0; bz <= lz1; ++bz) {
+        const std::size_t at = (bz % 2) * slot_len + row_len * by;
+        lo[targets] = acc_lo.data() + at;
+        hi[targets] = acc_hi.data() + at;
+        ++targets;
       }
-      if (bad > 0 && k >= k0 && k < k1 && j >= 1 && j < e[1] - 1 && k >= 1 && k < e[2] - 1) {  // active cells only
-        bad -= std::fabs(row[0]) <= kMax ? 0 : 1;
-        bad -= std::fabs(row[row_len - 1]) <= kMax ? 0 : 1;
-        scan.non_finite += bad;
+      bool bad = false;
+      switch (targets) {  // 1 or 2 brick layers
+        case 1: bad = fold_footprint<1>(rows, row_len, nr, ahead, last, lo, hi); break;
+        case 2: bad = fold_footprint<2>(rows, row_len, nr, ahead, last, lo, hi); break;
+        default: bad = fold_footprint<0>(rows, row_len, nr, ahead, last, lo, hi); break;  // none: count only
+      }
+      if (!bad || !counted) continue;
+      // Rare: count the non-finite active cells of the rows this brick row owns (footprints
+      // overlap by two rows; each row is counted by the first brick row that holds it).
+      const std::int64_t own1 = by == nb[1] - 1 ? e[1] : j0 + brick;
+      for (std::int64_t j = std::max<std::int64_t>(j0, 1); j < std::min<std::int64_t>(own1, e[1] - 1); ++j) {
+        const float* row = block.data.data() + row_len * static_cast<std::size_t>(j + e[1] * k);
+        for (std::size_t i = 1; i + 1 < row_len; ++i) scan.non_finite += std::fabs(row[i]) <= kMax ? 0 : 1;
       }
     }
     for (int bz = lz0; bz <= lz1; ++bz)

@@ -33,8 +33,9 @@ void enqueue_brick_classification(OpenClRuntime& rt, BrickClassifier& c, const c
                                   const cl::Buffer& lut, const cl::Buffer& transparent);
 
 // The same flags from the host, in one pass over the block that also gives its scan_block
-// result: each row of the block's storage is read once, its bricks' footprint ranges along x
-// taken with sliding minima, and merged into the bricks whose y and z footprints hold the row.
+// result: plane by plane, the rows of each brick row's y footprint are folded together in
+// strips (the two rows it shares with the next brick row read again, from cache) into the
+// brick layers whose z footprints hold the plane, and a finished layer is folded along x.
 // For devices that read the block in place from host memory, where this replaces two passes
 // over the block (scan_block, then the kernels' 1.56 reads of every cell) with one. The LUT
 // test is bricks.cl's, in double, whose margin covers the kernel's float rounding as it
