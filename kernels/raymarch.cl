@@ -109,6 +109,15 @@ __kernel void raymarch(MarchParams p, Normalization norm, __global const float* 
                        __global const float2* depth_tiles) {  // depth_tiles.hpp
   int gx = get_global_id(0), gy = get_global_id(1);
   if (gx >= p.fw || gy >= p.fh) return;
+  // A ray whose tile sees no visible brick (depth_tiles.hpp; no stretch: its first is
+  // (inf, -inf)) takes no sample, so without a spine it gives what the whole march below would
+  // (C = 0, T = 1), minus the camera and the slabs: the empty rays of a sparse field are most.
+  if (p.depth_tiles_x > 0 && !p.spine_on &&
+      !(depth_tiles[HELIO_DEPTH_SPANS * (gx / HELIO_DEPTH_TILE + p.depth_tiles_x * (gy / HELIO_DEPTH_TILE))].x <
+        INFINITY)) {
+    out[gx + p.fw * gy] = (float4)(0.0f);
+    return;
+  }
   float px = (float)(p.fx0 + gx) + 0.5f;
   float py = (float)(p.fy0 + gy) + 0.5f;
 
