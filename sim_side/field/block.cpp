@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <thread>
+#include <vector>
 
 namespace helio {
 
@@ -69,14 +71,14 @@ inline int scan_row(const float* row, std::int64_t n, BlockScan& s) {
   return total;
 }
 
-}  // namespace
-
-// Built for AVX2 beside the baseline (picked at load time): the selects per lane bound it.
-__attribute__((target_clones("avx2", "default"))) BlockScan scan_block(const ScalarBlock& b) {
+// Planes k0 .. k1 - 1 of the storage. Built for AVX2 beside the baseline (picked at load
+// time): the selects per lane bound it.
+__attribute__((target_clones("avx2", "default"))) BlockScan scan_planes(const ScalarBlock& b, std::int64_t k0,
+                                                                        std::int64_t k1) {
   BlockScan s;
   const auto e = b.extent();
   const std::int64_t g[3] = {b.ghost(0), b.ghost(1), b.ghost(2)};
-  for (std::int64_t k = 0; k < e[2]; ++k)
+  for (std::int64_t k = k0; k < k1; ++k)
     for (std::int64_t j = 0; j < e[1]; ++j) {
       const float* row = b.data.data() + static_cast<std::size_t>(e[0] * (j + e[1] * k));
       std::int64_t bad = scan_row(row, e[0], s);
@@ -86,6 +88,27 @@ __attribute__((target_clones("avx2", "default"))) BlockScan scan_block(const Sca
       for (std::int64_t i = e[0] - g[0]; i < e[0]; ++i) bad -= std::isfinite(row[i]) ? 0 : 1;
       s.non_finite += bad;
     }
+  return s;
+}
+
+}  // namespace
+
+BlockScan scan_block(const ScalarBlock& b, int threads) {
+  const std::int64_t planes = b.extent()[2];
+  const int parts = static_cast<int>(std::clamp<std::int64_t>(threads, 1, std::max<std::int64_t>(planes, 1)));
+  std::vector<BlockScan> part(static_cast<std::size_t>(parts));
+  const auto run = [&](int t) { part[static_cast<std::size_t>(t)] = scan_planes(b, planes * t / parts, planes * (t + 1) / parts); };
+  {
+    std::vector<std::jthread> helpers;
+    for (int t = 1; t < parts; ++t) helpers.emplace_back(run, t);
+    run(0);
+  }  // joined here
+  BlockScan s;
+  for (const BlockScan& p : part) {
+    s.non_finite += p.non_finite;
+    s.lo = std::min(s.lo, p.lo);
+    s.hi = std::max(s.hi, p.hi);
+  }
   return s;
 }
 

@@ -78,12 +78,13 @@ void for_each_active_row(const ScalarBlock& b, Row&& row) {
 
 // One pass over a block: the NaN / Inf values among its active cells (drawn transparent and
 // counted), and the range of the finite values of all its cells, ghosts included (what a
-// sample can interpolate from); lo > hi when no cell is finite.
+// sample can interpolate from); lo > hi when no cell is finite. `threads` > 1 splits the
+// planes among as many threads (the pass is bound by its selects, not by memory).
 struct BlockScan {
   std::int64_t non_finite = 0;
   float lo = std::numeric_limits<float>::infinity(), hi = -std::numeric_limits<float>::infinity();
 };
-BlockScan scan_block(const ScalarBlock& block);
+BlockScan scan_block(const ScalarBlock& block, int threads = 1);
 // The same over the active cells alone (what the simulation holds, not its neighbours'
 // copies): the range a scene's automatic colour range is reduced from. `positive_only`: the
 // range of the finite values > 0 (a log scene's); the non-finite count is the same either way.

@@ -1,5 +1,5 @@
 // scan_block: non-finite values counted among active cells only, the finite range over every
-// stored cell, ghosts included.
+// stored cell, ghosts included, on one thread or the planes split among several.
 #include "sim_side/field/block.hpp"
 
 #include <gtest/gtest.h>
@@ -22,10 +22,13 @@ TEST(ScanBlock, CountsActiveNonFiniteAndRangesOverGhostsToo) {
     b.at({2, 0, 0}) = inf;                        // ghost: not counted
     b.at({5, 2, 0}) = -3.0f;                      // ghost row: in the range
     b.at({8, 0, 0}) = 9.0f;                       // ghost column: in the range
-    const BlockScan s = scan_block(b);
-    EXPECT_EQ(s.non_finite, 2) << "dim " << dim;
-    EXPECT_EQ(s.lo, -3.0f) << "dim " << dim;
-    EXPECT_EQ(s.hi, 9.0f) << "dim " << dim;
+    // One thread, and the planes split among more threads than a 2D block has planes.
+    for (const int threads : {1, 2, 4}) {
+      const BlockScan s = scan_block(b, threads);
+      EXPECT_EQ(s.non_finite, 2) << "dim " << dim << ", threads " << threads;
+      EXPECT_EQ(s.lo, -3.0f) << "dim " << dim << ", threads " << threads;
+      EXPECT_EQ(s.hi, 9.0f) << "dim " << dim << ", threads " << threads;
+    }
     for (float& v : b.data) v = nan;
     const BlockScan none = scan_block(b);
     EXPECT_FALSE(none.lo <= none.hi);

@@ -330,11 +330,11 @@ bool scan_block_for_skipping(const ScalarBlock& block, bool on_host, std::uint8_
                              std::span<const Rgba> lut, const ValueNormalization& norm, int threads, BlockScan& scan,
                              std::vector<std::uint8_t>& flags) {
   if (!on_host) {
-    scan = scan_block(block);
+    scan = scan_block(block, threads);
     return false;
   }
   if (scan_first) {
-    scan = scan_block(block);
+    scan = scan_block(block, threads);
     if (!may_hold_transparent_bricks(scan, lut, norm)) return false;
   }
   // Classifying costs about what the scan alone does, so once a block's range allows a

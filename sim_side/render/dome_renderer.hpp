@@ -86,7 +86,7 @@ class DomeRenderer {
   WorkGroup2D group_;
   BrickClassifier classify_;  // the device's classification passes, where the host does not classify
   std::vector<std::uint8_t> scan_first_;  // per block: its last range allowed no transparent brick
-  int host_threads_ = 1;                  // threads of the host classification (the device's compute units)
+  int host_threads_ = 1;                  // threads of the host scan and classification (a CPU device's)
   DeviceBuffer field_, lut_, out_, depth_, bricks_;
   DeviceBuffer tube_segs_, tube_offsets_, tube_items_, tube_strength_, tube_lut_;
   PreintegrationCache preintegration_;

@@ -97,7 +97,7 @@ class VolumeRenderer {
   // scan_block alone, as without skipping; otherwise it takes the one pass that scans and
   // classifies. (A hint for speed; the flags, and so the image, do not depend on it.)
   std::vector<std::uint8_t> scan_first_;
-  int host_threads_ = 1;  // threads of the host classification (the device's compute units)
+  int host_threads_ = 1;  // threads of the host scan and classification (a CPU device's compute units)
 };
 
 }  // namespace helio
