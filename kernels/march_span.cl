@@ -139,8 +139,9 @@ __attribute__((always_inline)) inline int march_span(__global const float* field
       C += w * sj.xyz;
       T *= 1.0f - sj.w;
       // Only a visible sample can end the ray: with early_term_alpha = 0 a transparent one
-      // must not, or skipping it would change the result.
-      if (w > 0.0f && T <= t_end) {
+      // must not, or skipping it would change the result. T first: it stays above t_end
+      // until the end, a branch the CPU predicts, where w > 0 alternates with the field.
+      if (T <= t_end && w > 0.0f) {
         alive = 0;
         break;
       }

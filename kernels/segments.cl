@@ -97,7 +97,7 @@ __attribute__((always_inline)) inline int march_segments(__global const float* f
       float w = T * sa[j];
       C += T * (float3)(sr[j], sg[j], sb[j]);
       T *= 1.0f - sa[j];
-      if (w > 0.0f && T <= t_end) {
+      if (T <= t_end && w > 0.0f) {
         alive = 0;
         break;
       }
