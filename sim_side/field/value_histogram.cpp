@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <bit>
 #include <cmath>
-#include <optional>
 #include <stdexcept>
 
 namespace helio {
@@ -45,13 +44,16 @@ void add_to_histogram(const ScalarBlock& b, const HistogramAxis& axis, std::span
   if (counts.size() != static_cast<std::size_t>(axis.bins))
     throw std::invalid_argument("add_to_histogram: counts do not match the axis' bins");
   const Binner bin_of(axis);
-  const std::optional<Binner> coarse = within ? std::optional<Binner>(*within) : std::nullopt;
+  // A plain Binner and a flag rather than std::optional: GCC 12 warned (falsely) that the
+  // optional's members may be read uninitialized.
+  const bool narrowed = within != nullptr;
+  const Binner coarse(narrowed ? *within : axis);
   for_each_active_row(b, [&](const float* row, std::int64_t n) {
     for (std::int64_t i = 0; i < n; ++i) {
       const float v = row[i];
       if (!std::isfinite(v) || (axis.positive_only && !(v > 0.0f))) continue;
       const double x = histogram_x(v);
-      if (coarse && (*coarse)(x) != within_bin) continue;
+      if (narrowed && coarse(x) != within_bin) continue;
       const std::int64_t bin = bin_of(x);
       if (bin >= 0) ++counts[static_cast<std::size_t>(bin)];
     }
