@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <thread>
 #include <vector>
@@ -93,23 +94,27 @@ __attribute__((target_clones("avx2", "default"))) BlockScan scan_planes(const Sc
 
 }  // namespace
 
-BlockScan scan_block(const ScalarBlock& b, int threads) {
-  const std::int64_t planes = b.extent()[2];
-  const int parts = static_cast<int>(std::clamp<std::int64_t>(threads, 1, std::max<std::int64_t>(planes, 1)));
-  std::vector<BlockScan> part(static_cast<std::size_t>(parts));
-  const auto run = [&](int t) { part[static_cast<std::size_t>(t)] = scan_planes(b, planes * t / parts, planes * (t + 1) / parts); };
+BlockScan scan_in_parts(int parts, const std::function<BlockScan(int)>& part) {
+  std::vector<BlockScan> got(static_cast<std::size_t>(std::max(parts, 1)));
+  const auto run = [&](int t) { got[static_cast<std::size_t>(t)] = part(t); };
   {
     std::vector<std::jthread> helpers;
     for (int t = 1; t < parts; ++t) helpers.emplace_back(run, t);
     run(0);
   }  // joined here
   BlockScan s;
-  for (const BlockScan& p : part) {
+  for (const BlockScan& p : got) {
     s.non_finite += p.non_finite;
     s.lo = std::min(s.lo, p.lo);
     s.hi = std::max(s.hi, p.hi);
   }
   return s;
+}
+
+BlockScan scan_block(const ScalarBlock& b, int threads) {
+  const std::int64_t planes = b.extent()[2];
+  const int parts = static_cast<int>(std::clamp<std::int64_t>(threads, 1, std::max<std::int64_t>(planes, 1)));
+  return scan_in_parts(parts, [&](int t) { return scan_planes(b, planes * t / parts, planes * (t + 1) / parts); });
 }
 
 __attribute__((target_clones("avx2", "default"))) BlockScan scan_active(const ScalarBlock& b, bool positive_only) {

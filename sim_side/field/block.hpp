@@ -5,6 +5,7 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <limits>
 #include <vector>
 
@@ -85,6 +86,9 @@ struct BlockScan {
   float lo = std::numeric_limits<float>::infinity(), hi = -std::numeric_limits<float>::infinity();
 };
 BlockScan scan_block(const ScalarBlock& block, int threads = 1);
+// Runs part(0) .. part(parts - 1) on as many threads (the caller's among them) and merges the
+// scans they return: the counts added, the ranges joined.
+BlockScan scan_in_parts(int parts, const std::function<BlockScan(int)>& part);
 // The same over the active cells alone (what the simulation holds, not its neighbours'
 // copies): the range a scene's automatic colour range is reduced from. `positive_only`: the
 // range of the finite values > 0 (a log scene's); the non-finite count is the same either way.

@@ -4,7 +4,6 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
-#include <thread>
 #include <utility>
 #include <vector>
 
@@ -238,25 +237,12 @@ BlockScan scan_and_classify_bricks(const ScalarBlock& block, int brick, std::spa
   // Slabs of whole brick layers; slab s counts the storage rows from its first layer's first
   // row up to the next slab's (the last to the end).
   const int slabs = std::clamp(threads, 1, nb[2]);
-  std::vector<BlockScan> part(static_cast<std::size_t>(slabs));
-  const auto run = [&](int s) {
+  return scan_in_parts(slabs, [&](int s) {
     const int bz0 = nb[2] * s / slabs, bz1 = nb[2] * (s + 1) / slabs;
     const std::int64_t k0 = s == 0 ? 0 : static_cast<std::int64_t>(bz0) * brick;
     const std::int64_t k1 = s == slabs - 1 ? e[2] : static_cast<std::int64_t>(bz1) * brick;
-    part[static_cast<std::size_t>(s)] = classify_slab(block, brick, lut, norm, bz0, bz1, k0, k1, flags.data());
-  };
-  {
-    std::vector<std::jthread> helpers;
-    for (int s = 1; s < slabs; ++s) helpers.emplace_back(run, s);
-    run(0);
-  }  // joined here
-  BlockScan scan;
-  for (const BlockScan& p : part) {
-    scan.non_finite += p.non_finite;
-    scan.lo = std::min(scan.lo, p.lo);
-    scan.hi = std::max(scan.hi, p.hi);
-  }
-  return scan;
+    return classify_slab(block, brick, lut, norm, bz0, bz1, k0, k1, flags.data());
+  });
 }
 
 std::vector<std::uint8_t> brick_octant_reach(std::span<const std::uint8_t> flags, std::array<int, 3> nb,
