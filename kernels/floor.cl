@@ -1,6 +1,7 @@
-// helio_floor: floor through the compiler's builtin where it has one. PoCL's library floor
-// is a score of compares, blends and conversions per value, while the builtin lowers to one
-// rounding instruction on x86; floor is exact, so both give the same bits.
+// helio_floor and helio_ceil: floor and ceil through the compiler's builtins where it has
+// them. PoCL's library floor is a score of compares, blends and conversions per value, while
+// the builtin lowers to one rounding instruction on x86; rounding is exact, so both give the
+// same bits. A compiler without the builtins keeps the library's.
 #if defined(__has_builtin)
 #if __has_builtin(__builtin_floorf)
 #define helio_floor(x) __builtin_floorf(x)

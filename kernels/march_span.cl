@@ -10,14 +10,9 @@
 #define HELIO_SHADE 0
 #endif
 
-// Samples k0 .. k0 + m - 1 of the ray into s (premultiplied RGBA): straight from the LUT,
-// zero for a non-finite value (trilinear_at, helio_lookup_rgba, in loops of their own:
-// trilinear_chunk). A sample's two LUT entries are eight consecutive floats, read as one
-// vector load and mixed on its four lanes, one sample after another: spread across samples
-// on vector lanes, the loop read them with eight gathers, which on AMD EPYC cost more than
-// the whole trilinear step (the march 1.2-1.3x faster without them, docs/PERFORMANCE.md).
-// The LUT (4 KiB at 256 entries) stays in L1. `norm.log_scale` picks a loop of its own
-// (log10 is a call that would keep the others scalar).
+// The values of samples k0 .. k0 + m - 1 of the ray (trilinear_at in loops of their own:
+// trilinear_chunk) into v, and their LUT entries and weights (helio_lookup's) into le and lw.
+// `norm.log_scale` picks a loop of its own (log10 is a call that would keep the others scalar).
 __attribute__((always_inline)) inline void march_entries(__global const float* field, int3 blo, int3 bn,
                                                          const float oc[3], const float dc[3], float ds,
                                                          Normalization norm, int k0, int m, float* v, int* le,
@@ -31,13 +26,19 @@ __attribute__((always_inline)) inline void march_entries(__global const float* f
     for (int j = 0; j < m; ++j) le[j] = helio_lut_entry(norm.n_lut, helio_normalize_f(norm, v[j]), &lw[j]);
 }
 
-// One sample's colour from its LUT entry e and weight w (value v).
+// One sample's colour (premultiplied RGBA) from its LUT entry e and weight w: straight from
+// the LUT, zero for a non-finite value v. The two entries are eight consecutive floats, read as
+// one vector load and mixed on four lanes, one sample after another: spread across samples on
+// vector lanes, the loop read them with eight gathers, which on AMD EPYC cost more than the
+// whole trilinear step (the march 1.2-1.3x faster without them, docs/PERFORMANCE.md). The
+// LUT (4 KiB at 256 entries) stays in L1.
 __attribute__((always_inline)) inline float4 march_colour(__global const float* lutf, int e, float w, float v) {
   float8 q = vload8(0, lutf + e);
   float4 c = q.lo + (q.hi - q.lo) * w;
   return isfinite(v) ? c : (float4)(0.0f);
 }
 
+// Samples k0 .. k0 + m - 1 of the ray into s, for the shaded build to light.
 __attribute__((always_inline)) inline void march_chunk(__global const float* field, int3 blo, int3 bn,
                                                        const float oc[3], const float dc[3], float ds,
                                                        __global const float* lutf, Normalization norm, int k0, int m,
@@ -98,7 +99,8 @@ __attribute__((always_inline)) inline void shade_chunk(__global const float* fie
 // a multiply and an add (A += (1 - A) a; docs/PERFORMANCE.md). Returns 0 once the ray has
 // ended early (alpha reached early_term, T fell to 1 - early_term, on a visible sample).
 // In chunks: first the chunk's values and LUT entries, independent of each other (a loop the
-// compiler vectorizes, in scalar arithmetic), then the compositing in ray order. A non-finite
+// compiler vectorizes, in scalar arithmetic), then the compositing in ray order, which reads
+// each sample's colour itself (unshaded builds: off the chain, in its shadow). A non-finite
 // sample gets zero colour and alpha, which composites to exactly nothing, as skipping it
 // would; samples past an early end are computed and dropped.
 // Shaded builds light each visible sample (shade.cl) as it is composited; `inv_h` and `light`

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <stdexcept>
 #include <utility>
 #include <vector>
 
@@ -232,6 +233,9 @@ BlockScan scan_and_classify_bricks(const ScalarBlock& block, int brick, std::spa
   const int nb[3] = {static_cast<int>((block.box.n[0] + brick - 1) / brick),
                      static_cast<int>((block.box.n[1] + brick - 1) / brick),
                      static_cast<int>((block.box.n[2] + brick - 1) / brick)};
+  // A plane lies in the footprints of at most two brick layers (a row in two brick rows'),
+  // which classify_slab's accumulators are sized for.
+  if (brick < 2) throw std::invalid_argument("scan_and_classify_bricks: bricks of at least 2 cells");
   flags.resize(static_cast<std::size_t>(nb[0]) * nb[1] * nb[2]);
   if (flags.empty()) return BlockScan{};  // a block without cells: nothing to scan or flag
   // Slabs of whole brick layers; slab s counts the storage rows from its first layer's first
