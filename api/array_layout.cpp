@@ -3,7 +3,14 @@
 namespace helio::api {
 namespace {
 
-std::string axis_text(int a) { return "[" + std::to_string(a) + "]"; }
+// Appended, not "[" + std::to_string(a): GCC 12 warns (falsely) that the prefix insertion
+// overflows.
+std::string axis_text(int a) {
+  std::string s = "[";
+  s += std::to_string(a);
+  s += "]";
+  return s;
+}
 
 template <class T>
 void copy_typed(const T* src, const ArrayLayout& a, const std::array<std::int64_t, 3>& off, const BlockView& v,

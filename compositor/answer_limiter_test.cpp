@@ -38,7 +38,11 @@ TEST(AnswerLimiter, ForgetsOldConnectionsSoItsMemoryStaysBounded) {
   }
   // A full table of recent connections is cleared rather than grown.
   AnswerLimiter burst(1000000, 8);
-  for (int i = 0; i < 100; ++i) burst.allow("p" + std::to_string(i), K::wrong_token, t0);
+  for (int i = 0; i < 100; ++i) {
+    std::string peer = "p";  // appended: "p" + std::to_string(i) draws a false GCC 12 warning
+    peer += std::to_string(i);
+    burst.allow(peer, K::wrong_token, t0);
+  }
   EXPECT_LE(burst.peers(), 8u);
 }
 

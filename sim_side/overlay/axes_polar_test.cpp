@@ -97,8 +97,9 @@ TEST(PolarAxes, MirroredDiskTicksAndLabels) {
   // along the symmetry axis (the data runs across it).
   for (const auto& item : list.items) {
     EXPECT_FALSE(std::holds_alternative<proto::FilledRect>(item));
-    if (const auto* t = std::get_if<proto::Text>(&item))
+    if (const auto* t = std::get_if<proto::Text>(&item)) {
       EXPECT_GT(std::hypot(t->x - cx, t->y - cy), 100.0f) << t->utf8;
+    }
     if (const auto* p = std::get_if<proto::Polyline>(&item)) {
       bool vertical_through_centre = p->points.size() == 2 && std::fabs(p->points[0].x - cx) < 1.0f &&
                                      std::fabs(p->points[1].x - cx) < 1.0f &&
@@ -108,7 +109,9 @@ TEST(PolarAxes, MirroredDiskTicksAndLabels) {
   }
   // The bottom margin holds the ruler: every text inside the canvas.
   for (const auto& item : list.items)
-    if (const auto* t = std::get_if<proto::Text>(&item)) EXPECT_LT(t->y + s.tick_font_px, l.height) << t->utf8;
+    if (const auto* t = std::get_if<proto::Text>(&item)) {
+      EXPECT_LT(t->y + s.tick_font_px, l.height) << t->utf8;
+    }
 }
 
 // A mirrored wedge narrower than its disk: the ruler keeps to the region's width and to the

@@ -62,7 +62,9 @@ TEST(OpenClRuntime, ComputeUnitLimitGivesASubDevice) {
   EXPECT_TRUE(all->note.empty()) << all->note;
   auto one = open_opencl("cpu", 0, 1);
   EXPECT_EQ(one->device.getInfo<CL_DEVICE_MAX_COMPUTE_UNITS>(), 1u) << one->note;
-  if (units > 1) EXPECT_TRUE(one->note.empty()) << one->note;  // PoCL's CPU device partitions by counts
+  if (units > 1) {
+    EXPECT_TRUE(one->note.empty()) << one->note;  // PoCL's CPU device partitions by counts
+  }
   cl::Program p = one->build_source("twice", "__kernel void twice(__global float* a) { a[get_global_id(0)] *= 2.0f; }");
   std::vector<float> a{1, 2, 3};
   cl::Buffer b(one->context, CL_MEM_READ_WRITE | CL_MEM_COPY_HOST_PTR, a.size() * sizeof(float), a.data());
