@@ -413,7 +413,10 @@ bool add_seed(proto::DisplayList& out, const P2& q, const ClipRect& clip) {
   constexpr float kHalf = 1.5f;  // a 3 x 3 pixel dot
   if (!clip.inside(q)) return false;
   const float x = static_cast<float>(q.x), y = static_cast<float>(q.y);
-  out.items.push_back(proto::FilledRect{x - kHalf, y - kHalf, x + kHalf, y + kHalf, {0.3f, 0.85f, 1.0f, 0.85f}});
+  // In place: a FilledRect pushed as a temporary variant drew GCC 12 maybe-uninitialized
+  // warnings about the variant's other members.
+  out.items.emplace_back(std::in_place_type<proto::FilledRect>, x - kHalf, y - kHalf, x + kHalf, y + kHalf,
+                         proto::Rgba{0.3f, 0.85f, 1.0f, 0.85f});
   return true;
 }
 
