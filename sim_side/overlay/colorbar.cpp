@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <utility>
 
 #include "sim_side/overlay/colorbar_ticks.hpp"
 #include "sim_side/overlay/text_width.hpp"
@@ -25,7 +26,9 @@ std::string append_colorbar(proto::DisplayList& out, const CanvasLayout& layout,
   std::string warning;
 
   if (!layout.colorbar_outside) {
-    out.items.push_back(proto::FilledRect{c.block.x0, c.block.y0, c.block.x1, c.block.y1, s.backing});
+    // In place: see time_label.cpp.
+    out.items.emplace_back(std::in_place_type<proto::FilledRect>, c.block.x0, c.block.y0, c.block.x1, c.block.y1,
+                           s.backing);
   }
   if (spec.lut.empty()) {
     warning = "colorbar: the colormap has no colours";

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <utility>
 
 #include "sim_side/overlay/text_width.hpp"
 
@@ -30,7 +31,10 @@ void append_time_label(proto::DisplayList& out, const CanvasLayout& layout, doub
   // The band lies over the data: a backing of the background keeps the ink readable on a
   // field as light as the ink (as axis labels over a disk do).
   const float w = static_cast<float>(text_width_em(text)) * size, pad = 0.25f * size;
-  out.items.push_back(proto::FilledRect{x - w - pad, y - 0.55f * size, x + pad, y + 0.55f * size, s.backing});
+  // In place (as preview.cpp's seed dots): pushed as a temporary variant, a FilledRect drew
+  // GCC 12 maybe-uninitialized warnings about the variant's other members.
+  out.items.emplace_back(std::in_place_type<proto::FilledRect>, x - w - pad, y - 0.55f * size, x + pad,
+                         y + 0.55f * size, s.backing);
   out.items.push_back(proto::Text{text, x, y, size, 0, proto::Anchor::right, s.ink});
 }
 
