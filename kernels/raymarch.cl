@@ -109,12 +109,14 @@ __kernel void raymarch(MarchParams p, Normalization norm, __global const float* 
                        __global const float2* depth_tiles) {  // depth_tiles.hpp
   int gx = get_global_id(0), gy = get_global_id(1);
   if (gx >= p.fw || gy >= p.fh) return;
-  // A ray whose tile sees no visible brick (depth_tiles.hpp; no stretch: its first is
-  // (inf, -inf)) takes no sample, so without a spine it gives what the whole march below would
-  // (C = 0, T = 1), minus the camera and the slabs: the empty rays of a sparse field are most.
-  if (p.depth_tiles_x > 0 && !p.spine_on &&
-      !(depth_tiles[HELIO_DEPTH_SPANS * (gx / HELIO_DEPTH_TILE + p.depth_tiles_x * (gy / HELIO_DEPTH_TILE))].x <
-        INFINITY)) {
+  // The stretches of the ray's depth tile (depth_tiles.hpp), when the frame has them. A ray
+  // whose tile sees no visible brick (no stretch: its first is (inf, -inf)) takes no sample, so
+  // without a spine it gives what the whole march below would (C = 0, T = 1), minus the camera
+  // and the slabs: the empty rays of a sparse field are most.
+  __global const float2* spans =
+      depth_tiles +
+      (p.depth_tiles_x > 0 ? HELIO_DEPTH_SPANS * (gx / HELIO_DEPTH_TILE + p.depth_tiles_x * (gy / HELIO_DEPTH_TILE)) : 0);
+  if (p.depth_tiles_x > 0 && !p.spine_on && !(spans[0].x < INFINITY)) {
     out[gx + p.fw * gy] = (float4)(0.0f);
     return;
   }
@@ -215,7 +217,6 @@ __kernel void raymarch(MarchParams p, Normalization norm, __global const float* 
     // With depth tiles (depth_tiles.hpp), the ray's stretch inside the box of the visible
     // bricks (which holds every stretch of the tiles).
     float t_begin = b0, t_end = t_stop;
-    __global const float2* spans = depth_tiles;
     int n_spans = 0, s0 = 0;
     if (p.depth_tiles_x > 0) {
       float v0, v1;
@@ -225,7 +226,6 @@ __kernel void raymarch(MarchParams p, Normalization norm, __global const float* 
       }
       // Then from the first of its tile's stretches that the ray reaches to the last, which
       // gives the first sample; a ray that reaches none takes no sample.
-      spans = depth_tiles + HELIO_DEPTH_SPANS * (gx / HELIO_DEPTH_TILE + p.depth_tiles_x * (gy / HELIO_DEPTH_TILE));
       while (n_spans < HELIO_DEPTH_SPANS && spans[n_spans].x < t_end) ++n_spans;
       s0 = 0;
       while (s0 < n_spans && !(spans[s0].y > t_begin)) ++s0;

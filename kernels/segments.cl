@@ -57,7 +57,7 @@ __attribute__((always_inline)) inline int march_segments(__global const float* f
       for (int j = 0; j < m; ++j) xs[j + 1] = isfinite(v[j]) ? helio_normalize_f(norm, v[j]) : -1.0f;
     // The table for every segment of the chunk, independent of each other: its cell's two
     // rows of eight floats, each one vector load, mixed on four lanes, one segment after
-    // another (as march_chunk reads the LUT: across segments on vector lanes the loop read
+    // another (as march_colour reads the LUT: across segments on vector lanes the loop read
     // them with sixteen gathers); a non-finite end gives 0, a cut segment is redone below.
     float fx[HELIO_MARCH_CHUNK], fy[HELIO_MARCH_CHUNK];
     int at[HELIO_MARCH_CHUNK];
