@@ -227,6 +227,11 @@ __attribute__((target_clones("avx2", "default"))) BlockScan classify_slab(
 
 }  // namespace
 
+int host_pass_threads(const OpenClRuntime& rt) {
+  if (!rt.host_memory) return 1;
+  return static_cast<int>(std::clamp<cl_uint>(rt.device.getInfo<CL_DEVICE_MAX_COMPUTE_UNITS>(), 1, 16));
+}
+
 BlockScan scan_and_classify_bricks(const ScalarBlock& block, int brick, std::span<const Rgba> lut,
                                    const ValueNormalization& norm, std::vector<std::uint8_t>& flags, int threads) {
   const auto e = block.extent();

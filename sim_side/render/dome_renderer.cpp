@@ -22,10 +22,7 @@ constexpr int kBrick = 1 << kTubeBrickShift;  // the classification's bricks are
 DomeRenderer::DomeRenderer(OpenClRuntime& runtime) : rt_(&runtime), march_(runtime, "dome", "dome") {
   classify_ = make_brick_classifier(rt_->program("dome", exact_division_options(rt_->device)));
   group_ = image_work_group(march_.point(), rt_->device);
-  // As in the volume renderer: the host scan and classification may take a CPU device's threads.
-  host_threads_ = rt_->host_memory
-                      ? static_cast<int>(std::clamp<cl_uint>(rt_->device.getInfo<CL_DEVICE_MAX_COMPUTE_UNITS>(), 1, 16))
-                      : 1;
+  host_threads_ = host_pass_threads(*rt_);
 }
 
 DomeFrame DomeRenderer::render(const DomeView& view, const MetricGeometry& grid,

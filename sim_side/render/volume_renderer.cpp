@@ -55,12 +55,7 @@ proto::PixelBox footprint(const Camera& cam, const Box& b, int margin) {
 VolumeRenderer::VolumeRenderer(OpenClRuntime& runtime) : rt_(&runtime), march_(runtime, "raymarch", "raymarch") {
   classify_ = make_brick_classifier(rt_->program("raymarch", exact_division_options(rt_->device)));
   group_ = image_work_group(march_.point(), rt_->device);
-  // The host scan and classification run while the device waits for them, so on a CPU device
-  // they may take the device's threads (its compute units: render.device_threads when set);
-  // beside a GPU the cores are the simulation's, and the scan keeps to one.
-  host_threads_ = rt_->host_memory
-                      ? static_cast<int>(std::clamp<cl_uint>(rt_->device.getInfo<CL_DEVICE_MAX_COMPUTE_UNITS>(), 1, 16))
-                      : 1;
+  host_threads_ = host_pass_threads(*rt_);
 }
 
 std::size_t VolumeRenderer::device_bytes() const {
