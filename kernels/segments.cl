@@ -55,48 +55,36 @@ __attribute__((always_inline)) inline int march_segments(__global const float* f
       for (int j = 0; j < m; ++j) xs[j + 1] = isfinite(v[j]) ? helio_normalize(norm, v[j]) : -1.0f;
     else
       for (int j = 0; j < m; ++j) xs[j + 1] = isfinite(v[j]) ? helio_normalize_f(norm, v[j]) : -1.0f;
-    // The table for every segment of the chunk, independent of each other: its cell's two
-    // rows of eight floats, each one vector load, mixed on four lanes, one segment after
-    // another (as march_colour reads the LUT: across segments on vector lanes the loop read
-    // them with sixteen gathers); a non-finite end gives 0, a cut segment is redone below.
+    // Each segment's cell in the table, independent of each other (a loop that vectorizes);
+    // the compositing loop reads the cell's two rows of eight floats, each one vector load,
+    // and mixes them on four lanes, off its chain of dependent multiplies (as march_span
+    // reads the LUT). A non-finite end gives 0; a cut segment is redone there.
     float fx[HELIO_MARCH_CHUNK], fy[HELIO_MARCH_CHUNK];
     int at[HELIO_MARCH_CHUNK];
     for (int j = 0; j < m; ++j) at[j] = pi_table_entry(n, xs[j], xs[j + 1], &fx[j], &fy[j]);
-    float sr[HELIO_MARCH_CHUNK], sg[HELIO_MARCH_CHUNK], sb[HELIO_MARCH_CHUNK], sa[HELIO_MARCH_CHUNK];
 #pragma clang loop vectorize(disable)
     for (int j = 0; j < m; ++j) {
-      float4 c = pi_table_mix(vload8(0, tf + at[j]), vload8(0, tf + at[j] + 4 * n), fx[j], fy[j]);
-      if (!(xs[j] >= 0.0f && xs[j + 1] >= 0.0f)) c = (float4)(0.0f);
-      sr[j] = c.x;
-      sg[j] = c.y;
-      sb[j] = c.z;
-      sa[j] = c.w;
-    }
-    for (int j = 0; j < m; ++j) {
+      float4 s = pi_table_mix(vload8(0, tf + at[j]), vload8(0, tf + at[j] + 4 * n), fx[j], fy[j]);
+      if (!(xs[j] >= 0.0f && xs[j + 1] >= 0.0f)) s = (float4)(0.0f);
       // Only the call's first segment can start at the face, only the block's last end at it.
       int b = c0 + j;
       float t_back = (float)b * ds;
       int back_cut = !(t_back < t_hi);
-      if (((front_cut && b == b_from) || back_cut) && sa[j] > 0.0f) {
+      if (((front_cut && b == b_from) || back_cut) && s.w > 0.0f) {
         float r = (fmin(t_back, t_hi) - (b == b_from ? t_front : (float)(b - 1) * ds)) * inv_ds0;
-        float4 s;
-        if (sa[j] <= HELIO_PI_THIN) {
+        if (s.w <= HELIO_PI_THIN) {
           // Optically thin: the full step's table entry at the cut's share of its depth
           // (exact in alpha, to second order in colour).
-          float a = -expm1(r * inv_r_step * log1p(-sa[j]));
-          float k = a / sa[j];
-          s = (float4)(sr[j] * k, sg[j] * k, sb[j] * k, a);
+          float a = -expm1(r * inv_r_step * log1p(-s.w));
+          float k = a / s.w;
+          s = (float4)(s.x * k, s.y * k, s.z * k, a);
         } else {
           s = pi_cut_segment(ref_lut, interval_log, n, xs[j], xs[j + 1], r);
         }
-        sr[j] = s.x;
-        sg[j] = s.y;
-        sb[j] = s.z;
-        sa[j] = s.w;
       }
-      float w = T * sa[j];
-      C += T * (float3)(sr[j], sg[j], sb[j]);
-      T *= 1.0f - sa[j];
+      float w = T * s.w;
+      C += T * s.xyz;
+      T *= 1.0f - s.w;
       if (T <= t_end && w > 0.0f) {
         alive = 0;
         break;
