@@ -32,6 +32,11 @@ void enqueue_brick_classification(OpenClRuntime& rt, BrickClassifier& c, const c
                                   std::array<int, 3> n, int brick, const kernel_abi::Normalization& norm,
                                   const cl::Buffer& lut, const cl::Buffer& transparent);
 
+// Threads for the host's scan and classification: a CPU device's compute units (they run
+// while the device waits for them; render.device_threads caps the units), 1 beside a GPU,
+// whose host cores are the simulation's.
+int host_pass_threads(const OpenClRuntime& rt);
+
 // The same flags from the host, in one pass over the block that also gives its scan_block
 // result: plane by plane, the rows of each brick row's y footprint are folded together in
 // strips (the two rows it shares with the next brick row read again, from cache) into the
@@ -42,11 +47,6 @@ void enqueue_brick_classification(OpenClRuntime& rt, BrickClassifier& c, const c
 // covers the samples'. `flags` receives one byte per brick of `brick` cells, x fastest.
 // `threads` > 1 splits the block into as many slabs of brick layers, one per thread (a slab
 // reads the two rows its footprint shares with the next one again).
-// Threads for the host's scan and classification: a CPU device's compute units (they run
-// while the device waits for them; render.device_threads caps the units), 1 beside a GPU,
-// whose host cores are the simulation's.
-int host_pass_threads(const OpenClRuntime& rt);
-
 BlockScan scan_and_classify_bricks(const ScalarBlock& block, int brick, std::span<const Rgba> lut,
                                    const ValueNormalization& norm, std::vector<std::uint8_t>& flags, int threads = 1);
 
